@@ -7,12 +7,38 @@
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QThread>
 #include <QTimer>
 
 #include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+// Times every event delivered on the GUI thread, so a stall can be traced to the receiver and event type.
+class TimingApplication : public QApplication {
+public:
+    using QApplication::QApplication;
+    bool notify(QObject* receiver, QEvent* event) override {
+        if (!recording || QThread::currentThread() != thread()) return QApplication::notify(receiver, event);
+        ++depth;
+        QElapsedTimer t;
+        t.start();
+        const int type = event->type();
+        const QByteArray who = QByteArray(receiver->metaObject()->className()) + " '" + receiver->objectName().toUtf8() + "'";
+        const bool r = QApplication::notify(receiver, event);
+        const qint64 us = t.nsecsElapsed() / 1000;
+        --depth;
+        if (us > 8000) slow.push_back({us, depth, type, who});
+        return r;
+    }
+    struct Slow { qint64 us; int depth; int type; QByteArray who; };
+    std::vector<Slow> slow;
+    bool recording = false;
+    int depth = 0;
+};
 
 int main(int argc, char** argv) {
-    QApplication app(argc, argv);
+    TimingApplication app(argc, argv);
     const QString mission = argc > 1 ? argv[1] : QString(FP_SOURCE_DIR "/maps/orchard.mission.json");
     fp::MainWindow w;
     w.setQuiet(true);
@@ -37,6 +63,7 @@ int main(int argc, char** argv) {
     });
     bool finished = false;
     QObject::connect(w.planner(), &fp::PlanController::finished, [&] { finished = true; });
+    app.recording = std::getenv("FP_BENCH_TRACE") != nullptr;
     clock.start();
     tick.start();
     w.planAction()->trigger();
@@ -44,6 +71,9 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 20; ++i) app.processEvents();  // the drawing that follows the result
     const qint64 planMs = clock.elapsed();
     std::printf("plan + drawing: %lld ms; longest GUI-thread stall: %lld ms\n", planMs, worst);
+    for (const auto& e : app.slow)
+        std::printf("  slow event: %6.1f ms depth %d type %d %s\n", e.us / 1000.0, e.depth, e.type, e.who.constData());
+    app.slow.clear();
     // 2. Cancel: from the click to the result, ten times, on a run that would otherwise take minutes.
     fp::Mission m = w.document()->mission();
     m.optimizer.iterations = 100000;
@@ -64,5 +94,7 @@ int main(int argc, char** argv) {
         QObject::disconnect(c);
     }
     std::printf("cancel to result: mean %.1f ms, worst %lld ms (10 runs)\n", cancelSum / 10.0, cancelWorst);
+    for (const auto& e : app.slow)
+        std::printf("  slow event: %6.1f ms depth %d type %d %s\n", e.us / 1000.0, e.depth, e.type, e.who.constData());
     return 0;
 }

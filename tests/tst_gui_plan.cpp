@@ -19,7 +19,10 @@
 #include "ThreeDView.h"
 
 #include <Qt3DCore/QEntity>
-#include <Qt3DExtras/QCylinderMesh>
+#include <Qt3DCore/QAttribute>
+#include <Qt3DCore/QBuffer>
+#include <Qt3DCore/QGeometry>
+#include <Qt3DRender/QGeometryRenderer>
 #include <QScreen>
 
 #include <QCheckBox>
@@ -42,6 +45,28 @@ Mission fixture(const char* rel) {
     if (!l.ok) qFatal("%s", l.errorString().c_str());
     return l.mission;
 }
+// The vertex positions of an entity's geometry, read back from its buffer as the renderer would.
+Qt3DCore::QAttribute* positionAttribute(Qt3DCore::QEntity* e) {
+    auto* r = e ? e->findChild<Qt3DRender::QGeometryRenderer*>() : nullptr;
+    if (!r || !r->geometry()) return nullptr;
+    for (auto* a : r->geometry()->attributes())
+        if (a->name() == Qt3DCore::QAttribute::defaultPositionAttributeName()) return a;
+    return nullptr;
+}
+int vertexCount(Qt3DCore::QEntity* e) {
+    auto* a = positionAttribute(e);
+    return a ? int(a->count()) : -1;
+}
+std::vector<QVector3D> positions(Qt3DCore::QEntity* e) {
+    std::vector<QVector3D> out;
+    auto* a = positionAttribute(e);
+    if (!a) return out;
+    const QByteArray data = a->buffer()->data();
+    const float* f = reinterpret_cast<const float*>(data.constData());
+    for (uint i = 0; i < a->count(); ++i) out.emplace_back(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
+    return out;
+}
+
 QByteArray readAll(const QString& p) {
     QFile f(p);
     f.open(QIODevice::ReadOnly);
@@ -197,15 +222,35 @@ private slots:
         auto named = [&](const QString& n) { return root.findChild<Qt3DCore::QEntity*>(n, Qt::FindDirectChildrenOnly); };
         QVERIFY(named("terrain"));
         QVERIFY(named("box"));
-        QVERIFY(named("obstacle 1"));
-        QVERIFY(named("path centroid"));
-        QVERIFY(named("path UAV1"));
-        QVERIFY(named("triangle 0"));
-        // An obstacle's cylinder has its radius and height and stands on the ground.
-        auto* cyl = named("obstacle 1")->findChild<Qt3DExtras::QCylinderMesh*>();
-        QVERIFY(cyl);
-        QCOMPARE(double(cyl->radius()), double(float(plan->workspace->obstacles[0].radiusM)));
-        QCOMPARE(double(cyl->length()), double(float(plan->workspace->obstacles[0].heightM)));
+        QVERIFY(named("paths"));
+        QVERIFY(named("triangles"));
+        // The geometry is batched: one entity for the paths, one for the triangles, one per obstacle kind.
+        const auto obstacles = plan->workspace->obstacles;
+        std::vector<const Obstacle*> inspected;
+        for (const Obstacle& o : obstacles) if (o.inspect) inspected.push_back(&o);
+        QVERIFY(!inspected.empty());
+        QCOMPARE(vertexCount(named("paths")), 2 * int(plan->path.drones.size() + 1) * int(plan->path.centroid.size() - 1));
+        QCOMPARE(vertexCount(named("triangles")), 2 * int(plan->path.drones.size()) * int(plan->path.centroid.size()));
+        QCOMPARE(vertexCount(named("obstacles inspected")), kCylinderVertices * int(inspected.size()));
+        // The first inspected obstacle's cylinder has its radius and height and stands on the ground: its vertices
+        // lie at most its radius from its centre (the rim exactly) and span from its foot to its top.
+        const std::vector<QVector3D> v = positions(named("obstacles inspected"));
+        const Obstacle& o = *inspected.front();
+        double rimMax = 0, yMin = 1e9, yMax = -1e9;
+        for (int k = 0; k < kCylinderVertices; ++k) {
+            const QVector3D& p = v[size_t(k)];
+            rimMax = std::max(rimMax, std::hypot(double(p.x()) - o.centerM.x(), -double(p.z()) - o.centerM.y()));
+            yMin = std::min(yMin, double(p.y()));
+            yMax = std::max(yMax, double(p.y()));
+        }
+        QVERIFY2(std::abs(rimMax - o.radiusM) < 1e-3, qPrintable(QString("rim %1 m, radius %2 m").arg(rimMax).arg(o.radiusM)));
+        QVERIFY(std::abs(yMax - o.topM) < 1e-3);
+        QVERIFY(std::abs(yMin - (o.topM - o.heightM)) < 1e-3);
+        // The centroid's first leg starts at the plan's first point (toScene: y up, z = -north).
+        const std::vector<QVector3D> p = positions(named("paths"));
+        QVERIFY(std::abs(double(p[0].x()) - plan->path.centroid[0].x()) < 1e-3);
+        QVERIFY(std::abs(double(p[0].y()) - plan->path.centroid[0].z()) < 1e-3);
+        QVERIFY(std::abs(-double(p[0].z()) - plan->path.centroid[0].y()) < 1e-3);
         // Without a plan: the terrain, obstacles and box only.
         Qt3DCore::QEntity bare;
         const SceneContent noPlan = buildScene(&bare, *plan->workspace, nullptr, QImage());

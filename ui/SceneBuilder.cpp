@@ -8,7 +8,7 @@
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
-#include <Qt3DExtras/QCylinderMesh>
+#include <Qt3DExtras/QPerVertexColorMaterial>
 #include <Qt3DExtras/QPhongAlphaMaterial>
 #include <Qt3DExtras/QPhongMaterial>
 #include <Qt3DExtras/QTextureMaterial>
@@ -17,6 +17,7 @@
 #include <Qt3DRender/QTexture>
 
 #include <QPainter>
+#include <cmath>
 #include <QVector3D>
 
 namespace fp {
@@ -27,6 +28,11 @@ using Qt3DCore::QAttribute;
 using Qt3DCore::QEntity;
 
 QVector3D toScene(const Eigen::Vector3d& p) { return QVector3D(float(p.x()), float(p.z()), float(-p.y())); }
+
+QColor droneColour(size_t i) {
+    static const QColor colours[] = {QColor(255, 90, 60), QColor(60, 140, 255), QColor(255, 210, 40), QColor(190, 90, 255), QColor(60, 220, 200)};
+    return colours[i % 5];
+}
 
 // A texture from an in-memory image (the tile as the map shows it).
 class ImageTexture : public Qt3DRender::QPaintedTextureImage {
@@ -53,27 +59,100 @@ QAttribute* attribute(Qt3DCore::QGeometry* g, const QByteArray& data, const QStr
     return a;
 }
 
-// Line segments (pairs of points) in one colour.
-QEntity* lines(QEntity* root, const std::vector<QVector3D>& segmentEnds, const QColor& colour, const QString& name) {
+QAttribute* indexAttribute(Qt3DCore::QGeometry* g, const std::vector<quint32>& indices) {
+    auto* buffer = new Qt3DCore::QBuffer(g);
+    buffer->setData(QByteArray(reinterpret_cast<const char*>(indices.data()), int(indices.size() * sizeof(quint32))));
+    auto* a = new QAttribute(g);
+    a->setAttributeType(QAttribute::IndexAttribute);
+    a->setVertexBaseType(QAttribute::UnsignedInt);
+    a->setBuffer(buffer);
+    a->setCount(uint(indices.size()));
+    g->addAttribute(a);
+    return a;
+}
+
+QByteArray floats(const std::vector<QVector3D>& v) {
+    QByteArray data(int(v.size() * 3 * sizeof(float)), 0);
+    float* f = reinterpret_cast<float*>(data.data());
+    for (const auto& x : v) { *f++ = x.x(); *f++ = x.y(); *f++ = x.z(); }
+    return data;
+}
+
+// Coloured line segments (pairs of points, a colour per segment) as one entity: one draw call however many
+// segments. Every entity and material is paid for on every frame, and on a software renderer the GUI thread
+// waits for the frame, so the plan's lines are batched rather than an entity a path or a triangle.
+class LineBatch {
+public:
+    void add(const QVector3D& a, const QVector3D& b, const QColor& colour) {
+        ends_.push_back(a);
+        ends_.push_back(b);
+        const QVector3D c(float(colour.redF()), float(colour.greenF()), float(colour.blueF()));
+        colours_.push_back(c);
+        colours_.push_back(c);
+    }
+    QEntity* build(QEntity* root, const QString& name) const {
+        auto* e = new QEntity(root);
+        e->setObjectName(name);
+        auto* g = new Qt3DCore::QGeometry(e);
+        const int n = int(ends_.size());
+        attribute(g, floats(ends_), QAttribute::defaultPositionAttributeName(), 3, n);
+        // The shading reads a normal per vertex; lines have none of their own, so give them "up".
+        attribute(g, floats(std::vector<QVector3D>(ends_.size(), QVector3D(0, 1, 0))), QAttribute::defaultNormalAttributeName(), 3, n);
+        attribute(g, floats(colours_), QAttribute::defaultColorAttributeName(), 3, n);
+        auto* r = new Qt3DRender::QGeometryRenderer(e);
+        r->setGeometry(g);
+        r->setPrimitiveType(Qt3DRender::QGeometryRenderer::Lines);
+        e->addComponent(r);
+        e->addComponent(new Qt3DExtras::QPerVertexColorMaterial(e));
+        return e;
+    }
+
+private:
+    std::vector<QVector3D> ends_, colours_;
+};
+
+// Cylinders (side and top; they stand on the ground) merged into one mesh, one draw call for all of them.
+QEntity* cylinders(QEntity* root, const std::vector<const Obstacle*>& obstacles, const QColor& colour, const QString& name) {
+    std::vector<QVector3D> pos, nor;
+    std::vector<quint32> idx;
+    for (const Obstacle* o : obstacles) {
+        const float cx = float(o->centerM.x()), cz = float(-o->centerM.y()), r = float(o->radiusM);
+        const float top = float(o->topM), bottom = float(o->topM - o->heightM);
+        const quint32 base = quint32(pos.size());
+        for (int s = 0; s <= kCylinderSlices; ++s) {
+            const float a = float(2 * M_PI * s / kCylinderSlices), c = std::cos(a), sn = std::sin(a);
+            pos.emplace_back(cx + r * c, bottom, cz + r * sn);
+            pos.emplace_back(cx + r * c, top, cz + r * sn);
+            nor.emplace_back(c, 0.0f, sn);
+            nor.emplace_back(c, 0.0f, sn);
+        }
+        for (quint32 s = 0; s < quint32(kCylinderSlices); ++s) {
+            const quint32 b0 = base + 2 * s, t0 = b0 + 1, b1 = b0 + 2, t1 = b0 + 3;
+            idx.insert(idx.end(), {b0, t0, b1, b1, t0, t1});
+        }
+        const quint32 centre = quint32(pos.size());
+        pos.emplace_back(cx, top, cz);
+        nor.emplace_back(0.0f, 1.0f, 0.0f);
+        for (int s = 0; s <= kCylinderSlices; ++s) {
+            const float a = float(2 * M_PI * s / kCylinderSlices);
+            pos.emplace_back(cx + r * std::cos(a), top, cz + r * std::sin(a));
+            nor.emplace_back(0.0f, 1.0f, 0.0f);
+        }
+        for (quint32 s = 0; s < quint32(kCylinderSlices); ++s) idx.insert(idx.end(), {centre, centre + 2 + s, centre + 1 + s});
+    }
     auto* e = new QEntity(root);
     e->setObjectName(name);
     auto* g = new Qt3DCore::QGeometry(e);
-    QByteArray data(int(segmentEnds.size() * 3 * sizeof(float)), 0);
-    float* f = reinterpret_cast<float*>(data.data());
-    for (const auto& v : segmentEnds) { *f++ = v.x(); *f++ = v.y(); *f++ = v.z(); }
-    attribute(g, data, QAttribute::defaultPositionAttributeName(), 3, int(segmentEnds.size()));
-    // Phong shading reads a normal per vertex; lines have none of their own, so give them "up".
-    QByteArray normals(int(segmentEnds.size() * 3 * sizeof(float)), 0);
-    float* nf = reinterpret_cast<float*>(normals.data());
-    for (size_t i = 0; i < segmentEnds.size(); ++i) { *nf++ = 0; *nf++ = 1; *nf++ = 0; }
-    attribute(g, normals, QAttribute::defaultNormalAttributeName(), 3, int(segmentEnds.size()));
+    attribute(g, floats(pos), QAttribute::defaultPositionAttributeName(), 3, int(pos.size()));
+    attribute(g, floats(nor), QAttribute::defaultNormalAttributeName(), 3, int(nor.size()));
+    indexAttribute(g, idx);
     auto* r = new Qt3DRender::QGeometryRenderer(e);
     r->setGeometry(g);
-    r->setPrimitiveType(Qt3DRender::QGeometryRenderer::Lines);
-    auto* m = new Qt3DExtras::QPhongMaterial(e);
-    m->setAmbient(colour);
-    m->setDiffuse(colour);
     e->addComponent(r);
+    auto* m = new Qt3DExtras::QPhongAlphaMaterial(e);
+    m->setDiffuse(colour);
+    m->setAmbient(colour.darker(250));
+    m->setAlpha(0.75f);
     e->addComponent(m);
     return e;
 }
@@ -121,22 +200,14 @@ SceneContent buildMissionScene(QEntity* root, const Workspace& ws, const QImage&
         attribute(g, pos, QAttribute::defaultPositionAttributeName(), 3, vertices);
         attribute(g, nor, QAttribute::defaultNormalAttributeName(), 3, vertices);
         attribute(g, uv, QAttribute::defaultTextureCoordinateAttributeName(), 2, vertices);
-        QByteArray idx((nx - 1) * (ny - 1) * 6 * int(sizeof(quint32)), 0);
-        quint32* k = reinterpret_cast<quint32*>(idx.data());
+        std::vector<quint32> idx;
+        idx.reserve(size_t((nx - 1) * (ny - 1) * 6));
         for (int j = 0; j + 1 < ny; ++j)
             for (int i = 0; i + 1 < nx; ++i) {
                 const quint32 a = quint32(j * nx + i), b = a + 1, c = a + quint32(nx), d = c + 1;
-                *k++ = a; *k++ = b; *k++ = c;
-                *k++ = b; *k++ = d; *k++ = c;
+                idx.insert(idx.end(), {a, b, c, b, d, c});
             }
-        auto* ib = new Qt3DCore::QBuffer(g);
-        ib->setData(idx);
-        auto* ia = new QAttribute(g);
-        ia->setAttributeType(QAttribute::IndexAttribute);
-        ia->setVertexBaseType(QAttribute::UnsignedInt);
-        ia->setBuffer(ib);
-        ia->setCount(uint((nx - 1) * (ny - 1) * 6));
-        g->addAttribute(ia);
+        indexAttribute(g, idx);
         auto* r = new Qt3DRender::QGeometryRenderer(e);
         r->setGeometry(g);
         e->addComponent(r);
@@ -156,71 +227,48 @@ SceneContent buildMissionScene(QEntity* root, const Workspace& ws, const QImage&
         }
         out.terrain = true;
     }
-    // Obstacles: cylinders of their radius and height standing on the ground at their centre.
-    for (size_t k = 0; k < ws.obstacles.size(); ++k) {
-        const Obstacle& o = ws.obstacles[k];
-        auto* e = new QEntity(root);
-        e->setObjectName(QString("obstacle %1").arg(k + 1));
-        auto* mesh = new Qt3DExtras::QCylinderMesh(e);
-        mesh->setRadius(float(o.radiusM));
-        mesh->setLength(float(o.heightM));
-        mesh->setSlices(24);
-        auto* tr = new Qt3DCore::QTransform(e);
-        tr->setTranslation(QVector3D(float(o.centerM.x()), float(o.topM - o.heightM / 2), float(-o.centerM.y())));
-        auto* m = new Qt3DExtras::QPhongAlphaMaterial(e);
-        m->setDiffuse(o.inspect ? QColor(40, 150, 50) : QColor(150, 150, 160));
-        m->setAlpha(0.75f);
-        e->addComponent(mesh);
-        e->addComponent(tr);
-        e->addComponent(m);
-        ++out.obstacles;
-    }
+    // Obstacles: cylinders of their radius and height standing on the ground at their centre, the inspected ones
+    // green, the others grey, each kind one mesh.
+    std::vector<const Obstacle*> inspected, other;
+    for (const Obstacle& o : ws.obstacles) (o.inspect ? inspected : other).push_back(&o);
+    if (!inspected.empty()) cylinders(root, inspected, QColor(40, 150, 50), "obstacles inspected");
+    if (!other.empty()) cylinders(root, other, QColor(150, 150, 160), "obstacles other");
+    out.obstacles = int(ws.obstacles.size());
     // The workspace box's edges, from the ground to its height.
     {
         const double top = ws.maxHeightM, g0 = ws.terrain->heightM(ws.boxMinM.x(), ws.boxMinM.y());
         const Eigen::Vector2d c[4] = {ws.boxMinM, {ws.boxMaxM.x(), ws.boxMinM.y()}, ws.boxMaxM, {ws.boxMinM.x(), ws.boxMaxM.y()}};
-        std::vector<QVector3D> seg;
+        const QColor yellow(255, 220, 40);
+        LineBatch box;
         for (int i = 0; i < 4; ++i) {
             const auto& a = c[i];
             const auto& b = c[(i + 1) % 4];
-            for (double z : {g0, top}) {
-                seg.push_back(toScene({a.x(), a.y(), z}));
-                seg.push_back(toScene({b.x(), b.y(), z}));
-            }
-            seg.push_back(toScene({a.x(), a.y(), g0}));
-            seg.push_back(toScene({a.x(), a.y(), top}));
+            for (double z : {g0, top}) box.add(toScene({a.x(), a.y(), z}), toScene({b.x(), b.y(), z}), yellow);
+            box.add(toScene({a.x(), a.y(), g0}), toScene({a.x(), a.y(), top}), yellow);
         }
-        lines(root, seg, QColor(255, 220, 40), "box");
+        box.build(root, "box");
     }
     return out;
 }
 
-SceneContent buildPlanScene(QEntity* root, const Workspace& ws, const PlanResult& plan) {
+SceneContent buildPlanScene(QEntity* root, const Workspace& /*ws*/, const PlanResult& plan) {
     SceneContent out;
     if (plan.path.drones.empty()) return out;
     const FormationPath& path = plan.path;
-    const QColor colours[] = {QColor(255, 90, 60), QColor(60, 140, 255), QColor(255, 210, 40), QColor(190, 90, 255), QColor(60, 220, 200)};
-    auto polyline = [&](const std::vector<Eigen::Vector3d>& pts, const QColor& colour, const QString& name) {
-        std::vector<QVector3D> seg;
-        for (size_t j = 0; j + 1 < pts.size(); ++j) {
-            seg.push_back(toScene(pts[j]));
-            seg.push_back(toScene(pts[j + 1]));
-        }
-        lines(root, seg, colour, name);
+    LineBatch paths, triangles;
+    auto polyline = [&](const std::vector<Eigen::Vector3d>& pts, const QColor& colour) {
+        for (size_t j = 0; j + 1 < pts.size(); ++j) paths.add(toScene(pts[j]), toScene(pts[j + 1]), colour);
         ++out.paths;
     };
-    polyline(path.centroid, Qt::white, "path centroid");
-    for (size_t i = 0; i < path.drones.size(); ++i)
-        polyline(path.drones[i], colours[i % 5], "path " + QString::fromStdString(ws.drones[i].name));
+    polyline(path.centroid, Qt::white);
+    for (size_t i = 0; i < path.drones.size(); ++i) polyline(path.drones[i], droneColour(i));
     for (size_t j = 0; j < path.centroid.size(); ++j) {
-        std::vector<QVector3D> seg;
-        for (size_t i = 0; i < path.drones.size(); ++i) {
-            seg.push_back(toScene(path.drones[i][j]));
-            seg.push_back(toScene(path.drones[(i + 1) % path.drones.size()][j]));
-        }
-        lines(root, seg, QColor(230, 230, 230), QString("triangle %1").arg(j));
+        for (size_t i = 0; i < path.drones.size(); ++i)
+            triangles.add(toScene(path.drones[i][j]), toScene(path.drones[(i + 1) % path.drones.size()][j]), QColor(230, 230, 230));
         ++out.triangles;
     }
+    paths.build(root, "paths");
+    triangles.build(root, "triangles");
     return out;
 }
 

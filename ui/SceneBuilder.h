@@ -14,8 +14,14 @@ struct PlanResult;
 // The 3D scene of a mission and its plan (the paper's H. 4 and H. 5), as a tree of Qt3D entities under root: the
 // terrain as a mesh textured with the tile, the obstacles as cylinders of their radius and height, the workspace
 // box as edges, the centroid's and each drone's path as lines, and the formation's triangle at each waypoint.
-// Qt3D's y is up: a local point (east, north, up) is (east, up, -north). Entities are named ("terrain",
-// "obstacle 3", "path UAV1", ...) so the tree can be checked without rendering it (no window offscreen).
+// Qt3D's y is up: a local point (east, north, up) is (east, up, -north). Geometry is batched into few entities
+// (every entity costs the frame; on a software renderer the GUI thread waits for it): "terrain", "obstacles
+// inspected" and "obstacles other" (the cylinders merged, in the workspace's order, kCylinderVertices each),
+// "box", "paths" (centroid first, then each drone, a segment a leg), "triangles" (a triangle a waypoint). The
+// names let the tree be checked without rendering it (no window offscreen).
+constexpr int kCylinderSlices = 24;
+constexpr int kCylinderVertices = 2 * (kCylinderSlices + 1) + 1 + (kCylinderSlices + 1);  // side, top's centre and rim
+
 struct SceneContent {
     int obstacles = 0, paths = 0, triangles = 0;
     bool terrain = false, textured = false;

@@ -20,25 +20,60 @@
 #include <QLabel>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QSurfaceFormat>
 #include <QVBoxLayout>
 
 namespace fp {
 
 namespace {
-// A Qt3DWindow on the offscreen platform (no display) crashes: decide before making one.
-bool canRender() {
+struct GlProbe {
+    bool canRender = false;
+    bool software = false;  // Mesa's llvmpipe/softpipe or another CPU rasteriser
+    QString renderer;
+};
+
+// A Qt3DWindow on the offscreen platform (no display) crashes: decide before making one. The renderer's name
+// tells a software rasteriser, on which every frame is paid for by the CPU the planner and the GUI share.
+GlProbe probeGl() {
+    GlProbe probe;
     const QString platform = QGuiApplication::platformName();
-    if (platform == "offscreen" || platform == "minimal") return false;
+    if (platform == "offscreen" || platform == "minimal") return probe;
     QOpenGLContext ctx;
-    return ctx.create();
+    if (!ctx.create()) return probe;
+    probe.canRender = true;
+    QOffscreenSurface surface;
+    surface.setFormat(ctx.format());
+    surface.create();
+    if (surface.isValid() && ctx.makeCurrent(&surface)) {
+        probe.renderer = QString::fromLatin1(reinterpret_cast<const char*>(ctx.functions()->glGetString(GL_RENDERER)));
+        ctx.doneCurrent();
+    }
+    const QString r = probe.renderer.toLower();
+    probe.software = r.contains("llvmpipe") || r.contains("softpipe") || r.contains("swrast") || r.contains("software");
+    return probe;
 }
 } // namespace
 
 ThreeDView::ThreeDView(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    if (canRender()) {
+    const GlProbe gl = probeGl();
+    if (gl.canRender) {
+        // Qt 6.4's default RHI backend spent 40-120 ms of the GUI thread on a frame of this scene under Mesa's
+        // software renderer, the OpenGL backend 20-35 ms (bench_gui, docs/performance.md). Both come with
+        // libqt63drender6; an operator's own QT3D_RENDERER wins.
+        if (!qEnvironmentVariableIsSet("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
         window_ = new Qt3DExtras::Qt3DWindow;
+        if (gl.software) {
+            // Qt3DWindow asks for 4x multisampling; a CPU rasteriser pays four times the fill for it (25-35 ms a
+            // frame instead of 60-100 ms on 2 cores: docs/performance.md), and the GUI thread waits for the frame.
+            QSurfaceFormat f = window_->format();
+            f.setSamples(0);
+            window_->setFormat(f);
+        }
+        softwareGl_ = gl.software;
+        glRenderer_ = gl.renderer;
         window_->defaultFrameGraph()->setClearColor(QColor(30, 34, 40));
         // Render when something changes, not continuously: a continuous loop takes a core (all of it with a
         // software renderer) from the planner and the GUI.

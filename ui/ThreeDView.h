@@ -27,6 +27,9 @@ public:
     bool rendering() const { return window_ != nullptr; }
     Qt3DCore::QEntity* sceneRoot() const { return root_; }
     QString message() const;
+    // The OpenGL renderer's name, and whether it rasterises on the CPU (then multisampling is off).
+    QString glRenderer() const { return glRenderer_; }
+    bool softwareGl() const { return softwareGl_; }
 
 private:
     Qt3DExtras::Qt3DWindow* window_ = nullptr;
@@ -36,6 +39,8 @@ private:
     std::string missionKey_;
     QLabel* label_ = nullptr;
     bool framed_ = false;
+    bool softwareGl_ = false;
+    QString glRenderer_;
     // The tile resampled for the terrain mesh, kept for as long as the tile and the box stay the same: warping
     // it takes a tenth of a second or more, too long to repeat on the GUI thread at every edit or plan.
     QString tileKey_;
