@@ -10,6 +10,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QLineSeries>
+#include <QLogValueAxis>
 #include <QPainter>
 #include <QSvgGenerator>
 #include <QTimer>
@@ -23,15 +24,27 @@ namespace fp {
 
 ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     chart_ = new QChart;
-    chart_->setTitle(tr("Convergence"));
+    // No title (the dock has one) and a legend at the side: in a dock 200 px high, Qt Charts otherwise elides
+    // the axis labels to "...".
+    chart_->setMargins(QMargins(4, 4, 4, 4));
+    chart_->legend()->setAlignment(Qt::AlignRight);
     x_ = new QValueAxis;
     y_ = new QValueAxis;
+    meanAxis_ = new QLogValueAxis;
     x_->setTitleText(tr("iteration"));
     x_->setLabelFormat("%d");
     y_->setLabelFormat("%.1f");
-    y_->setTitleText(tr("cost"));
+    y_->setTitleText(tr("best cost"));
+    // The swarm's mean is usually orders of magnitude above the best (penalised particles): its own log axis on
+    // the right keeps both readable.
+    meanAxis_->setTitleText(tr("mean cost (log)"));
+    meanAxis_->setLabelFormat("%.3g");
+    meanAxis_->setBase(10);
+    meanAxis_->setLabelsColor(kMeanColour);
+    meanAxis_->setTitleBrush(kMeanColour);
     chart_->addAxis(x_, Qt::AlignBottom);
     chart_->addAxis(y_, Qt::AlignLeft);
+    chart_->addAxis(meanAxis_, Qt::AlignRight);
     view_ = new QChartView(chart_);
     view_->setRenderHint(QPainter::Antialiasing);
     terms_ = new QLabel(tr("No run yet."));
@@ -72,19 +85,20 @@ void ConvergenceChart::beginRun(const QString& label) {
         r.mean->setVisible(false);
     }
     Run run;
-    run.label = label;
+    run.label = QString("%1. %2").arg(++runCount_).arg(label);
     run.best = new QLineSeries;
-    run.best->setName(label + tr(" best"));
+    run.best->setName(run.label + tr(" best"));
     run.mean = new QLineSeries;
-    run.mean->setName(label + tr(" mean"));
-    QPen meanPen(QColor(120, 160, 220));
+    run.mean->setName(run.label + tr(" mean"));
+    QPen meanPen(kMeanColour);
     meanPen.setStyle(Qt::DashLine);
     run.mean->setPen(meanPen);
-    for (QLineSeries* s : {run.best, run.mean}) {
-        chart_->addSeries(s);
-        s->attachAxis(x_);
-        s->attachAxis(y_);
-    }
+    chart_->addSeries(run.best);
+    run.best->attachAxis(x_);
+    run.best->attachAxis(y_);
+    chart_->addSeries(run.mean);
+    run.mean->attachAxis(x_);
+    run.mean->attachAxis(meanAxis_);
     runs_.push_back(run);
     startedMs_ = QDateTime::currentMSecsSinceEpoch();
 }
@@ -97,21 +111,30 @@ void ConvergenceChart::flush() {
     for (const auto& r : pending_) {
         run.reports.push_back(r);
         run.best->append(r.iteration, r.best.fitness());
-        run.mean->append(r.iteration, r.meanFitness);
+        run.mean->append(r.iteration, std::max(r.meanFitness, kLogFloor));
     }
     pending_.clear();
     // Axes: all iterations so far; the cost from the lowest best to a little above the highest best, so the
     // best curve's fall stays readable even when the mean is far above it.
-    double xMax = 1, yMin = 1e300, yMax = -1e300;
+    double xMax = 1, yMin = 1e300, yMax = -1e300, meanMin = 1e300, meanMax = 0;
     for (const auto& rr : runs_)
         for (const auto& r : rr.reports) {
             xMax = std::max(xMax, double(r.iteration));
             yMin = std::min(yMin, r.best.fitness());
             yMax = std::max(yMax, r.best.fitness());
         }
+    for (const auto& r : run.reports) {
+        meanMin = std::min(meanMin, std::max(r.meanFitness, kLogFloor));
+        meanMax = std::max(meanMax, std::max(r.meanFitness, kLogFloor));
+    }
     const double pad = std::max(1e-6, (yMax - yMin) * 0.08);
     x_->setRange(0, xMax);
+    x_->applyNiceNumbers();
     y_->setRange(yMin - pad, yMax + pad);
+    // Decimals enough to tell the ticks apart as the best's range narrows.
+    const double span = (yMax - yMin) + 2 * pad;
+    y_->setLabelFormat(QString("%.%1f").arg(std::clamp(int(std::ceil(-std::log10(span / 4))), 0, 6)));
+    meanAxis_->setRange(std::pow(10, std::floor(std::log10(meanMin))), std::pow(10, std::ceil(std::log10(meanMax * 1.0001))));
     const IterationReport& last = run.reports.back();
     const double seconds = std::max(1e-3, (QDateTime::currentMSecsSinceEpoch() - startedMs_) / 1000.0);
     terms_->setText(tr("Iteration %1, %2 evaluations (%3 per second). Best %4 (%5): range %6, safe %7, altitude %8, mission %9.")

@@ -2,6 +2,7 @@
 
 #include "optim/Optimizer.h"
 
+#include <QColor>
 #include <QWidget>
 
 #include <vector>
@@ -10,12 +11,13 @@ class QChart;
 class QChartView;
 class QLineSeries;
 class QValueAxis;
+class QLogValueAxis;
 class QLabel;
 class QTimer;
 
 namespace fp {
 
-// Best and mean cost per iteration as they arrive, batched on a timer so the GUI redraws ten times a second
+// Best cost (left axis) and the swarm's mean (right, log axis) per iteration as they arrive, batched on a timer so the GUI redraws ten times a second
 // whatever the optimiser's pace; the axes follow the data; the best's four cost terms and the pace are shown
 // beside it. Earlier runs stay on the chart, faded, for comparison; the chart exports to PNG, SVG and CSV.
 class ConvergenceChart : public QWidget {
@@ -40,6 +42,10 @@ private:
     QChart* chart_;
     QChartView* view_;
     QValueAxis *x_, *y_;
+    QLogValueAxis* meanAxis_;
+    int runCount_ = 0;
+    static constexpr double kLogFloor = 1e-9;  // a log axis cannot show 0
+    inline static const QColor kMeanColour{90, 130, 200};
     QLabel* terms_;
     QTimer* timer_;
     std::vector<Run> runs_;

@@ -24,6 +24,8 @@
 #include <QSurfaceFormat>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace fp {
 
 namespace {
@@ -158,14 +160,24 @@ void ThreeDView::show(const Mission& mission, std::shared_ptr<const Workspace> w
         buildPlanScene(planContent_, *ws, *plan);
     }
     if (window_ && !framed_) {
-        // Look at the box from the south-west, above.
+        // Look at the box from the south-west, above, from just far enough for its bounding sphere to fit the
+        // narrower of the two fields of view.
         Qt3DRender::QCamera* cam = window_->camera();
         const Eigen::Vector2d c = 0.5 * (ws->boxMinM + ws->boxMaxM);
         const double size = (ws->boxMaxM - ws->boxMinM).maxCoeff();
         const float ground = float(ws->terrain->heightM(c.x(), c.y()));
-        cam->lens()->setPerspectiveProjection(45.0f, 16.0f / 9.0f, 0.1f, float(size * 20));
-        cam->setPosition(QVector3D(float(c.x() - size * 0.6), ground + float(size * 0.6), float(-(c.y() - size * 0.9))));
-        cam->setViewCenter(QVector3D(float(c.x()), ground, float(-c.y())));
+        const float aspect = float(window_->width()) / float(std::max(1, window_->height()));
+        const double halfHeightM = 0.5 * (ws->maxHeightM - ground);
+        const double radiusM = 0.5 * std::hypot((ws->boxMaxM - ws->boxMinM).x(), (ws->boxMaxM - ws->boxMinM).y(), 2 * halfHeightM);
+        const double verticalFovDeg = 45.0;
+        const double halfFovRad = 0.5 * verticalFovDeg * M_PI / 180.0;
+        const double narrowHalfFovRad = aspect >= 1.0f ? halfFovRad : std::atan(std::tan(halfFovRad) * aspect);
+        const double distanceM = 1.05 * radiusM / std::sin(narrowHalfFovRad);
+        cam->lens()->setPerspectiveProjection(float(verticalFovDeg), aspect, 0.1f, float(size * 20 + distanceM));
+        const QVector3D centre(float(c.x()), ground + float(halfHeightM), float(-c.y()));
+        const QVector3D fromSouthWestAbove = QVector3D(-0.5f, 0.75f, 0.8f).normalized();
+        cam->setPosition(centre + fromSouthWestAbove * float(distanceM));
+        cam->setViewCenter(centre);
         cam->setUpVector(QVector3D(0, 1, 0));
         framed_ = true;
     }
