@@ -317,6 +317,45 @@ private slots:
         QCOMPARE(dialog.summaryTable()->item(1, 1)->text(), QString::number(summary[1].mean, 'f', 2));
     }
 
+    void comparisonDialogComparesReadingsOfOneAlgorithm() {
+        ComparisonDialog dialog(fixture("tests/fixtures/small.mission.json"));
+        dialog.setRuns(2);
+        // Two readings of GEPSO side by side, as the CLI's tokens; the first is the p-values' reference.
+        dialog.setAlgorithms({"gepso+inertia=constant", "gepso"});
+        QString err;
+        QCOMPARE(dialog.algorithmTokens(&err), QStringList({"gepso+inertia=constant", "gepso"}));
+        QSignalSpy done(&dialog, &ComparisonDialog::finished);
+        QVERIFY(dialog.start());
+        QVERIFY(done.wait(120000));
+        QVERIFY(dialog.result() && dialog.result()->ok);
+        QCOMPARE(dialog.summaryTable()->rowCount(), 2);
+        QCOMPARE(dialog.summaryTable()->item(0, 0)->text(), QString("gepso+inertia=constant"));
+        QCOMPARE(dialog.summaryTable()->item(0, 6)->text(), QString("-"));
+        // The same study the command line runs for those tokens: the same means.
+        StudySpec spec;
+        spec.algorithms = {"gepso+inertia=constant", "gepso"};
+        spec.runs = 2;
+        const auto direct = studySummary(runStudy(fixture("tests/fixtures/small.mission.json"), spec), "gepso+inertia=constant");
+        QCOMPARE(dialog.summaryTable()->item(0, 1)->text(), QString::number(direct[0].mean, 'f', 2));
+        QCOMPARE(dialog.summaryTable()->item(1, 1)->text(), QString::number(direct[1].mean, 'f', 2));
+    }
+
+    void comparisonDialogRefusesABadParameterAndSaysWhich() {
+        ComparisonDialog dialog(fixture("tests/fixtures/small.mission.json"));
+        dialog.setAlgorithms({"pso", "gepso+inertai=constant"});
+        QVERIFY(!dialog.start());
+        QVERIFY(!dialog.isRunning());
+        QVERIFY2(dialog.errorText().contains("Row 2") && dialog.errorText().contains("inertai") &&
+                     dialog.errorText().contains("known: ") && dialog.errorText().contains("inertia"),
+                 qPrintable(dialog.errorText()));
+        dialog.setAlgorithms({"gepso+psi=-3"});
+        QVERIFY(!dialog.start());
+        QVERIFY2(dialog.errorText().contains("psi"), qPrintable(dialog.errorText()));
+        dialog.setAlgorithms({"tlbo", "tlbo"});
+        QVERIFY(!dialog.start());
+        QVERIFY2(dialog.errorText().contains("repeats"), qPrintable(dialog.errorText()));
+    }
+
     void editingDuringARunCancelsIt() {
         MainWindow w;
         w.setQuiet(true);

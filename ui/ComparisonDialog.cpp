@@ -6,14 +6,14 @@
 
 #include <QChart>
 #include <QChartView>
-#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
-#include <QGridLayout>
 #include <QHeaderView>
+#include <QLabel>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QProgressBar>
+#include <QRegularExpression>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -26,16 +26,42 @@ namespace fp {
 ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QDialog(parent), mission_(mission) {
     setWindowTitle(tr("Compare optimisers on this mission"));
     auto* layout = new QVBoxLayout(this);
-    auto* boxes = new QGridLayout;
-    int i = 0;
+    // One row per algorithm reading: checked to run, the algorithm, its parameters (key=value, separated by
+    // commas or spaces; empty for the defaults). The paper's four are checked to start with.
+    variants_ = new QTableWidget(0, 3);
+    variants_->setHorizontalHeaderLabels({tr("Run"), tr("Algorithm"), tr("Parameters (key=value, ...)")});
+    variants_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    variants_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
+    variants_->verticalHeader()->setVisible(false);
+    variants_->setMinimumHeight(170);
     for (const auto& n : optimizerNames()) {
-        auto* c = new QCheckBox(QString::fromStdString(n));
-        c->setChecked(n == "gepso" || n == "pso" || n == "theta-pso" || n == "tlbo");
-        boxes->addWidget(c, i / 4, i % 4);
-        algorithms_ << c;
-        ++i;
+        const QString name = QString::fromStdString(n);
+        addRow(name, QString(), name == "gepso" || name == "pso" || name == "theta-pso" || name == "tlbo");
     }
-    layout->addLayout(boxes);
+    layout->addWidget(variants_);
+    auto* rowButtons = new QHBoxLayout;
+    auto* addVariant = new QPushButton(tr("Add a variant"));
+    addVariant->setToolTip(tr("Another row for the selected algorithm, to compare it with other parameters"));
+    auto* removeVariant = new QPushButton(tr("Remove row"));
+    rowButtons->addWidget(addVariant);
+    rowButtons->addWidget(removeVariant);
+    rowButtons->addStretch();
+    layout->addLayout(rowButtons);
+    connect(addVariant, &QPushButton::clicked, this, [this] {
+        const int r = std::max(0, variants_->currentRow());
+        auto* box = qobject_cast<QComboBox*>(variants_->cellWidget(r, 1));
+        addRow(box ? box->currentText() : QString("gepso"), QString(), true);
+        variants_->setCurrentCell(variants_->rowCount() - 1, 2);
+        variants_->editItem(variants_->item(variants_->rowCount() - 1, 2));
+    });
+    connect(removeVariant, &QPushButton::clicked, this, [this] {
+        if (variants_->currentRow() >= 0) variants_->removeRow(variants_->currentRow());
+    });
+    error_ = new QLabel;
+    error_->setWordWrap(true);
+    error_->setStyleSheet("color: #b00020");
+    error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(error_);
     auto* form = new QFormLayout;
     runs_ = new QSpinBox;
     runs_->setRange(1, 1000);
@@ -59,7 +85,8 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     chart_->setRenderHint(QPainter::Antialiasing);
     layout->addWidget(chart_, 1);
     table_ = new QTableWidget(0, 7);
-    table_->setHorizontalHeaderLabels({tr("Algorithm"), tr("Mean"), tr("Std"), tr("Best"), tr("Safe, in band"), tr("Settles at"), tr("p vs gepso")});
+    table_->setHorizontalHeaderLabels({tr("Algorithm"), tr("Mean"), tr("Std"), tr("Best"), tr("Safe, in band"), tr("Settles at"), tr("p vs first")});
+    table_->horizontalHeaderItem(6)->setToolTip(tr("Wilcoxon rank-sum p-value of the final costs against the first row's"));
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table_->setMinimumHeight(160);
     layout->addWidget(table_);
@@ -85,17 +112,69 @@ ComparisonDialog::~ComparisonDialog() {
 
 void ComparisonDialog::setRuns(int runs) { runs_->setValue(runs); }
 
-void ComparisonDialog::setAlgorithms(const QStringList& names) {
-    for (QCheckBox* c : algorithms_) c->setChecked(names.contains(c->text()));
+void ComparisonDialog::addRow(const QString& algorithm, const QString& parameters, bool checked) {
+    const int r = variants_->rowCount();
+    variants_->insertRow(r);
+    auto* run = new QTableWidgetItem;
+    run->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    run->setCheckState(checked ? Qt::Checked : Qt::Unchecked);
+    variants_->setItem(r, 0, run);
+    auto* box = new QComboBox;
+    for (const auto& n : optimizerNames()) box->addItem(QString::fromStdString(n));
+    box->setCurrentText(algorithm);
+    variants_->setCellWidget(r, 1, box);
+    auto* params = new QTableWidgetItem(parameters);
+    params->setToolTip(tr("For example inertia=constant, psi=0.8 (GEPSO) or start_sigma=0.01 (CMA-ES); "
+                          "a wrong key is named with the keys the algorithm knows"));
+    variants_->setItem(r, 2, params);
 }
 
-void ComparisonDialog::start() {
-    if (thread_) return;
+void ComparisonDialog::setAlgorithms(const QStringList& tokens) {
+    variants_->setRowCount(0);
+    for (const QString& t : tokens) {
+        const int plus = t.indexOf('+');
+        addRow(plus < 0 ? t : t.left(plus), plus < 0 ? QString() : t.mid(plus + 1).replace('+', ", "), true);
+    }
+}
+
+QStringList ComparisonDialog::algorithmTokens(QString* error) const {
+    QStringList tokens;
+    for (int r = 0; r < variants_->rowCount(); ++r) {
+        if (variants_->item(r, 0)->checkState() != Qt::Checked) continue;
+        const QString name = qobject_cast<QComboBox*>(variants_->cellWidget(r, 1))->currentText();
+        QString token = name;
+        const QStringList parts = variants_->item(r, 2)->text().split(QRegularExpression("[,;\\s+]+"), Qt::SkipEmptyParts);
+        for (const QString& part : parts) token += "+" + part.trimmed();
+        // The checks the study itself makes, before any run starts: the token's syntax, then the algorithm's own
+        // validation of every parameter (it names the bad key or value).
+        std::string parsedName, json, err;
+        if (!parseAlgorithmToken(token.toStdString(), parsedName, json, &err) ||
+            !makeOptimizer(parsedName, mission_.optimizer.particles, mission_.optimizer.iterations, json, &err)) {
+            if (error) *error = tr("Row %1 (%2): %3").arg(r + 1).arg(name, QString::fromStdString(err));
+            return {};
+        }
+        if (tokens.contains(token)) {
+            if (error) *error = tr("Row %1 repeats %2: give it other parameters or remove it").arg(r + 1).arg(token);
+            return {};
+        }
+        tokens << token;
+    }
+    if (tokens.isEmpty() && error) *error = tr("Check at least one row to run");
+    return tokens;
+}
+
+QString ComparisonDialog::errorText() const { return error_->text(); }
+
+bool ComparisonDialog::start() {
+    if (thread_) return false;
+    QString err;
+    const QStringList tokens = algorithmTokens(&err);
+    error_->setText(err);
+    if (tokens.isEmpty()) return false;
     StudySpec spec;
     spec.algorithms.clear();
-    for (QCheckBox* c : algorithms_)
-        if (c->isChecked()) spec.algorithms.push_back(c->text().toStdString());
-    if (spec.algorithms.empty()) return;
+    for (const QString& t : tokens) spec.algorithms.push_back(t.toStdString());
+    reference_ = tokens.front();
     spec.runs = runs_->value();
     if (mode_->currentIndex() == 0) spec.iterations = budget_->value();
     else spec.evaluations = budget_->value();
@@ -116,6 +195,7 @@ void ComparisonDialog::start() {
         emit finished();
     });
     thread_->start();
+    return true;
 }
 
 void ComparisonDialog::showResult() {
@@ -129,7 +209,7 @@ void ComparisonDialog::showResult() {
     }
     const bool byEvaluations = result_->evaluationBudget > 0;
     const auto curves = studyCurves(*result_);
-    const auto summary = studySummary(*result_);
+    const auto summary = studySummary(*result_, reference_.toStdString());
     chart->setTitle(tr("Mean best cost over %1 runs").arg(result_->algorithms.front().runs.size()));
     auto* x = new QValueAxis;
     x->setTitleText(byEvaluations ? tr("evaluations") : tr("iteration"));
@@ -170,7 +250,7 @@ void ComparisonDialog::showResult() {
         const QString cells[7] = {QString::fromStdString(a.algorithm), QString::number(a.mean, 'f', 2), QString::number(a.stddev, 'f', 2),
                                   QString::number(a.best, 'f', 2), QString("%1/%2").arg(a.inBandRuns).arg(a.runs),
                                   QString::number(a.settleIteration),
-                                  a.algorithm == "gepso" ? QString("-") : QString::number(a.pValueVsReference, 'g', 3)};
+                                  QString::fromStdString(a.algorithm) == reference_ ? QString("-") : QString::number(a.pValueVsReference, 'g', 3)};
         for (int c = 0; c < 7; ++c) table_->setItem(r, c, new QTableWidgetItem(cells[c]));
     }
 }

@@ -7,9 +7,9 @@
 #include <atomic>
 #include <memory>
 
-class QCheckBox;
 class QChartView;
 class QComboBox;
+class QLabel;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
@@ -20,17 +20,25 @@ namespace fp {
 
 struct StudyResult;
 
-// The paper's comparison, from the app: choose the algorithms, the runs and the budget, watch the progress, read
-// the mean curves and the summary (the same study as `formation-planner-cli compare`). Runs in a thread of its own;
-// Cancel stops between runs' iterations.
+// The paper's comparison, from the app: choose the algorithms and their parameters (several readings of one
+// algorithm side by side: a row each, as the CLI's "gepso+inertia=constant" tokens), the runs and the budget,
+// watch the progress, read the mean curves and the summary (the same study as `formation-planner-cli compare`).
+// The first checked row is the reference of the p-values. Runs in a thread of its own; Cancel stops between
+// runs' iterations.
 class ComparisonDialog : public QDialog {
     Q_OBJECT
 public:
     ComparisonDialog(const Mission& mission, QWidget* parent = nullptr);
     ~ComparisonDialog() override;
     void setRuns(int runs);
-    void setAlgorithms(const QStringList& names);
-    void start();
+    // Rows for these algorithm tokens ("gepso", "gepso+inertia=constant"), all checked; other rows go.
+    void setAlgorithms(const QStringList& tokens);
+    // The checked rows as study tokens, in order; empty with *error naming the row and the parameter when one
+    // is not valid for its algorithm.
+    QStringList algorithmTokens(QString* error) const;
+    // Starts the study; false (and the reason shown in the dialog) when the rows are not valid.
+    bool start();
+    QString errorText() const;
     bool isRunning() const { return thread_ != nullptr; }
     std::shared_ptr<const StudyResult> result() const { return result_; }
     QTableWidget* summaryTable() const { return table_; }
@@ -41,7 +49,9 @@ signals:
 private:
     void showResult();
     Mission mission_;
-    QList<QCheckBox*> algorithms_;
+    void addRow(const QString& algorithm, const QString& parameters, bool checked);
+    QTableWidget* variants_;
+    QLabel* error_;
     QSpinBox *runs_, *budget_;
     QComboBox* mode_;
     QProgressBar* progress_;
@@ -51,6 +61,7 @@ private:
     QThread* thread_ = nullptr;
     std::atomic<bool> stop_{false};
     std::shared_ptr<const StudyResult> result_;
+    QString reference_;
 };
 
 } // namespace fp

@@ -42,7 +42,15 @@ bool readParams(const std::string& text, const std::vector<NumberParam>& numbers
                 }
                 *c.field = found;
             }
-        if (!known) return fail("unknown " + algorithm + " parameter \"" + k + "\"");
+        if (!known) {
+            // Name what it does know, so a typo is fixed without the documentation at hand.
+            std::string list;
+            for (const auto& n : numbers) list += (list.empty() ? "" : ", ") + std::string(n.key);
+            for (const auto& c : choices) list += (list.empty() ? "" : ", ") + std::string(c.key);
+            if (preset) list += (list.empty() ? "" : ", ") + std::string("preset");
+            return fail("unknown " + algorithm + " parameter \"" + k + "\"" +
+                        (list.empty() ? std::string(" (it takes none)") : " (known: " + list + ")"));
+        }
     }
     return true;
 }
