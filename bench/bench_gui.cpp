@@ -28,12 +28,13 @@ public:
         const bool r = QApplication::notify(receiver, event);
         const qint64 us = t.nsecsElapsed() / 1000;
         --depth;
-        if (us > 8000) slow.push_back({us, depth, type, who});
+        if (us > thresholdUs) slow.push_back({us, depth, type, who});
         return r;
     }
     struct Slow { qint64 us; int depth; int type; QByteArray who; };
     std::vector<Slow> slow;
     bool recording = false;
+    qint64 thresholdUs = 8000;
     int depth = 0;
 };
 
@@ -74,26 +75,63 @@ int main(int argc, char** argv) {
     for (const auto& e : app.slow)
         std::printf("  slow event: %6.1f ms depth %d type %d %s\n", e.us / 1000.0, e.depth, e.type, e.who.constData());
     app.slow.clear();
-    // 2. Cancel: from the click to the result, ten times, on a run that would otherwise take minutes.
+    // 2. A run of 1500 iterations (about 2.5 s here; GEPSO improves mostly in its second half, as its velocity
+    // clamp narrows): the longest stall while the best path so far is redrawn on the map and in 3D.
     fp::Mission m = w.document()->mission();
+    {
+        m.optimizer.iterations = 1500;
+        w.document()->apply(m, "longer");
+        finished = false;
+        int previews = 0;
+        auto c = QObject::connect(w.planner(), &fp::PlanController::bestPath, [&] { ++previews; });
+        last = 0;
+        worst = 0;
+        clock.restart();
+        w.planAction()->trigger();
+        while (!finished) app.processEvents(QEventLoop::WaitForMoreEvents);
+        for (int i = 0; i < 20; ++i) app.processEvents();
+        QObject::disconnect(c);
+        std::printf("1500 iterations with live previews (%d improvements) in %lld ms: longest GUI-thread stall: %lld ms\n",
+                    previews, clock.elapsed(), worst);
+        for (const auto& e : app.slow)
+            std::printf("  slow event: %6.1f ms depth %d type %d %s\n", e.us / 1000.0, e.depth, e.type, e.who.constData());
+        app.slow.clear();
+    }
     m.optimizer.iterations = 100000;
     w.document()->apply(m, "long");
-    qint64 cancelWorst = 0, cancelSum = 0;
+    // 3. Cancel: from the click to the result, ten times, on a run that would otherwise take minutes.
+    qint64 cancelWorst = 0, cancelSum = 0, drainedWorst = 0, drainedSum = 0;
+    QElapsedTimer t;
+    qint64 resultMs = 0;
+    auto atResult = QObject::connect(w.planner(), &fp::PlanController::finished, [&] { resultMs = t.elapsed(); });
+    std::vector<TimingApplication::Slow> worstTrace;
+    const bool trace = app.recording;
     for (int k = 0; k < 10; ++k) {
         finished = false;
         int iterations = 0;
         auto c = QObject::connect(w.planner(), &fp::PlanController::iteration, [&] { ++iterations; });
         w.planAction()->trigger();
         while (iterations < 5) app.processEvents(QEventLoop::WaitForMoreEvents);
-        QElapsedTimer t;
+        // With FP_BENCH_TRACE, what the GUI thread did between the click and the result, for the slowest run.
+        app.slow.clear();
+        app.thresholdUs = 2000;
         t.start();
         w.cancelAction()->trigger();
         while (!finished) app.processEvents(QEventLoop::WaitForMoreEvents);
-        cancelWorst = std::max(cancelWorst, t.elapsed());
-        cancelSum += t.elapsed();
+        // resultMs: the result handled (status, map, profiles, 3D scene updated; MainWindow's slot runs first);
+        // drained: also everything the event loop ran in the same pass (layout, painting, a 3D frame).
+        cancelSum += resultMs;
+        drainedSum += t.elapsed();
+        drainedWorst = std::max(drainedWorst, t.elapsed());
+        if (resultMs > cancelWorst && trace) worstTrace = app.slow;
+        cancelWorst = std::max(cancelWorst, resultMs);
+        app.thresholdUs = 8000;
         QObject::disconnect(c);
     }
-    std::printf("cancel to result: mean %.1f ms, worst %lld ms (10 runs)\n", cancelSum / 10.0, cancelWorst);
+    app.slow = worstTrace;
+    QObject::disconnect(atResult);
+    std::printf("cancel to result: mean %.1f ms, worst %lld ms; to the event loop drained: mean %.1f ms, worst %lld ms (10 runs)\n",
+                cancelSum / 10.0, cancelWorst, drainedSum / 10.0, drainedWorst);
     for (const auto& e : app.slow)
         std::printf("  slow event: %6.1f ms depth %d type %d %s\n", e.us / 1000.0, e.depth, e.type, e.who.constData());
     return 0;

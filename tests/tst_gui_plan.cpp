@@ -356,6 +356,33 @@ private slots:
         QVERIFY2(dialog.errorText().contains("repeats"), qPrintable(dialog.errorText()));
     }
 
+    void theBestPathSoFarShowsWhilePlanning() {
+        MainWindow w;
+        w.setQuiet(true);
+        QVERIFY(w.openFile(sourcePath("maps/orchard.mission.json")));
+        Mission m = w.document()->mission();
+        m.optimizer.iterations = 100000;  // long enough to look at it mid-run; cancelled below
+        w.document()->apply(m, "long run");
+        QSignalSpy best(w.planner(), &PlanController::bestPath);
+        QSignalSpy done(w.planner(), &PlanController::finished);
+        w.planAction()->trigger();
+        QVERIFY(best.wait(60000));
+        const auto first = best.first().first().value<std::shared_ptr<const BestPathReport>>();
+        QVERIFY(first && first->workspace);
+        QCOMPARE(first->path.centroid.size(), size_t(m.waypoints + 2));
+        // Drawn on the next preview tick: on the map, and in the 3D scene in place of a plan.
+        QTRY_VERIFY_WITH_TIMEOUT(w.map()->showsPreview(), 10000);
+        auto direct = [&](const char* name) { return w.threeD()->sceneRoot()->findChild<Qt3DCore::QEntity*>(name, Qt::FindDirectChildrenOnly); };
+        QVERIFY(direct("preview"));
+        QVERIFY(w.planner()->isRunning());
+        w.cancelAction()->trigger();
+        QVERIFY(done.wait(60000));
+        // The result replaces the preview everywhere.
+        QVERIFY(!w.map()->showsPreview());
+        QVERIFY(direct("plan"));
+        QVERIFY(!direct("preview"));
+    }
+
     void editingDuringARunCancelsIt() {
         MainWindow w;
         w.setQuiet(true);

@@ -240,10 +240,12 @@ private slots:
             utm.importFromEPSG(32649);
             ds->SetSpatialRef(&utm);
             std::vector<GByte> row(5000);
+            bool written = true;
             for (int y = 0; y < 5000; ++y) {
                 for (int x = 0; x < 5000; ++x) row[size_t(x)] = GByte((x / 50 + y / 50) % 2 ? 200 : 60);
-                ds->GetRasterBand(1)->RasterIO(GF_Write, 0, y, 5000, 1, row.data(), 5000, 1, GDT_Byte, 0, 0, nullptr);
+                written = written && ds->GetRasterBand(1)->RasterIO(GF_Write, 0, y, 5000, 1, row.data(), 5000, 1, GDT_Byte, 0, 0, nullptr) == CE_None;
             }
+            QVERIFY(written);
             GDALClose(ds);
         }
         Mission m = loadMissionFile(sourcePath("tests/fixtures/small.mission.json").toStdString()).mission;

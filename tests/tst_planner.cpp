@@ -105,6 +105,31 @@ private slots:
         QVERIFY(r.message.find("Cancelled") != std::string::npos);
     }
 
+    void theBestPathSoFarIsReportedAsItImproves() {
+        const Mission m = loadOrFail("maps/orchard.mission.json");
+        PlanOptions opt;
+        std::vector<BestPathReport> seen;
+        opt.onBestPath = [&](const BestPathReport& b) { seen.push_back(b); };
+        const PlanResult r = planMission(m, opt);
+        QVERIFY(seen.size() >= 2);  // the seeded start, then at least one improvement (the sample does improve)
+        QVERIFY(seen.size() <= size_t(r.optimizer.iterations + 1));
+        const PathProblem problem(r.workspace, m.waypoints);
+        for (size_t k = 0; k < seen.size(); ++k) {
+            QVERIFY(seen[k].workspace == r.workspace);
+            QCOMPARE(seen[k].path.centroid.size(), size_t(m.waypoints + 2));
+            QCOMPARE(seen[k].path.drones.size(), r.workspace->drones.size());
+            // The decoded path is the one the report scores.
+            const CostBreakdown c = problem.cost().evaluate(seen[k].path);
+            QVERIFY2(std::abs(c.fitness() - seen[k].report.best.fitness()) < 1e-9,
+                     qPrintable(QString("report %1: %2 vs %3").arg(k).arg(c.fitness()).arg(seen[k].report.best.fitness())));
+            if (k > 0) {
+                QVERIFY(seen[k].report.iteration > seen[k - 1].report.iteration);
+                QVERIFY(betterThan(seen[k].report.best, seen[k - 1].report.best));
+            }
+        }
+        QCOMPARE(seen.back().report.best.fitness(), r.optimizer.best.fitness());
+    }
+
     void invalidMissionIsRefusedWithItsReason() {
         Mission m = loadOrFail("tests/fixtures/small.mission.json");
         m.waypoints = 0;

@@ -49,6 +49,10 @@ ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     view_->setRenderHint(QPainter::Antialiasing);
     terms_ = new QLabel(tr("No run yet."));
     terms_->setWordWrap(true);
+    // Its text changes ten times a second: a fixed height of two lines and no width of its own keep that from
+    // re-laying out the main window each time (8-14 ms a pass under Xvfb).
+    terms_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    terms_->setFixedHeight(2 * terms_->fontMetrics().lineSpacing() + 4);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(view_, 1);
     auto* row = new QHBoxLayout;
@@ -70,7 +74,7 @@ ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     timer_->start();
 }
 
-void ConvergenceChart::beginRun(const QString& label) {
+void ConvergenceChart::beginRun(const QString& label, int plannedIterations) {
     flush();
     // Keep the last four runs, faded.
     while (runs_.size() >= 5) {
@@ -86,6 +90,7 @@ void ConvergenceChart::beginRun(const QString& label) {
     }
     Run run;
     run.label = QString("%1. %2").arg(++runCount_).arg(label);
+    run.plannedIterations = plannedIterations;
     run.best = new QLineSeries;
     run.best->setName(run.label + tr(" best"));
     run.mean = new QLineSeries;
@@ -108,37 +113,54 @@ void ConvergenceChart::addReport(const IterationReport& r) { pending_.push_back(
 void ConvergenceChart::flush() {
     if (pending_.empty() || runs_.empty()) return;
     Run& run = runs_.back();
-    for (const auto& r : pending_) {
-        run.reports.push_back(r);
-        run.best->append(r.iteration, r.best.fitness());
-        run.mean->append(r.iteration, std::max(r.meanFitness, kLogFloor));
-    }
+    run.reports.insert(run.reports.end(), pending_.begin(), pending_.end());
     pending_.clear();
+    // One replace per redraw: QXYSeries::append updates the chart item point by point, which made each flush
+    // cost more than the last (0.8 s after 2000 iterations, bench_gui). Beyond kMaxPlotted points the curves are
+    // thinned to every k-th iteration, always keeping the latest.
+    const size_t n = run.reports.size(), stride = std::max<size_t>(1, (n + kMaxPlotted - 1) / kMaxPlotted);
+    QList<QPointF> best, mean;
+    best.reserve(qsizetype(n / stride + 2));
+    mean.reserve(qsizetype(n / stride + 2));
+    for (size_t i = 0; i < n; i += stride) {
+        const IterationReport& r = run.reports[i];
+        best.append(QPointF(r.iteration, r.best.fitness()));
+        mean.append(QPointF(r.iteration, std::max(r.meanFitness, kLogFloor)));
+    }
+    if ((n - 1) % stride != 0) {
+        const IterationReport& r = run.reports.back();
+        best.append(QPointF(r.iteration, r.best.fitness()));
+        mean.append(QPointF(r.iteration, std::max(r.meanFitness, kLogFloor)));
+    }
+    run.best->replace(best);
+    run.mean->replace(mean);
     // Axes: all iterations so far; the cost from the lowest best to a little above the highest best, so the
     // best curve's fall stays readable even when the mean is far above it.
     double xMax = 1, yMin = 1e300, yMax = -1e300, meanMin = 1e300, meanMax = 0;
-    for (const auto& rr : runs_)
+    for (const auto& rr : runs_) {
+        xMax = std::max(xMax, double(rr.plannedIterations));
         for (const auto& r : rr.reports) {
             xMax = std::max(xMax, double(r.iteration));
             yMin = std::min(yMin, r.best.fitness());
             yMax = std::max(yMax, r.best.fitness());
         }
+    }
     for (const auto& r : run.reports) {
         meanMin = std::min(meanMin, std::max(r.meanFitness, kLogFloor));
         meanMax = std::max(meanMax, std::max(r.meanFitness, kLogFloor));
     }
     const double pad = std::max(1e-6, (yMax - yMin) * 0.08);
     x_->setRange(0, xMax);
-    x_->applyNiceNumbers();
     y_->setRange(yMin - pad, yMax + pad);
+    y_->applyNiceNumbers();
     // Decimals enough to tell the ticks apart as the best's range narrows.
-    const double span = (yMax - yMin) + 2 * pad;
+    const double span = y_->max() - y_->min();
     y_->setLabelFormat(QString("%.%1f").arg(std::clamp(int(std::ceil(-std::log10(span / 4))), 0, 6)));
     meanAxis_->setRange(std::pow(10, std::floor(std::log10(meanMin))), std::pow(10, std::ceil(std::log10(meanMax * 1.0001))));
     const IterationReport& last = run.reports.back();
     const double seconds = std::max(1e-3, (QDateTime::currentMSecsSinceEpoch() - startedMs_) / 1000.0);
     terms_->setText(tr("Iteration %1, %2 evaluations (%3 per second). Best %4 (%5): range %6, safe %7, altitude %8, mission %9.")
-                        .arg(last.iteration).arg(last.evaluations).arg(double(last.evaluations) / seconds, 0, 'f', 0)
+                        .arg(run.plannedIterations > 0 ? tr("%1 of %2").arg(last.iteration).arg(run.plannedIterations) : QString::number(last.iteration)).arg(last.evaluations).arg(double(last.evaluations) / seconds, 0, 'f', 0)
                         .arg(last.best.fitness(), 0, 'f', 3).arg(last.best.feasible ? tr("safe") : tr("UNSAFE"))
                         .arg(last.best.range, 0, 'f', 2).arg(last.best.safe, 0, 'f', 2).arg(last.best.alt, 0, 'f', 2)
                         .arg(last.best.mission, 0, 'f', 2));

@@ -25,7 +25,8 @@ class ConvergenceChart : public QWidget {
 public:
     explicit ConvergenceChart(QWidget* parent = nullptr);
 
-    void beginRun(const QString& label);
+    // plannedIterations: the run's budget, so the x axis spans the whole run from its start (0: follow the data).
+    void beginRun(const QString& label, int plannedIterations = 0);
     void addReport(const IterationReport& r);   // queued until the next redraw
     void flush();                                // redraw now (the timer calls it)
     int pointCount() const;
@@ -38,6 +39,7 @@ private:
         std::vector<IterationReport> reports;
         QLineSeries* best = nullptr;
         QLineSeries* mean = nullptr;
+        int plannedIterations = 0;
     };
     QChart* chart_;
     QChartView* view_;
@@ -45,6 +47,7 @@ private:
     QLogValueAxis* meanAxis_;
     int runCount_ = 0;
     static constexpr double kLogFloor = 1e-9;  // a log axis cannot show 0
+    static constexpr size_t kMaxPlotted = 2000;  // points per curve; more than a dock's width in pixels
     inline static const QColor kMeanColour{90, 130, 200};
     QLabel* terms_;
     QTimer* timer_;

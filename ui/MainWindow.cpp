@@ -207,7 +207,6 @@ void MainWindow::buildDocks() {
         d->setObjectName(name);
         d->setWidget(w);
         addDockWidget(area, d);
-        menuBar()->actions().size();
         return d;
     };
     obstacleModel_ = new ObstacleTableModel(doc_, this);
@@ -259,7 +258,14 @@ void MainWindow::buildDocks() {
     results_->setWordWrap(true);
     results_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     results_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    dock(tr("Results"), results_, Qt::RightDockWidgetArea, "ResultsDock");
+    results_->setContentsMargins(6, 6, 6, 6);
+    // In a scroll area: a long message stays readable in a short dock, and a new text re-lays out the scroll
+    // area's contents only, not the whole window (a main-window layout pass costs up to 15 ms under Xvfb).
+    auto* resultsScroll = new QScrollArea;
+    resultsScroll->setWidget(results_);
+    resultsScroll->setWidgetResizable(true);
+    resultsScroll->setFrameShape(QFrame::NoFrame);
+    dock(tr("Results"), resultsScroll, Qt::RightDockWidgetArea, "ResultsDock");
     threeD_ = new ThreeDView;
     threeD_->setMinimumSize(360, 260);
     QDockWidget* threeDDock = dock(tr("3D view"), threeD_, Qt::RightDockWidgetArea, "ThreeDDock");
@@ -269,6 +275,14 @@ void MainWindow::buildDocks() {
     planner_ = new PlanController(this);
     connect(planner_, &PlanController::iteration, chart_, &ConvergenceChart::addReport);
     connect(planner_, &PlanController::finished, this, &MainWindow::planFinished);
+    previewTimer_ = new QTimer(this);
+    previewTimer_->setSingleShot(true);
+    previewTimer_->setInterval(250);
+    connect(previewTimer_, &QTimer::timeout, this, &MainWindow::showPendingPreview);
+    connect(planner_, &PlanController::bestPath, this, [this](std::shared_ptr<const BestPathReport> b) {
+        pendingPreview_ = std::move(b);
+        if (!previewTimer_->isActive()) previewTimer_->start();
+    });
     // Editing the mission while it is being planned cancels the run: the result would not be for this mission.
     connect(doc_, &MissionDocument::changed, this, [this] {
         if (planner_->isRunning()) {
@@ -283,7 +297,8 @@ void MainWindow::buildDocks() {
 void MainWindow::startPlan() {
     if (!doc_->isValid() || planner_->isRunning()) return;
     plannedMission_ = missionToJsonText(doc_->mission());
-    chart_->beginRun(QString("%1 seed %2").arg(QString::fromStdString(doc_->mission().optimizer.algorithm)).arg(doc_->mission().seed));
+    chart_->beginRun(QString("%1 seed %2").arg(QString::fromStdString(doc_->mission().optimizer.algorithm)).arg(doc_->mission().seed),
+                     doc_->mission().optimizer.iterations);
     plan_->setEnabled(false);
     cancel_->setEnabled(true);
     results_->setText(tr("Planning..."));
@@ -292,7 +307,16 @@ void MainWindow::startPlan() {
 
 QString MainWindow::resultsText() const { return results_->text(); }
 
+void MainWindow::showPendingPreview() {
+    if (!pendingPreview_ || !planner_->isRunning() || !pendingPreview_->workspace) return;
+    map_->setPreview(pendingPreview_);
+    threeD_->showPreview(*pendingPreview_->workspace, pendingPreview_->path);
+    pendingPreview_.reset();
+}
+
 void MainWindow::planFinished() {
+    previewTimer_->stop();
+    pendingPreview_.reset();
     chart_->flush();
     cancel_->setEnabled(false);
     updatePlanAction();

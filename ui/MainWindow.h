@@ -5,6 +5,8 @@
 #include <QMainWindow>
 
 class QAction;
+#include <memory>
+
 class QLabel;
 class QMenu;
 class QTableView;
@@ -22,6 +24,7 @@ class PlanController;
 class ConvergenceChart;
 class ProfileView;
 class ThreeDView;
+struct BestPathReport;
 
 // The operator's window: the map in the middle, the mission's parts in dockable panels, file handling with
 // recent files, undo and redo, the edit tools, autosave. Window layout and recent files persist (QSettings).
@@ -89,6 +92,11 @@ private:
     ProfileView* profiles_ = nullptr;
     ThreeDView* threeD_ = nullptr;
     QLabel* results_ = nullptr;
+    // The best path so far, drawn at most four times a second however often the swarm improves (a 3D frame
+    // costs 20-30 ms of the GUI thread on a software renderer).
+    QTimer* previewTimer_ = nullptr;
+    std::shared_ptr<const BestPathReport> pendingPreview_;
+    void showPendingPreview();
     std::string plannedMission_;  // the mission text the last plan was made for
     QMenu* recentMenu_ = nullptr;
     QLabel *statusGeo_, *statusLocal_, *statusTerrain_;

@@ -1,5 +1,7 @@
 #include "MapView.h"
 
+#include "DroneColours.h"
+
 #include "MissionDocument.h"
 
 #include "cost/SafetyTerm.h"
@@ -42,6 +44,7 @@ MapView::MapView(MissionDocument* doc, QWidget* parent) : QGraphicsView(parent),
     connect(detailTimer_, &QTimer::timeout, this, &MapView::updateDetailNow);
     connect(doc_, &MissionDocument::changed, this, [this] {
         plan_.reset();
+        preview_.reset();
         rebuild();
     });
     connect(doc_, &MissionDocument::fileChanged, this, [this] {
@@ -267,12 +270,59 @@ void MapView::rebuild() {
         keep(mark);
     }
     drawPlan();
+    drawPreview();
     viewport()->update();
 }
 
 void MapView::setPlan(std::shared_ptr<const PlanResult> plan) {
     plan_ = std::move(plan);
+    preview_.reset();
     rebuild();
+}
+
+void MapView::setPreview(std::shared_ptr<const BestPathReport> preview) {
+    preview_ = std::move(preview);
+    if (plan_) {
+        // An earlier plan would read as this run's: take it off the map while the new one is being found.
+        plan_.reset();
+        rebuild();  // draws the preview too
+        return;
+    }
+    drawPreview();
+}
+
+void MapView::clearPreview() {
+    for (QGraphicsItem* i : previewItems_) delete i;
+    previewItems_.clear();
+}
+
+void MapView::drawPreview() {
+    // Its own items, so a new best redraws a few lines rather than the whole map.
+    clearPreview();
+    if (!preview_ || !preview_->workspace) return;
+    const Workspace& ws = *preview_->workspace;
+    const FormationPath& path = preview_->path;
+    auto scenePt = [&](const Eigen::Vector3d& p) { return sceneFromGeo(ws.frame.toGeo(p.head<2>())); };
+    const QString tip = tr("Best so far, iteration %1: cost %2 (%3)")
+                            .arg(preview_->report.iteration)
+                            .arg(preview_->report.best.fitness(), 0, 'f', 3)
+                            .arg(preview_->report.best.feasible ? tr("safe") : tr("not safe yet"));
+    auto polyline = [&](const std::vector<Eigen::Vector3d>& pts, QColor colour, Qt::PenStyle style) {
+        QPainterPath pp;
+        for (size_t j = 0; j < pts.size(); ++j) {
+            if (j == 0) pp.moveTo(scenePt(pts[j]));
+            else pp.lineTo(scenePt(pts[j]));
+        }
+        colour.setAlpha(190);
+        QPen pen(colour, 2, style);
+        pen.setCosmetic(true);
+        auto* item = scene()->addPath(pp, pen);
+        item->setZValue(9);
+        item->setToolTip(tip);
+        previewItems_.push_back(item);
+    };
+    for (size_t i = 0; i < path.drones.size(); ++i) polyline(path.drones[i], droneColour(i), Qt::DashLine);
+    polyline(path.centroid, Qt::white, Qt::DotLine);
 }
 
 void MapView::drawPlan() {
@@ -281,7 +331,6 @@ void MapView::drawPlan() {
     const Workspace& ws = *plan_->workspace;
     const FormationPath& path = plan_->path;
     auto scenePt = [&](const Eigen::Vector3d& p) { return sceneFromGeo(ws.frame.toGeo(p.head<2>())); };
-    const QColor colours[] = {QColor(255, 90, 60), QColor(60, 140, 255), QColor(255, 210, 40), QColor(190, 90, 255), QColor(60, 220, 200)};
     // The formation's triangle at each waypoint (H. 5).
     for (size_t j = 0; j < path.centroid.size(); ++j) {
         QPolygonF tri;
@@ -308,7 +357,7 @@ void MapView::drawPlan() {
                     break;
                 }
             }
-            QPen pen(why.isEmpty() ? colours[i % 5] : kProblem, 0);
+            QPen pen(why.isEmpty() ? droneColour(i) : kProblem, 0);
             pen.setWidth(why.isEmpty() ? 2 : 4);
             pen.setCosmetic(true);
             auto* leg = scene()->addLine(QLineF(scenePt(p[j]), scenePt(p[j + 1])), pen);

@@ -15,6 +15,7 @@ class QTimer;
 namespace fp {
 
 struct PlanResult;
+struct BestPathReport;
 class GeoRaster;
 class MissionDocument;
 
@@ -42,6 +43,10 @@ public:
     // reason in the tooltip). Cleared when the mission changes, since it no longer belongs to it.
     void setPlan(std::shared_ptr<const PlanResult> plan);
     int violatingLegs() const { return violatingLegs_; }
+    // While planning: the best path so far, faded and dashed, in place of any earlier plan (which no longer
+    // shows, so the two are not confused). Cleared by setPlan and by any edit.
+    void setPreview(std::shared_ptr<const BestPathReport> preview);
+    bool showsPreview() const { return !previewItems_.isEmpty(); }
 
     // Conversions for tests and for the status bar.
     QPointF sceneFromGeo(const GeoPoint& g) const;
@@ -91,6 +96,10 @@ private:
     QTimer* detailTimer_ = nullptr;
     QList<QGraphicsItem*> items_;
     std::shared_ptr<const PlanResult> plan_;
+    std::shared_ptr<const BestPathReport> preview_;
+    QList<QGraphicsItem*> previewItems_;
+    void drawPreview();
+    void clearPreview();
     int violatingLegs_ = 0;
     void drawPlan();
     QGraphicsRectItem* rubber_ = nullptr;

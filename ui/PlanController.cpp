@@ -12,6 +12,7 @@ void PlanWorker::plan(const Mission& mission) {
     opt.threads = std::max(1, QThread::idealThreadCount() - 1);
     opt.shouldStop = [this] { return stop.load(); };
     opt.onIteration = [this](const IterationReport& r) { emit iteration(r); };
+    opt.onBestPath = [this](const BestPathReport& b) { emit bestPath(std::make_shared<const BestPathReport>(b)); };
     auto result = std::make_shared<PlanResult>(planMission(mission, opt));
     emit finished(result);
 }
@@ -21,6 +22,7 @@ PlanController::PlanController(QObject* parent) : QObject(parent), worker_(new P
         qRegisterMetaType<IterationReport>();
         qRegisterMetaType<std::shared_ptr<const PlanResult>>();
         qRegisterMetaType<Mission>();
+        qRegisterMetaType<std::shared_ptr<const BestPathReport>>();
         return 0;
     }();
     (void)registered;
@@ -28,6 +30,9 @@ PlanController::PlanController(QObject* parent) : QObject(parent), worker_(new P
     connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
     connect(this, &PlanController::requestPlan, worker_, &PlanWorker::plan);
     connect(worker_, &PlanWorker::iteration, this, &PlanController::iteration);
+    connect(worker_, &PlanWorker::bestPath, this, [this](std::shared_ptr<const BestPathReport> b) {
+        if (running_) emit bestPath(std::move(b));
+    });
     connect(worker_, &PlanWorker::finished, this, [this](std::shared_ptr<const PlanResult> r) {
         running_ = false;
         last_ = r;

@@ -14,6 +14,7 @@
 Q_DECLARE_METATYPE(fp::IterationReport)
 Q_DECLARE_METATYPE(std::shared_ptr<const fp::PlanResult>)
 Q_DECLARE_METATYPE(fp::Mission)
+Q_DECLARE_METATYPE(std::shared_ptr<const fp::BestPathReport>)
 
 namespace fp {
 
@@ -26,6 +27,7 @@ public slots:
     void plan(const fp::Mission& mission);
 signals:
     void iteration(const fp::IterationReport& report);
+    void bestPath(std::shared_ptr<const fp::BestPathReport> best);
     void finished(std::shared_ptr<const fp::PlanResult> result);
 };
 
@@ -44,6 +46,8 @@ public:
 signals:
     void started();
     void iteration(const fp::IterationReport& report);
+    // The best path so far, whenever an iteration improves it: one signal per improvement (the views coalesce).
+    void bestPath(std::shared_ptr<const fp::BestPathReport> best);
     void finished(std::shared_ptr<const fp::PlanResult> result);
     void requestPlan(const fp::Mission& mission);
 

@@ -1,5 +1,7 @@
 #include "ProfileView.h"
 
+#include "DroneColours.h"
+
 #include "plan/Planner.h"
 
 #include <QAreaSeries>
@@ -55,11 +57,10 @@ void ProfileView::drawGroundPlane(const PlanResult& plan) {
             c->append(o.centerM.x() + o.radiusM * std::cos(a * M_PI / 12), o.centerM.y() + o.radiusM * std::sin(a * M_PI / 12));
         attach(c);
     }
-    const QColor colours[] = {QColor(220, 70, 50), QColor(50, 120, 230), QColor(220, 170, 20), QColor(150, 70, 220), QColor(40, 180, 160)};
     for (size_t i = 0; i < plan.path.drones.size(); ++i) {
         auto* s = new QLineSeries;
         s->setName(QString::fromStdString(ws.drones[i].name));
-        s->setPen(QPen(colours[i % 5], 2));
+        s->setPen(QPen(droneColourOnLight(i), 2));
         for (const auto& p : plan.path.drones[i]) s->append(p.x(), p.y());
         attach(s);
     }
@@ -105,12 +106,11 @@ void ProfileView::setPlan(std::shared_ptr<const PlanResult> plan) {
     ground->setName(tr("ground"));
     auto* bandLo = new QLineSeries;
     auto* bandHi = new QLineSeries;
-    const QColor colours[] = {QColor(220, 70, 50), QColor(50, 120, 230), QColor(220, 170, 20), QColor(150, 70, 220), QColor(40, 180, 160)};
     for (size_t i = 0; i < plan->path.drones.size(); ++i) {
         const auto& p = plan->path.drones[i];
         auto* s = new QLineSeries;
         s->setName(QString::fromStdString(ws.drones[i].name));
-        s->setPen(QPen(colours[i % 5], 2));
+        s->setPen(QPen(droneColourOnLight(i), 2));
         double along = 0;
         for (size_t j = 0; j + 1 < p.size(); ++j) {
             const double len = (p[j + 1] - p[j]).head<2>().norm();

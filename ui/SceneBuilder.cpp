@@ -1,5 +1,7 @@
 #include "SceneBuilder.h"
 
+#include "DroneColours.h"
+
 #include "mission/Workspace.h"
 #include "plan/Planner.h"
 
@@ -29,10 +31,7 @@ using Qt3DCore::QEntity;
 
 QVector3D toScene(const Eigen::Vector3d& p) { return QVector3D(float(p.x()), float(p.z()), float(-p.y())); }
 
-QColor droneColour(size_t i) {
-    static const QColor colours[] = {QColor(255, 90, 60), QColor(60, 140, 255), QColor(255, 210, 40), QColor(190, 90, 255), QColor(60, 220, 200)};
-    return colours[i % 5];
-}
+
 
 // A texture from an in-memory image (the tile as the map shows it).
 class ImageTexture : public Qt3DRender::QPaintedTextureImage {
@@ -251,10 +250,11 @@ SceneContent buildMissionScene(QEntity* root, const Workspace& ws, const QImage&
     return out;
 }
 
-SceneContent buildPlanScene(QEntity* root, const Workspace& /*ws*/, const PlanResult& plan) {
+SceneContent buildPlanScene(QEntity* root, const Workspace& ws, const PlanResult& plan) { return buildPathScene(root, ws, plan.path); }
+
+SceneContent buildPathScene(QEntity* root, const Workspace& /*ws*/, const FormationPath& path) {
     SceneContent out;
-    if (plan.path.drones.empty()) return out;
-    const FormationPath& path = plan.path;
+    if (path.drones.empty()) return out;
     LineBatch paths, triangles;
     auto polyline = [&](const std::vector<Eigen::Vector3d>& pts, const QColor& colour) {
         for (size_t j = 0; j + 1 < pts.size(); ++j) paths.add(toScene(pts[j]), toScene(pts[j + 1]), colour);

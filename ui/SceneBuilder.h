@@ -10,6 +10,7 @@ namespace fp {
 
 struct Workspace;
 struct PlanResult;
+struct FormationPath;
 
 // The 3D scene of a mission and its plan (the paper's H. 4 and H. 5), as a tree of Qt3D entities under root: the
 // terrain as a mesh textured with the tile, the obstacles as cylinders of their radius and height, the workspace
@@ -31,5 +32,7 @@ SceneContent buildScene(Qt3DCore::QEntity* root, const Workspace& ws, const Plan
 // The two halves, for a view that rebuilds the plan's entities without re-uploading the terrain.
 SceneContent buildMissionScene(Qt3DCore::QEntity* root, const Workspace& ws, const QImage& tile);
 SceneContent buildPlanScene(Qt3DCore::QEntity* root, const Workspace& ws, const PlanResult& plan);
+// The paths and triangles of any formation path (a plan's, or the best so far while planning).
+SceneContent buildPathScene(Qt3DCore::QEntity* root, const Workspace& ws, const FormationPath& path);
 
 } // namespace fp

@@ -109,6 +109,14 @@ ThreeDView::~ThreeDView() {
 
 QString ThreeDView::message() const { return label_ ? label_->text() : QString(); }
 
+void ThreeDView::showPreview(const Workspace& ws, const FormationPath& path) {
+    if (!content_) return;  // no mission scene to draw it over
+    delete planContent_;
+    planContent_ = new Qt3DCore::QEntity(root_);
+    planContent_->setObjectName("preview");
+    buildPathScene(planContent_, ws, path);
+}
+
 void ThreeDView::show(const Mission& mission, std::shared_ptr<const Workspace> ws, std::shared_ptr<const PlanResult> plan) {
     delete planContent_;
     planContent_ = nullptr;

@@ -13,6 +13,7 @@ namespace fp {
 
 struct Mission;
 struct PlanResult;
+struct FormationPath;
 struct Workspace;
 
 // The 3D view over the terrain (Qt3D in the main window): orbit with the left button, pan with the right, zoom
@@ -24,6 +25,8 @@ public:
     explicit ThreeDView(QWidget* parent = nullptr);
     ~ThreeDView() override;
     void show(const Mission& mission, std::shared_ptr<const Workspace> ws, std::shared_ptr<const PlanResult> plan);
+    // While planning: the best path so far in place of the plan's lines (the terrain and obstacles stay).
+    void showPreview(const Workspace& ws, const FormationPath& path);
     bool rendering() const { return window_ != nullptr; }
     Qt3DCore::QEntity* sceneRoot() const { return root_; }
     QString message() const;

@@ -25,6 +25,9 @@ struct IterationReport {
 struct RunControl {
     std::function<bool()> shouldStop;                        // empty: never
     std::function<void(const IterationReport&)> onIteration; // empty: none
+    // After an iteration that found a better best (and after the first), with that best's decision vector: for
+    // a live preview of the path. Empty: none.
+    std::function<void(const IterationReport&, const std::vector<double>& bestX)> onBest;
     ThreadPool* pool = nullptr;                              // empty: evaluate on the calling thread
     long maxEvaluations = 0;                                 // 0: no limit beyond the iteration count
 };

@@ -25,6 +25,7 @@ void RunTracker::consider(const std::vector<double>& x, const CostBreakdown& c) 
         result_.best = c;
         result_.bestX = x;
         haveBest_ = true;
+        bestChanged_ = true;
     }
 }
 
@@ -37,6 +38,8 @@ void RunTracker::endIteration(int iteration, double mean) {
     result_.iterations = iteration;
     result_.history.push_back(r);
     if (control_.onIteration) control_.onIteration(r);
+    if (bestChanged_ && haveBest_ && control_.onBest) control_.onBest(r, result_.bestX);
+    bestChanged_ = false;
 }
 
 OptimizerResult RunTracker::finish() { return std::move(result_); }

@@ -30,6 +30,7 @@ private:
     const RunControl& control_;
     OptimizerResult result_;
     bool haveBest_ = false;
+    bool bestChanged_ = false;  // since the last endIteration
 };
 
 class Random;

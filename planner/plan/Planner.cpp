@@ -93,6 +93,14 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     control.pool = &pool;
     control.shouldStop = opt.shouldStop;
     control.onIteration = opt.onIteration;
+    if (opt.onBestPath)
+        control.onBest = [&](const IterationReport& report, const std::vector<double>& x) {
+            BestPathReport b;
+            b.report = report;
+            b.workspace = r.workspace;
+            problem.decode(x.data(), b.path);
+            opt.onBestPath(b);
+        };
     r.optimizer = optimizer->run(problem, starts, m.seed, control);
     r.evaluations = r.optimizer.evaluations;
 

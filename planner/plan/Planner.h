@@ -13,6 +13,13 @@
 
 namespace fp {
 
+// The best path so far during a run, decoded (see PlanOptions::onBestPath).
+struct BestPathReport {
+    IterationReport report;
+    std::shared_ptr<const Workspace> workspace;
+    FormationPath path;
+};
+
 // Overrides of the mission's own settings, as the command line and the GUI give them.
 struct PlanOptions {
     std::optional<std::string> algorithm;
@@ -24,7 +31,11 @@ struct PlanOptions {
     std::optional<bool> seedRoute;
     std::function<bool()> shouldStop;
     std::function<void(const IterationReport&)> onIteration;
+    // The best path so far, decoded, whenever an iteration improves it (on the optimiser's thread): what a live
+    // view draws while the swarm flies. The final plan may still differ (stacked waypoints are spread after).
+    std::function<void(const BestPathReport&)> onBestPath;
 };
+
 
 enum class PlanStatus { Safe, Unsafe, Cancelled, Invalid };
 const char* toString(PlanStatus s);
