@@ -27,6 +27,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QPushButton>
 
 #include "mission/MissionJson.h"
@@ -140,7 +141,28 @@ private slots:
         QCOMPARE(w.chart()->pointCount(), w.document()->mission().optimizer.iterations + 1);
         QCOMPARE(w.profiles()->seriesCount(), 3 + 2);  // three drones, the band and the ground
         // The ground plane: every obstacle's footprint, the three drones and the centroid.
-        QCOMPARE(w.profiles()->groundSeriesCount(), int(w.document()->mission().obstacles.size()) + 3 + 1);
+        QCOMPARE(w.profiles()->groundSeriesCount(), 1 + int(w.document()->mission().obstacles.size()) + 3 + 1);  // box, footprints, drones, centroid
+        {
+            // The ground plane is a map: one scale on both axes whatever the dock's shape (fitting it from
+            // inside Qt Charts' layout once recursed without end when the tab was shown).
+            // As the operator gets there: the plan drawn while the dock is behind another tab, then the dock
+            // raised and the H. 6 tab chosen.
+            w.resize(1400, 900);
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            ProfileView& v = *w.profiles();
+            w.findChild<QDockWidget*>("ProfilesDock")->raise();
+            v.showGroundPlane();
+            auto sameScale = [&] {
+                const auto [mx, my] = v.groundMetresPerPixel();
+                return mx > 0 && std::abs(mx - my) < 0.05 * mx;
+            };
+            QTRY_VERIFY_WITH_TIMEOUT(sameScale(), 5000);
+            w.findChild<QDockWidget*>("ProfilesDock")->setFloating(true);
+            w.findChild<QDockWidget*>("ProfilesDock")->resize(500, 500);  // another shape refits
+            QTRY_VERIFY_WITH_TIMEOUT(sameScale(), 5000);
+            w.findChild<QDockWidget*>("ProfilesDock")->setFloating(false);
+        }
         if (qEnvironmentVariableIsSet("FP_SCREENSHOT_DIR")) {
             w.profiles()->resize(900, 400);
             w.profiles()->grab().save(qEnvironmentVariable("FP_SCREENSHOT_DIR") + "/profiles.png");

@@ -21,15 +21,33 @@ namespace fp {
 ProfileView::ProfileView(QWidget* parent) : QWidget(parent) {
     view_ = new QChartView(new QChart);
     view_->setRenderHint(QPainter::Antialiasing);
-    view_->chart()->setTitle(tr("Height profiles"));
     ground_ = new QChartView(new QChart);
     ground_->setRenderHint(QPainter::Antialiasing);
-    ground_->chart()->setTitle(tr("Ground plane"));
-    auto* tabs = new QTabWidget;
-    tabs->addTab(view_, tr("Heights (H. 7)"));
-    tabs->addTab(ground_, tr("Ground plane (H. 6)"));
+    // No chart titles (the tabs name them) and the legends at the side: in a dock 200 px high Qt Charts
+    // otherwise elides the axis labels to "...".
+    for (QChartView* v : {view_, ground_}) {
+        v->chart()->setMargins(QMargins(4, 4, 4, 4));
+        v->chart()->legend()->setAlignment(Qt::AlignRight);
+    }
+    // Queued: re-ranging from inside Qt Charts' own layout pass recursed without end (seen under Xvfb).
+    connect(ground_->chart(), &QChart::plotAreaChanged, this, &ProfileView::fitGroundScale, Qt::QueuedConnection);
+    tabs_ = new QTabWidget;
+    tabs_->addTab(view_, tr("Heights (H. 7)"));
+    tabs_->addTab(ground_, tr("Ground plane (H. 6)"));
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(tabs);
+    layout->addWidget(tabs_);
+}
+
+void ProfileView::showGroundPlane() { tabs_->setCurrentWidget(ground_); }
+
+std::pair<double, double> ProfileView::groundMetresPerPixel() const {
+    QChart* chart = ground_->chart();
+    const auto h = chart->axes(Qt::Horizontal), v = chart->axes(Qt::Vertical);
+    const QRectF area = chart->plotArea();
+    if (h.isEmpty() || v.isEmpty() || area.isEmpty()) return {0, 0};
+    auto* x = qobject_cast<QValueAxis*>(h.front());
+    auto* y = qobject_cast<QValueAxis*>(v.front());
+    return {(x->max() - x->min()) / area.width(), (y->max() - y->min()) / area.height()};
 }
 
 int ProfileView::groundSeriesCount() const { return int(ground_->chart()->series().size()); }
@@ -48,6 +66,14 @@ void ProfileView::drawGroundPlane(const PlanResult& plan) {
         s->attachAxis(x);
         s->attachAxis(y);
     };
+    // The workspace box, the limit of every path.
+    auto* box = new QLineSeries;
+    box->setName(tr("workspace"));
+    box->setPen(QPen(QColor(200, 160, 0), 1, Qt::DashLine));
+    for (const Eigen::Vector2d& c : {ws.boxMinM, Eigen::Vector2d(ws.boxMaxM.x(), ws.boxMinM.y()), ws.boxMaxM,
+                                     Eigen::Vector2d(ws.boxMinM.x(), ws.boxMaxM.y()), ws.boxMinM})
+        box->append(c.x(), c.y());
+    attach(box);
     // Obstacles as their footprint circles, one series for all (NaN-free: each circle closes on itself).
     for (size_t k = 0; k < ws.obstacles.size(); ++k) {
         const Obstacle& o = ws.obstacles[k];
@@ -69,12 +95,43 @@ void ProfileView::drawGroundPlane(const PlanResult& plan) {
     centroid->setPen(QPen(Qt::black, 1, Qt::DashLine));
     for (const auto& p : plan.path.centroid) centroid->append(p.x(), p.y());
     attach(centroid);
-    // The same scale on both axes, as a map.
-    const double w = ws.boxMaxM.x() - ws.boxMinM.x(), h = ws.boxMaxM.y() - ws.boxMinM.y();
-    x->setRange(ws.boxMinM.x(), ws.boxMinM.x() + std::max(w, h * 1.6));
-    y->setRange(ws.boxMinM.y(), ws.boxMinM.y() + std::max(h, w / 1.6));
+    groundMinX_ = ws.boxMinM.x();
+    groundMinY_ = ws.boxMinM.y();
+    groundMaxX_ = ws.boxMaxM.x();
+    groundMaxY_ = ws.boxMaxM.y();
+    groundAspect_ = 0;
+    fitGroundScale();
     for (QLegendMarker* m : chart->legend()->markers())
         if (m->series()->name().isEmpty()) m->setVisible(false);
+}
+
+void ProfileView::fitGroundScale() {
+    QChart* chart = ground_->chart();
+    const auto h = chart->axes(Qt::Horizontal), v = chart->axes(Qt::Vertical);
+    if (h.isEmpty() || v.isEmpty() || groundMaxX_ <= groundMinX_) return;
+    auto* x = qobject_cast<QValueAxis*>(h.front());
+    auto* y = qobject_cast<QValueAxis*>(v.front());
+    const QRectF area = chart->plotArea();
+    const double wM = groundMaxX_ - groundMinX_, hM = groundMaxY_ - groundMinY_;
+    // Before the first layout the plot area is empty: assume a wide dock until it is known.
+    const double aspect = area.width() > 10 && area.height() > 10 ? area.width() / area.height() : 3.0;
+    // Re-ranging changes the tick labels' width and so the plot area, which calls this again: refit only when
+    // the shape changed by more than the labels can move it, or the ranges could chase each other forever.
+    if (groundAspect_ > 0 && std::abs(aspect - groundAspect_) < 0.03 * groundAspect_) return;
+    groundAspect_ = aspect;
+    const double spanY = std::max(wM / aspect, hM), spanX = spanY * aspect;  // metres, the box fits both ways
+    const double cx = 0.5 * (groundMinX_ + groundMaxX_), cy = 0.5 * (groundMinY_ + groundMaxY_);
+    x->setRange(cx - spanX / 2, cx + spanX / 2);
+    y->setRange(cy - spanY / 2, cy + spanY / 2);
+    // Round ticks (1, 2 or 5 x 10^k metres, anchored at 0) at the same step on both axes, as a map grid.
+    const double rough = std::max(spanX, spanY) / 8, decade = std::pow(10.0, std::floor(std::log10(rough)));
+    const double step = rough / decade < 2 ? decade : rough / decade < 5 ? 2 * decade : 5 * decade;
+    for (QValueAxis* a : {x, y}) {
+        a->setTickType(QValueAxis::TicksDynamic);
+        a->setTickAnchor(0);
+        a->setTickInterval(step);
+        a->setLabelFormat("%.0f");
+    }
 }
 
 int ProfileView::seriesCount() const { return int(view_->chart()->series().size()); }
@@ -92,7 +149,7 @@ void ProfileView::setPlan(std::shared_ptr<const PlanResult> plan) {
     x->setTitleText(tr("distance along the path (m)"));
     x->setLabelFormat("%d");
     auto* y = new QValueAxis;
-    y->setTitleText(tr("height (m, terrain datum)"));
+    y->setTitleText(tr("height (m)"));
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);
     double yMin = 1e300, yMax = -1e300, xMax = 1;
@@ -144,6 +201,8 @@ void ProfileView::setPlan(std::shared_ptr<const PlanResult> plan) {
     attach(ground);
     x->setRange(0, xMax);
     y->setRange(yMin - 0.5, yMax + 0.5);
+    x->applyNiceNumbers();
+    y->applyNiceNumbers();
 }
 
 } // namespace fp

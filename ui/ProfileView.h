@@ -5,6 +5,7 @@
 #include <memory>
 
 class QChartView;
+class QTabWidget;
 
 namespace fp {
 
@@ -19,11 +20,19 @@ public:
     void setPlan(std::shared_ptr<const PlanResult> plan);
     int seriesCount() const;        // of the height profiles
     int groundSeriesCount() const;  // of the ground-plane projection
+    void showGroundPlane();         // raises the H. 6 tab
+    // Metres per pixel of the ground plane's plot along x and y (equal when footprints are drawn round).
+    std::pair<double, double> groundMetresPerPixel() const;
 
 private:
     void drawGroundPlane(const PlanResult& plan);
+    // The ground plane at one scale on both axes, as a map (footprints stay circles), for the plot area's shape.
+    void fitGroundScale();
     QChartView* view_;
     QChartView* ground_;
+    QTabWidget* tabs_;
+    double groundMinX_ = 0, groundMinY_ = 0, groundMaxX_ = 0, groundMaxY_ = 0;
+    double groundAspect_ = 0;  // the plot area's width / height the ranges were fitted to
 };
 
 } // namespace fp
