@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QTemporaryDir>
 #include <QThread>
 #include <QTimer>
 
@@ -24,7 +25,8 @@ public:
         QElapsedTimer t;
         t.start();
         const int type = event->type();
-        const QByteArray who = QByteArray(receiver->metaObject()->className()) + " '" + receiver->objectName().toUtf8() + "'";
+        QByteArray who = QByteArray(receiver->metaObject()->className()) + " '" + receiver->objectName().toUtf8() + "'";
+        if (receiver->parent()) who += QByteArray(" in ") + receiver->parent()->metaObject()->className();
         const bool r = QApplication::notify(receiver, event);
         const qint64 us = t.nsecsElapsed() / 1000;
         --depth;
@@ -39,6 +41,9 @@ public:
 };
 
 int main(int argc, char** argv) {
+    // The default window layout, not whatever the last session of the app left in the user's settings.
+    QTemporaryDir settings;
+    qputenv("XDG_CONFIG_HOME", settings.path().toUtf8());
     TimingApplication app(argc, argv);
     const QString mission = argc > 1 ? argv[1] : QString(FP_SOURCE_DIR "/maps/orchard.mission.json");
     fp::MainWindow w;

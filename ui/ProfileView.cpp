@@ -41,6 +41,7 @@ ProfileView::ProfileView(QWidget* parent) : QWidget(parent) {
 void ProfileView::showGroundPlane() { tabs_->setCurrentWidget(ground_); }
 
 std::pair<double, double> ProfileView::groundMetresPerPixel() const {
+    ensureDrawn();
     QChart* chart = ground_->chart();
     const auto h = chart->axes(Qt::Horizontal), v = chart->axes(Qt::Vertical);
     const QRectF area = chart->plotArea();
@@ -50,7 +51,10 @@ std::pair<double, double> ProfileView::groundMetresPerPixel() const {
     return {(x->max() - x->min()) / area.width(), (y->max() - y->min()) / area.height()};
 }
 
-int ProfileView::groundSeriesCount() const { return int(ground_->chart()->series().size()); }
+int ProfileView::groundSeriesCount() const {
+    ensureDrawn();
+    return int(ground_->chart()->series().size());
+}
 
 void ProfileView::drawGroundPlane(const PlanResult& plan) {
     QChart* chart = ground_->chart();
@@ -134,9 +138,31 @@ void ProfileView::fitGroundScale() {
     }
 }
 
-int ProfileView::seriesCount() const { return int(view_->chart()->series().size()); }
+int ProfileView::seriesCount() const {
+    ensureDrawn();
+    return int(view_->chart()->series().size());
+}
 
 void ProfileView::setPlan(std::shared_ptr<const PlanResult> plan) {
+    plan_ = std::move(plan);
+    drawn_ = false;
+    // Drawn when seen: the charts' ~45 series take about 9 ms to rebuild, which a result should not add to the
+    // GUI thread while the dock is behind another tab.
+    if (isVisible()) draw();
+}
+
+void ProfileView::showEvent(QShowEvent* e) {
+    QWidget::showEvent(e);
+    if (!drawn_) draw();
+}
+
+void ProfileView::ensureDrawn() const {
+    if (!drawn_) const_cast<ProfileView*>(this)->draw();
+}
+
+void ProfileView::draw() {
+    drawn_ = true;
+    const std::shared_ptr<const PlanResult> plan = plan_;
     QChart* chart = view_->chart();
     for (QChart* c : {chart, ground_->chart()}) {
         c->removeAllSeries();

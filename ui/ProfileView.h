@@ -24,13 +24,20 @@ public:
     // Metres per pixel of the ground plane's plot along x and y (equal when footprints are drawn round).
     std::pair<double, double> groundMetresPerPixel() const;
 
+protected:
+    void showEvent(QShowEvent* e) override;
+
 private:
+    void draw();
+    void ensureDrawn() const;
     void drawGroundPlane(const PlanResult& plan);
     // The ground plane at one scale on both axes, as a map (footprints stay circles), for the plot area's shape.
     void fitGroundScale();
     QChartView* view_;
     QChartView* ground_;
     QTabWidget* tabs_;
+    std::shared_ptr<const PlanResult> plan_;
+    bool drawn_ = true;
     double groundMinX_ = 0, groundMinY_ = 0, groundMaxX_ = 0, groundMaxY_ = 0;
     double groundAspect_ = 0;  // the plot area's width / height the ranges were fitted to
 };
