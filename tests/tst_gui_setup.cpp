@@ -50,6 +50,24 @@ private slots:
         QStandardPaths::setTestModeEnabled(true);
     }
 
+    void theToolbarHasItsIcons() {
+        // The icons are compiled in and drawn by Qt's SVG icon engine (libqt6svg6): each must render pixels.
+        MainWindow w;
+        int drawn = 0;
+        for (QAction* a : w.findChildren<QAction*>()) {
+            if (a->icon().isNull()) continue;
+            const QImage img = a->icon().pixmap(20, 20).toImage().convertToFormat(QImage::Format_ARGB32);
+            int opaque = 0;
+            for (int y = 0; y < img.height(); ++y)
+                for (int x = 0; x < img.width(); ++x) opaque += qAlpha(img.pixel(x, y)) > 100;
+            QVERIFY2(opaque > 10, qPrintable(a->text() + " has an empty icon"));
+            ++drawn;
+        }
+        QVERIFY2(drawn >= 12, qPrintable(QString("%1 actions with icons").arg(drawn)));  // file, undo/redo, tools, plan, cancel, export
+        QVERIFY(!w.planAction()->icon().isNull());
+        QVERIFY(!w.windowIcon().isNull());
+    }
+
     void setUpAMissionByHand() {
         MainWindow w;
         w.setQuiet(true);

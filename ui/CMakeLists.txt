@@ -15,6 +15,7 @@ add_library(fp_ui STATIC
   SceneBuilder.cpp
   ThreeDView.cpp
   ComparisonDialog.cpp
+  ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
 target_include_directories(fp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fp_ui PUBLIC fp_planner Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::OpenGL)

@@ -37,6 +37,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QIcon>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStandardPaths>
@@ -45,10 +46,15 @@
 #include <QTimer>
 #include <QToolBar>
 
+// The icons are compiled into the ui library, a static one: referencing their initialiser keeps them linked in.
+static void initIconResources() { Q_INIT_RESOURCE(resources); }
+
 namespace fp {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionDocument(this)) {
+    initIconResources();
     setObjectName("MainWindow");
+    setWindowIcon(QIcon(":/icons/app.svg"));
     map_ = new MapView(doc_, this);
     setCentralWidget(map_);
     statusGeo_ = new QLabel;
@@ -91,22 +97,31 @@ void MainWindow::buildActions() {
         connect(a, &QAction::triggered, this, slot);
         return a;
     };
-    bar->addAction(add(file, tr("&New"), QKeySequence::New, [this] { if (maybeSave()) doc_->newMission(); }));
-    bar->addAction(add(file, tr("&Open..."), QKeySequence::Open, [this] {
+    auto icon = [](const char* name) { return QIcon(QString(":/icons/%1.svg").arg(name)); };
+    bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    bar->setIconSize(QSize(20, 20));
+    QAction* newAction = add(file, tr("&New"), QKeySequence::New, [this] { if (maybeSave()) doc_->newMission(); });
+    newAction->setIcon(icon("new"));
+    bar->addAction(newAction);
+    QAction* openAction = add(file, tr("&Open..."), QKeySequence::Open, [this] {
         if (!maybeSave()) return;
         const QString p = QFileDialog::getOpenFileName(this, tr("Open mission"), QString(), tr("Missions and scenes (*.json)"));
         if (!p.isEmpty()) openFile(p);
-    }));
+    });
+    openAction->setIcon(icon("open"));
+    bar->addAction(openAction);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     rebuildRecentMenu();
-    bar->addAction(add(file, tr("&Save"), QKeySequence::Save, [this] {
+    QAction* saveAction = add(file, tr("&Save"), QKeySequence::Save, [this] {
         if (doc_->filePath().isEmpty() || doc_->mission().fromScene) {
             const QString p = QFileDialog::getSaveFileName(this, tr("Save mission"), QString(), tr("Missions (*.json)"));
             if (!p.isEmpty()) saveTo(p);
         } else {
             saveTo(doc_->filePath());
         }
-    }));
+    });
+    saveAction->setIcon(icon("save"));
+    bar->addAction(saveAction);
     add(file, tr("Save &As..."), QKeySequence::SaveAs, [this] {
         const QString p = QFileDialog::getSaveFileName(this, tr("Save mission as"), doc_->filePath(), tr("Missions (*.json)"));
         if (!p.isEmpty()) saveTo(p);
@@ -125,7 +140,7 @@ void MainWindow::buildActions() {
         importObstaclesFrom(p, crs);
     });
     file->addSeparator();
-    export_ = file->addAction(tr("&Export..."));
+    export_ = file->addAction(icon("export"), tr("&Export..."));
     export_->setShortcut(QKeySequence("Ctrl+E"));
     export_->setEnabled(false);
     export_->setToolTip(tr("Export needs a plan: plan the mission first"));
@@ -144,6 +159,8 @@ void MainWindow::buildActions() {
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
+    undo->setIcon(icon("undo"));
+    redo->setIcon(icon("redo"));
     edit->addAction(undo);
     edit->addAction(redo);
     bar->addAction(undo);
@@ -154,14 +171,14 @@ void MainWindow::buildActions() {
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     auto* group = new QActionGroup(this);
-    struct ToolDef { const char* text; MapView::Tool tool; const char* key; const char* tip; };
-    const ToolDef defs[] = {{"Select", MapView::Tool::Select, "S", "Select, move (drag), resize (drag the edge); Ctrl+click adds, Shift+drag selects an area; drag empty ground to pan"},
-                            {"Workspace box", MapView::Tool::Box, "B", "Drag to draw the workspace box; drag its corners with Select to edit it"},
-                            {"Obstacle", MapView::Tool::Obstacle, "O", "Click to place a cylinder obstacle; drag on to set its radius"},
-                            {"Take-off", MapView::Tool::Takeoff, "T", "Click or drag to place the take-off"},
-                            {"Landing", MapView::Tool::Landing, "L", "Click or drag to place the landing"}};
+    struct ToolDef { const char* text; MapView::Tool tool; const char* key; const char* tip; const char* icon; };
+    const ToolDef defs[] = {{"Select", MapView::Tool::Select, "S", "Select, move (drag), resize (drag the edge); Ctrl+click adds, Shift+drag selects an area; drag empty ground to pan", "select"},
+                            {"Workspace box", MapView::Tool::Box, "B", "Drag to draw the workspace box; drag its corners with Select to edit it", "box"},
+                            {"Obstacle", MapView::Tool::Obstacle, "O", "Click to place a cylinder obstacle; drag on to set its radius", "obstacle"},
+                            {"Take-off", MapView::Tool::Takeoff, "T", "Click or drag to place the take-off", "takeoff"},
+                            {"Landing", MapView::Tool::Landing, "L", "Click or drag to place the landing", "landing"}};
     for (const ToolDef& d : defs) {
-        QAction* a = tools->addAction(tr(d.text));
+        QAction* a = tools->addAction(icon(d.icon), tr(d.text));
         a->setCheckable(true);
         a->setShortcut(QKeySequence(d.key));
         a->setToolTip(tr(d.tip));
@@ -175,10 +192,10 @@ void MainWindow::buildActions() {
     tools->addSeparator();
     add(tools, tr("&Fit mission"), QKeySequence("F"), [this] { map_->fitMission(); });
     bar->addSeparator();
-    plan_ = new QAction(tr("&Plan"), this);
+    plan_ = new QAction(icon("plan"), tr("&Plan"), this);
     plan_->setShortcut(QKeySequence("Ctrl+P"));
     connect(plan_, &QAction::triggered, this, &MainWindow::startPlan);
-    cancel_ = new QAction(tr("&Cancel planning"), this);
+    cancel_ = new QAction(icon("cancel"), tr("&Cancel planning"), this);
     cancel_->setShortcut(QKeySequence("Ctrl+."));
     cancel_->setEnabled(false);
     connect(cancel_, &QAction::triggered, this, [this] { planner_->cancel(); });
@@ -199,6 +216,7 @@ void MainWindow::buildActions() {
     });
     bar->addAction(plan_);
     bar->addAction(cancel_);
+    bar->addAction(export_);
 }
 
 void MainWindow::buildDocks() {
