@@ -1,6 +1,7 @@
 // How responsive the app stays while it plans, and how soon Cancel lands: a measurement, not a test.
 // Run: QT_QPA_PLATFORM=offscreen build/bench/bench_gui [MISSION]
 #include "MainWindow.h"
+#include "MapView.h"
 #include "MissionDocument.h"
 #include "PlanController.h"
 
@@ -11,6 +12,7 @@
 #include <QThread>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -56,6 +58,18 @@ int main(int argc, char** argv) {
         QElapsedTimer settle;
         settle.start();
         while (settle.elapsed() < 3000) app.processEvents(QEventLoop::AllEvents, 50);
+    }
+    // 0. One repaint of the map's viewport (tile, obstacles with their rings, take-off and landing), median of 20.
+    {
+        std::vector<double> ms;
+        for (int i = 0; i < 20; ++i) {
+            QElapsedTimer t;
+            t.start();
+            w.map()->viewport()->repaint();
+            ms.push_back(t.nsecsElapsed() / 1e6);
+        }
+        std::sort(ms.begin(), ms.end());
+        std::printf("map repaint: median %.1f ms, worst %.1f ms (20)\n", ms[10], ms.back());
     }
     // 1. The longest gap between 5 ms timer ticks on the GUI thread during a whole plan and its drawing.
     QElapsedTimer clock;
