@@ -35,6 +35,7 @@
 #include <QAction>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -399,7 +400,9 @@ private slots:
         QVERIFY(w.planner()->isRunning());
         w.cancelAction()->trigger();
         QVERIFY(done.wait(60000));
-        // The result replaces the preview everywhere.
+        // The result replaces the preview everywhere, and says it is the best so far of a cancelled run.
+        QVERIFY(w.resultsText().contains("CANCELLED"));
+        QVERIFY2(w.statusBar()->currentMessage().contains("best path so far"), qPrintable(w.statusBar()->currentMessage()));
         QVERIFY(!w.map()->showsPreview());
         QVERIFY(direct("plan"));
         QVERIFY(!direct("preview"));

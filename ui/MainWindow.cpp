@@ -354,6 +354,10 @@ void MainWindow::planFinished() {
                           .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
                           .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
                           .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2));
+    // The status bar says what the drawing is: a cancelled run shows its best path so far, not a finished plan.
+    statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(QString::fromStdString(r->message))
+                                                               : QString::fromStdString(r->message),
+                             15000);
     if (r->status == PlanStatus::Invalid) return;
     map_->setPlan(r);
     profiles_->setPlan(r);
