@@ -4,6 +4,9 @@
 
 #include "FormationPanel.h"
 #include "MainWindow.h"
+#include <QListWidget>
+#include <QDockWidget>
+#include "ProblemsPanel.h"
 #include "MapView.h"
 #include "MissionDocument.h"
 
@@ -201,6 +204,36 @@ private slots:
         // A file with only semantic problems opens, with the problems listed, so it can be fixed here.
         QVERIFY(w.openFile(sourcePath("tests/fixtures/bad/negative_radius.json")));
         QVERIFY(!w.document()->isValid());
+    }
+
+    void clickingAProblemTakesTheOperatorToIt() {
+        MainWindow w;
+        w.setQuiet(true);
+        w.resize(1200, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openFile(sourcePath("tests/fixtures/small.mission.json")));
+        // Take-off 30 m east of the box: a problem on /takeoff.
+        Mission m = w.document()->mission();
+        m.takeoff = LocalFrame(m.workspaceNe).toGeo(Eigen::Vector2d(30, 0));
+        w.document()->apply(m, "take-off out of the box");
+        QVERIFY(!w.document()->isValid());
+        auto* panel = w.findChild<ProblemsPanel*>();
+        QVERIFY(panel);
+        QListWidgetItem* takeoff = nullptr;
+        for (int i = 0; i < panel->count(); ++i)
+            if (panel->item(i)->data(Qt::UserRole).toString() == "/takeoff") takeoff = panel->item(i);
+        QVERIFY2(takeoff, "no problem names /takeoff");
+        // Look elsewhere first, zoomed in, so the click has something to do.
+        MapView* map = w.map();
+        map->scale(4, 4);
+        map->centerOn(map->sceneFromGeo(m.workspaceSw));
+        w.findChild<QDockWidget*>("ProblemsDock")->raise();
+        QTest::qWait(50);
+        const QRect r = panel->visualItemRect(takeoff);
+        QTest::mouseClick(panel->viewport(), Qt::LeftButton, {}, r.center());
+        const GeoPoint centre = map->geoFromScene(map->mapToScene(map->viewport()->rect().center()));
+        QVERIFY2(metres(centre, m.takeoff) < 1.0, qPrintable(QString("the map's centre is %1 m from the take-off").arg(metres(centre, m.takeoff))));
     }
 
     void autosaveKeepsUnsavedWork() {

@@ -261,6 +261,20 @@ void MainWindow::buildDocks() {
     problems_ = new ProblemsPanel(doc_);
     QDockWidget* problemsDock = dock(tr("Problems"), problems_, Qt::BottomDockWidgetArea, "ProblemsDock");
     connect(problems_, &ProblemsPanel::obstacleActivated, this, [this](int i) { map_->setSelectedObstacles({i}); });
+    connect(problems_, &ProblemsPanel::fieldActivated, this, [this](const QString& field) {
+        auto raise = [this](const char* dockName) {
+            if (auto* d = findChild<QDockWidget*>(dockName)) {
+                d->show();
+                d->raise();
+            }
+        };
+        const Mission& m = doc_->mission();
+        if (field.startsWith("/takeoff")) map_->centreOn(m.takeoff);
+        else if (field.startsWith("/landing")) map_->centreOn(m.landing);
+        else if (field.startsWith("/workspace")) map_->fitMission();
+        else if (field.startsWith("/formation") || field.startsWith("/uav_safe_radius")) raise("FormationDock");
+        else if (!field.startsWith("/obstacles")) raise("SettingsDock");
+    });
     chart_ = new ConvergenceChart;
     chart_->setMinimumSize(420, 240);
     QDockWidget* chartDock = dock(tr("Convergence"), chart_, Qt::BottomDockWidgetArea, "ConvergenceDock");

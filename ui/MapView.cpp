@@ -394,6 +394,11 @@ void MapView::fitMission() {
     if (raster_) detailTimer_->start();
 }
 
+void MapView::centreOn(const GeoPoint& g) {
+    centerOn(sceneFromGeo(g));
+    if (raster_) detailTimer_->start();
+}
+
 QList<int> MapView::selectedObstacles() const {
     QList<int> l = selected_.values();
     std::sort(l.begin(), l.end());

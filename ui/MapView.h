@@ -38,6 +38,7 @@ public:
     void setSelectedObstacles(const QList<int>& indices);
     void deleteSelection();
     void fitMission();
+    void centreOn(const GeoPoint& g);  // keeps the zoom
     // Draws a plan over the mission: the centroid's path, each drone's path in its colour with numbered
     // waypoints, the formation's triangle at each waypoint, and in red any leg that breaks a constraint (its
     // reason in the tooltip). Cleared when the mission changes, since it no longer belongs to it.

@@ -11,8 +11,10 @@ ProblemsPanel::ProblemsPanel(MissionDocument* doc, QWidget* parent) : QListWidge
     connect(doc_, &MissionDocument::changed, this, &ProblemsPanel::refresh);
     connect(this, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
         static const QRegularExpression obstacle("^/obstacles/(\\d+)");
-        const auto m = obstacle.match(item->data(Qt::UserRole).toString());
+        const QString field = item->data(Qt::UserRole).toString();
+        const auto m = obstacle.match(field);
         if (m.hasMatch()) emit obstacleActivated(m.captured(1).toInt());
+        if (!field.isEmpty()) emit fieldActivated(field);
     });
     refresh();
 }
