@@ -71,6 +71,23 @@ int main(int argc, char** argv) {
         std::sort(ms.begin(), ms.end());
         std::printf("map repaint: median %.1f ms, worst %.1f ms (20)\n", ms[10], ms.back());
     }
+    // 0b. An edit, as a drag of an obstacle's edge makes them: the obstacle's radius, ten times; each timed from
+    // the change to the event loop drained (validation, the map, the table, the problems, the 3D scene).
+    {
+        std::vector<double> ms;
+        for (int i = 0; i < 10; ++i) {
+            fp::ObstacleSpec o = w.document()->mission().obstacles[0];
+            o.radiusM += (i % 2 ? -0.1 : 0.1);
+            QElapsedTimer t;
+            t.start();
+            w.document()->setObstacle(0, o, "bench edit");
+            for (int k = 0; k < 5; ++k) app.processEvents();
+            ms.push_back(t.nsecsElapsed() / 1e6);
+        }
+        std::sort(ms.begin(), ms.end());
+        std::printf("an obstacle edit (%zu obstacles): median %.1f ms, worst %.1f ms (10)\n",
+                    w.document()->mission().obstacles.size(), ms[5], ms.back());
+    }
     // 1. The longest gap between 5 ms timer ticks on the GUI thread during a whole plan and its drawing.
     QElapsedTimer clock;
     qint64 last = 0, worst = 0;

@@ -142,7 +142,8 @@ private slots:
         QCOMPARE(w.chart()->pointCount(), w.document()->mission().optimizer.iterations + 1);
         QCOMPARE(w.profiles()->seriesCount(), 3 + 2);  // three drones, the band and the ground
         // The ground plane: every obstacle's footprint, the three drones and the centroid.
-        QCOMPARE(w.profiles()->groundSeriesCount(), 1 + int(w.document()->mission().obstacles.size()) + 3 + 1);  // box, footprints, drones, centroid
+        QCOMPARE(w.profiles()->groundSeriesCount(), 1 + 3 + 1);  // box, drones, centroid
+        QCOMPARE(w.profiles()->footprintCount(), int(w.document()->mission().obstacles.size()));
         {
             // The ground plane is a map: one scale on both axes whatever the dock's shape (fitting it from
             // inside Qt Charts' layout once recursed without end when the tab was shown).

@@ -2,10 +2,12 @@
 
 #include "DroneColours.h"
 
+#include "mission/Workspace.h"
 #include "plan/Planner.h"
 
 #include <QAreaSeries>
 #include <QChart>
+#include <QGraphicsItem>
 #include <QChartView>
 #include <QLineSeries>
 #include <QLegend>
@@ -18,6 +20,45 @@
 
 namespace fp {
 
+// The obstacles' footprints over a chart's plot area, mapped through one of its series (so through its axes), all
+// painted in one pass.
+class FootprintsItem : public QGraphicsItem {
+public:
+    explicit FootprintsItem(QChart* chart) : QGraphicsItem(chart), chart_(chart) { setZValue(chart->zValue() + 1); }
+    void setObstacles(const std::vector<Obstacle>& obstacles, QLineSeries* mapping) {
+        prepareGeometryChange();
+        obstacles_ = obstacles;
+        mapping_ = mapping;
+        update();
+    }
+    void clear() { setObstacles({}, nullptr); }
+    // The plot area or the axes moved: map again.
+    void refresh() {
+        prepareGeometryChange();
+        update();
+    }
+    int count() const { return int(obstacles_.size()); }
+    QRectF boundingRect() const override { return chart_->plotArea(); }
+    void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
+        if (!mapping_) return;
+        p->setClipRect(chart_->plotArea());
+        p->setRenderHint(QPainter::Antialiasing);
+        for (const Obstacle& o : obstacles_) {
+            const QPointF c = chart_->mapToPosition(QPointF(o.centerM.x(), o.centerM.y()), mapping_);
+            const QPointF e = chart_->mapToPosition(QPointF(o.centerM.x() + o.radiusM, o.centerM.y()), mapping_);
+            const double r = std::abs(e.x() - c.x());
+            p->setPen(QPen(o.inspect ? QColor(40, 150, 60) : QColor(130, 130, 140), 1));
+            p->setBrush(Qt::NoBrush);
+            p->drawEllipse(c, r, r);
+        }
+    }
+
+private:
+    QChart* chart_;
+    QLineSeries* mapping_ = nullptr;
+    std::vector<Obstacle> obstacles_;
+};
+
 ProfileView::ProfileView(QWidget* parent) : QWidget(parent) {
     view_ = new QChartView(new QChart);
     view_->setRenderHint(QPainter::Antialiasing);
@@ -29,6 +70,9 @@ ProfileView::ProfileView(QWidget* parent) : QWidget(parent) {
         v->chart()->setMargins(QMargins(4, 4, 4, 4));
         v->chart()->legend()->setAlignment(Qt::AlignRight);
     }
+    footprints_ = new FootprintsItem(ground_->chart());
+    // The footprints follow the axes (a re-ranging or a new plot area moves them).
+    connect(ground_->chart(), &QChart::plotAreaChanged, this, [this] { footprints_->refresh(); });
     // Queued: re-ranging from inside Qt Charts' own layout pass recursed without end (seen under Xvfb).
     connect(ground_->chart(), &QChart::plotAreaChanged, this, &ProfileView::fitGroundScale, Qt::QueuedConnection);
     tabs_ = new QTabWidget;
@@ -49,6 +93,11 @@ std::pair<double, double> ProfileView::groundMetresPerPixel() const {
     auto* x = qobject_cast<QValueAxis*>(h.front());
     auto* y = qobject_cast<QValueAxis*>(v.front());
     return {(x->max() - x->min()) / area.width(), (y->max() - y->min()) / area.height()};
+}
+
+int ProfileView::footprintCount() const {
+    ensureDrawn();
+    return footprints_->count();
 }
 
 int ProfileView::groundSeriesCount() const {
@@ -78,15 +127,9 @@ void ProfileView::drawGroundPlane(const PlanResult& plan) {
                                      Eigen::Vector2d(ws.boxMinM.x(), ws.boxMaxM.y()), ws.boxMinM})
         box->append(c.x(), c.y());
     attach(box);
-    // Obstacles as their footprint circles, one series for all (NaN-free: each circle closes on itself).
-    for (size_t k = 0; k < ws.obstacles.size(); ++k) {
-        const Obstacle& o = ws.obstacles[k];
-        auto* c = new QLineSeries;
-        c->setPen(QPen(o.inspect ? QColor(40, 150, 60) : QColor(130, 130, 140), 1));
-        for (int a = 0; a <= 24; ++a)
-            c->append(o.centerM.x() + o.radiusM * std::cos(a * M_PI / 12), o.centerM.y() + o.radiusM * std::sin(a * M_PI / 12));
-        attach(c);
-    }
+    // Obstacles as their footprint circles: one item painting them all over the plot area, not a chart series
+    // each (600 series took 170 ms to build on a farm).
+    footprints_->setObstacles(ws.obstacles, box);
     for (size_t i = 0; i < plan.path.drones.size(); ++i) {
         auto* s = new QLineSeries;
         s->setName(QString::fromStdString(ws.drones[i].name));
@@ -105,8 +148,6 @@ void ProfileView::drawGroundPlane(const PlanResult& plan) {
     groundMaxY_ = ws.boxMaxM.y();
     groundAspect_ = 0;
     fitGroundScale();
-    for (QLegendMarker* m : chart->legend()->markers())
-        if (m->series()->name().isEmpty()) m->setVisible(false);
 }
 
 void ProfileView::fitGroundScale() {
@@ -130,6 +171,7 @@ void ProfileView::fitGroundScale() {
     // Round ticks (1, 2 or 5 x 10^k metres, anchored at 0) at the same step on both axes, as a map grid.
     const double rough = std::max(spanX, spanY) / 8, decade = std::pow(10.0, std::floor(std::log10(rough)));
     const double step = rough / decade < 2 ? decade : rough / decade < 5 ? 2 * decade : 5 * decade;
+    footprints_->refresh();
     for (QValueAxis* a : {x, y}) {
         a->setTickType(QValueAxis::TicksDynamic);
         a->setTickAnchor(0);
@@ -165,6 +207,7 @@ void ProfileView::draw() {
     const std::shared_ptr<const PlanResult> plan = plan_;
     QChart* chart = view_->chart();
     for (QChart* c : {chart, ground_->chart()}) {
+        if (c == ground_->chart()) footprints_->clear();  // before its mapping series goes
         c->removeAllSeries();
         for (QAbstractAxis* a : c->axes()) c->removeAxis(a);
     }
@@ -194,10 +237,13 @@ void ProfileView::draw() {
         auto* s = new QLineSeries;
         s->setName(QString::fromStdString(ws.drones[i].name));
         s->setPen(QPen(droneColourOnLight(i), 2));
-        double along = 0;
+        double along = 0, total = 0;
+        for (size_t j = 0; j + 1 < p.size(); ++j) total += (p[j + 1] - p[j]).head<2>().norm();
+        // Every 0.5 m, or at most about 800 samples a path (a 1.4 km farm path at 0.5 m was 17,000 chart points).
+        const double stepM = std::max(0.5, total / 800);
         for (size_t j = 0; j + 1 < p.size(); ++j) {
             const double len = (p[j + 1] - p[j]).head<2>().norm();
-            const int steps = std::max(1, int(len / 0.5));
+            const int steps = std::max(1, int(len / stepM));
             for (int k = 0; k < steps; ++k) {
                 const Eigen::Vector3d q = p[j] + (double(k) / steps) * (p[j + 1] - p[j]);
                 const double d = along + len * k / steps;

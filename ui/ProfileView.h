@@ -19,7 +19,8 @@ public:
     explicit ProfileView(QWidget* parent = nullptr);
     void setPlan(std::shared_ptr<const PlanResult> plan);
     int seriesCount() const;        // of the height profiles
-    int groundSeriesCount() const;  // of the ground-plane projection
+    int groundSeriesCount() const;  // of the ground-plane projection (box, drones, centroid)
+    int footprintCount() const;     // obstacle footprints drawn on it
     void showGroundPlane();         // raises the H. 6 tab
     // Metres per pixel of the ground plane's plot along x and y (equal when footprints are drawn round).
     std::pair<double, double> groundMetresPerPixel() const;
@@ -36,6 +37,7 @@ private:
     QChartView* view_;
     QChartView* ground_;
     QTabWidget* tabs_;
+    class FootprintsItem* footprints_;
     std::shared_ptr<const PlanResult> plan_;
     bool drawn_ = true;
     double groundMinX_ = 0, groundMinY_ = 0, groundMaxX_ = 0, groundMaxY_ = 0;
