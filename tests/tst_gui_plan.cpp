@@ -423,7 +423,11 @@ private slots:
         ObstacleSpec o = w.document()->mission().obstacles[0];
         o.heightM += 1;
         w.document()->setObstacle(0, o, "edit during the run");
+        // No best-so-far path of the old mission is drawn over the edited one, not even one already on its way.
+        QVERIFY(!w.map()->showsPreview());
         QVERIFY(done.wait(60000));
+        QTest::qWait(400);  // past the preview timer
+        QVERIFY(!w.map()->showsPreview());
         QCOMPARE(int(w.planner()->lastResult()->status), int(PlanStatus::Cancelled));
         QVERIFY(w.resultsText().contains("changed"));
         QVERIFY(!w.exportAction()->isEnabled());

@@ -312,12 +312,16 @@ void MainWindow::buildDocks() {
     previewTimer_->setInterval(250);
     connect(previewTimer_, &QTimer::timeout, this, &MainWindow::showPendingPreview);
     connect(planner_, &PlanController::bestPath, this, [this](std::shared_ptr<const BestPathReport> b) {
+        if (!previewsWanted_) return;  // the run was cancelled by an edit: its paths no longer fit the mission
         pendingPreview_ = std::move(b);
         if (!previewTimer_->isActive()) previewTimer_->start();
     });
     // Editing the mission while it is being planned cancels the run: the result would not be for this mission.
     connect(doc_, &MissionDocument::changed, this, [this] {
         if (planner_->isRunning()) {
+            previewsWanted_ = false;
+            previewTimer_->stop();
+            pendingPreview_.reset();
             planner_->cancel();
             statusBar()->showMessage(tr("The mission changed: planning cancelled."), 8000);
         }
@@ -334,6 +338,7 @@ void MainWindow::startPlan() {
     plan_->setEnabled(false);
     cancel_->setEnabled(true);
     results_->setText(tr("Planning..."));
+    previewsWanted_ = true;
     planner_->start(doc_->mission());
 }
 

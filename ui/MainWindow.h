@@ -96,6 +96,7 @@ private:
     // costs 20-30 ms of the GUI thread on a software renderer).
     QTimer* previewTimer_ = nullptr;
     std::shared_ptr<const BestPathReport> pendingPreview_;
+    bool previewsWanted_ = false;
     void showPendingPreview();
     std::string plannedMission_;  // the mission text the last plan was made for
     QMenu* recentMenu_ = nullptr;
