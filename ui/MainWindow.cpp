@@ -91,37 +91,31 @@ void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QToolBar* bar = addToolBar(tr("Main"));
     bar->setObjectName("MainToolBar");
-    auto add = [&](QMenu* menu, const QString& text, QKeySequence key, auto slot) {
-        QAction* a = menu->addAction(text);
+    auto icon = [](const char* name) { return QIcon(QString(":/icons/%1.svg").arg(name)); };
+    auto add = [&](QMenu* menu, const QString& text, QKeySequence key, auto slot, const char* iconName = nullptr) {
+        QAction* a = iconName ? menu->addAction(icon(iconName), text) : menu->addAction(text);
         a->setShortcut(key);
         connect(a, &QAction::triggered, this, slot);
         return a;
     };
-    auto icon = [](const char* name) { return QIcon(QString(":/icons/%1.svg").arg(name)); };
     bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     bar->setIconSize(QSize(20, 20));
-    QAction* newAction = add(file, tr("&New"), QKeySequence::New, [this] { if (maybeSave()) doc_->newMission(); });
-    newAction->setIcon(icon("new"));
-    bar->addAction(newAction);
-    QAction* openAction = add(file, tr("&Open..."), QKeySequence::Open, [this] {
+    bar->addAction(add(file, tr("&New"), QKeySequence::New, [this] { if (maybeSave()) doc_->newMission(); }, "new"));
+    bar->addAction(add(file, tr("&Open..."), QKeySequence::Open, [this] {
         if (!maybeSave()) return;
         const QString p = QFileDialog::getOpenFileName(this, tr("Open mission"), QString(), tr("Missions and scenes (*.json)"));
         if (!p.isEmpty()) openFile(p);
-    });
-    openAction->setIcon(icon("open"));
-    bar->addAction(openAction);
+    }, "open"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     rebuildRecentMenu();
-    QAction* saveAction = add(file, tr("&Save"), QKeySequence::Save, [this] {
+    bar->addAction(add(file, tr("&Save"), QKeySequence::Save, [this] {
         if (doc_->filePath().isEmpty() || doc_->mission().fromScene) {
             const QString p = QFileDialog::getSaveFileName(this, tr("Save mission"), QString(), tr("Missions (*.json)"));
             if (!p.isEmpty()) saveTo(p);
         } else {
             saveTo(doc_->filePath());
         }
-    });
-    saveAction->setIcon(icon("save"));
-    bar->addAction(saveAction);
+    }, "save"));
     add(file, tr("Save &As..."), QKeySequence::SaveAs, [this] {
         const QString p = QFileDialog::getSaveFileName(this, tr("Save mission as"), doc_->filePath(), tr("Missions (*.json)"));
         if (!p.isEmpty()) saveTo(p);
