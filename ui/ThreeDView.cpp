@@ -68,14 +68,16 @@ ThreeDView::ThreeDView(QWidget* parent) : QWidget(parent) {
         if (!qEnvironmentVariableIsSet("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
         window_ = new Qt3DExtras::Qt3DWindow;
         if (gl.software) {
-            // Qt3DWindow asks for 4x multisampling; a CPU rasteriser pays four times the fill for it (25-35 ms a
-            // frame instead of 60-100 ms on 2 cores: docs/performance.md), and the GUI thread waits for the frame.
+            // Qt3DWindow asks for 4x multisampling; a CPU rasteriser pays for it in fill, and the GUI thread waits
+            // for the frame (with the OpenGL backend the longest stall while planning fell from 56 to 30 ms
+            // without it under Xvfb: bench_gui).
             QSurfaceFormat f = window_->format();
             f.setSamples(0);
             window_->setFormat(f);
         }
         softwareGl_ = gl.software;
         glRenderer_ = gl.renderer;
+        setToolTip(tr("Drawn with OpenGL on %1%2").arg(gl.renderer, gl.software ? tr(" (software: no multisampling)") : QString()));
         window_->defaultFrameGraph()->setClearColor(QColor(30, 34, 40));
         // Render when something changes, not continuously: a continuous loop takes a core (all of it with a
         // software renderer) from the planner and the GUI.
