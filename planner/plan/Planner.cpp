@@ -5,6 +5,7 @@
 #include "plan/StartPoints.h"
 
 #include <chrono>
+#include <iomanip>
 #include <sstream>
 
 namespace fp {
@@ -116,7 +117,8 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
         msg << "Cancelled after " << r.optimizer.iterations << " iterations; the best path so far is " << (safe ? "safe" : "NOT safe") << ".";
     } else if (safe) {
         r.status = PlanStatus::Safe;
-        msg << "Safe plan: centroid path " << r.audit.centroidLengthM << " m, least clearance " << r.audit.minClearanceM << " m.";
+        msg << std::fixed << std::setprecision(2) << "Safe plan: centroid path " << r.audit.centroidLengthM << " m, least clearance "
+            << std::setprecision(3) << r.audit.minClearanceM << " m.";
     } else {
         r.status = PlanStatus::Unsafe;
         msg << "No safe path found: the best path found still ";
