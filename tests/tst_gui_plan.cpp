@@ -2,6 +2,7 @@
 // command line's for the same seed. Offscreen; every run is bounded by its iterations (the spies' timeouts are
 // only a safety net).
 #include "TestPaths.h"
+#include "GuiTestWindow.h"
 
 #include "ConvergenceChart.h"
 #include "MainWindow.h"
@@ -123,11 +124,7 @@ private slots:
 
     void appPlansShowsAndExportsWhatTheCommandLineWrites() {
         MainWindow w;
-        w.setQuiet(true);
-        w.resize(1200, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openFile(sourcePath("tests/fixtures/small.mission.json")));
+        QVERIFY(showWindow(w, sourcePath("tests/fixtures/small.mission.json")));
         QVERIFY(w.planAction()->isEnabled());
         QVERIFY(!w.exportAction()->isEnabled());
         QSignalSpy done(w.planner(), &PlanController::finished);

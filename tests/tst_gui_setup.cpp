@@ -1,6 +1,7 @@
 // The operator's first minutes, clicked through on the real widgets: draw a box, place three obstacles and resize
 // one, set the offsets, undo twice, redo once, save, reopen, and compare. Runs offscreen (no Qt3D here).
 #include "TestPaths.h"
+#include "GuiTestWindow.h"
 
 #include "FormationPanel.h"
 #include "MainWindow.h"
@@ -73,10 +74,7 @@ private slots:
 
     void setUpAMissionByHand() {
         MainWindow w;
-        w.setQuiet(true);
-        w.resize(1200, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showWindow(w));
         MapView* map = w.map();
         MissionDocument* doc = w.document();
         QWidget* vp = map->viewport();
@@ -160,11 +158,7 @@ private slots:
 
     void selectDeleteAndTableEdits() {
         MainWindow w;
-        w.setQuiet(true);
-        w.resize(1200, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openFile(sourcePath("tests/fixtures/small.mission.json")));
+        QVERIFY(showWindow(w, sourcePath("tests/fixtures/small.mission.json")));
         MissionDocument* doc = w.document();
         const size_t n = doc->mission().obstacles.size();
         // Select two in the map (click, Ctrl+click), delete with the key, undo brings them back.
@@ -208,11 +202,7 @@ private slots:
 
     void clickingAProblemTakesTheOperatorToIt() {
         MainWindow w;
-        w.setQuiet(true);
-        w.resize(1200, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openFile(sourcePath("tests/fixtures/small.mission.json")));
+        QVERIFY(showWindow(w, sourcePath("tests/fixtures/small.mission.json")));
         // Take-off 30 m east of the box: a problem on /takeoff.
         Mission m = w.document()->mission();
         m.takeoff = LocalFrame(m.workspaceNe).toGeo(Eigen::Vector2d(30, 0));
@@ -325,11 +315,7 @@ private slots:
     void windowShowsTheTileAndTheItems() {
         // Rendered pixels: the sample's tile under the map, the box's yellow outline, an obstacle's ring.
         MainWindow w;
-        w.setQuiet(true);
-        w.resize(1200, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openFile(sourcePath("maps/orchard.mission.json")));
+        QVERIFY(showWindow(w, sourcePath("maps/orchard.mission.json")));
         QVERIFY(w.map()->hasImagery());
         w.map()->fitMission();
         QCoreApplication::processEvents();
