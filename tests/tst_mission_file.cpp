@@ -1,5 +1,6 @@
 #include "TestPaths.h"
 
+#include "mission/Diagnostic.h"
 #include "mission/MissionJson.h"
 
 #include <QtTest>
@@ -10,6 +11,13 @@ using namespace fp;
 class TestMissionFile : public QObject {
     Q_OBJECT
 private slots:
+    void aDiagnosticReadsAsSentences() {
+        // The JSON parser's messages end without a full stop; the fix must still read as a sentence of its own.
+        Diagnostic bare{Diagnostic::Severity::Error, "m.json", "", 3, "unexpected end of input", "close the bracket."};
+        QCOMPARE(QString::fromStdString(bare.toString()), QString("m.json:3: error: unexpected end of input. Fix: close the bracket."));
+        Diagnostic ended{Diagnostic::Severity::Error, "m.json", "/seed", 0, "seed must be whole.", "give an integer."};
+        QCOMPARE(QString::fromStdString(ended.toString()), QString("m.json: /seed: error: seed must be whole. Fix: give an integer."));
+    }
     void sampleMissionLoads() {
         const MissionLoad l = loadMissionFile(sourcePath("maps/orchard.mission.json").toStdString());
         QVERIFY2(l.ok, l.errorString().c_str());

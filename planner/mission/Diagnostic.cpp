@@ -10,7 +10,9 @@ std::string Diagnostic::toString() const {
     if (line > 0) s << ":" << line;
     if (!field.empty()) s << ": " << field;
     s << ": " << (isError() ? "error" : "warning") << ": " << message;
-    if (!fix.empty()) s << " Fix: " << fix;
+    // Messages from other libraries (the JSON parser's) end without a full stop: keep the fix a sentence of its own.
+    const bool ended = !message.empty() && (message.back() == '.' || message.back() == '!' || message.back() == '?');
+    if (!fix.empty()) s << (ended || message.empty() ? " " : ". ") << "Fix: " << fix;
     return s.str();
 }
 
