@@ -6,6 +6,7 @@
 #include "mission/Workspace.h"
 #include "raster/GeoRaster.h"
 #include "raster/TileFetcher.h"
+#include "OrchardTerrain.h"
 #include "terrain/AnalyticTerrain.h"
 #include "terrain/DemTerrain.h"
 
@@ -42,7 +43,8 @@ void writeRaster(const std::string& path, const char* driver, int w, int h, int 
             for (int y = h / 3; y < h / 2; ++y)
                 for (int x = w / 3; x < w / 2; ++x) v[size_t(y) * size_t(w) + size_t(x)] = nodata;
         }
-        ds->GetRasterBand(b + 1)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Float64, 0, 0, nullptr);
+        if (ds->GetRasterBand(b + 1)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Float64, 0, 0, nullptr) != CE_None)
+            qFatal("cannot fill band %d of %s: %s", b + 1, path.c_str(), CPLGetLastErrorMsg());
     }
     GDALDataset* out = GetGDALDriverManager()->GetDriverByName(driver)->CreateCopy(path.c_str(), ds, FALSE, options, nullptr, nullptr);
     if (!out) qFatal("cannot write %s: %s", path.c_str(), CPLGetLastErrorMsg());
@@ -217,13 +219,7 @@ private slots:
         Diagnostics d;
         auto ws = buildWorkspace(l.mission, d);
         QVERIFY2(ws, errorsOf(d).c_str());
-        SlopeHillParams p;
-        p.slopeEast = 0.015;
-        p.hillM = 1.2;
-        p.hillEastM = 45;
-        p.hillNorthM = 20;
-        p.hillSigmaM = 10;
-        const SlopeHillTerrain formula(p);
+        const SlopeHillTerrain formula(orchardSceneTerrain());
         double worst = 0;
         for (double e = 0; e <= 77; e += 3.7)
             for (double n = 0; n <= 50; n += 2.9) worst = std::max(worst, std::abs(ws->terrain->heightM(e, n) - formula.heightM(e, n)));

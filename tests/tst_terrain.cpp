@@ -1,3 +1,4 @@
+#include "OrchardTerrain.h"
 #include "terrain/AnalyticTerrain.h"
 #include "terrain/GridTerrain.h"
 
@@ -15,13 +16,7 @@ private slots:
     }
 
     void slopeAndHillFollowTheSceneFormula() {
-        SlopeHillParams p;
-        p.slopeEast = 0.015;
-        p.hillM = 1.2;
-        p.hillEastM = 45;
-        p.hillNorthM = 20;
-        p.hillSigmaM = 10;
-        SlopeHillTerrain t(p);
+        SlopeHillTerrain t(orchardSceneTerrain());
         QVERIFY(std::abs(t.heightM(45, 20) - (0.015 * 45 + 1.2)) < 1e-12);
         // One sigma away the hill is exp(-1/2) of its height.
         QVERIFY(std::abs(t.heightM(55, 20) - (0.015 * 55 + 1.2 * std::exp(-0.5))) < 1e-12);
