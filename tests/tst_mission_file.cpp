@@ -123,6 +123,8 @@ private slots:
         QVERIFY2(text.find(path) != std::string::npos, ("the message must name the file: " + text).c_str());
         QVERIFY2(text.find(expected.toStdString()) != std::string::npos, ("expected \"" + expected.toStdString() + "\" in: " + text).c_str());
         QVERIFY2(text.find("Fix:") != std::string::npos, ("the message must say how to fix it: " + text).c_str());
+        // However long the bad value (a 20 KB array, a name pasted twice), the message quotes only its start.
+        QVERIFY2(text.size() < 2000, ("the message must stay short, not paste the value: " + text.substr(0, 300)).c_str());
     }
 
     void missingFileIsAnError() {

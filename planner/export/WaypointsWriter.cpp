@@ -1,8 +1,8 @@
 #include "export/WaypointsWriter.h"
 
 #include "interop/WaypointsFile.h"
+#include "mission/DroneFileName.h"
 
-#include <cctype>
 
 namespace fp {
 
@@ -59,11 +59,6 @@ std::string waypointsText(const Workspace& ws, const FormationPath& path, size_t
     return formatWaypoints(droneMissionItems(ws, path, drone, opt));
 }
 
-std::string waypointsFileName(const std::string& name, const std::string& extension) {
-    std::string s;
-    for (char c : name) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-    if (s.empty()) s = "drone";
-    return s + extension;
-}
+std::string waypointsFileName(const std::string& name, const std::string& extension) { return droneFileStem(name) + extension; }
 
 } // namespace fp

@@ -16,6 +16,13 @@ std::string Diagnostic::toString() const {
     return s.str();
 }
 
+std::string shortQuote(const std::string& text, size_t maxBytes) {
+    if (text.size() <= maxBytes) return text;
+    size_t cut = maxBytes > 3 ? maxBytes - 3 : 0;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a character
+    return text.substr(0, cut) + "...";
+}
+
 void Diagnostics::error(std::string file, std::string field, std::string message, std::string fix, int line) {
     items.push_back({Diagnostic::Severity::Error, std::move(file), std::move(field), line, std::move(message), std::move(fix)});
 }

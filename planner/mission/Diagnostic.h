@@ -19,6 +19,10 @@ struct Diagnostic {
     std::string toString() const;
 };
 
+// A value from the input as a message may quote it: at most maxBytes of it (cut on a UTF-8 character boundary,
+// "..." marking the cut), so a 20 KB value does not become a 20 KB message.
+std::string shortQuote(const std::string& text, size_t maxBytes = 60);
+
 struct Diagnostics {
     std::vector<Diagnostic> items;
 

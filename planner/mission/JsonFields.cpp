@@ -7,6 +7,8 @@ namespace fp {
 
 namespace {
 const char* typeName(const nlohmann::json& v) { return v.type_name(); }
+// A value as a message quotes it: bounded (parseJsonText bounds the depth, so dump() cannot recurse far).
+std::string quoted(const nlohmann::json& v) { return shortQuote(v.dump()); }
 }
 
 const nlohmann::json* JsonFields::find(const json& parent, const std::string& path, const char* key, bool required,
@@ -66,12 +68,12 @@ int JsonFields::integer(const json& parent, const std::string& path, const char*
     const json* v = find(parent, path, key, required, "integer");
     if (!v) return fallback;
     if (!v->is_number_integer() && !(v->is_number_float() && std::floor(v->get<double>()) == v->get<double>())) {
-        error(child(path, key), std::string("expected a whole number, found ") + (v->is_number() ? v->dump() : typeName(*v)) + ".", fix);
+        error(child(path, key), std::string("expected a whole number, found ") + (v->is_number() ? quoted(*v) : typeName(*v)) + ".", fix);
         return fallback;
     }
     const double d = v->get<double>();
     if (d < -2e9 || d > 2e9) {
-        error(child(path, key), "the number " + v->dump() + " is out of range.", fix);
+        error(child(path, key), "the number " + quoted(*v) + " is out of range.", fix);
         return fallback;
     }
     return static_cast<int>(d);
@@ -103,7 +105,7 @@ GeoPoint JsonFields::latLonArray(const json& parent, const std::string& path, co
     const std::string p = child(path, key);
     if (!v) return {};
     if (!v->is_array() || v->size() != 2 || !(*v)[0].is_number() || !(*v)[1].is_number()) {
-        error(p, "expected [latitude, longitude] in degrees, found " + v->dump() + ".", "write two numbers, e.g. [12.2331, 109.1145].");
+        error(p, "expected [latitude, longitude] in degrees, found " + quoted(*v) + ".", "write two numbers, e.g. [12.2331, 109.1145].");
         return {};
     }
     const double lat = (*v)[0].get<double>(), lon = (*v)[1].get<double>();
@@ -116,12 +118,12 @@ GeoPoint JsonFields::latLonArray(const json& parent, const std::string& path, co
 
 bool JsonFields::vector3(const json& value, const std::string& path, double out[3]) {
     if (!value.is_array() || value.size() != 3) {
-        error(path, "expected [right, forward, up] metres, found " + value.dump() + ".", "write three numbers, e.g. [0, 2, 0].");
+        error(path, "expected [right, forward, up] metres, found " + quoted(value) + ".", "write three numbers, e.g. [0, 2, 0].");
         return false;
     }
     for (int i = 0; i < 3; ++i) {
         if (!value[i].is_number() || !std::isfinite(value[i].get<double>())) {
-            error(child(path, size_t(i)), "expected a finite number, found " + value[i].dump() + ".", "write metres as a number.");
+            error(child(path, size_t(i)), "expected a finite number, found " + quoted(value[i]) + ".", "write metres as a number.");
             return false;
         }
         out[i] = value[i].get<double>();
@@ -134,12 +136,43 @@ void JsonFields::warnUnknown(const json& obj, const std::string& path, std::init
     for (auto it = obj.begin(); it != obj.end(); ++it) {
         bool ok = false;
         for (const char* k : known) ok = ok || it.key() == k;
-        if (!ok) diags_.warning(file_, child(path, it.key()), "unknown field \"" + it.key() + "\" is ignored.",
+        if (!ok) diags_.warning(file_, child(path, shortQuote(it.key())), "unknown field \"" + shortQuote(it.key()) + "\" is ignored.",
                                 "check its spelling against docs/mission-format.md, or remove it.");
     }
 }
 
+namespace {
+// Where arrays and objects first nest deeper than kMaxJsonDepth (0: nowhere). Scanned before parsing because a
+// value nested 100,000 deep parses (nlohmann's parser keeps its own stack) but overflows the call stack of
+// anything that walks it recursively (dump(), comparisons). Strings are skipped, brackets in them do not count.
+size_t tooDeepAt(const std::string& text) {
+    int depth = 0;
+    bool inString = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') ++i;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth) return i + 1;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return 0;
+}
+} // namespace
+
 std::optional<nlohmann::json> parseJsonText(const std::string& text, const std::string& file, Diagnostics& diags) {
+    if (const size_t at = tooDeepAt(text)) {
+        const int line = 1 + int(std::count(text.begin(), text.begin() + long(at - 1), '\n'));
+        diags.error(file, "", "arrays and objects nest more than " + std::to_string(kMaxJsonDepth) + " deep at line " +
+                                  std::to_string(line) + "; no field of this format nests more than a few levels.",
+                    "check the brackets there: a value was pasted or generated inside itself.", line);
+        return std::nullopt;
+    }
     try {
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
@@ -152,7 +185,7 @@ std::optional<nlohmann::json> parseJsonText(const std::string& text, const std::
         std::string what = e.what();
         const auto pos = what.find("syntax error");
         diags.error(file, "", "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(col) + ": " +
-                                  (pos == std::string::npos ? what : what.substr(pos)),
+                                  shortQuote(pos == std::string::npos ? what : what.substr(pos), 200),
                     "correct the JSON syntax there (a missing comma, quote or bracket is the usual cause).", line);
         return std::nullopt;
     } catch (const nlohmann::json::exception& e) {
@@ -164,7 +197,7 @@ std::optional<nlohmann::json> parseJsonText(const std::string& text, const std::
             const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
             if (at != std::string::npos) line = 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'));
         }
-        diags.error(file, "", std::string("a value cannot be read") + (line ? " at line " + std::to_string(line) : "") + ": " + what,
+        diags.error(file, "", std::string("a value cannot be read") + (line ? " at line " + std::to_string(line) : "") + ": " + shortQuote(what, 200),
                     "write numbers within the range of a double (about 1e308), without NaN or Infinity.", line);
         return std::nullopt;
     }

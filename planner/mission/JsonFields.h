@@ -48,7 +48,11 @@ private:
     Diagnostics& diags_;
 };
 
-// Parses JSON text, reporting a syntax error with its line and column.
+// The deepest nesting of arrays and objects a file may have (a mission needs 4; a QGroundControl .plan about 6).
+constexpr int kMaxJsonDepth = 64;
+
+// Parses JSON text, reporting a syntax error with its line and column, and refusing nesting deeper than
+// kMaxJsonDepth.
 std::optional<nlohmann::json> parseJsonText(const std::string& text, const std::string& file, Diagnostics& diags);
 
 } // namespace fp

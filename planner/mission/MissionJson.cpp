@@ -1,6 +1,6 @@
 #include "mission/MissionJson.h"
 
-#include "export/AtomicFile.h"
+#include "io/AtomicFile.h"
 #include "mission/JsonFields.h"
 #include "mission/Validation.h"
 
@@ -72,7 +72,7 @@ void readTerrain(JsonFields& f, const json& root, Mission& m) {
     ts.verticalDatum = f.string(*t, p, "vertical_datum", "amsl", false);
     ts.geoidUndulationM = f.number(*t, p, "geoid_undulation_m", 0.0, false, "give the geoid's height above the WGS 84 ellipsoid at the site, in metres.");
     if (ts.verticalDatum != "amsl" && ts.verticalDatum != "egm96" && ts.verticalDatum != "ellipsoid")
-        f.error(p + "/vertical_datum", "unknown vertical datum \"" + ts.verticalDatum + "\".", "use amsl, egm96 (SRTM) or ellipsoid.");
+        f.error(p + "/vertical_datum", "unknown vertical datum \"" + shortQuote(ts.verticalDatum) + "\".", "use amsl, egm96 (SRTM) or ellipsoid.");
     if (ts.verticalDatum == "ellipsoid" && !t->contains("geoid_undulation_m"))
         f.error(p + "/geoid_undulation_m", "ellipsoidal heights need the geoid undulation to give altitudes above sea level.",
                 "add \"geoid_undulation_m\": N, the EGM96 geoid height at the site (e.g. from GeographicLib's GeoidEval).");
@@ -119,7 +119,7 @@ void readTerrain(JsonFields& f, const json& root, Mission& m) {
         if (srtm && !t->contains("vertical_datum")) ts.verticalDatum = "egm96";
         f.warnUnknown(*t, p, {"kind", "file", "datum_amsl_m", "vertical_datum", "geoid_undulation_m"});
     } else {
-        f.error(p + "/kind", "unknown terrain kind \"" + kind + "\".", "use one of flat, slope+hill, grid, dem.");
+        f.error(p + "/kind", "unknown terrain kind \"" + shortQuote(kind) + "\".", "use one of flat, slope+hill, grid, dem.");
     }
 }
 
@@ -212,8 +212,9 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
     if (format == kSceneFormat) {
         m.fromScene = true;
     } else if (format != kMissionFormat) {
-        if (!format.empty())
-            f.error("/format", "unknown format \"" + format + "\".",
+        // A missing or mistyped format was reported by string(); an empty or unknown one is reported here.
+        if (!out.diagnostics.hasErrors())
+            f.error("/format", format.empty() ? std::string("the format is empty.") : "unknown format \"" + shortQuote(format) + "\".",
                     std::string("use \"") + kMissionFormat + "\" (or \"" + kSceneFormat + "\" for a benchmark scene).");
         return out;
     }

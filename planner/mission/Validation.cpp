@@ -1,9 +1,14 @@
 #include "mission/Validation.h"
 
+#include "mission/DroneFileName.h"
 #include "mission/Workspace.h"
 #include "optim/Optimizer.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <map>
+#include <iomanip>
 #include <sstream>
 
 namespace fp {
@@ -18,6 +23,28 @@ std::string fmt(double v, int prec = 2) {
     return s.str();
 }
 
+// What a multi-copter formation can fly, and what the planner's numbers stay finite over; docs/mission-format.md
+// states each range. Beyond them a value is a mistake (a unit, a pasted number), not a mission.
+constexpr double kMaxBoxSideM = 10000.0;       // the planner's flat local frame; a multi-copter's range
+constexpr double kMaxHeightM = 1000.0;         // box height, altitude band, inspection distance
+constexpr double kMaxOffsetM = 500.0;          // each component of a drone's offset
+constexpr double kMaxSafeRadiusM = 100.0;
+constexpr double kMaxObstacleRadiusM = 5000.0;
+constexpr double kMaxObstacleHeightM = 1000.0; // the tallest structures are 830 m
+constexpr double kMaxDanger = 1000.0;
+constexpr double kMaxWeight = 1e6;
+constexpr double kMaxPenalty = 1e9;
+constexpr double kMinGroundM = -500.0, kMaxGroundM = 9000.0;  // the Dead Sea shore to above Everest
+constexpr int kMaxParticles = 100000, kMaxIterations = 1000000, kMaxThreads = 1024;  // the CLI's flags' limits
+
+// The file name a drone's waypoints get, folded to lower case: two drones whose files differ only in case
+// overwrite each other on a FAT-formatted card or a case-insensitive disk.
+std::string fileKey(const std::string& droneName) {
+    std::string s = droneFileStem(droneName);
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
 struct Checker {
     const Mission& m;
     const std::string& file;
@@ -28,6 +55,21 @@ struct Checker {
         return "/formation/drones/" + std::to_string(i) + "/" + field;
     }
     void err(const std::string& field, const std::string& msg, const std::string& fix) { d.error(file, field, msg, fix); }
+
+    // lo <= v <= hi (lo < v when openLow): false, with the error, when not.
+    bool range(double v, double lo, double hi, const std::string& field, const char* unit, bool openLow = false) {
+        if ((openLow ? v > lo : v >= lo) && v <= hi) return true;
+        const std::string u = *unit ? std::string(" ") + unit : "";
+        err(field, shortQuote(fmtNumber(v)) + u + " is outside what a multi-copter mission can use (" + (openLow ? "above " : "") +
+                       fmtNumber(lo) + " .. " + fmtNumber(hi) + u + ").",
+            "give a value in that range (docs/mission-format.md lists each field's range).");
+        return false;
+    }
+    static std::string fmtNumber(double v) {
+        std::ostringstream s;
+        s << std::setprecision(6) << v;
+        return s.str();
+    }
 
     void band(const BandM& b, const char* key, bool positiveMin) {
         const std::string p = std::string("/") + key;
@@ -58,6 +100,24 @@ struct Checker {
         const bool boxOk = m.workspaceSw.latDeg < m.workspaceNe.latDeg && m.workspaceSw.lonDeg < m.workspaceNe.lonDeg;
         if (!boxOk)
             err("/workspace", "the box is empty or inverted: sw must be south-west of ne.", "swap the corners or correct them.");
+        if (boxOk && std::abs(m.workspaceSw.latDeg) <= 90 && std::abs(m.workspaceNe.latDeg) <= 90) {
+            // Metres on the sphere: enough to tell a field from a continent.
+            const double mPerDeg = 111320.0, pi = 3.14159265358979;
+            const double northM = (m.workspaceNe.latDeg - m.workspaceSw.latDeg) * mPerDeg;
+            const double eastM = (m.workspaceNe.lonDeg - m.workspaceSw.lonDeg) * mPerDeg *
+                                 std::cos(0.5 * (m.workspaceNe.latDeg + m.workspaceSw.latDeg) * pi / 180.0);
+            if (northM > kMaxBoxSideM || eastM > kMaxBoxSideM)
+                err("/workspace", "the box is " + fmt(eastM / 1000.0, 1) + " km east-west by " + fmt(northM / 1000.0, 1) +
+                                      " km north-south; the planner's flat local frame and a multi-copter's range stop at " +
+                                      fmt(kMaxBoxSideM / 1000.0, 0) + " km a side.",
+                    "draw the box around the area to fly (are the corners in degrees, in [lat, lon] order?).");
+            else if (northM < 1.0 || eastM < 1.0)
+                err("/workspace", "the box is " + fmt(eastM) + " m east-west by " + fmt(northM) + " m north-south: too small to fly in.",
+                    "make each side at least a few metres.");
+        }
+        range(m.maxHeightM, 0, kMaxHeightM, "/workspace/max_height_m", "m", true);
+        for (auto [v, k] : {std::pair{m.takeoffHeadingDeg, "/takeoff_heading_deg"}, {m.landingHeadingDeg, "/landing_heading_deg"}})
+            if (v) range(*v, -360, 360, k, "degrees");
         if (m.maxHeightM <= m.altitudeBandM.maxM)
             err("/workspace/max_height_m", "the box is " + fmt(m.maxHeightM) + " m high, not above the altitude band's top (" +
                                               fmt(m.altitudeBandM.maxM) + " m).", "raise max_height_m or lower the band.");
@@ -67,11 +127,19 @@ struct Checker {
             err("/landing", "landing is outside the workspace box.", "move it inside the box or enlarge the box.");
         band(m.altitudeBandM, "altitude_above_terrain_m", true);
         band(m.inspectionBandM, "inspection_distance_m", false);
+        for (auto [b, k] : {std::pair{&m.altitudeBandM, "/altitude_above_terrain_m"}, {&m.inspectionBandM, "/inspection_distance_m"}}) {
+            if (b->minM >= 0) range(b->minM, 0, kMaxHeightM, std::string(k) + "/min", "m");  // below 0 band() said why
+            if (b->maxM >= 0) range(b->maxM, 0, kMaxHeightM, std::string(k) + "/max", "m");
+        }
         if (m.waypoints < 1) err("/waypoints", "needs at least 1 free waypoint, got " + std::to_string(m.waypoints) + ".", "use e.g. 10.");
         if (m.waypoints > 200) err("/waypoints", std::to_string(m.waypoints) + " free waypoints is more than an autopilot mission should carry.", "use 200 or fewer.");
         if (m.optimizer.particles < 2) err("/optimizer/particles", "a swarm needs at least 2 particles.", "use e.g. 100.");
+        else range(m.optimizer.particles, 2, kMaxParticles, "/optimizer/particles", "particles");
         if (m.optimizer.iterations < 1) err("/optimizer/iterations", "needs at least 1 iteration.", "use e.g. 100.");
-        if (m.optimizer.particles >= 2 && m.optimizer.iterations >= 1) {
+        else range(m.optimizer.iterations, 1, kMaxIterations, "/optimizer/iterations", "iterations");
+        if (m.optimizer.threads > kMaxThreads) range(m.optimizer.threads, 0, kMaxThreads, "/optimizer/threads", "threads");
+        if (m.optimizer.particles >= 2 && m.optimizer.iterations >= 1 && m.optimizer.particles <= kMaxParticles &&
+            m.optimizer.iterations <= kMaxIterations) {
             std::string why;
             if (!makeOptimizer(m.optimizer.algorithm, m.optimizer.particles, m.optimizer.iterations, m.optimizer.paramsJson, &why))
                 err(why.rfind("unknown algorithm", 0) == 0 ? "/optimizer/algorithm" : "/optimizer/params", why + ".",
@@ -82,37 +150,85 @@ struct Checker {
         for (auto [v, k] : {std::pair{w.range, "range"}, {w.safe, "safe"}, {w.alt, "alt"}, {w.mission, "mission"},
                             {w.unsafePenalty, "unsafe_penalty"}, {w.safetyMarginM, "safety_margin_m"}})
             if (v < 0) err(std::string("/cost_weights/") + k, "must be >= 0, got " + fmt(v) + ".", "use a non-negative value.");
-        if (m.terrain.kind == TerrainSpec::Kind::SlopeHill && m.terrain.slopeHill.hillSigmaM <= 0)
-            err("/terrain/hill_sigma_m", "the hill's width must be > 0.", "give sigma in metres, e.g. 10.");
+            else range(v, 0, std::string(k) == "unsafe_penalty" ? kMaxPenalty : std::string(k) == "safety_margin_m" ? kMaxSafeRadiusM : kMaxWeight,
+                       std::string("/cost_weights/") + k, std::string(k) == "safety_margin_m" ? "m" : "");
+        terrainRanges();
 
         for (size_t i = 0; i < m.obstacles.size(); ++i) {
             const auto& o = m.obstacles[i];
             const std::string p = "/obstacles/" + std::to_string(i);
             latLon(o.center, p);
             if (o.radiusM <= 0) err(p + "/radius_m", "radius must be > 0, got " + fmt(o.radiusM) + " m.", "give the obstacle's radius in metres.");
+            else range(o.radiusM, 0, kMaxObstacleRadiusM, p + "/radius_m", "m", true);
             if (o.heightM <= 0) err(p + "/height_m", "height must be > 0, got " + fmt(o.heightM) + " m.", "give its height above ground in metres.");
+            else range(o.heightM, 0, kMaxObstacleHeightM, p + "/height_m", "m", true);
             if (o.danger <= 0) err(p + "/danger", "danger level must be > 0, got " + fmt(o.danger) + ".", "use 1 for an ordinary obstacle, more for worse.");
-            if (boxOk && !inBox(o.center)) d.warning(file, p, "\"" + o.name + "\" is outside the workspace box; it still counts.", "");
+            else range(o.danger, 0, kMaxDanger, p + "/danger", "", true);
+            if (boxOk && !inBox(o.center)) d.warning(file, p, "\"" + shortQuote(o.name) + "\" is outside the workspace box; it still counts.", "");
         }
 
         if (m.drones.empty()) {
             err(m.fromScene ? "/formation_offsets_m" : "/formation/drones", "the formation has no drones.", "add at least one drone.");
             return;
         }
-        for (size_t i = 0; i < m.drones.size(); ++i)
-            if (m.drones[i].safeRadiusM <= 0)
-                err(dronePath(i, "safe_radius_m"), "safe radius must be > 0, got " + fmt(m.drones[i].safeRadiusM) + " m.", "use e.g. 0.5.");
+        std::map<std::string, size_t> byFile;
+        for (size_t i = 0; i < m.drones.size(); ++i) {
+            const DroneSpec& dr = m.drones[i];
+            if (dr.safeRadiusM <= 0)
+                err(dronePath(i, "safe_radius_m"), "safe radius must be > 0, got " + fmt(dr.safeRadiusM) + " m.", "use e.g. 0.5.");
+            else range(dr.safeRadiusM, 0, kMaxSafeRadiusM, dronePath(i, "safe_radius_m"), "m", true);
+            for (int c = 0; c < 3; ++c)
+                range(dr.offsetM[c], -kMaxOffsetM, kMaxOffsetM, dronePath(i, "offset_m") + "/" + std::to_string(c), "m");
+            // Each drone's files are named after it: two names that give one file name would overwrite each other.
+            const auto [it, fresh] = byFile.emplace(fileKey(dr.name), i);
+            if (!fresh)
+                err(dronePath(i, "name"), "drones \"" + shortQuote(m.drones[it->second].name) + "\" and \"" + shortQuote(dr.name) +
+                                              "\" would both be written to " + droneFileStem(m.drones[it->second].name) + ".waypoints" +
+                                              " (file names keep letters, digits, - and _, and a card may ignore case).",
+                    "give the drones names that differ in their letters or digits, e.g. UAV1, UAV2.");
+        }
         for (size_t i = 0; i < m.drones.size(); ++i)
             for (size_t j = i + 1; j < m.drones.size(); ++j) {
                 const double gap = (m.drones[i].offsetM - m.drones[j].offsetM).norm();
                 const double need = m.drones[i].safeRadiusM + m.drones[j].safeRadiusM;
                 if (gap < need)
-                    err(dronePath(j, "offset_m"), m.drones[i].name + " and " + m.drones[j].name + " are " + fmt(gap) +
+                    err(dronePath(j, "offset_m"), shortQuote(m.drones[i].name) + " and " + shortQuote(m.drones[j].name) + " are " + fmt(gap) +
                                                       " m apart, closer than their safe radii allow (" + fmt(need) + " m): they collide.",
                         "move their offsets at least " + fmt(need) + " m apart.");
             }
         if (d.hasErrors()) return;
         geometry();
+    }
+
+    void terrainRanges() {
+        const TerrainSpec& t = m.terrain;
+        range(t.datumAmslM, kMinGroundM, kMaxGroundM, "/terrain/datum_amsl_m", "m");
+        range(t.geoidUndulationM, -150, 150, "/terrain/geoid_undulation_m", "m");  // the geoid is within -107 .. +86 m
+        switch (t.kind) {
+        case TerrainSpec::Kind::Flat: range(t.flatElevationM, kMinGroundM, kMaxGroundM, "/terrain/elevation_m", "m"); break;
+        case TerrainSpec::Kind::SlopeHill: {
+            const SlopeHillParams& s = t.slopeHill;
+            range(s.baseM, kMinGroundM, kMaxGroundM, "/terrain/base_m", "m");
+            range(s.slopeEast, -10, 10, "/terrain/slope_east", "m per m");
+            range(s.slopeNorth, -10, 10, "/terrain/slope_north", "m per m");
+            range(s.hillM, -kMaxGroundM, kMaxGroundM, "/terrain/hill_m", "m");
+            range(s.hillEastM, -10 * kMaxBoxSideM, 10 * kMaxBoxSideM, "/terrain/hill_e", "m");
+            range(s.hillNorthM, -10 * kMaxBoxSideM, 10 * kMaxBoxSideM, "/terrain/hill_n", "m");
+            if (s.hillSigmaM <= 0) err("/terrain/hill_sigma_m", "the hill's width must be > 0.", "give sigma in metres, e.g. 10.");
+            else range(s.hillSigmaM, 0, 10 * kMaxBoxSideM, "/terrain/hill_sigma_m", "m", true);
+            break;
+        }
+        case TerrainSpec::Kind::Grid: {
+            const HeightGrid& g = t.grid;
+            range(g.originEastM, -10 * kMaxBoxSideM, 10 * kMaxBoxSideM, "/terrain/origin_east_m", "m");
+            range(g.originNorthM, -10 * kMaxBoxSideM, 10 * kMaxBoxSideM, "/terrain/origin_north_m", "m");
+            range(g.spacingM, 0.01, 10 * kMaxBoxSideM, "/terrain/spacing_m", "m");
+            for (size_t i = 0; i < g.heightsM.size(); ++i)
+                if (!range(g.heightsM[i], kMinGroundM, kMaxGroundM, "/terrain/heights_m/" + std::to_string(i), "m")) break;
+            break;
+        }
+        case TerrainSpec::Kind::Dem: break;  // the DEM's heights are checked when it is read
+        }
     }
 
     // Checks that need the local frame: where the centroid and each drone stand at take-off and landing.

@@ -6,6 +6,7 @@
 #include "optim/Tlbo.h"
 #include "optim/Optimizer.h"
 #include "optim/ThreadPool.h"
+#include "mission/Diagnostic.h"
 
 namespace fp {
 
@@ -72,7 +73,7 @@ std::unique_ptr<Optimizer> makeOptimizer(const std::string& algorithm, int popul
     if (error) {
         std::string names;
         for (const auto& n : optimizerNames()) names += (names.empty() ? "" : ", ") + n;
-        *error = "unknown algorithm \"" + algorithm + "\" (known: " + names + ")";
+        *error = "unknown algorithm \"" + shortQuote(algorithm) + "\" (known: " + names + ")";
     }
     return nullptr;
 }

@@ -1,5 +1,7 @@
 #include "optim/ParamsJson.h"
 
+#include "mission/Diagnostic.h"
+
 #include <nlohmann/json.hpp>
 #include <cmath>
 
@@ -18,7 +20,7 @@ bool readParams(const std::string& text, const std::vector<NumberParam>& numbers
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& k = it.key();
         if (k == "preset" && preset) {
-            if (!it->is_string()) return fail("preset must be a string (got " + it->dump() + ")");
+            if (!it->is_string()) return fail("preset must be a string (got " + shortQuote(it->dump()) + ")");
             *preset = it->get<std::string>();
             continue;
         }
@@ -26,7 +28,7 @@ bool readParams(const std::string& text, const std::vector<NumberParam>& numbers
         for (const auto& n : numbers)
             if (k == n.key) {
                 known = true;
-                if (!it->is_number()) return fail(k + " must be a number (got " + it->dump() + ")");
+                if (!it->is_number()) return fail(shortQuote(k) + " must be a number (got " + shortQuote(it->dump()) + ")");
                 *n.field = it->get<double>();
             }
         for (const auto& c : choices)
@@ -38,7 +40,7 @@ bool readParams(const std::string& text, const std::vector<NumberParam>& numbers
                 if (found < 0) {
                     std::string list;
                     for (const char* n : c.names) list += (list.empty() ? "\"" : ", \"") + std::string(n) + "\"";
-                    return fail(k + " must be one of " + list + " (got " + it->dump() + ")");
+                    return fail(shortQuote(k) + " must be one of " + list + " (got " + shortQuote(it->dump()) + ")");
                 }
                 *c.field = found;
             }
@@ -48,7 +50,7 @@ bool readParams(const std::string& text, const std::vector<NumberParam>& numbers
             for (const auto& n : numbers) list += (list.empty() ? "" : ", ") + std::string(n.key);
             for (const auto& c : choices) list += (list.empty() ? "" : ", ") + std::string(c.key);
             if (preset) list += (list.empty() ? "" : ", ") + std::string("preset");
-            return fail("unknown " + algorithm + " parameter \"" + k + "\"" +
+            return fail("unknown " + algorithm + " parameter \"" + shortQuote(k) + "\"" +
                         (list.empty() ? std::string(" (it takes none)") : " (known: " + list + ")"));
         }
     }

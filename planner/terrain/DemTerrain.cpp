@@ -1,4 +1,5 @@
 #include "terrain/DemTerrain.h"
+#include "io/TextFormat.h"
 
 #include "geo/LocalFrame.h"
 #include "raster/GeoRaster.h"
@@ -71,12 +72,14 @@ std::shared_ptr<GridTerrain> resample(const std::string& path, const LocalFrame&
     g.originEastM = lo.x() - margin;
     g.originNorthM = lo.y() - margin;
     g.spacingM = spacing;
-    g.cols = int(std::ceil((hi.x() - lo.x() + 2 * margin) / spacing)) + 1;
-    g.rows = int(std::ceil((hi.y() - lo.y() + 2 * margin) / spacing)) + 1;
-    if (double(g.cols) * g.rows > 16e6) {
+    // Counted in doubles first: a box thousands of kilometres wide would overflow an int.
+    const double cols = std::ceil((hi.x() - lo.x() + 2 * margin) / spacing) + 1, rows = std::ceil((hi.y() - lo.y() + 2 * margin) / spacing) + 1;
+    if (!(cols * rows <= 16e6)) {
         d.error(path, "", "the workspace needs more than 16 million DEM samples.", "use a coarser DEM or a smaller box.");
         return nullptr;
     }
+    g.cols = int(cols);
+    g.rows = int(rows);
     std::string err;
     if (!raster->sampleLocalGrid(frame, {g.originEastM, g.originNorthM}, spacing, g.cols, g.rows, g.heightsM, &err)) {
         d.error(path, "", err + ".", "use a DEM that covers the workspace.");
@@ -95,8 +98,7 @@ std::shared_ptr<GridTerrain> resample(const std::string& path, const LocalFrame&
             }
     if (holes > 0) {
         const GeoPoint where = frame.toGeo({g.originEastM + firstC * spacing, g.originNorthM + firstR * spacing});
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "has %d holes (nodata or outside the raster) over the workspace, the first near %.6f, %.6f.",
+        const std::string buf = formatText("has %d holes (nodata or outside the raster) over the workspace, the first near %.6f, %.6f.",
                       holes, where.latDeg, where.lonDeg);
         d.error(path, missionFile.empty() ? "" : "", buf, "fill them (gdal_fillnodata.py) or use a DEM that covers the whole box.");
         return nullptr;
