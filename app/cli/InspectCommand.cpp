@@ -3,6 +3,7 @@
 #include "Commands.h"
 
 #include "interop/MissionImport.h"
+#include "io/TextFormat.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
 #include "plan/SafetyAudit.h"
@@ -63,9 +64,17 @@ int runInspect(const Args& a) {
         fpth.drones = {p.points};
         fpth.headingRad.assign(p.points.size(), 0.0);
         const AuditResult audit = auditPlan(single, fpth);
-        std::printf("path: %zu points, %.2f m; least clearance %.3f m (%s); height above terrain %.2f .. %.2f m; %s\n", p.points.size(),
-                    audit.centroidLengthM, audit.minClearanceM, audit.closestObstacle.c_str(), audit.minHeightAboveTerrainM,
-                    audit.maxHeightAboveTerrainM, audit.safe ? "clear of every obstacle" : "NOT clear");
+        if (audit.legs == 0) {
+            std::printf("path: %zu points, no leg to fly; NOT a flyable path\n", p.points.size());
+            return kExitUnsafe;
+        }
+        const std::string clearance = audit.hasClearance() ? formatText("least clearance %.3f m (%s)", audit.minClearanceM, audit.closestObstacle.c_str())
+                                                           : std::string("no obstacle in the mission");
+        std::printf("path: %zu points, %.2f m; %s; height above terrain %.2f .. %.2f m (%s the band %.2f .. %.2f m); %s\n", p.points.size(),
+                    audit.centroidLengthM, clearance.c_str(), audit.minHeightAboveTerrainM, audit.maxHeightAboveTerrainM,
+                    audit.heightsInBand ? "inside" : "OUTSIDE", single.altitudeBandM.minM, single.altitudeBandM.maxM,
+                    !audit.safe ? "NOT clear" : audit.hasClearance() ? "clear of every obstacle" : "clear of the ground");
+        for (const auto& problem : audit.problems) std::cerr << path << ": " << problem << "\n";
         if (!audit.safe) return kExitUnsafe;
     }
     return kExitOk;

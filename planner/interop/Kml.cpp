@@ -1,4 +1,5 @@
 #include "interop/Kml.h"
+#include "io/TextFormat.h"
 
 #include <cmath>
 #include <cstdio>
@@ -22,9 +23,7 @@ std::string escape(const std::string& s) {
 
 std::string coord(const Workspace& ws, const Eigen::Vector2d& en, double altM) {
     const GeoPoint g = ws.frame.toGeo(en);
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "%.8f,%.8f,%.3f", g.lonDeg, g.latDeg, altM);
-    return buf;
+    return formatText("%.8f,%.8f,%.3f", g.lonDeg, g.latDeg, altM);
 }
 
 } // namespace

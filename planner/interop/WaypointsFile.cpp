@@ -1,4 +1,5 @@
 #include "interop/WaypointsFile.h"
+#include "io/TextFormat.h"
 
 #include <cerrno>
 #include <cmath>
@@ -161,12 +162,10 @@ WaypointsRead readWaypointsFile(const std::string& path) {
 
 std::string formatWaypoints(const std::vector<MissionItem>& items) {
     std::string out = "QGC WPL 110\n";
-    char buf[320];
     for (size_t i = 0; i < items.size(); ++i) {
         const MissionItem& r = items[i];
-        std::snprintf(buf, sizeof buf, "%d\t%d\t%d\t%d\t%.8f\t%.8f\t%.8f\t%.8f\t%.8f\t%.8f\t%.6f\t%d\n", int(i), r.current ? 1 : 0,
+        out += formatText("%d\t%d\t%d\t%d\t%.8f\t%.8f\t%.8f\t%.8f\t%.8f\t%.8f\t%.6f\t%d\n", int(i), r.current ? 1 : 0,
                       r.frame, r.command, r.param1, r.param2, r.param3, r.param4, r.latDeg, r.lonDeg, r.altM, r.autoContinue ? 1 : 0);
-        out += buf;
     }
     return out;
 }

@@ -1,21 +1,37 @@
 #include "optim/ThreadPool.h"
 
 #include <algorithm>
+#include <string>
+#include <system_error>
 
 namespace fp {
 
 ThreadPool::ThreadPool(int threads) {
     int n = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
-    for (int i = 1; i < n; ++i) workers_.emplace_back([this] { workerLoop(); });
+    for (int i = 1; i < n; ++i) {
+        try {
+            workers_.emplace_back([this] { workerLoop(); });
+        } catch (const std::system_error& e) {
+            // The system refused a thread (its limit, or memory for the stack): stop and join the ones that did
+            // start, since the destructor does not run for a constructor that throws, then say how many could.
+            stopAndJoin();
+            throw ThreadStartError("cannot start thread " + std::to_string(i + 1) + " of " + std::to_string(n) + " (" + e.what() +
+                                   "); " + std::to_string(i) + " could start");
+        }
+    }
 }
 
-ThreadPool::~ThreadPool() {
+ThreadPool::~ThreadPool() { stopAndJoin(); }
+
+void ThreadPool::stopAndJoin() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         stop_ = true;
     }
     wake_.notify_all();
-    for (auto& t : workers_) t.join();
+    for (auto& t : workers_)
+        if (t.joinable()) t.join();
+    workers_.clear();
 }
 
 void ThreadPool::drain(std::unique_lock<std::mutex>& lock) {

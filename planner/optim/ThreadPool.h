@@ -4,10 +4,16 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
 namespace fp {
+
+// Thrown by ThreadPool's constructor when the system will not start a thread; no thread is left running.
+struct ThreadStartError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 // A fixed set of workers for data-parallel loops: parallelFor(n, f) runs f(0..n-1) and returns when all are
 // done. Work is handed out by index, and results are written by index, so the outcome does not depend on the
@@ -24,6 +30,7 @@ public:
 
 private:
     void workerLoop();
+    void stopAndJoin();
     void drain(std::unique_lock<std::mutex>& lock);
 
     std::vector<std::thread> workers_;

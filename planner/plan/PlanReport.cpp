@@ -1,6 +1,8 @@
 #include "plan/PlanReport.h"
+#include "io/TextFormat.h"
 
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <cstdio>
 
 namespace fp {
@@ -35,7 +37,7 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
                           {"formation_disc_m", m.reference->formationDiscM},
                           {"centroid_over_formation_disc", a.centroidLengthM / m.reference->formationDiscM}};
     }
-    j["min_clearance_m"] = a.minClearanceM;
+    if (a.hasClearance()) j["min_clearance_m"] = a.minClearanceM;  // absent when the mission has no obstacle
     j["closest"] = a.closestObstacle;
     j["height_above_terrain_m"] = {{"min", a.minHeightAboveTerrainM}, {"max", a.maxHeightAboveTerrainM}, {"in_band", a.heightsInBand}};
     j["formation_max_error_m"] = a.maxFormationErrorM;
@@ -58,14 +60,39 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
     return j.dump(1) + "\n";
 }
 
+namespace {
+std::string firstNonFiniteCost(const CostBreakdown& c, const std::string& where) {
+    for (auto [v, k] : {std::pair{c.range, "range"}, {c.safe, "safe"}, {c.alt, "alt"}, {c.mission, "mission"}, {c.total, "total"},
+                        {c.violation, "violation"}, {c.fitness(), "fitness"}})
+        if (!std::isfinite(v)) return where + "." + k;
+    return {};
+}
+} // namespace
+
+std::string firstNonFiniteOutput(const PlanResult& r) {
+    if (auto w = firstNonFiniteCost(r.cost, "cost"); !w.empty()) return w;
+    for (const auto& it : r.optimizer.history) {
+        if (auto w = firstNonFiniteCost(it.best, "iteration " + std::to_string(it.iteration) + " best"); !w.empty()) return w;
+        if (!std::isfinite(it.meanFitness)) return "iteration " + std::to_string(it.iteration) + " mean";
+    }
+    const AuditResult& a = r.audit;
+    for (auto [v, k] : {std::pair{a.centroidLengthM, "centroid length"}, {a.centroidHorizontalLengthM, "centroid horizontal length"},
+                        {a.minClearanceM, "least clearance"}, {a.minHeightAboveTerrainM, "least height above terrain"},
+                        {a.maxHeightAboveTerrainM, "greatest height above terrain"}, {a.maxFormationErrorM, "formation error"},
+                        {a.shortestLegM, "shortest leg"}, {r.route.lengthM, "route length"}, {r.route.clearanceM, "route clearance"}})
+        if (!std::isfinite(v)) return k;
+    for (size_t i = 0; i < r.path.drones.size(); ++i)
+        for (size_t j = 0; j < r.path.drones[i].size(); ++j)
+            if (!r.path.drones[i][j].allFinite()) return "drone " + std::to_string(i + 1) + " waypoint " + std::to_string(j);
+    return {};
+}
+
 std::string convergenceCsv(const PlanResult& r) {
     std::string s = "iteration,evaluations,best_fitness,best_total,range,safe,alt,mission,feasible,mean_fitness\n";
-    char buf[320];
     for (const auto& it : r.optimizer.history) {
-        std::snprintf(buf, sizeof buf, "%d,%ld,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6f\n", it.iteration, it.evaluations,
+        s += formatText("%d,%ld,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6f\n", it.iteration, it.evaluations,
                       it.best.fitness(), it.best.total, it.best.range, it.best.safe, it.best.alt, it.best.mission,
                       it.best.feasible ? 1 : 0, it.meanFitness);
-        s += buf;
     }
     return s;
 }

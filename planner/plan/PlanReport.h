@@ -11,4 +11,9 @@ namespace fp {
 std::string planReportJson(const Mission& mission, const PlanResult& result, const std::vector<std::string>& files);
 std::string convergenceCsv(const PlanResult& result);
 
+// The first figure of the plan's outputs that is not a finite number ("cost.safe", "iteration 12 mean"), or
+// empty when all are. Validation's ranges keep every figure finite; this is the last check before a write, so a
+// bug shows as a refusal, never as "inf" in a CSV or null in report.json.
+std::string firstNonFiniteOutput(const PlanResult& result);
+
 } // namespace fp

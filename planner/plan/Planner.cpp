@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 namespace fp {
@@ -89,9 +90,16 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     std::vector<std::vector<double>> starts;
     if (m.seedRoute) starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route);
 
-    ThreadPool pool(m.optimizer.threads);
+    std::unique_ptr<ThreadPool> pool;
+    try {
+        pool = std::make_unique<ThreadPool>(m.optimizer.threads);
+    } catch (const ThreadStartError& e) {
+        r.message = (m.sourcePath.empty() ? std::string("<mission>") : m.sourcePath) + ": /optimizer/threads: " + e.what() +
+                    ". Fix: ask for fewer threads (optimizer.threads or --threads; 0 uses one per core).";
+        return r;
+    }
     RunControl control;
-    control.pool = &pool;
+    control.pool = pool.get();
     control.shouldStop = opt.shouldStop;
     control.onIteration = opt.onIteration;
     if (opt.onBestPath)
@@ -117,8 +125,9 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
         msg << "Cancelled after " << r.optimizer.iterations << " iterations; the best path so far is " << (safe ? "safe" : "NOT safe") << ".";
     } else if (safe) {
         r.status = PlanStatus::Safe;
-        msg << std::fixed << std::setprecision(2) << "Safe plan: centroid path " << r.audit.centroidLengthM << " m, least clearance "
-            << std::setprecision(3) << r.audit.minClearanceM << " m.";
+        msg << std::fixed << std::setprecision(2) << "Safe plan: centroid path " << r.audit.centroidLengthM << " m, ";
+        if (r.audit.hasClearance()) msg << "least clearance " << std::setprecision(3) << r.audit.minClearanceM << " m.";
+        else msg << "no obstacle in the mission.";
     } else {
         r.status = PlanStatus::Unsafe;
         msg << "No safe path found: the best path found still ";

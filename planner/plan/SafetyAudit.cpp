@@ -20,6 +20,12 @@ AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double spa
         const double safeR = ws.drones[i].safeRadiusM;
         for (size_t j = 0; j + 1 < p.size(); ++j) {
             const Eigen::Vector3d a = p[j], b = p[j + 1];
+            ++r.legs;
+            if (!a.allFinite() || !b.allFinite()) {
+                r.safe = false;
+                r.problems.push_back(ws.drones[i].name + " leg " + std::to_string(j) + " has a position that is not a number");
+                continue;
+            }
             for (size_t k = 0; k < ws.obstacles.size(); ++k) {
                 const Obstacle& o = ws.obstacles[k];
                 const SegmentCircleHit hit = segmentCircle(a.head<2>(), b.head<2>(), o.centerM, o.radiusM + safeR);
@@ -40,15 +46,24 @@ AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double spa
                     r.problems.push_back(s.str());
                 }
             }
-            const double len = (b - a).norm();
-            const int samples = std::max(1, int(std::ceil(len / spacingM)));
-            for (int s = 0; s <= samples; ++s) {
-                const Eigen::Vector3d q = a + (double(s) / samples) * (b - a);
+            // Height above terrain is linear along a leg between terrain samples, so the leg is sampled along the
+            // ground; counted in doubles and capped, since a leg from a ground-station file can be any length.
+            const double groundLen = (b - a).head<2>().norm();
+            const long samples = long(std::clamp(std::ceil(groundLen / spacingM), 1.0, double(kMaxAuditSamplesPerLeg)));
+            for (long s = 0; s <= samples; ++s) {
+                const Eigen::Vector3d q = a + (double(s) / double(samples)) * (b - a);
                 const double h = q.z() - ws.terrain->heightM(q.x(), q.y());
                 r.minHeightAboveTerrainM = std::min(r.minHeightAboveTerrainM, h);
                 r.maxHeightAboveTerrainM = std::max(r.maxHeightAboveTerrainM, h);
             }
         }
+    }
+    if (r.legs == 0) {
+        r.safe = false;
+        r.heightsInBand = false;
+        r.minHeightAboveTerrainM = r.maxHeightAboveTerrainM = 0.0;
+        r.problems.push_back("the path has no legs to fly");
+        return r;
     }
     if (r.minHeightAboveTerrainM <= 0) {
         r.safe = false;

@@ -1,4 +1,5 @@
 #include "raster/GeoRaster.h"
+#include "io/TextFormat.h"
 
 #include "geo/LocalFrame.h"
 
@@ -195,10 +196,9 @@ namespace {
 // is the tangent plane GeographicLib's LocalCartesian uses (east and north of a point on the ellipsoid).
 OGRSpatialReference localCrs(const LocalFrame& frame) {
     OGRSpatialReference s;
-    char def[200];
-    std::snprintf(def, sizeof def, "+proj=ortho +lat_0=%.12f +lon_0=%.12f +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs",
+    const std::string def = formatText("+proj=ortho +lat_0=%.12f +lon_0=%.12f +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs",
                   frame.origin().latDeg, frame.origin().lonDeg);
-    s.importFromProj4(def);
+    s.importFromProj4(def.c_str());
     s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
     return s;
 }

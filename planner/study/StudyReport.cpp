@@ -1,4 +1,5 @@
 #include "study/StudyReport.h"
+#include "io/TextFormat.h"
 
 #include "study/Statistics.h"
 
@@ -24,9 +25,7 @@ double bestAt(const StudyRun& run, long e) {
 }
 
 std::string num(double v, int precision = 6) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", precision, v);
-    return buf;
+    return formatText("%.*f", precision, v);
 }
 
 } // namespace

@@ -22,10 +22,11 @@ GridTerrain::GridTerrain(HeightGrid grid) : g_(std::move(grid)) {
 
 double GridTerrain::heightM(double e, double n) const {
     // Hot: called for every altitude sample of every evaluation. Multiply by the inverse spacing and keep the
-    // cell index inside the grid so the four neighbours always exist.
+    // cell index inside the grid so the four neighbours always exist. Written so a NaN position lands on cell 0
+    // (every comparison with NaN is false) instead of reaching the float-to-int conversion, which is undefined.
     double fx = (e - g_.originEastM) * invSpacing_, fy = (n - g_.originNorthM) * invSpacing_;
-    fx = fx < 0 ? 0 : (fx > maxX_ ? maxX_ : fx);
-    fy = fy < 0 ? 0 : (fy > maxY_ ? maxY_ : fy);
+    fx = fx > 0 ? (fx < maxX_ ? fx : maxX_) : 0;
+    fy = fy > 0 ? (fy < maxY_ ? fy : maxY_) : 0;
     int x0 = int(fx), y0 = int(fy);
     if (x0 > lastCellX_) x0 = lastCellX_;
     if (y0 > lastCellY_) y0 = lastCellY_;
