@@ -11,6 +11,7 @@ add_library(fp_planner STATIC
   mission/MissionJson.cpp
   mission/JsonFields.cpp
   mission/Validation.cpp
+  mission/DroneFileName.cpp
   mission/Workspace.cpp
   mission/ObstacleImport.cpp
   geometry/SegmentCircle.cpp
@@ -40,7 +41,9 @@ add_library(fp_planner STATIC
   study/Statistics.cpp
   study/Study.cpp
   study/StudyReport.cpp
-  export/AtomicFile.cpp
+  io/TextFormat.cpp
+  io/AtomicFile.cpp
+  io/FolderTransaction.cpp
   export/WaypointsWriter.cpp
   interop/MissionItem.cpp
   interop/WaypointsFile.cpp

@@ -1,6 +1,6 @@
 #include "HandPath.h"
 
-#include "export/AtomicFile.h"
+#include "io/AtomicFile.h"
 #include "export/WaypointsWriter.h"
 #include "mission/MissionJson.h"
 #include "plan/PathCodec.h"

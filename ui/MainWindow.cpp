@@ -13,7 +13,7 @@
 #include "ThreeDView.h"
 #include "ComparisonDialog.h"
 
-#include "export/AtomicFile.h"
+#include "io/AtomicFile.h"
 #include "export/WaypointsWriter.h"
 #include "interop/Kml.h"
 #include "interop/QgcPlan.h"

@@ -1,7 +1,7 @@
 // formation-planner-cli plan: one plan, its waypoint files and its report.
 #include "Commands.h"
 
-#include "export/AtomicFile.h"
+#include "io/FolderTransaction.h"
 #include "export/WaypointsWriter.h"
 #include "interop/Kml.h"
 #include "interop/QgcPlan.h"
@@ -9,6 +9,7 @@
 #include "plan/PlanReport.h"
 #include "plan/Planner.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -76,36 +77,54 @@ int runPlan(const Args& a) {
         return kExitBadInput;
     }
 
-    std::vector<std::string> files;
+    // Validation keeps every figure finite; a figure that is not means a bug, and nothing is written from it.
+    if (const std::string bad = fp::firstNonFiniteOutput(result); !bad.empty()) {
+        std::cerr << "formation-planner-cli: internal error: the plan's " << bad << " is not a finite number; nothing was written to "
+                  << outDir.string() << ".\n";
+        return 70;
+    }
+    // The whole output is composed first, then put in the folder as one change (io/FolderTransaction.h): the folder
+    // holds this plan's files or the earlier plan's, never some of each, whatever stops the program.
     const bool safe = result.status == fp::PlanStatus::Safe;
+    fp::FolderChange change;
+    std::vector<std::string> files;
     for (size_t i = 0; i < result.workspace->drones.size(); ++i) {
         const std::string name = fp::waypointsFileName(result.workspace->drones[i].name);
-        const auto path = outDir / name;
-        const auto planPath = outDir / fp::waypointsFileName(result.workspace->drones[i].name, ".plan");
+        const std::string planName = fp::waypointsFileName(result.workspace->drones[i].name, ".plan");
         if (safe) {
             const auto items = fp::droneMissionItems(*result.workspace, result.path, i, wopt);
+            for (const auto& it : items)
+                if (!std::isfinite(it.latDeg) || !std::isfinite(it.lonDeg) || !std::isfinite(it.altM)) {
+                    std::cerr << "formation-planner-cli: internal error: " << name << " row " << it.seq
+                              << " has a position that is not a finite number; nothing was written to " << outDir.string() << ".\n";
+                    return 70;
+                }
             fp::PlanExportOptions popt;
             if (wopt.cruiseSpeedMps) popt.cruiseSpeedMps = *wopt.cruiseSpeedMps;
-            if (!writeOrSay(path.string(), fp::formatWaypoints(items)) ||
-                !writeOrSay(planPath.string(), fp::qgcPlanText(*result.workspace, items, i, popt)))
-                return kExitIo;
+            change.write.emplace_back(name, fp::formatWaypoints(items));
+            change.write.emplace_back(planName, fp::qgcPlanText(*result.workspace, items, i, popt));
             files.push_back(name);
         } else {
             // Files from an earlier run beside an unsafe report could be flown by mistake.
-            for (const auto& stale : {path, planPath})
-                if (std::filesystem::exists(stale, ec)) {
-                    std::filesystem::remove(stale, ec);
-                    std::cerr << stale.string() << ": removed, it was from an earlier plan and this one is not safe\n";
-                }
+            change.remove.push_back(name);
+            change.remove.push_back(planName);
         }
     }
-    if (!writeOrSay((outDir / "report.json").string(), fp::planReportJson(*mission, result, files)) ||
-        !writeOrSay((outDir / "convergence.csv").string(), fp::convergenceCsv(result)))
-        return kExitIo;
-    const auto kml = outDir / "plan.kml";
-    if (safe && !writeOrSay(kml.string(), fp::kmlText(*result.workspace, result.path, mission->name))) return kExitIo;
-    if (!safe && std::filesystem::exists(kml, ec)) std::filesystem::remove(kml, ec);
+    change.write.emplace_back("report.json", fp::planReportJson(*mission, result, files));
+    change.write.emplace_back("convergence.csv", fp::convergenceCsv(result));
+    if (safe) change.write.emplace_back("plan.kml", fp::kmlText(*result.workspace, result.path, mission->name));
+    else change.remove.push_back("plan.kml");
+    const fp::FolderCommit commit = fp::commitFolder(outDir.string(), change);
     std::cerr << result.message << "\n";
+    if (!commit.ok) {
+        std::cerr << commit.error << "\n";
+        return kExitIo;
+    }
+    if (!commit.whole)
+        std::cerr << outDir.string() << ": the files were replaced one by one, not as one change, because " << commit.notWholeReason
+                  << " (a crash meanwhile could leave a mix; plan into a folder of its own to avoid that)\n";
+    for (const auto& f : commit.removed)
+        std::cerr << (outDir / f).string() << ": removed, it was from an earlier plan" << (safe ? "" : " and this one is not safe") << "\n";
     if (safe) {
         for (const auto& f : files) std::cerr << "wrote " << (outDir / f).string() << "\n";
         return kExitOk;

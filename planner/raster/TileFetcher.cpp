@@ -1,6 +1,6 @@
 #include "raster/TileFetcher.h"
 
-#include "export/AtomicFile.h"
+#include "io/AtomicFile.h"
 #include "raster/GeoRaster.h"
 
 #include <cpl_string.h>
