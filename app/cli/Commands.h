@@ -26,6 +26,7 @@ int runGenerate(const Args& a);
 int runInspect(const Args& a);
 int runMakeSampleMap(const Args& a);
 int runFetchTiles(const Args& a);
+int runImportObstacles(const Args& a);
 
 // Renders an SVG file's text to a PNG of the given width; false with a reason on failure.
 bool svgToPng(const std::string& svg, const std::string& pngPath, int widthPx, std::string* error);

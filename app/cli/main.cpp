@@ -1,8 +1,9 @@
 // formation-planner-cli: everything the GUI plans, headless and scriptable.
 #include "Commands.h"
 
-#include "export/AtomicFile.h"
+#include "io/AtomicFile.h"
 #include "mission/MissionJson.h"
+#include "optim/ThreadPool.h"
 
 #include <iostream>
 
@@ -19,6 +20,7 @@ const char* kUsage =
     "  formation-planner-cli inspect MISSION_FILE.waypoints|.txt|.plan [--mission M]   (read and audit a GCS mission)\n"
     "  formation-planner-cli make-sample-map MISSION --image OUT.tif --dem OUT.tif   (an orthophoto and DEM from the mission)\n"
     "  formation-planner-cli fetch-tiles --url TEMPLATE --box S,W,N,E --zoom Z --out OUT.tif [--cache DIR]\n"
+    "  formation-planner-cli import-obstacles FILE.csv|.geojson --mission M --out NEW_M [--crs EPSG:N]   (points as obstacles)\n"
     "  formation-planner-cli validate MISSION_OR_SCENE\n"
     "  formation-planner-cli convert SCENE --out MISSION   (a benchmark scene as a mission file)\n"
     "exit status: 0 safe plan (or valid file), 2 no safe path found, 64 usage, 65 invalid input, 74 cannot write\n";
@@ -74,7 +76,7 @@ int main(int argc, char** argv) {
     std::string err;
     auto args = parseArgs(argc, argv,
                                    {"out", "algorithm", "seed", "particles", "iterations", "waypoints", "threads", "speed",
-                                    "altitude-frame", "runs", "algorithms", "evaluations", "mission", "image", "dem", "url", "box", "zoom", "cache"},
+                                    "altitude-frame", "runs", "algorithms", "evaluations", "mission", "image", "dem", "url", "box", "zoom", "cache", "crs"},
                                    {"no-route-seed", "quiet", "help"}, &err);
     if (!args) return usage(err);
     if (args->has("help") || args->command == "help") {
@@ -90,6 +92,10 @@ int main(int argc, char** argv) {
         if (args->command == "make-sample-map") return runMakeSampleMap(*args);
         if (args->command == "fetch-tiles") return runFetchTiles(*args);
         if (args->command == "convert") return runConvert(*args);
+        if (args->command == "import-obstacles") return runImportObstacles(*args);
+    } catch (const fp::ThreadStartError& e) {
+        std::cerr << "formation-planner-cli: " << e.what() << ". Fix: ask for fewer threads (--threads, or 0 for one per core).\n";
+        return 71;
     } catch (const std::exception& e) {
         // Nothing should throw this far; if it does, say so rather than abort with a core dump.
         std::cerr << "formation-planner-cli: internal error: " << e.what() << "\n";

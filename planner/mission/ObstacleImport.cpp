@@ -7,9 +7,13 @@
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 
+#include <cpl_vsi.h>
+
 #include <cctype>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace fp {
 
@@ -31,6 +35,46 @@ bool toNumber(OGRFeature* f, int field, double& out) {
     return end && *end == '\0' && end != s && std::isfinite(out);
 }
 
+// The CSV's header row, read before GDAL opens the file: two columns of one name (case aside) are ambiguous,
+// and GDAL 3.6 crashes on some such headers (`north,north,r,h` with geometry columns dropped). Empty when fine.
+std::string duplicateCsvColumn(const std::string& path) {
+    VSILFILE* f = VSIFOpenL(path.c_str(), "rb");
+    if (!f) return {};
+    std::string header;
+    char c = 0;
+    while (header.size() < 65536 && VSIFReadL(&c, 1, 1, f) == 1 && c != '\n' && c != '\r') header += c;
+    VSIFCloseL(f);
+    if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a UTF-8 byte-order mark
+    // The separator GDAL would pick: the first of , ; TAB that the header holds.
+    char sep = ',';
+    for (char s : {',', ';', '\t'})
+        if (header.find(s) != std::string::npos) {
+            sep = s;
+            break;
+        }
+    std::vector<std::string> names;
+    std::string cell;
+    bool quoted = false;
+    for (size_t i = 0; i <= header.size(); ++i) {
+        const char ch = i < header.size() ? header[i] : sep;
+        if (ch == '"') {
+            quoted = !quoted;
+        } else if (ch != sep || quoted) {
+            cell += char(std::tolower(static_cast<unsigned char>(ch)));
+        } else {
+            const size_t a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+            const std::string name = a == std::string::npos ? "" : cell.substr(a, b - a + 1);
+            cell.clear();
+            for (size_t j = 0; j < names.size() && !name.empty(); ++j)
+                if (names[j] == name)
+                    return "columns " + std::to_string(j + 1) + " and " + std::to_string(names.size() + 1) + " are both named \"" +
+                           shortQuote(name) + "\"";
+            names.push_back(name);
+        }
+    }
+    return {};
+}
+
 } // namespace
 
 ObstacleImport importObstacles(const std::string& path, const std::string& csvCrs) {
@@ -38,11 +82,19 @@ ObstacleImport importObstacles(const std::string& path, const std::string& csvCr
     ObstacleImport r;
     auto& d = r.diagnostics;
     const bool csv = path.size() > 4 && EQUAL(path.substr(path.size() - 4).c_str(), ".csv");
+    if (csv) {
+        const std::string dup = duplicateCsvColumn(path);
+        if (!dup.empty()) {
+            d.error(path, "", "its header row is ambiguous: " + dup + ".", "give each column its own name (lon, lat, radius_m, height_m).", 1);
+            return r;
+        }
+    }
     char** options = nullptr;
     if (csv) {
+        // KEEP_GEOM_COLUMNS=NO is not passed: with it GDAL 3.6.2 crashes on some headers (`north,north,r,h`, issue 15);
+        // the position columns then stay as fields too, which nothing below reads.
         options = CSLSetNameValue(options, "X_POSSIBLE_NAMES", "lon,longitude,lng,x,easting,east");
         options = CSLSetNameValue(options, "Y_POSSIBLE_NAMES", "lat,latitude,y,northing,north");
-        options = CSLSetNameValue(options, "KEEP_GEOM_COLUMNS", "NO");
         options = CSLSetNameValue(options, "AUTODETECT_TYPE", "NO");
     }
     std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, options, nullptr)));
@@ -104,11 +156,11 @@ ObstacleImport importObstacles(const std::string& path, const std::string& csvCr
         }
         double radius = 0, height = 0;
         if (!toNumber(f.get(), radiusF, radius) || radius <= 0) {
-            leaveOut("radius \"" + std::string(f->GetFieldAsString(radiusF)) + "\" is not a number > 0.", "give the radius in metres.");
+            leaveOut("radius \"" + shortQuote(f->GetFieldAsString(radiusF)) + "\" is not a number > 0.", "give the radius in metres.");
             continue;
         }
         if (!toNumber(f.get(), heightF, height) || height <= 0) {
-            leaveOut("height \"" + std::string(f->GetFieldAsString(heightF)) + "\" is not a number > 0.", "give the height in metres.");
+            leaveOut("height \"" + shortQuote(f->GetFieldAsString(heightF)) + "\" is not a number > 0.", "give the height in metres.");
             continue;
         }
         ObstacleSpec o;
@@ -119,7 +171,7 @@ ObstacleImport importObstacles(const std::string& path, const std::string& csvCr
         o.name = nameF >= 0 && f->IsFieldSetAndNotNull(nameF) ? f->GetFieldAsString(nameF) : o.kind + " " + std::to_string(row);
         double danger = 1.0;
         if (dangerF >= 0 && f->IsFieldSetAndNotNull(dangerF) && (!toNumber(f.get(), dangerF, danger) || danger <= 0)) {
-            leaveOut("danger \"" + std::string(f->GetFieldAsString(dangerF)) + "\" is not a number > 0.", "use 1 for an ordinary obstacle.");
+            leaveOut("danger \"" + shortQuote(f->GetFieldAsString(dangerF)) + "\" is not a number > 0.", "use 1 for an ordinary obstacle.");
             continue;
         }
         o.danger = danger;

@@ -1,0 +1,42 @@
+// formation-planner-cli import-obstacles: File > Import obstacles, scriptable: the points of a CSV or GeoJSON file
+// appended to a mission's obstacles, and the result saved as a new mission (only if it is valid).
+#include "Commands.h"
+
+#include "mission/MissionJson.h"
+#include "mission/ObstacleImport.h"
+#include "mission/Validation.h"
+
+#include <iostream>
+
+namespace fp::cli {
+
+int runImportObstacles(const Args& a) {
+    if (a.positional.size() != 1) return usage("import-obstacles takes one CSV or GeoJSON file");
+    if (!a.has("mission") || !a.has("out")) return usage("import-obstacles needs --mission MISSION and --out NEW_MISSION");
+    const std::string file = a.positional[0];
+    auto mission = load(*a.get("mission"));
+    if (!mission) return kExitBadInput;
+    const ObstacleImport imported = importObstacles(file, a.has("crs") ? *a.get("crs") : "EPSG:4326");
+    std::cerr << imported.diagnostics.toString();
+    if (!imported.ok) return kExitBadInput;
+    const size_t before = mission->obstacles.size();
+    mission->obstacles.insert(mission->obstacles.end(), imported.obstacles.begin(), imported.obstacles.end());
+    // The mission with its new obstacles must still be one that plans: an obstacle on the take-off is refused here,
+    // as the app would show it, rather than written into a file that will not validate.
+    Diagnostics check;
+    validateMission(*mission, *a.get("out"), check);
+    if (check.hasErrors()) {
+        std::cerr << check.toString() << *a.get("out") << ": not written: the mission with the imported obstacles is not valid.\n";
+        return kExitBadInput;
+    }
+    std::string err;
+    if (!saveMissionFile(*mission, *a.get("out"), &err)) {
+        std::cerr << err << "\n";
+        return kExitIo;
+    }
+    std::cerr << file << ": imported " << imported.obstacles.size() << " obstacles (" << before << " before, "
+              << mission->obstacles.size() << " now); wrote " << *a.get("out") << "\n";
+    return kExitOk;
+}
+
+} // namespace fp::cli
