@@ -27,10 +27,24 @@ fp_add_test(tst_export)
 fp_add_test(tst_interop)
 fp_add_test(tst_planner)
 fp_add_test(tst_cli)
+fp_add_test(tst_reliability)
+add_dependencies(tst_reliability formation-planner-cli)
 add_dependencies(tst_cli formation-planner-cli)
 
 # The independent strict checker (Python) over every exported file.
 add_test(NAME qgc_strict_checker COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_exports.sh $<TARGET_FILE:formation-planner-cli>)
+
+# kill -9 during a plan's writes into a folder holding an earlier plan: never a mixed folder (docs/reliability.md
+# has the 200-trial figure; CI runs 40).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME kill_plan_folder COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/kill_plan_folder.py
+           $<TARGET_FILE:formation-planner-cli> ${CMAKE_SOURCE_DIR}/tests/fixtures/small.mission.json 40)
+endif()
+
+if(NOT FP_BUILD_GUI)
+  return()
+endif()
 
 # The desktop app's setup, clicked through offscreen; and the same rendered on a real X server (Xvfb).
 add_executable(tst_gui_setup tst_gui_setup.cpp)

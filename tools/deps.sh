@@ -7,7 +7,10 @@ packages=(
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-3d-dev qt6-svg-dev libqt6opengl6-dev libgl-dev
   libeigen3-dev libgdal-dev gdal-bin libgeographiclib-dev nlohmann-json3-dev libbenchmark-dev
   xvfb xauth xdotool imagemagick libgl1-mesa-dri fonts-dejavu-core
+  clang libclang-rt-14-dev llvm
 )
+# clang, libclang-rt-14-dev (libFuzzer and the sanitizers' runtimes) and llvm (llvm-symbolizer, for readable
+# sanitizer stacks) build and run the fuzz targets and the sanitizer build (tools/fuzz.sh, tools/sanitize.sh).
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

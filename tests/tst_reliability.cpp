@@ -1,0 +1,373 @@
+// Issue 15's reproducers that are not malformed mission files (those are tests/fixtures/bad): output folders
+// written as one change, a thread pool the system refuses threads, the audit's edge cases, formatting without
+// fixed buffers, the obstacle importer's GDAL crash, and the CLI's answers to each. docs/reliability.md.
+#include "TestPaths.h"
+
+#include "export/WaypointsWriter.h"
+#include "interop/WaypointsFile.h"
+#include "io/FolderTransaction.h"
+#include "io/TextFormat.h"
+#include "mission/MissionJson.h"
+#include "mission/ObstacleImport.h"
+#include "mission/Workspace.h"
+#include "optim/ThreadPool.h"
+#include "plan/SafetyAudit.h"
+#include "terrain/GridTerrain.h"
+
+#include <QtTest>
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace fp;
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    QString out, err;
+};
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(FP_CLI), args);
+    p.waitForFinished(-1);  // bounded by the run's iterations, not by a clock
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+QString readText(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+void writeText(const QString& path, const QByteArray& text) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(text);
+}
+QStringList entries(const QString& dir) {
+    return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot, QDir::Name);
+}
+// The small mission, fast to plan, with a change applied to its JSON.
+QString smallMission(const QString& dir, const std::function<void(QJsonObject&)>& edit = {}) {
+    QFile f(sourcePath("tests/fixtures/small.mission.json"));
+    f.open(QIODevice::ReadOnly);
+    QJsonObject m = QJsonDocument::fromJson(f.readAll()).object();
+    QJsonObject opt = m["optimizer"].toObject();
+    opt["particles"] = 10;
+    opt["iterations"] = 5;
+    m["optimizer"] = opt;
+    if (edit) edit(m);
+    const QString path = dir + "/mission.json";
+    writeText(path, QJsonDocument(m).toJson());
+    return path;
+}
+
+} // namespace
+
+class TestReliability : public QObject {
+    Q_OBJECT
+private slots:
+    // --- the output folder, one change at a time ---
+
+    void aFolderChangeReplacesTheEarlierSetWhole() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        FolderCommit c = commitFolder(dir.toStdString(), {{{"A.txt", "a1"}, {"B.txt", "b1"}, {"C.txt", "c1"}}, {}});
+        QVERIFY2(c.ok, c.error.c_str());
+        QVERIFY(c.whole);
+        QCOMPARE(entries(dir), QStringList({"A.txt", "B.txt", "C.txt", "MANIFEST.txt"}));
+        writeText(dir + "/notes.txt", "the operator's own file");
+        struct stat before {};
+        ::stat((dir + "/notes.txt").toUtf8().constData(), &before);
+        // The next change writes A and B only: C was the earlier change's (its manifest says so) and goes with it;
+        // the operator's file stays, the same file (a hard link, not a copy).
+        c = commitFolder(dir.toStdString(), {{{"A.txt", "a2"}, {"B.txt", "b2"}}, {}});
+        QVERIFY2(c.ok, c.error.c_str());
+        QCOMPARE(c.removed, std::vector<std::string>{"C.txt"});
+        QCOMPARE(entries(dir), QStringList({"A.txt", "B.txt", "MANIFEST.txt", "notes.txt"}));
+        QCOMPARE(readText(dir + "/A.txt"), QString("a2"));
+        QCOMPARE(readText(dir + "/notes.txt"), QString("the operator's own file"));
+        struct stat after {};
+        ::stat((dir + "/notes.txt").toUtf8().constData(), &after);
+        QCOMPARE(after.st_ino, before.st_ino);
+        QCOMPARE(folderManifestFiles(dir.toStdString()), (std::vector<std::string>{"A.txt", "B.txt"}));
+        // Nothing hidden is left beside it or in it.
+        QCOMPARE(entries(parent.path()), QStringList({"out"}));
+    }
+
+    void aStagingFolderAKillLeftIsClearedByTheNextChange() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        QVERIFY(commitFolder(dir.toStdString(), {{{"A.txt", "a1"}}, {}}).ok);
+        QVERIFY(QDir(parent.path()).mkdir(".out.fp-stage-abc123"));
+        writeText(parent.filePath(".out.fp-stage-abc123/A.txt"), "half");
+        QVERIFY(QDir(parent.path()).mkdir(".other.fp-stage-abc123"));  // another folder's: not ours to clear
+        QVERIFY(commitFolder(dir.toStdString(), {{{"A.txt", "a2"}}, {}}).ok);
+        QCOMPARE(entries(parent.path()), QStringList({".other.fp-stage-abc123", "out"}));
+    }
+
+    void aReadOnlyFolderIsLeftAsItWasAndSaysSo() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        QVERIFY(commitFolder(dir.toStdString(), {{{"A.txt", "a1"}}, {}}).ok);
+        QVERIFY(::chmod(dir.toUtf8().constData(), 0555) == 0);
+        const FolderCommit c = commitFolder(dir.toStdString(), {{{"B.txt", "b"}}, {"A.txt"}});
+        ::chmod(dir.toUtf8().constData(), 0755);
+        QVERIFY(!c.ok);
+        QVERIFY2(c.error.find("read-only") != std::string::npos, c.error.c_str());
+        QVERIFY(c.removed.empty());
+        QCOMPARE(entries(dir), QStringList({"A.txt", "MANIFEST.txt"}));
+    }
+
+    void aFolderHoldingASubfolderIsWrittenFileByFileAndSaysSo() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        QVERIFY(QDir().mkpath(dir + "/maps"));
+        const FolderCommit c = commitFolder(dir.toStdString(), {{{"A.txt", "a"}}, {"gone.txt"}});
+        QVERIFY2(c.ok, c.error.c_str());
+        QVERIFY(!c.whole);
+        QVERIFY2(c.notWholeReason.find("maps") != std::string::npos, c.notWholeReason.c_str());
+        QCOMPARE(entries(dir), QStringList({"A.txt", "MANIFEST.txt", "maps"}));
+    }
+
+    void badNamesChangeNothing() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        for (const char* bad : {"../escape.txt", "", "MANIFEST.txt"}) {
+            const FolderCommit c = commitFolder(dir.toStdString(), {{{bad, "x"}}, {}});
+            QVERIFY(!c.ok);
+        }
+        QVERIFY(!QFileInfo::exists(dir));
+    }
+
+    // --- threads ---
+
+    void aThreadPoolTheSystemRefusesThreadsFailsCleanly() {
+#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
+        QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes)");
+#endif
+        // In a child process with little address space left, so thread stacks (8 MB each) cannot be mapped.
+        const pid_t child = ::fork();
+        if (child == 0) {
+            // What the process maps now (first field of statm, in pages) plus room for a few stacks.
+            long pages = 0;
+            if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+                if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+                std::fclose(f);
+            }
+            rlimit lim{};
+            lim.rlim_cur = lim.rlim_max = rlim_t(pages) * rlim_t(::sysconf(_SC_PAGESIZE)) + (rlim_t(64) << 20);
+            ::setrlimit(RLIMIT_AS, &lim);
+            try {
+                ThreadPool pool(1000);
+                ::_exit(3);  // all started: the limit did not bite (the test then says so)
+            } catch (const ThreadStartError&) {
+                ::_exit(0);  // refused, and every started thread was joined (else the exit would hang or abort)
+            }
+            ::_exit(4);
+        }
+        int status = 0;
+        QCOMPARE(::waitpid(child, &status, 0), child);
+        QVERIFY2(WIFEXITED(status), "the child was killed by a signal: the pool did not fail cleanly");
+        QVERIFY2(WEXITSTATUS(status) != 3, "1000 threads started in 64 MB more: the test's limit did not take effect");
+        QCOMPARE(WEXITSTATUS(status), 0);
+    }
+
+    // --- the audit and the numbers written ---
+
+    void anEmptyPathIsNotSafeAndHasNoClearanceFigure() {
+        const MissionLoad l = loadMissionFile(sourcePath("tests/fixtures/small.mission.json").toStdString());
+        QVERIFY(l.ok);
+        Diagnostics d;
+        auto ws = buildWorkspace(l.mission, d);
+        QVERIFY(ws);
+        FormationPath empty;
+        empty.drones.resize(ws->drones.size());
+        const AuditResult a = auditPlan(*ws, empty);
+        QVERIFY(!a.safe);
+        QCOMPARE(a.legs, 0);
+        QVERIFY(!a.hasClearance());
+        QVERIFY(!a.problems.empty());
+    }
+
+    void aKilometresHighLegIsAuditedQuicklyAndOutOfBand() {
+        const MissionLoad l = loadMissionFile(sourcePath("tests/fixtures/small.mission.json").toStdString());
+        Diagnostics d;
+        auto ws = buildWorkspace(l.mission, d);
+        QVERIFY(ws);
+        Workspace single = *ws;
+        single.drones = {ws->drones.front()};
+        FormationPath p;
+        p.centroid = {{5, 5, 4.5}, {5, 5, 4e8}, {60, 40, 4e8}, {60, 40, 4.5}};
+        p.drones = {p.centroid};
+        p.headingRad.assign(4, 0.0);
+        const AuditResult a = auditPlan(single, p);  // was 25 s (4e8 m / 0.25 m samples on the vertical legs)
+        QVERIFY(!a.heightsInBand);
+        QVERIFY(a.maxHeightAboveTerrainM > 1e8);
+        QCOMPARE(a.legs, 3);
+    }
+
+    void aNaNPositionDoesNotReachTheGridsIndexing() {
+        HeightGrid g;
+        g.cols = 2;
+        g.rows = 2;
+        g.spacingM = 1;
+        g.heightsM = {1, 2, 3, 4};
+        const GridTerrain t(g);
+        QCOMPARE(t.heightM(std::nan(""), std::nan("")), 1.0);  // cell 0, not undefined behaviour
+        QCOMPARE(t.heightM(1e300, -1e300), 2.0);
+    }
+
+    void hugeNumbersFormatWholeRows() {
+        MissionItem it;
+        it.command = 16;
+        it.frame = 3;
+        it.latDeg = 12.5;
+        it.lonDeg = 109.1;
+        it.altM = 1e300;
+        const std::string text = formatWaypoints({it, it});
+        const std::string row = text.substr(text.find('\n') + 1, text.find('\n', text.find('\n') + 1) - text.find('\n') - 1);
+        QCOMPARE(std::count(row.begin(), row.end(), '\t'), 11L);  // 12 fields, not cut into 132
+        QVERIFY(row.size() > 300);
+        QCOMPARE(formatText("%s-%d", std::string(5000, 'x').c_str(), 7).size(), size_t(5002));
+    }
+
+    // --- obstacle files ---
+
+    void theCsvHeaderThatCrashedGdalIsRefusedWithItsColumns() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("crash.csv");
+        writeText(path, "north,north,r,h\n,,,\n");  // the 19-byte reproducer: GDAL 3.6.2 segfaulted on it
+        const ObstacleImport r = importObstacles(path.toStdString());
+        QVERIFY(!r.ok);
+        const std::string text = r.diagnostics.toString();
+        QVERIFY2(text.find("columns 1 and 2 are both named \"north\"") != std::string::npos, text.c_str());
+        QVERIFY2(text.find(path.toStdString() + ":1:") != std::string::npos, text.c_str());
+    }
+
+    void aCsvWithGeometryColumnsKeptStillImports() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("trees.csv");
+        writeText(path, "lon,lat,radius_m,height_m,name\n109.1146,12.2332,1.2,6,a\n109.1147,12.2333,0.8,5,b\n");
+        const ObstacleImport r = importObstacles(path.toStdString());
+        QVERIFY2(r.ok, r.diagnostics.toString().c_str());
+        QCOMPARE(r.obstacles.size(), size_t(2));
+        QCOMPARE(r.obstacles[1].name, std::string("b"));
+        QVERIFY(std::abs(r.obstacles[0].center.latDeg - 12.2332) < 1e-9);
+    }
+
+    // --- the command line ---
+
+    void importObstaclesOnTheCommandLine() {
+        QTemporaryDir dir;
+        const QString mission = smallMission(dir.path());
+        const QString csv = dir.filePath("more.csv");
+        writeText(csv, "lon,lat,radius_m,height_m,name\n109.1150,12.2334,0.9,5,new tree\nnot,a,row,x,y\n");
+        const QString out = dir.filePath("with-trees.json");
+        const Run r = cli({"import-obstacles", csv, "--mission", mission, "--out", out});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("imported 1 obstacles"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("row 2 left out"), qPrintable(r.err));
+        const MissionLoad l = loadMissionFile(out.toStdString());
+        QVERIFY2(l.ok, l.errorString().c_str());
+        QCOMPARE(l.mission.obstacles.size(), size_t(5));
+        QCOMPARE(l.mission.obstacles.back().name, std::string("new tree"));
+        // The crashing header: a clear error, no file written.
+        writeText(csv, "north,north,r,h\n,,,\n");
+        const Run bad = cli({"import-obstacles", csv, "--mission", mission, "--out", dir.filePath("no.json")});
+        QCOMPARE(bad.exitCode, 65);
+        QVERIFY2(bad.err.contains("both named"), qPrintable(bad.err));
+        QVERIFY(!QFileInfo::exists(dir.filePath("no.json")));
+    }
+
+    void collidingDroneNamesAreRefusedBeforePlanning() {
+        QTemporaryDir dir;
+        const QString mission = smallMission(dir.path(), [](QJsonObject& m) {
+            QJsonObject f = m["formation"].toObject();
+            QJsonArray d = f["drones"].toArray();
+            const char* names[] = {"UAV 1", "UAV_1", "UAV/1"};
+            for (int i = 0; i < 3; ++i) {
+                QJsonObject o = d[i].toObject();
+                o["name"] = names[i];
+                d[i] = o;
+            }
+            f["drones"] = d;
+            m["formation"] = f;
+        });
+        const Run r = cli({"plan", mission, "--out", dir.filePath("out"), "--quiet"});
+        QCOMPARE(r.exitCode, 65);
+        QVERIFY2(r.err.contains("\"UAV 1\" and \"UAV_1\" would both be written to UAV_1.waypoints"), qPrintable(r.err));
+        QVERIFY(!QFileInfo::exists(dir.filePath("out/UAV_1.waypoints")));
+    }
+
+    void anEmptyFormatSaysSo() {
+        QTemporaryDir dir;
+        const QString mission = smallMission(dir.path(), [](QJsonObject& m) { m["format"] = ""; });
+        const Run r = cli({"validate", mission});
+        QCOMPARE(r.exitCode, 65);
+        QVERIFY2(r.err.contains("/format: error: the format is empty"), qPrintable(r.err));
+    }
+
+    void aReadOnlyOutputFolderSaysNothingWasRemoved() {
+        QTemporaryDir dir;
+        const QString mission = smallMission(dir.path());
+        const QString out = dir.filePath("out");
+        QCOMPARE(cli({"plan", mission, "--out", out, "--quiet"}).exitCode, 0);
+        const QStringList before = entries(out);
+        QVERIFY(before.contains("UAV1.waypoints"));
+        // An unsafe plan (a wall across the box) into the same folder, now read-only.
+        const QString wall = sourcePath("tests/fixtures/wall.mission.json");
+        QVERIFY(::chmod(out.toUtf8().constData(), 0555) == 0);
+        const Run r = cli({"plan", wall, "--out", out, "--quiet", "--iterations", "5", "--particles", "10"});
+        ::chmod(out.toUtf8().constData(), 0755);
+        QCOMPARE(r.exitCode, 74);
+        QVERIFY2(r.err.contains("read-only"), qPrintable(r.err));
+        QVERIFY2(!r.err.contains(": removed"), qPrintable(r.err));  // no file is said to be removed
+        QVERIFY2(r.err.contains("nothing was written or removed"), qPrintable(r.err));
+        QCOMPARE(entries(out), before);
+    }
+
+    void aPlanWithRenamedDronesLeavesNoFileOfTheEarlierPlan() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("out");
+        QCOMPARE(cli({"plan", smallMission(dir.path()), "--out", out, "--quiet"}).exitCode, 0);
+        const QString renamed = smallMission(dir.path(), [](QJsonObject& m) {
+            QJsonObject f = m["formation"].toObject();
+            QJsonArray d = f["drones"].toArray();
+            QJsonObject o = d[2].toObject();
+            o["name"] = "Tail";
+            d[2] = o;
+            f["drones"] = d;
+            m["formation"] = f;
+        });
+        const Run r = cli({"plan", renamed, "--out", out, "--quiet"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QStringList now = entries(out);
+        QVERIFY2(now.contains("Tail.waypoints") && !now.contains("UAV3.waypoints") && !now.contains("UAV3.plan"), qPrintable(now.join(' ')));
+        QVERIFY2(r.err.contains("UAV3.waypoints: removed"), qPrintable(r.err));
+        QCOMPARE(entries(dir.path()), QStringList({"mission.json", "out"}));  // no staging folder left beside it
+    }
+
+    void inspectSaysAPathWithoutLegsIsNotFlyable() {
+        QTemporaryDir dir;
+        const QString wp = dir.filePath("home-only.waypoints");
+        writeText(wp, "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t12.2332\t109.1147\t0\t1\n");
+        const Run r = cli({"inspect", wp, "--mission", sourcePath("tests/fixtures/small.mission.json")});
+        QVERIFY2(!r.out.contains("1000000000") && !r.out.contains("clear of every obstacle"), qPrintable(r.out));
+        QVERIFY2(r.exitCode == 2 || r.exitCode == 65, qPrintable(r.out + r.err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestReliability)
+#include "tst_reliability.moc"

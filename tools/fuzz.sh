@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tests/fuzz, clang, ASan + UBSan) into build-fuzz/ and runs each one.
+#   bash tools/fuzz.sh [SECONDS]   each target for SECONDS of wall time (default 60), for finding things
+#   bash tools/fuzz.sh --runs N    each target for exactly N inputs (what CI runs: no wall-clock bound)
+#   bash tools/fuzz.sh --build     only build
+# Seeds come from the fixtures (tests/fixtures, tests/fuzz/seeds, maps/, and ../shared when present); each target's
+# growing corpus is kept in build-fuzz/corpus/TARGET. A crash stops the script with the input saved in
+# build-fuzz/findings/ (reproduce: build-fuzz/tests/fuzz/TARGET FILE). docs/reliability.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+mode=time; seconds=60; runs=0
+case "${1:-}" in
+  --runs) mode=runs; runs=${2:?--runs needs a count} ;;
+  --build) mode=build ;;
+  "") ;;
+  *) seconds=$1 ;;
+esac
+jobs=${FP_JOBS:-$(nproc)}
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DFP_FUZZ=ON -DFP_BUILD_GUI=OFF -DFP_BUILD_BENCH=OFF "${launcher[@]}" > /dev/null
+targets=(fuzz_mission fuzz_waypoints fuzz_qgc_plan fuzz_obstacles_csv fuzz_obstacles_geojson fuzz_raster)
+cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
+[ "$mode" = build ] && exit 0
+
+shared=$root/../shared
+seed() {  # seed TARGET FILES...: copies the files that exist into the target's corpus
+  local dir=build-fuzz/corpus/$1; shift
+  mkdir -p "$dir"
+  for f in "$@"; do [ -f "$f" ] && cp "$f" "$dir/seed-$(basename "$f")"; done
+  return 0
+}
+shopt -s nullglob
+seed fuzz_mission tests/fixtures/*.json tests/fixtures/bad/*.json maps/*.mission.json "$shared"/scenes/*.json
+seed fuzz_waypoints tests/fixtures/interop-bad/*.waypoints tests/fuzz/seeds/waypoints/* "$shared"/interop/*.waypoints "$shared"/interop/*.txt
+seed fuzz_qgc_plan tests/fixtures/interop-bad/*.plan tests/fuzz/seeds/plan/* "$shared"/interop/*.plan
+seed fuzz_obstacles_csv tests/fuzz/seeds/csv/*
+seed fuzz_obstacles_geojson tests/fuzz/seeds/geojson/*
+mkdir -p build-fuzz/corpus/fuzz_raster build-fuzz/findings
+# Small rasters: the sample DEM and orthophoto cut down to a few pixels, so mutations reach their structure.
+gdal_translate -q -outsize 8 8 maps/orchard-dem.tif build-fuzz/corpus/fuzz_raster/seed-dem.tif
+gdal_translate -q -outsize 6 6 -of PNG -co WORLDFILE=NO maps/orchard-ortho.tif build-fuzz/corpus/fuzz_raster/seed-ortho.png
+rm -f build-fuzz/corpus/fuzz_raster/*.aux.xml
+
+# Input length bound per target: large enough for the biggest seed's structure, small enough to mutate quickly.
+declare -A maxlen=([fuzz_mission]=16384 [fuzz_waypoints]=4096 [fuzz_qgc_plan]=12288 [fuzz_obstacles_csv]=2048
+                   [fuzz_obstacles_geojson]=4096 [fuzz_raster]=16384)
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+for t in "${targets[@]}"; do
+  bound=(-max_total_time="$seconds")
+  [ "$mode" = runs ] && bound=(-runs="$runs")
+  echo "== $t ${bound[*]}"
+  log=build-fuzz/findings/$t.log
+  if ! build-fuzz/tests/fuzz/$t "${bound[@]}" -max_len="${maxlen[$t]}" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
+       -artifact_prefix=build-fuzz/findings/$t- build-fuzz/corpus/$t > "$log" 2>&1; then
+    tail -n 60 "$log"
+    echo "fuzz: $t found a failing input (build-fuzz/findings/$t-*); log $log" >&2
+    exit 1
+  fi
+  grep -E "^stat::number_of_executed_units|^Done [0-9]+ runs|^#[0-9]+.*DONE" "$log" | tail -2
+done
