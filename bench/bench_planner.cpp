@@ -49,7 +49,7 @@ void plan(benchmark::State& state, const Mission& m) {
     for (auto _ : state) {
         PlanResult r = planMission(m, opt);
         benchmark::DoNotOptimize(r.cost.total);
-        state.counters["safe"] = r.status == PlanStatus::Safe ? 1 : 0;
+        state.counters["safe"] = r.status == PlanStatus::ReadyToFly ? 1 : 0;
         state.counters["evals_per_s"] = double(r.evaluations) / r.wallTimeS;
     }
 }

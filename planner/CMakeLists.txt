@@ -34,6 +34,7 @@ add_library(fp_planner STATIC
   plan/RouteSeeder.cpp
   plan/StartPoints.cpp
   plan/SafetyAudit.cpp
+  plan/Verdict.cpp
   plan/Planner.cpp
   plan/PlanReport.cpp
   study/SceneGenerator.cpp

@@ -36,7 +36,7 @@ private slots:
         for (const char* f : {"UAV1.waypoints", "UAV2.waypoints", "UAV3.waypoints", "report.json", "convergence.csv"})
             QVERIFY2(QFileInfo::exists(out.filePath(f)), f);
         const QJsonObject rep = readJson(out.filePath("report.json"));
-        QCOMPARE(rep["status"].toString(), QString("safe"));
+        QCOMPARE(rep["status"].toString(), QString("ready_to_fly"));
         QCOMPARE(rep["seed"].toInt(), 3);
         for (const char* key : {"cost", "centroid_length_m", "min_clearance_m", "height_above_terrain_m", "evaluations",
                                 "wall_time_s", "best_cost_per_iteration"})
@@ -79,6 +79,49 @@ private slots:
         QVERIFY(r.err.contains("NO waypoint files"));
         QVERIFY(QDir(out.path()).entryList({"*.waypoints"}).isEmpty());
         QCOMPARE(readJson(out.filePath("report.json"))["safe"].toBool(), false);
+    }
+
+    void outOfBandExitsThreeAndWritesNoMissionWithoutTheOverride() {
+        // 12 m buildings across the box: the only collision-free plan climbs over them, out of the 4-5 m band.
+        QTemporaryDir out;
+        QFile stale(out.filePath("UAV2.plan"));
+        QVERIFY(stale.open(QIODevice::WriteOnly));
+        stale.write("{}");
+        stale.close();
+        const Run r = cli({"plan", sourcePath("tests/fixtures/low-wall.mission.json"), "--out", out.path(), "--quiet"});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains("Collision-free but NOT ready to fly"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("above the altitude band"), qPrintable(r.err));
+        QVERIFY(!r.err.contains("Safe plan"));
+        QVERIFY2(r.err.contains("--allow-out-of-band"), qPrintable(r.err));
+        QVERIFY(QDir(out.path()).entryList({"*.waypoints", "*.plan", "*.kml"}).isEmpty());
+        const QJsonObject rep = readJson(out.filePath("report.json"));
+        QCOMPARE(rep["status"].toString(), QString("not_ready"));
+        QCOMPARE(rep["safe"].toBool(), true);
+        QCOMPARE(rep["ready_to_fly"].toBool(), false);
+        const QJsonObject verdict = rep["verdict"].toObject();
+        QCOMPARE(verdict["level"].toString(), QString("not_ready"));
+        bool band = false;
+        for (const auto& f : verdict["findings"].toArray()) {
+            const QJsonObject o = f.toObject();
+            if (o["kind"].toString() != "altitude_band") continue;
+            band = true;
+            QVERIFY(o.contains("drone") && o.contains("leg") && o["amount_m"].toDouble() > 0);
+        }
+        QVERIFY(band);
+
+        // Asked for explicitly, the files are written, and the status still says the plan is not ready.
+        const Run forced = cli({"plan", sourcePath("tests/fixtures/low-wall.mission.json"), "--out", out.path(), "--quiet", "--allow-out-of-band"});
+        QCOMPARE(forced.exitCode, 3);
+        QVERIFY(forced.err.contains("NOT ready to fly"));
+        for (const char* f : {"UAV1.waypoints", "UAV2.waypoints", "UAV3.waypoints", "plan.kml"}) QVERIFY2(QFileInfo::exists(out.filePath(f)), f);
+    }
+
+    void theOverrideDoesNotWriteAnUnsafePlan() {
+        QTemporaryDir out;
+        const Run r = cli({"plan", sourcePath("tests/fixtures/wall.mission.json"), "--out", out.path(), "--quiet", "--allow-out-of-band"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(QDir(out.path()).entryList({"*.waypoints"}).isEmpty());
     }
 
     void malformedInputExitsNonZeroWithTheReason() {

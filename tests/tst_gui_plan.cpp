@@ -101,7 +101,7 @@ private slots:
             QCOMPARE(reports[i].iteration, i);
             QVERIFY(reports[i].best.fitness() <= reports[i - 1].best.fitness());
         }
-        QCOMPARE(int(c.lastResult()->status), int(PlanStatus::Safe));
+        QCOMPARE(int(c.lastResult()->status), int(PlanStatus::ReadyToFly));
     }
 
     void cancelStopsWithinAnIterationAndKeepsTheBest() {
@@ -134,7 +134,7 @@ private slots:
         QVERIFY(done.wait(60000));
         QVERIFY(w.planAction()->isEnabled());
         QVERIFY(w.exportAction()->isEnabled());
-        QVERIFY2(w.resultsText().contains("SAFE"), qPrintable(w.resultsText()));
+        QVERIFY2(w.resultsText().contains(">READY TO FLY<"), qPrintable(w.resultsText()));
         QCOMPARE(w.map()->violatingLegs(), 0);
         QCOMPARE(w.chart()->pointCount(), w.document()->mission().optimizer.iterations + 1);
         QCOMPARE(w.profiles()->seriesCount(), 3 + 2);  // three drones, the band and the ground
@@ -223,6 +223,30 @@ private slots:
         QVERIFY(!dialog.exportButton()->isEnabled());  // refused until the override is ticked
         dialog.overrideBox()->setChecked(true);
         QVERIFY(dialog.exportButton()->isEnabled());
+    }
+
+    void outOfBandPlansSayWhyAndNeedTheSameOverride() {
+        MainWindow w;
+        w.setQuiet(true);
+        QVERIFY(w.openFile(sourcePath("tests/fixtures/low-wall.mission.json")));
+        QSignalSpy done(w.planner(), &PlanController::finished);
+        w.planAction()->trigger();
+        QVERIFY(done.wait(60000));
+        QVERIFY2(w.resultsText().contains("COLLISION-FREE BUT NOT READY TO FLY"), qPrintable(w.resultsText()));
+        QVERIFY2(w.statusBar()->currentMessage().contains("above the altitude band"), qPrintable(w.statusBar()->currentMessage()));
+        QTemporaryDir dir;
+        QVERIFY(!w.exportPlanTo(dir.path(), false));
+        QVERIFY2(w.lastError().contains("not ready to fly"), qPrintable(w.lastError()));
+        QVERIFY(QDir(dir.path()).entryList({"*.waypoints"}).isEmpty());
+        ExportDialog dialog(w.planner()->lastResult());
+        dialog.setFolder(dir.path());
+        QVERIFY2(dialog.warningText().contains("collision-free but NOT ready to fly"), qPrintable(dialog.warningText()));
+        QVERIFY(dialog.warningText().contains("above the altitude band"));
+        QVERIFY(!dialog.exportButton()->isEnabled());
+        dialog.overrideBox()->setChecked(true);
+        QVERIFY(dialog.exportButton()->isEnabled());
+        QVERIFY(w.exportPlanTo(dir.path(), true));
+        QCOMPARE(QDir(dir.path()).entryList({"*.waypoints"}).size(), 3);
     }
 
     void sceneBuilderMakesTheExpectedEntities() {

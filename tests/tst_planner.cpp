@@ -32,7 +32,7 @@ private slots:
         PlanOptions opt;
         opt.seed = std::uint64_t(seed);
         const PlanResult r = planMission(m, opt);
-        QVERIFY2(r.status == PlanStatus::Safe, r.message.c_str());
+        QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
         const Workspace& ws = *r.workspace;
         QCOMPARE(r.path.drones.size(), size_t(3));
         for (size_t i = 0; i < r.path.drones.size(); ++i) {
@@ -144,9 +144,10 @@ private slots:
         PlanOptions opt;
         opt.seedRoute = false;
         const PlanResult r = planMission(m, opt);
-        QVERIFY(r.status == PlanStatus::Safe || r.status == PlanStatus::Unsafe);
+        QVERIFY(r.status == PlanStatus::ReadyToFly || r.status == PlanStatus::NotReady || r.status == PlanStatus::Unsafe);
         QVERIFY(!r.route.found);
-        QCOMPARE(r.status == PlanStatus::Safe, r.cost.feasible && r.audit.safe);
+        QCOMPARE(r.status == PlanStatus::Unsafe, !(r.cost.collisionFree && r.audit.safe));
+        QCOMPARE(r.status == PlanStatus::ReadyToFly, r.cost.collisionFree && r.audit.safe && r.audit.heightsInBand);
     }
 };
 

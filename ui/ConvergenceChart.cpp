@@ -161,7 +161,7 @@ void ConvergenceChart::flush() {
     const double seconds = std::max(1e-3, (QDateTime::currentMSecsSinceEpoch() - startedMs_) / 1000.0);
     terms_->setText(tr("Iteration %1, %2 evaluations (%3 per second). Best %4 (%5): range %6, safe %7, altitude %8, mission %9.")
                         .arg(run.plannedIterations > 0 ? tr("%1 of %2").arg(last.iteration).arg(run.plannedIterations) : QString::number(last.iteration)).arg(last.evaluations).arg(double(last.evaluations) / seconds, 0, 'f', 0)
-                        .arg(last.best.fitness(), 0, 'f', 3).arg(last.best.feasible ? tr("safe") : tr("UNSAFE"))
+                        .arg(last.best.fitness(), 0, 'f', 3).arg(last.best.feasible ? tr("feasible") : last.best.collisionFree ? tr("outside the band") : tr("UNSAFE"))
                         .arg(last.best.range, 0, 'f', 2).arg(last.best.safe, 0, 'f', 2).arg(last.best.alt, 0, 'f', 2)
                         .arg(last.best.mission, 0, 'f', 2));
 }

@@ -92,15 +92,29 @@ QString ExportDialog::folder() const { return folder_->text(); }
 void ExportDialog::setFolder(const QString& dir) { folder_->setText(dir); }
 bool ExportDialog::overrideUnsafe() const { return override_->isChecked(); }
 QString ExportDialog::previewText() const { return preview_->toPlainText(); }
+QString ExportDialog::warningText() const { return warning_->isVisibleTo(const_cast<ExportDialog*>(this)) ? warning_->text() : QString(); }
 
 void ExportDialog::refresh() {
     const bool have = plan_ && plan_->workspace && plan_->status != PlanStatus::Invalid;
-    const bool safe = have && plan_->status == PlanStatus::Safe;
+    const bool safe = have && plan_->status == PlanStatus::ReadyToFly;
     if (have && drone_->currentIndex() >= 0)
         preview_->setPlainText(QString::fromStdString(waypointsText(*plan_->workspace, plan_->path, size_t(drone_->currentIndex()), options())));
     warning_->setVisible(have && !safe);
     override_->setVisible(have && !safe);
-    if (have && !safe) warning_->setText(tr("This plan is NOT safe: %1").arg(QString::fromStdString(plan_->message)));
+    if (have && !safe) {
+        // The same override as for an unsafe plan, saying which of the verdict's levels it overrides and why.
+        const QString why = QString::fromStdString(plan_->message);
+        if (plan_->status == PlanStatus::NotReady) {
+            warning_->setText(tr("This plan is collision-free but NOT ready to fly: %1").arg(why));
+            override_->setText(tr("Export it anyway: I have read why it is not ready to fly"));
+        } else if (plan_->status == PlanStatus::Cancelled) {
+            warning_->setText(tr("This plan was cancelled: %1").arg(why));
+            override_->setText(tr("Export the best path so far anyway (for inspection, not for flight)"));
+        } else {
+            warning_->setText(tr("This plan is NOT safe: %1").arg(why));
+            override_->setText(tr("Export this unsafe plan anyway (for inspection, not for flight)"));
+        }
+    }
     ok_->setEnabled(have && !folder_->text().isEmpty() && (safe || override_->isChecked()));
 }
 

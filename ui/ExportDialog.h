@@ -19,8 +19,8 @@ namespace fp {
 struct PlanResult;
 
 // Export of a plan: one Mission Planner file per drone (named after the drone), the altitude frame, an optional
-// cruise speed, a preview of the rows exactly as they will be written; an unsafe plan is refused unless the
-// operator ticks the override, and the dialog says why.
+// cruise speed, a preview of the rows exactly as they will be written; a plan not ready to fly (unsafe, or
+// collision-free but outside the band) is refused unless the operator ticks the override, and the dialog says why.
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
@@ -34,6 +34,7 @@ public:
     QCheckBox* speedBox() const { return useSpeed_; }
     QPushButton* exportButton() const { return ok_; }
     QCheckBox* overrideBox() const { return override_; }
+    QString warningText() const;  // why the plan needs the override (empty for a plan ready to fly)
 
 private:
     void refresh();

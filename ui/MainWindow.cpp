@@ -359,14 +359,16 @@ void MainWindow::planFinished() {
     }
     const AuditResult& a = r->audit;
     const CostBreakdown& c = r->cost;
-    results_->setText(tr("<b>%1</b><br>%2<br><br>Cost %3: range %4, safe %5, altitude %6, mission %7<br>"
+    // The verdict's headline in the colour of its level: green ready, amber not ready, red unsafe.
+    const char* colour = r->status == PlanStatus::ReadyToFly ? "#1a7f1a" : r->status == PlanStatus::NotReady ? "#b06000" : "#c02020";
+    results_->setText(tr("<b><font color=\"%16\">%1</font></b><br>%2<br><br>Cost %3: range %4, safe %5, altitude %6, mission %7<br>"
                          "Centroid path %8 m (horizontal %9 m)<br>Least clearance %10 m<br>Height above terrain %11 .. %12 m%13<br>"
                          "%14 evaluations in %15 s")
-                          .arg(QString(toString(r->status)).toUpper(), QString::fromStdString(r->message).toHtmlEscaped())
+                          .arg(QString(headline(r->status)).toUpper(), QString::fromStdString(r->message).toHtmlEscaped())
                           .arg(c.total, 0, 'f', 3).arg(c.range, 0, 'f', 2).arg(c.safe, 0, 'f', 2).arg(c.alt, 0, 'f', 2).arg(c.mission, 0, 'f', 2)
                           .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
                           .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
-                          .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2));
+                          .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2).arg(QString(colour)));
     // The status bar says what the drawing is: a cancelled run shows its best path so far, not a finished plan.
     statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(QString::fromStdString(r->message))
                                                                : QString::fromStdString(r->message),
@@ -376,7 +378,9 @@ void MainWindow::planFinished() {
     profiles_->setPlan(r);
     threeD_->show(doc_->mission(), r->workspace, r);
     export_->setEnabled(true);
-    export_->setToolTip(r->status == PlanStatus::Safe ? tr("Export one mission file per drone") : tr("The plan is not safe: export needs an explicit override"));
+    export_->setToolTip(r->status == PlanStatus::ReadyToFly ? tr("Export one mission file per drone")
+                        : r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly: export needs an explicit override")
+                                                            : tr("The plan is not safe: export needs an explicit override"));
 }
 
 bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const WaypointsOptions& options) {
@@ -385,8 +389,10 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Way
         showError(tr("Export"), tr("There is no plan to export."));
         return false;
     }
-    if (r->status != PlanStatus::Safe && !overrideUnsafe) {
-        showError(tr("Export"), tr("The plan is not safe (%1); it is exported only with an explicit override.").arg(QString::fromStdString(r->message)));
+    if (r->status != PlanStatus::ReadyToFly && !overrideUnsafe) {
+        showError(tr("Export"), (r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly (%1); it is exported only with an explicit override.")
+                                                                    : tr("The plan is not safe (%1); it is exported only with an explicit override."))
+                                    .arg(QString::fromStdString(r->message)));
         return false;
     }
     std::string err;

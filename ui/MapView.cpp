@@ -306,7 +306,7 @@ void MapView::drawPreview() {
     const QString tip = tr("Best so far, iteration %1: cost %2 (%3)")
                             .arg(preview_->report.iteration)
                             .arg(preview_->report.best.fitness(), 0, 'f', 3)
-                            .arg(preview_->report.best.feasible ? tr("safe") : tr("not safe yet"));
+                            .arg(preview_->report.best.collisionFree ? tr("safe") : tr("not safe yet"));
     auto polyline = [&](const std::vector<Eigen::Vector3d>& pts, QColor colour, Qt::PenStyle style) {
         QPainterPath pp;
         for (size_t j = 0; j < pts.size(); ++j) {

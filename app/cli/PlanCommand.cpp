@@ -48,6 +48,7 @@ int runPlan(const Args& a) {
         else return usage("--altitude-frame is relative, absolute or terrain, not \"" + f + "\"");
     }
     const bool quiet = a.has("quiet");
+    const bool allowOutOfBand = a.has("allow-out-of-band");
 
     auto mission = load(a.positional[0]);
     if (!mission) return kExitBadInput;
@@ -65,7 +66,7 @@ int runPlan(const Args& a) {
             // On a terminal one line rewritten in place; in a log every tenth iteration.
             if (!terminal && r.iteration % 10 != 0 && r.iteration != lastIteration) return;
             std::fprintf(stderr, "%siteration %4d  evaluations %7ld  best %10.3f %s  mean %12.3f%s", terminal ? "\r" : "",
-                         r.iteration, r.evaluations, r.best.fitness(), r.best.feasible ? "(safe)  " : "(UNSAFE)", r.meanFitness,
+                         r.iteration, r.evaluations, r.best.fitness(), r.best.feasible ? "(ready) " : r.best.collisionFree ? "(band)  " : "(UNSAFE)", r.meanFitness,
                          terminal ? "" : "\n");
         };
     fp::PlanResult result = fp::planMission(*mission, opt);
@@ -77,12 +78,14 @@ int runPlan(const Args& a) {
     }
 
     std::vector<std::string> files;
-    const bool safe = result.status == fp::PlanStatus::Safe;
+    // Written: a plan ready to fly; a collision-free one that is not only when the operator asks for it.
+    const bool notReady = result.status == fp::PlanStatus::NotReady;
+    const bool writeFiles = result.status == fp::PlanStatus::ReadyToFly || (notReady && allowOutOfBand);
     for (size_t i = 0; i < result.workspace->drones.size(); ++i) {
         const std::string name = fp::waypointsFileName(result.workspace->drones[i].name);
         const auto path = outDir / name;
         const auto planPath = outDir / fp::waypointsFileName(result.workspace->drones[i].name, ".plan");
-        if (safe) {
+        if (writeFiles) {
             const auto items = fp::droneMissionItems(*result.workspace, result.path, i, wopt);
             fp::PlanExportOptions popt;
             if (wopt.cruiseSpeedMps) popt.cruiseSpeedMps = *wopt.cruiseSpeedMps;
@@ -95,7 +98,8 @@ int runPlan(const Args& a) {
             for (const auto& stale : {path, planPath})
                 if (std::filesystem::exists(stale, ec)) {
                     std::filesystem::remove(stale, ec);
-                    std::cerr << stale.string() << ": removed, it was from an earlier plan and this one is not safe\n";
+                    std::cerr << stale.string() << ": removed, it was from an earlier plan and this one is not "
+                              << (notReady ? "ready to fly" : "safe") << "\n";
                 }
         }
     }
@@ -103,15 +107,17 @@ int runPlan(const Args& a) {
         !writeOrSay((outDir / "convergence.csv").string(), fp::convergenceCsv(result)))
         return kExitIo;
     const auto kml = outDir / "plan.kml";
-    if (safe && !writeOrSay(kml.string(), fp::kmlText(*result.workspace, result.path, mission->name))) return kExitIo;
-    if (!safe && std::filesystem::exists(kml, ec)) std::filesystem::remove(kml, ec);
+    if (writeFiles && !writeOrSay(kml.string(), fp::kmlText(*result.workspace, result.path, mission->name))) return kExitIo;
+    if (!writeFiles && std::filesystem::exists(kml, ec)) std::filesystem::remove(kml, ec);
     std::cerr << result.message << "\n";
-    if (safe) {
+    if (writeFiles) {
         for (const auto& f : files) std::cerr << "wrote " << (outDir / f).string() << "\n";
-        return kExitOk;
+        if (notReady) std::cerr << "WARNING: written on --allow-out-of-band; this plan is NOT ready to fly as it is.\n";
+        return notReady ? kExitNotReady : kExitOk;
     }
-    std::cerr << "NO waypoint files were written. See " << (outDir / "report.json").string() << ".\n";
-    return kExitUnsafe;
+    std::cerr << "NO waypoint files were written" << (notReady ? " (--allow-out-of-band writes them anyway)" : "") << ". See "
+              << (outDir / "report.json").string() << ".\n";
+    return notReady ? kExitNotReady : kExitUnsafe;
 }
 
 } // namespace fp::cli

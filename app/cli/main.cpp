@@ -12,7 +12,7 @@ const char* kUsage =
     "usage:\n"
     "  formation-planner-cli plan MISSION_OR_SCENE --out DIR [--algorithm A] [--seed N] [--particles N]\n"
     "                        [--iterations N] [--waypoints N] [--threads N] [--no-route-seed] [--speed M_S]\n"
-    "                        [--altitude-frame relative|absolute|terrain] [--quiet]\n"
+    "                        [--altitude-frame relative|absolute|terrain] [--allow-out-of-band] [--quiet]\n"
     "  formation-planner-cli compare MISSION_OR_SCENE --out DIR [--runs 30] [--algorithms gepso,pso,theta-pso,tlbo]\n"
     "                        [--particles N] [--iterations N | --evaluations N] [--seed N] [--threads N] [--no-route-seed]\n"
     "  formation-planner-cli generate KIND --seed N --out MISSION   (KIND: farm, dense-orchard, hill-orchard)\n"
@@ -21,7 +21,9 @@ const char* kUsage =
     "  formation-planner-cli fetch-tiles --url TEMPLATE --box S,W,N,E --zoom Z --out OUT.tif [--cache DIR]\n"
     "  formation-planner-cli validate MISSION_OR_SCENE\n"
     "  formation-planner-cli convert SCENE --out MISSION   (a benchmark scene as a mission file)\n"
-    "exit status: 0 safe plan (or valid file), 2 no safe path found, 64 usage, 65 invalid input, 74 cannot write\n";
+    "exit status: 0 ready to fly (or valid file), 3 collision-free but not ready to fly (outside the altitude band,\n"
+    "             formation not kept: no mission file unless --allow-out-of-band), 2 no safe path found, 64 usage,\n"
+    "             65 invalid input, 74 cannot write\n";
 
 int usage(const std::string& why) {
     std::cerr << "formation-planner-cli: " << why << "\n" << kUsage;
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
     auto args = parseArgs(argc, argv,
                                    {"out", "algorithm", "seed", "particles", "iterations", "waypoints", "threads", "speed",
                                     "altitude-frame", "runs", "algorithms", "evaluations", "mission", "image", "dem", "url", "box", "zoom", "cache"},
-                                   {"no-route-seed", "quiet", "help"}, &err);
+                                   {"no-route-seed", "allow-out-of-band", "quiet", "help"}, &err);
     if (!args) return usage(err);
     if (args->has("help") || args->command == "help") {
         std::cout << kUsage;

@@ -10,7 +10,8 @@ struct CostBreakdown {
     double mission = 0.0;
     double total = 0.0;       // J = range + safe + alt + mission
     double violation = 0.0;   // how far from feasible: 0 when safe
-    bool feasible = true;     // no drone's leg enters an obstacle's safety cylinder or touches the ground
+    bool feasible = true;     // what feasibility-first compares: collision-free (and in band, when the band is a constraint)
+    bool collisionFree = true; // no drone's leg enters an obstacle's safety cylinder or touches the ground
     double unsafePenalty = 0.0;
 
     // A scalar that orders like betterThan for plotting: an unsafe path sits above every safe one.

@@ -18,7 +18,8 @@ CostBreakdown PathCost::evaluate(const FormationPath& path) const {
     c.alt = w.alt * a.cost;
     c.mission = w.mission * inspection_.evaluate(path.drones);
     c.total = c.range + c.safe + c.alt + c.mission;
-    c.feasible = !s.penetrates && !a.touchesGround;
+    c.collisionFree = !s.penetrates && !a.touchesGround;
+    c.feasible = c.collisionFree;
     c.violation = s.violationM + a.groundDepthM;
     c.unsafePenalty = w.unsafePenalty;
     return c;

@@ -42,6 +42,13 @@ struct Workspace {
     CostWeights weights;
     double formationRadiusM = 0.0;    // largest horizontal offset: the formation's circumradius about the centroid
     double largestSafeRadiusM = 0.0;
+    // Each drone's height follows its own ground: its up-offset is an offset of height above terrain, so the
+    // formation is rigid in plan view only (mission: formation.heights_follow_terrain).
+    bool heightsFollowTerrain = false;
+    // The ground's largest bend over the box (second difference of heights over terrainCurvatureSpacingM, 1/m):
+    // how far a straight leg can stray from the ground's shape (docs/planner.md). 0 on flat or planar ground.
+    double terrainCurvaturePerM = 0.0;
+    double terrainCurvatureSpacingM = 1.0;
 
     double cruiseHeightAboveGroundM() const { return 0.5 * (altitudeBandM.minM + altitudeBandM.maxM); }
 };

@@ -17,8 +17,20 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
     j["mission"] = m.name;
     j["source"] = m.sourcePath;
     j["status"] = toString(r.status);
-    j["safe"] = r.status == PlanStatus::Safe;
+    // "safe": collision-free by the audit (levels 1 and 2); "ready_to_fly": the first level only.
+    j["safe"] = r.workspace && r.verdict.level != VerdictLevel::Unsafe && r.status != PlanStatus::Invalid;
+    j["ready_to_fly"] = r.workspace && r.verdict.level == VerdictLevel::ReadyToFly && r.status != PlanStatus::Invalid;
     j["message"] = r.message;
+    nlohmann::ordered_json findings = nlohmann::ordered_json::array();
+    for (const auto& f : r.verdict.findings) {
+        nlohmann::ordered_json o = {{"severity", toString(f.severity)}, {"kind", f.kind}};
+        if (!f.drone.empty()) o["drone"] = f.drone;
+        if (f.leg >= 0) o["leg"] = f.leg;
+        o["amount_m"] = f.amountM;
+        o["message"] = f.message;
+        findings.push_back(o);
+    }
+    j["verdict"] = {{"level", toString(r.verdict.level)}, {"headline", headline(r.verdict.level)}, {"findings", findings}};
     j["algorithm"] = r.algorithm;
     j["seed"] = r.seed;
     j["particles"] = r.particles;

@@ -12,10 +12,22 @@ namespace fp {
 
 const char* toString(PlanStatus s) {
     switch (s) {
-    case PlanStatus::Safe: return "safe";
+    case PlanStatus::ReadyToFly: return "ready_to_fly";
+    case PlanStatus::NotReady: return "not_ready";
     case PlanStatus::Unsafe: return "unsafe";
     case PlanStatus::Cancelled: return "cancelled";
     case PlanStatus::Invalid: return "invalid";
+    }
+    return "?";
+}
+
+const char* headline(PlanStatus s) {
+    switch (s) {
+    case PlanStatus::ReadyToFly: return headline(VerdictLevel::ReadyToFly);
+    case PlanStatus::NotReady: return headline(VerdictLevel::NotReady);
+    case PlanStatus::Unsafe: return headline(VerdictLevel::Unsafe);
+    case PlanStatus::Cancelled: return "Cancelled";
+    case PlanStatus::Invalid: return "Invalid mission";
     }
     return "?";
 }
@@ -110,21 +122,41 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     spreadStackedWaypoints(problem, r.path, r.cost);
     r.audit = auditPlan(*r.workspace, r.path);
 
-    const bool safe = r.cost.feasible && r.audit.safe;
+    r.verdict = judgePlan(*r.workspace, r.audit, r.cost, m.seedRoute ? &r.route : nullptr);
     std::ostringstream msg;
+    msg << std::fixed << std::setprecision(2);
+    // Notes (the route search's failure among them) are said at every level: they explain an odd path.
+    std::string routeNote;
+    for (const auto& f : r.verdict.findings)
+        if (f.severity == FindingSeverity::Note) routeNote += " Note: " + f.message + ".";
+    switch (r.verdict.level) {
+    case VerdictLevel::ReadyToFly:
+        r.status = PlanStatus::ReadyToFly;
+        msg << "Ready to fly: centroid path " << r.audit.centroidLengthM << " m, least clearance " << std::setprecision(3)
+            << r.audit.minClearanceM << " m, heights " << std::setprecision(2) << r.audit.minHeightAboveTerrainM << " .. "
+            << r.audit.maxHeightAboveTerrainM << " m above the ground." << routeNote;
+        break;
+    case VerdictLevel::NotReady:
+        r.status = PlanStatus::NotReady;
+        msg << "Collision-free but NOT ready to fly: " << r.verdict.describe(FindingSeverity::Requirement) << "." << routeNote;
+        if (!r.audit.heightsInBand)
+            msg << " Widen the altitude band, raise the waypoint count, or let the heights follow the terrain"
+                   " (formation.heights_follow_terrain).";
+        break;
+    case VerdictLevel::Unsafe:
+        r.status = PlanStatus::Unsafe;
+        msg << "No safe path found: in the best path found, " << r.verdict.describe(FindingSeverity::Safety, 1) << "." << routeNote
+            << " Check that a corridor wide enough for the formation exists between take-off and landing, or lower obstacles, move take-off/landing, or narrow the formation.";
+        break;
+    }
     if (r.optimizer.cancelled) {
         r.status = PlanStatus::Cancelled;
-        msg << "Cancelled after " << r.optimizer.iterations << " iterations; the best path so far is " << (safe ? "safe" : "NOT safe") << ".";
-    } else if (safe) {
-        r.status = PlanStatus::Safe;
-        msg << std::fixed << std::setprecision(2) << "Safe plan: centroid path " << r.audit.centroidLengthM << " m, least clearance "
-            << std::setprecision(3) << r.audit.minClearanceM << " m.";
-    } else {
-        r.status = PlanStatus::Unsafe;
-        msg << "No safe path found: the best path found still ";
-        msg << (r.audit.problems.empty() ? "breaks a constraint" : r.audit.problems.front()) << ".";
-        if (m.seedRoute && !r.route.found) msg << " The route search found " << r.route.reason << ".";
-        msg << " Check that a corridor wide enough for the formation exists between take-off and landing, or lower obstacles, move take-off/landing, or narrow the formation.";
+        msg.str("");
+        msg << "Cancelled after " << r.optimizer.iterations << " iterations; the best path so far is "
+            << (r.verdict.level == VerdictLevel::ReadyToFly ? "ready to fly"
+                : r.verdict.level == VerdictLevel::NotReady ? "collision-free but not ready to fly"
+                                                             : "NOT safe")
+            << "." << routeNote;
     }
     r.message = msg.str();
     r.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -5,6 +5,7 @@
 #include "plan/PathCodec.h"
 #include "plan/RouteSeeder.h"
 #include "plan/SafetyAudit.h"
+#include "plan/Verdict.h"
 
 #include <functional>
 #include <memory>
@@ -37,8 +38,11 @@ struct PlanOptions {
 };
 
 
-enum class PlanStatus { Safe, Unsafe, Cancelled, Invalid };
-const char* toString(PlanStatus s);
+// How a run ended. A finished run's status is its verdict's level (plan/Verdict.h); a cancelled run still has a
+// verdict for its best path so far.
+enum class PlanStatus { ReadyToFly, NotReady, Unsafe, Cancelled, Invalid };
+const char* toString(PlanStatus s);  // "ready_to_fly", "not_ready", "unsafe", "cancelled", "invalid"
+const char* headline(PlanStatus s);  // "Ready to fly", "Collision-free but NOT ready to fly", "UNSAFE", "Cancelled", ...
 
 struct PlanResult {
     PlanStatus status = PlanStatus::Invalid;
@@ -47,6 +51,7 @@ struct PlanResult {
     FormationPath path;                  // what is flown and exported
     CostBreakdown cost;                  // of that path
     AuditResult audit;
+    Verdict verdict;                     // of that path: ready to fly, not ready (and why), unsafe (and where)
     RouteResult route;
     OptimizerResult optimizer;
     std::string algorithm;

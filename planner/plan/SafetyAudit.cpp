@@ -5,16 +5,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace fp {
 
 AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double spacingM) {
     AuditResult r;
+    // Between two samples s apart the ground departs from the straight line joining them by at most
+    // curvature * s^2 / 8; keep that under a tenth of the band's tolerance so a leg that is in band at every
+    // sample is in band all along (docs/planner.md).
+    if (ws.terrainCurvaturePerM > 0)
+        spacingM = std::min(spacingM, std::sqrt(8.0 * 0.1 * kBandToleranceM / ws.terrainCurvaturePerM));
+    r.sampleSpacingM = spacingM;
     r.centroidLengthM = pathLengthM(path.centroid);
     r.centroidHorizontalLengthM = horizontalPathLengthM(path.centroid);
     for (size_t j = 1; j + 2 < path.centroid.size(); ++j)
         r.shortestLegM = std::min(r.shortestLegM, (path.centroid[j + 1] - path.centroid[j]).norm());
+    const BandM band = ws.altitudeBandM;
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(2);
     for (size_t i = 0; i < path.drones.size(); ++i) {
         const auto& p = path.drones[i];
         const double safeR = ws.drones[i].safeRadiusM;
@@ -35,39 +45,47 @@ AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double spa
                 }
                 if (clearance < 0) {
                     r.safe = false;
-                    std::ostringstream s;
+                    r.penetrations.push_back({i, int(j), k, -clearance});
+                    s.str("");
                     s << ws.drones[i].name << " leg " << j << " enters obstacle " << k << "'s safety cylinder by " << -clearance << " m";
                     r.problems.push_back(s.str());
                 }
             }
             const double len = (b - a).norm();
             const int samples = std::max(1, int(std::ceil(len / spacingM)));
-            for (int s = 0; s <= samples; ++s) {
-                const Eigen::Vector3d q = a + (double(s) / samples) * (b - a);
-                const double h = q.z() - ws.terrain->heightM(q.x(), q.y());
-                r.minHeightAboveTerrainM = std::min(r.minHeightAboveTerrainM, h);
-                r.maxHeightAboveTerrainM = std::max(r.maxHeightAboveTerrainM, h);
+            AuditBandExcursion leg{i, int(j), 1e9, -1e9, 0.0, 0.0};
+            for (int q = 0; q <= samples; ++q) {
+                const Eigen::Vector3d x = a + (double(q) / samples) * (b - a);
+                const double h = x.z() - ws.terrain->heightM(x.x(), x.y());
+                leg.minHeightM = std::min(leg.minHeightM, h);
+                leg.maxHeightM = std::max(leg.maxHeightM, h);
             }
+            r.minHeightAboveTerrainM = std::min(r.minHeightAboveTerrainM, leg.minHeightM);
+            r.maxHeightAboveTerrainM = std::max(r.maxHeightAboveTerrainM, leg.maxHeightM);
+            if (leg.minHeightM <= 0) r.touchesGround = true;
+            leg.belowM = std::max(0.0, band.minM - leg.minHeightM);
+            leg.aboveM = std::max(0.0, leg.maxHeightM - band.maxM);
+            if (leg.belowM > kBandToleranceM || leg.aboveM > kBandToleranceM) r.bandExcursions.push_back(leg);
         }
     }
-    if (r.minHeightAboveTerrainM <= 0) {
+    if (r.touchesGround) {
         r.safe = false;
         r.problems.push_back("a leg touches the ground");
     }
-    const double tol = 0.01;
-    r.heightsInBand = r.minHeightAboveTerrainM >= ws.altitudeBandM.minM - tol && r.maxHeightAboveTerrainM <= ws.altitudeBandM.maxM + tol;
+    r.heightsInBand = r.bandExcursions.empty();
     if (!r.heightsInBand) {
-        std::ostringstream s;
+        s.str("");
         s << "heights above terrain span " << r.minHeightAboveTerrainM << " .. " << r.maxHeightAboveTerrainM
-          << " m, outside the band " << ws.altitudeBandM.minM << " .. " << ws.altitudeBandM.maxM << " m";
+          << " m, outside the band " << band.minM << " .. " << band.maxM << " m";
         r.problems.push_back(s.str());
     }
     for (size_t w = 0; w < path.centroid.size(); ++w)
         for (size_t i = 0; i < path.drones.size(); ++i)
             for (size_t k = i + 1; k < path.drones.size(); ++k) {
-                const double nominal = (ws.drones[i].offsetM - ws.drones[k].offsetM).norm();
-                const double actual = (path.drones[i][w] - path.drones[k][w]).norm();
-                r.maxFormationErrorM = std::max(r.maxFormationErrorM, std::abs(actual - nominal));
+                Eigen::Vector3d nominal = ws.drones[i].offsetM - ws.drones[k].offsetM;
+                Eigen::Vector3d actual = path.drones[i][w] - path.drones[k][w];
+                if (ws.heightsFollowTerrain) nominal.z() = actual.z() = 0.0;
+                r.maxFormationErrorM = std::max(r.maxFormationErrorM, std::abs(actual.norm() - nominal.norm()));
             }
     return r;
 }

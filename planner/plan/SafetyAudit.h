@@ -7,22 +7,48 @@
 
 namespace fp {
 
+// One drone's leg entering an obstacle's safety cylinder (sideways, or under its top plus the safe radius).
+struct AuditPenetration {
+    size_t drone = 0;
+    int leg = 0;          // from the drone's waypoint leg to leg + 1 (0: the climb-out from take-off)
+    size_t obstacle = 0;
+    double depthM = 0.0;  // how far inside
+};
+
+// One drone's leg leaving the altitude band somewhere along it.
+struct AuditBandExcursion {
+    size_t drone = 0;
+    int leg = 0;
+    double minHeightM = 0.0;  // height above the ground under the drone, least and most along the leg
+    double maxHeightM = 0.0;
+    double belowM = 0.0;      // how far under the band's bottom at worst (0: never)
+    double aboveM = 0.0;      // how far over the band's top at worst (0: never)
+};
+
 // An independent check of a finished plan, as flown: straight legs between each drone's own waypoints,
 // sampled densely. It does not reuse the cost function's shortcuts (sample counts, margins), so a bug there
 // cannot certify its own output.
 struct AuditResult {
     bool safe = true;               // clearances >= 0 and no ground contact
     bool heightsInBand = true;      // every sample of every leg inside the altitude band (1 cm tolerance)
+    bool touchesGround = false;
     double minClearanceM = 1e9;     // least distance beyond the safe radius to an obstacle a leg flies beside (or over)
     std::string closestObstacle;    // "drone / obstacle index"
     double minHeightAboveTerrainM = 1e9;
     double maxHeightAboveTerrainM = -1e9;
-    double maxFormationErrorM = 0.0;  // largest change of any inter-drone distance at any waypoint
+    double maxFormationErrorM = 0.0;  // largest change of any inter-drone distance at any waypoint (plan view when
+                                      // heights follow the terrain: the formation is rigid in plan view then)
     double centroidLengthM = 0.0;
     double centroidHorizontalLengthM = 0.0;
     double shortestLegM = 1e9;        // shortest centroid leg between free waypoints
-    std::vector<std::string> problems;
+    double sampleSpacingM = 0.25;     // what the legs were sampled at
+    std::vector<AuditPenetration> penetrations;
+    std::vector<AuditBandExcursion> bandExcursions;
+    std::vector<std::string> problems;  // the same, as sentences
 };
+
+// The band tolerance: a sample this close outside the band still counts as in it (rounding of exported heights).
+inline constexpr double kBandToleranceM = 0.01;
 
 AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double sampleSpacingM = 0.25);
 

@@ -133,7 +133,7 @@ StudyResult runStudy(const Mission& missionIn, const StudySpec& spec) {
         FormationPath path;
         problem.decode(res.bestX.data(), path);
         const AuditResult audit = auditPlan(*ws, path);
-        run.safe = res.best.feasible && audit.safe;
+        run.safe = res.best.collisionFree && audit.safe;
         run.inBand = run.safe && audit.heightsInBand;
         run.centroidLengthM = pathLengthM(path.centroid);
         run.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

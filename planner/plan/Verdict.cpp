@@ -1,0 +1,111 @@
+#include "plan/Verdict.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace fp {
+
+const char* toString(VerdictLevel level) {
+    switch (level) {
+    case VerdictLevel::ReadyToFly: return "ready_to_fly";
+    case VerdictLevel::NotReady: return "not_ready";
+    case VerdictLevel::Unsafe: return "unsafe";
+    }
+    return "?";
+}
+
+const char* headline(VerdictLevel level) {
+    switch (level) {
+    case VerdictLevel::ReadyToFly: return "Ready to fly";
+    case VerdictLevel::NotReady: return "Collision-free but NOT ready to fly";
+    case VerdictLevel::Unsafe: return "UNSAFE";
+    }
+    return "?";
+}
+
+const char* toString(FindingSeverity s) {
+    switch (s) {
+    case FindingSeverity::Note: return "note";
+    case FindingSeverity::Requirement: return "requirement";
+    case FindingSeverity::Safety: return "safety";
+    }
+    return "?";
+}
+
+void Verdict::add(Finding f) {
+    if (f.severity == FindingSeverity::Safety) level = VerdictLevel::Unsafe;
+    else if (f.severity == FindingSeverity::Requirement && level == VerdictLevel::ReadyToFly) level = VerdictLevel::NotReady;
+    findings.push_back(std::move(f));
+}
+
+std::string Verdict::describe(FindingSeverity atLeast, size_t maxItems) const {
+    std::vector<const Finding*> picked;
+    for (const auto& f : findings)
+        if (f.severity >= atLeast) picked.push_back(&f);
+    std::ostringstream s;
+    for (size_t i = 0; i < picked.size() && i < maxItems; ++i) s << (i ? "; " : "") << picked[i]->message;
+    if (picked.size() > maxItems) s << "; and " << picked.size() - maxItems << " more (report.json lists them all)";
+    return s.str();
+}
+
+namespace {
+std::string metres(double v) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(2) << v << " m";
+    return s.str();
+}
+} // namespace
+
+Verdict judgePlan(const Workspace& ws, const AuditResult& a, const CostBreakdown& cost, const RouteResult* route) {
+    Verdict v;
+    auto drone = [&](size_t i) { return i < ws.drones.size() ? ws.drones[i].name : "drone " + std::to_string(i + 1); };
+
+    // Safety: the audit's penetrations, deepest first, then ground contact.
+    std::vector<AuditPenetration> pen = a.penetrations;
+    std::stable_sort(pen.begin(), pen.end(), [](const auto& x, const auto& y) { return x.depthM > y.depthM; });
+    for (const auto& p : pen)
+        v.add({FindingSeverity::Safety, "collision", drone(p.drone), p.leg, p.depthM,
+               drone(p.drone) + " leg " + std::to_string(p.leg) + " enters obstacle " + std::to_string(p.obstacle) +
+                   "'s safety cylinder by " + metres(p.depthM)});
+    for (const auto& e : a.bandExcursions)
+        if (e.minHeightM <= 0)
+            v.add({FindingSeverity::Safety, "ground_contact", drone(e.drone), e.leg, -e.minHeightM,
+                   drone(e.drone) + " leg " + std::to_string(e.leg) + " touches the ground (" + metres(-e.minHeightM) + " below it)"});
+    if (!cost.collisionFree && pen.empty() && !a.touchesGround)
+        v.add({FindingSeverity::Safety, "collision", "", -1, cost.violation,
+               "the cost function finds a leg inside a safety cylinder or the ground that the audit did not (" +
+                   metres(cost.violation) + ")"});
+
+    // Requirements: the altitude band along every leg, worst first.
+    std::vector<AuditBandExcursion> out;
+    for (const auto& e : a.bandExcursions)
+        if (e.minHeightM > 0) out.push_back(e);
+    std::stable_sort(out.begin(), out.end(),
+                     [](const auto& x, const auto& y) { return std::max(x.aboveM, x.belowM) > std::max(y.aboveM, y.belowM); });
+    const BandM band = ws.altitudeBandM;
+    for (const auto& e : out) {
+        const bool above = e.aboveM >= e.belowM;
+        std::ostringstream s;
+        s << drone(e.drone) << " leg " << e.leg << " flies " << metres(above ? e.aboveM : e.belowM) << (above ? " above" : " below")
+          << " the altitude band (" << metres(above ? e.maxHeightM : e.minHeightM) << " above the ground; band "
+          << std::setprecision(3) << band.minM << " .. " << band.maxM << " m)";
+        v.add({FindingSeverity::Requirement, "altitude_band", drone(e.drone), e.leg, above ? e.aboveM : e.belowM, s.str()});
+    }
+    // The formation's shape (plan view when heights follow the terrain).
+    const double formationToleranceM = 0.1;
+    if (a.maxFormationErrorM > formationToleranceM)
+        v.add({FindingSeverity::Requirement, "formation", "", -1, a.maxFormationErrorM,
+               "the formation's spacing changes by up to " + metres(a.maxFormationErrorM) + " (tolerance " +
+                   metres(formationToleranceM) + ")"});
+
+    // The route search's failure is said at every level: it explains a long or odd path even when it is clear.
+    if (route && !route->found)
+        v.add({FindingSeverity::Note, "route_search", "", -1, 0.0,
+               "the route search found " + (route->reason.empty() ? std::string("no route") : route->reason) +
+                   ", so the swarm started from random points"});
+    return v;
+}
+
+} // namespace fp

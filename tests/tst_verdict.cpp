@@ -1,0 +1,170 @@
+// The plan's verdict, level by level, on hand-built paths over a hand-built workspace (flat ground, one tree).
+#include "TestPaths.h"
+
+#include "mission/MissionJson.h"
+#include "plan/Planner.h"
+#include "plan/Verdict.h"
+
+#include <QtTest>
+
+using namespace fp;
+
+namespace {
+
+std::shared_ptr<Workspace> handWorkspace() {
+    auto ws = std::make_shared<Workspace>();
+    ws->boxMinM = {0, 0};
+    ws->boxMaxM = {100, 60};
+    ws->terrain = std::make_shared<FlatTerrain>(0.0);
+    ws->drones = paperTriangle(0.5);
+    ws->altitudeBandM = {4.0, 5.0};
+    ws->takeoffM = {10, 30};
+    ws->landingM = {90, 30};
+    ws->takeoffHeadingRad = ws->landingHeadingRad = bearingRad(ws->takeoffM, ws->landingM);
+    Obstacle tree;
+    tree.centerM = {50, 10};
+    tree.radiusM = 2.0;
+    tree.heightM = tree.topM = 10.0;
+    ws->obstacles.push_back(tree);
+    for (const auto& d : ws->drones) ws->formationRadiusM = std::max(ws->formationRadiusM, std::hypot(d.offsetM.x(), d.offsetM.y()));
+    return ws;
+}
+
+// A straight east-bound centroid path through the given free waypoints, take-off and landing at 4.5 m.
+FormationPath path(const Workspace& ws, std::vector<Eigen::Vector3d> free) {
+    FormationPath p;
+    p.centroid.push_back({ws.takeoffM.x(), ws.takeoffM.y(), 4.5});
+    for (const auto& w : free) p.centroid.push_back(w);
+    p.centroid.push_back({ws.landingM.x(), ws.landingM.y(), 4.5});
+    buildFormationPath(ws, p);
+    return p;
+}
+
+Verdict judge(const Workspace& ws, const FormationPath& p, const RouteResult* route = nullptr) {
+    CostBreakdown cost;  // collision-free as far as the cost is concerned: the audit decides here
+    return judgePlan(ws, auditPlan(ws, p), cost, route);
+}
+
+const Finding* first(const Verdict& v, const std::string& kind) {
+    for (const auto& f : v.findings)
+        if (f.kind == kind) return &f;
+    return nullptr;
+}
+
+} // namespace
+
+class TestVerdict : public QObject {
+    Q_OBJECT
+private slots:
+    void readyToFlyWhenClearAndInBand() {
+        auto ws = handWorkspace();
+        const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, 4.4}, {70, 30, 4.6}}));
+        QCOMPARE(int(v.level), int(VerdictLevel::ReadyToFly));
+        QVERIFY(v.findings.empty());
+        QCOMPARE(QString(toString(v.level)), QString("ready_to_fly"));
+    }
+
+    void outsideTheBandIsNotReadyAndSaysWhereAndByHowMuch() {
+        auto ws = handWorkspace();
+        // The second free waypoint is 1.2 m over the band's top: legs 1 and 2 of every drone leave the band.
+        const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, 6.2}, {70, 30, 4.5}}));
+        QCOMPARE(int(v.level), int(VerdictLevel::NotReady));
+        const Finding* f = first(v, "altitude_band");
+        QVERIFY(f);
+        QCOMPARE(int(f->severity), int(FindingSeverity::Requirement));
+        QVERIFY(f->leg == 1 || f->leg == 2);
+        QVERIFY(!f->drone.empty());
+        QVERIFY2(std::abs(f->amountM - 1.2) < 1e-6, qPrintable(QString::number(f->amountM)));
+        QVERIFY2(QString::fromStdString(f->message).contains("1.20 m above the altitude band"), f->message.c_str());
+        int bandFindings = 0;
+        for (const auto& g : v.findings) bandFindings += g.kind == "altitude_band";
+        QCOMPARE(bandFindings, 6);  // 3 drones x 2 legs
+        QVERIFY(QString::fromStdString(v.describe(FindingSeverity::Requirement)).contains("3 more"));
+    }
+
+    void belowTheBandIsNotReadyToo() {
+        auto ws = handWorkspace();
+        const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, 3.0}, {70, 30, 4.5}}));
+        QCOMPARE(int(v.level), int(VerdictLevel::NotReady));
+        QVERIFY(QString::fromStdString(first(v, "altitude_band")->message).contains("1.00 m below"));
+    }
+
+    void aLegIntoAnObstacleIsUnsafeAndNamesDroneLegAndDepth() {
+        auto ws = handWorkspace();
+        // The centroid passes 1 m north of the tree's centre at 4.5 m: every drone's leg 2 is inside its cylinder.
+        const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {45, 11, 4.5}, {70, 30, 4.5}}));
+        QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
+        const Finding* f = first(v, "collision");
+        QVERIFY(f);
+        QCOMPARE(int(f->severity), int(FindingSeverity::Safety));
+        QVERIFY(!f->drone.empty());
+        QVERIFY(f->leg >= 1);
+        QVERIFY(f->amountM > 1.0);
+        QVERIFY2(QString::fromStdString(f->message).contains("enters obstacle 0"), f->message.c_str());
+    }
+
+    void touchingTheGroundIsUnsafe() {
+        auto ws = handWorkspace();
+        const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, -0.5}, {70, 30, 4.5}}));
+        QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
+        QVERIFY(first(v, "ground_contact"));
+    }
+
+    void theCostsOwnCollisionMakesItUnsafeEvenIfTheAuditMissedIt() {
+        auto ws = handWorkspace();
+        CostBreakdown cost;
+        cost.collisionFree = cost.feasible = false;
+        cost.violation = 0.3;
+        const Verdict v = judgePlan(*ws, auditPlan(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, 4.5}, {70, 30, 4.5}})), cost, nullptr);
+        QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
+    }
+
+    void aFormationThatDoesNotHoldIsNotReady() {
+        auto ws = handWorkspace();
+        FormationPath p = path(*ws, {{30, 30, 4.5}, {50, 30, 4.5}, {70, 30, 4.5}});
+        p.drones[1][2].x() += 0.5;  // one drone off its slot at one waypoint
+        const Verdict v = judge(*ws, p);
+        QCOMPARE(int(v.level), int(VerdictLevel::NotReady));
+        QVERIFY(first(v, "formation"));
+    }
+
+    void aFailedRouteSearchIsANoteAtEveryLevel() {
+        auto ws = handWorkspace();
+        RouteResult route;
+        route.found = false;
+        route.reason = "no corridor at least 7.20 m wide";
+        for (double h : {4.5, 6.2}) {
+            const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, h}, {70, 30, 4.5}}), &route);
+            QCOMPARE(int(v.level), int(h == 4.5 ? VerdictLevel::ReadyToFly : VerdictLevel::NotReady));
+            const Finding* f = first(v, "route_search");
+            QVERIFY(f);
+            QCOMPARE(int(f->severity), int(FindingSeverity::Note));
+            QVERIFY(QString::fromStdString(f->message).contains("7.20 m"));
+        }
+    }
+
+    void theLevelOnlyRisesAsFindingsAreAdded() {
+        Verdict v;
+        v.add({FindingSeverity::Safety, "collision", "UAV1", 2, 0.1, "x"});
+        v.add({FindingSeverity::Requirement, "altitude_band", "UAV1", 2, 0.1, "y"});
+        v.add({FindingSeverity::Note, "route_search", "", -1, 0, "z"});
+        QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
+        QCOMPARE(v.findings.size(), size_t(3));
+    }
+
+    void aPlanOverTheLowWallIsCollisionFreeButNotReady() {
+        // 12 m buildings right across the box: the plan climbs over them, far above the 4-5 m band.
+        const MissionLoad l = loadMissionFile(sourcePath("tests/fixtures/low-wall.mission.json").toStdString());
+        QVERIFY(l.ok);
+        const PlanResult r = planMission(l.mission);
+        QCOMPARE(int(r.status), int(PlanStatus::NotReady));
+        const QString msg = QString::fromStdString(r.message);
+        QVERIFY2(msg.startsWith("Collision-free but NOT ready to fly"), qPrintable(msg));
+        QVERIFY2(msg.contains("above the altitude band"), qPrintable(msg));
+        QVERIFY2(msg.contains("Note: the route search found"), qPrintable(msg));
+        QVERIFY(!msg.contains("Safe plan") && !msg.contains("Ready to fly"));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestVerdict)
+#include "tst_verdict.moc"
