@@ -49,6 +49,7 @@ int runPlan(const Args& a) {
         else return usage("--altitude-frame is relative, absolute or terrain, not \"" + f + "\"");
     }
     const bool quiet = a.has("quiet");
+    const bool allowOutOfBand = a.has("allow-out-of-band");
 
     auto mission = load(a.positional[0]);
     if (!mission) return kExitBadInput;
@@ -66,7 +67,7 @@ int runPlan(const Args& a) {
             // On a terminal one line rewritten in place; in a log every tenth iteration.
             if (!terminal && r.iteration % 10 != 0 && r.iteration != lastIteration) return;
             std::fprintf(stderr, "%siteration %4d  evaluations %7ld  best %10.3f %s  mean %12.3f%s", terminal ? "\r" : "",
-                         r.iteration, r.evaluations, r.best.fitness(), r.best.feasible ? "(safe)  " : "(UNSAFE)", r.meanFitness,
+                         r.iteration, r.evaluations, r.best.fitness(), r.best.feasible ? "(ready) " : r.best.collisionFree ? "(band)  " : "(UNSAFE)", r.meanFitness,
                          terminal ? "" : "\n");
         };
     fp::PlanResult result = fp::planMission(*mission, opt);
@@ -83,15 +84,17 @@ int runPlan(const Args& a) {
                   << outDir.string() << ".\n";
         return 70;
     }
+    // Written: a plan ready to fly; a collision-free one that is not only when the operator asks for it.
+    const bool notReady = result.status == fp::PlanStatus::NotReady;
+    const bool writeFiles = result.status == fp::PlanStatus::ReadyToFly || (notReady && allowOutOfBand);
     // The whole output is composed first, then put in the folder as one change (io/FolderTransaction.h): the folder
     // holds this plan's files or the earlier plan's, never some of each, whatever stops the program.
-    const bool safe = result.status == fp::PlanStatus::Safe;
     fp::FolderChange change;
     std::vector<std::string> files;
     for (size_t i = 0; i < result.workspace->drones.size(); ++i) {
         const std::string name = fp::waypointsFileName(result.workspace->drones[i].name);
         const std::string planName = fp::waypointsFileName(result.workspace->drones[i].name, ".plan");
-        if (safe) {
+        if (writeFiles) {
             const auto items = fp::droneMissionItems(*result.workspace, result.path, i, wopt);
             for (const auto& it : items)
                 if (!std::isfinite(it.latDeg) || !std::isfinite(it.lonDeg) || !std::isfinite(it.altM)) {
@@ -105,14 +108,14 @@ int runPlan(const Args& a) {
             change.write.emplace_back(planName, fp::qgcPlanText(*result.workspace, items, i, popt));
             files.push_back(name);
         } else {
-            // Files from an earlier run beside an unsafe report could be flown by mistake.
+            // Files from an earlier run beside a report that withholds them could be flown by mistake.
             change.remove.push_back(name);
             change.remove.push_back(planName);
         }
     }
     change.write.emplace_back("report.json", fp::planReportJson(*mission, result, files));
     change.write.emplace_back("convergence.csv", fp::convergenceCsv(result));
-    if (safe) change.write.emplace_back("plan.kml", fp::kmlText(*result.workspace, result.path, mission->name));
+    if (writeFiles) change.write.emplace_back("plan.kml", fp::kmlText(*result.workspace, result.path, mission->name));
     else change.remove.push_back("plan.kml");
     const fp::FolderCommit commit = fp::commitFolder(outDir.string(), change);
     std::cerr << result.message << "\n";
@@ -124,13 +127,16 @@ int runPlan(const Args& a) {
         std::cerr << outDir.string() << ": the files were replaced one by one, not as one change, because " << commit.notWholeReason
                   << " (a crash meanwhile could leave a mix; plan into a folder of its own to avoid that)\n";
     for (const auto& f : commit.removed)
-        std::cerr << (outDir / f).string() << ": removed, it was from an earlier plan" << (safe ? "" : " and this one is not safe") << "\n";
-    if (safe) {
+        std::cerr << (outDir / f).string() << ": removed, it was from an earlier plan"
+                  << (writeFiles ? "" : notReady ? " and this one is not ready to fly" : " and this one is not safe") << "\n";
+    if (writeFiles) {
         for (const auto& f : files) std::cerr << "wrote " << (outDir / f).string() << "\n";
-        return kExitOk;
+        if (notReady) std::cerr << "WARNING: written on --allow-out-of-band; this plan is NOT ready to fly as it is.\n";
+        return notReady ? kExitNotReady : kExitOk;
     }
-    std::cerr << "NO waypoint files were written. See " << (outDir / "report.json").string() << ".\n";
-    return kExitUnsafe;
+    std::cerr << "NO waypoint files were written" << (notReady ? " (--allow-out-of-band writes them anyway)" : "") << ". See "
+              << (outDir / "report.json").string() << ".\n";
+    return notReady ? kExitNotReady : kExitUnsafe;
 }
 
 } // namespace fp::cli
