@@ -1,10 +1,12 @@
-// Cost evaluations per second and whole-plan wall time, on the orchard and on a 600-obstacle farm.
-// Run: build/bench/bench_planner [--write-farm FILE] [Google Benchmark flags]
+// Cost evaluations per second, route searches and whole-plan wall time, on the orchard sample, a 600-obstacle farm
+// and orchard blocks of 2,000, 5,000 and 20,000 trees (planner/study/SceneGenerator.h).
+// Run: build/bench/bench_planner [--write-farm FILE] [--write-block TREES FILE] [Google Benchmark flags]
 #include "study/SceneGenerator.h"
 
 #include "mission/MissionJson.h"
 #include "optim/Random.h"
 #include "plan/Planner.h"
+#include "plan/StartPoints.h"
 
 #include <benchmark/benchmark.h>
 #include <cstring>
@@ -23,11 +25,14 @@ Mission orchard() {
     return l.mission;
 }
 
+std::shared_ptr<const Workspace> workspaceOf(const Mission& m) {
+    Diagnostics d;
+    return buildWorkspace(m, d);
+}
+
 // One thread: a population's worth of random candidate paths inside the bounds, scored one after another.
 void evaluations(benchmark::State& state, const Mission& m) {
-    Diagnostics d;
-    auto ws = buildWorkspace(m, d);
-    PathProblem problem(ws, m.waypoints);
+    PathProblem problem(workspaceOf(m), m.waypoints);
     std::vector<double> lo, hi;
     problem.bounds(lo, hi);
     Random rng(1);
@@ -43,6 +48,19 @@ void evaluations(benchmark::State& state, const Mission& m) {
     state.counters["evals_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The route search alone (the workspace built once, outside the timing).
+void route(benchmark::State& state, const Mission& m) {
+    PathProblem problem(workspaceOf(m), m.waypoints);
+    for (auto _ : state) {
+        const RouteResult r = findProblemRoute(problem);
+        benchmark::DoNotOptimize(r.lengthM);
+        state.counters["found"] = r.found ? 1 : 0;
+        state.counters["length_m"] = r.lengthM;
+        state.counters["expansions"] = double(r.expansions);
+        state.counters["grid_m"] = r.cellM;
+    }
+}
+
 void plan(benchmark::State& state, const Mission& m) {
     PlanOptions opt;
     opt.threads = int(state.range(0));
@@ -50,22 +68,26 @@ void plan(benchmark::State& state, const Mission& m) {
         PlanResult r = planMission(m, opt);
         benchmark::DoNotOptimize(r.cost.total);
         state.counters["safe"] = r.status == PlanStatus::Safe ? 1 : 0;
+        state.counters["route_found"] = r.route.found ? 1 : 0;
         state.counters["evals_per_s"] = double(r.evaluations) / r.wallTimeS;
     }
+}
+
+bool save(const Mission& m, const char* path) {
+    std::string err;
+    if (saveMissionFile(m, path, &err)) return true;
+    std::cerr << err << "\n";
+    return false;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    for (int i = 1; i + 1 < argc; ++i)
-        if (std::strcmp(argv[i], "--write-farm") == 0) {
-            std::string err;
-            if (!saveMissionFile(makeFarmMission(), argv[i + 1], &err)) {
-                std::cerr << err << "\n";
-                return 1;
-            }
-            return 0;
-        }
+    for (int i = 1; i + 1 < argc; ++i) {
+        if (std::strcmp(argv[i], "--write-farm") == 0) return save(makeFarmMission(), argv[i + 1]) ? 0 : 1;
+        if (std::strcmp(argv[i], "--write-block") == 0 && i + 2 < argc)
+            return save(makeOrchardBlockMission(std::atoi(argv[i + 1])), argv[i + 2]) ? 0 : 1;
+    }
     static const Mission orchardMission = orchard();
     // The same orchard over the scene's analytic terrain instead of the sample's DEM grid.
     static const Mission orchardAnalytic = [] {
@@ -75,11 +97,20 @@ int main(int argc, char** argv) {
         return m;
     }();
     static const Mission farmMission = makeFarmMission();
+    static const Mission blocks[] = {makeOrchardBlockMission(2000), makeOrchardBlockMission(5000), makeOrchardBlockMission(20000)};
     benchmark::RegisterBenchmark("evaluate/orchard-36", evaluations, orchardMission);
     benchmark::RegisterBenchmark("evaluate/orchard-36-analytic", evaluations, orchardAnalytic);
     benchmark::RegisterBenchmark("evaluate/farm-600", evaluations, farmMission);
+    for (const Mission& b : blocks)
+        benchmark::RegisterBenchmark(("evaluate/" + b.name).c_str(), evaluations, b);
+    benchmark::RegisterBenchmark("route/orchard-36", route, orchardMission)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("route/farm-600", route, farmMission)->Unit(benchmark::kMillisecond);
+    for (const Mission& b : blocks)
+        benchmark::RegisterBenchmark(("route/" + b.name).c_str(), route, b)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("plan/orchard-36", plan, orchardMission)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("plan/farm-600", plan, farmMission)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+    for (const Mission& b : blocks)
+        benchmark::RegisterBenchmark(("plan/" + b.name).c_str(), plan, b)->Arg(2)->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

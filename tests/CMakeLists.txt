@@ -26,6 +26,7 @@ fp_add_test(tst_obstacle_import)
 fp_add_test(tst_export)
 fp_add_test(tst_interop)
 fp_add_test(tst_planner)
+fp_add_test(tst_route)
 fp_add_test(tst_cli)
 add_dependencies(tst_cli formation-planner-cli)
 

@@ -49,30 +49,10 @@ ObstacleIndex::ObstacleIndex(std::vector<Circle> circles, double paddingM, doubl
 
 void ObstacleIndex::candidatesOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::vector<int>& out) const {
     out.clear();
-    if (circles_.empty()) return;
-    // Walk the cells the segment crosses (Amanatides and Woo); each circle is filed in every cell its padded
-    // disc overlaps, so these cells hold every circle the segment can touch.
-    const Eigen::Vector2d pa = (a - origin_) / cellM_, pb = (b - origin_) / cellM_;
-    const Eigen::Vector2d lo = pa.cwiseMin(pb), hi = pa.cwiseMax(pb);
-    if (hi.x() < 0 || hi.y() < 0 || lo.x() >= cols_ || lo.y() >= rows_) return;
-    int cx = int(std::floor(pa.x())), cy = int(std::floor(pa.y()));
-    const int ex = int(std::floor(pb.x())), ey = int(std::floor(pb.y()));
-    const Eigen::Vector2d d = pb - pa;
-    const int stepX = d.x() > 0 ? 1 : -1, stepY = d.y() > 0 ? 1 : -1;
-    const double inf = std::numeric_limits<double>::infinity();
-    const double tDeltaX = d.x() != 0 ? std::abs(1.0 / d.x()) : inf;
-    const double tDeltaY = d.y() != 0 ? std::abs(1.0 / d.y()) : inf;
-    double tMaxX = d.x() != 0 ? ((stepX > 0 ? (cx + 1 - pa.x()) : (pa.x() - cx)) * tDeltaX) : inf;
-    double tMaxY = d.y() != 0 ? ((stepY > 0 ? (cy + 1 - pa.y()) : (pa.y() - cy)) * tDeltaY) : inf;
-    const int maxSteps = std::abs(ex - cx) + std::abs(ey - cy) + 2;
-    for (int step = 0; step < maxSteps; ++step) {
-        if (cx >= 0 && cy >= 0 && cx < cols_ && cy < rows_) {
-            const int c = cellIndex(cx, cy);
-            out.insert(out.end(), cellItems_.begin() + cellStart_[size_t(c)], cellItems_.begin() + cellStart_[size_t(c) + 1]);
-        }
-        if (cx == ex && cy == ey) break;
-        if (tMaxX < tMaxY) { tMaxX += tDeltaX; cx += stepX; } else { tMaxY += tDeltaY; cy += stepY; }
-    }
+    walkCells(a, b, [&](int c) {
+        out.insert(out.end(), cellItems_.begin() + cellStart_[size_t(c)], cellItems_.begin() + cellStart_[size_t(c) + 1]);
+        return false;
+    });
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
 }

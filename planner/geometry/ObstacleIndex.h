@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 namespace fp {
@@ -22,6 +24,12 @@ public:
     // Ids of every circle whose padded disc the segment may touch; each once, in ascending order.
     void candidatesOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::vector<int>& out) const;
 
+    // Calls visit(id) for the circles filed in the cells the segment crosses, in the order the segment meets the
+    // cells (an id may come more than once), until visit returns true; returns whether one did. For yes/no
+    // queries (line of sight) that can stop at the first hit without collecting or sorting anything.
+    template <class Visit>
+    bool anyOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) const;
+
     // Id of the circle whose (unpadded) edge is nearest to p, -1 if there are none; distanceM < 0 inside.
     int nearestSurface(const Eigen::Vector2d& p, double* distanceM) const;
 
@@ -29,6 +37,9 @@ public:
     double cellM() const { return cellM_; }
 
 private:
+    // Walks the cells the segment crosses (Amanatides and Woo); cell(c) returns true to stop.
+    template <class CellFn>
+    bool walkCells(const Eigen::Vector2d& a, const Eigen::Vector2d& b, CellFn&& cell) const;
     int cellIndex(int cx, int cy) const { return cy * cols_ + cx; }
     std::vector<Circle> circles_;
     double paddingM_ = 0.0;
@@ -38,5 +49,40 @@ private:
     std::vector<int> cellStart_;  // CSR layout: cellStart_[c] .. cellStart_[c + 1] index into cellItems_
     std::vector<int> cellItems_;
 };
+
+template <class CellFn>
+bool ObstacleIndex::walkCells(const Eigen::Vector2d& a, const Eigen::Vector2d& b, CellFn&& cell) const {
+    if (circles_.empty()) return false;
+    // Each circle is filed in every cell its padded disc overlaps, so these cells hold every circle the segment
+    // can touch.
+    const Eigen::Vector2d pa = (a - origin_) / cellM_, pb = (b - origin_) / cellM_;
+    const Eigen::Vector2d lo = pa.cwiseMin(pb), hi = pa.cwiseMax(pb);
+    if (hi.x() < 0 || hi.y() < 0 || lo.x() >= cols_ || lo.y() >= rows_) return false;
+    int cx = int(std::floor(pa.x())), cy = int(std::floor(pa.y()));
+    const int ex = int(std::floor(pb.x())), ey = int(std::floor(pb.y()));
+    const Eigen::Vector2d d = pb - pa;
+    const int stepX = d.x() > 0 ? 1 : -1, stepY = d.y() > 0 ? 1 : -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double tDeltaX = d.x() != 0 ? std::abs(1.0 / d.x()) : inf;
+    const double tDeltaY = d.y() != 0 ? std::abs(1.0 / d.y()) : inf;
+    double tMaxX = d.x() != 0 ? ((stepX > 0 ? (cx + 1 - pa.x()) : (pa.x() - cx)) * tDeltaX) : inf;
+    double tMaxY = d.y() != 0 ? ((stepY > 0 ? (cy + 1 - pa.y()) : (pa.y() - cy)) * tDeltaY) : inf;
+    const int maxSteps = std::abs(ex - cx) + std::abs(ey - cy) + 2;
+    for (int step = 0; step < maxSteps; ++step) {
+        if (cx >= 0 && cy >= 0 && cx < cols_ && cy < rows_ && cell(cellIndex(cx, cy))) return true;
+        if (cx == ex && cy == ey) break;
+        if (tMaxX < tMaxY) { tMaxX += tDeltaX; cx += stepX; } else { tMaxY += tDeltaY; cy += stepY; }
+    }
+    return false;
+}
+
+template <class Visit>
+bool ObstacleIndex::anyOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) const {
+    return walkCells(a, b, [&](int c) {
+        for (int k = cellStart_[size_t(c)]; k < cellStart_[size_t(c) + 1]; ++k)
+            if (visit(cellItems_[size_t(k)])) return true;
+        return false;
+    });
+}
 
 } // namespace fp

@@ -41,7 +41,8 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
     j["formation_max_error_m"] = a.maxFormationErrorM;
     j["shortest_leg_m"] = a.shortestLegM;
     j["problems"] = a.problems;
-    j["route_seed"] = {{"found", r.route.found}, {"length_m", r.route.lengthM}, {"clearance_m", r.route.clearanceM}, {"reason", r.route.reason}};
+    j["route_seed"] = {{"found", r.route.found}, {"length_m", r.route.lengthM}, {"clearance_m", r.route.clearanceM}, {"reason", r.route.reason},
+                       {"grid_m", r.route.cellM}, {"expansions", r.route.expansions}, {"gave_up", r.route.gaveUp}, {"cancelled", r.route.cancelled}};
     j["evaluations"] = r.evaluations;
     j["wall_time_s"] = r.wallTimeS;
     nlohmann::ordered_json curve = nlohmann::ordered_json::array();

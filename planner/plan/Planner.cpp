@@ -87,7 +87,12 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     PathProblem problem(r.workspace, m.waypoints);
 
     std::vector<std::vector<double>> starts;
-    if (m.seedRoute) starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route);
+    if (m.seedRoute) {
+        RouteControl routeControl;
+        routeControl.shouldStop = opt.shouldStop;
+        routeControl.onProgress = opt.onRouteProgress;
+        starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route, routeControl);
+    }
 
     ThreadPool pool(m.optimizer.threads);
     RunControl control;
@@ -119,6 +124,7 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
         r.status = PlanStatus::Safe;
         msg << std::fixed << std::setprecision(2) << "Safe plan: centroid path " << r.audit.centroidLengthM << " m, least clearance "
             << std::setprecision(3) << r.audit.minClearanceM << " m.";
+        if (m.seedRoute && !r.route.found) msg << " (The route search found " << r.route.reason << "; the swarm found this path on its own.)";
     } else {
         r.status = PlanStatus::Unsafe;
         msg << "No safe path found: the best path found still ";

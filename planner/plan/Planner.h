@@ -31,6 +31,8 @@ struct PlanOptions {
     std::optional<bool> seedRoute;
     std::function<bool()> shouldStop;
     std::function<void(const IterationReport&)> onIteration;
+    // The route search's progress (before the first iteration), on the planning thread; shouldStop stops it too.
+    std::function<void(const RouteProgress&)> onRouteProgress;
     // The best path so far, decoded, whenever an iteration improves it (on the optimiser's thread): what a live
     // view draws while the swarm flies. The final plan may still differ (stacked waypoints are spread after).
     std::function<void(const BestPathReport&)> onBestPath;

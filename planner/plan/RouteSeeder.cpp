@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <limits>
 #include <queue>
 
@@ -16,13 +18,19 @@ struct Blockers {
     std::vector<Eigen::Vector2d> centers;
     std::vector<double> radii;
     ObstacleIndex index;
-    mutable std::vector<int> scratch;
 
+    std::vector<double> radii2;
+
+    // Exact: no grown obstacle comes nearer the segment than its radius. Stops at the first one that does.
+    // Squared distances: this is the route search's inner loop.
     bool clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-        index.candidatesOnSegment(a, b, scratch);
-        for (int k : scratch)
-            if (pointSegmentDistance(centers[size_t(k)], a, b) < radii[size_t(k)]) return false;
-        return true;
+        const Eigen::Vector2d ab = b - a;
+        const double len2 = ab.squaredNorm();
+        return !index.anyOnSegment(a, b, [&](int k) {
+            const Eigen::Vector2d ac = centers[size_t(k)] - a;
+            const double t = len2 > 0 ? std::clamp(ac.dot(ab) / len2, 0.0, 1.0) : 0.0;
+            return (t * ab - ac).squaredNorm() < radii2[size_t(k)];
+        });
     }
 };
 
@@ -41,27 +49,24 @@ Blockers makeBlockers(const Workspace& ws, double clearanceM) {
         if (r <= 0) continue;
         b.centers.push_back(o.centerM);
         b.radii.push_back(r);
+        b.radii2.push_back(r * r);
         circles.push_back({o.centerM, r});
     }
     b.index = ObstacleIndex(std::move(circles), 0.0);
     return b;
 }
 
-} // namespace
+// One Theta* pass on a grid of spacing cellM over [lo, hi]. Grid nodes are classified (inside a grown obstacle
+// or not) when first reached; every edge is an exact line-of-sight test.
+struct Pass {
+    bool found = false, cancelled = false, gaveUp = false;
+    std::vector<Eigen::Vector2d> polyline;
+};
 
-RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-    RouteResult out;
-    out.clearanceM = ws.formationRadiusM + ws.largestSafeRadiusM + ws.weights.safetyMarginM + 0.05;
-    const Blockers blockers = makeBlockers(ws, out.clearanceM);
-    const Eigen::Vector2d start = ws.takeoffM, goal = ws.landingM;
-    if (blockers.clear(start, goal)) {
-        out.found = true;
-        out.polyline = {start, goal};
-        out.lengthM = (goal - start).norm();
-        return out;
-    }
+Pass thetaStar(const Blockers& blockers, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, const Eigen::Vector2d& lo,
+               const Eigen::Vector2d& hi, double cellM, const RouteControl& control, long& expansions) {
+    Pass out;
     const Eigen::Vector2d size = hi - lo;
-    const double cellM = std::max(0.25, std::max(size.x(), size.y()) / 400.0);
     const int cols = std::max(2, int(std::ceil(size.x() / cellM)) + 1);
     const int rows = std::max(2, int(std::ceil(size.y() / cellM)) + 1);
     const int cells = cols * rows;
@@ -72,8 +77,13 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
         if (id == goalId) return goal;
         return lo + Eigen::Vector2d((id % cols) * cellM, (id / cols) * cellM);
     };
-    std::vector<char> blocked(size_t(cells), 0);
-    for (int id = 0; id < cells; ++id) blocked[size_t(id)] = !blockers.clear(pos(id), pos(id));
+    // 0 not yet known, 1 free, 2 inside a grown obstacle.
+    std::vector<unsigned char> state(size_t(cells), 0);
+    auto blocked = [&](int id) {
+        unsigned char& s = state[size_t(id)];
+        if (!s) s = blockers.clear(pos(id), pos(id)) ? 1 : 2;
+        return s == 2;
+    };
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> g(size_t(cells + 2), inf);
     std::vector<int> parent(size_t(cells + 2), -1);
@@ -91,12 +101,31 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
     int gx, gy;
     cellOf(goal, gx, gy);
     std::vector<int> next;
+    RouteProgress progress;
+    progress.maxExpansions = control.maxExpansions;
+    progress.cellM = cellM;
+    progress.bestRemainingM = h(startId);
     while (!open.empty()) {
         const int s = open.top().second;
         open.pop();
         if (closed[size_t(s)]) continue;
         closed[size_t(s)] = 1;
         if (s == goalId) break;
+        if (++expansions % control.pollEvery == 0) {
+            if (control.shouldStop && control.shouldStop()) {
+                out.cancelled = true;
+                return out;
+            }
+            if (control.onProgress) {
+                progress.expansions = expansions;
+                control.onProgress(progress);
+            }
+        }
+        if (expansions >= control.maxExpansions) {
+            out.gaveUp = true;
+            return out;
+        }
+        progress.bestRemainingM = std::min(progress.bestRemainingM, h(s));
         next.clear();
         int cx, cy;
         if (s == startId) cellOf(start, cx, cy); else { cx = s % cols; cy = s / cols; }
@@ -104,7 +133,7 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
         for (int dy = -reach; dy <= reach; ++dy)
             for (int dx = -reach; dx <= reach; ++dx) {
                 const int x = cx + dx, y = cy + dy;
-                if ((dx || dy || s == startId) && x >= 0 && y >= 0 && x < cols && y < rows && !blocked[size_t(y * cols + x)])
+                if ((dx || dy || s == startId) && x >= 0 && y >= 0 && x < cols && y < rows && !blocked(y * cols + x))
                     next.push_back(y * cols + x);
             }
         if (s != startId && std::abs(cx - gx) <= 2 && std::abs(cy - gy) <= 2) next.push_back(goalId);
@@ -121,14 +150,67 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
             }
         }
     }
-    if (!closed[size_t(goalId)]) {
-        out.reason = "no corridor at least " + std::to_string(2 * out.clearanceM).substr(0, 5) +
-                     " m wide (the formation plus its safe radius) joins take-off and landing between the obstacles";
-        return out;
-    }
+    if (!closed[size_t(goalId)]) return out;
     for (int id = goalId; id != startId; id = parent[size_t(id)]) out.polyline.push_back(pos(id));
     out.polyline.push_back(start);
     std::reverse(out.polyline.begin(), out.polyline.end());
+    out.found = true;
+    return out;
+}
+
+std::string metres(double m, int decimals) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(decimals) << m;
+    return s.str();
+}
+
+} // namespace
+
+RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const RouteControl& control) {
+    RouteResult out;
+    out.clearanceM = ws.formationRadiusM + ws.largestSafeRadiusM + ws.weights.safetyMarginM + 0.05;
+    const Blockers blockers = makeBlockers(ws, out.clearanceM);
+    const Eigen::Vector2d start = ws.takeoffM, goal = ws.landingM;
+    if (blockers.clear(start, goal)) {
+        out.found = true;
+        out.polyline = {start, goal};
+        out.lengthM = (goal - start).norm();
+        return out;
+    }
+    // The grid: fine enough that a corridor a little wider than the formation holds nodes (half the clearance),
+    // never finer than 0.25 m nor (on a small box) than 1/400 of its longer side, and never over maxNodes.
+    const Eigen::Vector2d size = hi - lo;
+    auto nodes = [&](double cellM) { return (std::ceil(size.x() / cellM) + 1) * (std::ceil(size.y() / cellM) + 1); };
+    const double finest = 0.25;
+    double cellM = std::max(finest, std::min(std::max(size.x(), size.y()) / 400.0, 0.5 * out.clearanceM));
+    while (nodes(cellM) > double(control.maxNodes)) cellM *= 2;
+    // A corridor narrower than the grid's spacing can slip between its nodes: where a pass finds nothing, try
+    // again on a grid twice as fine, as long as the node and work bounds allow.
+    Pass pass;
+    for (;;) {
+        out.cellM = cellM;
+        pass = thetaStar(blockers, start, goal, lo, hi, cellM, control, out.expansions);
+        if (pass.found || pass.cancelled || pass.gaveUp) break;
+        const double finer = std::max(finest, 0.5 * cellM);
+        if (finer >= cellM || nodes(finer) > double(control.maxNodes)) break;
+        cellM = finer;
+    }
+    out.cancelled = pass.cancelled;
+    out.gaveUp = pass.gaveUp;
+    if (!pass.found) {
+        const std::string width = metres(2 * out.clearanceM, 1);
+        if (pass.cancelled)
+            out.reason = "the route search was cancelled after " + std::to_string(out.expansions) + " grid nodes";
+        else if (pass.gaveUp)
+            out.reason = "the route search gave up after " + std::to_string(out.expansions) +
+                         " grid nodes (its work bound) without finding a corridor at least " + width +
+                         " m wide (the formation plus its safe radius) between take-off and landing";
+        else
+            out.reason = "no corridor at least " + width + " m wide (the formation plus its safe radius) joins take-off and landing between the obstacles (searched on a " +
+                         metres(cellM, 2) + " m grid)";
+        return out;
+    }
+    out.polyline = std::move(pass.polyline);
     // String-pull once more: Theta* leaves a few corners a longer sight line can cut.
     std::vector<Eigen::Vector2d> pulled{out.polyline.front()};
     for (size_t i = 0; i + 1 < out.polyline.size();) {

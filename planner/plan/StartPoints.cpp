@@ -4,14 +4,18 @@
 
 namespace fp {
 
-std::vector<std::vector<double>> routeStartPoints(const PathProblem& problem, int population, std::uint64_t seed,
-                                                  RouteResult& route) {
+RouteResult findProblemRoute(const PathProblem& problem, const RouteControl& control) {
     std::vector<double> lo, hi;
     problem.bounds(lo, hi);
-    const int n = problem.freeWaypoints();
-    route = findRoute(problem.workspace(), {lo[0], lo[size_t(n)]}, {hi[0], hi[size_t(n)]});
+    const size_t n = size_t(problem.freeWaypoints());
+    return findRoute(problem.workspace(), {lo[0], lo[n]}, {hi[0], hi[n]}, control);
+}
+
+std::vector<std::vector<double>> startPointsOnRoute(const PathProblem& problem, const RouteResult& route, int population,
+                                                    std::uint64_t seed) {
     std::vector<std::vector<double>> starts;
     if (!route.found) return starts;
+    const int n = problem.freeWaypoints();
     const std::vector<double> x0 = problem.encode(routeToWaypoints(problem.workspace(), route, n));
     starts.push_back(x0);
     Random rng(seed ^ 0x5eedc0ffeeull);
@@ -26,6 +30,12 @@ std::vector<std::vector<double>> routeStartPoints(const PathProblem& problem, in
         starts.push_back(std::move(x));
     }
     return starts;
+}
+
+std::vector<std::vector<double>> routeStartPoints(const PathProblem& problem, int population, std::uint64_t seed,
+                                                  RouteResult& route, const RouteControl& control) {
+    route = findProblemRoute(problem, control);
+    return startPointsOnRoute(problem, route, population, seed);
 }
 
 } // namespace fp

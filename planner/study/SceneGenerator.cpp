@@ -118,4 +118,46 @@ Mission makeFarmMission(int trees, std::uint64_t seed) {
     return m;
 }
 
+Mission makeOrchardBlockMission(int trees, std::uint64_t seed) {
+    Mission m;
+    m.name = "orchard-block-" + std::to_string(trees);
+    m.workspaceSw = {12.2300, 109.1100};
+    LocalFrame frame(m.workspaceSw);
+    const double blockM = 100.0, trackM = 14.0, pitchM = blockM + trackM;
+    const int blocksPerRow = std::max(1, int(std::ceil(std::sqrt(trees / 400.0))));
+    Random rng(seed);
+    std::vector<ObstacleSpec> placed;
+    int blockRows = 0, blockCols = 0;
+    for (int b = 0; int(placed.size()) < trees; ++b) {
+        const int bx = b % blocksPerRow, by = b / blocksPerRow;
+        blockRows = by + 1;
+        blockCols = std::max(blockCols, bx + 1);
+        const double rowSpacingM = rng.uniform(4.0, 6.0), treeSpacingM = rng.uniform(4.0, 6.0);
+        const int rows = int(blockM / rowSpacingM) + 1, perRow = int(blockM / treeSpacingM) + 1;
+        for (int r = 0; r < rows && int(placed.size()) < trees; ++r)
+            for (int c = 0; c < perRow && int(placed.size()) < trees; ++c) {
+                const Eigen::Vector2d p(trackM + bx * pitchM + c * treeSpacingM + rng.uniform(-0.3, 0.3),
+                                        trackM + by * pitchM + r * rowSpacingM + rng.uniform(-0.3, 0.3));
+                ObstacleSpec o;
+                o.name = "tree " + std::to_string(placed.size() + 1);
+                o.center = frame.toGeo(p);
+                o.radiusM = rng.uniform(0.8, 1.5);
+                o.heightM = rng.uniform(4.5, 8.0);
+                o.inspect = true;
+                placed.push_back(o);
+            }
+    }
+    const double widthM = trackM + blockCols * pitchM, heightM = trackM + blockRows * pitchM;
+    m.obstacles = std::move(placed);
+    m.workspaceNe = frame.toGeo({widthM, heightM});
+    m.maxHeightM = 30;
+    m.takeoff = frame.toGeo({0.5 * trackM, 0.5 * trackM});
+    m.landing = frame.toGeo({widthM - 0.5 * trackM, heightM - 0.5 * trackM});
+    m.drones = paperTriangle(0.5);
+    m.terrain.kind = TerrainSpec::Kind::SlopeHill;
+    m.terrain.slopeHill = {0.0, 0.004, 0.002, 0.0, 0.5 * widthM, 0.5 * heightM, 100.0};
+    m.seed = seed;
+    return m;
+}
+
 } // namespace fp

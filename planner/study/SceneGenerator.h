@@ -19,4 +19,11 @@ bool generateMission(const std::string& kind, std::uint64_t seed, Mission& out, 
 
 Mission makeFarmMission(int trees = 600, std::uint64_t seed = 2024);
 
+// A commercial orchard block of `trees` trees (the benchmarks' 2,000 / 5,000 / 20,000): square sub-blocks of
+// 100 m, each planted in east-west rows with its own row and tree spacing drawn from 4-6 m (the spacing of a real
+// orchard; the formation does not fit between the rows), 14 m tracks between sub-blocks and round the block
+// (where the formation does fit), take-off and landing in the block's south-west and north-east corners. Crowns
+// 0.8-1.5 m in radius, 4.5-8 m tall (none can be overflown in the 4-5 m band); a gentle slope.
+Mission makeOrchardBlockMission(int trees, std::uint64_t seed = 1);
+
 } // namespace fp

@@ -95,8 +95,10 @@ StudyResult runStudy(const Mission& missionIn, const StudySpec& spec) {
     // Start points per seed, shared by every algorithm: the same seed starts every algorithm from the same place.
     std::vector<std::vector<std::vector<double>>> starts(size_t(spec.runs));
     if (m.seedRoute) {
-        RouteResult route;
-        for (int r = 0; r < spec.runs; ++r) starts[size_t(r)] = routeStartPoints(problem, out.particles, spec.baseSeed + std::uint64_t(r), route);
+        RouteControl routeControl;
+        routeControl.shouldStop = spec.shouldStop;
+        const RouteResult route = findProblemRoute(problem, routeControl);  // once: it does not depend on the seed
+        for (int r = 0; r < spec.runs; ++r) starts[size_t(r)] = startPointsOnRoute(problem, route, out.particles, spec.baseSeed + std::uint64_t(r));
     }
 
     out.algorithms.resize(spec.algorithms.size());

@@ -1,0 +1,146 @@
+// The route search (planner/plan/RouteSeeder.h) on orchards of thousands of trees: it finds the tracks, keeps its
+// clearance, stops when asked, reports progress and says so when its work bound runs out.
+#include "TestPaths.h"
+
+#include "geometry/SegmentCircle.h"
+#include "plan/Planner.h"
+#include "plan/StartPoints.h"
+#include "study/SceneGenerator.h"
+
+#include <QtTest>
+
+using namespace fp;
+
+namespace {
+
+std::shared_ptr<const Workspace> workspaceOf(const Mission& m) {
+    Diagnostics d;
+    auto ws = buildWorkspace(m, d);
+    if (!ws) qFatal("%s", d.toString().c_str());
+    return ws;
+}
+
+// Independently of the search: every leg of the route keeps the clearance from every obstacle too tall to overfly.
+double leastMarginM(const Workspace& ws, const RouteResult& r) {
+    double least = std::numeric_limits<double>::infinity();
+    for (const auto& o : ws.obstacles) {
+        const double ground = ws.terrain->heightM(o.centerM.x(), o.centerM.y());
+        if (o.topM + ws.largestSafeRadiusM + ws.weights.safetyMarginM + 0.1 <= ground + ws.cruiseHeightAboveGroundM()) continue;
+        for (size_t i = 1; i < r.polyline.size(); ++i)
+            least = std::min(least, pointSegmentDistance(o.centerM, r.polyline[i - 1], r.polyline[i]) - o.radiusM - r.clearanceM);
+    }
+    return least;
+}
+
+} // namespace
+
+class TestRoute : public QObject {
+    Q_OBJECT
+private slots:
+    void orchardBlocksHaveTheirTreesAndSpacing() {
+        const Mission m = makeOrchardBlockMission(2000, 1);
+        QCOMPARE(int(m.obstacles.size()), 2000);
+        const auto ws = workspaceOf(m);
+        // Nearest neighbour of each tree: 4-6 m (a row or the next tree in it), give or take the 0.3 m jitter.
+        int checked = 0;
+        for (size_t i = 0; i < ws->obstacles.size(); i += 37, ++checked) {
+            double nearest = 1e9;
+            for (size_t j = 0; j < ws->obstacles.size(); ++j)
+                if (j != i) nearest = std::min(nearest, (ws->obstacles[i].centerM - ws->obstacles[j].centerM).norm());
+            QVERIFY2(nearest > 3.3 && nearest < 6.7, qPrintable(QString("tree %1: %2 m").arg(i).arg(nearest)));
+        }
+        QVERIFY(checked > 50);
+        QCOMPARE(int(makeOrchardBlockMission(20000, 1).obstacles.size()), 20000);
+    }
+
+    void findsTheTracksOfATwentyThousandTreeBlock() {
+        const auto ws = workspaceOf(makeOrchardBlockMission(20000, 1));
+        const PathProblem problem(ws, 10);
+        const RouteResult r = findProblemRoute(problem);
+        QVERIFY2(r.found, r.reason.c_str());
+        QVERIFY(!r.gaveUp && !r.cancelled);
+        QVERIFY2(leastMarginM(*ws, r) >= -1e-9, qPrintable(QString::number(leastMarginM(*ws, r))));
+        // The tracks are a grid: corner to corner the route is about the sum of the box's sides, never much more.
+        const Eigen::Vector2d d = ws->landingM - ws->takeoffM;
+        QVERIFY2(r.lengthM >= d.norm() && r.lengthM <= 1.05 * (std::abs(d.x()) + std::abs(d.y())), qPrintable(QString::number(r.lengthM)));
+        // Its work follows the tracks it explores, not the 375,000 nodes of the grid.
+        QVERIFY2(r.expansions < 100000, qPrintable(QString::number(r.expansions)));
+    }
+
+    void stopsAtTheFirstPollAfterCancel() {
+        const auto ws = workspaceOf(makeOrchardBlockMission(20000, 1));
+        const PathProblem problem(ws, 10);
+        RouteControl control;
+        control.pollEvery = 256;
+        int polls = 0;
+        control.shouldStop = [&] { return ++polls >= 3; };
+        const RouteResult r = findProblemRoute(problem, control);
+        QVERIFY(!r.found);
+        QVERIFY(r.cancelled);
+        QCOMPARE(polls, 3);
+        QCOMPARE(r.expansions, 3L * 256);
+        QVERIFY2(r.reason.find("cancelled") != std::string::npos, r.reason.c_str());
+    }
+
+    void reportsProgressBetweenPolls() {
+        const auto ws = workspaceOf(makeOrchardBlockMission(5000, 1));
+        const PathProblem problem(ws, 10);
+        RouteControl control;
+        control.pollEvery = 500;
+        std::vector<RouteProgress> seen;
+        control.onProgress = [&](const RouteProgress& p) { seen.push_back(p); };
+        const RouteResult r = findProblemRoute(problem, control);
+        QVERIFY(r.found);
+        QVERIFY(seen.size() >= 3);
+        for (size_t i = 1; i < seen.size(); ++i) {
+            QCOMPARE(seen[i].expansions - seen[i - 1].expansions, 500L);
+            QVERIFY(seen[i].bestRemainingM <= seen[i - 1].bestRemainingM);
+        }
+        QCOMPARE(seen.back().maxExpansions, control.maxExpansions);
+    }
+
+    void saysSoWhenItsWorkBoundRunsOut() {
+        const auto ws = workspaceOf(makeOrchardBlockMission(5000, 1));
+        const PathProblem problem(ws, 10);
+        RouteControl control;
+        control.maxExpansions = 1000;
+        const RouteResult r = findProblemRoute(problem, control);
+        QVERIFY(!r.found);
+        QVERIFY(r.gaveUp);
+        QCOMPARE(r.expansions, 1000L);
+        QVERIFY2(r.reason.find("gave up after 1000 grid nodes") != std::string::npos, r.reason.c_str());
+    }
+
+    void theGridCoarsensToStayWithinItsNodeBound() {
+        const auto ws = workspaceOf(makeOrchardBlockMission(2000, 1));
+        const PathProblem problem(ws, 10);
+        const RouteResult fine = findProblemRoute(problem);
+        RouteControl control;
+        control.maxNodes = 20000;
+        const RouteResult coarse = findProblemRoute(problem, control);
+        QVERIFY(coarse.cellM > fine.cellM);
+        std::vector<double> lo, hi;
+        problem.bounds(lo, hi);
+        const double nodes = (std::ceil((hi[0] - lo[0]) / coarse.cellM) + 1) * (std::ceil((hi[10] - lo[10]) / coarse.cellM) + 1);
+        QVERIFY2(nodes <= 20000, qPrintable(QString::number(nodes)));
+        if (coarse.found) QVERIFY(leastMarginM(*ws, coarse) >= -1e-9);
+    }
+
+    void aCancelDuringTheRouteSearchCancelsThePlan() {
+        Mission m = makeOrchardBlockMission(20000, 1);
+        m.optimizer.iterations = 50;
+        PlanOptions opt;
+        int routePolls = 0;
+        bool routeDone = false;
+        opt.onRouteProgress = [&](const RouteProgress&) { ++routePolls; };
+        opt.shouldStop = [&] { return routeDone || routePolls >= 2; };
+        opt.onIteration = [&](const IterationReport&) { routeDone = true; };
+        const PlanResult r = planMission(m, opt);
+        QCOMPARE(int(r.status), int(PlanStatus::Cancelled));
+        QVERIFY(r.route.cancelled);
+        QVERIFY(r.optimizer.iterations <= 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestRoute)
+#include "tst_route.moc"
