@@ -2,6 +2,7 @@
 // clearance, stops when asked, reports progress and says so when its work bound runs out.
 #include "TestPaths.h"
 
+#include "geo/LocalFrame.h"
 #include "geometry/SegmentCircle.h"
 #include "plan/Planner.h"
 #include "plan/StartPoints.h"
@@ -124,6 +125,56 @@ private slots:
         const double nodes = (std::ceil((hi[0] - lo[0]) / coarse.cellM) + 1) * (std::ceil((hi[10] - lo[10]) / coarse.cellM) + 1);
         QVERIFY2(nodes <= 20000, qPrintable(QString::number(nodes)));
         if (coarse.found) QVERIFY(leastMarginM(*ws, coarse) >= -1e-9);
+    }
+
+    // A wall of trees across the box with one gap of 3 m between crowns: a column of three drones 3 m apart fits
+    // (each drone needs 1.2 m with its safe radius), its 7.2 m disc does not. Issue 11 item 3: the search uses the
+    // formation's real footprint, turned along each leg, where the disc finds nothing.
+    void aColumnPassesAGapItsDiscCannot() {
+        Mission m;
+        m.name = "gap";
+        m.workspaceSw = {12.2300, 109.1100};
+        LocalFrame frame(m.workspaceSw);
+        m.workspaceNe = frame.toGeo({40, 30});
+        m.takeoff = frame.toGeo({5, 6});
+        m.landing = frame.toGeo({35, 26});
+        m.drones = {{"UAV1", {0, 3, 0}, 0.5}, {"UAV2", {0, 0, 0}, 0.5}, {"UAV3", {0, -3, 0}, 0.5}};
+        m.optimizer.iterations = 60;
+        // Crowns 2 m across every 2.4 m along x = 20 (0.4 m between them), but 5 m apart at y = 15.5.
+        for (double y = 1.0; y < 29.5; y += 2.4) {
+            const double at = y < 15 ? y : y + 2.6;
+            if (at > 29) break;
+            ObstacleSpec o;
+            o.name = "tree " + std::to_string(m.obstacles.size() + 1);
+            o.center = frame.toGeo({20, at});
+            o.radiusM = 1.0;
+            o.heightM = 8.0;
+            m.obstacles.push_back(o);
+        }
+        const auto ws = workspaceOf(m);
+        const PathProblem problem(ws, 10);
+        const RouteResult route = findProblemRoute(problem);
+        QVERIFY2(route.found, route.reason.c_str());
+        QVERIFY(route.footprint);
+        // Through the gap, not round the wall (there is no way round).
+        bool crosses = false;
+        for (size_t i = 1; i < route.polyline.size(); ++i) {
+            const Eigen::Vector2d a = route.polyline[i - 1], b = route.polyline[i];
+            if ((a.x() - 20) * (b.x() - 20) <= 0) {
+                const double y = a.y() + (b.y() - a.y()) * (20 - a.x()) / (b.x() - a.x());
+                crosses = crosses || (y > 13.4 && y < 17.6);
+            }
+        }
+        QVERIFY(crosses);
+        // With the disc alone there is nothing: the same scene with a formation 3 m abreast finds no route.
+        Mission abreast = m;
+        abreast.drones = {{"UAV1", {-3, 0, 0}, 0.5}, {"UAV2", {0, 0, 0}, 0.5}, {"UAV3", {3, 0, 0}, 0.5}};
+        const RouteResult none = findProblemRoute(PathProblem(workspaceOf(abreast), 10));
+        QVERIFY(!none.found);
+        QVERIFY2(none.reason.find("footprint") != std::string::npos, none.reason.c_str());
+        // And the plan flown from it keeps every drone clear.
+        const PlanResult r = planMission(m);
+        QVERIFY2(r.route.found && r.audit.safe, r.message.c_str());
     }
 
     void aCancelDuringTheRouteSearchCancelsThePlan() {

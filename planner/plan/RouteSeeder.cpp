@@ -1,5 +1,6 @@
 #include "plan/RouteSeeder.h"
 
+#include "formation/Formation.h"
 #include "geometry/ObstacleIndex.h"
 #include "geometry/SegmentCircle.h"
 
@@ -34,7 +35,7 @@ struct Blockers {
     }
 };
 
-Blockers makeBlockers(const Workspace& ws, double clearanceM) {
+Blockers makeBlockers(const Workspace& ws, double clearanceM, const std::vector<Eigen::Vector2d>& standing) {
     Blockers b;
     const double cruise = ws.cruiseHeightAboveGroundM();
     std::vector<ObstacleIndex::Circle> circles;
@@ -45,7 +46,7 @@ Blockers makeBlockers(const Workspace& ws, double clearanceM) {
         double r = o.radiusM + clearanceM;
         // Take-off and landing may stand nearer than the full clearance (validation only asks for the safe
         // radius): shrink such an obstacle just enough that the route can leave and arrive.
-        for (const Eigen::Vector2d& p : {ws.takeoffM, ws.landingM}) r = std::min(r, (p - o.centerM).norm() - 1e-3);
+        for (const Eigen::Vector2d& p : standing) r = std::min(r, (p - o.centerM).norm() - 1e-3);
         if (r <= 0) continue;
         b.centers.push_back(o.centerM);
         b.radii.push_back(r);
@@ -56,6 +57,73 @@ Blockers makeBlockers(const Workspace& ws, double clearanceM) {
     return b;
 }
 
+// What the route must keep clear, in one of two models.
+// Disc: the centroid keeps the clearance (formation radius + safe radius + margins) from every obstacle, so any
+// heading and any turn is clear. Footprint: each drone, at its offset turned to the leg's heading, keeps its safe
+// radius (+ margins) along the leg, and the formation turns on the spot at each corner (each drone's arc sampled
+// every 5 degrees as chords, which stay within 1 cm of the arc for offsets up to 4 m).
+struct Corridor {
+    const Workspace* ws = nullptr;
+    bool footprint = false;
+    Blockers blockers;              // disc: grown by the clearance; footprint: by a drone's safe radius + margins
+    std::vector<Eigen::Vector2d> offsets;
+
+    Eigen::Vector2d at(const Eigen::Vector2d& p, size_t drone, double headingRad) const {
+        return p + rotateOffset({offsets[drone].x(), offsets[drone].y(), 0.0}, ws->turnWithHeading ? headingRad : 0.0).head<2>();
+    }
+    bool pointClear(const Eigen::Vector2d& p, double headingRad) const {
+        if (!footprint) return blockers.clear(p, p);
+        for (size_t i = 0; i < offsets.size(); ++i)
+            if (!blockers.clear(at(p, i, headingRad), at(p, i, headingRad))) return false;
+        return true;
+    }
+    // A grid node is usable when the formation fits there at some heading (16 tried).
+    bool nodeClear(const Eigen::Vector2d& p) const {
+        if (!footprint || !ws->turnWithHeading) return pointClear(p, 0.0);
+        for (int k = 0; k < 16; ++k)
+            if (pointClear(p, k * M_PI / 8)) return true;
+        return false;
+    }
+    bool legClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+        if (!footprint) return blockers.clear(a, b);
+        const double h = (b - a).squaredNorm() > 0 ? bearingRad(a, b) : 0.0;
+        for (size_t i = 0; i < offsets.size(); ++i)
+            if (!blockers.clear(at(a, i, h), at(b, i, h))) return false;
+        return true;
+    }
+    bool turnClear(const Eigen::Vector2d& p, double fromRad, double toRad) const {
+        if (!footprint || !ws->turnWithHeading) return true;
+        const double turn = std::remainder(toRad - fromRad, 2 * M_PI);
+        const int steps = std::max(1, int(std::ceil(std::abs(turn) / (5.0 * M_PI / 180.0))));
+        for (size_t i = 0; i < offsets.size(); ++i)
+            for (int k = 0; k < steps; ++k)
+                if (!blockers.clear(at(p, i, fromRad + turn * k / steps), at(p, i, fromRad + turn * (k + 1) / steps))) return false;
+        return true;
+    }
+};
+
+double discClearanceM(const Workspace& ws) {
+    return ws.formationRadiusM + ws.largestSafeRadiusM + ws.weights.safetyMarginM + 0.05;
+}
+
+Corridor makeCorridor(const Workspace& ws, bool footprint) {
+    Corridor c;
+    c.ws = &ws;
+    c.footprint = footprint;
+    std::vector<Eigen::Vector2d> standing{ws.takeoffM, ws.landingM};
+    if (footprint) {
+        for (size_t i = 0; i < ws.drones.size(); ++i) {
+            c.offsets.push_back(ws.drones[i].offsetM.head<2>());
+            standing.push_back(droneGroundSpot(ws, i, true));
+            standing.push_back(droneGroundSpot(ws, i, false));
+        }
+        c.blockers = makeBlockers(ws, ws.largestSafeRadiusM + ws.weights.safetyMarginM + 0.05, standing);
+    } else {
+        c.blockers = makeBlockers(ws, discClearanceM(ws), standing);
+    }
+    return c;
+}
+
 // One Theta* pass on a grid of spacing cellM over [lo, hi]. Grid nodes are classified (inside a grown obstacle
 // or not) when first reached; every edge is an exact line-of-sight test.
 struct Pass {
@@ -63,7 +131,7 @@ struct Pass {
     std::vector<Eigen::Vector2d> polyline;
 };
 
-Pass thetaStar(const Blockers& blockers, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, const Eigen::Vector2d& lo,
+Pass thetaStar(const Workspace& ws, const Corridor& corridor, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, const Eigen::Vector2d& lo,
                const Eigen::Vector2d& hi, double cellM, const RouteControl& control, long& expansions) {
     Pass out;
     const Eigen::Vector2d size = hi - lo;
@@ -81,7 +149,7 @@ Pass thetaStar(const Blockers& blockers, const Eigen::Vector2d& start, const Eig
     std::vector<unsigned char> state(size_t(cells), 0);
     auto blocked = [&](int id) {
         unsigned char& s = state[size_t(id)];
-        if (!s) s = blockers.clear(pos(id), pos(id)) ? 1 : 2;
+        if (!s) s = corridor.nodeClear(pos(id)) ? 1 : 2;
         return s == 2;
     };
     const double inf = std::numeric_limits<double>::infinity();
@@ -137,14 +205,25 @@ Pass thetaStar(const Blockers& blockers, const Eigen::Vector2d& start, const Eig
                     next.push_back(y * cols + x);
             }
         if (s != startId && std::abs(cx - gx) <= 2 && std::abs(cy - gy) <= 2) next.push_back(goalId);
+        // The heading the formation arrives at a node with (footprint model only).
+        auto headingInto = [&](int id) {
+            const int p = parent[size_t(id)];
+            return p == id ? ws.takeoffHeadingRad : bearingRad(pos(p), pos(id));
+        };
+        auto reachable = [&](int from, int to) {
+            if (!corridor.footprint) return corridor.legClear(pos(from), pos(to));
+            const double h = bearingRad(pos(from), pos(to));
+            return corridor.legClear(pos(from), pos(to)) && corridor.turnClear(pos(from), headingInto(from), h) &&
+                   (to != goalId || corridor.turnClear(pos(to), h, ws.landingHeadingRad));
+        };
         for (int t : next) {
             if (closed[size_t(t)]) continue;
             const int ps = parent[size_t(s)];
             // Theta*: connect to the grandparent directly where it can see the new node.
-            if (blockers.clear(pos(ps), pos(t))) {
+            if (reachable(ps, t)) {
                 const double cand = g[size_t(ps)] + (pos(ps) - pos(t)).norm();
                 if (cand < g[size_t(t)]) { g[size_t(t)] = cand; parent[size_t(t)] = ps; open.push({cand + h(t), t}); }
-            } else if (blockers.clear(pos(s), pos(t))) {
+            } else if (reachable(s, t)) {
                 const double cand = g[size_t(s)] + (pos(s) - pos(t)).norm();
                 if (cand < g[size_t(t)]) { g[size_t(t)] = cand; parent[size_t(t)] = s; open.push({cand + h(t), t}); }
             }
@@ -168,10 +247,10 @@ std::string metres(double m, int decimals) {
 
 RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const RouteControl& control) {
     RouteResult out;
-    out.clearanceM = ws.formationRadiusM + ws.largestSafeRadiusM + ws.weights.safetyMarginM + 0.05;
-    const Blockers blockers = makeBlockers(ws, out.clearanceM);
+    out.clearanceM = discClearanceM(ws);
     const Eigen::Vector2d start = ws.takeoffM, goal = ws.landingM;
-    if (blockers.clear(start, goal)) {
+    const Corridor disc = makeCorridor(ws, false);
+    if (disc.legClear(start, goal)) {
         out.found = true;
         out.polyline = {start, goal};
         out.lengthM = (goal - start).norm();
@@ -182,18 +261,28 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
     const Eigen::Vector2d size = hi - lo;
     auto nodes = [&](double cellM) { return (std::ceil(size.x() / cellM) + 1) * (std::ceil(size.y() / cellM) + 1); };
     const double finest = 0.25;
-    double cellM = std::max(finest, std::min(std::max(size.x(), size.y()) / 400.0, 0.5 * out.clearanceM));
-    while (nodes(cellM) > double(control.maxNodes)) cellM *= 2;
-    // A corridor narrower than the grid's spacing can slip between its nodes: where a pass finds nothing, try
-    // again on a grid twice as fine, as long as the node and work bounds allow.
+    double firstCellM = std::max(finest, std::min(std::max(size.x(), size.y()) / 400.0, 0.5 * out.clearanceM));
+    while (nodes(firstCellM) > double(control.maxNodes)) firstCellM *= 2;
+    // First the formation's disc: a route that keeps it clear is clear at any heading and through any turn. Where
+    // there is none, the formation's real footprint turned along each leg (a column of drones fits a gap its disc
+    // does not). In each model, a corridor narrower than the grid's spacing can slip between the nodes: where a
+    // pass finds nothing, try again on a grid twice as fine, as long as the node and work bounds allow.
     Pass pass;
-    for (;;) {
-        out.cellM = cellM;
-        pass = thetaStar(blockers, start, goal, lo, hi, cellM, control, out.expansions);
-        if (pass.found || pass.cancelled || pass.gaveUp) break;
-        const double finer = std::max(finest, 0.5 * cellM);
-        if (finer >= cellM || nodes(finer) > double(control.maxNodes)) break;
-        cellM = finer;
+    Corridor footprint;
+    const Corridor* used = &disc;
+    for (int model = 0; model < 2 && !pass.found && !pass.cancelled && !pass.gaveUp; ++model) {
+        if (model == 1) {
+            footprint = makeCorridor(ws, true);
+            used = &footprint;
+        }
+        for (double cellM = firstCellM;;) {
+            out.cellM = cellM;
+            pass = thetaStar(ws, *used, start, goal, lo, hi, cellM, control, out.expansions);
+            if (pass.found || pass.cancelled || pass.gaveUp) break;
+            const double finer = std::max(finest, 0.5 * cellM);
+            if (finer >= cellM || nodes(finer) > double(control.maxNodes)) break;
+            cellM = finer;
+        }
     }
     out.cancelled = pass.cancelled;
     out.gaveUp = pass.gaveUp;
@@ -203,20 +292,31 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
             out.reason = "the route search was cancelled after " + std::to_string(out.expansions) + " grid nodes";
         else if (pass.gaveUp)
             out.reason = "the route search gave up after " + std::to_string(out.expansions) +
-                         " grid nodes (its work bound) without finding a corridor at least " + width +
-                         " m wide (the formation plus its safe radius) between take-off and landing";
+                         " grid nodes (its work bound) without finding a corridor for the formation between take-off and landing";
         else
-            out.reason = "no corridor at least " + width + " m wide (the formation plus its safe radius) joins take-off and landing between the obstacles (searched on a " +
-                         metres(cellM, 2) + " m grid)";
+            out.reason = "no corridor at least " + width +
+                         " m wide (the formation plus its safe radius) joins take-off and landing between the obstacles, nor one for the formation's own footprint turned along its legs (searched down to a " +
+                         metres(out.cellM, 2) + " m grid)";
         return out;
     }
+    out.footprint = used->footprint;
+    if (out.footprint) out.clearanceM = ws.largestSafeRadiusM + ws.weights.safetyMarginM + 0.05;
     out.polyline = std::move(pass.polyline);
-    // String-pull once more: Theta* leaves a few corners a longer sight line can cut.
-    std::vector<Eigen::Vector2d> pulled{out.polyline.front()};
-    for (size_t i = 0; i + 1 < out.polyline.size();) {
-        size_t j = out.polyline.size() - 1;
-        while (j > i + 1 && !blockers.clear(out.polyline[i], out.polyline[j])) --j;
-        pulled.push_back(out.polyline[j]);
+    // String-pull once more: Theta* leaves a few corners a longer sight line can cut. A shortcut i -> j must keep
+    // the leg clear and (footprint) the turns at both its ends.
+    const std::vector<Eigen::Vector2d>& p = out.polyline;
+    auto headingAfter = [&](size_t j) { return j + 1 < p.size() ? bearingRad(p[j], p[j + 1]) : ws.landingHeadingRad; };
+    std::vector<Eigen::Vector2d> pulled{p.front()};
+    double headingIn = ws.takeoffHeadingRad;
+    for (size_t i = 0; i + 1 < p.size();) {
+        size_t j = p.size() - 1;
+        auto shortcutClear = [&](size_t to) {
+            const double h = bearingRad(p[i], p[to]);
+            return used->legClear(p[i], p[to]) && used->turnClear(p[i], headingIn, h) && used->turnClear(p[to], h, headingAfter(to));
+        };
+        while (j > i + 1 && !shortcutClear(j)) --j;
+        headingIn = bearingRad(p[i], p[j]);
+        pulled.push_back(p[j]);
         i = j;
     }
     out.polyline = pulled;
@@ -228,7 +328,8 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
 std::vector<Eigen::Vector3d> routeToWaypoints(const Workspace& ws, const RouteResult& route, int n) {
     std::vector<Eigen::Vector2d> pts = route.polyline;
     if (pts.size() < 2) pts = {ws.takeoffM, ws.landingM};
-    const Blockers blockers = makeBlockers(ws, route.clearanceM);
+    const Corridor corridor = makeCorridor(ws, route.footprint);
+    auto clear = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return corridor.legClear(a, b); };
     // Too many corners. Two kinds of step, the cheaper clear one first: drop a corner (shortcut), or replace two
     // neighbouring corners by the point where the legs before and after them meet. The second is how a route
     // wrapping round a grown obstacle loses a corner: that point lies outside the bend, away from the obstacle.
@@ -243,7 +344,7 @@ std::vector<Eigen::Vector3d> routeToWaypoints(const Workspace& ws, const RouteRe
         Eigen::Vector2d bestPoint;
         for (size_t i = 1; i + 1 < pts.size(); ++i) {
             const double loss = dropLoss(i);
-            if (loss < bestLoss && blockers.clear(pts[i - 1], pts[i + 1])) { bestLoss = loss; bestAt = i; bestIsMerge = false; }
+            if (loss < bestLoss && clear(pts[i - 1], pts[i + 1])) { bestLoss = loss; bestAt = i; bestIsMerge = false; }
         }
         for (size_t i = 1; i + 2 < pts.size(); ++i) {
             const Eigen::Vector2d d1 = pts[i] - pts[i - 1], d2 = pts[i + 2] - pts[i + 1];
@@ -255,7 +356,7 @@ std::vector<Eigen::Vector3d> routeToWaypoints(const Workspace& ws, const RouteRe
             const Eigen::Vector2d x = pts[i - 1] + t * d1;
             const double loss = (x - pts[i - 1]).norm() + (pts[i + 2] - x).norm() -
                                 ((pts[i] - pts[i - 1]).norm() + (pts[i + 1] - pts[i]).norm() + (pts[i + 2] - pts[i + 1]).norm());
-            if (loss < bestLoss && blockers.clear(pts[i - 1], x) && blockers.clear(x, pts[i + 2])) {
+            if (loss < bestLoss && clear(pts[i - 1], x) && clear(x, pts[i + 2])) {
                 bestLoss = loss; bestAt = i; bestIsMerge = true; bestPoint = x;
             }
         }

@@ -14,6 +14,8 @@ namespace fp {
 // grid, with exact line-of-sight tests against each obstacle grown by the formation's radius, the safe radius
 // and a margin; obstacles low enough to overfly at cruise height do not block. Kept clear that way, every
 // drone is clear too, whichever way the formation turns (each drone stays within the radius of the centroid).
+// Where no such route exists, the same search keeps each drone clear at its offset turned along the leg, turning
+// on the spot at corners (the formation's real footprint: a column of drones passes a gap its disc cannot).
 //
 // Its work grows with the part of the grid it explores, not with the obstacle count: grid nodes are classified
 // only when the search reaches them, and every query goes through a uniform-grid index of the obstacles
@@ -41,7 +43,10 @@ struct RouteResult {
     bool gaveUp = false;                    // the work bound ran out before the search had explored everything
     std::vector<Eigen::Vector2d> polyline;  // take-off .. landing
     double lengthM = 0.0;
-    double clearanceM = 0.0;                // how far the route keeps from every blocking obstacle's edge
+    bool footprint = false;                 // kept clear for the formation's own footprint turned along each leg
+                                            // (its disc did not fit anywhere), not for its disc
+    double clearanceM = 0.0;                // how far the route (disc) or each drone (footprint) keeps from every
+                                            // blocking obstacle's edge
     double cellM = 0.0;                     // the grid spacing of the pass that decided
     long expansions = 0;                    // over every pass
     std::string reason;                     // why none was found
