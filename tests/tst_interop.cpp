@@ -9,11 +9,23 @@
 #include "plan/PathCodec.h"
 
 #include <QtTest>
+#include <nlohmann/json.hpp>
+#include <cmath>
 
 using namespace fp;
 
 namespace {
 WaypointsRead readShared(const char* name) { return readWaypointsFile(sharedPath(QString("interop/") + name).toStdString()); }
+PlanRead readPlanFixture(const QString& relative) {
+    QFile f(sourcePath("tests/fixtures/" + relative));
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return readQgcPlanText(f.readAll().toStdString(), relative.toStdString());
+}
+bool hasWarning(const Diagnostics& d, const std::string& field, const std::string& text) {
+    for (const auto& i : d.items)
+        if (!i.isError() && i.field == field && i.message.find(text) != std::string::npos) return true;
+    return false;
+}
 bool hasWarningAtLine(const Diagnostics& d, int line, const std::string& text) {
     for (const auto& i : d.items)
         if (!i.isError() && i.line == line && i.message.find(text) != std::string::npos) return true;
@@ -216,6 +228,115 @@ private slots:
         QVERIFY(complex.ok);
         QVERIFY(complex.diagnostics.toString().find("survey") != std::string::npos);
         QVERIFY(!readQgcPlanText("{ not json", "x.plan").ok);
+    }
+
+    // #15: type errors named by their field, never an exception; off-Earth homes refused before any conversion.
+    void malformedPlansNameTheField_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("field");
+        QFile m(sourcePath("tests/fixtures/plan-bad/EXPECTED.tsv"));
+        QVERIFY(m.open(QIODevice::ReadOnly | QIODevice::Text));
+        while (!m.atEnd()) {
+            const QString l = QString::fromUtf8(m.readLine()).trimmed();
+            if (l.isEmpty() || l.startsWith('#')) continue;
+            QTest::newRow(qPrintable(l.section('\t', 0, 0))) << l.section('\t', 0, 0) << l.section('\t', 1, 1);
+        }
+    }
+
+    void malformedPlansNameTheField() {
+        QFETCH(QString, file);
+        QFETCH(QString, field);
+        const PlanRead r = readPlanFixture("plan-bad/" + file);
+        QVERIFY(!r.ok);
+        bool named = false;
+        for (const auto& d : r.diagnostics.items) named = named || (d.isError() && d.field == field.toStdString() && !d.fix.empty());
+        QVERIFY2(named, r.diagnostics.toString().c_str());
+    }
+
+    // QGroundControl's older item forms (MissionItem::_convertJsonV2ToV3: 4 params and a coordinate), as its
+    // own SectionTest.plan has them, read like the 7-param form, with the same notes as a .waypoints file.
+    void planWithCoordinateForm() {
+        const PlanRead r = readPlanFixture("interop-cases/coordinate_form.plan");
+        QVERIFY2(r.ok, r.diagnostics.toString().c_str());
+        QCOMPARE(r.items.size(), size_t(5));
+        QCOMPARE(r.items[1].command, int(mav::NavTakeoff));
+        QCOMPARE(r.items[2].latDeg, 12.2334);
+        QCOMPARE(r.items[2].lonDeg, 109.1149);
+        QCOMPARE(r.items[2].altM, 5.0);
+        QCOMPARE(r.items[2].param4, 0.0);  // null yaw: unset
+        QCOMPARE(r.items[3].command, 205);
+        QCOMPARE(r.items[3].altM, 2.0);
+        QVERIFY(hasWarning(r.diagnostics, "/mission/items/3", "flown as a point"));   // the spline
+        QVERIFY(hasWarning(r.diagnostics, "/mission/items/2", "has no position"));    // the mount control
+    }
+
+    void planCalculatedAboveTerrain() {
+        const PlanRead r = readPlanFixture("interop-cases/calc_above_terrain.plan");
+        QVERIFY2(r.ok, r.diagnostics.toString().c_str());
+        QCOMPARE(r.items.size(), size_t(4));
+        QCOMPARE(r.items[1].frame, int(mav::GlobalTerrainAlt));  // Altitude 5 above terrain, no AMSL saved
+        QCOMPARE(r.items[1].altM, 5.0);
+        QVERIFY(std::isnan(r.items[2].altM));                    // null Altitude: no height, not 0 m AMSL
+        QVERIFY(hasWarning(r.diagnostics, "/mission/items/1", "no height"));
+        QCOMPARE(r.items[3].frame, int(mav::GlobalAbsolute));    // AMSL computed and saved: used as it is
+        QCOMPARE(r.items[3].altM, 6.5);
+        const ImportedPath p = missionItemsToPath(*ws_, r.items);
+        QCOMPARE(p.points.size(), size_t(2));                    // the item without a height is left out, with a note
+        bool noted = false;
+        for (const auto& n : p.notes) noted = noted || n.find("no altitude") != std::string::npos;
+        QVERIFY(noted);
+        for (const auto& q : p.points) QVERIFY(q.allFinite());
+    }
+
+    // Commands and their locations from MAVLink's own definitions, not a hand-written list.
+    void locationsFromMavlinkDefinitions() {
+        QVERIFY(commandIsDestination(94));    // NAV_PAYLOAD_PLACE
+        QVERIFY(commandHasPosition(201) && !commandIsDestination(201));  // DO_SET_ROI: a location, not flown to
+        QVERIFY(!commandHasPosition(178));    // DO_CHANGE_SPEED
+        QCOMPARE(commandName(94), std::string("NAV_PAYLOAD_PLACE (94)"));
+        QCOMPARE(commandName(5100), std::string("NAV_RALLY_POINT (5100)"));
+        QVERIFY(commandName(40123).find("40123") != std::string::npos && !isKnownCommand(40123));
+        const WaypointsRead r = readWaypointsFile(sourcePath("tests/fixtures/interop-cases/location_commands.waypoints").toStdString());
+        QVERIFY2(r.ok, r.diagnostics.toString().c_str());
+        QVERIFY(hasWarningAtLine(r.diagnostics, 4, "NAV_PAYLOAD_PLACE (94) is flown as a point"));
+        QVERIFY(hasWarningAtLine(r.diagnostics, 5, "command 40123"));
+        QVERIFY(hasWarningAtLine(r.diagnostics, 7, "does not fly to"));
+        QVERIFY(hasWarning(r.diagnostics, "", "km from home"));
+        const ImportedPath p = missionItemsToPath(*ws_, r.items);
+        // take-off, payload place, the far waypoint, land: the ROI and the unknown command are not flown
+        QCOMPARE(p.points.size(), size_t(4));
+        QCOMPARE(p.lines[1], 4);
+    }
+
+    void rowZeroThatIsNotHome() {
+        const WaypointsRead r = readWaypointsFile(sourcePath("tests/fixtures/interop-cases/row0_takeoff.txt").toStdString());
+        QVERIFY(r.ok);
+        QVERIFY(hasWarning(r.diagnostics, "", "row 0 is NAV_TAKEOFF (22), not a home row"));
+        // The exports' own row 0 is a home row: no such warning.
+        const auto items = droneMissionItems(*ws_, path_, 0);
+        const WaypointsRead own = readWaypointsText(formatWaypoints(items), "own.waypoints");
+        QVERIFY(!hasWarning(own.diagnostics, "", "not a home row"));
+        QVERIFY(!hasWarning(own.diagnostics, "", "km from home"));
+    }
+
+    // Mission Planner's typed reading (MissionFile.cs: int cruiseSpeed, int hoverSpeed, List<double> params in
+    // older versions) takes the .plan: integers in the header, no null among the params, a fractional speed
+    // only in the DO_CHANGE_SPEED item.
+    void planHeaderIsWholeNumbers() {
+        WaypointsOptions opt;
+        opt.cruiseSpeedMps = 4.5;
+        const auto items = droneMissionItems(*ws_, path_, 0, opt);
+        PlanExportOptions popt;
+        popt.cruiseSpeedMps = 4.5;
+        const auto plan = nlohmann::json::parse(qgcPlanText(*ws_, items, 0, popt));
+        QVERIFY(plan["mission"]["cruiseSpeed"].is_number_integer());
+        QVERIFY(plan["mission"]["hoverSpeed"].is_number_integer());
+        bool speedItem = false;
+        for (const auto& it : plan["mission"]["items"]) {
+            for (const auto& v : it["params"]) QVERIFY(v.is_number());
+            if (it["command"] == 178) speedItem = it["params"][1].get<double>() == 4.5;
+        }
+        QVERIFY(speedItem);
     }
 
     void kmlHasEveryDroneInThreeDimensions() {

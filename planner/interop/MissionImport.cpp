@@ -1,5 +1,7 @@
 #include "interop/MissionImport.h"
 
+#include <cmath>
+
 namespace fp {
 
 ImportedPath missionItemsToPath(const Workspace& ws, const std::vector<MissionItem>& items) {
@@ -8,7 +10,7 @@ ImportedPath missionItemsToPath(const Workspace& ws, const std::vector<MissionIt
     Eigen::Vector2d home(0, 0);
     bool haveHome = false;
     for (const auto& it : items)
-        if ((it.seq == 0 || commandHasPosition(it.command)) && (it.latDeg != 0 || it.lonDeg != 0)) {
+        if ((it.seq == 0 || commandIsDestination(it.command)) && (it.latDeg != 0 || it.lonDeg != 0) && positionProblem(it, true).empty()) {
             home = ws.frame.toLocal({it.latDeg, it.lonDeg});
             haveHome = true;
             break;
@@ -17,8 +19,14 @@ ImportedPath missionItemsToPath(const Workspace& ws, const std::vector<MissionIt
     for (const auto& it : items) {
         const std::string where = it.line ? " (line " + std::to_string(it.line) + ")" : "";
         if (it.seq == 0) continue;  // home is where the vehicle stands, not a waypoint
-        if (!commandHasPosition(it.command)) {
-            out.notes.push_back(commandName(it.command) + where + ": no position");
+        if (!commandIsDestination(it.command)) {
+            out.notes.push_back(commandName(it.command) + where + (commandHasPosition(it.command) ? ": a location not flown to" : ": no position"));
+            continue;
+        }
+        // The readers refuse positions off the Earth; a position that still cannot be used (an unset altitude,
+        // or an item made by hand) is left out rather than converted.
+        if (!positionProblem(it).empty()) {
+            out.notes.push_back(commandName(it.command) + where + ": " + (std::isnan(it.altM) ? std::string("no altitude") : positionProblem(it)));
             continue;
         }
         // At 0, 0 ArduPilot flies the item where the vehicle is: the previous point, or home before any.

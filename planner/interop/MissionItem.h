@@ -28,12 +28,41 @@ enum Command : int {
 };
 } // namespace mav
 
-// "NAV_WAYPOINT (16)", or "command 31000" for one this table does not know.
+// What MAVLink's own definitions say of a command (planner/interop/MavCmdTable.inc, generated from the MAV_CMD
+// enum of mavlink/mavlink common.xml by tools/gen_mav_cmd_table.py; the file header names the commit).
+struct MavCommandInfo {
+    int value;
+    const char* name;      // without the MAV_CMD_ prefix
+    bool hasLocation;      // x, y, z (params 5..7) are a latitude, longitude and altitude
+    bool isDestination;    // the vehicle flies to that location (a waypoint, not a region of interest)
+};
+// The definition of a command, or nullptr when common.xml does not define it.
+const MavCommandInfo* mavCommandInfo(int command);
+
+// "NAV_WAYPOINT (16)", or "command 31999 (not in MAVLink common.xml)" for one the definitions do not know.
 std::string commandName(int command);
+bool isKnownCommand(int command);
 // "relative to home (3)", or "frame 7".
 std::string frameName(int frame);
 bool isKnownFrame(int frame);
-// Commands whose x, y, z are a position the vehicle flies to or over.
+// Commands whose x, y, z are a location (common.xml's hasLocation): shown with their position.
 bool commandHasPosition(int command);
+// Commands the vehicle flies to (hasLocation and isDestination): the points of the flown path.
+bool commandIsDestination(int command);
+
+// What a plan cannot represent about one item that has been read (the same notes for .waypoints and .plan):
+// commands without a position, loiters and splines flown as points, items at 0, 0, unknown commands, frames
+// without a geographic position. Row 0 (home) gets none. Each note is a full sentence.
+std::vector<std::string> itemNotes(const MissionItem& item);
+
+// Why an item's position cannot be used, or empty: latitude within +-90, longitude within +-180, altitude
+// within +-100 km, all finite (an unset, NaN, altitude is allowed only when allowUnsetAltitude). Checked for
+// row 0 (home) and for every command with a location, before anything converts the position.
+std::string positionProblem(const MissionItem& item, bool allowUnsetAltitude = false);
+
+// Notes on a mission as a whole: row 0 that is not a home row (no ground station flies it as written), items
+// more than kFarFromHomeM from home. Each note names the item's seq and line when known.
+constexpr double kFarFromHomeM = 50000.0;
+std::vector<std::string> missionNotes(const std::vector<MissionItem>& items);
 
 } // namespace fp

@@ -113,24 +113,20 @@ WaypointsRead readWaypointsText(const std::string& text, const std::string& file
                     "use 0 (absolute), 3 (relative to home) or 10 (above terrain).", lineNo);
             continue;
         }
-        if (commandHasPosition(it.command) && (std::abs(it.latDeg) > 90 || std::abs(it.lonDeg) > 180)) {
-            d.error(file, "", "latitude " + std::to_string(it.latDeg) + ", longitude " + std::to_string(it.lonDeg) + " is not on Earth.",
-                    "latitude must be within +-90 and longitude within +-180 degrees.", lineNo);
-            continue;
+        // Every position a ground-station file gives is checked before anything converts it: home (row 0,
+        // whatever its command) and every command with a location in MAVLink's definitions.
+        if (it.seq == 0 || commandHasPosition(it.command)) {
+            const std::string problem = positionProblem(it);
+            if (!problem.empty()) {
+                d.error(file, "", (it.seq == 0 ? "the home row's " : "") + problem + ".",
+                        "latitude must be within +-90 and longitude within +-180 degrees, the altitude within +-100 km.", lineNo);
+                continue;
+            }
         }
         if (!r.items.empty() && it.seq != r.items.back().seq + 1)
             d.warning(file, "", "row index " + std::to_string(it.seq) + " follows " + std::to_string(r.items.back().seq) +
                                     "; rows are read in file order.", "", lineNo);
-        if (!commandHasPosition(it.command)) {
-            if (it.seq != 0)
-                d.warning(file, "", commandName(it.command) + " has no position: kept as a mission item, not part of the flown path.", "", lineNo);
-        } else if (it.command != mav::NavWaypoint && it.command != mav::NavTakeoff && it.command != mav::NavLand) {
-            d.warning(file, "", commandName(it.command) + " is flown as a point on the path; its loiter is not represented.", "", lineNo);
-        }
-        if (commandHasPosition(it.command) && it.seq != 0 && it.latDeg == 0.0 && it.lonDeg == 0.0)
-            d.warning(file, "", commandName(it.command) + " at 0, 0: ArduPilot flies it where the vehicle is; the path uses the point before it.", "", lineNo);
-        if (it.frame == mav::LocalNed || it.frame == mav::Mission)
-            d.warning(file, "", "frame " + frameName(it.frame) + " carries no geographic position for the path.", "", lineNo);
+        for (const std::string& note : itemNotes(it)) d.warning(file, "", note, "", lineNo);
         r.items.push_back(it);
     }
     if (!header) {
@@ -143,6 +139,7 @@ WaypointsRead readWaypointsText(const std::string& text, const std::string& file
         d.warning(file, "", "there is no home row (index 0); ArduPilot sets home on arming.", "");
     else if (!r.hasHome)
         d.warning(file, "", "the home row is at 0, 0: the vehicle's own home applies.", "", r.items.front().line);
+    for (const std::string& note : missionNotes(r.items)) d.warning(file, "", note, "");
     r.ok = !d.hasErrors();
     return r;
 }
