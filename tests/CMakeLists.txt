@@ -29,8 +29,8 @@ fp_add_test(tst_planner)
 fp_add_test(tst_cli)
 add_dependencies(tst_cli formation-planner-cli)
 
-# The independent strict checker (Python) over every exported file.
-add_test(NAME qgc_strict_checker COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_exports.sh $<TARGET_FILE:formation-planner-cli>)
+# Every export (three frames, with and without a cruise speed) against each reader's rules (Python, tools/check_mission_files.py).
+add_test(NAME mission_file_readers COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_exports.sh $<TARGET_FILE:formation-planner-cli>)
 
 # The desktop app's setup, clicked through offscreen; and the same rendered on a real X server (Xvfb).
 add_executable(tst_gui_setup tst_gui_setup.cpp)

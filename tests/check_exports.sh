@@ -1,20 +1,50 @@
 #!/usr/bin/env bash
-# Plans the sample mission in each altitude frame, with and without a cruise speed, and runs the independent
-# strict checker over every exported .waypoints and .plan file.
+# Plans the sample mission in each altitude frame, with and without a cruise speed, and holds every exported
+# .waypoints and .plan against each reader's rules (tools/check_mission_files.py, written from each reader's
+# source). MAVSDK's Mission Planner importer is known to misread every .waypoints (it uploads row 0 as a
+# waypoint, and in frame 10 sends unscaled positions): the checker must say exactly that, and the .plan must
+# pass it. The checkers must also reject the malformed fixtures.
 set -euo pipefail
 cli=$1
 src=$(cd "$(dirname "$0")/.." && pwd)
+check="python3 $src/tools/check_mission_files.py"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 n=0
 for frame in relative absolute terrain; do
-  "$cli" plan "$src/maps/orchard.mission.json" --out "$out/$frame" --altitude-frame $frame --speed 4 --iterations 20 --quiet
-  python3 "$src/tools/check_qgc_wpl.py" --ours "$out/$frame"/*.waypoints
-  python3 "$src/tools/check_qgc_wpl.py" "$out/$frame"/*.plan
-  n=$((n + 1))
+  for speed in "" 4.5; do
+    dir="$out/$frame${speed:+-speed}"
+    args=(plan "$src/maps/orchard.mission.json" --out "$dir" --altitude-frame $frame --iterations 20 --quiet)
+    [ -n "$speed" ] && args+=(--speed "$speed")
+    # The absolute frame needs the site's elevation: the sample states it (terrain.datum_amsl_m or a DEM datum).
+    "$cli" "${args[@]}"
+    $check --ours --reader qgc "$dir"/*.waypoints
+    $check --reader mp "$dir"/*.waypoints
+    $check --reader pymavlink "$dir"/*.waypoints
+    $check --ours --reader all "$dir"/*.plan
+    # MAVSDK and .waypoints: row 0 always, unscaled positions in frame 10 (every row but home and DO_CHANGE_SPEED).
+    for f in "$dir"/*.waypoints; do
+      report=$($check --reader mavsdk "$f" || true)
+      echo "$report" | grep -q "row 0 (home), is uploaded as a mission item" || { echo "$f: MAVSDK's row-0 reading not reported"; exit 1; }
+      unscaled=$(echo "$report" | grep -c "not scaled by 1e7" || true)
+      if [ "$frame" = terrain ]; then [ "$unscaled" -gt 0 ] || { echo "$f: frame 10 scaling not reported"; exit 1; }
+      else [ "$unscaled" -eq 0 ] || { echo "$f: unscaled positions reported outside frame 10"; exit 1; }; fi
+    done
+    # The fractional cruise speed is in the DO_CHANGE_SPEED row, exactly.
+    if [ -n "$speed" ]; then
+      grep -qP "^2\t0\t3\t178\t1\.00000000\t4\.50000000\t" "$dir/UAV1.waypoints" || { echo "no DO_CHANGE_SPEED 4.5 row"; exit 1; }
+    fi
+    n=$((n + 1))
+  done
 done
-# The checker itself must reject what QGroundControl rejects.
-if python3 "$src/tools/check_qgc_wpl.py" "$src"/tests/fixtures/interop-bad/*.waypoints > /dev/null; then
-  echo "the checker accepted malformed files"; exit 1
+# The checkers reject what the readers reject.
+for r in qgc mp pymavlink mavsdk; do
+  if $check --reader $r "$src"/tests/fixtures/interop-bad/{wrong_header,short_row,text_in_command}.waypoints > /dev/null; then
+    echo "the $r checker accepted malformed files"; exit 1
+  fi
+done
+if $check --reader mp "$src/tests/fixtures/interop-cases/fractional_speed_header.plan" > /dev/null; then
+  echo "the Mission Planner checker accepted a fractional cruiseSpeed"; exit 1
 fi
-echo "$n frames checked"
+$check --reader qgc "$src/tests/fixtures/interop-cases/fractional_speed_header.plan" > /dev/null || { echo "QGC reads a fractional cruiseSpeed"; exit 1; }
+echo "$n exports checked against QGroundControl, Mission Planner, pymavlink and MAVSDK"
