@@ -26,14 +26,15 @@ fp_add_test(tst_obstacle_import)
 fp_add_test(tst_export)
 fp_add_test(tst_interop)
 fp_add_test(tst_planner)
+fp_add_test(tst_route)
 fp_add_test(tst_verdict)
 fp_add_test(tst_cli)
 fp_add_test(tst_reliability)
 add_dependencies(tst_reliability formation-planner-cli)
 add_dependencies(tst_cli formation-planner-cli)
 
-# The independent strict checker (Python) over every exported file.
-add_test(NAME qgc_strict_checker COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_exports.sh $<TARGET_FILE:formation-planner-cli>)
+# Every export (three frames, with and without a cruise speed) against each reader's rules (Python, tools/check_mission_files.py).
+add_test(NAME mission_file_readers COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_exports.sh $<TARGET_FILE:formation-planner-cli>)
 
 # kill -9 during a plan's writes into a folder holding an earlier plan: never a mixed folder (docs/reliability.md
 # has the 200-trial figure; CI runs 40).

@@ -100,7 +100,12 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     PathProblem problem(r.workspace, m.waypoints);
 
     std::vector<std::vector<double>> starts;
-    if (m.seedRoute) starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route);
+    if (m.seedRoute) {
+        RouteControl routeControl;
+        routeControl.shouldStop = opt.shouldStop;
+        routeControl.onProgress = opt.onRouteProgress;
+        starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route, routeControl);
+    }
 
     std::unique_ptr<ThreadPool> pool;
     try {
