@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <csignal>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -128,6 +129,29 @@ private slots:
         QVERIFY2(c.error.find("read-only") != std::string::npos, c.error.c_str());
         QVERIFY(c.removed.empty());
         QCOMPARE(entries(dir), QStringList({"A.txt", "MANIFEST.txt"}));
+    }
+
+    void aFullDiskLeavesTheEarlierSetWhole() {
+        // A file-size limit makes a write fail as a full disk does (EFBIG instead of ENOSPC), in a child process.
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        QVERIFY(commitFolder(dir.toStdString(), {{{"A.txt", "a1"}, {"B.txt", "b1"}}, {}}).ok);
+        const pid_t child = ::fork();
+        if (child == 0) {
+            ::signal(SIGXFSZ, SIG_IGN);
+            rlimit lim{};
+            lim.rlim_cur = lim.rlim_max = 1000;
+            ::setrlimit(RLIMIT_FSIZE, &lim);
+            const FolderCommit c = commitFolder(dir.toStdString(), {{{"A.txt", "a2"}, {"B.txt", std::string(5000, 'b')}}, {}});
+            ::_exit(c.ok ? 3 : c.error.find("nothing was changed") != std::string::npos ? 0 : 4);
+        }
+        int status = 0;
+        QCOMPARE(::waitpid(child, &status, 0), child);
+        QVERIFY(WIFEXITED(status));
+        QCOMPARE(WEXITSTATUS(status), 0);
+        QCOMPARE(entries(dir), QStringList({"A.txt", "B.txt", "MANIFEST.txt"}));
+        QCOMPARE(readText(dir + "/A.txt"), QString("a1"));
+        QCOMPARE(entries(parent.path()), QStringList({"out"}));
     }
 
     void aFolderHoldingASubfolderIsWrittenFileByFileAndSaysSo() {
@@ -357,6 +381,31 @@ private slots:
         QVERIFY2(now.contains("Tail.waypoints") && !now.contains("UAV3.waypoints") && !now.contains("UAV3.plan"), qPrintable(now.join(' ')));
         QVERIFY2(r.err.contains("UAV3.waypoints: removed"), qPrintable(r.err));
         QCOMPARE(entries(dir.path()), QStringList({"mission.json", "out"}));  // no staging folder left beside it
+    }
+
+    void groundStationReproducersNameTheField_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("expected");
+        QFile manifest(sourcePath("tests/fixtures/reproducers/EXPECTED.tsv"));
+        QVERIFY(manifest.open(QIODevice::ReadOnly | QIODevice::Text));
+        while (!manifest.atEnd()) {
+            const QString line = QString::fromUtf8(manifest.readLine()).trimmed();
+            if (line.isEmpty() || line.startsWith('#')) continue;
+            const QStringList cols = line.split('\t');
+            QTest::newRow(qPrintable(cols[0])) << cols[0] << cols.value(1);
+        }
+    }
+
+    void groundStationReproducersNameTheField() {
+        // Each once crashed inspect (NaN into the terrain's indexing) or escaped as "internal error" (exit 70).
+        QFETCH(QString, file);
+        QFETCH(QString, expected);
+        const QString path = sourcePath("tests/fixtures/" + file);
+        const Run r = cli({"inspect", path, "--mission", sourcePath("tests/fixtures/small.mission.json")});
+        const QString all = r.out + r.err;
+        QVERIFY2(r.exitCode == 65 || r.exitCode == 0 || r.exitCode == 2, qPrintable(QString("exit %1: %2").arg(r.exitCode).arg(all)));
+        QVERIFY2(!all.contains("internal error") && !all.contains("nan") && !all.contains("inf "), qPrintable(all));
+        QVERIFY2(r.err.contains(path + expected) || r.err.contains(expected), qPrintable("expected \"" + expected + "\" in: " + r.err));
     }
 
     void inspectSaysAPathWithoutLegsIsNotFlyable() {

@@ -34,8 +34,8 @@ seed() {  # seed TARGET FILES...: copies the files that exist into the target's 
 }
 shopt -s nullglob
 seed fuzz_mission tests/fixtures/*.json tests/fixtures/bad/*.json maps/*.mission.json "$shared"/scenes/*.json
-seed fuzz_waypoints tests/fixtures/interop-bad/*.waypoints tests/fuzz/seeds/waypoints/* "$shared"/interop/*.waypoints "$shared"/interop/*.txt
-seed fuzz_qgc_plan tests/fixtures/interop-bad/*.plan tests/fuzz/seeds/plan/* "$shared"/interop/*.plan
+seed fuzz_waypoints tests/fixtures/interop-bad/*.waypoints tests/fixtures/interop-cases/*.waypoints tests/fixtures/interop-cases/*.txt tests/fuzz/seeds/waypoints/* "$shared"/interop/*.waypoints "$shared"/interop/*.txt
+seed fuzz_qgc_plan tests/fixtures/plan-bad/*.plan tests/fixtures/interop-cases/*.plan tests/fuzz/seeds/plan/* "$shared"/interop/*.plan
 seed fuzz_obstacles_csv tests/fuzz/seeds/csv/*
 seed fuzz_obstacles_geojson tests/fuzz/seeds/geojson/*
 mkdir -p build-fuzz/corpus/fuzz_raster build-fuzz/findings
