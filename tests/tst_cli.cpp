@@ -1,6 +1,7 @@
 #include "TestPaths.h"
 
 #include <QtTest>
+#include <cmath>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -13,10 +14,11 @@ struct Run {
     int exitCode = -1;
     QString err;
 };
-Run cli(const QStringList& args) {
+Run cli(const QStringList& args, QString* out = nullptr) {
     QProcess p;
     p.start(QStringLiteral(FP_CLI), args);
     p.waitForFinished(-1);  // bounded by the run's iterations, not by a clock
+    if (out) *out = QString::fromUtf8(p.readAllStandardOutput());
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardError())};
 }
 QJsonObject readJson(const QString& path) {
@@ -164,6 +166,77 @@ private slots:
         QCOMPARE(cli({"compare", sourcePath("tests/fixtures/small.mission.json"), "--out", out.path(), "--iterations", "5",
                       "--evaluations", "100"}).exitCode,
                  64);
+    }
+
+    // The same drone path gets the same verdict from inspect --mission in every frame and both formats, under
+    // its own drone's name (the landing's descent is not a leg "touching the ground").
+    void inspectGivesOneVerdictForEveryFrameAndFormat() {
+        QTemporaryDir out;
+        const QString mission = sourcePath("maps/orchard.mission.json");
+        for (const char* frame : {"relative", "absolute", "terrain"}) {
+            const Run plan = cli({"plan", mission, "--out", out.filePath(frame), "--altitude-frame", frame, "--speed", "4.5", "--quiet"});
+            QVERIFY2(plan.exitCode == 0, qPrintable(plan.err));
+            for (const char* drone : {"UAV1", "UAV2", "UAV3"})
+                for (const char* ext : {".waypoints", ".plan"}) {
+                    QString report;
+                    const QString file = out.filePath(QString(frame) + "/" + drone + ext);
+                    const Run r = cli({"inspect", file, "--mission", mission}, &report);
+                    QVERIFY2(r.exitCode == 0, qPrintable(file + "\n" + r.err + report));
+                    QVERIFY2(report.contains(QString(drone) + ": ") && report.contains("clear of every obstacle") && report.contains("inside"),
+                             qPrintable(report));
+                    QVERIFY2(!r.err.contains("touches the ground"), qPrintable(r.err));
+                }
+        }
+        // A file whose name is no drone's is matched by its home: UAV3's own take-off spot.
+        QVERIFY(QFile::copy(out.filePath("terrain/UAV3.plan"), out.filePath("mine.plan")));
+        QString report;
+        QCOMPARE(cli({"inspect", out.filePath("mine.plan"), "--mission", mission}, &report).exitCode, 0);
+        QVERIFY2(report.startsWith("UAV3: ") || report.contains("\nUAV3: "), qPrintable(report));
+        QCOMPARE(cli({"inspect", out.filePath("mine.plan"), "--mission", mission, "--drone", "UAV9"}).exitCode, 64);
+    }
+
+    // #15: positions off the Earth from a ground-station file are refused with the field or line, never a crash.
+    void inspectRefusesPositionsOffTheEarth() {
+        const QString mission = sourcePath("maps/orchard.mission.json");
+        const struct { const char* file; const char* names; } cases[] = {
+            {"tests/fixtures/interop-bad/home_latitude_off_earth.waypoints", ":2: error: the home row's latitude"},
+            {"tests/fixtures/plan-bad/home_latitude_90_5.plan", "/mission/plannedHomePosition: error"},
+            {"tests/fixtures/plan-bad/autocontinue_string.plan", "/mission/items/0/autoContinue: error"},
+            {"tests/fixtures/plan-bad/filetype_number.plan", "/fileType: error"},
+        };
+        for (const auto& c : cases) {
+            const Run r = cli({"inspect", sourcePath(c.file), "--mission", mission});
+            QVERIFY2(r.exitCode == 65, qPrintable(QString(c.file) + ": exit " + QString::number(r.exitCode) + "\n" + r.err));
+            QVERIFY2(r.err.contains(c.names), qPrintable(r.err));
+        }
+    }
+
+    // Absolute altitudes only on a stated datum: refused for a mission that states none, and then taken from
+    // the site's elevation when the mission gives it.
+    void absoluteFrameNeedsTheSiteElevation() {
+        QTemporaryDir out;
+        const QString small = sourcePath("tests/fixtures/small.mission.json");
+        const Run refused = cli({"plan", small, "--out", out.filePath("no"), "--altitude-frame", "absolute", "--quiet"});
+        QCOMPARE(refused.exitCode, 65);
+        QVERIFY2(refused.err.contains("site_elevation_amsl_m") && refused.err.contains("Fix:"), qPrintable(refused.err));
+        QVERIFY(!QFileInfo::exists(out.filePath("no/UAV1.waypoints")));
+        QFile f(small);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QJsonObject m = QJsonDocument::fromJson(f.readAll()).object();
+        m["site_elevation_amsl_m"] = 20.0;
+        const QString stated = out.filePath("stated.mission.json");
+        QFile w(stated);
+        QVERIFY(w.open(QIODevice::WriteOnly));
+        w.write(QJsonDocument(m).toJson());
+        w.close();
+        const Run ok = cli({"plan", stated, "--out", out.filePath("yes"), "--altitude-frame", "absolute"});
+        QVERIFY2(ok.exitCode == 0, qPrintable(ok.err));
+        QVERIFY2(ok.err.contains("absolute altitudes from the mission's site elevation"), qPrintable(ok.err));
+        // Row 0 (home) is the drone's own take-off ground above sea level: about 20 m on this gentle slope.
+        QFile wp(out.filePath("yes/UAV1.waypoints"));
+        QVERIFY(wp.open(QIODevice::ReadOnly));
+        const QList<QByteArray> home = wp.readAll().split('\n').value(1).split('\t');
+        QVERIFY2(std::abs(home.value(10).toDouble() - 20.0) < 0.5, home.value(10).constData());
     }
 
     void generateWritesAValidMission() {

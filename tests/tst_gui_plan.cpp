@@ -182,12 +182,21 @@ private slots:
         ExportDialog dialog(w.planner()->lastResult());
         dialog.frameBox()->setCurrentIndex(1);
         dialog.speedBox()->setChecked(true);
-        QVERIFY(dialog.previewText().contains("\t0\t0\t16\t"));    // absolute frame rows
-        QVERIFY(dialog.previewText().contains("\t178\t"));           // DO_CHANGE_SPEED
         dialog.setFolder(app.path() + "/abs");
+        // The small mission states no height above sea level: the absolute frame is refused, and says why.
+        QVERIFY(!dialog.exportButton()->isEnabled());
+        QVERIFY2(dialog.frameNoteText().contains("site_elevation_amsl_m"), qPrintable(dialog.frameNoteText()));
+        QDir().mkpath(dialog.folder());
+        w.setQuiet(true);
+        QVERIFY(!w.exportPlanTo(dialog.folder(), false, dialog.options()));
+        QVERIFY(QDir(dialog.folder()).entryList({"*.waypoints"}).isEmpty());
+        // Frame 10: allowed, with QGroundControl's reading of it and the .plan to use there.
+        dialog.frameBox()->setCurrentIndex(2);
+        QVERIFY(dialog.previewText().contains("\t0\t10\t16\t"));   // above-terrain rows
+        QVERIFY(dialog.previewText().contains("\t178\t"));           // DO_CHANGE_SPEED
+        QVERIFY2(dialog.frameNoteText().contains("QGroundControl") && dialog.frameNoteText().contains(".plan"), qPrintable(dialog.frameNoteText()));
         QVERIFY(dialog.exportButton()->isEnabled());
         QVERIFY(!dialog.overrideBox()->isVisible());
-        QDir().mkpath(dialog.folder());
         QVERIFY(w.exportPlanTo(dialog.folder(), false, dialog.options()));
         QCOMPARE(QString::fromUtf8(readAll(dialog.folder() + "/UAV1.waypoints")), dialog.previewText());
         // The chart exports.

@@ -26,7 +26,8 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     frame_->addItem(tr("Relative to home (frame 3)"));
     frame_->addItem(tr("Absolute, above sea level (frame 0)"));
     frame_->addItem(tr("Above terrain (frame 10)"));
-    frame_->setToolTip(tr("Relative: heights above each drone's home ground. Absolute needs the terrain datum. Above terrain needs terrain data on the autopilot."));
+    frame_->setToolTip(tr("Relative: heights above each drone's home ground (the default). Absolute needs the site's stated height above sea level. "
+                          "Above terrain needs terrain data on the autopilot, and the .plan in QGroundControl."));
     useSpeed_ = new QCheckBox(tr("Set a cruise speed (DO_CHANGE_SPEED)"));
     speed_ = new QDoubleSpinBox;
     speed_->setRange(0.5, 30);
@@ -50,6 +51,9 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     form->addRow(tr("Folder"), folderRow);
     form->addRow(tr("Preview of"), drone_);
     layout->addLayout(form);
+    frameNote_ = new QLabel;
+    frameNote_->setWordWrap(true);
+    layout->addWidget(frameNote_);
     preview_ = new QPlainTextEdit;
     preview_->setReadOnly(true);
     preview_->setLineWrapMode(QPlainTextEdit::NoWrap);
@@ -92,6 +96,8 @@ QString ExportDialog::folder() const { return folder_->text(); }
 void ExportDialog::setFolder(const QString& dir) { folder_->setText(dir); }
 bool ExportDialog::overrideUnsafe() const { return override_->isChecked(); }
 QString ExportDialog::previewText() const { return preview_->toPlainText(); }
+QString ExportDialog::frameNoteText() const { return frameNote_->isVisibleTo(const_cast<ExportDialog*>(this)) ? frameNote_->text() : QString(); }
+
 QString ExportDialog::warningText() const { return warning_->isVisibleTo(const_cast<ExportDialog*>(this)) ? warning_->text() : QString(); }
 
 void ExportDialog::refresh() {
@@ -115,7 +121,24 @@ void ExportDialog::refresh() {
             override_->setText(tr("Export this unsafe plan anyway (for inspection, not for flight)"));
         }
     }
-    ok_->setEnabled(have && !folder_->text().isEmpty() && (safe || override_->isChecked()));
+    // What the frame means for the readers (docs/interop.md), and the absolute frame only on a stated datum.
+    QString note;
+    bool frameRefused = false;
+    if (have && options().frame == AltitudeFrame::AboveTerrain) {
+        note = tr("Frame 10 (above terrain): QGroundControl loads a frame-10 .waypoints but reads every row except the take-off as "
+                  "altitude above sea level (its issue 10596), so 4.4 m above the ground would become 4.4 m above sea level. "
+                  "In QGroundControl open the .plan instead (its AltitudeMode is right); MAVSDK too needs the .plan. "
+                  "The autopilot needs terrain data (ArduPilot: TERRAIN_ENABLE).");
+    } else if (have && options().frame == AltitudeFrame::Absolute) {
+        const std::string problem = absoluteFrameProblem(*plan_->workspace);
+        frameRefused = !problem.empty();
+        note = frameRefused ? tr("Absolute altitudes refused: %1").arg(QString::fromStdString(problem))
+                            : tr("Absolute altitudes from %1.").arg(QString::fromStdString(plan_->workspace->absoluteAltitudeBasis));
+    }
+    frameNote_->setText(note);
+    frameNote_->setStyleSheet(frameRefused ? "color: #c02020" : "");
+    frameNote_->setVisible(!note.isEmpty());
+    ok_->setEnabled(have && !frameRefused && !folder_->text().isEmpty() && (safe || override_->isChecked()));
 }
 
 } // namespace fp

@@ -35,6 +35,7 @@ public:
     QPushButton* exportButton() const { return ok_; }
     QCheckBox* overrideBox() const { return override_; }
     QString warningText() const;  // why the plan needs the override (empty for a plan ready to fly)
+    QString frameNoteText() const;  // what the chosen altitude frame means for the ground stations (may be empty)
 
 private:
     void refresh();
@@ -46,6 +47,7 @@ private:
     QPlainTextEdit* preview_;
     QCheckBox* override_;
     QLabel* warning_;
+    QLabel* frameNote_;
     QPushButton* ok_;
 };
 

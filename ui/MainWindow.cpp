@@ -395,6 +395,10 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Way
                                     .arg(QString::fromStdString(r->message)));
         return false;
     }
+    if (options.frame == AltitudeFrame::Absolute && !absoluteFrameProblem(*r->workspace).empty()) {
+        showError(tr("Export"), QString::fromStdString(absoluteFrameProblem(*r->workspace)));
+        return false;
+    }
     std::string err;
     for (size_t i = 0; i < r->workspace->drones.size(); ++i) {
         const auto items = droneMissionItems(*r->workspace, r->path, i, options);

@@ -2,12 +2,14 @@
 // would import it, and says what it holds and what it cannot represent.
 #include "Commands.h"
 
+#include "export/WaypointsWriter.h"
 #include "interop/MissionImport.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
 #include "plan/SafetyAudit.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -54,18 +56,60 @@ int runInspect(const Args& a) {
         }
         const ImportedPath p = missionItemsToPath(*ws, items);
         for (const auto& n : p.notes) std::cerr << path << ": " << n << "\n";
-        // Audit it as one drone of the mission's first drone's safe radius flying these points.
+        if (p.points.size() < 2) {
+            std::cerr << path << ": the mission has fewer than two flown points; there is no path to audit.\n";
+            return kExitBadInput;
+        }
+        // Which of the mission's drones flies this file: --drone, else the one whose file name it has (UAV2.plan),
+        // else the one whose own take-off spot is home; its safe radius is the one audited.
+        size_t drone = ws->drones.size();
+        const std::string stem = std::filesystem::path(path).stem().string();
+        if (a.has("drone")) {
+            for (size_t i = 0; i < ws->drones.size(); ++i)
+                if (ws->drones[i].name == *a.get("drone")) drone = i;
+            if (drone == ws->drones.size()) {
+                std::string names;
+                for (const auto& dr : ws->drones) names += (names.empty() ? "" : ", ") + dr.name;
+                return usage("--drone " + *a.get("drone") + " is not a drone of the mission (" + names + ")");
+            }
+        }
+        for (size_t i = 0; i < ws->drones.size() && drone == ws->drones.size(); ++i)
+            if (waypointsFileName(ws->drones[i].name, "") == stem) drone = i;
+        if (drone == ws->drones.size() && !items.empty() && items.front().seq == 0 && positionProblem(items.front()).empty()) {
+            const Eigen::Vector2d home = ws->frame.toLocal({items.front().latDeg, items.front().lonDeg});
+            double best = 1.0;  // metres: only a drone whose take-off spot is where this mission's home is
+            for (size_t i = 0; i < ws->drones.size(); ++i) {
+                const double dist = (droneGroundSpot(*ws, i, true) - home).norm();
+                if (dist < best) best = dist, drone = i;
+            }
+        }
+        if (drone == ws->drones.size()) {
+            drone = 0;
+            std::cerr << path << ": neither --drone, the file name nor the home position names a drone of the mission; audited with "
+                      << ws->drones.front().name << "'s safe radius.\n";
+        }
         Workspace single = *ws;
-        single.drones = {ws->drones.front()};
+        single.drones = {ws->drones[drone]};
         single.drones.front().offsetM.setZero();
         FormationPath fpth;
         fpth.centroid = p.points;
         fpth.drones = {p.points};
         fpth.headingRad.assign(p.points.size(), 0.0);
-        const AuditResult audit = auditPlan(single, fpth);
-        std::printf("path: %zu points, %.2f m; least clearance %.3f m (%s); height above terrain %.2f .. %.2f m; %s\n", p.points.size(),
-                    audit.centroidLengthM, audit.minClearanceM, audit.closestObstacle.c_str(), audit.minHeightAboveTerrainM,
-                    audit.maxHeightAboveTerrainM, audit.safe ? "clear of every obstacle" : "NOT clear");
+        AuditResult audit = auditPlan(single, fpth);
+        // Each landing descends straight down: its spot must be clear of every obstacle by the safe radius.
+        for (const Eigen::Vector2d& spot : p.landingsM)
+            for (size_t k = 0; k < ws->obstacles.size(); ++k) {
+                const double c = (spot - ws->obstacles[k].centerM).norm() - ws->obstacles[k].radiusM - single.drones.front().safeRadiusM;
+                if (c < 0) {
+                    audit.safe = false;
+                    audit.problems.push_back("the landing descends inside obstacle " + std::to_string(k) + "'s safety cylinder");
+                }
+            }
+        for (const auto& pr : audit.problems) std::cerr << path << ": " << single.drones.front().name << ": " << pr << "\n";
+        std::printf("%s: %zu points, %.2f m; least clearance %.3f m (%s); height above terrain %.2f .. %.2f m (band %.2f .. %.2f m%s); %s\n",
+                    single.drones.front().name.c_str(), p.points.size(), audit.centroidLengthM, audit.minClearanceM,
+                    audit.closestObstacle.c_str(), audit.minHeightAboveTerrainM, audit.maxHeightAboveTerrainM, ws->altitudeBandM.minM,
+                    ws->altitudeBandM.maxM, audit.heightsInBand ? ", inside" : ", OUTSIDE", audit.safe ? "clear of every obstacle" : "NOT clear");
         if (!audit.safe) return kExitUnsafe;
     }
     return kExitOk;

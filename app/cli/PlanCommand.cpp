@@ -69,6 +69,18 @@ int runPlan(const Args& a) {
                          r.iteration, r.evaluations, r.best.fitness(), r.best.feasible ? "(ready) " : r.best.collisionFree ? "(band)  " : "(UNSAFE)", r.meanFitness,
                          terminal ? "" : "\n");
         };
+    if (wopt.frame == fp::AltitudeFrame::Absolute) {
+        // Refused before planning: absolute altitudes need the site's stated height above sea level.
+        fp::Diagnostics ignored;  // an invalid mission is reported by planMission below
+        if (auto ws = fp::buildWorkspace(*mission, ignored)) {
+            const std::string problem = fp::absoluteFrameProblem(*ws);
+            if (!problem.empty()) {
+                std::cerr << a.positional[0] << ": --altitude-frame absolute: " << problem << "\n";
+                return kExitBadInput;
+            }
+            if (!quiet) std::cerr << "absolute altitudes from " << ws->absoluteAltitudeBasis << "\n";
+        }
+    }
     fp::PlanResult result = fp::planMission(*mission, opt);
     if (!quiet && terminal) std::fprintf(stderr, "\n");
     if (result.status == fp::PlanStatus::Invalid) {

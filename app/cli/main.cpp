@@ -16,7 +16,7 @@ const char* kUsage =
     "  formation-planner-cli compare MISSION_OR_SCENE --out DIR [--runs 30] [--algorithms gepso,pso,theta-pso,tlbo]\n"
     "                        [--particles N] [--iterations N | --evaluations N] [--seed N] [--threads N] [--no-route-seed]\n"
     "  formation-planner-cli generate KIND --seed N --out MISSION   (KIND: farm, dense-orchard, hill-orchard)\n"
-    "  formation-planner-cli inspect MISSION_FILE.waypoints|.txt|.plan [--mission M]   (read and audit a GCS mission)\n"
+    "  formation-planner-cli inspect MISSION_FILE.waypoints|.txt|.plan [--mission M [--drone NAME]]   (read and audit a GCS mission)\n"
     "  formation-planner-cli make-sample-map MISSION --image OUT.tif --dem OUT.tif   (an orthophoto and DEM from the mission)\n"
     "  formation-planner-cli fetch-tiles --url TEMPLATE --box S,W,N,E --zoom Z --out OUT.tif [--cache DIR]\n"
     "  formation-planner-cli validate MISSION_OR_SCENE\n"
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     std::string err;
     auto args = parseArgs(argc, argv,
                                    {"out", "algorithm", "seed", "particles", "iterations", "waypoints", "threads", "speed",
-                                    "altitude-frame", "runs", "algorithms", "evaluations", "mission", "image", "dem", "url", "box", "zoom", "cache"},
+                                    "altitude-frame", "runs", "algorithms", "evaluations", "mission", "drone", "image", "dem", "url", "box", "zoom", "cache"},
                                    {"no-route-seed", "allow-out-of-band", "quiet", "help"}, &err);
     if (!args) return usage(err);
     if (args->has("help") || args->command == "help") {

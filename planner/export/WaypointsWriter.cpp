@@ -59,6 +59,14 @@ std::string waypointsText(const Workspace& ws, const FormationPath& path, size_t
     return formatWaypoints(droneMissionItems(ws, path, drone, opt));
 }
 
+std::string absoluteFrameProblem(const Workspace& ws) {
+    if (!ws.absoluteAltitudeBasis.empty()) return {};
+    return "absolute altitudes (frame 0) need the site's height above sea level, and this mission does not state it: its terrain "
+           "heights would be taken as metres above sea level, so each drone would be sent to fly that far below or above "
+           "where the plan puts it. Fix: add \"site_elevation_amsl_m\": the ground's height above sea level at take-off, "
+           "or for a DEM its \"vertical_datum\" (amsl, egm96 or ellipsoid); or export relative to home (frame 3, the default).";
+}
+
 std::string waypointsFileName(const std::string& name, const std::string& extension) {
     std::string s;
     for (char c : name) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';

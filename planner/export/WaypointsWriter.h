@@ -25,6 +25,11 @@ std::vector<MissionItem> droneMissionItems(const Workspace& ws, const FormationP
 // The same as strict QGC WPL 110 text (interop/WaypointsFile.h).
 std::string waypointsText(const Workspace& ws, const FormationPath& path, size_t drone, const WaypointsOptions& options = {});
 
+// Why the absolute frame (0, AMSL) cannot be written for this workspace, with the fix, or empty when the
+// mission states the site's height above sea level (Workspace::absoluteAltitudeBasis says how). Without it the
+// terrain's heights default to 0 m above sea level and every AMSL altitude would be off by the site's elevation.
+std::string absoluteFrameProblem(const Workspace& ws);
+
 // A file name from a drone's name: letters, digits, '-' and '_' kept, the rest '_'.
 std::string waypointsFileName(const std::string& droneName, const std::string& extension = ".waypoints");
 

@@ -1,5 +1,6 @@
 #include "interop/MissionImport.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fp {
@@ -46,6 +47,13 @@ ImportedPath missionItemsToPath(const Workspace& ws, const std::vector<MissionIt
         case mav::GlobalRelativeAltInt: z = homeGround + it.altM; break;
         default:
             out.notes.push_back(commandName(it.command) + where + ": frame " + frameName(it.frame) + " has no geographic height");
+            continue;
+        }
+        if (it.command == mav::NavLand || it.command == mav::NavVtolLand) {
+            // Over the spot at the arrival height, then down (ArduCopter's NAV_LAND); from home if nothing before.
+            out.points.push_back({en.x(), en.y(), out.points.empty() ? std::max(z, homeGround) : out.points.back().z()});
+            out.lines.push_back(it.line);
+            out.landingsM.push_back(en);
             continue;
         }
         out.points.push_back({en.x(), en.y(), z});

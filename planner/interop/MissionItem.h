@@ -23,7 +23,7 @@ enum Frame : int { GlobalAbsolute = 0, LocalNed = 1, Mission = 2, GlobalRelative
                    GlobalRelativeAltInt = 6, GlobalTerrainAlt = 10, GlobalTerrainAltInt = 11 };
 enum Command : int {
     NavWaypoint = 16, NavLoiterUnlimited = 17, NavLoiterTurns = 18, NavLoiterTime = 19, NavReturnToLaunch = 20,
-    NavLand = 21, NavTakeoff = 22, NavSplineWaypoint = 82, NavDelay = 93, ConditionDelay = 112, ConditionYaw = 115,
+    NavLand = 21, NavTakeoff = 22, NavSplineWaypoint = 82, NavVtolLand = 85, NavPayloadPlace = 94, NavDelay = 93, ConditionDelay = 112, ConditionYaw = 115,
     DoJump = 177, DoChangeSpeed = 178, DoSetHome = 179, DoSetRoi = 201, DoLandStart = 189, ImageStartCapture = 2000,
 };
 } // namespace mav

@@ -49,6 +49,9 @@ struct TerrainSpec {
     // ellipsoid at the site, converts them: AMSL = h - N).
     std::string verticalDatum = "amsl";
     double geoidUndulationM = 0.0;
+    // The file states what the heights are above: datum_amsl_m or vertical_datum given, or an SRTM tile (EGM96
+    // by definition). Without it absolute (frame 0) altitudes would rest on a default of 0 m above sea level.
+    bool datumStated = false;
     double amslOffsetM() const { return datumAmslM - (verticalDatum == "ellipsoid" ? geoidUndulationM : 0.0); }
 };
 
@@ -86,6 +89,9 @@ struct Mission {
     GeoPoint takeoff;
     GeoPoint landing;
     std::optional<double> takeoffHeadingDeg;  // formation heading on the ground; default: towards the landing
+    // "site_elevation_amsl_m": the ground's height above mean sea level at the take-off point, as surveyed or
+    // read from a chart. Gives absolute (frame 0) altitudes their datum when the terrain states none.
+    std::optional<double> siteElevationAmslM;
     std::optional<double> landingHeadingDeg;
     std::vector<ObstacleSpec> obstacles;
     bool turnWithHeading = true;

@@ -70,6 +70,7 @@ void readTerrain(JsonFields& f, const json& root, Mission& m) {
     TerrainSpec& ts = m.terrain;
     ts.datumAmslM = f.number(*t, p, "datum_amsl_m", 0.0, false, "give the terrain datum's height above mean sea level in metres.");
     ts.verticalDatum = f.string(*t, p, "vertical_datum", "amsl", false);
+    ts.datumStated = t->contains("datum_amsl_m") || t->contains("vertical_datum");
     ts.geoidUndulationM = f.number(*t, p, "geoid_undulation_m", 0.0, false, "give the geoid's height above the WGS 84 ellipsoid at the site, in metres.");
     if (ts.verticalDatum != "amsl" && ts.verticalDatum != "egm96" && ts.verticalDatum != "ellipsoid")
         f.error(p + "/vertical_datum", "unknown vertical datum \"" + ts.verticalDatum + "\".", "use amsl, egm96 (SRTM) or ellipsoid.");
@@ -117,6 +118,7 @@ void readTerrain(JsonFields& f, const json& root, Mission& m) {
         const auto& dem = ts.demFile;
         const bool srtm = dem.size() > 4 && (dem.compare(dem.size() - 4, 4, ".hgt") == 0 || dem.find(".hgt.zip") != std::string::npos);
         if (srtm && !t->contains("vertical_datum")) ts.verticalDatum = "egm96";
+        ts.datumStated = ts.datumStated || srtm;
         f.warnUnknown(*t, p, {"kind", "file", "datum_amsl_m", "vertical_datum", "geoid_undulation_m"});
     } else {
         f.error(p + "/kind", "unknown terrain kind \"" + kind + "\".", "use one of flat, slope+hill, grid, dem.");
@@ -237,6 +239,12 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
     } else {
         m.takeoffHeadingDeg = f.optionalNumber(root, "", "takeoff_heading_deg", "give degrees clockwise from north.");
         m.landingHeadingDeg = f.optionalNumber(root, "", "landing_heading_deg", "give degrees clockwise from north.");
+        m.siteElevationAmslM = f.optionalNumber(root, "", "site_elevation_amsl_m", "give the ground's height above mean sea level at take-off, in metres.");
+        if (m.siteElevationAmslM && !(*m.siteElevationAmslM > -500.0 && *m.siteElevationAmslM < 9000.0))
+            f.error("/site_elevation_amsl_m", "is not a height of ground on Earth.", "give metres above mean sea level, between -500 and 9000.");
+        else if (m.siteElevationAmslM && m.terrain.datumStated)
+            f.error("/site_elevation_amsl_m", "the terrain already states its datum (terrain.datum_amsl_m, terrain.vertical_datum or an SRTM tile).",
+                    "give one of the two: the site's elevation, or the terrain's datum.");
         readOwnFormation(f, root, m);
         if (const json* w = f.object(root, "", "cost_weights", false)) {
             const std::string p = "/cost_weights";
@@ -257,7 +265,7 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
         else
             m.seed = static_cast<std::uint64_t>(seed);
         f.warnUnknown(root, "", {"format", "name", "description", "workspace", "takeoff", "landing", "takeoff_heading_deg",
-                                 "landing_heading_deg", "obstacles", "formation", "altitude_above_terrain_m",
+                                 "landing_heading_deg", "site_elevation_amsl_m", "obstacles", "formation", "altitude_above_terrain_m",
                                  "inspection_distance_m", "terrain", "cost_weights", "optimizer", "waypoints", "seed_route",
                                  "seed", "reference", "imagery"});
     }
@@ -317,6 +325,7 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
     root["landing"] = {m.landing.latDeg, m.landing.lonDeg};
     if (m.takeoffHeadingDeg) root["takeoff_heading_deg"] = *m.takeoffHeadingDeg;
     if (m.landingHeadingDeg) root["landing_heading_deg"] = *m.landingHeadingDeg;
+    if (m.siteElevationAmslM) root["site_elevation_amsl_m"] = *m.siteElevationAmslM;
     ordered_json drones = ordered_json::array();
     for (const auto& d : m.drones)
         drones.push_back({{"name", d.name}, {"offset_m", {d.offsetM.x(), d.offsetM.y(), d.offsetM.z()}}, {"safe_radius_m", d.safeRadiusM}});
@@ -340,8 +349,8 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
     }
     case TerrainSpec::Kind::Dem: t = {{"kind", "dem"}, {"file", relativeTo(m.terrain.demFile, saveDir)}}; break;
     }
-    if (m.terrain.datumAmslM != 0.0) t["datum_amsl_m"] = m.terrain.datumAmslM;
-    if (m.terrain.verticalDatum != "amsl") t["vertical_datum"] = m.terrain.verticalDatum;
+    if (m.terrain.datumAmslM != 0.0 || (m.terrain.datumStated && m.terrain.kind != TerrainSpec::Kind::Dem)) t["datum_amsl_m"] = m.terrain.datumAmslM;
+    if (m.terrain.verticalDatum != "amsl" || (m.terrain.datumStated && m.terrain.kind == TerrainSpec::Kind::Dem)) t["vertical_datum"] = m.terrain.verticalDatum;
     if (m.terrain.verticalDatum == "ellipsoid") t["geoid_undulation_m"] = m.terrain.geoidUndulationM;
     root["terrain"] = t;
     root["cost_weights"] = {{"range", m.weights.range}, {"safe", m.weights.safe}, {"alt", m.weights.alt},

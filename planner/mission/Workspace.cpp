@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace fp {
 
@@ -48,6 +49,23 @@ std::shared_ptr<const Workspace> buildWorkspace(const Mission& m, Diagnostics& d
     ws->terrain = buildTerrain(m.terrain, m.sourcePath, ws->frame, ws->boxMinM, ws->boxMaxM, diags);
     if (!ws->terrain) return nullptr;
     ws->datumAmslM = m.terrain.amslOffsetM();
+    {
+        std::ostringstream basis;
+        basis.precision(3);
+        basis << std::fixed;
+        if (m.siteElevationAmslM) {
+            // The site's stated elevation at take-off fixes the datum: ground there + datum = that elevation.
+            const Eigen::Vector2d t = ws->frame.toLocal(m.takeoff);
+            ws->datumAmslM = *m.siteElevationAmslM - ws->terrain->heightM(t.x(), t.y());
+            basis << "the mission's site elevation, " << *m.siteElevationAmslM << " m above sea level at take-off (site_elevation_amsl_m)";
+        } else if (m.terrain.datumStated && m.terrain.kind == TerrainSpec::Kind::Dem) {
+            basis << "the DEM's stated vertical datum (" << m.terrain.verticalDatum << ")";
+            if (m.terrain.datumAmslM != 0.0) basis << " plus terrain.datum_amsl_m = " << m.terrain.datumAmslM << " m";
+        } else if (m.terrain.datumStated) {
+            basis << "the terrain's stated datum, " << ws->datumAmslM << " m above sea level (terrain.datum_amsl_m)";
+        }
+        ws->absoluteAltitudeBasis = basis.str();
+    }
     ws->maxHeightM = m.maxHeightM;
     for (const auto& o : m.obstacles) {
         Obstacle ob;

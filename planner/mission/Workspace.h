@@ -30,6 +30,9 @@ struct Workspace {
     double maxHeightM = 30.0;
     std::shared_ptr<const Terrain> terrain;
     double datumAmslM = 0.0;          // the terrain datum's height above mean sea level
+    // What absolute altitudes rest on, in words ("the DEM's vertical datum, egm96"), or empty when nothing in
+    // the mission states the site's height above sea level: then no absolute (frame 0) export (absoluteFrameProblem).
+    std::string absoluteAltitudeBasis;
     std::vector<Obstacle> obstacles;
     Eigen::Vector2d takeoffM{0, 0};
     Eigen::Vector2d landingM{0, 0};
