@@ -16,6 +16,17 @@ using namespace fp;
 
 namespace {
 WaypointsRead readShared(const char* name) { return readWaypointsFile(sharedPath(QString("interop/") + name).toStdString()); }
+// The rows of tests/fixtures/<folder>/EXPECTED.tsv: a fixture's file name and what its error must name.
+std::vector<std::pair<QString, QString>> expectedRows(const QString& folder) {
+    std::vector<std::pair<QString, QString>> rows;
+    QFile m(sourcePath("tests/fixtures/" + folder + "/EXPECTED.tsv"));
+    if (!m.open(QIODevice::ReadOnly | QIODevice::Text)) qFatal("no EXPECTED.tsv in tests/fixtures/%s", qPrintable(folder));
+    while (!m.atEnd()) {
+        const QString l = QString::fromUtf8(m.readLine()).trimmed();
+        if (!l.isEmpty() && !l.startsWith('#')) rows.emplace_back(l.section('\t', 0, 0), l.section('\t', 1, 1));
+    }
+    return rows;
+}
 PlanRead readPlanFixture(const QString& relative) {
     QFile f(sourcePath("tests/fixtures/" + relative));
     if (!f.open(QIODevice::ReadOnly)) return {};
@@ -158,13 +169,7 @@ private slots:
     void malformedFilesNameTheLine_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<int>("line");
-        QFile m(sourcePath("tests/fixtures/interop-bad/EXPECTED.tsv"));
-        QVERIFY(m.open(QIODevice::ReadOnly | QIODevice::Text));
-        while (!m.atEnd()) {
-            const QString l = QString::fromUtf8(m.readLine()).trimmed();
-            if (l.isEmpty() || l.startsWith('#')) continue;
-            QTest::newRow(qPrintable(l.section('\t', 0, 0))) << l.section('\t', 0, 0) << l.section('\t', 1, 1).toInt();
-        }
+        for (const auto& [file, line] : expectedRows("interop-bad")) QTest::newRow(qPrintable(file)) << file << line.toInt();
     }
 
     void malformedFilesNameTheLine() {
@@ -234,13 +239,7 @@ private slots:
     void malformedPlansNameTheField_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("field");
-        QFile m(sourcePath("tests/fixtures/plan-bad/EXPECTED.tsv"));
-        QVERIFY(m.open(QIODevice::ReadOnly | QIODevice::Text));
-        while (!m.atEnd()) {
-            const QString l = QString::fromUtf8(m.readLine()).trimmed();
-            if (l.isEmpty() || l.startsWith('#')) continue;
-            QTest::newRow(qPrintable(l.section('\t', 0, 0))) << l.section('\t', 0, 0) << l.section('\t', 1, 1);
-        }
+        for (const auto& [file, field] : expectedRows("plan-bad")) QTest::newRow(qPrintable(file)) << file << field;
     }
 
     void malformedPlansNameTheField() {
