@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fp {
 
@@ -24,7 +25,17 @@ InspectionTerm::InspectionTerm(const Workspace& ws) : ws_(ws) {
             targets_.push_back(int(k));
             circles.push_back({ws.obstacles[k].centerM, ws.obstacles[k].radiusM});
         }
-    index_ = ObstacleIndex(std::move(circles), 0.0);
+    if (circles.empty()) return;
+    Eigen::Vector2d lo = circles.front().center, hi = lo;
+    double meanR = 0.0;
+    for (const auto& c : circles) {
+        lo = lo.cwiseMin(c.center);
+        hi = hi.cwiseMax(c.center);
+        meanR += c.radiusM / double(circles.size());
+    }
+    const double areaPerTargetM2 = (hi - lo).prod() / double(circles.size());
+    const double cellM = std::max({0.5, 2.0 * meanR, std::sqrt(areaPerTargetM2)});
+    index_ = ObstacleIndex(std::move(circles), 0.0, cellM);
 }
 
 double InspectionTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>& paths) const {
@@ -36,6 +47,23 @@ double InspectionTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>&
             const int id = index_.nearestSurface(p[j].head<2>(), &sideways);
             if (id < 0) continue;
             sum += inspectionDeviationM(distanceToCylinderM(p[j], ws_.obstacles[size_t(targets_[size_t(id)])]), ws_.inspectionBandM);
+        }
+    return sum;
+}
+
+double InspectionTerm::evaluateReference(const std::vector<std::vector<Eigen::Vector3d>>& paths) const {
+    if (targets_.empty()) return 0.0;
+    double sum = 0.0;
+    for (const auto& p : paths)
+        for (size_t j = 1; j + 1 < p.size(); ++j) {
+            int best = -1;
+            double bestD = std::numeric_limits<double>::infinity();
+            for (int t : targets_) {
+                const Obstacle& o = ws_.obstacles[size_t(t)];
+                const double d = (p[j].head<2>() - o.centerM).norm() - o.radiusM;
+                if (d < bestD) { bestD = d; best = t; }
+            }
+            sum += inspectionDeviationM(distanceToCylinderM(p[j], ws_.obstacles[size_t(best)]), ws_.inspectionBandM);
         }
     return sum;
 }

@@ -20,12 +20,15 @@ class InspectionTerm {
 public:
     explicit InspectionTerm(const Workspace& ws);
     double evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
+    // The scalar reference: the nearest target by a plain loop over every target.
+    double evaluateReference(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
     bool hasTargets() const { return !targets_.empty(); }
 
 private:
     const Workspace& ws_;
     std::vector<int> targets_;  // obstacle ids flagged for inspection
-    ObstacleIndex index_;       // over the targets only
+    ObstacleIndex index_;       // over the targets only, cells sized to hold about one target each (so a sparse
+                                // farm's nearest-target search looks at a few cells, not hundreds of empty rings)
 };
 
 } // namespace fp

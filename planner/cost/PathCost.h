@@ -16,9 +16,14 @@ class PathCost {
 public:
     explicit PathCost(std::shared_ptr<const Workspace> ws);
     CostBreakdown evaluate(const FormationPath& path) const;
+    // The same terms by the plain scalar code (every candidate obstacle through the term's own formula, the
+    // nearest inspection target by a loop over all): the reference the fast path is tested against (1e-9).
+    CostBreakdown evaluateReference(const FormationPath& path) const;
     const Workspace& workspace() const { return *ws_; }
 
 private:
+    // Range and altitude (one scalar code for both paths: the terrain lookups) combined with the other two terms.
+    CostBreakdown combine(const FormationPath& path, const SafetyResult& safety, double inspection) const;
     std::shared_ptr<const Workspace> ws_;
     SafetyTerm safety_;
     AltitudeTerm altitude_;

@@ -5,6 +5,7 @@
 #include "mission/Workspace.h"
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -35,12 +36,22 @@ struct SafetyResult {
 class SafetyTerm {
 public:
     SafetyTerm(const Workspace& ws);
+    // Each leg meets the obstacles it can reach, in ascending id so the sum is the reference's, bit for bit: either
+    // those filed in the index cells it crosses, each once (a per-thread stamp instead of sorting the cells'
+    // lists), or, where the leg crosses so many cells that a sweep is cheaper, all obstacles at once as arrays.
+    // Those whose grown circle the leg's projection cannot reach are rejected on squared distances first.
     SafetyResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch) const;
+    // The scalar reference: every candidate of candidatesOnSegment through legObstacleCost and legPenetration.
+    SafetyResult evaluateReference(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch) const;
     const ObstacleIndex& index() const { return index_; }
 
 private:
     const Workspace& ws_;
     ObstacleIndex index_;
+    // Structure of arrays: the obstacles' centres and (radius + largest safe radius + margin)^2, for the reject
+    // test, which runs over all of them at once (Eigen's vectorised arrays) when a leg would cross more index
+    // cells than that costs.
+    Eigen::ArrayXd centerE_, centerN_, reach2_;
 };
 
 } // namespace fp

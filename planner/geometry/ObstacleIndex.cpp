@@ -69,10 +69,12 @@ int ObstacleIndex::nearestSurface(const Eigen::Vector2d& p, double* distanceM) c
     const int px = int(std::floor((p.x() - origin_.x()) / cellM_));
     const int py = int(std::floor((p.y() - origin_.y()) / cellM_));
     const int maxRing = std::max(cols_, rows_) + std::abs(px) + std::abs(py) + 1;
+    const double fx = (p.x() - origin_.x()) / cellM_ - px, fy = (p.y() - origin_.y()) / cellM_ - py;
     for (int ring = 0; ring <= maxRing; ++ring) {
-        // A circle not met in rings 0 .. ring-1 lies wholly outside them, so its edge is at least
-        // (ring - 1) cells from p: once that exceeds the best found, nothing unseen can win.
-        const double ringDistance = (ring - 1) * cellM_;
+        // A circle not met in rings 0 .. ring-1 lies wholly outside the square they cover, so its edge is at
+        // least p's distance to that square's boundary: once that exceeds the best found, nothing unseen can win.
+        const double ringDistance =
+            ring == 0 ? -1.0 : std::min(std::min(fx + ring - 1, ring - fx), std::min(fy + ring - 1, ring - fy)) * cellM_;
         if (best >= 0 && ringDistance > bestD) break;
         for (int y = py - ring; y <= py + ring; ++y) {
             if (y < 0 || y >= rows_) continue;

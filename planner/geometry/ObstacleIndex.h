@@ -34,6 +34,8 @@ public:
     int nearestSurface(const Eigen::Vector2d& p, double* distanceM) const;
 
     size_t size() const { return circles_.size(); }
+    // How many circles a cell holds on average (every cell of the grid, empty ones too).
+    double filedPerCell() const { return cellStart_.empty() ? 0.0 : double(cellItems_.size()) / double(cellStart_.size() - 1); }
     double cellM() const { return cellM_; }
 
 private:
