@@ -44,6 +44,18 @@ if(XVFB_RUN)
   set_tests_properties(tst_gui_setup_xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endif()
 
+# Issue 13's defects, each on the real widgets.
+add_executable(tst_gui_defects tst_gui_defects.cpp)
+target_link_libraries(tst_gui_defects PRIVATE fp_ui Qt6::Test GDAL::GDAL)
+target_compile_definitions(tst_gui_defects PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
+add_test(NAME tst_gui_defects COMMAND tst_gui_defects)
+set_tests_properties(tst_gui_defects PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+if(XVFB_RUN)
+  add_test(NAME tst_gui_defects_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:tst_gui_defects>
+    theScaleBarStaysPutWhilePanning theToolbarDoesNotJump)
+  set_tests_properties(tst_gui_defects_xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()
+
 add_executable(tst_gui_plan tst_gui_plan.cpp)
 target_link_libraries(tst_gui_plan PRIVATE fp_ui Qt6::Test)
 target_compile_definitions(tst_gui_plan PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}"

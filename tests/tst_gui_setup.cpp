@@ -180,7 +180,7 @@ private slots:
         QVERIFY(model->setData(model->index(0, 3), -2.0, Qt::EditRole));
         QVERIFY(!doc->isValid());
         QVERIFY(!w.planAction()->isEnabled());
-        QVERIFY(w.planAction()->toolTip().contains("/obstacles/0/radius_m"));
+        QVERIFY2(w.planAction()->toolTip().contains("Radius m"), qPrintable(w.planAction()->toolTip()));
         doc->undoStack()->undo();
         QVERIFY(doc->isValid());
         QVERIFY(!model->setData(model->index(0, 3), "wide", Qt::EditRole));  // not a number: refused

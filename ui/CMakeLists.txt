@@ -4,8 +4,10 @@ add_library(fp_ui STATIC
   MissionDocument.cpp
   MapView.cpp
   ObstacleTableModel.cpp
+  TextCellDelegate.cpp
   FormationPanel.cpp
   ProblemsPanel.cpp
+  ProblemText.cpp
   SettingsPanel.cpp
   MainWindow.cpp
   PlanController.cpp

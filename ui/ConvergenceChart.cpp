@@ -60,6 +60,10 @@ ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     auto* save = new QPushButton(tr("Export..."));
     save->setToolTip(tr("Save the chart as PNG or SVG, or its data as CSV"));
     row->addWidget(save);
+    auto* clear = new QPushButton(tr("Clear"));
+    clear->setToolTip(tr("Take the earlier runs off the chart"));
+    row->addWidget(clear);
+    connect(clear, &QPushButton::clicked, this, &ConvergenceChart::clearRuns);
     layout->addLayout(row);
     connect(save, &QPushButton::clicked, this, [this] {
         const QString p = QFileDialog::getSaveFileName(this, tr("Export the chart"), "convergence.png", tr("PNG (*.png);;SVG (*.svg);;CSV (*.csv)"));
@@ -134,16 +138,14 @@ void ConvergenceChart::flush() {
     }
     run.best->replace(best);
     run.mean->replace(mean);
-    // Axes: all iterations so far; the cost from the lowest best to a little above the highest best, so the
-    // best curve's fall stays readable even when the mean is far above it.
-    double xMax = 1, yMin = 1e300, yMax = -1e300, meanMin = 1e300, meanMax = 0;
-    for (const auto& rr : runs_) {
-        xMax = std::max(xMax, double(rr.plannedIterations));
-        for (const auto& r : rr.reports) {
-            xMax = std::max(xMax, double(r.iteration));
-            yMin = std::min(yMin, r.best.fitness());
-            yMax = std::max(yMax, r.best.fitness());
-        }
+    // Axes: the current run's (its budget, or its iterations if it ran past them); the cost from its lowest best
+    // to a little above its highest, so the best curve's fall stays readable even when the mean is far above
+    // it. Earlier runs are drawn clipped to that: a long earlier run must not squeeze this one against x = 0.
+    double xMax = std::max(1.0, double(run.plannedIterations)), yMin = 1e300, yMax = -1e300, meanMin = 1e300, meanMax = 0;
+    for (const auto& r : run.reports) {
+        xMax = std::max(xMax, double(r.iteration));
+        yMin = std::min(yMin, r.best.fitness());
+        yMax = std::max(yMax, r.best.fitness());
     }
     for (const auto& r : run.reports) {
         meanMin = std::min(meanMin, std::max(r.meanFitness, kLogFloor));
@@ -164,6 +166,23 @@ void ConvergenceChart::flush() {
                         .arg(last.best.fitness(), 0, 'f', 3).arg(last.best.feasible ? tr("safe") : tr("UNSAFE"))
                         .arg(last.best.range, 0, 'f', 2).arg(last.best.safe, 0, 'f', 2).arg(last.best.alt, 0, 'f', 2)
                         .arg(last.best.mission, 0, 'f', 2));
+}
+
+double ConvergenceChart::xAxisMax() const { return x_->max(); }
+double ConvergenceChart::yAxisMin() const { return y_->min(); }
+
+void ConvergenceChart::clearRuns() {
+    flush();
+    for (auto& r : runs_) {
+        chart_->removeSeries(r.best);
+        chart_->removeSeries(r.mean);
+        delete r.best;
+        delete r.mean;
+    }
+    runs_.clear();
+    pending_.clear();
+    runCount_ = 0;
+    terms_->setText(tr("No run yet."));
 }
 
 int ConvergenceChart::pointCount() const { return runs_.empty() ? 0 : int(runs_.back().reports.size()); }

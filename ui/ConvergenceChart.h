@@ -30,6 +30,10 @@ public:
     void addReport(const IterationReport& r);   // queued until the next redraw
     void flush();                                // redraw now (the timer calls it)
     int pointCount() const;
+    int runCount() const { return int(runs_.size()); }
+    void clearRuns();
+    double xAxisMax() const;
+    double yAxisMin() const;
     bool exportCsv(const QString& path, QString* error) const;
     bool exportImage(const QString& path, QString* error);   // .png or .svg by extension
 

@@ -17,12 +17,12 @@ FormationPanel::FormationPanel(MissionDocument* doc, QWidget* parent) : QWidget(
     auto* layout = new QVBoxLayout(this);
     auto* row = new QHBoxLayout;
     presets_ = new QComboBox;
-    presets_->addItems({tr("Paper's triangle"), tr("Line abreast"), tr("V")});
-    presets_->setToolTip(tr("Replace the offsets with a preset (undoable)"));
-    auto* apply = new QPushButton(tr("Apply"));
-    row->addWidget(new QLabel(tr("Preset:")));
+    presets_->setObjectName("formationPreset");
+    // It names the shape the offsets have ("Custom" when they are no preset); choosing one replaces them.
+    presets_->addItems({tr("Paper's triangle"), tr("Line abreast"), tr("V"), tr("Custom")});
+    presets_->setToolTip(tr("The formation's shape. Choosing a preset replaces the offsets (one undo step); \"Custom\" means offsets of your own"));
+    row->addWidget(new QLabel(tr("Shape:")));
     row->addWidget(presets_, 1);
-    row->addWidget(apply);
     layout->addLayout(row);
     turn_ = new QCheckBox(tr("Offsets turn with the heading"));
     turn_->setToolTip(tr("Off: the formation keeps a fixed north-up orientation (survey patterns)"));
@@ -37,7 +37,9 @@ FormationPanel::FormationPanel(MissionDocument* doc, QWidget* parent) : QWidget(
     buttons->addWidget(add);
     buttons->addWidget(remove);
     layout->addLayout(buttons);
-    connect(apply, &QPushButton::clicked, this, [this] { applyPreset(presets_->currentText()); });
+    connect(presets_, &QComboBox::activated, this, [this] {
+        if (presets_->currentText() != tr("Custom")) applyPreset(presets_->currentText());
+    });
     connect(table_, &QTableWidget::cellChanged, this, [this] { if (!refreshing_) commitFromTable(); });
     connect(turn_, &QCheckBox::toggled, this, [this](bool on) {
         if (refreshing_) return;
@@ -64,13 +66,16 @@ FormationPanel::FormationPanel(MissionDocument* doc, QWidget* parent) : QWidget(
     refresh();
 }
 
+static std::vector<DroneSpec> preset(int which, double safe) {
+    if (which == 1) return {{"UAV1", {-3, 0, 0}, safe}, {"UAV2", {0, 0, 0}, safe}, {"UAV3", {3, 0, 0}, safe}};
+    if (which == 2) return {{"UAV1", {0, 2, 0}, safe}, {"UAV2", {-2.5, -1.5, 0}, safe}, {"UAV3", {2.5, -1.5, 0}, safe}};
+    return paperTriangle(safe);
+}
+
 void FormationPanel::applyPreset(const QString& name) {
     const double safe = doc_->mission().drones.empty() ? 0.5 : doc_->mission().drones.front().safeRadiusM;
-    std::vector<DroneSpec> d;
-    if (name == tr("Line abreast")) d = {{"UAV1", {-3, 0, 0}, safe}, {"UAV2", {0, 0, 0}, safe}, {"UAV3", {3, 0, 0}, safe}};
-    else if (name == tr("V")) d = {{"UAV1", {0, 2, 0}, safe}, {"UAV2", {-2.5, -1.5, 0}, safe}, {"UAV3", {2.5, -1.5, 0}, safe}};
-    else d = paperTriangle(safe);
-    doc_->setDrones(d);
+    const int which = name == tr("Line abreast") ? 1 : name == tr("V") ? 2 : 0;
+    doc_->setDrones(preset(which, safe));
 }
 
 void FormationPanel::refresh() {
@@ -88,6 +93,14 @@ void FormationPanel::refresh() {
         }
     }
     turn_->setChecked(doc_->mission().turnWithHeading);
+    int shape = 3;  // Custom unless the offsets are a preset's
+    for (int which = 0; which < 3 && shape == 3; ++which) {
+        const auto p = preset(which, 0.5);
+        bool same = p.size() == drones.size();
+        for (size_t i = 0; same && i < p.size(); ++i) same = (p[i].offsetM - drones[i].offsetM).norm() < 1e-6;
+        if (same) shape = which;
+    }
+    presets_->setCurrentIndex(shape);
     refreshing_ = false;
 }
 

@@ -12,6 +12,8 @@
 #include "ExportDialog.h"
 #include "ThreeDView.h"
 #include "ComparisonDialog.h"
+#include "TextCellDelegate.h"
+#include "ProblemText.h"
 
 #include "export/AtomicFile.h"
 #include "export/WaypointsWriter.h"
@@ -21,6 +23,7 @@
 
 #include "mission/MissionJson.h"
 #include "mission/ObstacleImport.h"
+#include "terrain/DemTerrain.h"
 
 #include <QActionGroup>
 #include <QApplication>
@@ -45,6 +48,9 @@
 #include <QTableView>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
+#include <QAbstractSpinBox>
+#include <QKeyEvent>
 
 // The icons are compiled into the ui library, a static one: referencing their initialiser keeps them linked in.
 static void initIconResources() { Q_INIT_RESOURCE(resources); }
@@ -83,9 +89,31 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionD
     if (!s.contains("window/geometry")) resize(1400, 900);
     updateTitle();
     updatePlanAction();
+    qApp->installEventFilter(this);
 }
 
 MainWindow::~MainWindow() = default;
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
+    // A text field claims Ctrl+Z (its own undo), Ctrl+E (end of line) and others before the window's actions
+    // see them. The app's own Ctrl shortcuts win wherever the focus is in this window; typing not yet committed
+    // is committed first, so Undo takes it back as one step.
+    if (e->type() == QEvent::ShortcutOverride && watched == QApplication::focusWidget() && isAncestorOf(QApplication::focusWidget())) {
+        auto* k = static_cast<QKeyEvent*>(e);
+        if (k->modifiers() & Qt::ControlModifier) {
+            const QKeySequence pressed(k->keyCombination());
+            for (QAction* a : findChildren<QAction*>()) {
+                if (!a->isEnabled() || !a->shortcuts().contains(pressed)) continue;
+                QWidget* w = QApplication::focusWidget();
+                auto* spin = qobject_cast<QAbstractSpinBox*>(w) ? qobject_cast<QAbstractSpinBox*>(w) : qobject_cast<QAbstractSpinBox*>(w->parentWidget());
+                if (spin) emit spin->editingFinished();
+                e->ignore();
+                return true;
+            }
+        }
+    }
+    return QMainWindow::eventFilter(watched, e);
+}
 
 void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -103,26 +131,26 @@ void MainWindow::buildActions() {
     bar->addAction(add(file, tr("&New"), QKeySequence::New, [this] { if (maybeSave()) doc_->newMission(); }, "new"));
     bar->addAction(add(file, tr("&Open..."), QKeySequence::Open, [this] {
         if (!maybeSave()) return;
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open mission"), QString(), tr("Missions and scenes (*.json)"));
+        const QString p = QFileDialog::getOpenFileName(this, tr("Open mission"), fileDialogFolder(), tr("Missions and scenes (*.json)"));
         if (!p.isEmpty()) openFile(p);
     }, "open"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     rebuildRecentMenu();
     bar->addAction(add(file, tr("&Save"), QKeySequence::Save, [this] {
         if (doc_->filePath().isEmpty() || doc_->mission().fromScene) {
-            const QString p = QFileDialog::getSaveFileName(this, tr("Save mission"), QString(), tr("Missions (*.json)"));
-            if (!p.isEmpty()) saveTo(p);
+            const QString p = askSavePath(tr("Save mission"));
+            if (!p.isEmpty()) saveAs(p);
         } else {
             saveTo(doc_->filePath());
         }
     }, "save"));
     add(file, tr("Save &As..."), QKeySequence::SaveAs, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Save mission as"), doc_->filePath(), tr("Missions (*.json)"));
-        if (!p.isEmpty()) saveTo(p);
+        const QString p = askSavePath(tr("Save mission as"));
+        if (!p.isEmpty()) saveAs(p);
     });
     file->addSeparator();
     add(file, tr("&Import obstacles..."), QKeySequence("Ctrl+I"), [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Import obstacles"), QString(), tr("Points (*.csv *.geojson *.json)"));
+        const QString p = QFileDialog::getOpenFileName(this, tr("Import obstacles"), fileDialogFolder(), tr("Points (*.csv *.geojson *.json)"));
         if (p.isEmpty()) return;
         QString crs = "EPSG:4326";
         if (p.endsWith(".csv", Qt::CaseInsensitive)) {
@@ -140,7 +168,7 @@ void MainWindow::buildActions() {
     export_->setToolTip(tr("Export needs a plan: plan the mission first"));
     connect(export_, &QAction::triggered, this, [this] {
         ExportDialog dialog(planner_->lastResult(), this);
-        dialog.setFolder(doc_->filePath().isEmpty() ? QDir::currentPath() : QFileInfo(doc_->filePath()).absolutePath() + "/plan-output");
+        dialog.setFolder(exportFolder());
         if (dialog.exec() != QDialog::Accepted) return;
         QDir().mkpath(dialog.folder());
         exportPlanTo(dialog.folder(), dialog.overrideUnsafe(), dialog.options());
@@ -159,6 +187,10 @@ void MainWindow::buildActions() {
     edit->addAction(redo);
     bar->addAction(undo);
     bar->addAction(redo);
+    // Their text names the step ("Undo Move obstacle") and changes with every edit: icon-only, the text in the
+    // tooltip, so the buttons after them stay where the operator's hand expects them.
+    for (QAction* a : {undo, redo})
+        if (auto* b = qobject_cast<QToolButton*>(bar->widgetForAction(a))) b->setToolButtonStyle(Qt::ToolButtonIconOnly);
     QAction* del = add(edit, tr("&Delete selected obstacles"), QKeySequence::Delete, [this] { map_->deleteSelection(); });
     del->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     bar->addSeparator();
@@ -224,6 +256,7 @@ void MainWindow::buildDocks() {
     obstacleModel_ = new ObstacleTableModel(doc_, this);
     obstacleTable_ = new QTableView;
     obstacleTable_->setModel(obstacleModel_);
+    obstacleTable_->setItemDelegate(new TextCellDelegate(obstacleTable_));
     obstacleTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
     obstacleTable_->horizontalHeader()->setStretchLastSection(true);
     dock(tr("Obstacles"), obstacleTable_, Qt::BottomDockWidgetArea, "ObstaclesDock");
@@ -233,6 +266,7 @@ void MainWindow::buildDocks() {
         for (int r : rows) sel.select(obstacleModel_->index(r, 0), obstacleModel_->index(r, ObstacleTableModel::ColumnCount - 1));
         QSignalBlocker block(obstacleTable_->selectionModel());
         obstacleTable_->selectionModel()->select(sel, QItemSelectionModel::ClearAndSelect);
+        if (!rows.isEmpty()) obstacleTable_->scrollTo(obstacleModel_->index(rows.first(), 0));
         obstacleTable_->viewport()->update();
     });
     connect(obstacleModel_, &QAbstractItemModel::modelReset, this, [this] {
@@ -252,6 +286,7 @@ void MainWindow::buildDocks() {
     scroll->setWidget(settings_);
     scroll->setWidgetResizable(true);
     dock(tr("Mission settings"), scroll, Qt::RightDockWidgetArea, "SettingsDock");
+    connect(settings_, &SettingsPanel::demRequested, this, &MainWindow::chooseDem);
     problems_ = new ProblemsPanel(doc_);
     QDockWidget* problemsDock = dock(tr("Problems"), problems_, Qt::BottomDockWidgetArea, "ProblemsDock");
     connect(problems_, &ProblemsPanel::obstacleActivated, this, [this](int i) { map_->setSelectedObstacles({i}); });
@@ -321,6 +356,10 @@ void MainWindow::buildDocks() {
         }
         export_->setEnabled(false);
         export_->setToolTip(tr("Export needs a plan: plan the mission first"));
+        // The results describe a plan for the mission as it was: say so rather than show a verdict that no
+        // longer holds.
+        if (!planner_->isRunning() && planner_->lastResult())
+            results_->setText(tr("<b>NO CURRENT PLAN</b><br>The mission changed after the last plan was made; the figures no longer apply. Plan again (Ctrl+P)."));
     });
 }
 
@@ -359,14 +398,16 @@ void MainWindow::planFinished() {
     }
     const AuditResult& a = r->audit;
     const CostBreakdown& c = r->cost;
-    results_->setText(tr("<b>%1</b><br>%2<br><br>Cost %3: range %4, safe %5, altitude %6, mission %7<br>"
-                         "Centroid path %8 m (horizontal %9 m)<br>Least clearance %10 m<br>Height above terrain %11 .. %12 m%13<br>"
+    // The cost as the chart counts it (an unsafe path carries the penalty and its violation), then its terms.
+    const QString penalty = c.feasible ? QString() : tr(" + unsafe penalty %1 + violation %2").arg(c.unsafePenalty, 0, 'f', 2).arg(c.violation, 0, 'f', 2);
+    results_->setText(tr("<b>%1</b><br>%2<br><br>Cost %3: range %4, safe %5, altitude %6, mission %7%16<br>"
+                         "Centroid path %8 m (horizontal %9 m)<br>Least clearance %10 m beyond the safe radius<br>Height above terrain %11 .. %12 m%13<br>"
                          "%14 evaluations in %15 s")
                           .arg(QString(toString(r->status)).toUpper(), QString::fromStdString(r->message).toHtmlEscaped())
-                          .arg(c.total, 0, 'f', 3).arg(c.range, 0, 'f', 2).arg(c.safe, 0, 'f', 2).arg(c.alt, 0, 'f', 2).arg(c.mission, 0, 'f', 2)
+                          .arg(c.fitness(), 0, 'f', 3).arg(c.range, 0, 'f', 2).arg(c.safe, 0, 'f', 2).arg(c.alt, 0, 'f', 2).arg(c.mission, 0, 'f', 2)
                           .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
                           .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
-                          .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2));
+                          .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2).arg(penalty));
     // The status bar says what the drawing is: a cancelled run shows its best path so far, not a finished plan.
     statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(QString::fromStdString(r->message))
                                                                : QString::fromStdString(r->message),
@@ -404,6 +445,11 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Way
         showError(tr("Export"), QString::fromStdString(err));
         return false;
     }
+    // The next export offers the same folder for this mission.
+    QSettings s;
+    QVariantMap folders = s.value("exportFolders").toMap();
+    folders[doc_->filePath()] = dir;
+    s.setValue("exportFolders", folders);
     statusBar()->showMessage(tr("Exported %1 drones' missions to %2").arg(r->workspace->drones.size()).arg(dir), 8000);
     return true;
 }
@@ -441,7 +487,8 @@ void MainWindow::updatePlanAction() {
     QString reason;
     for (const auto& d : doc_->problems().items)
         if (d.isError()) {
-            reason = QString::fromStdString((d.field.empty() ? std::string() : d.field + ": ") + d.message);
+            const ProblemText t = problemText(d, doc_->mission());
+            reason = t.place.isEmpty() ? t.message : t.place + ": " + t.message;
             break;
         }
     plan_->setToolTip(ok ? tr("Plan the formation's path") : tr("Cannot plan: %1").arg(reason));
@@ -471,6 +518,7 @@ bool MainWindow::saveTo(const QString& path) {
 
 void MainWindow::addRecent(const QString& path) {
     QSettings s;
+    s.setValue("lastFolder", QFileInfo(path).absolutePath());
     QStringList recent = s.value("recentFiles").toStringList();
     recent.removeAll(path);
     recent.prepend(path);
@@ -496,8 +544,8 @@ bool MainWindow::maybeSave() {
     if (answer == QMessageBox::Cancel) return false;
     if (answer == QMessageBox::Save) {
         if (doc_->filePath().isEmpty() || doc_->mission().fromScene) {
-            const QString p = QFileDialog::getSaveFileName(this, tr("Save mission"), QString(), tr("Missions (*.json)"));
-            return !p.isEmpty() && saveTo(p);
+            const QString p = askSavePath(tr("Save mission"));
+            return !p.isEmpty() && saveAs(p);
         }
         return saveTo(doc_->filePath());
     }
@@ -534,6 +582,7 @@ void MainWindow::autosave() {
     if (!doc_->isModified()) return;
     std::string err;
     // Map paths are written absolute (the autosave lives elsewhere), so a restored mission finds its DEM and tile.
+    QSettings().setValue("autosave/origin", doc_->filePath());
     if (!saveMissionFile(doc_->mission(), autosavePath().toStdString(), &err)) statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(err)), 10000);
 }
 
@@ -543,19 +592,70 @@ void MainWindow::offerAutosave() {
     const auto answer = QMessageBox::question(this, tr("Recover unsaved work"),
                                               tr("Formation Planner did not close cleanly. Restore the mission autosaved at %1?")
                                                   .arg(a.lastModified().toString(Qt::TextDate)));
-    if (answer == QMessageBox::Yes) {
-        QString error;
-        if (doc_->load(a.filePath(), &error)) {
-            // It is not the user's file: make Save ask where it goes.
-            Mission m = doc_->mission();
-            doc_->newMission();
-            doc_->apply(m, tr("Restore autosave"));
-        } else {
-            showError(tr("Cannot restore"), error);
-        }
-    } else {
-        QFile::remove(a.filePath());
+    if (answer == QMessageBox::Yes) restoreAutosave();
+    else QFile::remove(a.filePath());
+}
+
+bool MainWindow::restoreAutosave() {
+    const MissionLoad l = loadMissionFile(autosavePath().toStdString());
+    if (!l.parsed) {
+        showError(tr("Cannot restore"), QString::fromStdString(l.errorString()));
+        return false;
     }
+    // Back under the file's own name (Save writes it there), as one undoable step over the file as it was
+    // saved; an untitled mission comes back untitled.
+    const QString origin = QSettings().value("autosave/origin").toString();
+    QString error;
+    if (origin.isEmpty() || !QFileInfo::exists(origin) || !doc_->load(origin, &error)) doc_->newMission();
+    doc_->apply(l.mission, tr("Restore autosave"));
+    return true;
+}
+
+bool MainWindow::setDemFile(const QString& path) {
+    const std::string dem = path.endsWith(".zip", Qt::CaseInsensitive)
+                                ? ("/vsizip/" + path + "/" + QFileInfo(path).completeBaseName()).toStdString()
+                                : path.toStdString();
+    Diagnostics d;
+    if (!checkDemFile(dem, d)) {
+        showError(tr("Not a DEM"), QString::fromStdString(d.toString()).trimmed());
+        return false;
+    }
+    Mission m = doc_->mission();
+    m.terrain.kind = TerrainSpec::Kind::Dem;
+    m.terrain.demFile = dem;
+    m.terrain.verticalDatum = path.contains(".hgt", Qt::CaseInsensitive) ? "egm96" : "amsl";
+    doc_->apply(m, tr("DEM terrain"));
+    return true;
+}
+
+void MainWindow::chooseDem() {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Set DEM"), fileDialogFolder(),
+                                                   tr("Height rasters (*.tif *.tiff *.hgt *.zip *.img *.asc);;All files (*)"));
+    if (!p.isEmpty()) setDemFile(p);
+}
+
+bool MainWindow::saveAs(const QString& typed) {
+    // The Open dialog lists *.json: a name typed without it would be hidden there.
+    QString path = typed;
+    if (!path.endsWith(".json", Qt::CaseInsensitive)) path += ".mission.json";
+    return saveTo(path);
+}
+
+QString MainWindow::askSavePath(const QString& title) {
+    const QString start = doc_->filePath().isEmpty() ? fileDialogFolder() : doc_->filePath();
+    return QFileDialog::getSaveFileName(this, title, start, tr("Missions (*.json)"));
+}
+
+QString MainWindow::fileDialogFolder() const {
+    if (!doc_->filePath().isEmpty()) return QFileInfo(doc_->filePath()).absolutePath();
+    const QString last = QSettings().value("lastFolder").toString();
+    return !last.isEmpty() && QFileInfo(last).isDir() ? last : QDir::homePath();
+}
+
+QString MainWindow::exportFolder() const {
+    const QString last = QSettings().value("exportFolders").toMap().value(doc_->filePath()).toString();
+    if (!last.isEmpty()) return last;
+    return (doc_->filePath().isEmpty() ? fileDialogFolder() : QFileInfo(doc_->filePath()).absolutePath()) + "/plan-output";
 }
 
 } // namespace fp

@@ -36,6 +36,12 @@ public:
 
     bool openFile(const QString& path);   // says why in a message box on failure
     bool saveTo(const QString& path);
+    // Save As with the name the operator typed: a name without .json gets .mission.json.
+    bool saveAs(const QString& typed);
+    // Where Open, Save As and Import start: the mission's folder, else the last one used.
+    QString fileDialogFolder() const;
+    // The folder Export offers: the last one exported to, else the mission's plan-output.
+    QString exportFolder() const;
     MissionDocument* document() const { return doc_; }
     MapView* map() const { return map_; }
     QTableView* obstacleTable() const { return obstacleTable_; }
@@ -54,6 +60,11 @@ public:
     static QString autosavePath();
     // Offers the autosave back if one is newer than the last save; used at start-up.
     void offerAutosave();
+    // Restores the autosave without asking: under the file's own name when it had one, modified, undoable.
+    bool restoreAutosave();
+    // Takes the file as the mission's terrain if it is a DEM (one band of heights); says why not otherwise.
+    bool setDemFile(const QString& path);
+    void chooseDem();
     void autosaveNow();
     // Adds the file's points as obstacles in one undoable step; returns the summary and what was left out.
     QString importObstaclesFrom(const QString& path, const QString& csvCrs);
@@ -63,6 +74,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* e) override;
+    bool eventFilter(QObject* watched, QEvent* e) override;
 
 private:
     void buildActions();
@@ -72,6 +84,7 @@ private:
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     bool maybeSave();
+    QString askSavePath(const QString& title);
     void showError(const QString& title, const QString& text);
     void autosave();
     void startPlan();

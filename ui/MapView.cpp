@@ -31,7 +31,10 @@ const QColor kBox(255, 220, 40), kProblem(230, 30, 30), kTree(40, 160, 60), kOth
 MapView::MapView(MissionDocument* doc, QWidget* parent) : QGraphicsView(parent), doc_(doc) {
     setScene(new QGraphicsScene(this));
     setRenderHint(QPainter::Antialiasing);
-    setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+    // Zoom keeps the point under the cursor in place (zoomAbout): QGraphicsView's AnchorUnderMouse reads the
+    // last position its own mouse handler saw, which the tools' handler never passes on.
+    setTransformationAnchor(QGraphicsView::NoAnchor);
+    setResizeAnchor(QGraphicsView::AnchorViewCenter);
     setViewportUpdateMode(QGraphicsView::SmartViewportUpdate);
     setDragMode(QGraphicsView::NoDrag);
     setMouseTracking(true);
@@ -152,6 +155,12 @@ void MapView::updateDetailNow() {
 
 void MapView::scrollContentsBy(int dx, int dy) {
     QGraphicsView::scrollContentsBy(dx, dy);
+    // The viewport scrolls by moving its pixels, the scale bar and north arrow with them; they are drawn at
+    // fixed places on the screen, so repaint where they are and where the scroll moved their old pixels to.
+    for (const QRect& r : overlayRects()) {
+        viewport()->update(r);
+        viewport()->update(r.translated(dx, dy));
+    }
     if (raster_) detailTimer_->start();
 }
 
@@ -162,6 +171,14 @@ void MapView::resizeEvent(QResizeEvent* e) {
 
 void MapView::rebuild() {
     const Mission& m = doc_->mission();
+    const bool boxSet = m.workspaceSw.latDeg < m.workspaceNe.latDeg && m.workspaceSw.lonDeg < m.workspaceNe.lonDeg;
+    // A mission that had nowhere to be (a new one, or one restored into a new document) gets its own frame as
+    // soon as it has a box or a tile; drawn in a frame at 0 deg, 0 deg it would be thousands of km off the map.
+    bool refit = false;
+    if (haveFrame_ && framePlaceholder_ && (boxSet || !m.imageryFile.empty())) {
+        haveFrame_ = false;
+        refit = true;
+    }
     if (!haveFrame_) {
         // The view's frame: the box's south-west corner, else the tile's, else the take-off.
         GeoPoint origin = m.workspaceSw;
@@ -171,6 +188,7 @@ void MapView::rebuild() {
         }
         viewFrame_ = LocalFrame(origin);
         haveFrame_ = true;
+        framePlaceholder_ = !boxSet && m.imageryFile.empty();
         delete imagery_;
         imagery_ = nullptr;
         delete detail_;
@@ -188,8 +206,7 @@ void MapView::rebuild() {
         return false;
     };
     auto keep = [&](QGraphicsItem* i) { items_.push_back(i); return i; };
-    const bool haveBox = m.workspaceSw.latDeg < m.workspaceNe.latDeg && m.workspaceSw.lonDeg < m.workspaceNe.lonDeg;
-    if (haveBox) {
+    if (boxSet) {
         const QPointF sw = sceneFromGeo(m.workspaceSw), ne = sceneFromGeo(m.workspaceNe);
         QPen boxPen(problemAt("/workspace") ? kProblem : kBox, 2);
         boxPen.setCosmetic(true);
@@ -272,6 +289,7 @@ void MapView::rebuild() {
     drawPlan();
     drawPreview();
     viewport()->update();
+    if (refit) fitMission();
 }
 
 void MapView::setPlan(std::shared_ptr<const PlanResult> plan) {
@@ -448,12 +466,17 @@ int MapView::boxCornerAt(const QPointF& p) const {
     return -1;
 }
 
-void MapView::wheelEvent(QWheelEvent* e) {
-    const double steps = e->angleDelta().y() / 120.0;
-    const double factor = std::pow(1.2, steps);
+void MapView::wheelEvent(QWheelEvent* e) { zoomAbout(e->position().toPoint(), std::pow(1.2, e->angleDelta().y() / 120.0)); }
+
+void MapView::zoomAbout(const QPoint& viewPos, double factor) {
     const double current = transform().m11();
     if (current * factor < 0.02 || current * factor > 2000) return;
+    const QPointF anchor = mapToScene(viewPos);
     scale(factor, factor);
+    // Scroll so the anchor is back under viewPos.
+    const QPointF off = QPointF(mapFromScene(anchor)) - QPointF(viewPos);
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() + int(std::lround(off.x())));
+    verticalScrollBar()->setValue(verticalScrollBar()->value() + int(std::lround(off.y())));
     if (raster_) detailTimer_->start();
 }
 
@@ -479,7 +502,7 @@ void MapView::mousePressEvent(QMouseEvent* e) {
         o.heightM = 6.0;
         o.kind = "tree";
         o.inspect = true;
-        const int i = doc_->addObstacle(o);
+        const int i = doc_->addObstacle(o, gesture_);
         // Dragging on from the click sets the radius (the edge follows the cursor).
         dragObstacle_ = i;
         drag_ = Drag::ResizeObstacle;
@@ -642,6 +665,11 @@ void MapView::drawBackground(QPainter* p, const QRectF& rect) {
         p->setPen(std::fmod(std::abs(y), 100.0) < 1e-6 ? thick : thin);
         p->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
     }
+}
+
+QList<QRect> MapView::overlayRects() const {
+    const int w = viewport()->width(), h = viewport()->height();
+    return {QRect(0, h - 50, 300, 50), QRect(w - 60, 10, 60, 70)};  // what drawForeground paints, with room for its text
 }
 
 void MapView::drawForeground(QPainter* p, const QRectF&) {

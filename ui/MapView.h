@@ -39,6 +39,8 @@ public:
     void deleteSelection();
     void fitMission();
     void centreOn(const GeoPoint& g);  // keeps the zoom
+    // Zooms by factor keeping the scene point under viewPos where it is (the wheel; the zoom buttons use the centre).
+    void zoomAbout(const QPoint& viewPos, double factor);
     // Draws a plan over the mission: the centroid's path, each drone's path in its colour with numbered
     // waypoints, the formation's triangle at each waypoint, and in red any leg that breaks a constraint (its
     // reason in the tooltip). Cleared when the mission changes, since it no longer belongs to it.
@@ -80,10 +82,13 @@ private:
     int obstacleAt(const QPointF& scenePos, bool* onEdge) const;
     int boxCornerAt(const QPointF& scenePos) const;
     double pixelsToMetres(double px) const;
+    QList<QRect> overlayRects() const;  // the scale bar's and the north arrow's places in the viewport
 
     MissionDocument* doc_;
     LocalFrame viewFrame_;      // the frame the scene is drawn in: fixed while a mission is open
     bool haveFrame_ = false;
+    // The frame was chosen with nothing to place it (no box, no tile): the first box or tile re-places it.
+    bool framePlaceholder_ = false;
     QString imageryPath_;
     QString imageryError_;
     QGraphicsPixmapItem* imagery_ = nullptr;

@@ -127,12 +127,12 @@ void MissionDocument::setWorkspaceBox(const GeoPoint& sw, const GeoPoint& ne, in
     apply(m, tr("Set workspace box"), mergeId);
 }
 
-int MissionDocument::addObstacle(const ObstacleSpec& o) {
+int MissionDocument::addObstacle(const ObstacleSpec& o, int mergeId) {
     Mission m = mission_;
     ObstacleSpec spec = o;
     if (spec.name.empty()) spec.name = spec.kind + " " + std::to_string(m.obstacles.size() + 1);
     m.obstacles.push_back(spec);
-    apply(m, tr("Add obstacle"));
+    apply(m, tr("Add obstacle"), mergeId);
     return int(mission_.obstacles.size()) - 1;
 }
 

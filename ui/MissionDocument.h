@@ -42,7 +42,7 @@ public:
     // become one (a drag is one step): the map gives each gesture its own id.
     void apply(const Mission& edited, const QString& text, int mergeId = -1);
     void setWorkspaceBox(const GeoPoint& sw, const GeoPoint& ne, int mergeId = -1);
-    int addObstacle(const ObstacleSpec& obstacle);
+    int addObstacle(const ObstacleSpec& obstacle, int mergeId = -1);
     void setObstacle(int index, const ObstacleSpec& obstacle, const QString& text, int mergeId = -1);
     void removeObstacles(QList<int> indices);
     void setTakeoff(const GeoPoint& p, int mergeId = -1);

@@ -5,8 +5,17 @@
 namespace fp {
 
 ObstacleTableModel::ObstacleTableModel(MissionDocument* doc, QObject* parent) : QAbstractTableModel(parent), doc_(doc) {
+    rows_ = int(doc_->mission().obstacles.size());
+    // An edit that keeps the rows only changes data: a reset would destroy an open cell editor while the view
+    // is closing it (Qt's closeEditor warnings) and lose the table's scroll position.
     connect(doc_, &MissionDocument::changed, this, [this] {
+        const int n = int(doc_->mission().obstacles.size());
+        if (n == rows_) {
+            if (n > 0) emit dataChanged(index(0, 0), index(n - 1, ColumnCount - 1));
+            return;
+        }
         beginResetModel();
+        rows_ = n;
         endResetModel();
     });
 }

@@ -22,6 +22,7 @@ public:
     Qt::ItemFlags flags(const QModelIndex& index) const override;
 
 private:
+    int rows_ = 0;  // the rows the views know about
     MissionDocument* doc_;
 };
 

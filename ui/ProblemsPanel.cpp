@@ -1,6 +1,7 @@
 #include "ProblemsPanel.h"
 
 #include "MissionDocument.h"
+#include "ProblemText.h"
 
 #include <QRegularExpression>
 
@@ -22,10 +23,9 @@ ProblemsPanel::ProblemsPanel(MissionDocument* doc, QWidget* parent) : QListWidge
 void ProblemsPanel::refresh() {
     clear();
     for (const auto& d : doc_->problems().items) {
-        QString text = QString::fromStdString(d.message);
-        if (!d.field.empty()) text = QString::fromStdString(d.field) + ": " + text;
-        if (!d.fix.empty()) text += "\n" + tr("Fix: ") + QString::fromStdString(d.fix);
-        auto* item = new QListWidgetItem(text, this);
+        // Named as the app shows it; the file's own field stays in the tooltip for those who edit the JSON.
+        auto* item = new QListWidgetItem(problemText(d, doc_->mission()).line(), this);
+        if (!d.field.empty()) item->setToolTip(tr("In the mission file: %1").arg(QString::fromStdString(d.field)));
         item->setData(Qt::UserRole, QString::fromStdString(d.field));
         item->setForeground(d.isError() ? QColor(200, 30, 30) : QColor(170, 120, 0));
     }

@@ -60,6 +60,8 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
     algorithm_->setToolTip(tr("gepso: the paper's method with the readings of docs/planner.md; cmaes is the strongest here (docs/results.md)"));
     terrain_ = new QLabel;
     terrain_->setWordWrap(true);
+    altMin_->setObjectName("altitudeBandMin");
+    altMax_->setObjectName("altitudeBandMax");
     form->addRow(tr("Altitude band min m"), altMin_);
     form->addRow(tr("Altitude band max m"), altMax_);
     form->addRow(tr("Inspection band min m"), inspMin_);
@@ -92,15 +94,8 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
         m.terrain.flatElevationM = h;
         doc_->apply(m, tr("Flat terrain"));
     });
-    connect(dem, &QPushButton::clicked, this, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("DEM"), QString(), tr("Rasters (*.tif *.tiff *.hgt *.zip *.img *.asc);;All files (*)"));
-        if (p.isEmpty()) return;
-        Mission m = doc_->mission();
-        m.terrain.kind = TerrainSpec::Kind::Dem;
-        m.terrain.demFile = p.endsWith(".zip") ? ("/vsizip/" + p + "/" + QFileInfo(p).completeBaseName()).toStdString() : p.toStdString();
-        m.terrain.verticalDatum = p.contains(".hgt") ? "egm96" : "amsl";
-        doc_->apply(m, tr("DEM terrain"));
-    });
+    // The window checks the file is a DEM before the mission takes it (Mission > Set DEM does the same).
+    connect(dem, &QPushButton::clicked, this, &SettingsPanel::demRequested);
     // GEPSO's parameters, Table 1's symbols, each explained where it is set.
     auto* gepso = new QGroupBox(tr("GEPSO parameters (Table 1)"));
     auto* grid = new QFormLayout(gepso);

@@ -19,6 +19,9 @@ class SettingsPanel : public QWidget {
 public:
     explicit SettingsPanel(MissionDocument* doc, QWidget* parent = nullptr);
 
+signals:
+    void demRequested();
+
 private:
     void refresh();
     void commit();

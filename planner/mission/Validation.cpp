@@ -45,6 +45,14 @@ struct Checker {
                 "latitude must be within +-90 and longitude within +-180 degrees (is the order [lat, lon]?).");
     }
 
+    bool onEarth(const GeoPoint& g) const { return std::abs(g.latDeg) <= 90.0 && std::abs(g.lonDeg) <= 180.0; }
+    bool placesOk() const {
+        if (!onEarth(m.workspaceSw) || !onEarth(m.workspaceNe) || !onEarth(m.takeoff) || !onEarth(m.landing)) return false;
+        for (const auto& o : m.obstacles)
+            if (!onEarth(o.center)) return false;
+        return true;
+    }
+
     bool inBox(const GeoPoint& g) const {
         return g.latDeg >= m.workspaceSw.latDeg && g.latDeg <= m.workspaceNe.latDeg && g.lonDeg >= m.workspaceSw.lonDeg &&
                g.lonDeg <= m.workspaceNe.lonDeg;
@@ -56,11 +64,14 @@ struct Checker {
         latLon(m.takeoff, "/takeoff");
         latLon(m.landing, "/landing");
         const bool boxOk = m.workspaceSw.latDeg < m.workspaceNe.latDeg && m.workspaceSw.lonDeg < m.workspaceNe.lonDeg;
-        if (!boxOk)
+        const bool boxUnset = m.workspaceSw.latDeg == 0 && m.workspaceSw.lonDeg == 0 && m.workspaceNe.latDeg == 0 && m.workspaceNe.lonDeg == 0;
+        if (boxUnset)
+            err("/workspace", "the workspace box is not set.", "give its south-west and north-east corners (sw, ne).");
+        else if (!boxOk)
             err("/workspace", "the box is empty or inverted: sw must be south-west of ne.", "swap the corners or correct them.");
         if (m.maxHeightM <= m.altitudeBandM.maxM)
             err("/workspace/max_height_m", "the box is " + fmt(m.maxHeightM) + " m high, not above the altitude band's top (" +
-                                              fmt(m.altitudeBandM.maxM) + " m).", "raise max_height_m or lower the band.");
+                                              fmt(m.altitudeBandM.maxM) + " m).", "raise the box height or lower the band.");
         if (boxOk && !inBox(m.takeoff))
             err("/takeoff", "take-off is outside the workspace box.", "move it inside the box or enlarge the box.");
         if (boxOk && !inBox(m.landing))
@@ -111,8 +122,9 @@ struct Checker {
                                                       " m apart, closer than their safe radii allow (" + fmt(need) + " m): they collide.",
                         "move their offsets at least " + fmt(need) + " m apart.");
             }
-        if (d.hasErrors()) return;
-        geometry();
+        // Where the formation stands at take-off and landing needs only the box and the places to be readable;
+        // it is checked whatever else is wrong, so every problem shows at once (not one stage after another).
+        if (boxOk && placesOk()) geometry();
     }
 
     // Checks that need the local frame: where the centroid and each drone stand at take-off and landing.
@@ -126,6 +138,7 @@ struct Checker {
         struct Spot { const char* field; Eigen::Vector2d centroid; double heading; };
         for (const Spot& s : {Spot{"/takeoff", ws->takeoffM, ws->takeoffHeadingRad}, Spot{"/landing", ws->landingM, ws->landingHeadingRad}}) {
             const bool isTakeoff = s.field[1] == 't';
+            if (!inBox(isTakeoff ? m.takeoff : m.landing)) continue;  // said already; its drones' spots would repeat it
             for (size_t k = 0; k < ws->obstacles.size(); ++k) {
                 const Obstacle& o = ws->obstacles[k];
                 const double dist = (s.centroid - o.centerM).norm();
@@ -148,8 +161,7 @@ struct Checker {
                     if (clearance < 0)
                         err(s.field, dr.name + "'s " + (isTakeoff ? "take-off" : "landing") + " spot is inside obstacle \"" +
                                          m.obstacles[k].name + "\" (short of its safe radius by " + fmt(-clearance) + " m).",
-                            "move the " + std::string(isTakeoff ? "take-off" : "landing") + " or set " +
-                                (isTakeoff ? "takeoff_heading_deg" : "landing_heading_deg") + " so every drone stands clear.");
+                            "move the " + std::string(isTakeoff ? "take-off" : "landing") + " so every drone stands clear.");
                 }
             }
         }

@@ -30,6 +30,20 @@ std::shared_ptr<GridTerrain> resample(const std::string& path, const LocalFrame&
 
 } // namespace
 
+bool isHeightRaster(const GeoRaster& raster, const std::string& path, Diagnostics& d) {
+    // An aerial image (RGB, RGBA) opens as a raster too, and its first band would read as "heights" full of
+    // holes and jumps: a DEM is one band of heights.
+    if (raster.bandCount() == 1) return true;
+    d.error(path, "", "has " + std::to_string(raster.bandCount()) + " bands, so it is an image, not a DEM (a DEM is one band of heights).",
+            "choose a DEM (GeoTIFF of heights, SRTM .hgt); use this file as the imagery instead.");
+    return false;
+}
+
+bool checkDemFile(const std::string& path, Diagnostics& d) {
+    auto raster = GeoRaster::open(path, d);
+    return raster && isHeightRaster(*raster, path, d);
+}
+
 std::shared_ptr<GridTerrain> loadDemTerrain(const std::string& path, const LocalFrame& frame, const Eigen::Vector2d& lo,
                                             const Eigen::Vector2d& hi, const std::string& missionFile, Diagnostics& d) {
     std::error_code ec;
@@ -55,7 +69,7 @@ namespace {
 std::shared_ptr<GridTerrain> resample(const std::string& path, const LocalFrame& frame, const Eigen::Vector2d& lo,
                                       const Eigen::Vector2d& hi, const std::string& missionFile, Diagnostics& d) {
     auto raster = GeoRaster::open(path, d);
-    if (!raster) return nullptr;
+    if (!raster || !isHeightRaster(*raster, path, d)) return nullptr;
     // The DEM's resolution in metres, measured where the workspace is.
     double px = 0, py = 0;
     const GeoPoint centre = frame.toGeo(0.5 * (lo + hi));

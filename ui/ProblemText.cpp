@@ -1,0 +1,94 @@
+#include "ProblemText.h"
+
+#include <QCoreApplication>
+#include <QRegularExpression>
+
+namespace fp {
+
+namespace {
+
+QString tr(const char* s) { return QCoreApplication::translate("ProblemText", s); }
+
+bool boxUnset(const Mission& m) {
+    return m.workspaceSw.latDeg == 0 && m.workspaceSw.lonDeg == 0 && m.workspaceNe.latDeg == 0 && m.workspaceNe.lonDeg == 0;
+}
+
+// The settings panel's label for a field of the mission (either file format).
+QString settingName(const QString& f) {
+    static const QList<QPair<QString, const char*>> names = {
+        {"/workspace/max_height_m", "Box height (Mission settings)"},
+        {"/max_height_m", "Box height (Mission settings)"},
+        {"/altitude_above_terrain_m/min", "Altitude band min (Mission settings)"},
+        {"/altitude_above_terrain_m/max", "Altitude band max (Mission settings)"},
+        {"/altitude_above_terrain_m", "Altitude band (Mission settings)"},
+        {"/inspection_distance_m/min", "Inspection band min (Mission settings)"},
+        {"/inspection_distance_m/max", "Inspection band max (Mission settings)"},
+        {"/inspection_distance_m", "Inspection band (Mission settings)"},
+        {"/waypoints", "Waypoints (Mission settings)"},
+        {"/optimizer/particles", "Particles (Mission settings)"},
+        {"/optimizer/iterations", "Iterations (Mission settings)"},
+        {"/optimizer/algorithm", "Algorithm (Mission settings)"},
+        {"/optimizer/params", "GEPSO parameters (Mission settings)"},
+        {"/optimizer/threads", "Threads (the mission file)"},
+        {"/cost_weights/range", "p_range (Mission settings)"},
+        {"/cost_weights/safe", "p_safe (Mission settings)"},
+        {"/cost_weights/alt", "p_alt (Mission settings)"},
+        {"/cost_weights/mission", "p_mission (Mission settings)"},
+        {"/cost_weights", "Cost weights (the mission file)"},
+        {"/terrain", "Terrain (Mission settings)"},
+        {"/imagery", "Imagery (Mission > Set imagery)"},
+        {"/uav_safe_radius_m", "Safe radius m (Formation)"},
+        {"/formation_offsets_m", "Formation"},
+        {"/formation", "Formation"},
+        {"/workspace", "Workspace box (tool B)"},
+        {"/takeoff", "Take-off (tool T)"},
+        {"/landing", "Landing (tool L)"},
+    };
+    for (const auto& [prefix, name] : names)
+        if (f == prefix || f.startsWith(prefix + "/")) return tr(name);
+    return QString();
+}
+
+} // namespace
+
+QString ProblemText::line() const {
+    QString s = place.isEmpty() ? message : place + ": " + message;
+    if (!fix.isEmpty()) s += "\n" + tr("Fix: ") + fix;
+    return s;
+}
+
+ProblemText problemText(const Diagnostic& d, const Mission& m) {
+    ProblemText t;
+    const QString f = QString::fromStdString(d.field);
+    t.message = QString::fromStdString(d.message);
+    t.fix = QString::fromStdString(d.fix);
+    static const QRegularExpression obstacle("^/obstacles/(\\d+)(?:/(\\w+))?");
+    static const QRegularExpression drone("^/(?:formation/drones|formation_offsets_m)/(\\d+)(?:/(\\w+))?");
+    if (const auto o = obstacle.match(f); o.hasMatch()) {
+        const size_t k = size_t(o.captured(1).toInt());
+        const QString name = k < m.obstacles.size() ? QString::fromStdString(m.obstacles[k].name) : QString::number(k + 1);
+        static const QMap<QString, const char*> columns = {{"radius_m", "Radius m"}, {"height_m", "Height m"}, {"danger", "Danger"},
+                                                           {"center", "Latitude, Longitude"}, {"inspect", "Inspect"}};
+        t.place = tr("obstacle \"%1\"").arg(name);
+        if (columns.contains(o.captured(2))) t.place += ", " + tr(columns.value(o.captured(2)));
+        t.place += tr(" (Obstacles)");
+    } else if (const auto dr = drone.match(f); dr.hasMatch()) {
+        const size_t i = size_t(dr.captured(1).toInt());
+        const QString name = i < m.drones.size() ? QString::fromStdString(m.drones[i].name) : QString::number(i + 1);
+        t.place = tr("drone %1").arg(name);
+        if (dr.captured(2) == "safe_radius_m") t.place += tr(", Safe radius m");
+        else if (dr.captured(2) == "offset_m") t.place += tr(", offsets");
+        t.place += tr(" (Formation)");
+    } else {
+        t.place = settingName(f);
+        if (t.place.isEmpty()) t.place = f;
+    }
+    // A new mission: say how to start, not that a box of zeros is "inverted".
+    if (f == "/workspace" && boxUnset(m)) {
+        t.message = tr("there is no workspace box yet.");
+        t.fix = tr("draw the workspace box (B) on the map, or type its corners in Places; File > New mission from image sets it to the image.");
+    }
+    return t;
+}
+
+} // namespace fp

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "mission/Diagnostic.h"
+#include "mission/Mission.h"
+
+#include <QString>
+
+namespace fp {
+
+// A problem as the app shows it: what it is about, named as the app names it ("Take-off (tool T)",
+// "obstacle \"tree 1\": Radius", "Altitude band min") rather than by its JSON pointer, and the fix in the
+// app's own terms (a new mission is told to draw the box, not that "the box is empty or inverted").
+struct ProblemText {
+    QString place;    // where to look in the app
+    QString message;  // what is wrong
+    QString fix;      // what to do, in the app
+    QString line() const;  // "place: message" and "Fix: ..." on a second line
+};
+
+ProblemText problemText(const Diagnostic& d, const Mission& m);
+
+} // namespace fp
