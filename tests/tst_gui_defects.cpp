@@ -253,14 +253,14 @@ private slots:
         MainWindow w;
         QVERIFY(showWindow(w, small()));
         QVERIFY(planAndWait(w));
-        QVERIFY(w.resultsText().contains("SAFE"));
+        QVERIFY2(w.resultsText().contains("READY TO FLY"), qPrintable(w.resultsText()));
         // 12: clearance reads as what it is.
         QVERIFY2(w.resultsText().contains("beyond the safe radius"), qPrintable(w.resultsText()));
         Mission m = w.document()->mission();
         m.terrain.kind = TerrainSpec::Kind::Flat;
         w.document()->apply(m, "flat terrain");
         QVERIFY(!w.exportAction()->isEnabled());
-        QVERIFY2(!w.resultsText().contains("SAFE"), qPrintable(w.resultsText()));
+        QVERIFY2(!w.resultsText().contains("READY TO FLY"), qPrintable(w.resultsText()));
         QVERIFY2(w.resultsText().contains("plan again", Qt::CaseInsensitive), qPrintable(w.resultsText()));
 
         MainWindow b;
