@@ -1,6 +1,7 @@
 # The planning core: pure C++ (Eigen, GeographicLib, nlohmann-json, GDAL); nothing from Qt GUI or Qt3D.
 add_library(fp_planner STATIC
   geo/LocalFrame.cpp
+  geo/CoordinateText.cpp
   terrain/AnalyticTerrain.cpp
   terrain/GridTerrain.cpp
   terrain/DemTerrain.cpp

@@ -57,6 +57,13 @@ if(XVFB_RUN)
   set_tests_properties(tst_gui_defects_xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endif()
 
+# What an operator expects of the app (issue 13).
+add_executable(tst_gui_operator tst_gui_operator.cpp)
+target_link_libraries(tst_gui_operator PRIVATE fp_ui Qt6::Test GDAL::GDAL)
+target_compile_definitions(tst_gui_operator PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
+add_test(NAME tst_gui_operator COMMAND tst_gui_operator)
+set_tests_properties(tst_gui_operator PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
 add_executable(tst_gui_plan tst_gui_plan.cpp)
 target_link_libraries(tst_gui_plan PRIVATE fp_ui Qt6::Test)
 target_compile_definitions(tst_gui_plan PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}"

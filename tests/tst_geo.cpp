@@ -1,3 +1,4 @@
+#include "geo/CoordinateText.h"
 #include "geo/LocalFrame.h"
 
 #include <QtTest>
@@ -50,6 +51,32 @@ private slots:
         a = LocalFrame({20, 20});
         QCOMPARE(b.origin().latDeg, 10.0);
         QVERIFY(b.toLocal({10, 10}).norm() < 1e-9);
+    }
+
+    void typedAndPastedPositionsAreRead() {
+        GeoPoint g;
+        QVERIFY(parseLatLon("12.233194, 109.114557", g));
+        QCOMPARE(g.latDeg, 12.233194);
+        QCOMPARE(g.lonDeg, 109.114557);
+        QVERIFY(parseLatLon("  12.23319412 109.11455734 ", g));
+        QCOMPARE(g.lonDeg, 109.11455734);
+        QVERIFY(parseLatLon("-33.5;151.25", g));
+        QCOMPARE(g.latDeg, -33.5);
+        QVERIFY(parseLatLon("33.5\u00b0 S, 151.25\u00b0 W", g));
+        QCOMPARE(g.latDeg, -33.5);
+        QCOMPARE(g.lonDeg, -151.25);
+        QVERIFY(parseLatLon("109.1 E 12.2 N", g));  // longitude first, said by its letter
+        QCOMPARE(g.latDeg, 12.2);
+        QCOMPARE(g.lonDeg, 109.1);
+        std::string why;
+        QVERIFY(!parseLatLon("12.23", g, &why));
+        QVERIFY(why.find("two numbers") != std::string::npos);
+        QVERIFY(!parseLatLon("109.11, 12.23 x", g, &why));
+        QVERIFY(!parseLatLon("112.2, 10", g, &why));  // swapped: no latitude of 112
+        QVERIFY(why.find("+-90") != std::string::npos);
+        QCOMPARE(formatLatLon({12.23314997, 109.1145}), std::string("12.23314997, 109.11450000"));
+        QVERIFY(parseLatLon(formatLatLon({12.23314997, -109.1145}), g));
+        QCOMPARE(g.latDeg, 12.23314997);
     }
 };
 

@@ -149,6 +149,51 @@ private slots:
         QCOMPARE(r.status == PlanStatus::Unsafe, !(r.cost.collisionFree && r.audit.safe));
         QCOMPARE(r.status == PlanStatus::ReadyToFly, r.cost.collisionFree && r.audit.safe && r.audit.heightsInBand);
     }
+
+    void aPathEditedByHandIsJudgedAsAPlannedOne() {
+        Mission m = loadOrFail("tests/fixtures/small.mission.json");
+        const PlanResult base = planMission(m);
+        QCOMPARE(int(base.status), int(PlanStatus::ReadyToFly));
+        // The same centroid, reviewed: the same cost and verdict.
+        const PlanResult same = reviewEditedPath(base, base.path.centroid);
+        QCOMPARE(int(same.status), int(PlanStatus::ReadyToFly));
+        QVERIFY(std::abs(same.cost.total - base.cost.total) < 1e-6);
+        QCOMPARE(same.path.drones.size(), base.path.drones.size());
+        // A waypoint dragged onto a tree's centre: unsafe, and the drones' paths follow the centroid.
+        std::vector<Eigen::Vector3d> c = base.path.centroid;
+        const Eigen::Vector2d tree = base.workspace->obstacles[0].centerM;
+        const size_t j = c.size() / 2;
+        c[j].head<2>() = tree;
+        const PlanResult moved = reviewEditedPath(base, c);
+        QCOMPARE(int(moved.status), int(PlanStatus::Unsafe));
+        QVERIFY(moved.audit.minClearanceM < 0);
+        QVERIFY((moved.path.drones[0][j].head<2>() - tree).norm() < 5.0);
+        QVERIFY(moved.message.rfind("Edited by hand", 0) == 0);
+        // One waypoint fewer: still a path from take-off to landing, judged.
+        c = base.path.centroid;
+        c.erase(c.begin() + long(j));
+        const PlanResult fewer = reviewEditedPath(base, c);
+        QCOMPARE(fewer.waypoints, base.waypoints - 1);
+        QCOMPARE(fewer.path.drones[0].size(), c.size());
+    }
+
+    void planningFromAnEditedPathStartsThere() {
+        Mission m = loadOrFail("tests/fixtures/small.mission.json");
+        const PlanResult base = planMission(m);
+        // One iteration from random starts (no route) against one iteration with the planned path as a start.
+        m.seedRoute = false;
+        PlanOptions one;
+        one.iterations = 1;
+        const PlanResult fromRandom = planMission(m, one);
+        one.startCentroid = base.path.centroid;
+        const PlanResult fromHere = planMission(m, one);
+        QVERIFY2(fromHere.cost.fitness() <= base.cost.fitness() + 0.06, qPrintable(QString("%1 vs %2").arg(fromHere.cost.fitness()).arg(base.cost.fitness())));
+        QVERIFY(fromRandom.cost.fitness() > fromHere.cost.fitness() + 1.0);
+        // A path of another length than the mission's waypoints is not a start (the caller sets the count).
+        one.startCentroid = std::vector<Eigen::Vector3d>(base.path.centroid.begin(), base.path.centroid.begin() + 3);
+        const PlanResult ignored = planMission(m, one);
+        QCOMPARE(ignored.cost.fitness(), fromRandom.cost.fitness());
+    }
 };
 
 QTEST_APPLESS_MAIN(TestPlanner)

@@ -5,6 +5,7 @@
 #include "MissionDocument.h"
 #include "ObstacleTableModel.h"
 #include "ProblemsPanel.h"
+#include "PlacesPanel.h"
 #include "SettingsPanel.h"
 #include "ConvergenceChart.h"
 #include "PlanController.h"
@@ -76,6 +77,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionD
     });
     buildActions();
     buildDocks();
+    buildViewMenu();
+    defaultState_ = saveState();
     connect(doc_, &MissionDocument::fileChanged, this, &MainWindow::updateTitle);
     connect(doc_, &MissionDocument::changed, this, &MainWindow::updatePlanAction);
     connect(doc_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
@@ -93,157 +96,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionD
 }
 
 MainWindow::~MainWindow() = default;
-
-bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
-    // A text field claims Ctrl+Z (its own undo), Ctrl+E (end of line) and others before the window's actions
-    // see them. The app's own Ctrl shortcuts win wherever the focus is in this window; typing not yet committed
-    // is committed first, so Undo takes it back as one step.
-    if (e->type() == QEvent::ShortcutOverride && watched == QApplication::focusWidget() && isAncestorOf(QApplication::focusWidget())) {
-        auto* k = static_cast<QKeyEvent*>(e);
-        if (k->modifiers() & Qt::ControlModifier) {
-            const QKeySequence pressed(k->keyCombination());
-            for (QAction* a : findChildren<QAction*>()) {
-                if (!a->isEnabled() || !a->shortcuts().contains(pressed)) continue;
-                QWidget* w = QApplication::focusWidget();
-                auto* spin = qobject_cast<QAbstractSpinBox*>(w) ? qobject_cast<QAbstractSpinBox*>(w) : qobject_cast<QAbstractSpinBox*>(w->parentWidget());
-                if (spin) emit spin->editingFinished();
-                e->ignore();
-                return true;
-            }
-        }
-    }
-    return QMainWindow::eventFilter(watched, e);
-}
-
-void MainWindow::buildActions() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    QToolBar* bar = addToolBar(tr("Main"));
-    bar->setObjectName("MainToolBar");
-    auto icon = [](const char* name) { return QIcon(QString(":/icons/%1.svg").arg(name)); };
-    auto add = [&](QMenu* menu, const QString& text, QKeySequence key, auto slot, const char* iconName = nullptr) {
-        QAction* a = iconName ? menu->addAction(icon(iconName), text) : menu->addAction(text);
-        a->setShortcut(key);
-        connect(a, &QAction::triggered, this, slot);
-        return a;
-    };
-    bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-    bar->setIconSize(QSize(20, 20));
-    bar->addAction(add(file, tr("&New"), QKeySequence::New, [this] { if (maybeSave()) doc_->newMission(); }, "new"));
-    bar->addAction(add(file, tr("&Open..."), QKeySequence::Open, [this] {
-        if (!maybeSave()) return;
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open mission"), fileDialogFolder(), tr("Missions and scenes (*.json)"));
-        if (!p.isEmpty()) openFile(p);
-    }, "open"));
-    recentMenu_ = file->addMenu(tr("Open &Recent"));
-    rebuildRecentMenu();
-    bar->addAction(add(file, tr("&Save"), QKeySequence::Save, [this] {
-        if (doc_->filePath().isEmpty() || doc_->mission().fromScene) {
-            const QString p = askSavePath(tr("Save mission"));
-            if (!p.isEmpty()) saveAs(p);
-        } else {
-            saveTo(doc_->filePath());
-        }
-    }, "save"));
-    add(file, tr("Save &As..."), QKeySequence::SaveAs, [this] {
-        const QString p = askSavePath(tr("Save mission as"));
-        if (!p.isEmpty()) saveAs(p);
-    });
-    file->addSeparator();
-    add(file, tr("&Import obstacles..."), QKeySequence("Ctrl+I"), [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Import obstacles"), fileDialogFolder(), tr("Points (*.csv *.geojson *.json)"));
-        if (p.isEmpty()) return;
-        QString crs = "EPSG:4326";
-        if (p.endsWith(".csv", Qt::CaseInsensitive)) {
-            bool ok = false;
-            crs = QInputDialog::getText(this, tr("Coordinate system"), tr("CRS of the CSV's coordinates (an EPSG code or any CRS GDAL knows):"),
-                                        QLineEdit::Normal, crs, &ok);
-            if (!ok) return;
-        }
-        importObstaclesFrom(p, crs);
-    });
-    file->addSeparator();
-    export_ = file->addAction(icon("export"), tr("&Export..."));
-    export_->setShortcut(QKeySequence("Ctrl+E"));
-    export_->setEnabled(false);
-    export_->setToolTip(tr("Export needs a plan: plan the mission first"));
-    connect(export_, &QAction::triggered, this, [this] {
-        ExportDialog dialog(planner_->lastResult(), this);
-        dialog.setFolder(exportFolder());
-        if (dialog.exec() != QDialog::Accepted) return;
-        QDir().mkpath(dialog.folder());
-        exportPlanTo(dialog.folder(), dialog.overrideUnsafe(), dialog.options());
-    });
-    file->addSeparator();
-    add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
-
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
-    QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
-    undo->setIcon(icon("undo"));
-    redo->setIcon(icon("redo"));
-    edit->addAction(undo);
-    edit->addAction(redo);
-    bar->addAction(undo);
-    bar->addAction(redo);
-    // Their text names the step ("Undo Move obstacle") and changes with every edit: icon-only, the text in the
-    // tooltip, so the buttons after them stay where the operator's hand expects them.
-    for (QAction* a : {undo, redo})
-        if (auto* b = qobject_cast<QToolButton*>(bar->widgetForAction(a))) b->setToolButtonStyle(Qt::ToolButtonIconOnly);
-    QAction* del = add(edit, tr("&Delete selected obstacles"), QKeySequence::Delete, [this] { map_->deleteSelection(); });
-    del->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    bar->addSeparator();
-
-    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-    auto* group = new QActionGroup(this);
-    struct ToolDef { const char* text; MapView::Tool tool; const char* key; const char* tip; const char* icon; };
-    const ToolDef defs[] = {{"Select", MapView::Tool::Select, "S", "Select, move (drag), resize (drag the edge); Ctrl+click adds, Shift+drag selects an area; drag empty ground to pan", "select"},
-                            {"Workspace box", MapView::Tool::Box, "B", "Drag to draw the workspace box; drag its corners with Select to edit it", "box"},
-                            {"Obstacle", MapView::Tool::Obstacle, "O", "Click to place a cylinder obstacle; drag on to set its radius", "obstacle"},
-                            {"Take-off", MapView::Tool::Takeoff, "T", "Click or drag to place the take-off", "takeoff"},
-                            {"Landing", MapView::Tool::Landing, "L", "Click or drag to place the landing", "landing"}};
-    for (const ToolDef& d : defs) {
-        QAction* a = tools->addAction(icon(d.icon), tr(d.text));
-        a->setCheckable(true);
-        a->setShortcut(QKeySequence(d.key));
-        a->setToolTip(tr(d.tip));
-        a->setObjectName(QString("tool-") + d.text);
-        group->addAction(a);
-        bar->addAction(a);
-        const MapView::Tool t = d.tool;
-        connect(a, &QAction::triggered, this, [this, t] { map_->setTool(t); });
-        if (t == MapView::Tool::Select) a->setChecked(true);
-    }
-    tools->addSeparator();
-    add(tools, tr("&Fit mission"), QKeySequence("F"), [this] { map_->fitMission(); });
-    bar->addSeparator();
-    plan_ = new QAction(icon("plan"), tr("&Plan"), this);
-    plan_->setShortcut(QKeySequence("Ctrl+P"));
-    connect(plan_, &QAction::triggered, this, &MainWindow::startPlan);
-    cancel_ = new QAction(icon("cancel"), tr("&Cancel planning"), this);
-    cancel_->setShortcut(QKeySequence("Ctrl+."));
-    cancel_->setEnabled(false);
-    connect(cancel_, &QAction::triggered, this, [this] { planner_->cancel(); });
-    QMenu* planMenu = menuBar()->addMenu(tr("&Mission"));
-    planMenu->addAction(plan_);
-    planMenu->addAction(cancel_);
-    planMenu->addAction(export_);
-    planMenu->addSeparator();
-    QAction* compare = planMenu->addAction(tr("Compare &optimisers..."));
-    connect(compare, &QAction::triggered, this, [this] {
-        if (!doc_->isValid()) {
-            showError(tr("Compare"), tr("The mission has problems; fix them first (see Problems)."));
-            return;
-        }
-        auto* dialog = new ComparisonDialog(doc_->mission(), this);
-        dialog->setAttribute(Qt::WA_DeleteOnClose);
-        dialog->show();
-    });
-    bar->addAction(plan_);
-    bar->addAction(cancel_);
-    bar->addAction(export_);
-}
 
 void MainWindow::buildDocks() {
     auto dock = [&](const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name) {
@@ -287,6 +139,11 @@ void MainWindow::buildDocks() {
     scroll->setWidgetResizable(true);
     dock(tr("Mission settings"), scroll, Qt::RightDockWidgetArea, "SettingsDock");
     connect(settings_, &SettingsPanel::demRequested, this, &MainWindow::chooseDem);
+    places_ = new PlacesPanel(doc_);
+    QDockWidget* placesDock = dock(tr("Places"), places_, Qt::RightDockWidgetArea, "PlacesDock");
+    tabifyDockWidget(placesDock, findChild<QDockWidget*>("SettingsDock"));
+    placesDock->raise();
+    connect(places_, &PlacesPanel::goToRequested, this, [this](const GeoPoint& g) { map_->centreOn(g); });
     problems_ = new ProblemsPanel(doc_);
     QDockWidget* problemsDock = dock(tr("Problems"), problems_, Qt::BottomDockWidgetArea, "ProblemsDock");
     connect(problems_, &ProblemsPanel::obstacleActivated, this, [this](int i) { map_->setSelectedObstacles({i}); });
@@ -336,6 +193,7 @@ void MainWindow::buildDocks() {
     planner_ = new PlanController(this);
     connect(planner_, &PlanController::iteration, chart_, &ConvergenceChart::addReport);
     connect(planner_, &PlanController::finished, this, &MainWindow::planFinished);
+    connect(map_, &MapView::centroidEdited, this, &MainWindow::editPlan);
     previewTimer_ = new QTimer(this);
     previewTimer_->setSingleShot(true);
     previewTimer_->setInterval(250);
@@ -358,12 +216,34 @@ void MainWindow::buildDocks() {
         export_->setToolTip(tr("Export needs a plan: plan the mission first"));
         // The results describe a plan for the mission as it was: say so rather than show a verdict that no
         // longer holds.
-        if (!planner_->isRunning() && planner_->lastResult())
+        if (planFromHere_) planFromHere_->setEnabled(false);
+        if (!planner_->isRunning() && currentPlan_)
             results_->setText(tr("<b>NO CURRENT PLAN</b><br>The mission changed after the last plan was made; the figures no longer apply. Plan again (Ctrl+P)."));
+        currentPlan_.reset();
     });
 }
 
-void MainWindow::startPlan() {
+void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid) {
+    if (!currentPlan_ || planner_->isRunning()) return;
+    // Re-judged at once (cost, audit, verdict) and shown everywhere the plan is: what is exported is this path.
+    showPlan(std::make_shared<const PlanResult>(reviewEditedPath(*currentPlan_, centroid)));
+}
+
+void MainWindow::planFromHereNow() {
+    if (!currentPlan_ || !doc_->isValid() || planner_->isRunning()) return;
+    // The edited path's free waypoints become the mission's count (one undoable step if it changed), and the
+    // swarm starts with one particle on the edited path.
+    const std::vector<Eigen::Vector3d> start = currentPlan_->path.centroid;
+    const int free = int(start.size()) - 2;
+    if (free != doc_->mission().waypoints) {
+        Mission m = doc_->mission();
+        m.waypoints = free;
+        doc_->apply(m, tr("Waypoints from the edited path"));
+    }
+    startPlan(start);
+}
+
+void MainWindow::startPlan(const std::vector<Eigen::Vector3d>& startCentroid) {
     if (!doc_->isValid() || planner_->isRunning()) return;
     plannedMission_ = missionToJsonText(doc_->mission());
     chart_->beginRun(QString("%1 seed %2").arg(QString::fromStdString(doc_->mission().optimizer.algorithm)).arg(doc_->mission().seed),
@@ -372,7 +252,7 @@ void MainWindow::startPlan() {
     cancel_->setEnabled(true);
     results_->setText(tr("Planning..."));
     previewsWanted_ = true;
-    planner_->start(doc_->mission());
+    planner_->start(doc_->mission(), startCentroid);
 }
 
 QString MainWindow::resultsText() const { return results_->text(); }
@@ -396,6 +276,10 @@ void MainWindow::planFinished() {
         results_->setText(tr("The mission changed while planning; plan again."));
         return;
     }
+    showPlan(r);
+}
+
+void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     const AuditResult& a = r->audit;
     const CostBreakdown& c = r->cost;
     // The verdict's headline in the colour of its level: green ready, amber not ready, red unsafe.
@@ -416,6 +300,9 @@ void MainWindow::planFinished() {
                                                                : QString::fromStdString(r->message),
                              15000);
     if (r->status == PlanStatus::Invalid) return;
+    currentPlan_ = r;
+    planFromHere_->setEnabled(r->path.centroid.size() == size_t(doc_->mission().waypoints) + 2 ||
+                              r->message.rfind("Edited by hand", 0) == 0);
     map_->setPlan(r);
     profiles_->setPlan(r);
     threeD_->show(doc_->mission(), r->workspace, r);
@@ -423,63 +310,6 @@ void MainWindow::planFinished() {
     export_->setToolTip(r->status == PlanStatus::ReadyToFly ? tr("Export one mission file per drone")
                         : r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly: export needs an explicit override")
                                                             : tr("The plan is not safe: export needs an explicit override"));
-}
-
-bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const WaypointsOptions& options) {
-    auto r = planner_->lastResult();
-    if (!r || !r->workspace || r->status == PlanStatus::Invalid) {
-        showError(tr("Export"), tr("There is no plan to export."));
-        return false;
-    }
-    if (r->status != PlanStatus::ReadyToFly && !overrideUnsafe) {
-        showError(tr("Export"), (r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly (%1); it is exported only with an explicit override.")
-                                                                    : tr("The plan is not safe (%1); it is exported only with an explicit override."))
-                                    .arg(QString::fromStdString(r->message)));
-        return false;
-    }
-    std::string err;
-    for (size_t i = 0; i < r->workspace->drones.size(); ++i) {
-        const auto items = droneMissionItems(*r->workspace, r->path, i, options);
-        const QString base = dir + "/" + QString::fromStdString(waypointsFileName(r->workspace->drones[i].name, ""));
-        if (!writeFileAtomically((base + ".waypoints").toStdString(), formatWaypoints(items), &err) ||
-            !writeFileAtomically((base + ".plan").toStdString(),
-                                 qgcPlanText(*r->workspace, items, i, {options.cruiseSpeedMps.value_or(5.0), 3.0}), &err)) {
-            showError(tr("Export"), QString::fromStdString(err));
-            return false;
-        }
-    }
-    if (!writeFileAtomically((dir + "/plan.kml").toStdString(), kmlText(*r->workspace, r->path, doc_->mission().name), &err)) {
-        showError(tr("Export"), QString::fromStdString(err));
-        return false;
-    }
-    // The next export offers the same folder for this mission.
-    QSettings s;
-    QVariantMap folders = s.value("exportFolders").toMap();
-    folders[doc_->filePath()] = dir;
-    s.setValue("exportFolders", folders);
-    statusBar()->showMessage(tr("Exported %1 drones' missions to %2").arg(r->workspace->drones.size()).arg(dir), 8000);
-    return true;
-}
-
-QString MainWindow::importObstaclesFrom(const QString& path, const QString& crs) {
-    const ObstacleImport r = importObstacles(path.toStdString(), crs.toStdString());
-    const QString report = QString::fromStdString(r.diagnostics.toString()).trimmed();
-    if (!r.ok) {
-        showError(tr("Cannot import %1").arg(QFileInfo(path).fileName()), report);
-        return report;
-    }
-    Mission m = doc_->mission();
-    m.obstacles.insert(m.obstacles.end(), r.obstacles.begin(), r.obstacles.end());
-    if (!r.obstacles.empty()) doc_->apply(m, tr("Import %1 obstacles").arg(r.obstacles.size()));
-    const QString summary = tr("Imported %1 obstacles from %2.").arg(r.obstacles.size()).arg(QFileInfo(path).fileName());
-    if (!report.isEmpty()) {
-        // Rows that were left out are shown, never dropped silently.
-        lastError_ = report;
-        if (!quiet_) QMessageBox::information(this, tr("Import"), summary + "\n\n" + tr("Left out:") + "\n" + report);
-    } else {
-        statusBar()->showMessage(summary, 8000);
-    }
-    return summary + (report.isEmpty() ? QString() : "\n" + report);
 }
 
 void MainWindow::updateTitle() {
@@ -501,64 +331,6 @@ void MainWindow::updatePlanAction() {
     plan_->setToolTip(ok ? tr("Plan the formation's path") : tr("Cannot plan: %1").arg(reason));
 }
 
-bool MainWindow::openFile(const QString& path) {
-    QString error;
-    if (!doc_->load(path, &error)) {
-        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
-        return false;
-    }
-    addRecent(QFileInfo(path).absoluteFilePath());
-    if (!map_->imageryError().isEmpty()) statusBar()->showMessage(map_->imageryError(), 15000);
-    return true;
-}
-
-bool MainWindow::saveTo(const QString& path) {
-    QString error;
-    if (!doc_->save(path, &error)) {
-        showError(tr("Cannot save"), error);
-        return false;
-    }
-    QFile::remove(autosavePath());
-    addRecent(QFileInfo(path).absoluteFilePath());
-    return true;
-}
-
-void MainWindow::addRecent(const QString& path) {
-    QSettings s;
-    s.setValue("lastFolder", QFileInfo(path).absolutePath());
-    QStringList recent = s.value("recentFiles").toStringList();
-    recent.removeAll(path);
-    recent.prepend(path);
-    while (recent.size() > 8) recent.removeLast();
-    s.setValue("recentFiles", recent);
-    rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu() {
-    recentMenu_->clear();
-    for (const QString& p : QSettings().value("recentFiles").toStringList()) {
-        QAction* a = recentMenu_->addAction(QFileInfo(p).fileName());
-        a->setToolTip(p);
-        connect(a, &QAction::triggered, this, [this, p] { if (maybeSave()) openFile(p); });
-    }
-    recentMenu_->setEnabled(!recentMenu_->isEmpty());
-}
-
-bool MainWindow::maybeSave() {
-    if (!doc_->isModified() || quiet_) return true;
-    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"), tr("The mission has unsaved changes. Save them?"),
-                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Cancel) return false;
-    if (answer == QMessageBox::Save) {
-        if (doc_->filePath().isEmpty() || doc_->mission().fromScene) {
-            const QString p = askSavePath(tr("Save mission"));
-            return !p.isEmpty() && saveAs(p);
-        }
-        return saveTo(doc_->filePath());
-    }
-    return true;
-}
-
 void MainWindow::closeEvent(QCloseEvent* e) {
     if (!maybeSave()) {
         e->ignore();
@@ -575,94 +347,6 @@ void MainWindow::showError(const QString& title, const QString& text) {
     lastError_ = text;
     if (quiet_) return;
     QMessageBox::warning(this, title, text);
-}
-
-QString MainWindow::autosavePath() {
-    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-    QDir().mkpath(dir);
-    return dir + "/autosave.mission.json";
-}
-
-void MainWindow::autosaveNow() { autosave(); }
-
-void MainWindow::autosave() {
-    if (!doc_->isModified()) return;
-    std::string err;
-    // Map paths are written absolute (the autosave lives elsewhere), so a restored mission finds its DEM and tile.
-    QSettings().setValue("autosave/origin", doc_->filePath());
-    if (!saveMissionFile(doc_->mission(), autosavePath().toStdString(), &err)) statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(err)), 10000);
-}
-
-void MainWindow::offerAutosave() {
-    const QFileInfo a(autosavePath());
-    if (!a.exists()) return;
-    const auto answer = QMessageBox::question(this, tr("Recover unsaved work"),
-                                              tr("Formation Planner did not close cleanly. Restore the mission autosaved at %1?")
-                                                  .arg(a.lastModified().toString(Qt::TextDate)));
-    if (answer == QMessageBox::Yes) restoreAutosave();
-    else QFile::remove(a.filePath());
-}
-
-bool MainWindow::restoreAutosave() {
-    const MissionLoad l = loadMissionFile(autosavePath().toStdString());
-    if (!l.parsed) {
-        showError(tr("Cannot restore"), QString::fromStdString(l.errorString()));
-        return false;
-    }
-    // Back under the file's own name (Save writes it there), as one undoable step over the file as it was
-    // saved; an untitled mission comes back untitled.
-    const QString origin = QSettings().value("autosave/origin").toString();
-    QString error;
-    if (origin.isEmpty() || !QFileInfo::exists(origin) || !doc_->load(origin, &error)) doc_->newMission();
-    doc_->apply(l.mission, tr("Restore autosave"));
-    return true;
-}
-
-bool MainWindow::setDemFile(const QString& path) {
-    const std::string dem = path.endsWith(".zip", Qt::CaseInsensitive)
-                                ? ("/vsizip/" + path + "/" + QFileInfo(path).completeBaseName()).toStdString()
-                                : path.toStdString();
-    Diagnostics d;
-    if (!checkDemFile(dem, d)) {
-        showError(tr("Not a DEM"), QString::fromStdString(d.toString()).trimmed());
-        return false;
-    }
-    Mission m = doc_->mission();
-    m.terrain.kind = TerrainSpec::Kind::Dem;
-    m.terrain.demFile = dem;
-    m.terrain.verticalDatum = path.contains(".hgt", Qt::CaseInsensitive) ? "egm96" : "amsl";
-    doc_->apply(m, tr("DEM terrain"));
-    return true;
-}
-
-void MainWindow::chooseDem() {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Set DEM"), fileDialogFolder(),
-                                                   tr("Height rasters (*.tif *.tiff *.hgt *.zip *.img *.asc);;All files (*)"));
-    if (!p.isEmpty()) setDemFile(p);
-}
-
-bool MainWindow::saveAs(const QString& typed) {
-    // The Open dialog lists *.json: a name typed without it would be hidden there.
-    QString path = typed;
-    if (!path.endsWith(".json", Qt::CaseInsensitive)) path += ".mission.json";
-    return saveTo(path);
-}
-
-QString MainWindow::askSavePath(const QString& title) {
-    const QString start = doc_->filePath().isEmpty() ? fileDialogFolder() : doc_->filePath();
-    return QFileDialog::getSaveFileName(this, title, start, tr("Missions (*.json)"));
-}
-
-QString MainWindow::fileDialogFolder() const {
-    if (!doc_->filePath().isEmpty()) return QFileInfo(doc_->filePath()).absolutePath();
-    const QString last = QSettings().value("lastFolder").toString();
-    return !last.isEmpty() && QFileInfo(last).isDir() ? last : QDir::homePath();
-}
-
-QString MainWindow::exportFolder() const {
-    const QString last = QSettings().value("exportFolders").toMap().value(doc_->filePath()).toString();
-    if (!last.isEmpty()) return last;
-    return (doc_->filePath().isEmpty() ? fileDialogFolder() : QFileInfo(doc_->filePath()).absolutePath()) + "/plan-output";
 }
 
 } // namespace fp

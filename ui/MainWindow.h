@@ -4,6 +4,9 @@
 
 #include <QMainWindow>
 
+#include <Eigen/Core>
+#include <vector>
+
 class QAction;
 #include <memory>
 
@@ -24,7 +27,9 @@ class PlanController;
 class ConvergenceChart;
 class ProfileView;
 class ThreeDView;
+class PlacesPanel;
 struct BestPathReport;
+struct PlanResult;
 
 // The operator's window: the map in the middle, the mission's parts in dockable panels, file handling with
 // recent files, undo and redo, the edit tools, autosave. Window layout and recent files persist (QSettings).
@@ -54,6 +59,13 @@ public:
     ProfileView* profiles() const { return profiles_; }
     ThreeDView* threeD() const { return threeD_; }
     QString resultsText() const;
+    // The plan shown and exported: the last run's, or that path as the operator edited it on the map.
+    std::shared_ptr<const PlanResult> currentPlan() const { return currentPlan_; }
+    // A centroid path edited by hand (take-off .. landing, local frame): re-judged and shown at once.
+    void editPlan(const std::vector<Eigen::Vector3d>& centroid);
+    // Mission > Plan from here: plan again starting from the edited path.
+    void planFromHereNow();
+    QAction* planFromHereAction() const { return planFromHere_; }
     // Writes every drone's .waypoints and .plan and the plan's KML into dir; an unsafe plan only with override.
     bool exportPlanTo(const QString& dir, bool overrideUnsafe, const WaypointsOptions& options = {});
     // Where a crash's work is kept (written each minute while there are unsaved changes).
@@ -65,6 +77,15 @@ public:
     // Takes the file as the mission's terrain if it is a DEM (one band of heights); says why not otherwise.
     bool setDemFile(const QString& path);
     void chooseDem();
+    // File > New mission from image: a blank mission over the image, its box the image's extent.
+    bool newMissionFromImage(const QString& path);
+    // Mission > Set imagery: the tile under the map (any raster GDAL opens and can place on Earth).
+    bool setImageryFile(const QString& path);
+    // Help > User guide: docs/user-guide.md, shown in the app.
+    static QString userGuidePath();
+    void showUserGuide();
+    void restoreDefaultLayout();
+    PlacesPanel* places() const { return places_; }
     void autosaveNow();
     // Adds the file's points as obstacles in one undoable step; returns the summary and what was left out.
     QString importObstaclesFrom(const QString& path, const QString& csvCrs);
@@ -79,6 +100,7 @@ protected:
 private:
     void buildActions();
     void buildDocks();
+    void buildViewMenu();
     void updateTitle();
     void updatePlanAction();
     void addRecent(const QString& path);
@@ -87,8 +109,9 @@ private:
     QString askSavePath(const QString& title);
     void showError(const QString& title, const QString& text);
     void autosave();
-    void startPlan();
+    void startPlan(const std::vector<Eigen::Vector3d>& startCentroid = {});
     void planFinished();
+    void showPlan(std::shared_ptr<const PlanResult> plan);
 
     MissionDocument* doc_;
     MapView* map_;
@@ -97,9 +120,14 @@ private:
     FormationPanel* formation_ = nullptr;
     ProblemsPanel* problems_ = nullptr;
     SettingsPanel* settings_ = nullptr;
+    PlacesPanel* places_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QByteArray defaultState_;  // the layout a new user gets (View > Restore the default layout)
     QAction* plan_ = nullptr;
     QAction* cancel_ = nullptr;
     QAction* export_ = nullptr;
+    QAction* planFromHere_ = nullptr;
+    std::shared_ptr<const PlanResult> currentPlan_;
     PlanController* planner_ = nullptr;
     ConvergenceChart* chart_ = nullptr;
     ProfileView* profiles_ = nullptr;

@@ -1,6 +1,7 @@
 #include "MapView.h"
 
 #include "DroneColours.h"
+#include "MapColours.h"
 
 #include "MissionDocument.h"
 
@@ -14,6 +15,7 @@
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>
 #include <QKeyEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
@@ -24,9 +26,6 @@
 
 namespace fp {
 
-namespace {
-const QColor kBox(255, 220, 40), kProblem(230, 30, 30), kTree(40, 160, 60), kOther(150, 150, 160), kSelected(60, 170, 255);
-} // namespace
 
 MapView::MapView(MissionDocument* doc, QWidget* parent) : QGraphicsView(parent), doc_(doc) {
     setScene(new QGraphicsScene(this));
@@ -58,12 +57,14 @@ MapView::MapView(MissionDocument* doc, QWidget* parent) : QGraphicsView(parent),
             fitMission();
         }
     });
+    buildZoomButtons();
     rebuild();
 }
 
 MapView::~MapView() = default;
 
 void MapView::setTool(Tool t) {
+    if (t != Tool::Ruler) clearRuler();
     tool_ = t;
     viewport()->setCursor(t == Tool::Select ? Qt::ArrowCursor : Qt::CrossCursor);
 }
@@ -76,82 +77,6 @@ QPointF MapView::sceneFromGeo(const GeoPoint& g) const {
 GeoPoint MapView::geoFromScene(const QPointF& p) const { return viewFrame_.toGeo({p.x(), -p.y()}); }
 
 double MapView::pixelsToMetres(double px) const { return px / std::max(1e-9, transform().m11()); }
-
-void MapView::loadImagery() {
-    const QString path = QString::fromStdString(doc_->mission().imageryFile);
-    if (path == imageryPath_ && (imagery_ || !imageryError_.isEmpty())) return;
-    imageryPath_ = path;
-    imageryError_.clear();
-    delete imagery_;
-    imagery_ = nullptr;
-    delete detail_;
-    detail_ = nullptr;
-    detailRes_ = 0;
-    raster_.reset();
-    if (path.isEmpty()) return;
-    Diagnostics d;
-    auto raster = GeoRaster::open(path.toStdString(), d);
-    if (!raster) {
-        imageryError_ = QString::fromStdString(d.toString()).trimmed();
-        return;
-    }
-    // The tile's extent in the view frame, resampled once at its own resolution (at most 4096 px a side: GDAL
-    // reads an overview for larger tiles), then drawn scaled by the view.
-    double minE = 1e300, minN = 1e300, maxE = -1e300, maxN = -1e300;
-    for (const GeoPoint& c : raster->cornersGeo()) {
-        const Eigen::Vector2d en = viewFrame_.toLocal(c);
-        minE = std::min(minE, en.x()); maxE = std::max(maxE, en.x());
-        minN = std::min(minN, en.y()); maxN = std::max(maxN, en.y());
-    }
-    const Eigen::Vector2d a = viewFrame_.toLocal(raster->pixelToGeo(0, 0)), b = viewFrame_.toLocal(raster->pixelToGeo(1, 0));
-    const double native = std::max(0.01, (b - a).norm());
-    const double res = std::max(native, std::max(maxE - minE, maxN - minN) / 4096.0);
-    RgbaImage img;
-    std::string err;
-    if (!raster->warpToLocal(viewFrame_, {minE, minN}, {maxE, maxN}, res, img, &err)) {
-        imageryError_ = QString::fromStdString(err);
-        return;
-    }
-    QImage q(img.pixels.data(), img.width, img.height, img.width * 4, QImage::Format_RGBA8888);
-    imagery_ = scene()->addPixmap(QPixmap::fromImage(q.copy()));
-    imagery_->setTransformationMode(Qt::SmoothTransformation);
-    imagery_->setScale(res);
-    imagery_->setPos(minE, -maxN);
-    imagery_->setZValue(-10);
-    raster_ = std::move(raster);
-    baseRes_ = res;
-    nativeRes_ = native;
-    rasterRect_ = QRectF(QPointF(minE, -maxN), QPointF(maxE, -minN));
-    detailTimer_->start();
-}
-
-void MapView::updateDetailNow() {
-    if (!raster_) return;
-    const double metresPerPixel = pixelsToMetres(1);
-    const double res = std::max(nativeRes_, metresPerPixel);
-    // The overview picture is sharp enough at this zoom: no detail layer.
-    if (res >= baseRes_ * 0.9) {
-        if (detail_) detail_->hide();
-        detailRes_ = 0;
-        return;
-    }
-    const QRectF visible = mapToScene(viewport()->rect()).boundingRect().intersected(rasterRect_);
-    if (visible.isEmpty()) return;
-    RgbaImage img;
-    std::string err;
-    if (!raster_->warpToLocal(viewFrame_, {visible.left(), -visible.bottom()}, {visible.right(), -visible.top()}, res, img, &err)) return;
-    QImage q(img.pixels.data(), img.width, img.height, img.width * 4, QImage::Format_RGBA8888);
-    if (!detail_) {
-        detail_ = scene()->addPixmap(QPixmap());
-        detail_->setTransformationMode(Qt::SmoothTransformation);
-        detail_->setZValue(-9);
-    }
-    detail_->setPixmap(QPixmap::fromImage(q.copy()));
-    detail_->setScale(res);
-    detail_->setPos(visible.left(), visible.top());
-    detail_->show();
-    detailRes_ = res;
-}
 
 void MapView::scrollContentsBy(int dx, int dy) {
     QGraphicsView::scrollContentsBy(dx, dy);
@@ -166,6 +91,7 @@ void MapView::scrollContentsBy(int dx, int dy) {
 
 void MapView::resizeEvent(QResizeEvent* e) {
     QGraphicsView::resizeEvent(e);
+    placeZoomButtons();
     if (raster_) detailTimer_->start();
 }
 
@@ -208,13 +134,13 @@ void MapView::rebuild() {
     auto keep = [&](QGraphicsItem* i) { items_.push_back(i); return i; };
     if (boxSet) {
         const QPointF sw = sceneFromGeo(m.workspaceSw), ne = sceneFromGeo(m.workspaceNe);
-        QPen boxPen(problemAt("/workspace") ? kProblem : kBox, 2);
+        QPen boxPen(problemAt("/workspace") ? kMapProblem : kMapBox, 2);
         boxPen.setCosmetic(true);
         auto* box = scene()->addRect(QRectF(sw, ne).normalized(), boxPen);
         box->setData(0, "box");
         keep(box);
         for (const QPointF& c : {QPointF(sw.x(), ne.y()), QPointF(ne.x(), ne.y()), QPointF(ne.x(), sw.y()), QPointF(sw.x(), sw.y())}) {
-            auto* h = scene()->addRect(QRectF(-4, -4, 8, 8), QPen(Qt::black, 0), QBrush(kBox));
+            auto* h = scene()->addRect(QRectF(-4, -4, 8, 8), QPen(Qt::black, 0), QBrush(kMapBox));
             h->setFlag(QGraphicsItem::ItemIgnoresTransformations);
             h->setPos(c);
             h->setZValue(5);
@@ -230,12 +156,12 @@ void MapView::rebuild() {
         bool bad = problemAt(field + "/");
         for (const auto& d : doc_->problems().items) bad = bad || (d.isError() && d.field == field);
         const double r = std::max(0.05, o.radiusM);
-        const QColor fill = o.inspect ? kTree : kOther;
-        QPen pen(bad ? kProblem : (selected_.contains(int(k)) ? kSelected : fill.darker(150)), 0);
+        const QColor fill = o.inspect ? kMapTree : kMapOther;
+        QPen pen(bad ? kMapProblem : (selected_.contains(int(k)) ? kMapSelected : fill.darker(150)), 0);
         pen.setWidthF(selected_.contains(int(k)) || bad ? 3 : 1);
         pen.setCosmetic(true);
         QColor f = fill;
-        f.setAlpha(150);
+        f.setAlpha(60);  // light: the tree's crown in the tile stays visible under its disc
         auto* body = scene()->addEllipse(c.x() - r, c.y() - r, 2 * r, 2 * r, pen, QBrush(f));
         body->setZValue(2);
         body->setToolTip(QString("%1: radius %2 m, height %3 m, danger %4%5")
@@ -259,7 +185,7 @@ void MapView::rebuild() {
         if (g.latDeg == 0 && g.lonDeg == 0) continue;
         const QPointF p = sceneFromGeo(g);
         const QColor colour = which == 0 ? QColor(40, 200, 90) : QColor(230, 80, 200);
-        QPen pen(problemAt(which == 0 ? "/takeoff" : "/landing") ? kProblem : colour, 0);
+        QPen pen(problemAt(which == 0 ? "/takeoff" : "/landing") ? kMapProblem : colour, 0);
         pen.setWidth(2);
         pen.setCosmetic(true);
         if (ws && !ws->drones.empty()) {
@@ -290,116 +216,6 @@ void MapView::rebuild() {
     drawPreview();
     viewport()->update();
     if (refit) fitMission();
-}
-
-void MapView::setPlan(std::shared_ptr<const PlanResult> plan) {
-    plan_ = std::move(plan);
-    preview_.reset();
-    rebuild();
-}
-
-void MapView::setPreview(std::shared_ptr<const BestPathReport> preview) {
-    preview_ = std::move(preview);
-    if (plan_) {
-        // An earlier plan would read as this run's: take it off the map while the new one is being found.
-        plan_.reset();
-        rebuild();  // draws the preview too
-        return;
-    }
-    drawPreview();
-}
-
-void MapView::clearPreview() {
-    for (QGraphicsItem* i : previewItems_) delete i;
-    previewItems_.clear();
-}
-
-void MapView::drawPreview() {
-    // Its own items, so a new best redraws a few lines rather than the whole map.
-    clearPreview();
-    if (!preview_ || !preview_->workspace) return;
-    const Workspace& ws = *preview_->workspace;
-    const FormationPath& path = preview_->path;
-    auto scenePt = [&](const Eigen::Vector3d& p) { return sceneFromGeo(ws.frame.toGeo(p.head<2>())); };
-    const QString tip = tr("Best so far, iteration %1: cost %2 (%3)")
-                            .arg(preview_->report.iteration)
-                            .arg(preview_->report.best.fitness(), 0, 'f', 3)
-                            .arg(preview_->report.best.collisionFree ? tr("safe") : tr("not safe yet"));
-    auto polyline = [&](const std::vector<Eigen::Vector3d>& pts, QColor colour, Qt::PenStyle style) {
-        QPainterPath pp;
-        for (size_t j = 0; j < pts.size(); ++j) {
-            if (j == 0) pp.moveTo(scenePt(pts[j]));
-            else pp.lineTo(scenePt(pts[j]));
-        }
-        colour.setAlpha(190);
-        QPen pen(colour, 2, style);
-        pen.setCosmetic(true);
-        auto* item = scene()->addPath(pp, pen);
-        item->setZValue(9);
-        item->setToolTip(tip);
-        previewItems_.push_back(item);
-    };
-    for (size_t i = 0; i < path.drones.size(); ++i) polyline(path.drones[i], droneColour(i), Qt::DashLine);
-    polyline(path.centroid, Qt::white, Qt::DotLine);
-}
-
-void MapView::drawPlan() {
-    violatingLegs_ = 0;
-    if (!plan_ || !plan_->workspace) return;
-    const Workspace& ws = *plan_->workspace;
-    const FormationPath& path = plan_->path;
-    auto scenePt = [&](const Eigen::Vector3d& p) { return sceneFromGeo(ws.frame.toGeo(p.head<2>())); };
-    // The formation's triangle at each waypoint (H. 5).
-    for (size_t j = 0; j < path.centroid.size(); ++j) {
-        QPolygonF tri;
-        for (const auto& d : path.drones) tri << scenePt(d[j]);
-        QPen pen(QColor(255, 255, 255, 140), 0);
-        pen.setCosmetic(true);
-        auto* t = scene()->addPolygon(tri, pen);
-        t->setZValue(8);
-        items_.push_back(t);
-    }
-    for (size_t i = 0; i < path.drones.size(); ++i) {
-        const auto& p = path.drones[i];
-        const double safeR = ws.drones[i].safeRadiusM;
-        for (size_t j = 0; j + 1 < p.size(); ++j) {
-            QString why;
-            for (size_t k = 0; k < ws.obstacles.size(); ++k)
-                if (legPenetrates(p[j], p[j + 1], ws.obstacles[k], safeR))
-                    why += tr("enters the safety cylinder of obstacle %1; ").arg(k + 1);
-            for (int s = 0; s <= 8; ++s) {
-                const Eigen::Vector3d q = p[j] + (s / 8.0) * (p[j + 1] - p[j]);
-                const double h = q.z() - ws.terrain->heightM(q.x(), q.y());
-                if (h < ws.altitudeBandM.minM - 0.01 || h > ws.altitudeBandM.maxM + 0.01) {
-                    why += tr("leaves the altitude band (%1 m above ground); ").arg(h, 0, 'f', 2);
-                    break;
-                }
-            }
-            QPen pen(why.isEmpty() ? droneColour(i) : kProblem, 0);
-            pen.setWidth(why.isEmpty() ? 2 : 4);
-            pen.setCosmetic(true);
-            auto* leg = scene()->addLine(QLineF(scenePt(p[j]), scenePt(p[j + 1])), pen);
-            leg->setZValue(9);
-            leg->setToolTip(QString::fromStdString(ws.drones[i].name) + tr(" leg %1: ").arg(j) + (why.isEmpty() ? tr("clear") : why));
-            if (!why.isEmpty()) ++violatingLegs_;
-            items_.push_back(leg);
-        }
-    }
-    QPen centroidPen(Qt::white, 0, Qt::DashLine);
-    centroidPen.setCosmetic(true);
-    for (size_t j = 0; j + 1 < path.centroid.size(); ++j) {
-        auto* leg = scene()->addLine(QLineF(scenePt(path.centroid[j]), scenePt(path.centroid[j + 1])), centroidPen);
-        leg->setZValue(9);
-        items_.push_back(leg);
-    }
-    for (size_t j = 1; j + 1 < path.centroid.size(); ++j) {
-        auto* label = scene()->addSimpleText(QString::number(j));
-        label->setBrush(Qt::white);
-        label->setFlag(QGraphicsItem::ItemIgnoresTransformations);
-        label->setPos(scenePt(path.centroid[j]));
-        label->setZValue(10);
-        items_.push_back(label);
-    }
 }
 
 void MapView::fitMission() {
@@ -486,22 +302,20 @@ void MapView::mousePressEvent(QMouseEvent* e) {
     dragMoved_ = false;
     ++gesture_;
     if (e->button() == Qt::MiddleButton || e->button() == Qt::RightButton) {
-        drag_ = Drag::Pan;
+        drag_ = Drag::Pan;  // a right click that does not move opens the menu on release
         return;
     }
     if (e->button() != Qt::LeftButton) return;
     switch (tool_) {
     case Tool::Box:
         drag_ = Drag::Box;
-        rubber_ = scene()->addRect(QRectF(pressScenePos_, pressScenePos_), QPen(kBox, 0, Qt::DashLine));
+        rubber_ = scene()->addRect(QRectF(pressScenePos_, pressScenePos_), QPen(kMapBox, 0, Qt::DashLine));
+        return;
+    case Tool::Ruler:
+        rulerClick(pressScenePos_);
         return;
     case Tool::Obstacle: {
-        ObstacleSpec o;
-        o.center = geoFromScene(pressScenePos_);
-        o.radiusM = 1.5;
-        o.heightM = 6.0;
-        o.kind = "tree";
-        o.inspect = true;
+        const ObstacleSpec o = newObstacleAt(geoFromScene(pressScenePos_));
         const int i = doc_->addObstacle(o, gesture_);
         // Dragging on from the click sets the radius (the edge follows the cursor).
         dragObstacle_ = i;
@@ -519,6 +333,12 @@ void MapView::mousePressEvent(QMouseEvent* e) {
         doc_->setLanding(geoFromScene(pressScenePos_), gesture_);
         return;
     case Tool::Select: break;
+    }
+    // A plan's waypoint first: it is drawn over everything else.
+    dragWaypoint_ = waypointAt(e->pos());
+    if (dragWaypoint_ >= 0) {
+        drag_ = Drag::Waypoint;
+        return;
     }
     dragCorner_ = boxCornerAt(pressScenePos_);
     if (dragCorner_ >= 0) {
@@ -546,7 +366,7 @@ void MapView::mousePressEvent(QMouseEvent* e) {
     }
     if (e->modifiers() & Qt::ShiftModifier) {
         drag_ = Drag::RubberBand;
-        rubber_ = scene()->addRect(QRectF(pressScenePos_, pressScenePos_), QPen(kSelected, 0, Qt::DashLine));
+        rubber_ = scene()->addRect(QRectF(pressScenePos_, pressScenePos_), QPen(kMapSelected, 0, Qt::DashLine));
         return;
     }
     if (!selected_.isEmpty()) {
@@ -572,6 +392,7 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
         }
         emit cursorMoved(g, QPointF(s.x(), -s.y()), terrain, known);
     }
+    if (tool_ == Tool::Ruler) rulerMove(s);
     switch (drag_) {
     case Drag::Pan: {
         const QPoint d = e->pos() - pressViewPos_;
@@ -611,6 +432,13 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
         doc_->setObstacle(dragObstacle_, o, tr("Resize obstacle"), gesture_);
         return;
     }
+    case Drag::Waypoint: {
+        if (!plan_ || !plan_->workspace || dragWaypoint_ < 1 || dragWaypoint_ + 1 >= int(plan_->path.centroid.size())) return;
+        std::vector<Eigen::Vector3d> c = plan_->path.centroid;
+        c[size_t(dragWaypoint_)].head<2>() = plan_->workspace->frame.toLocal(geoFromScene(s));
+        emit centroidEdited(c);  // the window sets the re-judged plan back here
+        return;
+    }
     case Drag::Takeoff: doc_->setTakeoff(geoFromScene(s), gesture_); return;
     case Drag::Landing: doc_->setLanding(geoFromScene(s), gesture_); return;
     case Drag::None: return;
@@ -619,6 +447,12 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
 
 void MapView::mouseReleaseEvent(QMouseEvent* e) {
     const QPointF s = mapToScene(e->pos());
+    if (e->button() == Qt::RightButton && !dragMoved_) {
+        drag_ = Drag::None;
+        std::unique_ptr<QMenu> menu(contextMenuAt(e->pos()));
+        menu->exec(e->globalPosition().toPoint());
+        return;
+    }
     if (drag_ == Drag::Box && rubber_) {
         const QRectF r = QRectF(pressScenePos_, s).normalized();
         delete rubber_;
@@ -644,61 +478,12 @@ void MapView::keyPressEvent(QKeyEvent* e) {
         return;
     }
     if (e->key() == Qt::Key_Escape) {
+        clearRuler();
         setTool(Tool::Select);
         setSelectedObstacles({});
         return;
     }
     QGraphicsView::keyPressEvent(e);
-}
-
-void MapView::drawBackground(QPainter* p, const QRectF& rect) {
-    p->fillRect(rect, QColor(40, 44, 48));
-    if (imagery_) return;
-    // A plain metre grid where there is no tile: 10 m lines, 100 m darker.
-    QPen thin(QColor(70, 76, 82), 0), thick(QColor(100, 108, 116), 0);
-    const double step = transform().m11() < 0.5 ? 100 : 10;
-    for (double x = std::floor(rect.left() / step) * step; x < rect.right(); x += step) {
-        p->setPen(std::fmod(std::abs(x), 100.0) < 1e-6 ? thick : thin);
-        p->drawLine(QPointF(x, rect.top()), QPointF(x, rect.bottom()));
-    }
-    for (double y = std::floor(rect.top() / step) * step; y < rect.bottom(); y += step) {
-        p->setPen(std::fmod(std::abs(y), 100.0) < 1e-6 ? thick : thin);
-        p->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
-    }
-}
-
-QList<QRect> MapView::overlayRects() const {
-    const int w = viewport()->width(), h = viewport()->height();
-    return {QRect(0, h - 50, 300, 50), QRect(w - 60, 10, 60, 70)};  // what drawForeground paints, with room for its text
-}
-
-void MapView::drawForeground(QPainter* p, const QRectF&) {
-    // Scale bar and north arrow, in screen pixels.
-    p->save();
-    p->resetTransform();
-    const double metresPerPixel = pixelsToMetres(1);
-    const double target = 120 * metresPerPixel;
-    const double magnitude = std::pow(10.0, std::floor(std::log10(target)));
-    double bar = magnitude;
-    for (double f : {2.0, 5.0, 10.0})
-        if (magnitude * f <= target) bar = magnitude * f;
-    const double px = bar / metresPerPixel;
-    const QPointF origin(16, viewport()->height() - 20);
-    p->setPen(QPen(Qt::white, 3));
-    p->drawLine(origin, origin + QPointF(px, 0));
-    p->setPen(QPen(Qt::black, 1));
-    p->drawLine(origin, origin + QPointF(px, 0));
-    p->setPen(Qt::white);
-    p->drawText(origin + QPointF(0, -8), bar >= 1 ? QString("%1 m").arg(bar) : QString("%1 cm").arg(bar * 100));
-    const QPointF n(viewport()->width() - 30, 40);
-    QPolygonF arrow;
-    arrow << n + QPointF(0, -18) << n + QPointF(8, 8) << n + QPointF(0, 3) << n + QPointF(-8, 8);
-    p->setBrush(Qt::white);
-    p->setPen(QPen(Qt::black, 1));
-    p->drawPolygon(arrow);
-    p->setPen(Qt::white);
-    p->drawText(n + QPointF(-4, 24), "N");
-    p->restore();
 }
 
 } // namespace fp

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geo/LocalFrame.h"
+#include "mission/Mission.h"
 
 #include <QGraphicsView>
 #include <QPointer>
@@ -8,8 +9,12 @@
 
 #include <memory>
 
+class QGraphicsLineItem;
 class QGraphicsPixmapItem;
 class QGraphicsRectItem;
+class QGraphicsSimpleTextItem;
+class QMenu;
+class QToolButton;
 class QTimer;
 
 namespace fp {
@@ -27,7 +32,7 @@ class MissionDocument;
 class MapView : public QGraphicsView {
     Q_OBJECT
 public:
-    enum class Tool { Select, Box, Obstacle, Takeoff, Landing };
+    enum class Tool { Select, Box, Obstacle, Takeoff, Landing, Ruler };
 
     explicit MapView(MissionDocument* doc, QWidget* parent = nullptr);
     ~MapView() override;
@@ -41,10 +46,23 @@ public:
     void centreOn(const GeoPoint& g);  // keeps the zoom
     // Zooms by factor keeping the scene point under viewPos where it is (the wheel; the zoom buttons use the centre).
     void zoomAbout(const QPoint& viewPos, double factor);
+    void zoomIn();   // about the centre, the map's + button
+    void zoomOut();
+    // The right-click menu at a place on the map: add an obstacle, set the take-off or landing there, delete
+    // the obstacle under it, copy the position. The caller owns the menu.
+    QMenu* contextMenuAt(const QPoint& viewPos);
+    // A new obstacle at g: like the last one placed (radius, height, kind, danger, inspected), else a 1.5 m tree.
+    ObstacleSpec newObstacleAt(const GeoPoint& g) const;
+    // The ruler (tool R): click, click; distance and bearing of the last measurement ("" before one).
+    QString rulerText() const { return rulerText_; }
+    QString startHint() const;  // shown over a mission that has no box and no tile yet
     // Draws a plan over the mission: the centroid's path, each drone's path in its colour with numbered
     // waypoints, the formation's triangle at each waypoint, and in red any leg that breaks a constraint (its
     // reason in the tooltip). Cleared when the mission changes, since it no longer belongs to it.
     void setPlan(std::shared_ptr<const PlanResult> plan);
+    std::shared_ptr<const PlanResult> plan() const { return plan_; }
+    // The centroid's waypoint (1 .. n, not take-off or landing) under a view position, or -1.
+    int waypointAt(const QPoint& viewPos) const;
     int violatingLegs() const { return violatingLegs_; }
     // While planning: the best path so far, faded and dashed, in place of any earlier plan (which no longer
     // shows, so the two are not confused). Cleared by setPlan and by any edit.
@@ -62,6 +80,9 @@ public:
 
 signals:
     void selectionChanged(const QList<int>& obstacles);
+    // The operator edited the plan's centroid path (dragged, inserted or deleted a waypoint): the whole new
+    // path, take-off and landing included, in the plan's local frame. The window re-judges it.
+    void centroidEdited(const std::vector<Eigen::Vector3d>& centroid);
     void cursorMoved(const fp::GeoPoint& position, const QPointF& localM, double terrainM, bool terrainKnown);
 
 protected:
@@ -76,7 +97,7 @@ protected:
     void resizeEvent(QResizeEvent* e) override;
 
 private:
-    enum class Drag { None, Pan, Box, BoxCorner, MoveObstacle, ResizeObstacle, Takeoff, Landing, RubberBand };
+    enum class Drag { None, Pan, Box, BoxCorner, MoveObstacle, ResizeObstacle, Takeoff, Landing, RubberBand, Waypoint };
     void rebuild();
     void loadImagery();
     int obstacleAt(const QPointF& scenePos, bool* onEdge) const;
@@ -116,8 +137,21 @@ private:
     QPointF pressScenePos_;
     int dragObstacle_ = -1;
     int dragCorner_ = -1;
+    int dragWaypoint_ = -1;
     int gesture_ = 1000;
     bool dragMoved_ = false;
+    // Navigation (MapViewNavigation.cpp): zoom buttons over the map's corner, the ruler.
+    QToolButton *zoomInButton_ = nullptr, *zoomOutButton_ = nullptr, *fitButton_ = nullptr;
+    void buildZoomButtons();
+    void placeZoomButtons();
+    QGraphicsLineItem* rulerLine_ = nullptr;
+    QGraphicsSimpleTextItem* rulerLabel_ = nullptr;
+    bool rulerMeasuring_ = false;
+    QPointF rulerStart_;
+    QString rulerText_;
+    void rulerClick(const QPointF& scenePos);
+    void rulerMove(const QPointF& scenePos);
+    void clearRuler();
 };
 
 } // namespace fp

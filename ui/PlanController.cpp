@@ -13,6 +13,7 @@ void PlanWorker::plan(const Mission& mission) {
     opt.shouldStop = [this] { return stop.load(); };
     opt.onIteration = [this](const IterationReport& r) { emit iteration(r); };
     opt.onBestPath = [this](const BestPathReport& b) { emit bestPath(std::make_shared<const BestPathReport>(b)); };
+    if (!startCentroid.empty()) opt.startCentroid = startCentroid;
     auto result = std::make_shared<PlanResult>(planMission(mission, opt));
     emit finished(result);
 }
@@ -47,9 +48,11 @@ PlanController::~PlanController() {
     thread_.wait();
 }
 
-void PlanController::start(const Mission& mission) {
+void PlanController::start(const Mission& mission, const std::vector<Eigen::Vector3d>& startCentroid) {
     if (running_) return;
     running_ = true;
+    // Read by the worker when the queued request arrives (the event queue orders the write before the read).
+    worker_->startCentroid = startCentroid;
     emit started();
     emit requestPlan(mission);
 }

@@ -23,6 +23,7 @@ class PlanWorker : public QObject {
     Q_OBJECT
 public:
     std::atomic<bool> stop{false};
+    std::vector<Eigen::Vector3d> startCentroid;  // set by the controller before each request
 public slots:
     void plan(const fp::Mission& mission);
 signals:
@@ -40,7 +41,8 @@ public:
     ~PlanController() override;
     bool isRunning() const { return running_; }
     std::shared_ptr<const PlanResult> lastResult() const { return last_; }
-    void start(const Mission& mission);
+    // startCentroid: a path to start from ("Plan from here"), or empty.
+    void start(const Mission& mission, const std::vector<Eigen::Vector3d>& startCentroid = {});
     void cancel();
 
 signals:

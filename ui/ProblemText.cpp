@@ -9,6 +9,8 @@ namespace {
 
 QString tr(const char* s) { return QCoreApplication::translate("ProblemText", s); }
 
+bool unsetPlace(const GeoPoint& g) { return g.latDeg == 0 && g.lonDeg == 0; }
+
 bool boxUnset(const Mission& m) {
     return m.workspaceSw.latDeg == 0 && m.workspaceSw.lonDeg == 0 && m.workspaceNe.latDeg == 0 && m.workspaceNe.lonDeg == 0;
 }
@@ -25,15 +27,15 @@ QString settingName(const QString& f) {
         {"/inspection_distance_m/max", "Inspection band max (Mission settings)"},
         {"/inspection_distance_m", "Inspection band (Mission settings)"},
         {"/waypoints", "Waypoints (Mission settings)"},
-        {"/optimizer/particles", "Particles (Mission settings)"},
+        {"/optimizer/particles", "Swarm size (Mission settings)"},
         {"/optimizer/iterations", "Iterations (Mission settings)"},
         {"/optimizer/algorithm", "Algorithm (Mission settings)"},
         {"/optimizer/params", "GEPSO parameters (Mission settings)"},
         {"/optimizer/threads", "Threads (the mission file)"},
-        {"/cost_weights/range", "p_range (Mission settings)"},
-        {"/cost_weights/safe", "p_safe (Mission settings)"},
-        {"/cost_weights/alt", "p_alt (Mission settings)"},
-        {"/cost_weights/mission", "p_mission (Mission settings)"},
+        {"/cost_weights/range", "Cost of length (Mission settings)"},
+        {"/cost_weights/safe", "Cost of obstacles (Mission settings)"},
+        {"/cost_weights/alt", "Cost of altitude (Mission settings)"},
+        {"/cost_weights/mission", "Cost of inspection (Mission settings)"},
         {"/cost_weights", "Cost weights (the mission file)"},
         {"/terrain", "Terrain (Mission settings)"},
         {"/imagery", "Imagery (Mission > Set imagery)"},
@@ -82,6 +84,12 @@ ProblemText problemText(const Diagnostic& d, const Mission& m) {
     } else {
         t.place = settingName(f);
         if (t.place.isEmpty()) t.place = f;
+    }
+    if ((f == "/takeoff" && unsetPlace(m.takeoff)) || (f == "/landing" && unsetPlace(m.landing))) {
+        const bool takeoff = f == "/takeoff";
+        t.message = takeoff ? tr("there is no take-off yet.") : tr("there is no landing yet.");
+        t.fix = takeoff ? tr("click it with the Take-off tool (T), right-click the map > Set take-off here, or type it in Places.")
+                        : tr("click it with the Landing tool (L), right-click the map > Set landing here, or type it in Places.");
     }
     // A new mission: say how to start, not that a box of zeros is "inverted".
     if (f == "/workspace" && boxUnset(m)) {

@@ -42,19 +42,20 @@ QSpinBox* integer(int lo, int hi, const QString& tip) {
 
 SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
     auto* form = new QFormLayout(this);
-    altMin_ = number(-100, 500, 0.1, tr("z_min of Eq. 11: lowest height above terrain, metres"));
-    altMax_ = number(-100, 500, 0.1, tr("z_max of Eq. 11: highest height above terrain, metres"));
-    inspMin_ = number(-10, 100, 0.1, tr("d_min of Eq. 12: closest a drone should be to an inspection target's surface"));
-    inspMax_ = number(-10, 100, 0.1, tr("d_max of Eq. 12: farthest a drone should be from the nearest inspection target"));
-    maxHeight_ = number(1, 1000, 1, tr("H_max: the workspace box's height above the terrain datum"));
-    pRange_ = number(0, 1e6, 0.1, tr("p_range of Eq. 7: weight of the path length (1: cost in metres)"));
-    pSafe_ = number(0, 1e6, 1, tr("p_safe of Eq. 10: weight of flying into obstacles' safety cylinders"));
-    pAlt_ = number(0, 1e6, 1, tr("p_alt of Eq. 11: weight of leaving the altitude band"));
-    pMission_ = number(0, 1e6, 0.1, tr("p_mission of Eq. 14: weight of leaving the inspection band"));
-    waypoints_ = integer(1, 200, tr("n: free waypoints of the centroid's path between take-off and landing"));
-    particles_ = integer(2, 100000, tr("Swarm (population) size"));
-    iterations_ = integer(1, 1000000, tr("Iterations of the optimiser"));
-    seed_ = integer(0, 2147483647, tr("Random seed: the same seed gives the same plan"));
+    // Labels say what a setting does; the paper's symbol and equation are in the tooltip.
+    altMin_ = number(-100, 500, 0.1, tr("The lowest the drones may fly above the ground, metres (z_min, Eq. 11)"));
+    altMax_ = number(-100, 500, 0.1, tr("The highest the drones may fly above the ground, metres (z_max, Eq. 11)"));
+    inspMin_ = number(-10, 100, 0.1, tr("The closest a drone should come to an inspected tree's surface, metres (d_min, Eq. 12)"));
+    inspMax_ = number(-10, 100, 0.1, tr("The farthest a drone should be from the nearest inspected tree, metres (d_max, Eq. 12)"));
+    maxHeight_ = number(1, 1000, 1, tr("The workspace box's height above the terrain datum, metres (H_max); above the altitude band's top"));
+    pRange_ = number(0, 1e6, 0.1, tr("How much a longer path costs (p_range, Eq. 7; 1: the cost is in metres)"));
+    pSafe_ = number(0, 1e6, 1, tr("How much flying into an obstacle's safety cylinder costs (p_safe, Eq. 10)"));
+    pAlt_ = number(0, 1e6, 1, tr("How much leaving the altitude band costs (p_alt, Eq. 11)"));
+    pMission_ = number(0, 1e6, 0.1, tr("How much straying from the inspection distance costs (p_mission, Eq. 14)"));
+    waypoints_ = integer(1, 200, tr("Waypoints of the formation's centre between take-off and landing that the optimiser places (n); more follow the trees closer, and take longer"));
+    particles_ = integer(2, 100000, tr("How many candidate paths the swarm moves at once (population size)"));
+    iterations_ = integer(1, 1000000, tr("How many rounds the optimiser runs; Cancel keeps the best so far"));
+    seed_ = integer(0, 2147483647, tr("The same seed gives the same plan, on any number of cores"));
     algorithm_ = new QComboBox;
     for (const auto& n : optimizerNames()) algorithm_->addItem(QString::fromStdString(n));
     algorithm_->setToolTip(tr("gepso: the paper's method with the readings of docs/planner.md; cmaes is the strongest here (docs/results.md)"));
@@ -68,15 +69,15 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
     form->addRow(tr("Inspection band max m"), inspMax_);
     form->addRow(tr("Box height m"), maxHeight_);
     form->addRow(tr("Terrain"), terrain_);
-    form->addRow(tr("p_range"), pRange_);
-    form->addRow(tr("p_safe"), pSafe_);
-    form->addRow(tr("p_alt"), pAlt_);
-    form->addRow(tr("p_mission"), pMission_);
+    form->addRow(tr("Cost of length"), pRange_);
+    form->addRow(tr("Cost of obstacles"), pSafe_);
+    form->addRow(tr("Cost of altitude"), pAlt_);
+    form->addRow(tr("Cost of inspection"), pMission_);
     form->addRow(tr("Algorithm"), algorithm_);
-    form->addRow(tr("Particles"), particles_);
+    form->addRow(tr("Swarm size"), particles_);
     form->addRow(tr("Iterations"), iterations_);
     form->addRow(tr("Waypoints"), waypoints_);
-    form->addRow(tr("Seed"), seed_);
+    form->addRow(tr("Random seed"), seed_);
     auto* terrainButtons = new QHBoxLayout;
     auto* flat = new QPushButton(tr("Flat..."));
     auto* dem = new QPushButton(tr("DEM file..."));
@@ -99,30 +100,30 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
     // GEPSO's parameters, Table 1's symbols, each explained where it is set.
     auto* gepso = new QGroupBox(tr("GEPSO parameters (Table 1)"));
     auto* grid = new QFormLayout(gepso);
-    struct Symbol { const char* key; double def; const char* tip; };
+    struct Symbol { const char* key; double def; const char* label; const char* tip; };
     const Symbol symbols[] = {
-        {"psi", 0.9, "psi: constriction of Eq. 17 (used with constriction = table)"},
-        {"w1", 0.5, "omega_1: inertia weight on the particle's own velocity (Eq. 19 adapts it)"},
-        {"w2", 0.5, "omega_2: weight of the pull to the particle's own best"},
-        {"w3", 0.8, "omega_3: weight of the pull to the swarm's best"},
-        {"w4", 0.8, "omega_4: weight of the pull to a random particle's best"},
-        {"w5", 0.9, "omega_5: weight of the random velocity term"},
-        {"alpha1", 4.5, "alpha_1: regulating constant of the swarm-best term"},
-        {"alpha2", 2.0, "alpha_2: regulating constant of the random-best term"},
-        {"alpha3", 2.0, "alpha_3: regulating constant of the random-velocity term"},
-        {"phi1", 2.0, "phi_1: acceleration towards the particle's own best"},
-        {"phi2", 3.0, "phi_2: acceleration towards the swarm's best"},
-        {"phi3", 2.0, "phi_3: acceleration towards a random particle's best"},
-        {"phi4", 2.0, "phi_4: acceleration of the random velocity"},
-        {"r1", 2.0, "r_1 max: random factor bound (with random_factors = up_to_rmax)"},
-        {"r2", 2.0, "r_2 max"},
-        {"r3", 1.5, "r_3 max"},
-        {"r4", 1.5, "r_4 max"}};
+        {"psi", 0.9, "Constriction", "How much every velocity is damped each round (psi, Eq. 17; used with constriction = table)"},
+        {"w1", 0.5, "Keep going", "How much a candidate keeps its own velocity (omega_1; Eq. 19 adapts it)"},
+        {"w2", 0.5, "Pull to own best", "How hard a candidate is pulled to the best place it has found (omega_2)"},
+        {"w3", 0.8, "Pull to swarm's best", "How hard the swarm is pulled to its best (omega_3)"},
+        {"w4", 0.8, "Pull to another's best", "How hard a candidate is pulled to a random other's best (omega_4)"},
+        {"w5", 0.9, "Random push", "How much random velocity is added (omega_5)"},
+        {"alpha1", 4.5, "Swarm-best scale", "Regulating constant of the pull to the swarm's best (alpha_1)"},
+        {"alpha2", 2.0, "Other's-best scale", "Regulating constant of the pull to a random other's best (alpha_2)"},
+        {"alpha3", 2.0, "Random-push scale", "Regulating constant of the random velocity (alpha_3)"},
+        {"phi1", 2.0, "Own-best acceleration", "Acceleration towards a candidate's own best (phi_1)"},
+        {"phi2", 3.0, "Swarm-best acceleration", "Acceleration towards the swarm's best (phi_2)"},
+        {"phi3", 2.0, "Other's-best acceleration", "Acceleration towards a random other's best (phi_3)"},
+        {"phi4", 2.0, "Random acceleration", "Acceleration of the random velocity (phi_4)"},
+        {"r1", 2.0, "Random factor 1 max", "Upper bound of the first random factor (r_1 max; with random_factors = up_to_rmax)"},
+        {"r2", 2.0, "Random factor 2 max", "Upper bound of the second random factor (r_2 max)"},
+        {"r3", 1.5, "Random factor 3 max", "Upper bound of the third random factor (r_3 max)"},
+        {"r4", 1.5, "Random factor 4 max", "Upper bound of the fourth random factor (r_4 max)"}};
     for (const Symbol& sym : symbols) {
         auto* box = number(0, 100, 0.1, tr(sym.tip));
         box->setValue(sym.def);
         box->setObjectName(sym.key);
-        grid->addRow(sym.key, box);
+        grid->addRow(tr(sym.label), box);
         gepsoFields_.push_back(box);
         connect(box, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
     }

@@ -60,7 +60,64 @@ void spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Cos
     }
 }
 
+// The verdict on r's path and what the operator is told (status and message); shared by a planned path and one
+// edited by hand.
+void judgeAndDescribe(PlanResult& r, const RouteResult* route) {
+    r.verdict = judgePlan(*r.workspace, r.audit, r.cost, route);
+    std::ostringstream msg;
+    msg << std::fixed << std::setprecision(2);
+    // Notes (the route search's failure among them) are said at every level: they explain an odd path.
+    std::string routeNote;
+    for (const auto& f : r.verdict.findings)
+        if (f.severity == FindingSeverity::Note) routeNote += " Note: " + f.message + ".";
+    switch (r.verdict.level) {
+    case VerdictLevel::ReadyToFly:
+        r.status = PlanStatus::ReadyToFly;
+        msg << "Ready to fly: centroid path " << r.audit.centroidLengthM << " m, least clearance " << std::setprecision(3)
+            << r.audit.minClearanceM << " m, heights " << std::setprecision(2) << r.audit.minHeightAboveTerrainM << " .. "
+            << r.audit.maxHeightAboveTerrainM << " m above the ground." << routeNote;
+        break;
+    case VerdictLevel::NotReady:
+        r.status = PlanStatus::NotReady;
+        msg << "Collision-free but NOT ready to fly: " << r.verdict.describe(FindingSeverity::Requirement) << "." << routeNote;
+        if (!r.audit.heightsInBand)
+            msg << " Widen the altitude band, raise the waypoint count, or let the heights follow the terrain"
+                   " (formation.heights_follow_terrain).";
+        break;
+    case VerdictLevel::Unsafe:
+        r.status = PlanStatus::Unsafe;
+        msg << "No safe path found: in the best path found, " << r.verdict.describe(FindingSeverity::Safety, 1) << "." << routeNote
+            << " Check that a corridor wide enough for the formation exists between take-off and landing, or lower obstacles, move take-off/landing, or narrow the formation.";
+        break;
+    }
+    if (r.optimizer.cancelled) {
+        r.status = PlanStatus::Cancelled;
+        msg.str("");
+        msg << "Cancelled after " << r.optimizer.iterations << " iterations; the best path so far is "
+            << (r.verdict.level == VerdictLevel::ReadyToFly ? "ready to fly"
+                : r.verdict.level == VerdictLevel::NotReady ? "collision-free but not ready to fly"
+                                                             : "NOT safe")
+            << "." << routeNote;
+    }
+    r.message = msg.str();
+}
+
 } // namespace
+
+PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vector3d>& centroid) {
+    PlanResult r = base;
+    if (!r.workspace || centroid.size() < 2) return r;
+    r.path.centroid = centroid;
+    // Scored, audited and judged exactly as a planned path is: the drones' paths follow from the centroid's.
+    const PathProblem problem(r.workspace, int(centroid.size()) - 2);
+    r.cost = problem.evaluatePath(r.path);
+    r.audit = auditPlan(*r.workspace, r.path);
+    r.optimizer.cancelled = false;
+    r.waypoints = int(centroid.size()) - 2;
+    judgeAndDescribe(r, nullptr);
+    r.message = "Edited by hand. " + r.message;
+    return r;
+}
 
 PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     const auto started = std::chrono::steady_clock::now();
@@ -100,6 +157,12 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
 
     std::vector<std::vector<double>> starts;
     if (m.seedRoute) starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route);
+    // "Plan from here": the operator's edited path is one of the swarm's start points (the first).
+    if (opt.startCentroid && int(opt.startCentroid->size()) == m.waypoints + 2) {
+        const std::vector<Eigen::Vector3d> free(opt.startCentroid->begin() + 1, opt.startCentroid->end() - 1);
+        if (starts.empty()) starts.push_back(problem.encode(free));
+        else starts.front() = problem.encode(free);
+    }
 
     ThreadPool pool(m.optimizer.threads);
     RunControl control;
@@ -122,43 +185,7 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     spreadStackedWaypoints(problem, r.path, r.cost);
     r.audit = auditPlan(*r.workspace, r.path);
 
-    r.verdict = judgePlan(*r.workspace, r.audit, r.cost, m.seedRoute ? &r.route : nullptr);
-    std::ostringstream msg;
-    msg << std::fixed << std::setprecision(2);
-    // Notes (the route search's failure among them) are said at every level: they explain an odd path.
-    std::string routeNote;
-    for (const auto& f : r.verdict.findings)
-        if (f.severity == FindingSeverity::Note) routeNote += " Note: " + f.message + ".";
-    switch (r.verdict.level) {
-    case VerdictLevel::ReadyToFly:
-        r.status = PlanStatus::ReadyToFly;
-        msg << "Ready to fly: centroid path " << r.audit.centroidLengthM << " m, least clearance " << std::setprecision(3)
-            << r.audit.minClearanceM << " m, heights " << std::setprecision(2) << r.audit.minHeightAboveTerrainM << " .. "
-            << r.audit.maxHeightAboveTerrainM << " m above the ground." << routeNote;
-        break;
-    case VerdictLevel::NotReady:
-        r.status = PlanStatus::NotReady;
-        msg << "Collision-free but NOT ready to fly: " << r.verdict.describe(FindingSeverity::Requirement) << "." << routeNote;
-        if (!r.audit.heightsInBand)
-            msg << " Widen the altitude band, raise the waypoint count, or let the heights follow the terrain"
-                   " (formation.heights_follow_terrain).";
-        break;
-    case VerdictLevel::Unsafe:
-        r.status = PlanStatus::Unsafe;
-        msg << "No safe path found: in the best path found, " << r.verdict.describe(FindingSeverity::Safety, 1) << "." << routeNote
-            << " Check that a corridor wide enough for the formation exists between take-off and landing, or lower obstacles, move take-off/landing, or narrow the formation.";
-        break;
-    }
-    if (r.optimizer.cancelled) {
-        r.status = PlanStatus::Cancelled;
-        msg.str("");
-        msg << "Cancelled after " << r.optimizer.iterations << " iterations; the best path so far is "
-            << (r.verdict.level == VerdictLevel::ReadyToFly ? "ready to fly"
-                : r.verdict.level == VerdictLevel::NotReady ? "collision-free but not ready to fly"
-                                                             : "NOT safe")
-            << "." << routeNote;
-    }
-    r.message = msg.str();
+    judgeAndDescribe(r, m.seedRoute ? &r.route : nullptr);
     r.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return r;
 }

@@ -30,6 +30,9 @@ struct PlanOptions {
     std::optional<int> waypoints;
     std::optional<int> threads;
     std::optional<bool> seedRoute;
+    // A centroid path to start from (take-off .. landing, absolute heights; its free waypoints must number the
+    // mission's waypoints): one particle starts there. The app's "Plan from here" after an edit by hand.
+    std::optional<std::vector<Eigen::Vector3d>> startCentroid;
     std::function<bool()> shouldStop;
     std::function<void(const IterationReport&)> onIteration;
     // The best path so far, decoded, whenever an iteration improves it (on the optimiser's thread): what a live
@@ -64,5 +67,9 @@ struct PlanResult {
 // The whole job (docs/planner.md): compile the mission, find a coarse safe route, seed the swarm with it, run the
 // optimiser, tidy stacked waypoints, and audit the result independently. Never throws on bad input.
 PlanResult planMission(const Mission& mission, const PlanOptions& options = {});
+
+// A plan whose centroid path was edited by hand (a waypoint dragged, inserted or deleted): the drones' paths,
+// cost, audit and verdict recomputed for centroid (take-off and landing included, heights absolute).
+PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vector3d>& centroid);
 
 } // namespace fp

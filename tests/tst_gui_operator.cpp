@@ -1,0 +1,377 @@
+// What an operator expects of the app (issue 13), on the real widgets, offscreen: typed and pasted coordinates,
+// Go to, a new mission from an image, imagery set from the app, zoom buttons, the right-click menu, the ruler,
+// obstacles like the last one, the View menu bringing panels back, the user guide under Help.
+#include "TestPaths.h"
+#include "GuiTestWindow.h"
+
+#include "MainWindow.h"
+#include "MapView.h"
+#include "MissionDocument.h"
+#include "PlacesPanel.h"
+#include "PlanController.h"
+#include "ProblemsPanel.h"
+
+#include "geo/LocalFrame.h"
+#include "mission/MissionJson.h"
+#include "mission/Workspace.h"
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include <QAction>
+#include <QDockWidget>
+#include <QLineEdit>
+#include <QMenu>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTextBrowser>
+#include <QToolButton>
+#include <QtTest>
+
+using namespace fp;
+
+namespace {
+void send(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButtons buttons) {
+    const QPointF local(at);
+    QMouseEvent e(type, local, w->mapToGlobal(local), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, Qt::NoModifier);
+    QCoreApplication::sendEvent(w, &e);
+}
+void drag(QWidget* w, QPoint from, QPoint to) {
+    send(w, QEvent::MouseButtonPress, from, Qt::LeftButton);
+    for (int i = 1; i <= 8; ++i) send(w, QEvent::MouseMove, from + (to - from) * i / 8, Qt::LeftButton);
+    send(w, QEvent::MouseButtonRelease, to, Qt::NoButton);
+}
+void click(QWidget* w, QPoint at) {
+    send(w, QEvent::MouseButtonPress, at, Qt::LeftButton);
+    send(w, QEvent::MouseButtonRelease, at, Qt::NoButton);
+}
+double metres(const GeoPoint& a, const GeoPoint& b) { return LocalFrame(a).toLocal(b).norm(); }
+QString small() { return sourcePath("tests/fixtures/small.mission.json"); }
+// Types into a field as a hand does (select all, type, Enter).
+void type(QLineEdit* e, const QString& text) {
+    e->setFocus();
+    e->selectAll();
+    QTest::keyClicks(e, text);
+    QTest::keyClick(e, Qt::Key_Return);
+}
+QAction* actionNamed(QMenu* m, const QString& startsWith) {
+    for (QAction* a : m->actions())
+        if (a->text().startsWith(startsWith)) return a;
+    return nullptr;
+}
+// A 3-band aerial image 200 m x 120 m in UTM 49N over the fixture's orchard, 0.5 m pixels.
+std::string writeAerial(const QString& dir) {
+    const std::string tif = (dir + "/aerial.tif").toStdString();
+    GDALAllRegister();
+    GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(tif.c_str(), 400, 240, 3, GDT_Byte, nullptr);
+    double gt[6] = {294840.0, 0.5, 0, 1353240.0, 0, -0.5};
+    ds->SetGeoTransform(gt);
+    OGRSpatialReference utm;
+    utm.importFromEPSG(32649);
+    ds->SetSpatialRef(&utm);
+    std::vector<GByte> px(400 * 240);
+    for (int b = 1; b <= 3; ++b) {
+        for (int i = 0; i < 400 * 240; ++i) px[size_t(i)] = GByte(b == 2 ? 140 : 70 + (i % 400) / 8);
+        if (ds->GetRasterBand(b)->RasterIO(GF_Write, 0, 0, 400, 240, px.data(), 400, 240, GDT_Byte, 0, 0, nullptr) != CE_None) return {};
+    }
+    GDALClose(ds);
+    return tif;
+}
+} // namespace
+
+class TestGuiOperator : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("FormationPlannerTest");
+        QCoreApplication::setApplicationName("tst_gui_operator");
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings().clear();
+    }
+
+    void placesAreTypedAndPasted() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        MissionDocument* doc = w.document();
+        PlacesPanel* places = w.places();
+        QLineEdit* takeoff = places->field(PlacesPanel::Place::Takeoff);
+        QCOMPARE(takeoff->text(), QString("12.23319400, 109.11455700"));  // 8 decimals
+        // Left as it was: nothing changes, no undo step.
+        const int steps = doc->undoStack()->count();
+        takeoff->setFocus();
+        QTest::keyClick(takeoff, Qt::Key_Return);
+        QCOMPARE(doc->undoStack()->count(), steps);
+        // Pasted from another map.
+        type(takeoff, "12.23321234, 109.11460987");
+        QCOMPARE(doc->mission().takeoff.latDeg, 12.23321234);
+        QCOMPARE(doc->mission().takeoff.lonDeg, 109.11460987);
+        QCOMPARE(doc->undoStack()->count(), steps + 1);
+        // With hemisphere letters, into the landing.
+        type(places->field(PlacesPanel::Place::Landing), "12.2334 N 109.1151 E");
+        QCOMPARE(doc->mission().landing.latDeg, 12.2334);
+        QCOMPARE(doc->mission().landing.lonDeg, 109.1151);
+        // Not a place: refused with the reason, the mission unchanged.
+        const std::string before = missionToJsonText(doc->mission());
+        type(takeoff, "12.2332");
+        QCOMPARE(missionToJsonText(doc->mission()), before);
+        QVERIFY2(takeoff->toolTip().contains("two numbers"), qPrintable(takeoff->toolTip()));
+        // The box's corner, typed.
+        type(places->field(PlacesPanel::Place::BoxNorthEast), "12.2336, 109.1153");
+        QCOMPARE(doc->mission().workspaceNe.latDeg, 12.2336);
+        QCOMPARE(doc->mission().workspaceNe.lonDeg, 109.1153);
+        // The map moved them too: the take-off's marker is where the typed position is.
+        QVERIFY(metres(w.map()->geoFromScene(w.map()->sceneFromGeo(doc->mission().takeoff)), {12.23321234, 109.11460987}) < 0.01);
+    }
+
+    void goToCentresTheMap() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        MapView* map = w.map();
+        map->fitMission();
+        map->zoomIn();
+        const GeoPoint target{12.2334, 109.1150};
+        type(w.places()->goToField(), "12.2334, 109.1150");
+        const GeoPoint centre = map->geoFromScene(map->mapToScene(map->viewport()->rect().center()));
+        QVERIFY2(metres(centre, target) < 1.0, qPrintable(QString::number(metres(centre, target))));
+    }
+
+    void aNewMissionStartsFromAnImage() {
+        QTemporaryDir dir;
+        const std::string tif = writeAerial(dir.path());
+        QVERIFY(!tif.empty());
+        MainWindow w;
+        QVERIFY(showWindow(w));
+        // Empty: the map and the problems say how to start.
+        QVERIFY(w.map()->startHint().contains("New mission from image"));
+        QVERIFY(w.newMissionFromImage(QString::fromStdString(tif)));
+        const Mission& m = w.document()->mission();
+        QVERIFY(w.map()->hasImagery());
+        QVERIFY(m.workspaceSw.latDeg < m.workspaceNe.latDeg && m.workspaceSw.lonDeg < m.workspaceNe.lonDeg);
+        // The box is the image's extent (200 m x 120 m; the inner lat/lon rectangle of a UTM image is a little less).
+        const Eigen::Vector2d ne = LocalFrame(m.workspaceSw).toLocal(m.workspaceNe);
+        QVERIFY2(ne.x() > 195 && ne.x() <= 200.5 && ne.y() > 115 && ne.y() <= 120.5, qPrintable(QString("%1 x %2 m").arg(ne.x()).arg(ne.y())));
+        // The map shows it: the box's corners are in view.
+        const QRect vp = w.map()->viewport()->rect();
+        QVERIFY(vp.contains(w.map()->mapFromScene(w.map()->sceneFromGeo(m.workspaceSw))));
+        QVERIFY(vp.contains(w.map()->mapFromScene(w.map()->sceneFromGeo(m.workspaceNe))));
+        QVERIFY(w.windowTitle().startsWith("untitled"));
+        // What is left to do is said in the app's words.
+        auto* panel = w.findChild<ProblemsPanel*>();
+        QString all;
+        for (int i = 0; i < panel->count(); ++i) all += panel->item(i)->text() + "\n";
+        QVERIFY2(all.contains("there is no take-off yet") && all.contains("Take-off tool (T)"), qPrintable(all));
+        // A file that is not a raster is refused with its name.
+        QVERIFY(!w.newMissionFromImage(sourcePath("tests/fixtures/small.mission.json")));
+        QVERIFY(w.lastError().contains("small.mission.json"));
+    }
+
+    void theRealTileMakesAMission() {
+        const QString osbs = sharedPath("maps/OSBS_029.tif");
+        if (!QFileInfo::exists(osbs)) QSKIP("../shared/maps/OSBS_029.tif is not beside this checkout (only the team's machines have it)");
+        MainWindow w;
+        QVERIFY(showWindow(w));
+        QVERIFY2(w.newMissionFromImage(osbs), qPrintable(w.lastError()));
+        QVERIFY(w.map()->hasImagery());
+        const Mission& m = w.document()->mission();
+        QVERIFY(m.workspaceSw.latDeg < m.workspaceNe.latDeg);
+    }
+
+    void imageryIsSetFromTheApp() {
+        QTemporaryDir dir;
+        const std::string tif = writeAerial(dir.path());
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        QVERIFY(!w.map()->hasImagery());
+        QVERIFY(w.setImageryFile(QString::fromStdString(tif)));
+        QVERIFY(w.map()->hasImagery());
+        QCOMPARE(QString::fromStdString(w.document()->mission().imageryFile), QFileInfo(QString::fromStdString(tif)).absoluteFilePath());
+        w.document()->undoStack()->undo();
+        QVERIFY(w.document()->mission().imageryFile.empty());
+    }
+
+    void zoomButtonsZoomAboutTheCentre() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        MapView* map = w.map();
+        map->fitMission();
+        const QPointF centre = map->mapToScene(map->viewport()->rect().center());
+        const double scale = map->transform().m11();
+        auto* plus = map->findChild<QToolButton*>("zoomIn");
+        QVERIFY(plus && plus->isVisible());
+        QTest::mouseClick(plus, Qt::LeftButton);
+        QVERIFY(std::abs(map->transform().m11() / scale - 1.5) < 1e-6);
+        QVERIFY(QLineF(map->mapToScene(map->viewport()->rect().center()), centre).length() * map->transform().m11() < 1.5);
+        QTest::mouseClick(map->findChild<QToolButton*>("zoomOut"), Qt::LeftButton);
+        QVERIFY(std::abs(map->transform().m11() / scale - 1.0) < 1e-6);
+    }
+
+    void theRightClickMenuActsWhereItWasOpened() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        MapView* map = w.map();
+        MissionDocument* doc = w.document();
+        map->fitMission();
+        // Over empty ground: take-off here.
+        const GeoPoint spot = LocalFrame(doc->mission().workspaceSw).toGeo(Eigen::Vector2d(6, 30));
+        const QPoint at = map->mapFromScene(map->sceneFromGeo(spot));
+        std::unique_ptr<QMenu> menu(map->contextMenuAt(at));
+        QVERIFY(actionNamed(menu.get(), "Set take-off here"));
+        QVERIFY(!actionNamed(menu.get(), "Delete obstacle"));
+        actionNamed(menu.get(), "Set take-off here")->trigger();
+        QVERIFY2(metres(doc->mission().takeoff, spot) < 0.5, qPrintable(QString::number(metres(doc->mission().takeoff, spot))));
+        // Over an obstacle: delete it.
+        const size_t n = doc->mission().obstacles.size();
+        const std::string name = doc->mission().obstacles[1].name;
+        menu.reset(map->contextMenuAt(map->mapFromScene(map->sceneFromGeo(doc->mission().obstacles[1].center))));
+        QAction* del = actionNamed(menu.get(), "Delete obstacle");
+        QVERIFY(del && del->text().contains(QString::fromStdString(name)));
+        del->trigger();
+        QCOMPARE(doc->mission().obstacles.size(), n - 1);
+        // Add one here: like the last obstacle.
+        menu.reset(map->contextMenuAt(at));
+        actionNamed(menu.get(), "Add obstacle here")->trigger();
+        QCOMPARE(doc->mission().obstacles.size(), n);
+        QCOMPARE(doc->mission().obstacles.back().heightM, doc->mission().obstacles[n - 2].heightM);
+    }
+
+    void aNewObstacleIsLikeTheLastOne() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        MissionDocument* doc = w.document();
+        Mission m = doc->mission();
+        m.obstacles.back().heightM = 9.5;
+        m.obstacles.back().radiusM = 2.25;
+        m.obstacles.back().inspect = false;
+        doc->apply(m, "a tall pole-like last obstacle");
+        MapView* map = w.map();
+        map->fitMission();
+        map->setTool(MapView::Tool::Obstacle);
+        const QPoint at = map->mapFromScene(map->sceneFromGeo(LocalFrame(m.workspaceSw).toGeo(Eigen::Vector2d(4, 45))));
+        click(map->viewport(), at);
+        const ObstacleSpec& o = doc->mission().obstacles.back();
+        QCOMPARE(doc->mission().obstacles.size(), m.obstacles.size() + 1);
+        QCOMPARE(o.heightM, 9.5);
+        QCOMPARE(o.radiusM, 2.25);
+        QVERIFY(!o.inspect);
+    }
+
+    void theRulerMeasuresDistanceAndBearing() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        MapView* map = w.map();
+        map->fitMission();
+        const GeoPoint sw = w.document()->mission().workspaceSw;
+        const GeoPoint a = LocalFrame(sw).toGeo(Eigen::Vector2d(10, 10)), b = LocalFrame(sw).toGeo(Eigen::Vector2d(40, 50));
+        map->setTool(MapView::Tool::Ruler);
+        click(map->viewport(), map->mapFromScene(map->sceneFromGeo(a)));
+        click(map->viewport(), map->mapFromScene(map->sceneFromGeo(b)));
+        // 30 m east and 40 m north: 50 m at 36.9 degrees (to the pixel the clicks land on: about 0.2 m here).
+        const QString text = map->rulerText();
+        const double d = text.section(' ', 0, 0).toDouble();
+        QVERIFY2(std::abs(d - 50.0) < 0.6, qPrintable(text));
+        const double bearing = text.section("bearing ", 1).section(QChar(0xb0), 0, 0).toDouble();
+        QVERIFY2(std::abs(bearing - 36.87) < 1.0, qPrintable(text));
+    }
+
+    void thePlanIsEditedOnTheMapAndJudgedAtOnce() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        QSignalSpy done(w.planner(), &PlanController::finished);
+        w.planAction()->trigger();
+        QVERIFY(done.wait(60000));
+        const auto planned = w.currentPlan();
+        QVERIFY(planned);
+        QCOMPARE(int(planned->status), int(PlanStatus::ReadyToFly));
+        MapView* map = w.map();
+        map->fitMission();
+        map->setTool(MapView::Tool::Select);
+        const Workspace& ws = *planned->workspace;
+        auto viewOf = [&](const Eigen::Vector2d& en) { return map->mapFromScene(map->sceneFromGeo(ws.frame.toGeo(en))); };
+        const size_t j = planned->path.centroid.size() / 2;
+        const QPoint at = viewOf(planned->path.centroid[j].head<2>());
+        QCOMPARE(map->waypointAt(at), int(j));
+        // Dragged onto a tree: unsafe at once, said in the results, drawn red, not exported by default.
+        drag(map->viewport(), at, viewOf(ws.obstacles[0].centerM));
+        auto edited = w.currentPlan();
+        QVERIFY(edited != planned);
+        QCOMPARE(int(edited->status), int(PlanStatus::Unsafe));
+        QVERIFY2(w.resultsText().contains("UNSAFE") && w.resultsText().contains("Edited by hand"), qPrintable(w.resultsText()));
+        QVERIFY(map->violatingLegs() > 0);
+        QTemporaryDir dir;
+        QVERIFY(!w.exportPlanTo(dir.path(), false));
+        // Dragged back: ready to fly again, and that path is what is exported.
+        drag(map->viewport(), viewOf(ws.obstacles[0].centerM), at);
+        edited = w.currentPlan();
+        QCOMPARE(int(edited->status), int(PlanStatus::ReadyToFly));
+        QVERIFY2(w.exportPlanTo(dir.path(), false), qPrintable(w.lastError()));
+        // Delete a waypoint, insert one, from the right-click menu.
+        const size_t n = edited->path.centroid.size();
+        std::unique_ptr<QMenu> menu(map->contextMenuAt(viewOf(edited->path.centroid[2].head<2>())));
+        QAction* del = actionNamed(menu.get(), "Delete waypoint");
+        QVERIFY(del);
+        del->trigger();
+        QCOMPARE(w.currentPlan()->path.centroid.size(), n - 1);
+        const auto& c = w.currentPlan()->path.centroid;
+        menu.reset(map->contextMenuAt(viewOf(0.5 * (c[3].head<2>() + c[4].head<2>()))));
+        QAction* ins = actionNamed(menu.get(), "Insert a waypoint here");
+        QVERIFY(ins);
+        ins->trigger();
+        QCOMPARE(w.currentPlan()->path.centroid.size(), n);
+        QCOMPARE(w.currentPlan()->path.drones[0].size(), n);
+        // Plan from here: the swarm starts from the edited path; the result is at least as good as it.
+        const double editedCost = w.currentPlan()->cost.fitness();
+        QVERIFY(w.planFromHereAction()->isEnabled());
+        w.planFromHereAction()->trigger();
+        QVERIFY(done.wait(60000));
+        QVERIFY(w.currentPlan());
+        QVERIFY2(w.currentPlan()->cost.fitness() <= editedCost + 0.06, qPrintable(QString("%1 > %2").arg(w.currentPlan()->cost.fitness()).arg(editedCost)));
+    }
+
+    void theViewMenuBringsPanelsBack() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        auto* problems = w.findChild<QDockWidget*>("ProblemsDock");
+        auto* places = w.findChild<QDockWidget*>("PlacesDock");
+        QVERIFY(problems && places);
+        problems->close();
+        places->setFloating(true);
+        QVERIFY(!problems->isVisible());
+        // Each panel has its toggle in View.
+        QMenu* view = nullptr;
+        for (QMenu* m : w.findChildren<QMenu*>())
+            if (m->title() == "&View") view = m;
+        QVERIFY(view);
+        QVERIFY(view->actions().contains(problems->toggleViewAction()));
+        auto* reset = w.findChild<QAction*>("restoreLayout");
+        QVERIFY(reset);
+        reset->trigger();
+        QVERIFY(!places->isFloating());
+        QTRY_VERIFY(problems->isVisible() || !problems->isHidden());
+        QVERIFY(!problems->isHidden());
+    }
+
+    void helpOpensTheUserGuide() {
+        MainWindow w;
+        QVERIFY(showWindow(w));
+        QVERIFY2(QFileInfo::exists(MainWindow::userGuidePath()), qPrintable(MainWindow::userGuidePath()));
+        w.showUserGuide();
+        auto* text = w.findChild<QTextBrowser*>("UserGuideText");
+        QVERIFY(text);
+        const QString guide = text->toPlainText();
+        for (const char* part : {"Set up", "Plan", "Read the result", "Export", "Fly"}) QVERIFY2(guide.contains(part), part);
+        QVERIFY(!guide.contains("## "));  // rendered as Markdown, not shown as source
+    }
+
+    void settingsSayWhatTheyDo() {
+        MainWindow w;
+        QVERIFY(showWindow(w));
+        auto* pull = w.findChild<QWidget*>("w3");
+        QVERIFY(pull);
+        QVERIFY2(pull->toolTip().contains("How hard the swarm is pulled to its best") && pull->toolTip().contains("omega_3"), qPrintable(pull->toolTip()));
+        auto* altMin = w.findChild<QWidget*>("altitudeBandMin");
+        QVERIFY(altMin->toolTip().contains("z_min"));
+    }
+};
+
+QTEST_MAIN(TestGuiOperator)
+#include "tst_gui_operator.moc"
