@@ -156,7 +156,12 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     PathProblem problem(r.workspace, m.waypoints);
 
     std::vector<std::vector<double>> starts;
-    if (m.seedRoute) starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route);
+    if (m.seedRoute) {
+        RouteControl routeControl;
+        routeControl.shouldStop = opt.shouldStop;
+        routeControl.onProgress = opt.onRouteProgress;
+        starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route, routeControl);
+    }
     // "Plan from here": the operator's edited path is one of the swarm's start points (the first).
     if (opt.startCentroid && int(opt.startCentroid->size()) == m.waypoints + 2) {
         const std::vector<Eigen::Vector3d> free(opt.startCentroid->begin() + 1, opt.startCentroid->end() - 1);
