@@ -65,6 +65,15 @@ target_compile_definitions(tst_gui_operator PRIVATE FP_SOURCE_DIR="${CMAKE_SOURC
 add_test(NAME tst_gui_operator COMMAND tst_gui_operator)
 set_tests_properties(tst_gui_operator PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+# The whole job on the shared real tile, under Xvfb (skips without it).
+add_executable(tst_gui_clickthrough tst_gui_clickthrough.cpp)
+target_link_libraries(tst_gui_clickthrough PRIVATE fp_ui Qt6::Test)
+target_compile_definitions(tst_gui_clickthrough PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
+if(XVFB_RUN)
+  add_test(NAME tst_gui_clickthrough_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:tst_gui_clickthrough>)
+  set_tests_properties(tst_gui_clickthrough_xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()
+
 add_executable(tst_gui_plan tst_gui_plan.cpp)
 target_link_libraries(tst_gui_plan PRIVATE fp_ui Qt6::Test)
 target_compile_definitions(tst_gui_plan PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}"

@@ -2,6 +2,7 @@
 
 #include "MainWindow.h"
 
+#include <QLineEdit>
 #include <QtTest>
 
 // The main window as an operator has it: shown at 1200 x 800, errors recorded instead of message boxes, and
@@ -12,4 +13,27 @@ inline bool showWindow(fp::MainWindow& w, const QString& missionPath = QString()
     w.show();
     if (!QTest::qWaitForWindowExposed(&w)) return false;
     return missionPath.isEmpty() || w.openFile(missionPath);
+}
+
+// What a hand does, sent to a widget as events: a mouse event, a press-move-release drag in eight steps, a click,
+// a field's text replaced and Enter pressed.
+inline void send(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButtons buttons, Qt::KeyboardModifiers mods = {}) {
+    const QPointF local(at);
+    QMouseEvent e(type, local, w->mapToGlobal(local), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, mods);
+    QCoreApplication::sendEvent(w, &e);
+}
+inline void drag(QWidget* w, QPoint from, QPoint to, Qt::KeyboardModifiers mods = {}) {
+    send(w, QEvent::MouseButtonPress, from, Qt::LeftButton, mods);
+    for (int i = 1; i <= 8; ++i) send(w, QEvent::MouseMove, from + (to - from) * i / 8, Qt::LeftButton, mods);
+    send(w, QEvent::MouseButtonRelease, to, Qt::NoButton, mods);
+}
+inline void click(QWidget* w, QPoint at) {
+    send(w, QEvent::MouseButtonPress, at, Qt::LeftButton);
+    send(w, QEvent::MouseButtonRelease, at, Qt::NoButton);
+}
+inline void typeInto(QLineEdit* e, const QString& text) {
+    e->setFocus();
+    e->selectAll();
+    QTest::keyClicks(e, text);
+    QTest::keyClick(e, Qt::Key_Return);
 }

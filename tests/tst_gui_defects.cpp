@@ -38,16 +38,6 @@
 using namespace fp;
 
 namespace {
-void send(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButtons buttons, Qt::KeyboardModifiers mods = {}) {
-    const QPointF local(at);
-    QMouseEvent e(type, local, w->mapToGlobal(local), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, mods);
-    QCoreApplication::sendEvent(w, &e);
-}
-void drag(QWidget* w, QPoint from, QPoint to) {
-    send(w, QEvent::MouseButtonPress, from, Qt::LeftButton);
-    for (int i = 1; i <= 8; ++i) send(w, QEvent::MouseMove, from + (to - from) * i / 8, Qt::LeftButton);
-    send(w, QEvent::MouseButtonRelease, to, Qt::NoButton);
-}
 double metres(const GeoPoint& a, const GeoPoint& b) { return LocalFrame(a).toLocal(b).norm(); }
 QString small() { return sourcePath("tests/fixtures/small.mission.json"); }
 

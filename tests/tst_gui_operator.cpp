@@ -31,29 +31,8 @@
 using namespace fp;
 
 namespace {
-void send(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButtons buttons) {
-    const QPointF local(at);
-    QMouseEvent e(type, local, w->mapToGlobal(local), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, Qt::NoModifier);
-    QCoreApplication::sendEvent(w, &e);
-}
-void drag(QWidget* w, QPoint from, QPoint to) {
-    send(w, QEvent::MouseButtonPress, from, Qt::LeftButton);
-    for (int i = 1; i <= 8; ++i) send(w, QEvent::MouseMove, from + (to - from) * i / 8, Qt::LeftButton);
-    send(w, QEvent::MouseButtonRelease, to, Qt::NoButton);
-}
-void click(QWidget* w, QPoint at) {
-    send(w, QEvent::MouseButtonPress, at, Qt::LeftButton);
-    send(w, QEvent::MouseButtonRelease, at, Qt::NoButton);
-}
 double metres(const GeoPoint& a, const GeoPoint& b) { return LocalFrame(a).toLocal(b).norm(); }
 QString small() { return sourcePath("tests/fixtures/small.mission.json"); }
-// Types into a field as a hand does (select all, type, Enter).
-void type(QLineEdit* e, const QString& text) {
-    e->setFocus();
-    e->selectAll();
-    QTest::keyClicks(e, text);
-    QTest::keyClick(e, Qt::Key_Return);
-}
 QAction* actionNamed(QMenu* m, const QString& startsWith) {
     for (QAction* a : m->actions())
         if (a->text().startsWith(startsWith)) return a;
@@ -102,21 +81,21 @@ private slots:
         QTest::keyClick(takeoff, Qt::Key_Return);
         QCOMPARE(doc->undoStack()->count(), steps);
         // Pasted from another map.
-        type(takeoff, "12.23321234, 109.11460987");
+        typeInto(takeoff, "12.23321234, 109.11460987");
         QCOMPARE(doc->mission().takeoff.latDeg, 12.23321234);
         QCOMPARE(doc->mission().takeoff.lonDeg, 109.11460987);
         QCOMPARE(doc->undoStack()->count(), steps + 1);
         // With hemisphere letters, into the landing.
-        type(places->field(PlacesPanel::Place::Landing), "12.2334 N 109.1151 E");
+        typeInto(places->field(PlacesPanel::Place::Landing), "12.2334 N 109.1151 E");
         QCOMPARE(doc->mission().landing.latDeg, 12.2334);
         QCOMPARE(doc->mission().landing.lonDeg, 109.1151);
         // Not a place: refused with the reason, the mission unchanged.
         const std::string before = missionToJsonText(doc->mission());
-        type(takeoff, "12.2332");
+        typeInto(takeoff, "12.2332");
         QCOMPARE(missionToJsonText(doc->mission()), before);
         QVERIFY2(takeoff->toolTip().contains("two numbers"), qPrintable(takeoff->toolTip()));
         // The box's corner, typed.
-        type(places->field(PlacesPanel::Place::BoxNorthEast), "12.2336, 109.1153");
+        typeInto(places->field(PlacesPanel::Place::BoxNorthEast), "12.2336, 109.1153");
         QCOMPARE(doc->mission().workspaceNe.latDeg, 12.2336);
         QCOMPARE(doc->mission().workspaceNe.lonDeg, 109.1153);
         // The map moved them too: the take-off's marker is where the typed position is.
@@ -130,7 +109,7 @@ private slots:
         map->fitMission();
         map->zoomIn();
         const GeoPoint target{12.2334, 109.1150};
-        type(w.places()->goToField(), "12.2334, 109.1150");
+        typeInto(w.places()->goToField(), "12.2334, 109.1150");
         const GeoPoint centre = map->geoFromScene(map->mapToScene(map->viewport()->rect().center()));
         QVERIFY2(metres(centre, target) < 1.0, qPrintable(QString::number(metres(centre, target))));
     }

@@ -27,21 +27,6 @@
 using namespace fp;
 
 namespace {
-void send(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButtons buttons, Qt::KeyboardModifiers mods = {}) {
-    const QPointF local(at);
-    QMouseEvent e(type, local, w->mapToGlobal(local), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, mods);
-    QCoreApplication::sendEvent(w, &e);
-}
-// Press, move in steps with the button held, release: what a hand does.
-void drag(QWidget* w, QPoint from, QPoint to, Qt::KeyboardModifiers mods = {}) {
-    send(w, QEvent::MouseButtonPress, from, Qt::LeftButton, mods);
-    for (int i = 1; i <= 8; ++i) send(w, QEvent::MouseMove, from + (to - from) * i / 8, Qt::LeftButton, mods);
-    send(w, QEvent::MouseButtonRelease, to, Qt::NoButton, mods);
-}
-void click(QWidget* w, QPoint at) {
-    send(w, QEvent::MouseButtonPress, at, Qt::LeftButton);
-    send(w, QEvent::MouseButtonRelease, at, Qt::NoButton);
-}
 double metres(const GeoPoint& a, const GeoPoint& b) { return LocalFrame(a).toLocal(b).norm(); }
 } // namespace
 

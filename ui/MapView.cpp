@@ -50,6 +50,12 @@ MapView::MapView(MissionDocument* doc, QWidget* parent) : QGraphicsView(parent),
         rebuild();
     });
     connect(doc_, &MissionDocument::fileChanged, this, [this] {
+        // Already drawn in this mission's own frame with its own tile (just re-placed by rebuild, or saved):
+        // nothing to redo (a large tile's warp takes seconds).
+        const Mission& m = doc_->mission();
+        if (haveFrame_ && !framePlaceholder_ && viewFrame_.origin().latDeg == m.workspaceSw.latDeg &&
+            viewFrame_.origin().lonDeg == m.workspaceSw.lonDeg && imageryPath_ == QString::fromStdString(m.imageryFile))
+            return;
         // A different mission: draw it in its own frame, with its own tile.
         if (imageryPath_ != QString::fromStdString(doc_->mission().imageryFile) || !doc_->isModified()) {
             haveFrame_ = false;
