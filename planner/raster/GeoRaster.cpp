@@ -185,7 +185,7 @@ bool GeoRaster::readRgba(int x0, int y0, int w, int h, int outW, int outH, RgbaI
             }
             // A nodata value in a colour band marks the pixel transparent only where every band agrees; the
             // common case (all bands nodata) is what GDAL writes for areas outside the survey.
-            if (hasNodata && c == 0 && buf[i] == std::uint8_t(nodata) && bands_ < 3) px[3] = 0;
+            if (hasNodata && c == 0 && double(buf[i]) == nodata && bands_ < 3) px[3] = 0;
         }
     }
     return true;
