@@ -35,6 +35,7 @@ add_library(fp_planner STATIC
   plan/StartPoints.cpp
   plan/SafetyAudit.cpp
   plan/Verdict.cpp
+  plan/Untangle.cpp
   plan/Planner.cpp
   plan/PlanReport.cpp
   study/SceneGenerator.cpp

@@ -183,6 +183,39 @@ private slots:
         QVERIFY(!betterThan(unsafeShort, safeLong));
         QVERIFY(betterThan(unsafeShorter, unsafeShort));  // less violation wins over a lower cost
     }
+
+    void theBandIsAConstraintByDefault() {
+        auto ws = flatWorkspace({tree(50, 50, 1.0, 6.0, false)});
+        FormationPath inBand, over, through;
+        inBand.centroid = {V3(0, 0, 4.5), V3(10, 0, 4.6), V3(20, 0, 4.5)};
+        over.centroid = {V3(0, 0, 4.5), V3(10, 0, 7.0), V3(20, 0, 4.5)};       // climbs 2 m over the band
+        through.centroid = {V3(40, 50, 4.5), V3(50, 50, 4.6), V3(60, 50, 4.5)}; // through the tree, in band
+        for (FormationPath* p : {&inBand, &over, &through}) buildFormationPath(*ws, *p);
+        const CostBreakdown a = PathCost(ws).evaluate(inBand), b = PathCost(ws).evaluate(over), c = PathCost(ws).evaluate(through);
+        QVERIFY(a.feasible && a.collisionFree && a.bandViolationM == 0.0);
+        QVERIFY(!b.feasible && b.collisionFree && b.bandViolationM > 0.0);
+        QVERIFY(!c.feasible && !c.collisionFree);
+        QVERIFY(betterThan(a, b));                 // in band beats out of band, however long
+        QVERIFY(betterThan(b, c));                 // out of band beats a collision
+        QVERIFY(b.fitness() > b.total + ws->weights.unsafePenalty - 1e-9);
+        // The paper's soft reading: only J_alt sees the band.
+        ws->weights.altitudeBandIsConstraint = false;
+        const CostBreakdown soft = PathCost(ws).evaluate(over);
+        QVERIFY(soft.feasible && soft.bandViolationM == 0.0);
+        QVERIFY(std::abs(soft.total - b.total) < 1e-12);
+    }
+
+    void longLegsAreSampledAsDenselyAsTheGroundNeeds() {
+        // A 50 m leg at 4.5 m over flat ground with a 2 m bump, 2 m wide, between the samples 3 a leg would take.
+        struct Bump final : Terrain {
+            double heightM(double e, double) const override { return std::abs(e - 26.0) < 1.0 ? 2.0 : 0.0; }
+            std::string describe() const override { return "bump"; }
+        } bump;
+        const BandM band{4, 5};
+        const std::vector<std::vector<V3>> leg = {{V3(0, 0, 4.5), V3(50, 0, 4.5)}};
+        QCOMPARE(AltitudeTerm(bump, band, 3).evaluate(leg).outOfBandM, 0.0);
+        QVERIFY(AltitudeTerm(bump, band, 3, 1.0).evaluate(leg).outOfBandM > 0.0);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestCostTerms)

@@ -22,6 +22,31 @@ Workspace triangleWorkspace(bool turn) {
 class TestFormation : public QObject {
     Q_OBJECT
 private slots:
+    void heightsFollowEachDronesOwnGround() {
+        Workspace ws = triangleWorkspace(true);
+        SlopeHillParams hill{0.0, 0.05, 0.02, 6.0, 10.0, 10.0, 5.0};
+        ws.terrain = std::make_shared<SlopeHillTerrain>(hill);
+        ws.drones[1].offsetM.z() = 0.3;  // an up-offset becomes an offset of height above terrain
+        FormationPath p;
+        p.centroid = {V3(0, 0, 4.5), V3(8, 9, ws.terrain->heightM(8, 9) + 4.4), V3(20, 20, ws.terrain->heightM(20, 20) + 4.5)};
+        for (bool follow : {false, true}) {
+            ws.heightsFollowTerrain = follow;
+            buildFormationPath(ws, p);
+            double worst = 0.0;
+            for (size_t i = 0; i < ws.drones.size(); ++i)
+                for (size_t j = 0; j < p.centroid.size(); ++j) {
+                    const V3& d = p.drones[i][j];
+                    const V3& c = p.centroid[j];
+                    const double wanted = c.z() - ws.terrain->heightM(c.x(), c.y()) + ws.drones[i].offsetM.z();
+                    worst = std::max(worst, std::abs(d.z() - ws.terrain->heightM(d.x(), d.y()) - wanted));
+                    // In plan view the formation is rigid either way.
+                    QVERIFY((d - c).head<2>().isApprox(rotateOffset(ws.drones[i].offsetM, p.headingRad[j]).head<2>(), 1e-12));
+                }
+            if (follow) QVERIFY2(worst < 1e-9, qPrintable(QString::number(worst)));
+            else QVERIFY(worst > 0.5);  // a level triangle on the hill's flank leaves the band
+        }
+    }
+
     void offsetsRotateWithTheHeading() {
         // [right, forward, up] = [0, 2, 0] is 2 m north when facing north, 2 m east when facing east.
         QVERIFY((rotateOffset({0, 2, 0}, 0.0) - V3(0, 2, 0)).norm() < 1e-12);

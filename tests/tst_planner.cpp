@@ -4,6 +4,8 @@
 #include "geometry/SegmentCircle.h"
 #include "mission/MissionJson.h"
 #include "plan/Planner.h"
+#include "raster/GeoRaster.h"
+#include "study/SceneGenerator.h"
 
 #include <QtTest>
 
@@ -20,6 +22,58 @@ Mission loadOrFail(const QString& rel) {
 class TestPlanner : public QObject {
     Q_OBJECT
 private slots:
+    void generatedScenesAreReadyToFly_data() {
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<int>("seed");
+        for (const char* kind : {"hill-orchard", "farm"})
+            for (int s = 1; s <= 5; ++s) QTest::newRow(qPrintable(QString("%1 %2").arg(kind).arg(s))) << QString(kind) << s;
+    }
+
+    // Scenes nobody tuned for (docs/results.md): the hill's flanks and the farm's 1.4 km legs stay in band.
+    void generatedScenesAreReadyToFly() {
+        QFETCH(QString, kind);
+        QFETCH(int, seed);
+        Mission m;
+        std::string err;
+        QVERIFY2(generateMission(kind.toStdString(), std::uint64_t(seed), m, &err), err.c_str());
+        const PlanResult r = planMission(m);
+        QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
+        QVERIFY(r.audit.heightsInBand && r.audit.minHeightAboveTerrainM >= 3.99 && r.audit.maxHeightAboveTerrainM <= 5.01);
+        // The waypoint count follows the ground: no route leg longer than a straight leg can stay in band over.
+        const double legM = longestLegInBandM(*r.workspace);
+        QVERIFY(legM > 0);
+        QVERIFY(r.waypoints >= m.waypoints);
+        QVERIFY(r.waypoints + 1 >= int(std::ceil(r.route.lengthM / legM)));
+    }
+
+    // The scene drawn over the NEON tile: a line-abreast formation 6 m wide among five pines.
+    void osbsSceneIsReadyAndNearTheFormationsShortestPath() {
+        const Mission m = loadOrFail("maps/osbs-029.mission.json");
+        QVERIFY(m.reference && m.reference->formationDiscM > 0);
+        for (std::uint64_t seed : {1, 2, 3}) {
+            PlanOptions opt;
+            opt.seed = seed;
+            const PlanResult r = planMission(m, opt);
+            QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
+            QVERIFY2(r.audit.centroidLengthM <= 1.10 * m.reference->formationDiscM, qPrintable(QString::number(r.audit.centroidLengthM)));
+        }
+    }
+
+    void osbsSceneLiesOnTheTile() {
+        REQUIRE_SHARED();
+        const Mission m = loadOrFail("maps/osbs-029.mission.json");
+        QVERIFY2(QFileInfo::exists(QString::fromStdString(m.imageryFile)), m.imageryFile.c_str());
+        Diagnostics diags;
+        const auto tile = GeoRaster::open(m.imageryFile, diags);
+        QVERIFY2(tile, diags.toString().c_str());
+        auto onTile = [&](const GeoPoint& g) {
+            double px = 0, py = 0;
+            return tile->geoToPixel(g, px, py) && px >= 0 && py >= 0 && px <= tile->width() && py <= tile->height();
+        };
+        for (const auto& o : m.obstacles) QVERIFY2(onTile(o.center), o.name.c_str());
+        QVERIFY(onTile(m.workspaceSw) && onTile(m.workspaceNe) && onTile(m.takeoff) && onTile(m.landing));
+    }
+
     void orchardIsSafeForSeedsOneToTen_data() {
         QTest::addColumn<int>("seed");
         for (int s = 1; s <= 10; ++s) QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;

@@ -3,6 +3,7 @@
 
 #include "mission/MissionJson.h"
 #include "plan/Planner.h"
+#include "plan/Untangle.h"
 #include "plan/Verdict.h"
 
 #include <QtTest>
@@ -150,6 +151,32 @@ private slots:
         v.add({FindingSeverity::Note, "route_search", "", -1, 0, "z"});
         QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
         QCOMPARE(v.findings.size(), size_t(3));
+    }
+
+    // The final pass before the verdict: a loop and a double-back are taken out, the waypoint count kept.
+    void theFinalPassTakesOutLoopsAndDoubleBacks() {
+        auto ws = handWorkspace();
+        ws->obstacles.clear();
+        const PathProblem problem(ws, 5);
+        FormationPath p;
+        p.centroid = {{10, 30, 4.5}, {20, 30, 4.5}, {30, 30, 4.5}, {25, 35, 4.5}, {25, 25, 4.5}, {60, 30, 4.5}, {90, 30, 4.5}};
+        QVERIFY(hasSelfCrossing(p.centroid));
+        CostBreakdown cost = problem.evaluatePath(p);
+        const double before = cost.total;
+        QVERIFY(untanglePath(problem, p, cost) >= 1);
+        QVERIFY(!hasSelfCrossing(p.centroid));
+        QVERIFY(!hasBackAndForth(p.centroid));
+        QCOMPARE(p.centroid.size(), size_t(7));
+        QVERIFY(cost.total < before - 5.0);
+        QVERIFY(std::abs(problem.evaluatePath(p).total - cost.total) < 1e-12);  // what is scored is what is flown
+
+        FormationPath back;
+        back.centroid = {{10, 30, 4.5}, {40, 30, 4.5}, {30, 30.5, 4.5}, {50, 30, 4.5}, {60, 30, 4.5}, {70, 30, 4.5}, {90, 30, 4.5}};
+        QVERIFY(hasBackAndForth(back.centroid));
+        cost = problem.evaluatePath(back);
+        QVERIFY(untanglePath(problem, back, cost) >= 1);
+        QVERIFY(!hasBackAndForth(back.centroid));
+        QVERIFY(!hasSelfCrossing(back.centroid));
     }
 
     void aPlanOverTheLowWallIsCollisionFreeButNotReady() {

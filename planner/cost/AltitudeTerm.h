@@ -1,6 +1,7 @@
 #pragma once
 
 #include "mission/Mission.h"
+#include "mission/Workspace.h"
 #include "terrain/Terrain.h"
 
 #include <Eigen/Core>
@@ -15,22 +16,35 @@ double altitudeDeviationM(double heightAboveTerrainM, const BandM& band);
 
 struct AltitudeResult {
     double cost = 0.0;        // sum of deviations over samples (unweighted)
+    double outOfBandM = 0.0;  // how far outside the (narrowed) band, summed over samples above the ground: 0 when in band
     bool touchesGround = false;
     double groundDepthM = 0.0;
 };
 
-// Samples every drone's legs (not only its waypoints: the ground can rise between them): samplesPerLeg points
-// inside each leg plus its end point. Take-off W_0 and landing W_n+1 are at cruise height by construction.
+// Samples every drone's legs (not only its waypoints: the ground can rise between them): at least samplesPerLeg
+// points inside each leg plus its end point, and more on a long leg so that samples are at most maxSpacingM apart
+// (from the terrain's curvature: docs/planner.md). Take-off W_0 and landing W_n+1 are at cruise height.
 class AltitudeTerm {
 public:
-    AltitudeTerm(const Terrain& terrain, BandM band, int samplesPerLeg = 3)
-        : terrain_(terrain), band_(band), samplesPerLeg_(samplesPerLeg) {}
+    // curvaturePerM (the ground's largest bend, Workspace::terrainCurvaturePerM): the band constraint is checked
+    // on the band narrowed by how far the ground can stray between two samples (k s^2 / 8), so a leg in band at
+    // its samples is in band between them too. J_alt itself uses the band as it is.
+    AltitudeTerm(const Terrain& terrain, BandM band, int samplesPerLeg = 3, double maxSpacingM = 0.0, double curvaturePerM = 0.0)
+        : terrain_(terrain), band_(band), samplesPerLeg_(samplesPerLeg), maxSpacingM_(maxSpacingM), curvaturePerM_(curvaturePerM) {}
     AltitudeResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
 
 private:
     const Terrain& terrain_;
     BandM band_;
     int samplesPerLeg_;
+    double maxSpacingM_;  // 0: samplesPerLeg_ whatever the leg's length
+    double curvaturePerM_;
 };
+
+// The longest straight leg over which the ground strays from the leg's line by at most a quarter of the band's
+// width: curvature * L^2 / 8 <= width / 4. 0 (no limit) on flat or planar ground.
+double longestLegInBandM(const Workspace& ws);
+// The altitude term's sample spacing: half that leg, so a leg's samples are never further apart than that.
+double altitudeSampleSpacingM(const Workspace& ws);
 
 } // namespace fp

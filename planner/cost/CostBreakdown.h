@@ -9,20 +9,25 @@ struct CostBreakdown {
     double alt = 0.0;
     double mission = 0.0;
     double total = 0.0;       // J = range + safe + alt + mission
-    double violation = 0.0;   // how far from feasible: 0 when safe
+    double violation = 0.0;   // how far from collision-free (metres inside cylinders, under the ground): 0 when clear
+    double bandViolationM = 0.0;  // summed over the altitude samples: how far outside the band (0: inside everywhere)
     bool feasible = true;     // what feasibility-first compares: collision-free (and in band, when the band is a constraint)
     bool collisionFree = true; // no drone's leg enters an obstacle's safety cylinder or touches the ground
     double unsafePenalty = 0.0;
 
     // A scalar that orders like betterThan for plotting: an unsafe path sits above every safe one.
-    double fitness() const { return feasible ? total : total + unsafePenalty + violation; }
+    double fitness() const { return feasible ? total : total + unsafePenalty + violation + bandViolationM; }
 };
 
-// Feasibility first (the paper's pseudo-code lines 18-19): a safe path beats any unsafe one; among unsafe
-// ones less violation wins; otherwise the lower cost.
+// Feasibility first (the paper's pseudo-code lines 18-19): a feasible path beats any infeasible one; among
+// infeasible ones a collision-free one wins, then less collision, then (the band a constraint) less band
+// violation; otherwise the lower cost.
 inline bool betterThan(const CostBreakdown& a, const CostBreakdown& b) {
     if (a.feasible != b.feasible) return a.feasible;
-    if (!a.feasible && a.violation != b.violation) return a.violation < b.violation;
+    if (!a.feasible) {
+        if (a.violation != b.violation) return a.violation < b.violation;
+        if (a.bandViolationM != b.bandViolationM) return a.bandViolationM < b.bandViolationM;
+    }
     return a.total < b.total;
 }
 

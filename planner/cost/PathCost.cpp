@@ -5,7 +5,8 @@
 namespace fp {
 
 PathCost::PathCost(std::shared_ptr<const Workspace> ws)
-    : ws_(std::move(ws)), safety_(*ws_), altitude_(*ws_->terrain, ws_->altitudeBandM), inspection_(*ws_) {}
+    : ws_(std::move(ws)), safety_(*ws_), altitude_(*ws_->terrain, ws_->altitudeBandM, 3, altitudeSampleSpacingM(*ws_), ws_->terrainCurvaturePerM),
+      inspection_(*ws_) {}
 
 CostBreakdown PathCost::evaluate(const FormationPath& path) const {
     thread_local std::vector<int> near;
@@ -19,7 +20,10 @@ CostBreakdown PathCost::evaluate(const FormationPath& path) const {
     c.mission = w.mission * inspection_.evaluate(path.drones);
     c.total = c.range + c.safe + c.alt + c.mission;
     c.collisionFree = !s.penetrates && !a.touchesGround;
-    c.feasible = c.collisionFree;
+    // The band as a constraint (the default): outside it a plan is infeasible, ranked after every collision-free
+    // plan inside it; the soft reading (the paper's) leaves it to J_alt.
+    c.bandViolationM = w.altitudeBandIsConstraint ? a.outOfBandM : 0.0;
+    c.feasible = c.collisionFree && c.bandViolationM == 0.0;
     c.violation = s.violationM + a.groundDepthM;
     c.unsafePenalty = w.unsafePenalty;
     return c;

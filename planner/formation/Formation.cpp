@@ -30,8 +30,15 @@ void buildFormationPath(const Workspace& ws, FormationPath& path) {
     for (size_t i = 0; i < ws.drones.size(); ++i) {
         auto& d = path.drones[i];
         d.resize(path.centroid.size());
-        for (size_t j = 0; j < path.centroid.size(); ++j)
+        for (size_t j = 0; j < path.centroid.size(); ++j) {
             d[j] = path.centroid[j] + rotateOffset(ws.drones[i].offsetM, path.headingRad[j]);
+            // Following the terrain, a drone keeps the centroid's height above the ground, over its own ground,
+            // plus its up-offset: the band holds for every drone, not only for the centroid.
+            if (ws.heightsFollowTerrain) {
+                const Eigen::Vector3d& c = path.centroid[j];
+                d[j].z() += ws.terrain->heightM(d[j].x(), d[j].y()) - ws.terrain->heightM(c.x(), c.y());
+            }
+        }
     }
 }
 

@@ -21,7 +21,8 @@ struct FormationPath {
 // mission says the offsets do not turn.
 void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& centroid, std::vector<double>& headingRad);
 
-// Fills headings and drone paths from path.centroid, reusing the vectors' storage.
+// Fills headings and drone paths from path.centroid, reusing the vectors' storage. With ws.heightsFollowTerrain
+// each drone's waypoint is as high above its own ground as the centroid is above its ground, plus its up-offset.
 void buildFormationPath(const Workspace& ws, FormationPath& path);
 
 // Where drone i stands on the ground at take-off or landing.

@@ -61,6 +61,9 @@ struct CostWeights {
     double mission = 1.0;
     double unsafePenalty = 1000.0;  // added to the scalar fitness of an unsafe path, so curves show the jump
     double safetyMarginM = 0.05;    // scored clearance beyond the safe radius, so 8-decimal rounding cannot tip a leg over
+    // The altitude band as a constraint in the feasibility-first comparison (a plan outside it loses to any plan
+    // inside it, as a collision does), or the paper's soft reading: only the J_alt penalty (docs/results.md).
+    bool altitudeBandIsConstraint = true;
 };
 
 struct OptimizerSpec {
@@ -89,6 +92,7 @@ struct Mission {
     std::optional<double> landingHeadingDeg;
     std::vector<ObstacleSpec> obstacles;
     bool turnWithHeading = true;
+    bool heightsFollowTerrain = true;  // each drone's height follows its own ground (up-offsets above terrain)
     std::vector<DroneSpec> drones;
     BandM altitudeBandM{4.0, 5.0};     // above terrain (Eq. 11)
     BandM inspectionBandM{0.5, 4.0};   // from the nearest inspection target's surface (Eq. 12)

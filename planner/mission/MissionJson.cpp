@@ -156,8 +156,9 @@ void readOwnFormation(JsonFields& f, const json& root, Mission& m) {
     const json* fm = f.object(root, "", "formation", true);
     if (!fm) return;
     m.turnWithHeading = f.boolean(*fm, "/formation", "turn_with_heading", true);
+    m.heightsFollowTerrain = f.boolean(*fm, "/formation", "heights_follow_terrain", true);
     const json* drones = f.array(*fm, "/formation", "drones", true);
-    f.warnUnknown(*fm, "/formation", {"turn_with_heading", "drones"});
+    f.warnUnknown(*fm, "/formation", {"turn_with_heading", "heights_follow_terrain", "drones"});
     if (!drones) return;
     for (size_t i = 0; i < drones->size(); ++i) {
         const json& d = (*drones)[i];
@@ -247,7 +248,11 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
             m.weights.mission = f.number(*w, p, "mission", m.weights.mission, false, fix);
             m.weights.unsafePenalty = f.number(*w, p, "unsafe_penalty", m.weights.unsafePenalty, false, fix);
             m.weights.safetyMarginM = f.number(*w, p, "safety_margin_m", m.weights.safetyMarginM, false, "give metres >= 0.");
-            f.warnUnknown(*w, p, {"range", "safe", "alt", "mission", "unsafe_penalty", "safety_margin_m"});
+            const std::string band = f.string(*w, p, "altitude_band", "constraint", false);
+            if (band == "constraint" || band == "soft") m.weights.altitudeBandIsConstraint = band == "constraint";
+            else f.error(p + "/altitude_band", "unknown reading \"" + band + "\" of the altitude band.",
+                         "use \"constraint\" (a plan outside the band loses to any inside it) or \"soft\" (the paper: a penalty only).");
+            f.warnUnknown(*w, p, {"range", "safe", "alt", "mission", "unsafe_penalty", "safety_margin_m", "altitude_band"});
         }
         m.waypoints = f.integer(root, "", "waypoints", m.waypoints, false, "give the number of free waypoints, e.g. 10.");
         m.seedRoute = f.boolean(root, "", "seed_route", m.seedRoute);
@@ -320,7 +325,7 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
     ordered_json drones = ordered_json::array();
     for (const auto& d : m.drones)
         drones.push_back({{"name", d.name}, {"offset_m", {d.offsetM.x(), d.offsetM.y(), d.offsetM.z()}}, {"safe_radius_m", d.safeRadiusM}});
-    root["formation"] = {{"turn_with_heading", m.turnWithHeading}, {"drones", drones}};
+    root["formation"] = {{"turn_with_heading", m.turnWithHeading}, {"heights_follow_terrain", m.heightsFollowTerrain}, {"drones", drones}};
     root["altitude_above_terrain_m"] = {{"min", m.altitudeBandM.minM}, {"max", m.altitudeBandM.maxM}};
     root["inspection_distance_m"] = {{"min", m.inspectionBandM.minM}, {"max", m.inspectionBandM.maxM}};
     ordered_json t;
@@ -346,7 +351,8 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
     root["terrain"] = t;
     root["cost_weights"] = {{"range", m.weights.range}, {"safe", m.weights.safe}, {"alt", m.weights.alt},
                             {"mission", m.weights.mission}, {"unsafe_penalty", m.weights.unsafePenalty},
-                            {"safety_margin_m", m.weights.safetyMarginM}};
+                            {"safety_margin_m", m.weights.safetyMarginM},
+                            {"altitude_band", m.weights.altitudeBandIsConstraint ? "constraint" : "soft"}};
     ordered_json opt = {{"algorithm", m.optimizer.algorithm}, {"particles", m.optimizer.particles},
                 {"iterations", m.optimizer.iterations}, {"threads", m.optimizer.threads}};
     ordered_json params = ordered_json::parse(m.optimizer.paramsJson, nullptr, false);

@@ -138,10 +138,22 @@ struct Checker {
                 const auto& dr = ws->drones[i];
                 const Eigen::Vector3d off = rotateOffset(dr.offsetM, ws->turnWithHeading ? s.heading : 0.0);
                 const Eigen::Vector2d spot = s.centroid + off.head<2>();
-                if (spot.x() < ws->boxMinM.x() || spot.y() < ws->boxMinM.y() || spot.x() > ws->boxMaxM.x() || spot.y() > ws->boxMaxM.y())
-                    err(s.field, dr.name + "'s " + (isTakeoff ? "take-off" : "landing") + " spot (" + fmt(spot.x()) + " m E, " +
-                                     fmt(spot.y()) + " m N) is outside the workspace box.",
-                        "move the " + std::string(isTakeoff ? "take-off" : "landing") + " further inside the box.");
+                if (spot.x() < ws->boxMinM.x() || spot.y() < ws->boxMinM.y() || spot.x() > ws->boxMaxM.x() || spot.y() > ws->boxMaxM.y()) {
+                    // Say which way and how far: the formation's shape is fixed, its place is not.
+                    std::string move;
+                    auto add = [&](double by, const char* dir) {
+                        if (by > 0) move += (move.empty() ? "" : " and ") + fmt(by) + " m " + dir;
+                    };
+                    add(ws->boxMinM.x() - spot.x(), "east");
+                    add(spot.x() - ws->boxMaxM.x(), "west");
+                    add(ws->boxMinM.y() - spot.y(), "north");
+                    add(spot.y() - ws->boxMaxM.y(), "south");
+                    const std::string what = isTakeoff ? "take-off" : "landing";
+                    err(s.field, dr.name + "'s " + what + " spot (" + fmt(spot.x()) + " m E, " + fmt(spot.y()) +
+                                     " m N) is outside the workspace box.",
+                        "move the " + what + " at least " + move + ", or set " + (isTakeoff ? "takeoff_heading_deg" : "landing_heading_deg") +
+                            " so every drone stands inside the box.");
+                }
                 for (size_t k = 0; k < ws->obstacles.size(); ++k) {
                     const Obstacle& o = ws->obstacles[k];
                     const double clearance = (spot - o.centerM).norm() - o.radiusM - dr.safeRadiusM;

@@ -36,6 +36,36 @@ std::shared_ptr<const Terrain> buildTerrain(const TerrainSpec& spec, const std::
     return nullptr;
 }
 
+namespace {
+
+// The ground's largest bend over the box: the largest second difference of heights along east, north and both
+// diagonals, on a lattice at the DEM's own spacing (or a 500th of the box's diagonal for a formula), at most
+// 600 x 600 points. It bounds how far the ground strays from a straight leg (docs/planner.md).
+void measureCurvature(Workspace& ws) {
+    const Eigen::Vector2d lo = ws.boxMinM, hi = ws.boxMaxM, size = hi - lo;
+    double g = std::max(0.5, size.norm() / 500.0);
+    if (auto grid = std::dynamic_pointer_cast<const GridTerrain>(ws.terrain)) g = std::max(grid->grid().spacingM, 0.25);
+    g = std::max({g, size.x() / 599.0, size.y() / 599.0});
+    const int nx = int(size.x() / g) + 1, ny = int(size.y() / g) + 1;
+    if (nx < 3 || ny < 3 || std::dynamic_pointer_cast<const FlatTerrain>(ws.terrain)) return;
+    std::vector<double> h(size_t(nx) * size_t(ny));
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) h[size_t(j) * size_t(nx) + size_t(i)] = ws.terrain->heightM(lo.x() + i * g, lo.y() + j * g);
+    auto at = [&](int i, int j) { return h[size_t(j) * size_t(nx) + size_t(i)]; };
+    double k = 0.0;
+    for (int j = 1; j + 1 < ny; ++j)
+        for (int i = 1; i + 1 < nx; ++i) {
+            const double c = 2.0 * at(i, j);
+            k = std::max({k, std::abs(at(i - 1, j) + at(i + 1, j) - c) / (g * g), std::abs(at(i, j - 1) + at(i, j + 1) - c) / (g * g),
+                          std::abs(at(i - 1, j - 1) + at(i + 1, j + 1) - c) / (2 * g * g),
+                          std::abs(at(i - 1, j + 1) + at(i + 1, j - 1) - c) / (2 * g * g)});
+        }
+    ws.terrainCurvaturePerM = k < 1e-9 ? 0.0 : k;  // a plane's second differences are rounding only
+    ws.terrainCurvatureSpacingM = g;
+}
+
+} // namespace
+
 std::shared_ptr<const Workspace> buildWorkspace(const Mission& m, Diagnostics& diags) {
     auto ws = std::make_shared<Workspace>();
     ws->frame = LocalFrame(m.workspaceSw);
@@ -66,6 +96,7 @@ std::shared_ptr<const Workspace> buildWorkspace(const Mission& m, Diagnostics& d
     ws->landingHeadingRad = m.landingHeadingDeg ? *m.landingHeadingDeg * M_PI / 180.0 : towardsLanding;
     ws->drones = m.drones;
     ws->turnWithHeading = m.turnWithHeading;
+    ws->heightsFollowTerrain = m.heightsFollowTerrain;
     ws->altitudeBandM = m.altitudeBandM;
     ws->inspectionBandM = m.inspectionBandM;
     ws->weights = m.weights;
@@ -73,6 +104,7 @@ std::shared_ptr<const Workspace> buildWorkspace(const Mission& m, Diagnostics& d
         ws->formationRadiusM = std::max(ws->formationRadiusM, std::hypot(d.offsetM.x(), d.offsetM.y()));
         ws->largestSafeRadiusM = std::max(ws->largestSafeRadiusM, d.safeRadiusM);
     }
+    measureCurvature(*ws);
     return ws;
 }
 

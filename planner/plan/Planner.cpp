@@ -3,8 +3,11 @@
 #include "mission/Validation.h"
 #include "optim/ThreadPool.h"
 #include "plan/StartPoints.h"
+#include "plan/Untangle.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -62,6 +65,13 @@ void spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Cos
 
 } // namespace
 
+int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResult& route) {
+    const double legM = longestLegInBandM(ws);
+    if (legM <= 0) return missionWaypoints;
+    const double lengthM = route.found ? route.lengthM : (ws.landingM - ws.takeoffM).norm();
+    return std::max(missionWaypoints, std::min(kMaxFreeWaypoints, int(std::ceil(lengthM / legM)) - 1));
+}
+
 PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     const auto started = std::chrono::steady_clock::now();
     PlanResult r;
@@ -96,10 +106,16 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
         r.message = (m.sourcePath.empty() ? std::string("<mission>") : m.sourcePath) + ": /optimizer: " + error;
         return r;
     }
-    PathProblem problem(r.workspace, m.waypoints);
-
+    auto problemPtr = std::make_unique<PathProblem>(r.workspace, m.waypoints);
     std::vector<std::vector<double>> starts;
-    if (m.seedRoute) starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route);
+    if (m.seedRoute) starts = routeStartPoints(*problemPtr, m.optimizer.particles, m.seed, r.route);
+    // Enough waypoints that no leg of the route is longer than the ground lets a straight leg stay in the band.
+    if (const int n = freeWaypointsFor(*r.workspace, m.waypoints, r.route); n != m.waypoints) {
+        problemPtr = std::make_unique<PathProblem>(r.workspace, n);
+        if (m.seedRoute) starts = startPointsOnRoute(*problemPtr, m.optimizer.particles, m.seed, r.route);
+    }
+    const PathProblem& problem = *problemPtr;
+    r.waypoints = problem.freeWaypoints();
 
     ThreadPool pool(m.optimizer.threads);
     RunControl control;
@@ -120,6 +136,7 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     problem.decode(r.optimizer.bestX.data(), r.path);
     r.cost = problem.cost().evaluate(r.path);
     spreadStackedWaypoints(problem, r.path, r.cost);
+    untanglePath(problem, r.path, r.cost);
     r.audit = auditPlan(*r.workspace, r.path);
 
     r.verdict = judgePlan(*r.workspace, r.audit, r.cost, m.seedRoute ? &r.route : nullptr);

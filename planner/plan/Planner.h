@@ -61,6 +61,14 @@ struct PlanResult {
     double wallTimeS = 0.0;
 };
 
+// The most free waypoints a plan carries (validation's limit on the mission's count).
+inline constexpr int kMaxFreeWaypoints = 200;
+
+// How many free waypoints a plan carries: the mission's count, or more where the ground bends, so that no leg of
+// the route is longer than a straight leg can fly and stay in the band (longestLegInBandM; docs/planner.md). The
+// route's length, or the straight line where none was found.
+int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResult& route);
+
 // The whole job (docs/planner.md): compile the mission, find a coarse safe route, seed the swarm with it, run the
 // optimiser, tidy stacked waypoints, and audit the result independently. Never throws on bad input.
 PlanResult planMission(const Mission& mission, const PlanOptions& options = {});

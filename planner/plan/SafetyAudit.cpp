@@ -13,10 +13,14 @@ namespace fp {
 AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double spacingM) {
     AuditResult r;
     // Between two samples s apart the ground departs from the straight line joining them by at most
-    // curvature * s^2 / 8; keep that under a tenth of the band's tolerance so a leg that is in band at every
-    // sample is in band all along (docs/planner.md).
-    if (ws.terrainCurvaturePerM > 0)
-        spacingM = std::min(spacingM, std::sqrt(8.0 * 0.1 * kBandToleranceM / ws.terrainCurvaturePerM));
+    // k s^2 / 8 where it is smooth, plus k g s / 2 for a kink of a bilinear grid of spacing g between them (k the
+    // measured curvature); keep that under half the band's tolerance, so a leg in band at every sample is in band
+    // all along, within 1.5 cm (docs/planner.md).
+    if (const double k = ws.terrainCurvaturePerM; k > 0) {
+        const double g = ws.terrainCurvatureSpacingM, budget = 0.5 * kBandToleranceM;
+        const double s = (-k * g / 2 + std::sqrt(k * k * g * g / 4 + k * budget / 2)) / (k / 4);
+        spacingM = std::min(spacingM, std::max(s, 0.01));
+    }
     r.sampleSpacingM = spacingM;
     r.centroidLengthM = pathLengthM(path.centroid);
     r.centroidHorizontalLengthM = horizontalPathLengthM(path.centroid);

@@ -10,6 +10,12 @@ std::vector<std::vector<double>> routeStartPoints(const PathProblem& problem, in
     problem.bounds(lo, hi);
     const int n = problem.freeWaypoints();
     route = findRoute(problem.workspace(), {lo[0], lo[size_t(n)]}, {hi[0], hi[size_t(n)]});
+    return startPointsOnRoute(problem, population, seed, route);
+}
+
+std::vector<std::vector<double>> startPointsOnRoute(const PathProblem& problem, int population, std::uint64_t seed,
+                                                    const RouteResult& route) {
+    const int n = problem.freeWaypoints();
     std::vector<std::vector<double>> starts;
     if (!route.found) return starts;
     const std::vector<double> x0 = problem.encode(routeToWaypoints(problem.workspace(), route, n));

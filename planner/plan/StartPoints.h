@@ -13,5 +13,8 @@ namespace fp {
 // (Eq. 20) so the swarm still explores other corridors. Empty, with route.found false, where no route exists.
 std::vector<std::vector<double>> routeStartPoints(const PathProblem& problem, int population, std::uint64_t seed,
                                                   RouteResult& route);
+// The same on a route already found (for another waypoint count).
+std::vector<std::vector<double>> startPointsOnRoute(const PathProblem& problem, int population, std::uint64_t seed,
+                                                    const RouteResult& route);
 
 } // namespace fp

@@ -2,6 +2,7 @@
 
 #include "mission/Validation.h"
 #include "optim/ThreadPool.h"
+#include "plan/Planner.h"
 #include "plan/SafetyAudit.h"
 #include "plan/StartPoints.h"
 #include "cost/RangeTerm.h"
@@ -91,13 +92,17 @@ StudyResult runStudy(const Mission& missionIn, const StudySpec& spec) {
             return out;
         }
     }
-    const PathProblem problem(ws, m.waypoints);
+    // The waypoint count the product would plan with (more over curved ground: docs/planner.md), so the study
+    // measures the problem the product solves. The route does not depend on the seed: found once.
+    auto problemPtr = std::make_unique<PathProblem>(ws, m.waypoints);
+    RouteResult route;
+    if (m.seedRoute) routeStartPoints(*problemPtr, out.particles, spec.baseSeed, route);
+    if (const int n = freeWaypointsFor(*ws, m.waypoints, route); n != m.waypoints) problemPtr = std::make_unique<PathProblem>(ws, n);
+    const PathProblem& problem = *problemPtr;
     // Start points per seed, shared by every algorithm: the same seed starts every algorithm from the same place.
     std::vector<std::vector<std::vector<double>>> starts(size_t(spec.runs));
-    if (m.seedRoute) {
-        RouteResult route;
-        for (int r = 0; r < spec.runs; ++r) starts[size_t(r)] = routeStartPoints(problem, out.particles, spec.baseSeed + std::uint64_t(r), route);
-    }
+    if (m.seedRoute)
+        for (int r = 0; r < spec.runs; ++r) starts[size_t(r)] = startPointsOnRoute(problem, out.particles, spec.baseSeed + std::uint64_t(r), route);
 
     out.algorithms.resize(spec.algorithms.size());
     for (size_t a = 0; a < spec.algorithms.size(); ++a) {

@@ -1,0 +1,102 @@
+#include "plan/Untangle.h"
+
+#include "plan/SafetyAudit.h"
+
+#include <optional>
+
+namespace fp {
+
+namespace {
+
+// Where segments ab and cd cross (strictly inside both), as the parameter along ab.
+std::optional<double> crossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+    const Eigen::Vector2d r = b - a, s = d - c;
+    const double den = r.x() * s.y() - r.y() * s.x();
+    if (std::abs(den) < 1e-12) return std::nullopt;
+    const Eigen::Vector2d q = c - a;
+    const double t = (q.x() * s.y() - q.y() * s.x()) / den, u = (q.x() * r.y() - q.y() * r.x()) / den;
+    if (t <= 1e-9 || t >= 1 - 1e-9 || u <= 1e-9 || u >= 1 - 1e-9) return std::nullopt;
+    return t;
+}
+
+// The first crossing: legs i (W_i W_i+1) and k > i + 1.
+bool firstCrossing(const std::vector<Eigen::Vector3d>& c, size_t& i, size_t& k, double& t) {
+    for (i = 0; i + 1 < c.size(); ++i)
+        for (k = i + 2; k + 1 < c.size(); ++k)
+            if (auto x = crossing(c[i].head<2>(), c[i + 1].head<2>(), c[k].head<2>(), c[k + 1].head<2>())) {
+                t = *x;
+                return true;
+            }
+    return false;
+}
+
+size_t firstDoubleBack(const std::vector<Eigen::Vector3d>& c, double cosLimit) {
+    for (size_t j = 1; j + 1 < c.size(); ++j) {
+        const Eigen::Vector2d in = (c[j] - c[j - 1]).head<2>(), out = (c[j + 1] - c[j]).head<2>();
+        const double n = in.norm() * out.norm();
+        if (n > 1e-12 && in.dot(out) / n < cosLimit) return j;
+    }
+    return 0;
+}
+
+double heightAboveGround(const Workspace& ws, const Eigen::Vector3d& p) { return p.z() - ws.terrain->heightM(p.x(), p.y()); }
+
+// Splits the longest leg until the path has `count` points; a new point's height above the ground is the mean of
+// its leg's ends (a midpoint of absolute heights would cut into a hill).
+void refill(const Workspace& ws, std::vector<Eigen::Vector3d>& c, size_t count) {
+    while (c.size() < count) {
+        size_t longest = 1;
+        for (size_t j = 1; j < c.size(); ++j)
+            if ((c[j] - c[j - 1]).head<2>().norm() > (c[longest] - c[longest - 1]).head<2>().norm()) longest = j;
+        Eigen::Vector3d m = 0.5 * (c[longest] + c[longest - 1]);
+        m.z() = ws.terrain->heightM(m.x(), m.y()) + 0.5 * (heightAboveGround(ws, c[longest]) + heightAboveGround(ws, c[longest - 1]));
+        c.insert(c.begin() + long(longest), m);
+    }
+}
+
+} // namespace
+
+bool hasSelfCrossing(const std::vector<Eigen::Vector3d>& c) {
+    size_t i = 0, k = 0;
+    double t = 0;
+    return firstCrossing(c, i, k, t);
+}
+
+bool hasBackAndForth(const std::vector<Eigen::Vector3d>& c, double cosLimit) { return firstDoubleBack(c, cosLimit) != 0; }
+
+int untanglePath(const PathProblem& problem, FormationPath& path, CostBreakdown& cost) {
+    const Workspace& ws = problem.workspace();
+    const size_t count = path.centroid.size();
+    AuditResult audit = auditPlan(ws, path);
+    int kept = 0;
+    for (int pass = 0; pass < problem.freeWaypoints(); ++pass) {
+        FormationPath trial = path;
+        auto& c = trial.centroid;
+        size_t i = 0, k = 0;
+        double t = 0;
+        if (firstCrossing(c, i, k, t)) {
+            // Cut the loop W_i+1 .. W_k at the crossing point.
+            const Eigen::Vector3d x = c[i] + t * (c[i + 1] - c[i]);
+            c.erase(c.begin() + long(i + 1), c.begin() + long(k + 1));
+            c.insert(c.begin() + long(i + 1), x);
+        } else if (const size_t j = firstDoubleBack(c, -0.866)) {
+            c.erase(c.begin() + long(j));
+        } else {
+            break;
+        }
+        refill(ws, c, count);
+        const CostBreakdown trialCost = problem.evaluatePath(trial);
+        const bool asGood = !betterThan(cost, trialCost) || (trialCost.feasible && cost.feasible && trialCost.total <= cost.total + 0.05);
+        if (!asGood) break;
+        if (cost.collisionFree && !trialCost.collisionFree) break;
+        const AuditResult trialAudit = auditPlan(ws, trial);
+        if ((audit.safe && !trialAudit.safe) || (audit.heightsInBand && !trialAudit.heightsInBand)) break;
+        path = std::move(trial);
+        cost = trialCost;
+        audit = trialAudit;
+        ++kept;
+    }
+    return kept;
+}
+
+} // namespace fp
