@@ -108,11 +108,16 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     }
     auto problemPtr = std::make_unique<PathProblem>(r.workspace, m.waypoints);
     std::vector<std::vector<double>> starts;
-    if (m.seedRoute) starts = routeStartPoints(*problemPtr, m.optimizer.particles, m.seed, r.route);
+    if (m.seedRoute) {
+        RouteControl routeControl;
+        routeControl.shouldStop = opt.shouldStop;
+        routeControl.onProgress = opt.onRouteProgress;
+        starts = routeStartPoints(*problemPtr, m.optimizer.particles, m.seed, r.route, routeControl);
+    }
     // Enough waypoints that no leg of the route is longer than the ground lets a straight leg stay in the band.
     if (const int n = freeWaypointsFor(*r.workspace, m.waypoints, r.route); n != m.waypoints) {
         problemPtr = std::make_unique<PathProblem>(r.workspace, n);
-        if (m.seedRoute) starts = startPointsOnRoute(*problemPtr, m.optimizer.particles, m.seed, r.route);
+        if (m.seedRoute) starts = startPointsOnRoute(*problemPtr, r.route, m.optimizer.particles, m.seed);
     }
     const PathProblem& problem = *problemPtr;
     r.waypoints = problem.freeWaypoints();
