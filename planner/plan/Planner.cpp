@@ -162,8 +162,9 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
         r.status = PlanStatus::NotReady;
         msg << "Collision-free but NOT ready to fly: " << r.verdict.describe(FindingSeverity::Requirement) << "." << routeNote;
         if (!r.audit.heightsInBand)
-            msg << " Widen the altitude band, raise the waypoint count, or let the heights follow the terrain"
-                   " (formation.heights_follow_terrain).";
+            msg << (r.workspace->heightsFollowTerrain
+                        ? " Widen the altitude band, raise the waypoint count, or clear a corridor round the obstacles the path climbs over."
+                        : " Let each drone's height follow its own ground (formation.heights_follow_terrain), widen the band or raise the waypoint count.");
         break;
     case VerdictLevel::Unsafe:
         r.status = PlanStatus::Unsafe;
