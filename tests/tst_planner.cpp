@@ -4,6 +4,8 @@
 #include "geometry/SegmentCircle.h"
 #include "mission/MissionJson.h"
 #include "plan/Planner.h"
+#include "raster/GeoRaster.h"
+#include "study/SceneGenerator.h"
 
 #include <QtTest>
 
@@ -20,6 +22,58 @@ Mission loadOrFail(const QString& rel) {
 class TestPlanner : public QObject {
     Q_OBJECT
 private slots:
+    void generatedScenesAreReadyToFly_data() {
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<int>("seed");
+        for (const char* kind : {"hill-orchard", "farm"})
+            for (int s = 1; s <= 5; ++s) QTest::newRow(qPrintable(QString("%1 %2").arg(kind).arg(s))) << QString(kind) << s;
+    }
+
+    // Scenes nobody tuned for (docs/results.md): the hill's flanks and the farm's 1.4 km legs stay in band.
+    void generatedScenesAreReadyToFly() {
+        QFETCH(QString, kind);
+        QFETCH(int, seed);
+        Mission m;
+        std::string err;
+        QVERIFY2(generateMission(kind.toStdString(), std::uint64_t(seed), m, &err), err.c_str());
+        const PlanResult r = planMission(m);
+        QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
+        QVERIFY(r.audit.heightsInBand && r.audit.minHeightAboveTerrainM >= 3.99 && r.audit.maxHeightAboveTerrainM <= 5.01);
+        // The waypoint count follows the ground: no route leg longer than a straight leg can stay in band over.
+        const double legM = longestLegInBandM(*r.workspace);
+        QVERIFY(legM > 0);
+        QVERIFY(r.waypoints >= m.waypoints);
+        QVERIFY(r.waypoints + 1 >= int(std::ceil(r.route.lengthM / legM)));
+    }
+
+    // The scene drawn over the NEON tile: a line-abreast formation 6 m wide among five pines.
+    void osbsSceneIsReadyAndNearTheFormationsShortestPath() {
+        const Mission m = loadOrFail("maps/osbs-029.mission.json");
+        QVERIFY(m.reference && m.reference->formationDiscM > 0);
+        for (std::uint64_t seed : {1, 2, 3}) {
+            PlanOptions opt;
+            opt.seed = seed;
+            const PlanResult r = planMission(m, opt);
+            QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
+            QVERIFY2(r.audit.centroidLengthM <= 1.10 * m.reference->formationDiscM, qPrintable(QString::number(r.audit.centroidLengthM)));
+        }
+    }
+
+    void osbsSceneLiesOnTheTile() {
+        REQUIRE_SHARED();
+        const Mission m = loadOrFail("maps/osbs-029.mission.json");
+        QVERIFY2(QFileInfo::exists(QString::fromStdString(m.imageryFile)), m.imageryFile.c_str());
+        Diagnostics diags;
+        const auto tile = GeoRaster::open(m.imageryFile, diags);
+        QVERIFY2(tile, diags.toString().c_str());
+        auto onTile = [&](const GeoPoint& g) {
+            double px = 0, py = 0;
+            return tile->geoToPixel(g, px, py) && px >= 0 && py >= 0 && px <= tile->width() && py <= tile->height();
+        };
+        for (const auto& o : m.obstacles) QVERIFY2(onTile(o.center), o.name.c_str());
+        QVERIFY(onTile(m.workspaceSw) && onTile(m.workspaceNe) && onTile(m.takeoff) && onTile(m.landing));
+    }
+
     void orchardIsSafeForSeedsOneToTen_data() {
         QTest::addColumn<int>("seed");
         for (int s = 1; s <= 10; ++s) QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;
@@ -189,10 +243,16 @@ private slots:
         const PlanResult fromHere = planMission(m, one);
         QVERIFY2(fromHere.cost.fitness() <= base.cost.fitness() + 0.06, qPrintable(QString("%1 vs %2").arg(fromHere.cost.fitness()).arg(base.cost.fitness())));
         QVERIFY(fromRandom.cost.fitness() > fromHere.cost.fitness() + 1.0);
-        // A path of another length than the mission's waypoints is not a start (the caller sets the count).
-        one.startCentroid = std::vector<Eigen::Vector3d>(base.path.centroid.begin(), base.path.centroid.begin() + 3);
-        const PlanResult ignored = planMission(m, one);
-        QCOMPARE(ignored.cost.fitness(), fromRandom.cost.fitness());
+        // A path with another number of waypoints than the plan carries is resampled along its shape, still a start:
+        // every other waypoint of the planned path keeps its shape and starts the swarm near it.
+        std::vector<Eigen::Vector3d> half;
+        for (size_t k = 0; k < base.path.centroid.size(); k += 2) half.push_back(base.path.centroid[k]);
+        if ((base.path.centroid.size() - 1) % 2 != 0) half.push_back(base.path.centroid.back());
+        one.startCentroid = half;
+        const PlanResult resampled = planMission(m, one);
+        QCOMPARE(resampled.path.centroid.size(), base.path.centroid.size());
+        QVERIFY2(fromRandom.cost.fitness() > resampled.cost.fitness() + 1.0,
+                 qPrintable(QString("%1 vs %2").arg(resampled.cost.fitness()).arg(fromRandom.cost.fitness())));
     }
 };
 

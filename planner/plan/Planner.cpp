@@ -3,8 +3,11 @@
 #include "mission/Validation.h"
 #include "optim/ThreadPool.h"
 #include "plan/StartPoints.h"
+#include "plan/Untangle.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <memory>
 #include <sstream>
@@ -84,8 +87,9 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route) {
         r.status = PlanStatus::NotReady;
         msg << "Collision-free but NOT ready to fly: " << r.verdict.describe(FindingSeverity::Requirement) << "." << routeNote;
         if (!r.audit.heightsInBand)
-            msg << " Widen the altitude band, raise the waypoint count, or let the heights follow the terrain"
-                   " (formation.heights_follow_terrain).";
+            msg << (r.workspace->heightsFollowTerrain
+                        ? " Widen the altitude band, raise the waypoint count, or clear a corridor round the obstacles the path climbs over."
+                        : " Let each drone's height follow its own ground (formation.heights_follow_terrain), widen the band or raise the waypoint count.");
         break;
     case VerdictLevel::Unsafe:
         r.status = PlanStatus::Unsafe;
@@ -122,6 +126,13 @@ PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vec
     return r;
 }
 
+int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResult& route) {
+    const double legM = longestLegInBandM(ws);
+    const double lengthM = route.found ? route.lengthM : (ws.landingM - ws.takeoffM).norm();
+    const int forBand = legM > 0 ? int(std::ceil(lengthM / legM)) - 1 : 0;
+    return std::max(missionWaypoints, std::min(kMaxFreeWaypoints, forBand));
+}
+
 PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     const auto started = std::chrono::steady_clock::now();
     PlanResult r;
@@ -156,18 +167,33 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
         r.message = (m.sourcePath.empty() ? std::string("<mission>") : m.sourcePath) + ": /optimizer: " + error;
         return r;
     }
-    PathProblem problem(r.workspace, m.waypoints);
-
+    auto problemPtr = std::make_unique<PathProblem>(r.workspace, m.waypoints);
     std::vector<std::vector<double>> starts;
     if (m.seedRoute) {
         RouteControl routeControl;
         routeControl.shouldStop = opt.shouldStop;
         routeControl.onProgress = opt.onRouteProgress;
-        starts = routeStartPoints(problem, m.optimizer.particles, m.seed, r.route, routeControl);
+        starts = routeStartPoints(*problemPtr, m.optimizer.particles, m.seed, r.route, routeControl);
     }
-    // "Plan from here": the operator's edited path is one of the swarm's start points (the first).
-    if (opt.startCentroid && int(opt.startCentroid->size()) == m.waypoints + 2) {
-        const std::vector<Eigen::Vector3d> free(opt.startCentroid->begin() + 1, opt.startCentroid->end() - 1);
+    // Enough waypoints that no leg of the route is longer than the ground lets a straight leg stay in the band.
+    if (const int n = freeWaypointsFor(*r.workspace, m.waypoints, r.route); n != m.waypoints) {
+        problemPtr = std::make_unique<PathProblem>(r.workspace, n);
+        if (m.seedRoute) starts = startPointsOnRoute(*problemPtr, r.route, m.optimizer.particles, m.seed);
+    }
+    const PathProblem& problem = *problemPtr;
+    r.waypoints = problem.freeWaypoints();
+    // "Plan from here": the operator's edited path is one of the swarm's start points (the first). Where the plan
+    // needs more waypoints than the edit has, the edit is resampled keeping its corners, at cruise height (as a route would be).
+    if (opt.startCentroid && opt.startCentroid->size() >= 2) {
+        std::vector<Eigen::Vector3d> free;
+        if (int(opt.startCentroid->size()) == problem.freeWaypoints() + 2) {
+            free.assign(opt.startCentroid->begin() + 1, opt.startCentroid->end() - 1);
+        } else {
+            RouteResult edited;
+            edited.found = true;
+            for (const auto& p : *opt.startCentroid) edited.polyline.emplace_back(p.x(), p.y());
+            free = routeToWaypoints(*r.workspace, edited, problem.freeWaypoints());
+        }
         if (starts.empty()) starts.push_back(problem.encode(free));
         else starts.front() = problem.encode(free);
     }
@@ -198,6 +224,7 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     problem.decode(r.optimizer.bestX.data(), r.path);
     r.cost = problem.cost().evaluate(r.path);
     spreadStackedWaypoints(problem, r.path, r.cost);
+    untanglePath(problem, r.path, r.cost);
     r.audit = auditPlan(*r.workspace, r.path);
 
     judgeAndDescribe(r, m.seedRoute ? &r.route : nullptr);
