@@ -280,6 +280,26 @@ private slots:
         QVERIFY(!d2.items.empty());
     }
 
+    void aNodataOutsideTheBandsRangeMarksNoPixelTransparent() {
+        // fuzz_raster's finding (issue 15): a Byte band whose nodata is -9999 had it cast to uint8_t, which is
+        // undefined behaviour (UBSan stops here in tools/sanitize.sh's build); on x86 the cast gave 241, so a
+        // pixel of value 241 was drawn transparent. The fixture holds one such pixel, at column 5, row 3.
+        const std::string path = sourcePath("tests/fixtures/reproducers/byte-band-nodata-minus-9999.tif").toStdString();
+        Diagnostics d;
+        auto r = GeoRaster::open(path, d);
+        QVERIFY2(r, errorsOf(d).c_str());
+        QCOMPARE(r->width(), 8);
+        RgbaImage img;
+        std::string err;
+        QVERIFY2(r->readRgba(0, 0, 8, 8, 8, 8, img, &err), err.c_str());
+        const std::uint8_t* p241 = &img.pixels[(size_t(3) * 8 + 5) * 4];
+        QCOMPARE(int(p241[0]), 241);
+        QCOMPARE(int(p241[3]), 255);
+        for (size_t i = 0; i < 64; ++i) QCOMPARE(int(img.pixels[i * 4 + 3]), 255);  // no pixel equals -9999
+        QCOMPARE(int(img.pixels[0]), 0);
+        QCOMPARE(int(img.pixels[63 * 4]), 255);
+    }
+
     void fetchTilesBuildsAGeoTiffAndCaches() {
         // Four zoom-19 tiles over the orchard, served from local files.
         const int z = 19;
