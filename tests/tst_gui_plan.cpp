@@ -178,6 +178,39 @@ private slots:
             QVERIFY2(!readAll(app.filePath(f)).isEmpty(), f);
             QVERIFY2(readAll(app.filePath(f)) == readAll(cli.filePath(f)), f);
         }
+        {
+            // Export puts its files in the folder as one change, as the CLI's plan does (io/FolderTransaction.h): a
+            // file an earlier plan's manifest lists and this export does not write goes with it (it would be flown
+            // as part of this plan), the operator's own files stay, and nothing is left beside the folder.
+            QTemporaryDir parent;
+            const QString out = parent.filePath("export");
+            QVERIFY(QDir().mkpath(out));
+            auto put = [](const QString& path, const QByteArray& text) {
+                QFile f(path);
+                QVERIFY(f.open(QIODevice::WriteOnly));
+                f.write(text);
+            };
+            put(out + "/UAV9.waypoints", "QGC WPL 110\n");
+            put(out + "/MANIFEST.txt", "# an earlier plan\nUAV9.waypoints\t12\n");
+            put(out + "/notes.txt", "the operator's own file\n");
+            QVERIFY2(w.exportPlanTo(out, false), qPrintable(w.lastError()));
+            const QStringList expected = {"MANIFEST.txt", "UAV1.plan", "UAV1.waypoints", "UAV2.plan", "UAV2.waypoints",
+                                          "UAV3.plan", "UAV3.waypoints", "notes.txt", "plan.kml"};
+            QCOMPARE(QDir(out).entryList(QDir::Files | QDir::Hidden, QDir::Name), expected);
+            QCOMPARE(QDir(parent.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot), QStringList{"export"});
+            QVERIFY2(w.statusBar()->currentMessage().contains("removed UAV9.waypoints"), qPrintable(w.statusBar()->currentMessage()));
+            for (const char* f : {"UAV1.waypoints", "UAV3.plan", "plan.kml"}) QVERIFY2(readAll(out + "/" + f) == readAll(cli.filePath(f)), f);
+            QCOMPARE(readAll(out + "/notes.txt"), QByteArray("the operator's own file\n"));
+            // A read-only folder is refused before anything is touched, and says so.
+            QFile::remove(out + "/plan.kml");
+            QVERIFY(QFile::setPermissions(out, QFileDevice::ReadOwner | QFileDevice::ExeOwner));
+            w.setQuiet(true);
+            const bool exported = w.exportPlanTo(out, false);
+            QFile::setPermissions(out, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+            QVERIFY(!exported);
+            QVERIFY2(w.lastError().contains("read-only"), qPrintable(w.lastError()));
+            QVERIFY(!QFile::exists(out + "/plan.kml"));
+        }
         // The export dialog previews exactly what it writes, in the chosen frame and with the speed.
         ExportDialog dialog(w.planner()->lastResult());
         dialog.frameBox()->setCurrentIndex(1);

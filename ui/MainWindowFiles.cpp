@@ -17,11 +17,11 @@
 #include "TextCellDelegate.h"
 #include "ProblemText.h"
 
-#include "export/AtomicFile.h"
 #include "export/WaypointsWriter.h"
 #include "interop/Kml.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
+#include "io/FolderTransaction.h"
 
 #include "mission/MissionJson.h"
 #include "mission/ObstacleImport.h"
@@ -60,9 +60,19 @@
 #include <QAbstractSpinBox>
 #include <QKeyEvent>
 
+#include <filesystem>
+
 
 
 namespace fp {
+
+namespace {
+std::string joinNames(const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+} // namespace
 
 bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const WaypointsOptions& options) {
     auto r = currentPlan_;
@@ -80,19 +90,21 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Way
         showError(tr("Export"), QString::fromStdString(absoluteFrameProblem(*r->workspace)));
         return false;
     }
-    std::string err;
+    // Composed in memory, then put in the folder as one change, as the CLI's plan does (io/FolderTransaction.h):
+    // the folder holds this export's files or the earlier ones, never some of each, whatever stops the app.
+    FolderChange change;
     for (size_t i = 0; i < r->workspace->drones.size(); ++i) {
         const auto items = droneMissionItems(*r->workspace, r->path, i, options);
-        const QString base = dir + "/" + QString::fromStdString(waypointsFileName(r->workspace->drones[i].name, ""));
-        if (!writeFileAtomically((base + ".waypoints").toStdString(), formatWaypoints(items), &err) ||
-            !writeFileAtomically((base + ".plan").toStdString(),
-                                 qgcPlanText(*r->workspace, items, i, {options.cruiseSpeedMps.value_or(5.0), 3.0}), &err)) {
-            showError(tr("Export"), QString::fromStdString(err));
-            return false;
-        }
+        const std::string base = waypointsFileName(r->workspace->drones[i].name, "");
+        change.write.emplace_back(base + ".waypoints", formatWaypoints(items));
+        change.write.emplace_back(base + ".plan", qgcPlanText(*r->workspace, items, i, {options.cruiseSpeedMps.value_or(5.0), 3.0}));
     }
-    if (!writeFileAtomically((dir + "/plan.kml").toStdString(), kmlText(*r->workspace, r->path, doc_->mission().name), &err)) {
-        showError(tr("Export"), QString::fromStdString(err));
+    change.write.emplace_back("plan.kml", kmlText(*r->workspace, r->path, doc_->mission().name));
+    std::error_code ec;
+    std::filesystem::create_directories(dir.toStdString(), ec);
+    const FolderCommit commit = commitFolder(dir.toStdString(), change);
+    if (!commit.ok) {
+        showError(tr("Export"), QString::fromStdString(commit.error));
         return false;
     }
     // The next export offers the same folder for this mission.
@@ -100,7 +112,12 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Way
     QVariantMap folders = s.value("exportFolders").toMap();
     folders[doc_->filePath()] = dir;
     s.setValue("exportFolders", folders);
-    statusBar()->showMessage(tr("Exported %1 drones' missions to %2").arg(r->workspace->drones.size()).arg(dir), 8000);
+    QString said = tr("Exported %1 drones' missions to %2").arg(r->workspace->drones.size()).arg(dir);
+    if (!commit.removed.empty())
+        said += tr(" (removed %1 from the earlier plan there)").arg(QString::fromStdString(joinNames(commit.removed)));
+    if (!commit.whole)
+        said += tr("; the files were replaced one by one, not as one change, because %1").arg(QString::fromStdString(commit.notWholeReason));
+    statusBar()->showMessage(said, 8000);
     return true;
 }
 
