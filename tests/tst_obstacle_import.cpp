@@ -46,6 +46,33 @@ private slots:
         QCOMPARE(int(r.diagnostics.items.size()), 3);
     }
 
+    void positionsOffTheEarthOrNotNumbersAreLeftOut() {
+        // Degrees in WGS 84 are taken without a PROJ transformation (the identity): the range check alone must
+        // then refuse what is off the Earth, NaN and infinity included.
+        const std::string p = write("odd.csv",
+                                    "lon,lat,radius_m,height_m\n"
+                                    "109.1146,12.2332,1,5\n"
+                                    "nan,12.2332,1,5\n"
+                                    "109.1146,nan,1,5\n"
+                                    "inf,12.2332,1,5\n"
+                                    "109.1146,-inf,1,5\n"
+                                    "109.1146,90.5,1,5\n"
+                                    "180.5,12.2332,1,5\n");
+        const ObstacleImport r = importObstacles(p);
+        QVERIFY2(r.ok, r.diagnostics.toString().c_str());
+        QCOMPARE(r.obstacles.size(), size_t(1));
+        for (int line = 3; line <= 6; ++line) QVERIFY2(warnedAtLine(r.diagnostics, line, "left out"), r.diagnostics.toString().c_str());
+        for (int line = 7; line <= 8; ++line) QVERIFY2(warnedAtLine(r.diagnostics, line, "not on Earth"), r.diagnostics.toString().c_str());
+        const std::string g = write("odd.geojson", R"({"type":"FeatureCollection","features":[
+ {"type":"Feature","properties":{"radius_m":1,"height_m":5},"geometry":{"type":"Point","coordinates":[109.1146,95]}},
+ {"type":"Feature","properties":{"radius_m":1,"height_m":5},"geometry":{"type":"Point","coordinates":[200,12.2]}},
+ {"type":"Feature","properties":{"radius_m":1,"height_m":5},"geometry":{"type":"Point","coordinates":[NaN,12.2]}},
+ {"type":"Feature","properties":{"radius_m":1,"height_m":5},"geometry":{"type":"Point","coordinates":[109.1,-Infinity]}}
+]})");
+        const ObstacleImport rg = importObstacles(g);
+        QVERIFY2(rg.obstacles.empty(), rg.diagnostics.toString().c_str());  // json-c reads NaN and -Infinity
+    }
+
     void csvInUtm() {
         double e, n;
         int zone;

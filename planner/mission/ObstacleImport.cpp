@@ -124,8 +124,12 @@ ObstacleImport importObstacles(const std::string& path, const std::string& csvCr
         return r;
     }
     source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    std::unique_ptr<OGRCoordinateTransformation> toWgs(OGRCreateCoordinateTransformation(&source, &wgs84));
-    if (!toWgs) {
+    // Positions already in WGS 84 (a GeoJSON file, a CSV in EPSG:4326: nearly every file) are taken as they are:
+    // creating a PROJ transformation (about 0.1 ms, more than GDAL takes to open a small GeoJSON file) would give
+    // the identity; the range check below is then all that refuses a position off the Earth.
+    const bool alreadyWgs84 = source.IsSame(&wgs84);
+    std::unique_ptr<OGRCoordinateTransformation> toWgs(alreadyWgs84 ? nullptr : OGRCreateCoordinateTransformation(&source, &wgs84));
+    if (!alreadyWgs84 && !toWgs) {
         d.error(path, "", "its CRS cannot be transformed to WGS 84.", "reproject the file to EPSG:4326 first.");
         return r;
     }
@@ -149,7 +153,7 @@ ObstacleImport importObstacles(const std::string& path, const std::string& csvCr
             continue;
         }
         double x = g->toPoint()->getX(), y = g->toPoint()->getY();
-        if (!toWgs->Transform(1, &x, &y) || std::abs(y) > 90 || std::abs(x) > 180) {
+        if ((toWgs && !toWgs->Transform(1, &x, &y)) || !(std::abs(y) <= 90 && std::abs(x) <= 180)) {  // NaN too
             leaveOut("its position is not on Earth in " + std::string(source.GetName() ? source.GetName() : csvCrs) + ".",
                      "check the coordinates and the CRS.");
             continue;
