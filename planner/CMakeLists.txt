@@ -16,8 +16,11 @@ add_library(fp_planner STATIC
   geometry/SegmentCircle.cpp
   geometry/ObstacleIndex.cpp
   formation/Formation.cpp
+  flight/CopterModel.cpp
+  flight/FlightMetrics.cpp
   cost/RangeTerm.cpp
   cost/SafetyTerm.cpp
+  cost/SeparationTerm.cpp
   cost/AltitudeTerm.cpp
   cost/InspectionTerm.cpp
   cost/PathCost.cpp
@@ -34,6 +37,7 @@ add_library(fp_planner STATIC
   plan/RouteSeeder.cpp
   plan/StartPoints.cpp
   plan/SafetyAudit.cpp
+  plan/FlightSchedule.cpp
   plan/Planner.cpp
   plan/PlanReport.cpp
   study/SceneGenerator.cpp
@@ -47,6 +51,7 @@ add_library(fp_planner STATIC
   interop/QgcPlan.cpp
   interop/Kml.cpp
   interop/MissionImport.cpp
+  interop/FlightFromMission.cpp
 )
 target_include_directories(fp_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(fp_planner PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GEOGRAPHICLIB_LIBRARY} GDAL::GDAL Threads::Threads)

@@ -32,7 +32,8 @@ private slots:
     }
 
     void headingsBisectTheCorners() {
-        const Workspace ws = triangleWorkspace(true);
+        Workspace ws = triangleWorkspace(true);
+        ws.flight.maxHeadingChangeDeg = 180;  // no heading-rate limit
         std::vector<double> h;
         computeHeadings(ws, {V3(0, 0, 5), V3(0, 10, 5), V3(10, 10, 5), V3(20, 20, 5)}, h);
         QCOMPARE(h.size(), size_t(4));

@@ -24,6 +24,7 @@ int runPlan(const Args& a);
 int runCompare(const Args& a);
 int runGenerate(const Args& a);
 int runInspect(const Args& a);
+int runSimulate(const Args& a);
 int runMakeSampleMap(const Args& a);
 int runFetchTiles(const Args& a);
 

@@ -33,12 +33,13 @@ int runPlan(const Args& a) {
     if (a.has("algorithm")) opt.algorithm = *a.get("algorithm");
     if (a.has("no-route-seed")) opt.seedRoute = false;
     fp::WaypointsOptions wopt;
+    std::optional<double> cruiseSpeed;
     if (a.has("speed")) {
         char* end = nullptr;
         const std::string s = *a.get("speed");
         const double v = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end || !(v > 0 && v < 50)) return usage("--speed takes metres per second between 0 and 50, not \"" + s + "\"");
-        wopt.cruiseSpeedMps = v;
+        if (s.empty() || *end || !(v >= 0.2 && v <= 20)) return usage("--speed takes the centroid's cruise speed in metres per second, 0.2 to 20 (WPNAV_SPEED's range), not \"" + s + "\"");
+        cruiseSpeed = v;
     }
     if (a.has("altitude-frame")) {
         const std::string f = *a.get("altitude-frame");
@@ -51,6 +52,10 @@ int runPlan(const Args& a) {
 
     auto mission = load(a.positional[0]);
     if (!mission) return kExitBadInput;
+    if (cruiseSpeed) {
+        mission->flight.cruiseSpeedMps = *cruiseSpeed;
+        if (mission->flight.maxSpeedMps < *cruiseSpeed) mission->flight.maxSpeedMps = *cruiseSpeed;
+    }
     const std::filesystem::path outDir = *a.get("out");
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
@@ -83,9 +88,10 @@ int runPlan(const Args& a) {
         const auto path = outDir / name;
         const auto planPath = outDir / fp::waypointsFileName(result.workspace->drones[i].name, ".plan");
         if (safe) {
+            if (i < result.schedule.drones.size()) wopt.legSpeedsMps = result.schedule.drones[i].legSpeedMps;
             const auto items = fp::droneMissionItems(*result.workspace, result.path, i, wopt);
             fp::PlanExportOptions popt;
-            if (wopt.cruiseSpeedMps) popt.cruiseSpeedMps = *wopt.cruiseSpeedMps;
+            popt.cruiseSpeedMps = result.workspace->flight.cruiseSpeedMps;
             if (!writeOrSay(path.string(), fp::formatWaypoints(items)) ||
                 !writeOrSay(planPath.string(), fp::qgcPlanText(*result.workspace, items, i, popt)))
                 return kExitIo;

@@ -17,6 +17,10 @@ const char* kUsage =
     "                        [--particles N] [--iterations N | --evaluations N] [--seed N] [--threads N] [--no-route-seed]\n"
     "  formation-planner-cli generate KIND --seed N --out MISSION   (KIND: farm, dense-orchard, hill-orchard)\n"
     "  formation-planner-cli inspect MISSION_FILE.waypoints|.txt|.plan [--mission M]   (read and audit a GCS mission)\n"
+    "  formation-planner-cli simulate PLAN_DIR | FILE.waypoints|.plan... --mission M [--out DIR] [--wpnav-speed 10]\n"
+    "                        [--speed-up 2.5] [--speed-dn 1.5] [--accel 2.5] [--accel-z 1] [--land-speed 0.5] [--radius 2]\n"
+    "                        [--step 0.05] [--max-formation-error 0.3] [--max-arrival-spread 0.25]\n"
+    "                        (fly the drones' missions with a model of ArduCopter; 2 when a limit is broken)\n"
     "  formation-planner-cli make-sample-map MISSION --image OUT.tif --dem OUT.tif   (an orthophoto and DEM from the mission)\n"
     "  formation-planner-cli fetch-tiles --url TEMPLATE --box S,W,N,E --zoom Z --out OUT.tif [--cache DIR]\n"
     "  formation-planner-cli validate MISSION_OR_SCENE\n"
@@ -74,7 +78,9 @@ int main(int argc, char** argv) {
     std::string err;
     auto args = parseArgs(argc, argv,
                                    {"out", "algorithm", "seed", "particles", "iterations", "waypoints", "threads", "speed",
-                                    "altitude-frame", "runs", "algorithms", "evaluations", "mission", "image", "dem", "url", "box", "zoom", "cache"},
+                                    "altitude-frame", "runs", "algorithms", "evaluations", "mission", "image", "dem", "url", "box", "zoom", "cache",
+                                    "wpnav-speed", "speed-up", "speed-dn", "accel", "accel-z", "land-speed", "radius", "step",
+                                    "max-formation-error", "max-arrival-spread"},
                                    {"no-route-seed", "quiet", "help"}, &err);
     if (!args) return usage(err);
     if (args->has("help") || args->command == "help") {
@@ -87,6 +93,7 @@ int main(int argc, char** argv) {
         if (args->command == "compare") return runCompare(*args);
         if (args->command == "generate") return runGenerate(*args);
         if (args->command == "inspect") return runInspect(*args);
+        if (args->command == "simulate") return runSimulate(*args);
         if (args->command == "make-sample-map") return runMakeSampleMap(*args);
         if (args->command == "fetch-tiles") return runFetchTiles(*args);
         if (args->command == "convert") return runConvert(*args);

@@ -5,7 +5,7 @@
 namespace fp {
 
 PathCost::PathCost(std::shared_ptr<const Workspace> ws)
-    : ws_(std::move(ws)), safety_(*ws_), altitude_(*ws_->terrain, ws_->altitudeBandM), inspection_(*ws_) {}
+    : ws_(std::move(ws)), safety_(*ws_), altitude_(*ws_->terrain, ws_->altitudeBandM), inspection_(*ws_), separation_(*ws_) {}
 
 CostBreakdown PathCost::evaluate(const FormationPath& path) const {
     thread_local std::vector<int> near;
@@ -13,13 +13,14 @@ CostBreakdown PathCost::evaluate(const FormationPath& path) const {
     CostBreakdown c;
     c.range = w.range * pathLengthM(path.centroid);
     const SafetyResult s = safety_.evaluate(path.drones, near);
-    c.safe = w.safe * s.cost;
+    const SeparationResult apart = separation_.evaluate(path.drones);
+    c.safe = w.safe * (s.cost + apart.deficitM);
     const AltitudeResult a = altitude_.evaluate(path.drones);
     c.alt = w.alt * a.cost;
     c.mission = w.mission * inspection_.evaluate(path.drones);
     c.total = c.range + c.safe + c.alt + c.mission;
-    c.feasible = !s.penetrates && !a.touchesGround;
-    c.violation = s.violationM + a.groundDepthM;
+    c.feasible = !s.penetrates && !a.touchesGround && !apart.overlaps;
+    c.violation = s.violationM + a.groundDepthM + apart.violationM;
     c.unsafePenalty = w.unsafePenalty;
     return c;
 }

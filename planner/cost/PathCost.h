@@ -4,6 +4,7 @@
 #include "cost/CostBreakdown.h"
 #include "cost/InspectionTerm.h"
 #include "cost/SafetyTerm.h"
+#include "cost/SeparationTerm.h"
 #include "formation/Formation.h"
 
 #include <memory>
@@ -11,6 +12,8 @@
 namespace fp {
 
 // Eq. 6: J = p_range J_range + p_safe J_safe + p_alt J_alt + p_mission J_mission, on a formation path.
+// J_safe also carries the drones against each other (cost/SeparationTerm.h): p_safe times the metres by which
+// pairs come inside their required separation, so the optimiser avoids formations that cross themselves.
 // Thread-safe: const, with per-call scratch only.
 class PathCost {
 public:
@@ -23,6 +26,7 @@ private:
     SafetyTerm safety_;
     AltitudeTerm altitude_;
     InspectionTerm inspection_;
+    SeparationTerm separation_;
 };
 
 } // namespace fp

@@ -37,15 +37,19 @@ std::vector<MissionItem> droneMissionItems(const Workspace& ws, const FormationP
     items.push_back(homeRow);
     const double takeoffAlt = altitude({home.x(), home.y(), p.front().z()});
     items.push_back(item(mav::NavTakeoff, frame, homeGeo, takeoffAlt));
-    if (opt.cruiseSpeedMps) {
+    auto changeSpeed = [&](double mps) {
         // p1 = 1: ground speed (what a copter flies), p2 = m/s, p3 = -1: throttle unchanged.
         MissionItem speed = item(mav::DoChangeSpeed, mav::GlobalRelativeAlt, {0, 0}, 0);
         speed.param1 = 1;
-        speed.param2 = *opt.cruiseSpeedMps;
+        speed.param2 = mps;
         speed.param3 = -1;
         items.push_back(speed);
-    }
+    };
+    if (opt.legSpeedsMps.empty() && opt.cruiseSpeedMps) changeSpeed(*opt.cruiseSpeedMps);
     for (size_t j = 1; j < p.size(); ++j) {
+        // AP_Mission starts the DO commands between two NAV commands when the first completes, so this speed
+        // is in force on the leg that ends at p[j].
+        if (j - 1 < opt.legSpeedsMps.size()) changeSpeed(opt.legSpeedsMps[j - 1]);
         const double alt = altitude(p[j]);
         items.push_back(item(mav::NavWaypoint, frame, ws.frame.toGeo(p[j].head<2>()), alt));
     }

@@ -13,11 +13,14 @@ enum class AltitudeFrame { RelativeToHome, Absolute, AboveTerrain };
 
 struct WaypointsOptions {
     AltitudeFrame frame = AltitudeFrame::RelativeToHome;
-    std::optional<double> cruiseSpeedMps;  // adds a DO_CHANGE_SPEED after take-off
+    std::optional<double> cruiseSpeedMps;  // adds one DO_CHANGE_SPEED after take-off (when legSpeedsMps is empty)
+    // The schedule's ground speed for each leg (FlightSchedule::drones[i].legSpeedMps): a DO_CHANGE_SPEED before
+    // each NAV_WAYPOINT, which ArduCopter applies as the leg to that waypoint begins.
+    std::vector<double> legSpeedsMps;
 };
 
 // One drone's mission: row 0 home (frame 0, AMSL) at the drone's own take-off spot; TAKEOFF to cruise height;
-// optionally DO_CHANGE_SPEED; a NAV_WAYPOINT per waypoint of its path after take-off (the last above its
+// DO_CHANGE_SPEED before each leg (or once); a NAV_WAYPOINT per waypoint of its path after take-off (the last above its
 // landing spot); LAND at its landing spot. Altitudes in the chosen frame (absolute needs the terrain datum).
 std::vector<MissionItem> droneMissionItems(const Workspace& ws, const FormationPath& path, size_t drone,
                                            const WaypointsOptions& options = {});

@@ -1,8 +1,15 @@
 #include "formation/Formation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fp {
+
+namespace {
+
+double wrapPi(double a) { return std::remainder(a, 2 * M_PI); }
+
+} // namespace
 
 void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& c, std::vector<double>& h) {
     const size_t n = c.size();
@@ -22,6 +29,31 @@ void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& c,
         h[j] = dir.norm() > 1e-9 ? std::atan2(dir.x(), dir.y()) : previous;
         previous = h[j];
     }
+    limitHeadingChange(h, ws.flight.maxHeadingChangeDeg * M_PI / 180.0);
+}
+
+bool limitHeadingChange(std::vector<double>& h, double maxStepRad) {
+    const size_t n = h.size();
+    if (n < 2 || !(maxStepRad > 0) || maxStepRad >= M_PI) return true;
+    // Unwrap into a continuous sequence (each step the shorter way round), the landing heading included.
+    std::vector<double> u(n);
+    u[0] = h[0];
+    for (size_t j = 1; j < n; ++j) u[j] = u[j - 1] + wrapPi(h[j] - h[j - 1]);
+    const double first = u.front(), last = u.back();
+    const double span = double(n - 1) * maxStepRad;
+    const bool feasible = std::abs(last - first) <= span + 1e-12;
+    for (size_t j = 1; j + 1 < n; ++j) {
+        // Reachable from both ends at maxStepRad a waypoint, and within a step of the one before: the formation
+        // starts turning early where the route turns more than a step allows (a forward pass, so the result is
+        // the desired heading wherever that can be kept).
+        const double fromStart = double(j) * maxStepRad, fromEnd = double(n - 1 - j) * maxStepRad;
+        double lo = std::max({first - fromStart, last - fromEnd, u[j - 1] - maxStepRad});
+        double hi = std::min({first + fromStart, last + fromEnd, u[j - 1] + maxStepRad});
+        if (lo > hi) lo = hi = first + (last - first) * double(j) / double(n - 1);  // infeasible ends: spread evenly
+        u[j] = std::clamp(u[j], lo, hi);
+    }
+    for (size_t j = 1; j + 1 < n; ++j) h[j] = wrapPi(u[j]);
+    return feasible;
 }
 
 void buildFormationPath(const Workspace& ws, FormationPath& path) {

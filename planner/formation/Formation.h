@@ -17,9 +17,15 @@ struct FormationPath {
 };
 
 // Heading at each waypoint: take-off and landing headings at the ends; in between the bisector of the incoming
-// and outgoing legs, so the formation turns half before and half after a corner. Fixed north-up when the
+// and outgoing legs, so the formation turns half before and half after a corner, turning at most the mission's
+// max_heading_change_deg from one waypoint to the next. Fixed north-up when the
 // mission says the offsets do not turn.
 void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& centroid, std::vector<double>& headingRad);
+
+// Limits the change between consecutive headings to maxStepRad, keeping the first and last: the formation
+// turns over several waypoints where the route turns more (docs/planner.md "Heading rate"). False when the two
+// ends are further apart than the waypoints allow; the change is then spread evenly and exceeds the step.
+bool limitHeadingChange(std::vector<double>& headingRad, double maxStepRad);
 
 // Fills headings and drone paths from path.centroid, reusing the vectors' storage.
 void buildFormationPath(const Workspace& ws, FormationPath& path);

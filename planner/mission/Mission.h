@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geo/GeoPoint.h"
+#include "mission/FlightSpec.h"
 #include "terrain/AnalyticTerrain.h"
 #include "terrain/GridTerrain.h"
 
@@ -95,6 +96,7 @@ struct Mission {
     TerrainSpec terrain;
     CostWeights weights;
     OptimizerSpec optimizer;
+    FlightSpec flight;                 // speeds, autopilot limits, heading rate, separation (docs/planner.md)
     int waypoints = 10;                // free waypoints n of Eq. 7
     bool seedRoute = true;             // start part of the swarm on a collision-free route (docs/planner.md)
     std::uint64_t seed = 1;

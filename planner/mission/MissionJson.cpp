@@ -135,6 +135,26 @@ void readOptimizer(JsonFields& f, const json& root, Mission& m) {
     f.warnUnknown(*o, p, {"algorithm", "particles", "iterations", "threads", "params"});
 }
 
+void readFlight(JsonFields& f, const json& root, Mission& m) {
+    const json* o = f.object(root, "", "flight", false);
+    if (!o) return;
+    const std::string p = "/flight";
+    FlightSpec& s = m.flight;
+    const std::string mps = "give metres per second > 0.";
+    s.cruiseSpeedMps = f.number(*o, p, "cruise_speed_mps", s.cruiseSpeedMps, false, mps);
+    s.maxSpeedMps = f.number(*o, p, "max_speed_mps", s.maxSpeedMps, false, mps);
+    s.climbSpeedMps = f.number(*o, p, "climb_speed_mps", s.climbSpeedMps, false, mps);
+    s.descentSpeedMps = f.number(*o, p, "descent_speed_mps", s.descentSpeedMps, false, mps);
+    s.accelMps2 = f.number(*o, p, "accel_mps2", s.accelMps2, false, "give metres per second squared > 0.");
+    s.accelZMps2 = f.number(*o, p, "accel_z_mps2", s.accelZMps2, false, "give metres per second squared > 0.");
+    s.landSpeedMps = f.number(*o, p, "land_speed_mps", s.landSpeedMps, false, mps);
+    s.waypointRadiusM = f.number(*o, p, "waypoint_radius_m", s.waypointRadiusM, false, "give metres > 0.");
+    s.maxHeadingChangeDeg = f.number(*o, p, "max_heading_change_deg", s.maxHeadingChangeDeg, false, "give degrees, 1 to 180.");
+    s.separationMarginM = f.number(*o, p, "separation_margin_m", s.separationMarginM, false, "give metres >= 0.");
+    f.warnUnknown(*o, p, {"cruise_speed_mps", "max_speed_mps", "climb_speed_mps", "descent_speed_mps", "accel_mps2",
+                          "accel_z_mps2", "land_speed_mps", "waypoint_radius_m", "max_heading_change_deg", "separation_margin_m"});
+}
+
 void readReference(JsonFields& f, const json& root, Mission& m) {
     const json* r = f.object(root, "", "reference", false);
     if (!r) return;
@@ -227,13 +247,14 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
     readBand(f, root, "inspection_distance_m", m.inspectionBandM);
     readTerrain(f, root, m);
     readOptimizer(f, root, m);
+    readFlight(f, root, m);
     readReference(f, root, m);
     readImagery(f, root, m);
     if (m.fromScene) {
         readSceneFormation(f, root, m);
         f.warnUnknown(root, "", {"format", "name", "description", "workspace", "takeoff", "landing", "formation_offsets_m",
                                  "offsets_frame", "uav_safe_radius_m", "altitude_above_terrain_m", "inspection_distance_m",
-                                 "terrain", "optimizer", "obstacles", "reference"});
+                                 "terrain", "optimizer", "flight", "obstacles", "reference"});
     } else {
         m.takeoffHeadingDeg = f.optionalNumber(root, "", "takeoff_heading_deg", "give degrees clockwise from north.");
         m.landingHeadingDeg = f.optionalNumber(root, "", "landing_heading_deg", "give degrees clockwise from north.");
@@ -258,7 +279,7 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
             m.seed = static_cast<std::uint64_t>(seed);
         f.warnUnknown(root, "", {"format", "name", "description", "workspace", "takeoff", "landing", "takeoff_heading_deg",
                                  "landing_heading_deg", "obstacles", "formation", "altitude_above_terrain_m",
-                                 "inspection_distance_m", "terrain", "cost_weights", "optimizer", "waypoints", "seed_route",
+                                 "inspection_distance_m", "terrain", "cost_weights", "optimizer", "flight", "waypoints", "seed_route",
                                  "seed", "reference", "imagery"});
     }
     auto resolve = [&](std::string& file) {
@@ -352,6 +373,12 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
     ordered_json params = ordered_json::parse(m.optimizer.paramsJson, nullptr, false);
     if (!params.is_discarded() && params.is_object() && !params.empty()) opt["params"] = params;
     root["optimizer"] = opt;
+    const FlightSpec& fs = m.flight;
+    root["flight"] = {{"cruise_speed_mps", fs.cruiseSpeedMps}, {"max_speed_mps", fs.maxSpeedMps},
+                      {"climb_speed_mps", fs.climbSpeedMps}, {"descent_speed_mps", fs.descentSpeedMps},
+                      {"accel_mps2", fs.accelMps2}, {"accel_z_mps2", fs.accelZMps2}, {"land_speed_mps", fs.landSpeedMps},
+                      {"waypoint_radius_m", fs.waypointRadiusM}, {"max_heading_change_deg", fs.maxHeadingChangeDeg},
+                      {"separation_margin_m", fs.separationMarginM}};
     root["waypoints"] = m.waypoints;
     root["seed_route"] = m.seedRoute;
     root["seed"] = m.seed;

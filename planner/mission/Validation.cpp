@@ -18,6 +18,29 @@ std::string fmt(double v, int prec = 2) {
     return s.str();
 }
 
+// ArduCopter's own parameter ranges (AC_WPNav.cpp, ArduCopter/Parameters.cpp), so a mission never asks an
+// autopilot for what it would refuse or silently clamp.
+template <class Err>
+void validateFlight(const FlightSpec& s, Err err) {
+    auto range = [&](double v, double lo, double hi, const char* key, const char* what, const char* fix) {
+        if (!(v >= lo && v <= hi)) {
+            std::ostringstream m;
+            m << key << " is " << v << "; " << what << " must be " << lo << " to " << hi << ".";
+            err(std::string("/flight/") + key, m.str(), fix);
+        }
+    };
+    range(s.maxSpeedMps, 0.2, 20.0, "max_speed_mps", "WPNAV_SPEED", "give the drones' horizontal speed limit, e.g. 10.");
+    range(s.cruiseSpeedMps, 0.2, s.maxSpeedMps, "cruise_speed_mps", "the centroid's speed (at most max_speed_mps)", "use e.g. 5.");
+    range(s.climbSpeedMps, 0.1, 10.0, "climb_speed_mps", "WPNAV_SPEED_UP", "use ArduCopter's default, 2.5.");
+    range(s.descentSpeedMps, 0.1, 5.0, "descent_speed_mps", "WPNAV_SPEED_DN", "use ArduCopter's default, 1.5.");
+    range(s.accelMps2, 0.5, 5.0, "accel_mps2", "WPNAV_ACCEL", "use ArduCopter's default, 2.5.");
+    range(s.accelZMps2, 0.5, 5.0, "accel_z_mps2", "WPNAV_ACCEL_Z", "use ArduCopter's default, 1.");
+    range(s.landSpeedMps, 0.3, 2.0, "land_speed_mps", "LAND_SPEED", "use ArduCopter's default, 0.5.");
+    range(s.waypointRadiusM, 0.05, 10.0, "waypoint_radius_m", "WPNAV_RADIUS", "use ArduCopter's default, 2.");
+    range(s.maxHeadingChangeDeg, 1.0, 180.0, "max_heading_change_deg", "the heading change per waypoint", "use the default, 25.");
+    range(s.separationMarginM, 0.0, 10.0, "separation_margin_m", "the separation margin", "use e.g. 0.2.");
+}
+
 struct Checker {
     const Mission& m;
     const std::string& file;
@@ -77,6 +100,7 @@ struct Checker {
                 err(why.rfind("unknown algorithm", 0) == 0 ? "/optimizer/algorithm" : "/optimizer/params", why + ".",
                     "see docs/planner.md for the algorithms and their parameters.");
         }
+        validateFlight(m.flight, [this](const std::string& f, const std::string& msg, const std::string& fix) { err(f, msg, fix); });
         if (m.optimizer.threads < 0) err("/optimizer/threads", "thread count must be >= 0.", "use 0 for all cores.");
         const CostWeights& w = m.weights;
         for (auto [v, k] : {std::pair{w.range, "range"}, {w.safe, "safe"}, {w.alt, "alt"}, {w.mission, "mission"},

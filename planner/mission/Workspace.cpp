@@ -69,6 +69,7 @@ std::shared_ptr<const Workspace> buildWorkspace(const Mission& m, Diagnostics& d
     ws->altitudeBandM = m.altitudeBandM;
     ws->inspectionBandM = m.inspectionBandM;
     ws->weights = m.weights;
+    ws->flight = m.flight;
     for (const auto& d : m.drones) {
         ws->formationRadiusM = std::max(ws->formationRadiusM, std::hypot(d.offsetM.x(), d.offsetM.y()));
         ws->largestSafeRadiusM = std::max(ws->largestSafeRadiusM, d.safeRadiusM);

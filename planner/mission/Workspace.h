@@ -40,6 +40,7 @@ struct Workspace {
     BandM altitudeBandM;
     BandM inspectionBandM;
     CostWeights weights;
+    FlightSpec flight;
     double formationRadiusM = 0.0;    // largest horizontal offset: the formation's circumradius about the centroid
     double largestSafeRadiusM = 0.0;
 

@@ -50,6 +50,27 @@ void spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Cos
 
 } // namespace
 
+bool checkFlight(const Workspace& ws, const FormationPath& path, FlightSchedule& schedule, FlightMetrics& flight,
+                 std::vector<std::string>& problems) {
+    schedule = scheduleFlight(ws, path);
+    MeasureOptions mo;
+    mo.separationMarginM = ws.flight.separationMarginM;
+    flight = measureFlight(schedule.flights, ws.drones, mo);
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(2);
+    bool apart = true;
+    if (flight.worstSeparationDeficitM > 0) {
+        const bool touching = flight.minSeparationM < flight.separationRequiredM - ws.flight.separationMarginM;
+        apart = !touching;
+        s << flight.separationPair << " pass " << flight.minSeparationM << " m apart at " << std::setprecision(1)
+          << flight.minSeparationAtS << " s into the flight" << std::setprecision(2) << " (they must keep " << flight.separationRequiredM
+          << " m: their safe radii plus " << ws.flight.separationMarginM << " m)";
+        problems.push_back(s.str());
+    }
+    for (const auto& p : schedule.problems) problems.push_back(p);
+    return apart;
+}
+
 PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     const auto started = std::chrono::steady_clock::now();
     PlanResult r;
@@ -109,8 +130,9 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     r.cost = problem.cost().evaluate(r.path);
     spreadStackedWaypoints(problem, r.path, r.cost);
     r.audit = auditPlan(*r.workspace, r.path);
+    const bool apart = checkFlight(*r.workspace, r.path, r.schedule, r.flight, r.audit.problems);
 
-    const bool safe = r.cost.feasible && r.audit.safe;
+    const bool safe = r.cost.feasible && r.audit.safe && apart;
     std::ostringstream msg;
     if (r.optimizer.cancelled) {
         r.status = PlanStatus::Cancelled;

@@ -4,6 +4,8 @@
 #include "optim/Optimizer.h"
 #include "plan/PathCodec.h"
 #include "plan/RouteSeeder.h"
+#include "flight/FlightMetrics.h"
+#include "plan/FlightSchedule.h"
 #include "plan/SafetyAudit.h"
 
 #include <functional>
@@ -47,6 +49,8 @@ struct PlanResult {
     FormationPath path;                  // what is flown and exported
     CostBreakdown cost;                  // of that path
     AuditResult audit;
+    FlightSchedule schedule;             // leg speeds that keep the drones together in time
+    FlightMetrics flight;                // the flight model's flight of the schedule (separation, formation, arrivals)
     RouteResult route;
     OptimizerResult optimizer;
     std::string algorithm;
@@ -55,6 +59,12 @@ struct PlanResult {
     long evaluations = 0;
     double wallTimeS = 0.0;
 };
+
+// Schedules the formation's legs, flies the schedule with the flight model and checks every pair of drones
+// at the same moment (take-off, legs, landing). Appends what it finds to problems; false when two drones' safe
+// radii overlap.
+bool checkFlight(const Workspace& ws, const FormationPath& path, FlightSchedule& schedule, FlightMetrics& flight,
+                 std::vector<std::string>& problems);
 
 // The whole job (docs/planner.md): compile the mission, find a coarse safe route, seed the swarm with it, run the
 // optimiser, tidy stacked waypoints, and audit the result independently. Never throws on bad input.
