@@ -38,6 +38,8 @@ add_library(fp_planner STATIC
   plan/StartPoints.cpp
   plan/SafetyAudit.cpp
   plan/FlightSchedule.cpp
+  plan/FlightCheck.cpp
+  plan/Verdict.cpp
   plan/Planner.cpp
   plan/PlanReport.cpp
   study/SceneGenerator.cpp

@@ -8,7 +8,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 n=0
 for frame in relative absolute terrain; do
-  "$cli" plan "$src/maps/orchard.mission.json" --out "$out/$frame" --altitude-frame $frame --speed 4 --iterations 20 --quiet
+  "$cli" plan "$src/maps/orchard.mission.json" --out "$out/$frame" --altitude-frame $frame --speed 2 --iterations 20 --quiet
   python3 "$src/tools/check_qgc_wpl.py" --ours "$out/$frame"/*.waypoints
   python3 "$src/tools/check_qgc_wpl.py" "$out/$frame"/*.plan
   n=$((n + 1))

@@ -225,13 +225,15 @@ private slots:
         ws.landingHeadingRad = M_PI;
         ws.landingM = {10, 30};
         const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 30, 4.5)});
-        FlightSchedule s;
-        FlightMetrics f;
-        std::vector<std::string> problems;
-        QVERIFY(!checkFlight(ws, path, s, f, problems));
-        QVERIFY(f.minSeparationM < 1.0);
-        QVERIFY(!problems.empty());
-        QVERIFY(problems.front().find("apart") != std::string::npos);
+        const FlightCheck c = checkFlight(ws, path);
+        QVERIFY(c.metrics.minSeparationM < 1.0);
+        QVERIFY(!c.findings.empty());
+        QCOMPARE(c.findings.front().kind, std::string("drones_too_close"));
+        QCOMPARE(c.findings.front().severity, FindingSeverity::Safety);
+        QVERIFY(c.findings.front().message.find("apart") != std::string::npos);
+        Verdict v;
+        for (const auto& f : c.findings) v.add(f);
+        QCOMPARE(v.level, VerdictLevel::Unsafe);
     }
 
     void theCostSeesDronesThatCrossOnALeg() {
@@ -292,12 +294,10 @@ private slots:
                                                     V3(30, 40, 4.5), V3(40, 40, 4.5)});
         for (size_t j = 1; j < path.headingRad.size(); ++j)
             QVERIFY(std::abs(std::remainder(path.headingRad[j] - path.headingRad[j - 1], 2 * M_PI)) <= 25.0 * M_PI / 180.0 + 1e-9);
-        FlightSchedule s;
-        FlightMetrics f;
-        std::vector<std::string> problems;
-        QVERIFY(checkFlight(ws, path, s, f, problems));
-        QVERIFY2(f.maxFormationErrorM < 0.3, qPrintable(QString::number(f.maxFormationErrorM)));
-        QVERIFY(f.maxArrivalSpreadS < 0.25);
+        const FlightCheck c = checkFlight(ws, path);
+        QVERIFY2(c.metrics.maxFormationErrorM < 0.3, qPrintable(QString::number(c.metrics.maxFormationErrorM)));
+        QVERIFY(c.metrics.maxArrivalSpreadS < 0.25);
+        for (const auto& f : c.findings) QCOMPARE(f.severity, FindingSeverity::Note);
     }
 };
 

@@ -19,8 +19,8 @@ namespace fp {
 struct PlanResult;
 
 // Export of a plan: one Mission Planner file per drone (named after the drone), the altitude frame, an optional
-// cruise speed, a preview of the rows exactly as they will be written; an unsafe plan is refused unless the
-// operator ticks the override, and the dialog says why.
+// cruise speed, a preview of the rows exactly as they will be written; a plan not ready to fly (unsafe, or
+// collision-free but outside the band) is refused unless the operator ticks the override, and the dialog says why.
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
@@ -34,6 +34,8 @@ public:
     QCheckBox* speedBox() const { return useSpeed_; }
     QPushButton* exportButton() const { return ok_; }
     QCheckBox* overrideBox() const { return override_; }
+    QString flightText() const;
+    QString warningText() const;  // why the plan needs the override (empty for a plan ready to fly)
 
 private:
     void refresh();
@@ -45,6 +47,7 @@ private:
     QPlainTextEdit* preview_;
     QCheckBox* override_;
     QLabel* warning_;
+    QLabel* flight_;  // flight time and the flight model's verdict
     QPushButton* ok_;
 };
 

@@ -4,9 +4,9 @@
 #include "optim/Optimizer.h"
 #include "plan/PathCodec.h"
 #include "plan/RouteSeeder.h"
-#include "flight/FlightMetrics.h"
-#include "plan/FlightSchedule.h"
+#include "plan/FlightCheck.h"
 #include "plan/SafetyAudit.h"
+#include "plan/Verdict.h"
 
 #include <functional>
 #include <memory>
@@ -39,8 +39,11 @@ struct PlanOptions {
 };
 
 
-enum class PlanStatus { Safe, Unsafe, Cancelled, Invalid };
-const char* toString(PlanStatus s);
+// How a run ended. A finished run's status is its verdict's level (plan/Verdict.h); a cancelled run still has a
+// verdict for its best path so far.
+enum class PlanStatus { ReadyToFly, NotReady, Unsafe, Cancelled, Invalid };
+const char* toString(PlanStatus s);  // "ready_to_fly", "not_ready", "unsafe", "cancelled", "invalid"
+const char* headline(PlanStatus s);  // "Ready to fly", "Collision-free but NOT ready to fly", "UNSAFE", "Cancelled", ...
 
 struct PlanResult {
     PlanStatus status = PlanStatus::Invalid;
@@ -49,6 +52,7 @@ struct PlanResult {
     FormationPath path;                  // what is flown and exported
     CostBreakdown cost;                  // of that path
     AuditResult audit;
+    Verdict verdict;                     // of that path: ready to fly, not ready (and why), unsafe (and where)
     FlightSchedule schedule;             // leg speeds that keep the drones together in time
     FlightMetrics flight;                // the flight model's flight of the schedule (separation, formation, arrivals)
     RouteResult route;
@@ -59,12 +63,6 @@ struct PlanResult {
     long evaluations = 0;
     double wallTimeS = 0.0;
 };
-
-// Schedules the formation's legs, flies the schedule with the flight model and checks every pair of drones
-// at the same moment (take-off, legs, landing). Appends what it finds to problems; false when two drones' safe
-// radii overlap.
-bool checkFlight(const Workspace& ws, const FormationPath& path, FlightSchedule& schedule, FlightMetrics& flight,
-                 std::vector<std::string>& problems);
 
 // The whole job (docs/planner.md): compile the mission, find a coarse safe route, seed the swarm with it, run the
 // optimiser, tidy stacked waypoints, and audit the result independently. Never throws on bad input.
