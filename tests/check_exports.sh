@@ -30,10 +30,12 @@ for frame in relative absolute terrain; do
       if [ "$frame" = terrain ]; then [ "$unscaled" -gt 0 ] || { echo "$f: frame 10 scaling not reported"; exit 1; }
       else [ "$unscaled" -eq 0 ] || { echo "$f: unscaled positions reported outside frame 10"; exit 1; }; fi
     done
-    # The fractional cruise speed is in the DO_CHANGE_SPEED row, exactly.
-    if [ -n "$speed" ]; then
-      grep -qP "^2\t0\t3\t178\t1\.00000000\t4\.50000000\t" "$dir/UAV1.waypoints" || { echo "no DO_CHANGE_SPEED 4.5 row"; exit 1; }
-    fi
+    # Every leg's own (fractional) ground speed is in a DO_CHANGE_SPEED row (p1 = 1) before its NAV_WAYPOINT.
+    for f in "$dir"/*.waypoints; do
+      speeds=$(grep -cP "^\d+\t0\t3\t178\t1\.00000000\t\d+\.\d{8}\t" "$f" || true)
+      waypoints=$(grep -cP "^\d+\t0\t\d+\t16\t" "$f" || true)
+      [ "$speeds" -eq "$waypoints" ] && [ "$speeds" -gt 0 ] || { echo "$f: $speeds DO_CHANGE_SPEED rows for $waypoints waypoints"; exit 1; }
+    done
     n=$((n + 1))
   done
 done
