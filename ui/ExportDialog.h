@@ -36,6 +36,7 @@ public:
     QCheckBox* overrideBox() const { return override_; }
     QString flightText() const;
     QString warningText() const;  // why the plan needs the override (empty for a plan ready to fly)
+    QString frameNoteText() const;  // what the chosen altitude frame means for the ground stations (may be empty)
 
 private:
     void refresh();
@@ -48,6 +49,7 @@ private:
     QCheckBox* override_;
     QLabel* warning_;
     QLabel* flight_;  // flight time and the flight model's verdict
+    QLabel* frameNote_;
     QPushButton* ok_;
 };
 

@@ -395,6 +395,10 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Way
                                     .arg(QString::fromStdString(r->message)));
         return false;
     }
+    if (options.frame == AltitudeFrame::Absolute && !absoluteFrameProblem(*r->workspace).empty()) {
+        showError(tr("Export"), QString::fromStdString(absoluteFrameProblem(*r->workspace)));
+        return false;
+    }
     std::string err;
     // Each leg's speed from the plan's schedule, or from one made again at the dialog's cruise speed.
     const FlightSchedule schedule = options.cruiseSpeedMps ? checkFlightAt(*r->workspace, r->path, *options.cruiseSpeedMps).schedule : r->schedule;

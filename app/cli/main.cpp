@@ -16,7 +16,7 @@ const char* kUsage =
     "  formation-planner-cli compare MISSION_OR_SCENE --out DIR [--runs 30] [--algorithms gepso,pso,theta-pso,tlbo]\n"
     "                        [--particles N] [--iterations N | --evaluations N] [--seed N] [--threads N] [--no-route-seed]\n"
     "  formation-planner-cli generate KIND --seed N --out MISSION   (KIND: farm, dense-orchard, hill-orchard)\n"
-    "  formation-planner-cli inspect MISSION_FILE.waypoints|.txt|.plan [--mission M]   (read and audit a GCS mission)\n"
+    "  formation-planner-cli inspect MISSION_FILE.waypoints|.txt|.plan [--mission M [--drone NAME]]   (read and audit a GCS mission)\n"
     "  formation-planner-cli simulate PLAN_DIR | FILE.waypoints|.plan... --mission M [--out DIR] [--wpnav-speed 10]\n"
     "                        [--speed-up 2.5] [--speed-dn 1.5] [--accel 2.5] [--accel-z 1] [--land-speed 0.5] [--radius 2]\n"
     "                        [--step 0.05] [--max-formation-error 0.3] [--max-arrival-spread 0.25]\n"
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
     std::string err;
     auto args = parseArgs(argc, argv,
                                    {"out", "algorithm", "seed", "particles", "iterations", "waypoints", "threads", "speed",
-                                    "altitude-frame", "runs", "algorithms", "evaluations", "mission", "image", "dem", "url", "box", "zoom", "cache",
+                                    "altitude-frame", "runs", "algorithms", "evaluations", "mission", "drone", "image", "dem", "url", "box", "zoom", "cache",
                                     "wpnav-speed", "speed-up", "speed-dn", "accel", "accel-z", "land-speed", "radius", "step",
                                     "max-formation-error", "max-arrival-spread"},
                                    {"no-route-seed", "allow-out-of-band", "quiet", "help"}, &err);
