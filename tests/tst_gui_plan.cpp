@@ -11,6 +11,10 @@
 #include "PlanController.h"
 #include "ProfileView.h"
 #include "ExportDialog.h"
+#include "FlightPreview.h"
+#include <QPushButton>
+#include <QSlider>
+#include <QToolButton>
 #include "SceneBuilder.h"
 #include "ComparisonDialog.h"
 
@@ -178,6 +182,34 @@ private slots:
             QVERIFY2(!readAll(app.filePath(f)).isEmpty(), f);
             QVERIFY2(readAll(app.filePath(f)) == readAll(cli.filePath(f)), f);
         }
+        // The flight preview: the schedule's flight under a slider; the drones on the map where the flight
+        // model puts them; the worst moment one click away; play advances time.
+        FlightPreview* preview = w.flightPreview();
+        QVERIFY(preview->durationS() > 10);
+        QCOMPARE(preview->durationS(), w.planner()->lastResult()->flight.missionTimeS);
+        QVERIFY(preview->plottedPoints() > 100);
+        QVERIFY(preview->slider()->isEnabled());
+        preview->slider()->setValue(preview->slider()->maximum() / 2);
+        const double mid = preview->timeS();
+        QVERIFY(std::abs(mid - preview->durationS() / 2) < 0.1);
+        const auto& flights = w.planner()->lastResult()->schedule.flights;
+        const auto markers = preview->mapMarkerPositions();
+        QCOMPARE(markers.size(), flights.size());
+        for (size_t i = 0; i < flights.size(); ++i) {
+            const auto p = flights[i].positionAt(mid);
+            const QPointF expected = w.map()->sceneFromGeo(w.planner()->lastResult()->workspace->frame.toGeo(p.head<2>()));
+            QVERIFY(QLineF(markers[i], expected).length() < 1e-6);
+        }
+        QCOMPARE(preview->markers3d(), flights.size());  // spheres in the 3D scene (built offscreen too)
+        preview->worstButton()->click();
+        QCOMPARE(preview->timeS(), std::clamp(preview->worstMomentS(), 0.0, preview->durationS()));
+        QVERIFY(preview->readout().contains("least separation"));
+        preview->setTimeS(0);
+        preview->playButton()->click();
+        QVERIFY(preview->playing());
+        QTRY_VERIFY_WITH_TIMEOUT(preview->timeS() > 0, 5000);
+        preview->playButton()->click();
+        QVERIFY(!preview->playing());
         // The export dialog previews exactly what it writes, in the chosen frame and with the speed.
         ExportDialog dialog(w.planner()->lastResult());
         dialog.frameBox()->setCurrentIndex(1);

@@ -13,9 +13,11 @@ mkdir -p "$out"
 row() {  # name mission seed
     local name="$1" mission="$2" seed="$3" dir="$out/$1-$3"
     local status=0
-    "$cli" plan "$mission" --out "$dir" --seed "$seed" --quiet >/dev/null 2>"$dir.plan.log" || status=$?
+    # Files are written for plans that are not ready to fly too (--allow-out-of-band), so that every plan can be
+    # flown and measured; the plan's own exit status is in the last column (0 ready, 3 not ready, 2 unsafe).
+    "$cli" plan "$mission" --out "$dir" --seed "$seed" --allow-out-of-band --quiet >/dev/null 2>"$dir.plan.log" || status=$?
     if [ ! -f "$dir/report.json" ] || ! ls "$dir"/*.waypoints >/dev/null 2>&1; then
-        echo "| $name | $seed | no files (plan exit $status) | | | | | |"
+            echo "| $name | $seed | no files (plan exit $status) | | | | | |"
         return
     fi
     local sim=0
@@ -37,8 +39,7 @@ for s in 1 2 3 4 5 6 7 8 9 10; do row sample "$here/maps/orchard.mission.json" "
 for kind in dense-orchard hill-orchard; do
     for s in 1 2 3; do
         "$cli" generate "$kind" --seed "$s" --out "$out/$kind-$s.json" >/dev/null 2>&1
-        row "$kind" "$out/$kind-$s.json" 1
-        mv "$out/$kind-1" "$out/$kind-gen$s" 2>/dev/null || true
+        row "$kind-$s" "$out/$kind-$s.json" 1
     done
 done
 if [ -f "$shared/maps/OSBS_029.tif" ]; then

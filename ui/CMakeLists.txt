@@ -12,6 +12,7 @@ add_library(fp_ui STATIC
   ConvergenceChart.cpp
   ProfileView.cpp
   ExportDialog.cpp
+  FlightPreview.cpp
   SceneBuilder.cpp
   ThreeDView.cpp
   ComparisonDialog.cpp

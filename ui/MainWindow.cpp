@@ -10,6 +10,7 @@
 #include "PlanController.h"
 #include "ProfileView.h"
 #include "ExportDialog.h"
+#include "FlightPreview.h"
 #include "ThreeDView.h"
 #include "ComparisonDialog.h"
 
@@ -296,6 +297,11 @@ void MainWindow::buildDocks() {
     threeD_->setMinimumSize(360, 260);
     QDockWidget* threeDDock = dock(tr("3D view"), threeD_, Qt::RightDockWidgetArea, "ThreeDDock");
     tabifyDockWidget(findChild<QDockWidget*>("ResultsDock"), threeDDock);
+    flight_ = new FlightPreview;
+    tabifyDockWidget(chartDock, dock(tr("Flight"), flight_, Qt::BottomDockWidgetArea, "FlightDock"));
+    problemsDock->raise();
+    flight_->attach(map_, threeD_);
+    connect(doc_, &MissionDocument::changed, flight_, [this] { flight_->setPlan(nullptr); });
     // The 3D view follows the mission and the plan.
     connect(doc_, &MissionDocument::changed, this, [this] { threeD_->show(doc_->mission(), doc_->workspace(), nullptr); });
     planner_ = new PlanController(this);
@@ -377,6 +383,7 @@ void MainWindow::planFinished() {
     map_->setPlan(r);
     profiles_->setPlan(r);
     threeD_->show(doc_->mission(), r->workspace, r);
+    flight_->setPlan(r);
     export_->setEnabled(true);
     export_->setToolTip(r->status == PlanStatus::ReadyToFly ? tr("Export one mission file per drone")
                         : r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly: export needs an explicit override")

@@ -24,6 +24,7 @@ class PlanController;
 class ConvergenceChart;
 class ProfileView;
 class ThreeDView;
+class FlightPreview;
 struct BestPathReport;
 
 // The operator's window: the map in the middle, the mission's parts in dockable panels, file handling with
@@ -47,6 +48,7 @@ public:
     ConvergenceChart* chart() const { return chart_; }
     ProfileView* profiles() const { return profiles_; }
     ThreeDView* threeD() const { return threeD_; }
+    FlightPreview* flightPreview() const { return flight_; }
     QString resultsText() const;
     // Writes every drone's .waypoints and .plan and the plan's KML into dir; an unsafe plan only with override.
     bool exportPlanTo(const QString& dir, bool overrideUnsafe, const WaypointsOptions& options = {});
@@ -91,6 +93,7 @@ private:
     ConvergenceChart* chart_ = nullptr;
     ProfileView* profiles_ = nullptr;
     ThreeDView* threeD_ = nullptr;
+    FlightPreview* flight_ = nullptr;  // the plan as flown: time slider, drones moving, error and separation plot
     QLabel* results_ = nullptr;
     // The best path so far, drawn at most four times a second however often the swarm improves (a 3D frame
     // costs 20-30 ms of the GUI thread on a software renderer).
