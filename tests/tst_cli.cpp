@@ -174,7 +174,7 @@ private slots:
         QTemporaryDir out;
         const QString mission = sourcePath("maps/orchard.mission.json");
         for (const char* frame : {"relative", "absolute", "terrain"}) {
-            const Run plan = cli({"plan", mission, "--out", out.filePath(frame), "--altitude-frame", frame, "--speed", "4.5", "--quiet"});
+            const Run plan = cli({"plan", mission, "--out", out.filePath(frame), "--altitude-frame", frame, "--speed", "1.5", "--quiet"});
             QVERIFY2(plan.exitCode == 0, qPrintable(plan.err));
             for (const char* drone : {"UAV1", "UAV2", "UAV3"})
                 for (const char* ext : {".waypoints", ".plan"}) {

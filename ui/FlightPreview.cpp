@@ -137,7 +137,7 @@ void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan) {
             if (!v) continue;
             if (a->orientation() == Qt::Horizontal) v->setRange(0, durationS_);
             else if (a == error_->attachedAxes().value(1)) v->setRange(0, std::max(0.35, 1.1 * m.maxFormationErrorM));
-            else v->setRange(0, 1.1 * std::max(1.0, *std::max_element(s.begin(), s.end(), [](auto& a, auto& b) { return a.y() < b.y(); }).y()));
+            else v->setRange(0, 1.1 * std::max(1.0, std::max_element(s.begin(), s.end(), [](const QPointF& a, const QPointF& b) { return a.y() < b.y(); })->y()));
         }
     }
     slider_->setRange(0, int(std::ceil(durationS_ / kSliderStepS)));
