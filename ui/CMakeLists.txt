@@ -21,6 +21,7 @@ add_library(fp_ui STATIC
   ConvergenceChart.cpp
   ProfileView.cpp
   ExportDialog.cpp
+  FlightPreview.cpp
   SceneBuilder.cpp
   ThreeDView.cpp
   ComparisonDialog.cpp

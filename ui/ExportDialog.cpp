@@ -28,10 +28,12 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     frame_->addItem(tr("Above terrain (frame 10)"));
     frame_->setToolTip(tr("Relative: heights above each drone's home ground (the default). Absolute needs the site's stated height above sea level. "
                           "Above terrain needs terrain data on the autopilot, and the .plan in QGroundControl."));
-    useSpeed_ = new QCheckBox(tr("Set a cruise speed (DO_CHANGE_SPEED)"));
+    useSpeed_ = new QCheckBox(tr("Another cruise speed (the legs are scheduled again)"));
+    useSpeed_->setToolTip(tr("The centroid's ground speed; each drone's leg speeds (a DO_CHANGE_SPEED before every leg) follow from it."));
     speed_ = new QDoubleSpinBox;
-    speed_->setRange(0.5, 30);
-    speed_->setValue(4.0);
+    speed_->setRange(0.2, 20);
+    speed_->setSingleStep(0.5);
+    speed_->setValue(plan_ && plan_->workspace ? plan_->workspace->flight.cruiseSpeedMps : 2.0);
     speed_->setSuffix(" m/s");
     speed_->setEnabled(false);
     auto* speedRow = new QHBoxLayout;
@@ -60,6 +62,9 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     preview_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     preview_->setMinimumSize(760, 260);
     layout->addWidget(preview_, 1);
+    flight_ = new QLabel;
+    flight_->setWordWrap(true);
+    layout->addWidget(flight_);
     warning_ = new QLabel;
     warning_->setWordWrap(true);
     warning_->setStyleSheet("color: #c02020");
@@ -95,6 +100,7 @@ WaypointsOptions ExportDialog::options() const {
 QString ExportDialog::folder() const { return folder_->text(); }
 void ExportDialog::setFolder(const QString& dir) { folder_->setText(dir); }
 bool ExportDialog::overrideUnsafe() const { return override_->isChecked(); }
+QString ExportDialog::flightText() const { return flight_->text(); }
 QString ExportDialog::previewText() const { return preview_->toPlainText(); }
 QString ExportDialog::frameNoteText() const { return frameNote_->isVisibleTo(const_cast<ExportDialog*>(this)) ? frameNote_->text() : QString(); }
 
@@ -103,8 +109,23 @@ QString ExportDialog::warningText() const { return warning_->isVisibleTo(const_c
 void ExportDialog::refresh() {
     const bool have = plan_ && plan_->workspace && plan_->status != PlanStatus::Invalid;
     const bool safe = have && plan_->status == PlanStatus::ReadyToFly;
-    if (have && drone_->currentIndex() >= 0)
-        preview_->setPlainText(QString::fromStdString(waypointsText(*plan_->workspace, plan_->path, size_t(drone_->currentIndex()), options())));
+    if (have) {
+        // The flight as it will be flown: the plan's own schedule, or one made again at the chosen speed.
+        FlightCheck check;
+        if (useSpeed_->isChecked()) check = checkFlightAt(*plan_->workspace, plan_->path, speed_->value());
+        else check = {plan_->schedule, plan_->flight, {}};
+        if (!useSpeed_->isChecked())
+            for (const auto& f : plan_->verdict.findings)
+                if (f.kind == "drones_too_close" || f.kind == "schedule" || f.kind == "formation_in_flight" || f.kind == "arrivals")
+                    check.findings.push_back(f);
+        flight_->setText(QString::fromStdString(flightSummary(check)));
+        const int drone = drone_->currentIndex();
+        if (drone >= 0) {
+            WaypointsOptions o = options();
+            if (size_t(drone) < check.schedule.drones.size()) o.legSpeedsMps = check.schedule.drones[size_t(drone)].legSpeedMps;
+            preview_->setPlainText(QString::fromStdString(waypointsText(*plan_->workspace, plan_->path, size_t(drone), o)));
+        }
+    }
     warning_->setVisible(have && !safe);
     override_->setVisible(have && !safe);
     if (have && !safe) {

@@ -34,6 +34,7 @@ public:
     QCheckBox* speedBox() const { return useSpeed_; }
     QPushButton* exportButton() const { return ok_; }
     QCheckBox* overrideBox() const { return override_; }
+    QString flightText() const;
     QString warningText() const;  // why the plan needs the override (empty for a plan ready to fly)
     QString frameNoteText() const;  // what the chosen altitude frame means for the ground stations (may be empty)
 
@@ -47,6 +48,7 @@ private:
     QPlainTextEdit* preview_;
     QCheckBox* override_;
     QLabel* warning_;
+    QLabel* flight_;  // flight time and the flight model's verdict
     QLabel* frameNote_;
     QPushButton* ok_;
 };
