@@ -27,6 +27,7 @@ class PlanController;
 class ConvergenceChart;
 class ProfileView;
 class ThreeDView;
+class FlightPreview;
 class PlacesPanel;
 struct BestPathReport;
 struct PlanResult;
@@ -58,6 +59,7 @@ public:
     ConvergenceChart* chart() const { return chart_; }
     ProfileView* profiles() const { return profiles_; }
     ThreeDView* threeD() const { return threeD_; }
+    FlightPreview* flightPreview() const { return flight_; }
     QString resultsText() const;
     // The plan shown and exported: the last run's, or that path as the operator edited it on the map.
     std::shared_ptr<const PlanResult> currentPlan() const { return currentPlan_; }
@@ -132,6 +134,7 @@ private:
     ConvergenceChart* chart_ = nullptr;
     ProfileView* profiles_ = nullptr;
     ThreeDView* threeD_ = nullptr;
+    FlightPreview* flight_ = nullptr;  // the plan as flown: time slider, drones moving, error and separation plot
     QLabel* results_ = nullptr;
     // The best path so far, drawn at most four times a second however often the swarm improves (a 3D frame
     // costs 20-30 ms of the GUI thread on a software renderer).

@@ -93,11 +93,16 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Way
     // Composed in memory, then put in the folder as one change, as the CLI's plan does (io/FolderTransaction.h):
     // the folder holds this export's files or the earlier ones, never some of each, whatever stops the app.
     FolderChange change;
+    // Each leg's speed from the plan's schedule, or from one made again at the dialog's cruise speed.
+    const FlightSchedule schedule = options.cruiseSpeedMps ? checkFlightAt(*r->workspace, r->path, *options.cruiseSpeedMps).schedule : r->schedule;
+    const double cruise = options.cruiseSpeedMps.value_or(r->workspace->flight.cruiseSpeedMps);
     for (size_t i = 0; i < r->workspace->drones.size(); ++i) {
-        const auto items = droneMissionItems(*r->workspace, r->path, i, options);
+        WaypointsOptions droneOptions = options;
+        if (i < schedule.drones.size()) droneOptions.legSpeedsMps = schedule.drones[i].legSpeedMps;
+        const auto items = droneMissionItems(*r->workspace, r->path, i, droneOptions);
         const std::string base = waypointsFileName(r->workspace->drones[i].name, "");
         change.write.emplace_back(base + ".waypoints", formatWaypoints(items));
-        change.write.emplace_back(base + ".plan", qgcPlanText(*r->workspace, items, i, {options.cruiseSpeedMps.value_or(5.0), 3.0}));
+        change.write.emplace_back(base + ".plan", qgcPlanText(*r->workspace, items, i, {cruise, 3.0}));
     }
     change.write.emplace_back("plan.kml", kmlText(*r->workspace, r->path, doc_->mission().name));
     std::error_code ec;

@@ -43,6 +43,7 @@ struct Workspace {
     BandM altitudeBandM;
     BandM inspectionBandM;
     CostWeights weights;
+    FlightSpec flight;
     double formationRadiusM = 0.0;    // largest horizontal offset: the formation's circumradius about the centroid
     double largestSafeRadiusM = 0.0;
     // Each drone's height follows its own ground: its up-offset is an offset of height above terrain, so the

@@ -68,6 +68,11 @@ void spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Cos
 // edited by hand.
 void judgeAndDescribe(PlanResult& r, const RouteResult* route) {
     r.verdict = judgePlan(*r.workspace, r.audit, r.cost, route);
+    // The formation as it is flown (the schedule, drone-to-drone separation, the heading rate) is part of the verdict.
+    FlightCheck flight = checkFlight(*r.workspace, r.path);
+    for (auto& f : flight.findings) r.verdict.add(std::move(f));
+    r.schedule = std::move(flight.schedule);
+    r.flight = std::move(flight.metrics);
     std::ostringstream msg;
     msg << std::fixed << std::setprecision(2);
     // Notes (the route search's failure among them) are said at every level: they explain an odd path.
