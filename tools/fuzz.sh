@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (tests/fuzz, clang, ASan + UBSan) into build-fuzz/ and runs each one.
 #   bash tools/fuzz.sh [SECONDS]   each target for SECONDS of wall time (default 60), for finding things
-#   bash tools/fuzz.sh --runs N    each target for exactly N inputs (what CI runs: no wall-clock bound)
+#   bash tools/fuzz.sh --runs N    each target for exactly N inputs (what CI runs: no wall-clock bound), from the
+#                                  fixed libFuzzer seed FP_FUZZ_SEED (default 1), so a CI run can be repeated
 #   bash tools/fuzz.sh --build     only build
+#   ... [TARGET...]                after the above, only the targets named (e.g. fuzz_raster)
 # Seeds come from the fixtures (tests/fixtures, tests/fuzz/seeds, maps/, and ../shared when present); each target's
 # growing corpus is kept in build-fuzz/corpus/TARGET. A crash stops the script with the input saved in
 # build-fuzz/findings/ (reproduce: build-fuzz/tests/fuzz/TARGET FILE). docs/reliability.md.
@@ -11,10 +13,10 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 mode=time; seconds=60; runs=0
 case "${1:-}" in
-  --runs) mode=runs; runs=${2:?--runs needs a count} ;;
-  --build) mode=build ;;
+  --runs) mode=runs; runs=${2:?--runs needs a count}; shift 2 ;;
+  --build) mode=build; shift ;;
   "") ;;
-  *) seconds=$1 ;;
+  *) seconds=$1; shift ;;
 esac
 jobs=${FP_JOBS:-$(nproc)}
 launcher=()
@@ -24,6 +26,7 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=
 targets=(fuzz_mission fuzz_waypoints fuzz_qgc_plan fuzz_obstacles_csv fuzz_obstacles_geojson fuzz_raster)
 cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
 [ "$mode" = build ] && exit 0
+[ $# -gt 0 ] && targets=("$@")
 
 shared=$root/../shared
 seed() {  # seed TARGET FILES...: copies the files that exist into the target's corpus
@@ -43,19 +46,24 @@ mkdir -p build-fuzz/corpus/fuzz_raster build-fuzz/findings
 gdal_translate -q -outsize 8 8 maps/orchard-dem.tif build-fuzz/corpus/fuzz_raster/seed-dem.tif
 gdal_translate -q -outsize 6 6 -of PNG -co WORLDFILE=NO maps/orchard-ortho.tif build-fuzz/corpus/fuzz_raster/seed-ortho.png
 rm -f build-fuzz/corpus/fuzz_raster/*.aux.xml
+# fuzz_raster's own finding, kept as a seed: a Byte band with nodata -9999 (tests/fixtures/reproducers).
+seed fuzz_raster tests/fixtures/reproducers/*.tif
 
+# The paths handed to a target are absolute: fuzz_mission works in a folder of its own (it chdirs to an empty
+# temporary folder, so a mission's relative DEM name cannot reach the repository's files).
 # Input length bound per target: large enough for the biggest seed's structure, small enough to mutate quickly.
 declare -A maxlen=([fuzz_mission]=16384 [fuzz_waypoints]=4096 [fuzz_qgc_plan]=12288 [fuzz_obstacles_csv]=2048
                    [fuzz_obstacles_geojson]=4096 [fuzz_raster]=16384)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for t in "${targets[@]}"; do
+  [ -n "${maxlen[$t]:-}" ] || { echo "fuzz: no target $t (the targets: ${!maxlen[*]})" >&2; exit 2; }
   bound=(-max_total_time="$seconds")
-  [ "$mode" = runs ] && bound=(-runs="$runs")
+  [ "$mode" = runs ] && bound=(-runs="$runs" -seed="${FP_FUZZ_SEED:-1}")
   echo "== $t ${bound[*]}"
   log=build-fuzz/findings/$t.log
   if ! build-fuzz/tests/fuzz/$t "${bound[@]}" -max_len="${maxlen[$t]}" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
-       -artifact_prefix=build-fuzz/findings/$t- build-fuzz/corpus/$t > "$log" 2>&1; then
+       -artifact_prefix="$root/build-fuzz/findings/$t-" "$root/build-fuzz/corpus/$t" > "$log" 2>&1; then
     tail -n 60 "$log"
     echo "fuzz: $t found a failing input (build-fuzz/findings/$t-*); log $log" >&2
     exit 1
