@@ -12,15 +12,25 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path) {
     mo.separationMarginM = ws.flight.separationMarginM;
     c.schedule = scheduleFlight(ws, path);
     c.metrics = measureFlight(c.schedule.flights, ws.drones, mo);
-    // Where the flown formation strays beyond the tolerance, the legs round the worst moment are flown slower:
-    // each drone's accelerations and corners then take less time, and the drones stay in step. The least
-    // error found is kept (slowing never makes a drone leave the path).
+    // Where the flown formation strays beyond its tolerances (shape, arrivals, or a schedule a drone cannot
+    // keep on a leg too short to reach its speed), the legs round the worst place are flown slower: each drone's
+    // accelerations and corners then take less time and need less speed, and the drones stay in step. The best
+    // flight found is kept (slowing never moves a drone off the path).
+    auto badness = [](const FlightSchedule& sc, const FlightMetrics& m) {
+        return std::max({m.maxFormationErrorM / kFlightFormationToleranceM, m.maxArrivalSpreadS / kArrivalSpreadToleranceS,
+                         sc.maxTimingErrorS / kScheduleToleranceS});
+    };
     const size_t legs = c.schedule.legDurationS.size();
     std::vector<double> scale(legs, 1.0);
-    for (int round = 0; round < kFlightSlowRounds && c.metrics.maxFormationErrorM > kFlightFormationToleranceM && legs > 0; ++round) {
+    double bad = badness(c.schedule, c.metrics);
+    for (int round = 0; round < kFlightSlowRounds && bad > 1.0 && legs > 0; ++round) {
         size_t worst = 0;
-        while (worst + 1 < legs && worst < c.schedule.waypointTimeS.size() && c.schedule.waypointTimeS[worst] < c.metrics.maxFormationErrorAtS)
-            ++worst;
+        if (c.metrics.maxFormationErrorM / kFlightFormationToleranceM >= bad) {
+            while (worst + 1 < legs && worst < c.schedule.waypointTimeS.size() && c.schedule.waypointTimeS[worst] < c.metrics.maxFormationErrorAtS)
+                ++worst;
+        } else if (c.metrics.worstArrivalWaypoint >= 1) {
+            worst = std::min(legs - 1, size_t(c.metrics.worstArrivalWaypoint - 1));  // the leg that ends there
+        }
         bool slowed = false;
         for (size_t k = worst > 0 ? worst - 1 : 0; k <= std::min(legs - 1, worst + 1); ++k)
             if (scale[k] > kFlightLeastSpeedScale) {
@@ -30,7 +40,8 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path) {
         if (!slowed) break;
         FlightSchedule schedule = scheduleFlight(ws, path, scale);
         FlightMetrics metrics = measureFlight(schedule.flights, ws.drones, mo);
-        if (metrics.maxFormationErrorM < c.metrics.maxFormationErrorM) {
+        if (const double b = badness(schedule, metrics); b < bad) {
+            bad = b;
             c.schedule = std::move(schedule);
             c.metrics = std::move(metrics);
         }

@@ -97,8 +97,9 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
                 if (lateAtMax > 1e-6 && sweep > 0) {
                     // Too fast for this drone (its speed limit, or a leg too short to reach the speed): the
                     // formation waits for it from this waypoint on.
+                    const double neededMps = xy / std::max(1e-3, k == 0 ? r.waypointTimeS[0] : r.waypointTimeS[k] - r.waypointTimeS[k - 1]);
                     for (size_t m = k; m < legs; ++m) r.waypointTimeS[m] += lateAtMax;
-                    r.legLimitedBy[k] = ws.drones[i].name + "'s speed limit";
+                    r.legLimitedBy[k] = ws.drones[i].name + (neededMps > spec.maxSpeedMps ? "'s speed limit" : "'s acceleration on a short leg");
                     continue;
                 }
                 if (lateAtMax > 0) continue;
