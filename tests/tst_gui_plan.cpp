@@ -121,8 +121,10 @@ private slots:
         QVERIFY(done.wait(60000));
         const auto r = c.lastResult();
         QCOMPARE(int(r->status), int(PlanStatus::Cancelled));
-        // The optimiser checks the flag before every iteration: a cancel lands within one (here ~1 ms of work).
-        QVERIFY2(r->optimizer.iterations <= 4, qPrintable(QString::number(r->optimizer.iterations)));
+        // The optimiser checks the flag before every iteration (tst_planner tests "within one iteration" on the
+        // worker's own thread); here the iteration signals reach the GUI thread queued, so on a loaded machine the
+        // worker is a few ~1 ms iterations ahead when the cancel is made: bounded far below the 100,000 asked for.
+        QVERIFY2(r->optimizer.iterations >= 3 && r->optimizer.iterations < 1000, qPrintable(QString::number(r->optimizer.iterations)));
         QCOMPARE(r->path.centroid.size(), size_t(m.waypoints + 2));
     }
 
