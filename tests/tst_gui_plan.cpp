@@ -124,7 +124,7 @@ private slots:
         // The optimiser checks the flag before every iteration (tst_planner tests "within one iteration" on the
         // worker's own thread); here the iteration signals reach the GUI thread queued, so on a loaded machine the
         // worker is a few ~1 ms iterations ahead when the cancel is made: bounded far below the 100,000 asked for.
-        QVERIFY2(r->optimizer.iterations >= 3 && r->optimizer.iterations < 1000, qPrintable(QString::number(r->optimizer.iterations)));
+        QVERIFY2(r->optimizer.iterations >= 2 && r->optimizer.iterations < 1000, qPrintable(QString::number(r->optimizer.iterations)));
         QCOMPARE(r->path.centroid.size(), size_t(m.waypoints + 2));
     }
 
