@@ -68,6 +68,28 @@ private slots:
         QVERIFY2(r.expansions < 100000, qPrintable(QString::number(r.expansions)));
     }
 
+    void theWaypointCountCoversTheCornersTheRouteNeeds() {
+        // The block's tracks turn more often than the mission's 10 free waypoints can follow: with 10 the swarm
+        // started off the tracks and the plan climbed over the trees (not ready to fly). The plan carries at least
+        // the corners the route cannot do without, and waypoints placed on them keep the route's clearance.
+        const auto ws = workspaceOf(makeOrchardBlockMission(20000, 1));
+        const PathProblem problem(ws, 10);
+        const RouteResult r = findProblemRoute(problem);
+        QVERIFY2(r.found, r.reason.c_str());
+        const int needed = routeCornersNeeded(*ws, r);
+        QVERIFY2(needed > 10 && needed < int(r.polyline.size()) - 2,
+                 qPrintable(QString("%1 of %2 corners").arg(needed).arg(r.polyline.size() - 2)));
+        QVERIFY(freeWaypointsFor(*ws, 10, r) >= needed);
+        QCOMPARE(freeWaypointsFor(*ws, needed + 5, r), needed + 5);  // the mission's count stays the minimum
+        RouteResult onWaypoints = r;
+        onWaypoints.polyline = {ws->takeoffM};
+        for (const auto& p : routeToWaypoints(*ws, r, needed)) onWaypoints.polyline.push_back(p.head<2>());
+        onWaypoints.polyline.push_back(ws->landingM);
+        QVERIFY2(leastMarginM(*ws, onWaypoints) >= -1e-9, qPrintable(QString::number(leastMarginM(*ws, onWaypoints))));
+        // No route, no corners: the count comes from the mission and the ground alone.
+        QCOMPARE(routeCornersNeeded(*ws, RouteResult{}), 0);
+    }
+
     void stopsAtTheFirstPollAfterCancel() {
         const auto ws = workspaceOf(makeOrchardBlockMission(20000, 1));
         const PathProblem problem(ws, 10);

@@ -135,7 +135,8 @@ int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResul
     const double legM = longestLegInBandM(ws);
     const double lengthM = route.found ? route.lengthM : (ws.landingM - ws.takeoffM).norm();
     const int forBand = legM > 0 ? int(std::ceil(lengthM / legM)) - 1 : 0;
-    return std::max(missionWaypoints, std::min(kMaxFreeWaypoints, forBand));
+    // At least one free waypoint per corner the route cannot do without, so that the swarm's start follows it.
+    return std::max(missionWaypoints, std::min(kMaxFreeWaypoints, std::max(forBand, routeCornersNeeded(ws, route))));
 }
 
 PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {

@@ -74,7 +74,8 @@ inline constexpr int kMaxFreeWaypoints = 200;
 
 // How many free waypoints a plan carries: the mission's count, or more where the ground bends, so that no leg of
 // the route is longer than a straight leg can fly and stay in the band (longestLegInBandM; docs/planner.md). The
-// route's length, or the straight line where none was found.
+// route's length, or the straight line where none was found; and at least the corners the route needs
+// (routeCornersNeeded).
 int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResult& route);
 
 // The whole job (docs/planner.md): compile the mission, find a coarse safe route, seed the swarm with it, run the

@@ -325,14 +325,15 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
     return out;
 }
 
-std::vector<Eigen::Vector3d> routeToWaypoints(const Workspace& ws, const RouteResult& route, int n) {
-    std::vector<Eigen::Vector2d> pts = route.polyline;
-    if (pts.size() < 2) pts = {ws.takeoffM, ws.landingM};
-    const Corridor corridor = makeCorridor(ws, route.footprint);
+namespace {
+
+// Removes corners of pts, cheapest first, until n are left: drop a corner (shortcut) or replace two neighbouring
+// corners by the point where the legs before and after them meet, whichever clear step lengthens the route
+// least. The second is how a route wrapping round a grown obstacle loses a corner: that point lies outside the
+// bend, away from the obstacle. With onlyClear it stops where no clear step is left; otherwise it then drops the
+// cheapest corner anyway (the optimiser has to repair it).
+void reduceCorners(std::vector<Eigen::Vector2d>& pts, const Corridor& corridor, int n, bool onlyClear) {
     auto clear = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return corridor.legClear(a, b); };
-    // Too many corners. Two kinds of step, the cheaper clear one first: drop a corner (shortcut), or replace two
-    // neighbouring corners by the point where the legs before and after them meet. The second is how a route
-    // wrapping round a grown obstacle loses a corner: that point lies outside the bend, away from the obstacle.
     // What dropping corner i adds to the route's length.
     auto dropLoss = [&](size_t i) {
         return (pts[i] - pts[i - 1]).norm() + (pts[i + 1] - pts[i]).norm() - (pts[i + 1] - pts[i - 1]).norm();
@@ -361,7 +362,7 @@ std::vector<Eigen::Vector3d> routeToWaypoints(const Workspace& ws, const RouteRe
             }
         }
         if (bestAt == 0) {
-            // Nothing clear is left: drop the cheapest corner anyway; the optimiser has to repair it.
+            if (onlyClear) return;
             for (size_t i = 1; i + 1 < pts.size(); ++i) {
                 const double loss = dropLoss(i);
                 if (loss < bestLoss) { bestLoss = loss; bestAt = i; }
@@ -374,6 +375,21 @@ std::vector<Eigen::Vector3d> routeToWaypoints(const Workspace& ws, const RouteRe
             pts.erase(pts.begin() + long(bestAt));
         }
     }
+}
+
+} // namespace
+
+int routeCornersNeeded(const Workspace& ws, const RouteResult& route) {
+    if (!route.found || route.polyline.size() < 3) return 0;
+    std::vector<Eigen::Vector2d> pts = route.polyline;
+    reduceCorners(pts, makeCorridor(ws, route.footprint), 0, true);
+    return int(pts.size()) - 2;
+}
+
+std::vector<Eigen::Vector3d> routeToWaypoints(const Workspace& ws, const RouteResult& route, int n) {
+    std::vector<Eigen::Vector2d> pts = route.polyline;
+    if (pts.size() < 2) pts = {ws.takeoffM, ws.landingM};
+    reduceCorners(pts, makeCorridor(ws, route.footprint), n, false);
     // Too few: split the longest leg, which leaves the route's shape as it is.
     while (int(pts.size()) - 2 < n) {
         size_t longest = 1;

@@ -55,6 +55,10 @@ struct RouteResult {
 RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& boundsMin, const Eigen::Vector2d& boundsMax,
                       const RouteControl& control = {});
 
+// The fewest corners the route keeps when every corner whose shortcut stays clear is removed: fewer free
+// waypoints than this cannot follow it (0 when no route was found).
+int routeCornersNeeded(const Workspace& ws, const RouteResult& route);
+
 // n free waypoints on the route, keeping its shape: extra points split the longest legs; surplus corners are
 // dropped where the shortcut stays clear. Heights are cruise height above the ground under each point.
 std::vector<Eigen::Vector3d> routeToWaypoints(const Workspace& ws, const RouteResult& route, int n);
