@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 namespace {
@@ -209,6 +210,20 @@ private slots:
             QVERIFY2(r.exitCode == 65, qPrintable(QString(c.file) + ": exit " + QString::number(r.exitCode) + "\n" + r.err));
             QVERIFY2(r.err.contains(c.names), qPrintable(r.err));
         }
+    }
+
+    // #14: inspect shows the arc waypoint (36, development dialect) and the payload place (94) with their
+    // positions, flies both, and warns that ArduPilot may not fly the arc.
+    void inspectReadsArcAndPayloadPositions() {
+        QString report;
+        const Run r = cli({"inspect", sourcePath("tests/fixtures/interop-cases/arc_and_payload.waypoints"), "--mission",
+                           sourcePath("maps/orchard.mission.json")}, &report);
+        QVERIFY2(r.exitCode == 0 || r.exitCode == 2, qPrintable(r.err));
+        QVERIFY2(report.contains(QRegularExpression("NAV_ARC_WAYPOINT \\(36, development dialect\\).*12\\.23345678 +109\\.11493456 +5\\.500")),
+                 qPrintable(report));
+        QVERIFY2(report.contains(QRegularExpression("NAV_PAYLOAD_PLACE \\(94\\).*12\\.23350000 +109\\.11500000 +5\\.000")), qPrintable(report));
+        QVERIFY2(r.err.contains("ArduPilot may not fly it"), qPrintable(r.err));
+        QVERIFY2(!r.err.contains("no position"), qPrintable(r.err));
     }
 
     // Absolute altitudes only on a stated datum: refused for a mission that states none, and then taken from

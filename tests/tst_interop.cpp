@@ -307,6 +307,41 @@ private slots:
         QCOMPARE(p.lines[1], 4);
     }
 
+    // #14: an arc waypoint (36, MAVLink's development dialect) and a payload place (94) carry their positions;
+    // the arc is named as a development-dialect command ArduPilot may not fly, and neither is "has no position".
+    void arcWaypointAndPayloadPlaceHavePositions() {
+        QVERIFY(commandHasPosition(mav::NavArcWaypoint) && commandIsDestination(mav::NavArcWaypoint));
+        QVERIFY(isDevelopmentCommand(mav::NavArcWaypoint) && !isDevelopmentCommand(mav::NavPayloadPlace));
+        QCOMPARE(commandName(36), std::string("NAV_ARC_WAYPOINT (36, development dialect)"));
+        const WaypointsRead r = readWaypointsFile(sourcePath("tests/fixtures/interop-cases/arc_and_payload.waypoints").toStdString());
+        QVERIFY2(r.ok, r.diagnostics.toString().c_str());
+        QCOMPARE(r.items.size(), size_t(5));
+        QCOMPARE(r.items[2].command, 36);
+        QCOMPARE(r.items[2].latDeg, 12.23345678);
+        QCOMPARE(r.items[2].lonDeg, 109.11493456);
+        QCOMPARE(r.items[2].altM, 5.5);
+        QCOMPARE(r.items[2].param1, 90.0);
+        QCOMPARE(r.items[3].command, 94);
+        QCOMPARE(r.items[3].latDeg, 12.2335);
+        QCOMPARE(r.items[3].lonDeg, 109.1150);
+        QCOMPARE(r.items[3].altM, 5.0);
+        QVERIFY(hasWarningAtLine(r.diagnostics, 4, "NAV_ARC_WAYPOINT (36, development dialect) is a command of MAVLink's development dialect"));
+        QVERIFY(hasWarningAtLine(r.diagnostics, 4, "ArduPilot may not fly it"));
+        QVERIFY(hasWarningAtLine(r.diagnostics, 4, "the arc of 90 degrees into it is drawn as a straight leg"));
+        QVERIFY(hasWarningAtLine(r.diagnostics, 5, "NAV_PAYLOAD_PLACE (94) is flown as a point"));
+        QVERIFY(!hasWarningAtLine(r.diagnostics, 5, "development dialect"));
+        QVERIFY(!hasWarning(r.diagnostics, "", "has no position"));
+        QVERIFY(!hasWarning(r.diagnostics, "", "do not know it"));
+        const ImportedPath p = missionItemsToPath(*ws_, r.items);
+        // take-off, the arc's end point, the payload place, land: all four flown, in file order
+        QCOMPARE(p.points.size(), size_t(4));
+        QCOMPARE(p.lines[1], 4);
+        QCOMPARE(p.lines[2], 5);
+        for (const auto& n : p.notes) QVERIFY2(n.find("no position") == std::string::npos, n.c_str());
+        const Eigen::Vector2d arcEnd = ws_->frame.toLocal({12.23345678, 109.11493456});
+        QVERIFY((p.points[1].head<2>() - arcEnd).norm() < 1e-6);
+    }
+
     void rowZeroThatIsNotHome() {
         const WaypointsRead r = readWaypointsFile(sourcePath("tests/fixtures/interop-cases/row0_takeoff.txt").toStdString());
         QVERIFY(r.ok);

@@ -20,8 +20,14 @@ const MavCommandInfo* mavCommandInfo(int command) {
     return it != std::end(kCommands) && it->value == command ? it : nullptr;
 }
 
+bool isDevelopmentCommand(int c) {
+    const MavCommandInfo* info = mavCommandInfo(c);
+    return info && std::string(info->dialect) == "development";
+}
+
 std::string commandName(int c) {
-    if (const MavCommandInfo* info = mavCommandInfo(c)) return std::string(info->name) + " (" + std::to_string(c) + ")";
+    if (const MavCommandInfo* info = mavCommandInfo(c))
+        return std::string(info->name) + " (" + std::to_string(c) + (isDevelopmentCommand(c) ? ", development dialect)" : ")");
     return "command " + std::to_string(c) + " (not in MAVLink common.xml)";
 }
 
@@ -57,6 +63,15 @@ bool commandIsDestination(int c) {
     return info && info->hasLocation && info->isDestination;
 }
 
+namespace {
+std::string num(double v, int precision) {
+    std::ostringstream s;
+    s.precision(precision);
+    s << v;
+    return s.str();
+}
+} // namespace
+
 std::vector<std::string> itemNotes(const MissionItem& it) {
     std::vector<std::string> notes;
     if (it.seq == 0) return notes;  // home: where the vehicle stands
@@ -73,7 +88,15 @@ std::vector<std::string> itemNotes(const MissionItem& it) {
         notes.push_back(name + " has a location the vehicle does not fly to (a region of interest, fence or rally point): not part of the flown path.");
         return notes;
     }
-    if (it.command != mav::NavWaypoint && it.command != mav::NavTakeoff && it.command != mav::NavLand)
+    if (isDevelopmentCommand(it.command))
+        notes.push_back(name + " is a command of MAVLink's development dialect (work in progress, not in common.xml): "
+                        "ArduPilot may not fly it. In the ArduPilot source read (libraries/AP_Mission/AP_Mission.cpp, "
+                        "ArduCopter/mode_auto.cpp) it has no case: AP_Mission refuses it on upload as unsupported and "
+                        "Copter's AUTO mode skips it; check the firmware before flying this file.");
+    if (it.command == mav::NavArcWaypoint)
+        notes.push_back(name + " is flown as a point on the path: the arc of " + num(it.param1, 6) +
+                        " degrees into it is drawn as a straight leg to its end point.");
+    else if (it.command != mav::NavWaypoint && it.command != mav::NavTakeoff && it.command != mav::NavLand)
         notes.push_back(name + " is flown as a point on the path; its loiter, curve or descent is not represented.");
     if (it.latDeg == 0.0 && it.lonDeg == 0.0)
         notes.push_back(name + " at 0, 0: ArduPilot flies it where the vehicle is; the path uses the point before it.");
@@ -81,15 +104,6 @@ std::vector<std::string> itemNotes(const MissionItem& it) {
         notes.push_back("frame " + frameName(it.frame) + " carries no geographic position for the path.");
     return notes;
 }
-
-namespace {
-std::string num(double v, int precision) {
-    std::ostringstream s;
-    s.precision(precision);
-    s << v;
-    return s.str();
-}
-} // namespace
 
 std::string positionProblem(const MissionItem& it, bool allowUnsetAltitude) {
     if (!std::isfinite(it.latDeg) || !std::isfinite(it.lonDeg) || std::abs(it.latDeg) > 90.0 || std::abs(it.lonDeg) > 180.0)
