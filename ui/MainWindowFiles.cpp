@@ -81,12 +81,16 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Way
         return false;
     }
     std::string err;
+    // Each leg's speed from the plan's schedule, or from one made again at the dialog's cruise speed.
+    const FlightSchedule schedule = options.cruiseSpeedMps ? checkFlightAt(*r->workspace, r->path, *options.cruiseSpeedMps).schedule : r->schedule;
+    const double cruise = options.cruiseSpeedMps.value_or(r->workspace->flight.cruiseSpeedMps);
     for (size_t i = 0; i < r->workspace->drones.size(); ++i) {
-        const auto items = droneMissionItems(*r->workspace, r->path, i, options);
+        WaypointsOptions droneOptions = options;
+        if (i < schedule.drones.size()) droneOptions.legSpeedsMps = schedule.drones[i].legSpeedMps;
+        const auto items = droneMissionItems(*r->workspace, r->path, i, droneOptions);
         const QString base = dir + "/" + QString::fromStdString(waypointsFileName(r->workspace->drones[i].name, ""));
         if (!writeFileAtomically((base + ".waypoints").toStdString(), formatWaypoints(items), &err) ||
-            !writeFileAtomically((base + ".plan").toStdString(),
-                                 qgcPlanText(*r->workspace, items, i, {options.cruiseSpeedMps.value_or(5.0), 3.0}), &err)) {
+            !writeFileAtomically((base + ".plan").toStdString(), qgcPlanText(*r->workspace, items, i, {cruise, 3.0}), &err)) {
             showError(tr("Export"), QString::fromStdString(err));
             return false;
         }

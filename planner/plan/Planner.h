@@ -4,6 +4,7 @@
 #include "optim/Optimizer.h"
 #include "plan/PathCodec.h"
 #include "plan/RouteSeeder.h"
+#include "plan/FlightCheck.h"
 #include "plan/SafetyAudit.h"
 #include "plan/Verdict.h"
 
@@ -57,6 +58,8 @@ struct PlanResult {
     CostBreakdown cost;                  // of that path
     AuditResult audit;
     Verdict verdict;                     // of that path: ready to fly, not ready (and why), unsafe (and where)
+    FlightSchedule schedule;             // leg speeds that keep the drones together in time
+    FlightMetrics flight;                // the flight model's flight of the schedule (separation, formation, arrivals)
     RouteResult route;
     OptimizerResult optimizer;
     std::string algorithm;
