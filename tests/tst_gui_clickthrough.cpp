@@ -2,7 +2,8 @@
 // ../shared/maps/OSBS_029.tif (40 m of pines in Florida), the take-off and landing typed into Places, five
 // obstacles clicked on tree crowns, a line formation, Plan, a waypoint dragged, Export (the files checked by
 // tools/check_mission_files.py with QGroundControl's rules), Save and reopen. With FP_SCREENSHOT_DIR set it
-// writes the user guide's screenshots (docs/img/guide-*.png). Skips without the shared tile or without X.
+// writes screenshots (guide-*.png). The user guide's pictures come from the same job done from outside the app
+// with xdotool (tools/clickthrough.sh). Skips without the shared tile or without X.
 #include "TestPaths.h"
 #include "GuiTestWindow.h"
 

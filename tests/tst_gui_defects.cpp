@@ -23,7 +23,9 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QSettings>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QSignalSpy>
@@ -454,6 +456,46 @@ private slots:
     }
 
     // 12: Open starts in the mission's folder; the export folder is remembered.
+    // Found by the xdotool click-through (tools/clickthrough.sh) on a 1280x800 screen, the window maximised by
+    // the window manager: the right-hand panels (Formation, Places, Results / 3D view) need more height than the
+    // bottom panels leave them, so Places was drawn over Formation and the 3D view over the chart. On a laptop's
+    // 1280x800 every panel gets its own place: the window's minimum fits, and no two panels shown overlap.
+    void thePanelsFitA1280x800Screen() {
+        QSettings().clear();
+        MainWindow w;
+        w.setQuiet(true);
+        QVERIFY2(w.minimumSizeHint().height() <= 800 && w.minimumSizeHint().width() <= 1280,
+                 qPrintable(QString("the window needs %1 x %2").arg(w.minimumSizeHint().width()).arg(w.minimumSizeHint().height())));
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QCoreApplication::processEvents();
+        QCOMPARE(w.size(), QSize(1280, 800));
+        QList<QDockWidget*> shown;
+        for (QDockWidget* d : w.findChildren<QDockWidget*>())
+            if (d->isVisible() && !d->visibleRegion().isEmpty()) shown << d;
+        QVERIFY(shown.size() >= 5);
+        for (QDockWidget* d : shown) {
+            QVERIFY2(d->widget()->height() >= d->widget()->minimumSizeHint().height() - 1,
+                     qPrintable(d->objectName() + " is squeezed below its minimum height"));
+            QVERIFY2(!d->geometry().intersects(w.centralWidget()->geometry()), qPrintable(d->objectName() + " covers the map"));
+            for (QDockWidget* e : shown)
+                QVERIFY2(d == e || !d->geometry().intersects(e->geometry()), qPrintable(d->objectName() + " overlaps " + e->objectName()));
+        }
+    }
+
+    // Found by the click-through: on a desktop whose key bindings give QKeySequence::SaveAs no key (a bare X11
+    // session, the offscreen platform), Save As had none; Ctrl+Shift+S there.
+    void saveAsHasAKeyOnEveryDesktop() {
+        MainWindow w;
+        QAction* saveAs = nullptr;
+        for (QAction* a : w.findChildren<QAction*>())
+            if (a->text() == "Save &As...") saveAs = a;
+        QVERIFY(saveAs);
+        QVERIFY(!saveAs->shortcut().isEmpty());
+        if (QKeySequence(QKeySequence::SaveAs).isEmpty()) QCOMPARE(saveAs->shortcut(), QKeySequence("Ctrl+Shift+S"));
+    }
+
     void dialogsStartWhereTheOperatorWas() {
         QTemporaryDir dir;
         const QString path = dir.filePath("m.mission.json");

@@ -6,9 +6,12 @@ packages=(
   cmake g++ make pkg-config python3
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-3d-dev qt6-svg-dev libqt6opengl6-dev libgl-dev
   libeigen3-dev libgdal-dev gdal-bin libgeographiclib-dev nlohmann-json3-dev libbenchmark-dev
-  xvfb xauth xdotool imagemagick libgl1-mesa-dri fonts-dejavu-core
+  xvfb xauth xdotool imagemagick libgl1-mesa-dri fonts-dejavu-core matchbox-window-manager x11-utils
   clang libclang-rt-14-dev llvm
 )
+# matchbox-window-manager and x11-utils (xprop) are for tools/clickthrough.sh: xdotool needs a window manager to
+# give the app's windows focus and a place; matchbox is the lightest in Debian that needs no configuration (every
+# application window full-screen and focused, dialogs centred), so the windows' geometry is the same every run.
 # clang, libclang-rt-14-dev (libFuzzer and the sanitizers' runtimes) and llvm (llvm-symbolizer, for readable
 # sanitizer stacks) build and run the fuzz targets and the sanitizer build (tools/fuzz.sh, tools/sanitize.sh).
 missing=()

@@ -24,6 +24,7 @@ add_library(fp_ui STATIC
   SceneBuilder.cpp
   ThreeDView.cpp
   ComparisonDialog.cpp
+  AutomationProbe.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
 target_include_directories(fp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -38,6 +38,7 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     speedRow->addWidget(useSpeed_);
     speedRow->addWidget(speed_);
     folder_ = new QLineEdit;
+    folder_->setObjectName("exportFolder");
     auto* browse = new QPushButton(tr("Choose..."));
     auto* folderRow = new QHBoxLayout;
     folderRow->addWidget(folder_, 1);
@@ -64,10 +65,12 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     warning_->setWordWrap(true);
     warning_->setStyleSheet("color: #c02020");
     override_ = new QCheckBox(tr("Export this unsafe plan anyway (for inspection, not for flight)"));
+    override_->setObjectName("exportOverride");
     layout->addWidget(warning_);
     layout->addWidget(override_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Cancel);
     ok_ = buttons->addButton(tr("Export"), QDialogButtonBox::AcceptRole);
+    ok_->setObjectName("exportOk");
     layout->addWidget(buttons);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);

@@ -105,13 +105,17 @@ void MainWindow::buildDocks() {
         addDockWidget(area, d);
         return d;
     };
+    // The right-hand panels run the window's full height, the bottom ones sit under the map only: stacked above
+    // the bottom panels they needed more height than a 1280x800 screen has, and were drawn over each other.
+    setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     obstacleModel_ = new ObstacleTableModel(doc_, this);
     obstacleTable_ = new QTableView;
     obstacleTable_->setModel(obstacleModel_);
     obstacleTable_->setItemDelegate(new TextCellDelegate(obstacleTable_));
     obstacleTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
     obstacleTable_->horizontalHeader()->setStretchLastSection(true);
-    dock(tr("Obstacles"), obstacleTable_, Qt::BottomDockWidgetArea, "ObstaclesDock");
+    QDockWidget* obstaclesDock = dock(tr("Obstacles"), obstacleTable_, Qt::BottomDockWidgetArea, "ObstaclesDock");
     // Selection in sync both ways: map to table and table to map.
     connect(map_, &MapView::selectionChanged, this, [this](const QList<int>& rows) {
         QItemSelection sel;
@@ -172,6 +176,8 @@ void MainWindow::buildDocks() {
     profiles_->setMinimumSize(420, 240);
     tabifyDockWidget(chartDock, dock(tr("Profiles"), profiles_, Qt::BottomDockWidgetArea, "ProfilesDock"));
     problemsDock->raise();
+    // Under the map, the obstacle table gets room for its name, latitude and longitude columns.
+    resizeDocks({obstaclesDock, problemsDock}, {440, 480}, Qt::Horizontal);
     results_ = new QLabel(tr("No plan yet."));
     results_->setWordWrap(true);
     results_->setAlignment(Qt::AlignTop | Qt::AlignLeft);

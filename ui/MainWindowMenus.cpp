@@ -114,10 +114,12 @@ void MainWindow::buildActions() {
             saveTo(doc_->filePath());
         }
     }, "save"));
-    add(file, tr("Save &As..."), QKeySequence::SaveAs, [this] {
+    QAction* saveAsAction = add(file, tr("Save &As..."), QKeySequence::SaveAs, [this] {
         const QString p = askSavePath(tr("Save mission as"));
         if (!p.isEmpty()) saveAs(p);
     });
+    // Qt's standard Save As key is bound only on some desktops (none on a bare X11 session): Ctrl+Shift+S there.
+    if (saveAsAction->shortcut().isEmpty()) saveAsAction->setShortcut(QKeySequence("Ctrl+Shift+S"));
     file->addSeparator();
     add(file, tr("&Import obstacles..."), QKeySequence("Ctrl+I"), [this] {
         const QString p = QFileDialog::getOpenFileName(this, tr("Import obstacles"), fileDialogFolder(), tr("Points (*.csv *.geojson *.json)"));

@@ -1,4 +1,5 @@
 // formation-planner: the desktop mission planner.
+#include "AutomationProbe.h"
 #include "MainWindow.h"
 
 #include <QApplication>
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
     parser.addPositionalArgument("mission", "a mission or scene file to open");
     parser.process(app);
     fp::MainWindow window;
+    if (qEnvironmentVariableIsSet("FP_AUTOMATION_PROBE")) fp::installAutomationProbe(&window, qEnvironmentVariable("FP_AUTOMATION_PROBE"));
     window.show();
     if (!parser.positionalArguments().isEmpty()) window.openFile(parser.positionalArguments().first());
     else window.offerAutosave();
