@@ -34,12 +34,13 @@ int runPlan(const Args& a) {
     if (a.has("algorithm")) opt.algorithm = *a.get("algorithm");
     if (a.has("no-route-seed")) opt.seedRoute = false;
     fp::WaypointsOptions wopt;
+    std::optional<double> cruiseSpeed;
     if (a.has("speed")) {
         char* end = nullptr;
         const std::string s = *a.get("speed");
         const double v = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end || !(v > 0 && v < 50)) return usage("--speed takes metres per second between 0 and 50, not \"" + s + "\"");
-        wopt.cruiseSpeedMps = v;
+        if (s.empty() || *end || !(v >= 0.2 && v <= 20)) return usage("--speed takes the centroid's cruise speed in metres per second, 0.2 to 20 (WPNAV_SPEED's range), not \"" + s + "\"");
+        cruiseSpeed = v;
     }
     if (a.has("altitude-frame")) {
         const std::string f = *a.get("altitude-frame");
@@ -53,6 +54,10 @@ int runPlan(const Args& a) {
 
     auto mission = load(a.positional[0]);
     if (!mission) return kExitBadInput;
+    if (cruiseSpeed) {
+        mission->flight.cruiseSpeedMps = *cruiseSpeed;
+        if (mission->flight.maxSpeedMps < *cruiseSpeed) mission->flight.maxSpeedMps = *cruiseSpeed;
+    }
     const std::filesystem::path outDir = *a.get("out");
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
@@ -107,6 +112,7 @@ int runPlan(const Args& a) {
         const std::string name = fp::waypointsFileName(result.workspace->drones[i].name);
         const std::string planName = fp::waypointsFileName(result.workspace->drones[i].name, ".plan");
         if (writeFiles) {
+            if (i < result.schedule.drones.size()) wopt.legSpeedsMps = result.schedule.drones[i].legSpeedMps;
             const auto items = fp::droneMissionItems(*result.workspace, result.path, i, wopt);
             for (const auto& it : items)
                 if (!std::isfinite(it.latDeg) || !std::isfinite(it.lonDeg) || !std::isfinite(it.altM)) {
@@ -115,7 +121,7 @@ int runPlan(const Args& a) {
                     return 70;
                 }
             fp::PlanExportOptions popt;
-            if (wopt.cruiseSpeedMps) popt.cruiseSpeedMps = *wopt.cruiseSpeedMps;
+            popt.cruiseSpeedMps = result.workspace->flight.cruiseSpeedMps;
             change.write.emplace_back(name, fp::formatWaypoints(items));
             change.write.emplace_back(planName, fp::qgcPlanText(*result.workspace, items, i, popt));
             files.push_back(name);
