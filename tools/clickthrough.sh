@@ -206,11 +206,15 @@ click_at "$x" "$y"
 xdotool key --clearmodifiers ctrl+a
 xdotool type --delay 5 "$out"
 until_probe '[ "$(P text exportFolder)" = "$out" ]'
-if read -r x y < <(P widget exportOverride); then
+refresh  # the dialog has laid itself out again for the folder: where its controls are now
+if read -r x y < <(P indicator exportOverride); then
   click_at "$x" "$y"
+  until_probe 'P checked exportOverride'
   echo "clickthrough: not ready to fly: exported with the override"
 fi
+until_probe 'P enabled exportOk'
 shot 5-export
+refresh
 read -r x y < <(P widget exportOk) || fail "the Export dialog has no Export button"
 click_at "$x" "$y"
 wait_gone "Export"

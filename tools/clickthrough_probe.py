@@ -3,6 +3,8 @@
 
   clickthrough_probe.py PROBE widget NAME          -> "x y" of the widget's centre (exit 1 if it is not shown)
   clickthrough_probe.py PROBE text NAME            -> the widget's text (line edits, combo boxes)
+  clickthrough_probe.py PROBE indicator NAME       -> "x y" of a check box's box
+  clickthrough_probe.py PROBE checked|enabled NAME -> exit 0 if the button is checked / enabled
   clickthrough_probe.py PROBE button TEXT          -> "x y" of the open dialog's button or check box saying TEXT
   clickthrough_probe.py PROBE dialog-edit          -> "x y" of the open dialog's first line edit
   clickthrough_probe.py PROBE latlon E N           -> "lat, lon" (8 decimals) E, N metres from the box's SW corner
@@ -43,6 +45,13 @@ def main(argv):
         if not w:
             return 1
         print(w["x"] + w["w"] // 2, w["y"] + w["h"] // 2)
+    elif cmd == "indicator":  # a check box's box, at its left: the middle of a wide one is not clickable
+        w = p["widgets"].get(args[0])
+        if not w:
+            return 1
+        print(w["x"] + 9, w["y"] + w["h"] // 2)
+    elif cmd == "checked" or cmd == "enabled":
+        return 0 if p["widgets"].get(args[0], {}).get(cmd) else 1
     elif cmd == "text":
         print(p["widgets"].get(args[0], {}).get("text", ""))
     elif cmd == "button":

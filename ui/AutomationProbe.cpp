@@ -41,6 +41,10 @@ QJsonObject probe(MainWindow* w) {
         QJsonObject j = rectJson(c);
         if (auto* e = qobject_cast<QLineEdit*>(c)) j["text"] = e->text();
         if (auto* b = qobject_cast<QComboBox*>(c)) j["text"] = b->currentText();
+        if (auto* b = qobject_cast<QAbstractButton*>(c)) {
+            j["checked"] = b->isChecked();
+            j["enabled"] = b->isEnabled();
+        }
         widgets[name] = j;
     }
     widgets["mapViewport"] = rectJson(map->viewport());
