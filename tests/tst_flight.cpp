@@ -245,11 +245,12 @@ private slots:
         QVERIFY(std::abs(SeparationTerm::leastDistance(V3(4, 0, 0), V3(0, 4, 0)) - 4 * std::cos(M_PI / 4)) < 1e-12);
         // On a whole path: the formation turning about in one leg is infeasible, the same path with the heading
         // limit is not, and it costs more than the straight one only by its length.
+        // Legs of 30 m, long enough that the turn per leg's length (kHeadingTurnPerLegFraction) allows it.
         auto ws = std::make_shared<Workspace>(flatWorkspace());
         ws->flight.maxHeadingChangeDeg = 180;
         ws->landingHeadingRad = M_PI;
-        ws->landingM = {10, 30};
-        const std::vector<V3> centroid = {V3(10, 10, 4.5), V3(10, 20, 4.5), V3(10, 30, 4.5)};
+        ws->landingM = {10, 70};
+        const std::vector<V3> centroid = {V3(10, 10, 4.5), V3(10, 40, 4.5), V3(10, 70, 4.5)};
         const CostBreakdown crossing = PathCost(ws).evaluate(pathThrough(*ws, centroid));
         QVERIFY(!crossing.feasible);
         QVERIFY(crossing.violation > 0.5);
@@ -258,6 +259,29 @@ private slots:
         const CostBreakdown turning = PathCost(limited).evaluate(pathThrough(*limited, centroid));
         QVERIFY2(turning.feasible, qPrintable(QString("collision-free %1, out of band %2 m, violation %3").arg(turning.collisionFree).arg(turning.bandViolationM).arg(turning.violation)));
         QVERIFY(turning.safe < 1e-12);
+    }
+
+    void aShortLegTurnsTheFormationLessThanALongOne() {
+        // A pivot on a short leg leaves the inner drone almost still (below ArduCopter's least speed) while the
+        // outer one races: a leg turns the formation by at most kHeadingTurnPerLegFraction x its length over the
+        // formation's largest offset, and every drone's leg keeps a share of the centroid's.
+        Workspace ws = flatWorkspace();
+        double radiusM = 0;
+        for (const auto& d : ws.drones) radiusM = std::max(radiusM, d.offsetM.head<2>().norm());
+        ws.landingM = {40, 11};
+        ws.landingHeadingRad = M_PI / 2;
+        // North 1 m, then east: the route turns a quarter on a 1 m leg, then runs 30 m east in three legs (enough
+        // waypoints at 25 degrees each for the turn to the landing heading).
+        const FormationPath p = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 11, 4.5), V3(20, 11, 4.5), V3(30, 11, 4.5), V3(40, 11, 4.5)});
+        const double allowed = kHeadingTurnPerLegFraction * 1.0 / radiusM;
+        QVERIFY2(std::abs(std::remainder(p.headingRad[1] - p.headingRad[0], 2 * M_PI)) <= allowed + 1e-9,
+                 qPrintable(QString("%1 > %2").arg(p.headingRad[1] - p.headingRad[0]).arg(allowed)));
+        for (size_t i = 0; i < p.drones.size(); ++i) {
+            const double legM = (p.drones[i][1] - p.drones[i][0]).head<2>().norm();
+            QVERIFY2(legM >= (1.0 - kHeadingTurnPerLegFraction) * 1.0 - 0.05, qPrintable(QString("drone %1: %2 m").arg(i).arg(legM)));
+        }
+        // The long leg after it takes the rest of the turn: the landing heading is kept.
+        QVERIFY(std::abs(std::remainder(p.headingRad.back() - M_PI / 2, 2 * M_PI)) < 1e-12);
     }
 
     void headingsTurnAtMostTheLimitPerWaypoint() {

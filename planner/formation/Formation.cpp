@@ -29,27 +29,54 @@ void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& c,
         h[j] = dir.norm() > 1e-9 ? std::atan2(dir.x(), dir.y()) : previous;
         previous = h[j];
     }
-    limitHeadingChange(h, ws.flight.maxHeadingChangeDeg * M_PI / 180.0);
+    // Each leg's turn is also bounded by its length: turning by a on a leg of length L moves a drone r from the
+    // centroid by about r a along the leg, so a pivot on a short leg leaves the inner drone almost still (below
+    // ArduCopter's least speed, early at the next waypoint) while the outer one races. At most
+    // kHeadingTurnPerLegFraction L / r keeps every drone's leg within that share of the centroid's.
+    const double stepRad = ws.flight.maxHeadingChangeDeg * M_PI / 180.0;
+    double radiusM = 0.0;
+    for (const auto& d : ws.drones) radiusM = std::max(radiusM, d.offsetM.head<2>().norm());
+    thread_local std::vector<double> steps;
+    steps.assign(n - 1, stepRad);
+    if (radiusM > 1e-9)
+        for (size_t j = 0; j + 1 < n; ++j)
+            steps[j] = std::min(stepRad, kHeadingTurnPerLegFraction * (c[j + 1] - c[j]).head<2>().norm() / radiusM);
+    limitHeadingChange(h, steps);
 }
 
 bool limitHeadingChange(std::vector<double>& h, double maxStepRad) {
+    if (h.size() < 2 || !(maxStepRad > 0) || maxStepRad >= M_PI) return true;
+    return limitHeadingChange(h, std::vector<double>(h.size() - 1, maxStepRad));
+}
+
+bool limitHeadingChange(std::vector<double>& h, const std::vector<double>& maxStepPerLegRad) {
     const size_t n = h.size();
-    if (n < 2 || !(maxStepRad > 0) || maxStepRad >= M_PI) return true;
+    if (n < 2 || maxStepPerLegRad.size() + 1 < n) return true;
     // Unwrap into a continuous sequence (each step the shorter way round), the landing heading included.
-    std::vector<double> u(n);
+    thread_local std::vector<double> u, fromStart, fromEnd;
+    u.assign(n, 0.0);
     u[0] = h[0];
     for (size_t j = 1; j < n; ++j) u[j] = u[j - 1] + wrapPi(h[j] - h[j - 1]);
+    // How far the heading can turn from the first waypoint to j, and from j to the last.
+    fromStart.assign(n, 0.0);
+    fromEnd.assign(n, 0.0);
+    for (size_t j = 1; j < n; ++j) fromStart[j] = fromStart[j - 1] + std::min(M_PI, maxStepPerLegRad[j - 1]);
+    for (size_t j = n - 1; j-- > 0;) fromEnd[j] = fromEnd[j + 1] + std::min(M_PI, maxStepPerLegRad[j]);
     const double first = u.front(), last = u.back();
-    const double span = double(n - 1) * maxStepRad;
-    const bool feasible = std::abs(last - first) <= span + 1e-12;
+    const bool feasible = std::abs(last - first) <= fromStart[n - 1] + 1e-12;
     for (size_t j = 1; j + 1 < n; ++j) {
-        // Reachable from both ends at maxStepRad a waypoint, and within a step of the one before: the formation
-        // starts turning early where the route turns more than a step allows (a forward pass, so the result is
-        // the desired heading wherever that can be kept).
-        const double fromStart = double(j) * maxStepRad, fromEnd = double(n - 1 - j) * maxStepRad;
-        double lo = std::max({first - fromStart, last - fromEnd, u[j - 1] - maxStepRad});
-        double hi = std::min({first + fromStart, last + fromEnd, u[j - 1] + maxStepRad});
-        if (lo > hi) lo = hi = first + (last - first) * double(j) / double(n - 1);  // infeasible ends: spread evenly
+        // Reachable from both ends at each leg's step, and within a step of the one before: the formation starts
+        // turning early where the route turns more than a step allows (a forward pass, so the result is the
+        // desired heading wherever that can be kept).
+        const double step = maxStepPerLegRad[j - 1];
+        double lo = std::max({first - fromStart[j], last - fromEnd[j], u[j - 1] - step});
+        double hi = std::min({first + fromStart[j], last + fromEnd[j], u[j - 1] + step});
+        if (lo > hi) {
+            // Infeasible ends: spread the turn over the legs in proportion to what each allows.
+            const double total = fromStart[n - 1];
+            const double share = total > 1e-12 ? fromStart[j] / total : double(j) / double(n - 1);
+            lo = hi = first + (last - first) * share;
+        }
         u[j] = std::clamp(u[j], lo, hi);
     }
     for (size_t j = 1; j + 1 < n; ++j) h[j] = wrapPi(u[j]);

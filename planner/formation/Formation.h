@@ -26,6 +26,11 @@ void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& ce
 // turns over several waypoints where the route turns more (docs/planner.md "Heading rate"). False when the two
 // ends are further apart than the waypoints allow; the change is then spread evenly and exceeds the step.
 bool limitHeadingChange(std::vector<double>& headingRad, double maxStepRad);
+// The same with a step per leg (leg j from waypoint j to j + 1).
+bool limitHeadingChange(std::vector<double>& headingRad, const std::vector<double>& maxStepPerLegRad);
+
+// A leg of length L turns the formation by at most this x L / (its largest offset from the centroid, plan view).
+inline constexpr double kHeadingTurnPerLegFraction = 0.75;
 
 // Fills headings and drone paths from path.centroid, reusing the vectors' storage. With ws.heightsFollowTerrain
 // each drone's waypoint is as high above its own ground as the centroid is above its ground, plus its up-offset.
