@@ -350,6 +350,77 @@ private slots:
         req.ne = sw;
         QVERIFY(fetchTiles(req).error.find("south < north") != std::string::npos);
     }
+
+    void fetchTilesCanBeCancelledAndEstimated() {
+        // A block of zoom-19 tiles served from local files; the estimate counts them before anything is read.
+        const int z = 19;
+        const GeoPoint sw{12.2331, 109.1145}, ne{12.2335, 109.1152};
+        TileRequest req;
+        req.urlTemplate = "file://" + dir_.path().toStdString() + "/tms/{z}/{x}/{y}.png";
+        req.sw = sw;
+        req.ne = ne;
+        req.zoom = z;
+        req.cacheDir = at("cache-cancel");
+        req.outPath = at("cancelled.tif");
+        const TileEstimate e = estimateTiles(req);
+        QVERIFY2(e.error.empty(), e.error.c_str());
+        QVERIFY(e.tiles >= 4);
+        QCOMPARE(e.widthPx * e.heightPx, e.tiles * 256 * 256);
+        const int x0 = int(std::floor((sw.lonDeg + 180.0) / 360.0 * double(1 << z)));
+        // Every tile of the box (rows and columns from the estimate's size and the box's north-west tile).
+        const double r = ne.latDeg * M_PI / 180.0;
+        const int y0 = int(std::floor((1.0 - std::log(std::tan(r) + 1.0 / std::cos(r)) / M_PI) / 2.0 * double(1 << z)));
+        for (int x = x0; x < x0 + e.widthPx / 256; ++x)
+            for (int y = y0; y < y0 + e.heightPx / 256; ++y) {
+                QDir().mkpath(dir_.filePath(QString("tms/%1/%2").arg(z).arg(x)));
+                writeRaster(dir_.filePath(QString("tms/%1/%2/%3.png").arg(z).arg(x).arg(y)).toStdString(), "PNG", 256, 256, 3, nullptr, nullptr);
+            }
+        // Cancel after the second tile: stopped there, cancelled, no output and no partial file.
+        std::vector<int> seen;
+        TileResult res = fetchTiles(req, [&](int done, int total) {
+            seen.push_back(done);
+            return !(done >= 2 && total == e.tiles);
+        });
+        QVERIFY(res.cancelled);
+        QVERIFY(!res.ok);
+        QCOMPARE(res.tiles, 2);
+        QCOMPARE(seen, (std::vector<int>{0, 1, 2}));
+        QVERIFY(!QFileInfo::exists(QString::fromStdString(req.outPath)));
+        QVERIFY(!QFileInfo::exists(QString::fromStdString(req.outPath) + ".part.tif"));
+        // Cancelled before the first tile: nothing read.
+        res = fetchTiles(req, [](int, int) { return false; });
+        QVERIFY(res.cancelled);
+        QCOMPARE(res.tiles, 0);
+        // Cancelled after the last tile, before the output is written: still nothing written.
+        res = fetchTiles(req, [&](int done, int total) { return done < total; });
+        QVERIFY(res.cancelled);
+        QCOMPARE(res.tiles, e.tiles);
+        QVERIFY(!QFileInfo::exists(QString::fromStdString(req.outPath)));
+        // Not cancelled: the progress reaches the estimate's total, and the file is written.
+        int last = -1, total = -1;
+        res = fetchTiles(req, [&](int done, int t) {
+            last = done;
+            total = t;
+            return true;
+        });
+        QVERIFY2(res.ok, res.error.c_str());
+        QVERIFY(!res.cancelled);
+        QCOMPARE(total, e.tiles);
+        QCOMPARE(last, e.tiles);
+        QVERIFY(QFileInfo::exists(QString::fromStdString(req.outPath)));
+        // A template with some placeholders but not all is refused before any tile, naming what is missing.
+        req.urlTemplate = "file://" + dir_.path().toStdString() + "/tms/{z}/{y}.png";
+        const TileEstimate bad = estimateTiles(req);
+        QVERIFY(bad.error.find("{x} is missing") != std::string::npos);
+        QCOMPARE(fetchTiles(req).error, bad.error);
+        req.urlTemplate = "file://" + dir_.path().toStdString() + "/tms/{z}/{x}/{-y}.png";
+        QVERIFY(estimateTiles(req).error.empty());
+        // Too many tiles: counted, and refused as the CLI refuses it.
+        req.maxTiles = e.tiles - 1;
+        const TileEstimate many = estimateTiles(req);
+        QCOMPARE(many.tiles, e.tiles);
+        QVERIFY(many.error.find("lower the zoom") != std::string::npos);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestRaster)

@@ -28,7 +28,8 @@ int runFetchTiles(const Args& a) {
     req.sw = {v[0], v[1]};
     req.ne = {v[2], v[3]};
     const TileResult r = fetchTiles(req, [](int done, int total) {
-        if (done == total || done % 20 == 0) std::cerr << "tiles " << done << " / " << total << "\n";
+        if (done > 0 && (done == total || done % 20 == 0)) std::cerr << "tiles " << done << " / " << total << "\n";
+        return true;
     });
     if (!r.ok) {
         std::cerr << "fetch-tiles: " << r.error << "\n";

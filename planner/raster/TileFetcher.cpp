@@ -8,11 +8,13 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 
 namespace fp {
@@ -21,10 +23,11 @@ namespace {
 
 constexpr double kOriginShift = 20037508.342789244;  // half the Web Mercator world, metres
 
-int tileX(double lon, int z) { return int(std::floor((lon + 180.0) / 360.0 * double(1 << z))); }
+// The tile holding a longitude / latitude at zoom z (clamped to the world: 180 degrees east is in the last column).
+int tileX(double lon, int z) { return std::clamp(int(std::floor((lon + 180.0) / 360.0 * double(1 << z))), 0, (1 << z) - 1); }
 int tileY(double lat, int z) {
     const double r = lat * M_PI / 180.0;
-    return int(std::floor((1.0 - std::log(std::tan(r) + 1.0 / std::cos(r)) / M_PI) / 2.0 * double(1 << z)));
+    return std::clamp(int(std::floor((1.0 - std::log(std::tan(r) + 1.0 / std::cos(r)) / M_PI) / 2.0 * double(1 << z))), 0, (1 << z) - 1);
 }
 
 std::string substitute(std::string s, int z, int x, int y) {
@@ -79,30 +82,60 @@ std::string defaultTileCacheDir() {
     return base + "/formation-planner/tiles";
 }
 
-TileResult fetchTiles(const TileRequest& req, const std::function<void(int, int)>& progress) {
-    ensureGdalRegistered();
-    TileResult r;
-    if (req.urlTemplate.find('{') == std::string::npos) {
-        r.error = "the URL template has no {z}/{x}/{y} placeholders: " + req.urlTemplate;
-        return r;
+TileEstimate estimateTiles(const TileRequest& req) {
+    TileEstimate e;
+    const std::string& t = req.urlTemplate;
+    auto has = [&](const char* key) { return t.find(key) != std::string::npos || t.find(std::string("$") + key) != std::string::npos; };
+    std::string missing;
+    for (const char* key : {"{z}", "{x}"})
+        if (!has(key)) missing += std::string(missing.empty() ? "" : " and ") + key;
+    if (!has("{y}") && !has("{-y}")) missing += std::string(missing.empty() ? "" : " and ") + "{y}";
+    if (!missing.empty()) {
+        e.error = "the URL template needs the {z}, {x} and {y} placeholders ({-y} for TMS numbering); " + missing +
+                  (missing.find(" and ") == std::string::npos ? " is" : " are") + " missing in \"" + t + "\"";
+        return e;
     }
     if (req.zoom < 0 || req.zoom > 23) {
-        r.error = "zoom " + std::to_string(req.zoom) + " is outside 0 .. 23";
-        return r;
+        e.error = "zoom " + std::to_string(req.zoom) + " is outside 0 .. 23";
+        return e;
     }
-    if (!(req.sw.latDeg < req.ne.latDeg && req.sw.lonDeg < req.ne.lonDeg) || std::abs(req.ne.latDeg) > 85.05 || std::abs(req.sw.latDeg) > 85.05) {
-        r.error = "the box must be south,west,north,east with south < north and west < east, within +-85 degrees";
+    if (!(req.sw.latDeg < req.ne.latDeg && req.sw.lonDeg < req.ne.lonDeg) || std::abs(req.ne.latDeg) > 85.05 ||
+        std::abs(req.sw.latDeg) > 85.05 || req.sw.lonDeg < -180.0 || req.ne.lonDeg > 180.0) {
+        e.error = "the box must be south,west,north,east with south < north and west < east, within +-85 degrees";
+        return e;
+    }
+    const int z = req.zoom;
+    const long long nx = tileX(req.ne.lonDeg, z) - tileX(req.sw.lonDeg, z) + 1;
+    const long long ny = tileY(req.sw.latDeg, z) - tileY(req.ne.latDeg, z) + 1;
+    const long long n = nx * ny;
+    e.tiles = int(std::min<long long>(n, std::numeric_limits<int>::max()));
+    e.widthPx = int(std::min<long long>(nx * 256, std::numeric_limits<int>::max()));
+    e.heightPx = int(std::min<long long>(ny * 256, std::numeric_limits<int>::max()));
+    if (n > req.maxTiles)
+        e.error = "the box needs " + std::to_string(n) + " tiles at zoom " + std::to_string(z) + ", more than " +
+                  std::to_string(req.maxTiles) + "; lower the zoom";
+    return e;
+}
+
+TileResult fetchTiles(const TileRequest& req, const std::function<bool(int, int)>& progress) {
+    ensureGdalRegistered();
+    TileResult r;
+    const TileEstimate estimate = estimateTiles(req);
+    if (!estimate.error.empty()) {
+        r.error = estimate.error;
         return r;
     }
     const int z = req.zoom;
     const int x0 = tileX(req.sw.lonDeg, z), x1 = tileX(req.ne.lonDeg, z);
     const int y0 = tileY(req.ne.latDeg, z), y1 = tileY(req.sw.latDeg, z);
     const int nx = x1 - x0 + 1, ny = y1 - y0 + 1;
-    if (nx * ny > req.maxTiles) {
-        r.error = "the box needs " + std::to_string(nx * ny) + " tiles at zoom " + std::to_string(z) + ", more than " +
-                  std::to_string(req.maxTiles) + "; lower the zoom";
-        return r;
-    }
+    auto goOn = [&](int done) {
+        if (!progress || progress(done, nx * ny)) return true;
+        r.cancelled = true;
+        r.error = "cancelled after " + std::to_string(done) + " of " + std::to_string(nx * ny) + " tiles; nothing was written";
+        return false;
+    };
+    if (!goOn(0)) return r;
     const std::string cacheRoot = (req.cacheDir.empty() ? defaultTileCacheDir() : req.cacheDir) + "/" +
                                   std::to_string(std::hash<std::string>{}(req.urlTemplate));
     const int tile = 256;
@@ -148,7 +181,7 @@ TileResult fetchTiles(const TileRequest& req, const std::function<void(int, int)
                 return r;
             }
             ++r.tiles;
-            if (progress) progress(++done, nx * ny);
+            if (!goOn(++done)) return r;
         }
     const double size = 2 * kOriginShift / double(1 << z);
     double gt[6] = {-kOriginShift + x0 * size, size / tile, 0, kOriginShift - y0 * size, 0, -size / tile};
@@ -168,15 +201,17 @@ TileResult fetchTiles(const TileRequest& req, const std::function<void(int, int)
     GDALDataset* out = ok ? GetGDALDriverManager()->GetDriverByName("GTiff")->CreateCopy(tmp.c_str(), ds, FALSE, co, nullptr, nullptr) : nullptr;
     CSLDestroy(co);
     GDALClose(ds);
+    std::error_code ec;
     if (!out) {
         r.error = req.outPath + ": cannot be written (" + std::string(CPLGetLastErrorMsg()) + ")";
+        std::filesystem::remove(tmp, ec);
         return r;
     }
     GDALClose(out);
-    std::error_code ec;
     std::filesystem::rename(tmp, req.outPath, ec);  // whole or not at all
     if (ec) {
         r.error = req.outPath + ": " + ec.message();
+        std::filesystem::remove(tmp, ec);
         return r;
     }
     r.ok = true;
