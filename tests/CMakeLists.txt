@@ -81,6 +81,13 @@ target_compile_definitions(tst_gui_operator PRIVATE FP_SOURCE_DIR="${CMAKE_SOURC
 add_test(NAME tst_gui_operator COMMAND tst_gui_operator)
 set_tests_properties(tst_gui_operator PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+# Mission > Fetch imagery on the real dialog, with file:// tiles the test writes.
+add_executable(tst_gui_fetch_imagery tst_gui_fetch_imagery.cpp)
+target_link_libraries(tst_gui_fetch_imagery PRIVATE fp_ui Qt6::Test)
+target_compile_definitions(tst_gui_fetch_imagery PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
+add_test(NAME tst_gui_fetch_imagery COMMAND tst_gui_fetch_imagery)
+set_tests_properties(tst_gui_fetch_imagery PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
 # The whole job on the shared real tile, under Xvfb (skips without it).
 add_executable(tst_gui_clickthrough tst_gui_clickthrough.cpp)
 target_link_libraries(tst_gui_clickthrough PRIVATE fp_ui Qt6::Test)

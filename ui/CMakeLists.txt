@@ -25,6 +25,8 @@ add_library(fp_ui STATIC
   SceneBuilder.cpp
   ThreeDView.cpp
   ComparisonDialog.cpp
+  FetchImageryDialog.cpp
+  TileFetchWorker.cpp
   AutomationProbe.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )

@@ -29,6 +29,7 @@ class ProfileView;
 class ThreeDView;
 class FlightPreview;
 class PlacesPanel;
+class FetchImageryDialog;
 struct BestPathReport;
 struct PlanResult;
 
@@ -83,6 +84,9 @@ public:
     bool newMissionFromImage(const QString& path);
     // Mission > Set imagery: the tile under the map (any raster GDAL opens and can place on Earth).
     bool setImageryFile(const QString& path);
+    // Mission > Fetch imagery: the tile-fetching dialog (window-modal, deleted on close); on success its GeoTIFF
+    // becomes the imagery through setImageryFile.
+    FetchImageryDialog* openFetchImageryDialog();
     // Help > User guide: docs/user-guide.md, shown in the app.
     static QString userGuidePath();
     void showUserGuide();

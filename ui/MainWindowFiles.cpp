@@ -2,6 +2,8 @@
 // restore, the mission's imagery and DEM, obstacle import, and the plan's export.
 #include "MainWindow.h"
 
+#include "FetchImageryDialog.h"
+
 #include "FormationPanel.h"
 #include "MapView.h"
 #include "MissionDocument.h"
@@ -301,6 +303,18 @@ bool MainWindow::setImageryFile(const QString& path) {
     m.imageryFile = QFileInfo(path).absoluteFilePath().toStdString();
     doc_->apply(m, tr("Set imagery"));
     return true;
+}
+
+FetchImageryDialog* MainWindow::openFetchImageryDialog() {
+    auto* dialog = new FetchImageryDialog(doc_->mission(), fileDialogFolder(), [this](const QString& path) {
+        if (!setImageryFile(path)) return false;
+        statusBar()->showMessage(tr("Imagery fetched: %1").arg(QFileInfo(path).fileName()), 15000);
+        return true;
+    }, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowModality(Qt::WindowModal);
+    dialog->show();
+    return dialog;
 }
 
 QString MainWindow::userGuidePath() {

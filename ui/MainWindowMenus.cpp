@@ -224,6 +224,9 @@ void MainWindow::buildActions() {
                                                        tr("Georeferenced images (*.tif *.tiff *.jp2 *.png *.jpg *.mbtiles *.xml *.vrt);;All files (*)"));
         if (!p.isEmpty()) setImageryFile(p);
     });
+    QAction* fetch = add(planMenu, tr("&Fetch imagery..."), QKeySequence(), [this] { openFetchImageryDialog(); });
+    fetch->setObjectName("fetchImagery");
+    fetch->setToolTip(tr("Fetch a base map from your tile server for the workspace box (the command line's fetch-tiles)"));
     add(planMenu, tr("Set &DEM..."), QKeySequence(), [this] { chooseDem(); });
     planMenu->addSeparator();
     QAction* compare = planMenu->addAction(tr("Compare &optimisers..."));
