@@ -181,6 +181,7 @@ private slots:
         QVERIFY(!d->urlField()->isEnabled());
         QVERIFY(d->cancelButton()->isEnabled());
         QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty() && progress.last().at(0).toInt() == 1, 60000);
+        QVERIFY(d->progressBar()->isVisible());
         QCOMPARE(d->progressBar()->value(), 1);
         QCOMPARE(d->progressBar()->maximum(), tiles);
         QTest::mouseClick(d->cancelButton(), Qt::LeftButton);
@@ -217,7 +218,7 @@ private slots:
         QVERIFY(d->fetchButton()->toolTip().contains("{x} is missing"));
         d->start();  // as if it were clicked anyway
         QVERIFY(!d->running());
-        QVERIFY2(d->statusText().contains("placeholders"), qPrintable(d->statusText()));
+        QVERIFY2(d->statusText().startsWith("The URL template needs the {z}, {x} and {y} placeholders"), qPrintable(d->statusText()));
         d->urlField()->setText("https://tiles.example.com/tile.png");
         QVERIFY2(d->estimateText().contains("{z} and {x} and {y} are missing"), qPrintable(d->estimateText()));
         // A box that does not read as a place.

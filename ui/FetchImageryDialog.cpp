@@ -28,6 +28,11 @@ namespace {
 const char* kUrlKey = "fetchImagery/urlTemplate";
 const char* kZoomKey = "fetchImagery/zoom";
 bool unset(const GeoPoint& g) { return g.latDeg == 0.0 && g.lonDeg == 0.0; }
+QString sentence(const std::string& s) {
+    QString t = QString::fromStdString(s);
+    if (!t.isEmpty()) t[0] = t[0].toUpper();
+    return t;
+}
 QString tilesText(int n) { return n == 1 ? FetchImageryDialog::tr("1 tile") : FetchImageryDialog::tr("%1 tiles").arg(n); }
 } // namespace
 
@@ -101,6 +106,7 @@ FetchImageryDialog::FetchImageryDialog(const Mission& mission, const QString& fo
     progress_->setValue(0);
     progress_->setFormat(tr("%v of %m tiles"));
     progress_->setToolTip(tr("Tiles fetched so far"));
+    progress_->setVisible(false);  // shown from the first fetch on
     status_ = new QLabel;
     status_->setObjectName("fetchStatus");
     status_->setWordWrap(true);
@@ -205,7 +211,7 @@ void FetchImageryDialog::updateEstimate() {
     } else {
         const TileEstimate e = estimateTiles(request());
         if (!e.error.empty()) {
-            text = QString::fromStdString(e.error);
+            text = sentence(e.error);
         } else {
             const double metresPerPixel = 156543.034 * std::cos((sw.latDeg + ne.latDeg) / 2 * M_PI / 180.0) / double(1 << zoom_->value());
             text = tr("%1, a %2 x %3 pixel image, about %4 m a pixel")
@@ -249,7 +255,7 @@ void FetchImageryDialog::start() {
     const TileRequest req = request();
     const TileEstimate e = estimateTiles(req);
     if (!e.error.empty() || req.outPath.empty()) {
-        showStatus(e.error.empty() ? tr("Choose the output file.") : QString::fromStdString(e.error), true);
+        showStatus(e.error.empty() ? tr("Choose the output file.") : sentence(e.error), true);
         return;
     }
     QSettings settings;
@@ -257,6 +263,7 @@ void FetchImageryDialog::start() {
     settings.setValue(kZoomKey, zoom_->value());
     progress_->setRange(0, e.tiles);
     progress_->setValue(0);
+    progress_->setVisible(true);
     showStatus(tr("Fetching %1...").arg(tilesText(e.tiles)), false);
     cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
     auto* thread = new QThread(this);

@@ -3,6 +3,7 @@
 #include "io/AtomicFile.h"
 #include "raster/GeoRaster.h"
 
+#include <cpl_http.h>
 #include <cpl_string.h>
 #include <cpl_vsi.h>
 #include <gdal_priv.h>
@@ -44,6 +45,23 @@ std::string substitute(std::string s, int z, int x, int y) {
     return s;
 }
 
+// GDAL's curl message said plainly: "HTTP error code : 404" is a tile the server does not have; no connection at
+// all is said as such.
+std::string plainFetchError(const std::string& gdal) {
+    const size_t http = gdal.find("HTTP error code");
+    if (http != std::string::npos) {
+        const size_t colon = gdal.find(':', http);
+        const int code = colon == std::string::npos ? -1 : std::atoi(gdal.c_str() + colon + 1);
+        if (code == 404) return "the server has no such tile (HTTP 404): check the URL template and the zoom";
+        if (code == 401 || code == 403) return "the server refused the tile (HTTP " + std::to_string(code) + "): a key or a login may be needed";
+        return "the server answered HTTP " + std::to_string(code);
+    }
+    for (const char* offline : {"resolve host", "Couldn't connect", "Could not connect", "timed out", "Connection refused", "Network is unreachable"})
+        if (gdal.find(offline) != std::string::npos)
+            return "no answer from the server (no network, or a wrong host name?): " + gdal;
+    return "cannot be fetched (" + (gdal.empty() ? std::string("no reason given") : gdal) + ")";
+}
+
 bool readAll(const std::string& url, std::string& bytes, std::string& error) {
     if (url.rfind("file://", 0) == 0) {
         std::ifstream in(url.substr(7), std::ios::binary);
@@ -56,16 +74,18 @@ bool readAll(const std::string& url, std::string& bytes, std::string& error) {
         bytes = ss.str();
         return true;
     }
-    VSILFILE* f = VSIFOpenL(("/vsicurl/" + url).c_str(), "rb");
-    if (!f) {
-        error = url + ": cannot be fetched (" + std::string(CPLGetLastErrorMsg()) + ")";
+    CPLPushErrorHandler(CPLQuietErrorHandler);  // the error is returned, not printed
+    CPLErrorReset();
+    CPLHTTPResult* res = CPLHTTPFetch(url.c_str(), nullptr);
+    const std::string gdalError = res && res->pszErrBuf ? std::string(res->pszErrBuf) : std::string(CPLGetLastErrorMsg());
+    CPLPopErrorHandler();
+    const bool ok = res && res->nStatus == 0 && !(res->pszErrBuf && *res->pszErrBuf);
+    if (ok) bytes.assign(reinterpret_cast<const char*>(res->pabyData), size_t(res->nDataLen));
+    if (res) CPLHTTPDestroyResult(res);
+    if (!ok) {
+        error = url + ": " + plainFetchError(gdalError);
         return false;
     }
-    char buf[65536];
-    size_t n;
-    bytes.clear();
-    while ((n = VSIFReadL(buf, 1, sizeof buf, f)) > 0) bytes.append(buf, n);
-    VSIFCloseL(f);
     if (bytes.empty()) {
         error = url + ": the server sent nothing";
         return false;
