@@ -111,6 +111,21 @@ private slots:
         QVERIFY(!missing.ok);
         QVERIFY(missing.diagnostics.toString().find("nothing.geojson") != std::string::npos);
     }
+
+    // Only CSV and GeoJSON are read: a KML of points (which GDAL's KML driver would open) is refused by name, not
+    // half-understood by a driver the importer does not promise.
+    void otherVectorFormatsAreRefused() {
+        const std::string p = write("trees.kml",
+                                    "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                                    "<kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document><Placemark><name>t</name>"
+                                    "<ExtendedData><Data name=\"radius_m\"><value>1</value></Data><Data name=\"height_m\"><value>5</value></Data>"
+                                    "</ExtendedData><Point><coordinates>109.1145,12.2331,0</coordinates></Point></Placemark></Document></kml>\n");
+        const ObstacleImport r = importObstacles(p);
+        QVERIFY(!r.ok);
+        QVERIFY(r.obstacles.empty());
+        const std::string text = r.diagnostics.toString();
+        QVERIFY2(text.find("trees.kml") != std::string::npos && text.find("not a CSV or GeoJSON file") != std::string::npos, text.c_str());
+    }
 };
 
 QTEST_APPLESS_MAIN(TestObstacleImport)

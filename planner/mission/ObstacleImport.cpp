@@ -97,7 +97,11 @@ ObstacleImport importObstacles(const std::string& path, const std::string& csvCr
         options = CSLSetNameValue(options, "Y_POSSIBLE_NAMES", "lat,latitude,y,northing,north");
         options = CSLSetNameValue(options, "AUTODETECT_TYPE", "NO");
     }
-    std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, options, nullptr)));
+    // Only the two formats the importer promises (README, File > Import obstacles): a KML, GPX or shapefile that
+    // some other driver would read is refused with the message below instead of being half-understood, and no
+    // other driver's parser sees the user's file (issue 15; it also halves the open's cost).
+    const char* const drivers[] = {"CSV", "GeoJSON", nullptr};
+    std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers, options, nullptr)));
     CSLDestroy(options);
     if (!ds || ds->GetLayerCount() < 1) {
         d.error(path, "", "is not a CSV or GeoJSON file GDAL can read" + std::string(ds ? " (no layer)." : "."),
