@@ -4,6 +4,9 @@
 #include "TestPaths.h"
 #include "GuiTestWindow.h"
 
+#include "ComparisonDialog.h"
+#include "ExportDialog.h"
+#include "FetchImageryDialog.h"
 #include "MainWindow.h"
 #include "MapView.h"
 #include "MissionDocument.h"
@@ -18,7 +21,15 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <QAbstractButton>
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
 #include <QAction>
+#include <QComboBox>
+#include <QPlainTextEdit>
+#include <QScrollBar>
+#include <QTabBar>
+#include <QTableView>
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QMenu>
@@ -55,6 +66,36 @@ std::string writeAerial(const QString& dir) {
     }
     GDALClose(ds);
     return tif;
+}
+// Every control an operator can change or press under root that has no tooltip, named by its class, object
+// name and text (a label's buddy text or the button's own). Qt's own parts of a control (a spin box's line edit, a
+// scroll bar, a dock's title buttons, a table's corner button) are not the operator's and are left out; a table's
+// column headers count, each needing a tooltip from its model.
+QStringList bareControls(QWidget* root) {
+    QStringList bare;
+    auto name = [](QWidget* w) {
+        QString text;
+        if (auto* b = qobject_cast<QAbstractButton*>(w)) text = b->text();
+        return QString("%1 \"%2\" %3").arg(w->metaObject()->className(), w->objectName(), text);
+    };
+    for (QWidget* w : root->findChildren<QWidget*>()) {
+        QWidget* parent = w->parentWidget();
+        const bool qtPart = qobject_cast<QAbstractSpinBox*>(parent) || qobject_cast<QComboBox*>(parent) || qobject_cast<QTabBar*>(parent) ||
+                            qobject_cast<QDockWidget*>(parent) && qobject_cast<QAbstractButton*>(w) ||
+                            qobject_cast<QAbstractItemView*>(parent) && qobject_cast<QAbstractButton*>(w) ||
+                            qobject_cast<QScrollBar*>(w) || qobject_cast<QTabBar*>(w) || w->inherits("QDockWidgetTitleButton") ||
+                            w->inherits("QToolBarExtension") || (parent && parent->inherits("QAbstractItemView") && !qobject_cast<QAbstractButton*>(w) && w->objectName() == "qt_scrollarea_viewport");
+        if (qtPart) continue;
+        const bool control = qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QLineEdit*>(w) || qobject_cast<QComboBox*>(w) ||
+                             qobject_cast<QAbstractButton*>(w) || qobject_cast<QAbstractSlider*>(w) || qobject_cast<QPlainTextEdit*>(w);
+        if (control && w->toolTip().trimmed().isEmpty()) bare << name(w);
+        if (auto* view = qobject_cast<QTableView*>(w); view && view->model())
+            for (int c = 0; c < view->model()->columnCount(); ++c)
+                if (view->model()->headerData(c, Qt::Horizontal, Qt::ToolTipRole).toString().trimmed().isEmpty())
+                    bare << QString("%1 \"%2\" column \"%3\"").arg(w->metaObject()->className(), w->objectName(),
+                                                                    view->model()->headerData(c, Qt::Horizontal).toString());
+    }
+    return bare;
 }
 } // namespace
 
@@ -349,6 +390,37 @@ private slots:
         QVERIFY2(pull->toolTip().contains("How hard the swarm is pulled to its best") && pull->toolTip().contains("omega_3"), qPrintable(pull->toolTip()));
         auto* altMin = w.findChild<QWidget*>("altitudeBandMin");
         QVERIFY(altMin->toolTip().contains("z_min"));
+    }
+    void everyControlSaysWhatItDoes() {
+        // Each panel of the window, and each dialog, has a tooltip on every field, box, button and column:
+        // a new bare one fails here.
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        QStringList bare;
+        const auto docks = w.findChildren<QDockWidget*>();
+        QVERIFY(docks.size() >= 8);
+        for (QDockWidget* d : docks)
+            for (const QString& b : bareControls(d)) bare << d->windowTitle() + ": " + b;
+        ComparisonDialog compare(w.document()->mission(), &w);
+        for (const QString& b : bareControls(&compare)) bare << "Compare optimisers: " + b;
+        FetchImageryDialog fetch(w.document()->mission(), QString(), {}, &w);
+        for (const QString& b : bareControls(&fetch)) bare << "Fetch imagery: " + b;
+        // A short plan, for the export dialog.
+        Mission m = w.document()->mission();
+        m.optimizer.iterations = 3;
+        m.optimizer.particles = 8;
+        w.document()->apply(m, "short");
+        w.planAction()->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(w.planner()->lastResult() && !w.cancelAction()->isEnabled(), 120000);
+        ExportDialog exportDialog(w.planner()->lastResult(), &w);
+        for (const QString& b : bareControls(&exportDialog)) bare << "Export: " + b;
+        // The optimisers' lists say what each one is.
+        for (QComboBox* box : w.findChildren<QComboBox*>() + compare.findChildren<QComboBox*>())
+            if (box->findText("cmaes") >= 0)
+                for (int i = 0; i < box->count(); ++i)
+                    if (box->itemData(i, Qt::ToolTipRole).toString().isEmpty()) bare << "the optimiser list's item " + box->itemText(i);
+        for (const QString& b : bare) qWarning("no tooltip: %s", qPrintable(b));
+        QVERIFY2(bare.isEmpty(), qPrintable(QString("%1 controls without a tooltip (listed above)").arg(bare.size())));
     }
 };
 

@@ -25,6 +25,7 @@ add_library(fp_ui STATIC
   SceneBuilder.cpp
   ThreeDView.cpp
   ComparisonDialog.cpp
+  AlgorithmText.cpp
   FetchImageryDialog.cpp
   TileFetchWorker.cpp
   AutomationProbe.cpp

@@ -1,5 +1,7 @@
 #include "ComparisonDialog.h"
 
+#include "AlgorithmText.h"
+
 #include "optim/Optimizer.h"
 #include "study/Study.h"
 #include "study/StudyReport.h"
@@ -30,6 +32,10 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     // commas or spaces; empty for the defaults). The paper's four are checked to start with.
     variants_ = new QTableWidget(0, 3);
     variants_->setHorizontalHeaderLabels({tr("Run"), tr("Algorithm"), tr("Parameters (key=value, ...)")});
+    variants_->horizontalHeaderItem(0)->setToolTip(tr("Ticked rows take part in the comparison"));
+    variants_->horizontalHeaderItem(1)->setToolTip(tr("The optimiser (docs/planner.md describes each)"));
+    variants_->horizontalHeaderItem(2)->setToolTip(tr("The optimiser's parameters as key=value, separated by commas; empty for its defaults "
+                                                      "(GEPSO's are Table 1's symbols: psi, w1 .. w5, alpha1 .. alpha3, phi1 .. phi4, r1 .. r4)"));
     variants_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     variants_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
     variants_->verticalHeader()->setVisible(false);
@@ -43,6 +49,7 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     auto* addVariant = new QPushButton(tr("Add a variant"));
     addVariant->setToolTip(tr("Another row for the selected algorithm, to compare it with other parameters"));
     auto* removeVariant = new QPushButton(tr("Remove row"));
+    removeVariant->setToolTip(tr("Take the selected row out of the comparison"));
     rowButtons->addWidget(addVariant);
     rowButtons->addWidget(removeVariant);
     rowButtons->addStretch();
@@ -66,17 +73,21 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     runs_ = new QSpinBox;
     runs_->setRange(1, 1000);
     runs_->setValue(30);
+    runs_->setToolTip(tr("How many times each optimiser is run, with seeds 1, 2, .. (the same seeds and start points for all; the paper runs 30)"));
     mode_ = new QComboBox;
     mode_->addItems({tr("equal iterations"), tr("equal evaluations")});
+    mode_->setToolTip(tr("Equal iterations: every optimiser runs as many rounds (the paper's way); equal evaluations: every optimiser "
+                         "may compute the cost as many times (fairer to those that evaluate more a round)"));
     budget_ = new QSpinBox;
     budget_->setRange(1, 100000000);
     budget_->setValue(mission.optimizer.iterations);
+    budget_->setToolTip(tr("How many rounds, or how many cost evaluations, each run may take"));
     connect(mode_, &QComboBox::currentIndexChanged, this, [this](int m) {
         budget_->setValue(m == 0 ? mission_.optimizer.iterations : mission_.optimizer.particles * (mission_.optimizer.iterations + 1));
     });
-    form->addRow(tr("Runs (seeds 1 ..)"), runs_);
-    form->addRow(tr("Budget"), mode_);
-    form->addRow(tr("Iterations or evaluations"), budget_);
+    form->addRow(tr("Runs of each (seeds 1 ..)"), runs_);
+    form->addRow(tr("Compare at"), mode_);
+    form->addRow(tr("Rounds or evaluations a run"), budget_);
     layout->addLayout(form);
     progress_ = new QProgressBar;
     layout->addWidget(progress_);
@@ -85,8 +96,17 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     chart_->setRenderHint(QPainter::Antialiasing);
     layout->addWidget(chart_, 1);
     table_ = new QTableWidget(0, 7);
-    table_->setHorizontalHeaderLabels({tr("Algorithm"), tr("Mean"), tr("Std"), tr("Best"), tr("Safe, in band"), tr("Settles at"), tr("p vs first")});
-    table_->horizontalHeaderItem(6)->setToolTip(tr("Wilcoxon rank-sum p-value of the final costs against the first row's"));
+    table_->setHorizontalHeaderLabels({tr("Algorithm"), tr("Mean cost"), tr("Spread (std)"), tr("Best cost"), tr("Safe, in band"),
+                                       tr("Settles at round"), tr("p vs first")});
+    const char* resultTips[7] = {
+        "The optimiser and its parameters",
+        "The final cost averaged over the runs (lower is better; Eq. 15's sum of the four terms)",
+        "The standard deviation of the final costs over the runs: how much a run's result depends on its seed",
+        "The lowest final cost of any run",
+        "Runs whose plan is clear of every obstacle and inside the altitude band, of all runs",
+        "The first round after which the mean cost stays within 0.5% of its final value",
+        "Wilcoxon rank-sum p-value of the final costs against the first row's (below 0.05: a real difference)"};
+    for (int c = 0; c < 7; ++c) table_->horizontalHeaderItem(c)->setToolTip(tr(resultTips[c]));
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table_->setMinimumHeight(160);
     layout->addWidget(table_);
@@ -95,6 +115,10 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     cancel_ = new QPushButton(tr("Cancel"));
     cancel_->setEnabled(false);
     auto* close = new QPushButton(tr("Close"));
+    run_->setToolTip(tr("Run every ticked row on this mission, in parallel over the cores"));
+    cancel_->setToolTip(tr("Stop the comparison after the runs under way"));
+    close->setToolTip(tr("Close the comparison"));
+    progress_->setToolTip(tr("Runs finished of all"));
     buttons->addStretch();
     buttons->addWidget(run_);
     buttons->addWidget(cancel_);
@@ -122,6 +146,11 @@ void ComparisonDialog::addRow(const QString& algorithm, const QString& parameter
     auto* box = new QComboBox;
     for (const auto& n : optimizerNames()) box->addItem(QString::fromStdString(n));
     box->setCurrentText(algorithm);
+    describeAlgorithms(box);
+    box->setToolTip(tr("The optimiser this row runs: %1").arg(algorithmDescription(algorithm)));
+    connect(box, &QComboBox::currentTextChanged, box, [box](const QString& t) {
+        box->setToolTip(QObject::tr("The optimiser this row runs: %1").arg(algorithmDescription(t)));
+    });
     variants_->setCellWidget(r, 1, box);
     auto* params = new QTableWidgetItem(parameters);
     params->setToolTip(tr("For example inertia=constant, psi=0.8 (GEPSO) or start_sigma=0.01 (CMA-ES); "

@@ -36,12 +36,16 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     speed_->setValue(plan_ && plan_->workspace ? plan_->workspace->flight.cruiseSpeedMps : 2.0);
     speed_->setSuffix(" m/s");
     speed_->setEnabled(false);
+    speed_->setToolTip(tr("The formation centre's cruise speed over the ground, metres a second (the plan's own speed to start with)"));
     auto* speedRow = new QHBoxLayout;
     speedRow->addWidget(useSpeed_);
     speedRow->addWidget(speed_);
     folder_ = new QLineEdit;
     folder_->setObjectName("exportFolder");
+    folder_->setToolTip(tr("The folder the files go into: one .waypoints and one .plan per drone, plan.kml and MANIFEST.txt; "
+                           "files an earlier plan wrote there and this one does not are removed"));
     auto* browse = new QPushButton(tr("Choose..."));
+    browse->setToolTip(tr("Choose the folder the mission files go into"));
     auto* folderRow = new QHBoxLayout;
     folderRow->addWidget(folder_, 1);
     folderRow->addWidget(browse);
@@ -49,10 +53,11 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     if (plan_ && plan_->workspace)
         for (const auto& d : plan_->workspace->drones)
             drone_->addItem(QString::fromStdString(waypointsFileName(d.name)));
+    drone_->setToolTip(tr("Whose file the preview below shows, row by row as it will be written"));
     form->addRow(tr("Altitude frame"), frame_);
-    form->addRow(tr("Speed"), speedRow);
-    form->addRow(tr("Folder"), folderRow);
-    form->addRow(tr("Preview of"), drone_);
+    form->addRow(tr("Cruise speed"), speedRow);
+    form->addRow(tr("Export to folder"), folderRow);
+    form->addRow(tr("Show the file of"), drone_);
     layout->addLayout(form);
     frameNote_ = new QLabel;
     frameNote_->setWordWrap(true);
@@ -62,6 +67,8 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     preview_->setLineWrapMode(QPlainTextEdit::NoWrap);
     preview_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     preview_->setMinimumSize(760, 260);
+    preview_->setToolTip(tr("The chosen drone's .waypoints file exactly as it will be written (QGC WPL 110: index, current, frame, "
+                            "command, four parameters, latitude, longitude, altitude, autocontinue)"));
     layout->addWidget(preview_, 1);
     flight_ = new QLabel;
     flight_->setWordWrap(true);
@@ -71,11 +78,15 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     warning_->setStyleSheet("color: #c02020");
     override_ = new QCheckBox(tr("Export this unsafe plan anyway (for inspection, not for flight)"));
     override_->setObjectName("exportOverride");
+    override_->setToolTip(tr("Write the files even though the plan is not ready to fly, to look at them in a ground station; "
+                             "do not fly them"));
     layout->addWidget(warning_);
     layout->addWidget(override_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Cancel);
     ok_ = buttons->addButton(tr("Export"), QDialogButtonBox::AcceptRole);
     ok_->setObjectName("exportOk");
+    ok_->setToolTip(tr("Write the files into the folder (as one change: all of them or none)"));
+    buttons->button(QDialogButtonBox::Cancel)->setToolTip(tr("Close without writing anything"));
     layout->addWidget(buttons);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);

@@ -45,6 +45,7 @@ FlightPreview::FlightPreview(QWidget* parent) : QWidget(parent) {
     play_->setToolTip(tr("Fly the plan in real time (the flight model's flight of the schedule)"));
     slider_ = new QSlider(Qt::Horizontal);
     slider_->setRange(0, 0);
+    slider_->setToolTip(tr("The moment of the flight shown: drag to move the drones on the map and in 3D along the schedule"));
     worst_ = new QPushButton(tr("Worst moment"));
     worst_->setToolTip(tr("Go to the moment two drones come closest to what they must keep apart, or the formation strays most"));
     label_ = new QLabel(tr("No plan"));

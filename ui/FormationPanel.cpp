@@ -30,10 +30,19 @@ FormationPanel::FormationPanel(MissionDocument* doc, QWidget* parent) : QWidget(
     table_ = new QTableWidget(0, 5);
     table_->setHorizontalHeaderLabels({tr("Name"), tr("Right m"), tr("Forward m"), tr("Up m"), tr("Safe radius m")});
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    const char* columnTips[5] = {
+        "The drone's name: its mission file is NAME.waypoints",
+        "How far the drone flies to the right of the formation's centre, metres (negative: left; part of its offset dT_n)",
+        "How far the drone flies ahead of the formation's centre, metres (negative: behind; part of dT_n)",
+        "How far the drone flies above the formation's centre, metres (negative: below; part of dT_n)",
+        "The drone's own radius plus a margin, metres: obstacles and the other drones are kept at least this far away"};
+    for (int c = 0; c < 5; ++c) table_->horizontalHeaderItem(c)->setToolTip(tr(columnTips[c]));
     layout->addWidget(table_);
     auto* buttons = new QHBoxLayout;
     auto* add = new QPushButton(tr("Add drone"));
     auto* remove = new QPushButton(tr("Remove drone"));
+    add->setToolTip(tr("Another drone in the formation, 3 m behind the last one added (one undo step)"));
+    remove->setToolTip(tr("Take the selected drone (else the last) out of the formation; one drone always stays (one undo step)"));
     buttons->addWidget(add);
     buttons->addWidget(remove);
     layout->addLayout(buttons);

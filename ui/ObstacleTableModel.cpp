@@ -46,8 +46,11 @@ QVariant ObstacleTableModel::headerData(int section, Qt::Orientation o, int role
     if (o != Qt::Horizontal) return role == Qt::DisplayRole ? QVariant(section + 1) : QVariant();
     if (role == Qt::ToolTipRole) {
         switch (section) {
-        case Radius: return tr("Radius of the obstacle's footprint, metres");
-        case Height: return tr("Height above the ground at its centre, metres");
+        case Name: return tr("The obstacle's name, as problems and the export name it");
+        case Latitude: return tr("Latitude of the obstacle's centre, degrees north (8 decimals, about 1 mm)");
+        case Longitude: return tr("Longitude of the obstacle's centre, degrees east (8 decimals, about 1 mm)");
+        case Radius: return tr("Radius of the obstacle's footprint, metres (r_k of Eq. 10; the drones keep their safe radius beyond it)");
+        case Height: return tr("Height above the ground at its centre, metres (h_k: the drones may pass over a lower obstacle)");
         case Danger: return tr("Danger level s_k of Eq. 10: weights its safety cost (1 ordinary, 2 a power pole)");
         case Inspect: return tr("A monitoring target: drones keep the inspection band to it (Eq. 14)");
         default: return {};

@@ -45,6 +45,7 @@ PlacesPanel::PlacesPanel(MissionDocument* doc, QWidget* parent) : QWidget(parent
     goTo_->setPlaceholderText(tr("latitude, longitude"));
     goTo_->setToolTip(tr("Centre the map on a position (paste one from another map)"));
     auto* go = new QPushButton(tr("Go"));
+    go->setToolTip(tr("Centre the map on the position typed (Ctrl+G puts the cursor in the field)"));
     auto* row = new QHBoxLayout;
     row->addWidget(goTo_, 1);
     row->addWidget(go);

@@ -78,6 +78,8 @@ ProfileView::ProfileView(QWidget* parent) : QWidget(parent) {
     tabs_ = new QTabWidget;
     tabs_->addTab(view_, tr("Heights (H. 7)"));
     tabs_->addTab(ground_, tr("Ground plane (H. 6)"));
+    tabs_->setTabToolTip(0, tr("Each drone's height along its path against the ground under it and the altitude band (the paper's H. 7)"));
+    tabs_->setTabToolTip(1, tr("The paths seen from above, at one scale on both axes, with the obstacles' footprints (the paper's H. 6)"));
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(tabs_);
 }

@@ -1,5 +1,6 @@
 #include "SettingsPanel.h"
 
+#include "AlgorithmText.h"
 #include "MissionDocument.h"
 
 #include "mission/MissionJson.h"
@@ -58,7 +59,9 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
     seed_ = integer(0, 2147483647, tr("The same seed gives the same plan, on any number of cores"));
     algorithm_ = new QComboBox;
     for (const auto& n : optimizerNames()) algorithm_->addItem(QString::fromStdString(n));
-    algorithm_->setToolTip(tr("gepso: the paper's method with the readings of docs/planner.md; cmaes is the strongest here (docs/results.md)"));
+    describeAlgorithms(algorithm_);
+    algorithm_->setToolTip(tr("Which optimiser moves the candidate paths: gepso is the paper's method (with the readings of "
+                              "docs/planner.md), cmaes the strongest on these missions (docs/results.md); each item says what it is"));
     terrain_ = new QLabel;
     terrain_->setWordWrap(true);
     altMin_->setObjectName("altitudeBandMin");

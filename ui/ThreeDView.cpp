@@ -77,7 +77,9 @@ ThreeDView::ThreeDView(QWidget* parent) : QWidget(parent) {
         }
         softwareGl_ = gl.software;
         glRenderer_ = gl.renderer;
-        setToolTip(tr("Drawn with OpenGL on %1%2").arg(gl.renderer, gl.software ? tr(" (software: no multisampling)") : QString()));
+        setToolTip(tr("The terrain, obstacles, box and paths in 3D: drag with the left button to orbit, the right button to pan, "
+                      "the wheel to zoom. Drawn with OpenGL on %1%2")
+                       .arg(gl.renderer, gl.software ? tr(" (software: no multisampling)") : QString()));
         window_->defaultFrameGraph()->setClearColor(QColor(30, 34, 40));
         // Render when something changes, not continuously: a continuous loop takes a core (all of it with a
         // software renderer) from the planner and the GUI.
