@@ -29,6 +29,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QSignalSpy>
+#include <QHeaderView>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QToolBar>
@@ -482,6 +483,37 @@ private slots:
             for (QDockWidget* e : shown)
                 QVERIFY2(d == e || !d->geometry().intersects(e->geometry()), qPrintable(d->objectName() + " overlaps " + e->objectName()));
         }
+    }
+
+    // Found by the click-through: at 1280 x 800 the Obstacles panel showed only the Name column (a resizeDocks at
+    // construction did nothing); now all its columns show, sized to their contents, and Restore the default layout
+    // gives that width back.
+    void theObstaclesPanelShowsAllItsColumnsAt1280x800() {
+        QSettings().clear();
+        MainWindow w;
+        w.setQuiet(true);
+        QVERIFY(w.openFile(small()));
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTableView* t = w.obstacleTable();
+        auto allShown = [t] { return t->horizontalHeader()->length() <= t->viewport()->width(); };
+        QTRY_VERIFY2(allShown(), qPrintable(QString("columns %1 px in %2 px").arg(t->horizontalHeader()->length()).arg(t->viewport()->width())));
+        for (int c = 0; c < t->model()->columnCount(); ++c) {
+            // Each column as wide as its header and its widest cell (a coordinate's 8 decimals in full).
+            QCOMPARE(t->horizontalHeader()->sectionResizeMode(c), QHeaderView::ResizeToContents);
+            QVERIFY(t->columnWidth(c) >= t->horizontalHeader()->sectionSizeHint(c) - 1);
+            for (int r = 0; r < t->model()->rowCount(); ++r)
+                QVERIFY(t->columnWidth(c) >= t->fontMetrics().horizontalAdvance(t->model()->index(r, c).data().toString()));
+        }
+        auto* dock = w.findChild<QDockWidget*>("ObstaclesDock");
+        const int width = dock->width();
+        w.resizeDocks({dock}, {80}, Qt::Horizontal);
+        QCoreApplication::processEvents();
+        QVERIFY(!allShown());
+        w.findChild<QAction*>("restoreLayout")->trigger();
+        QTRY_VERIFY(allShown());
+        QCOMPARE(dock->width(), width);
     }
 
     // Found by the click-through: on a desktop whose key bindings give QKeySequence::SaveAs no key (a bare X11

@@ -1,4 +1,5 @@
 #include "MainWindow.h"
+#include "ObstacleTableView.h"
 
 #include "FormationPanel.h"
 #include "MapView.h"
@@ -48,6 +49,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableView>
+#include <QScreen>
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
@@ -89,14 +91,38 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionD
     autosaveTimer_->start();
     QSettings s;
     restoreGeometry(s.value("window/geometry").toByteArray());
-    restoreState(s.value("window/state").toByteArray());
-    if (!s.contains("window/geometry")) resize(1400, 900);
+    stateRestored_ = restoreState(s.value("window/state").toByteArray());
+    // A first start: 1400 x 900, but never larger than the screen (a window the window manager then shrinks
+    // takes the lost width out of the Obstacles panel).
+    if (!s.contains("window/geometry"))
+        resize(screen() ? QSize(1400, 900).boundedTo(screen()->availableGeometry().size()) : QSize(1400, 900));
     updateTitle();
     updatePlanAction();
     qApp->installEventFilter(this);
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::showEvent(QShowEvent* e) {
+    QMainWindow::showEvent(e);
+    if (shownOnce_) return;
+    shownOnce_ = true;
+    // After the window manager has given the window its size (the layout is only sized then).
+    if (!stateRestored_) QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
+}
+
+void MainWindow::sizeObstacleDock() {
+    auto* d = findChild<QDockWidget*>("ObstaclesDock");
+    auto* beside = findChild<QDockWidget*>("ProblemsDock");  // the tabs beside it: problems, chart, profiles, flight
+    if (!d || !beside || d->isFloating() || beside->isFloating() || dockWidgetArea(d) != Qt::BottomDockWidgetArea ||
+        dockWidgetArea(beside) != Qt::BottomDockWidgetArea)
+        return;
+    // resizeDocks shares the room by the sizes' weights: give both, their sum the width they have now.
+    const int both = d->width() + beside->width();
+    const int want = static_cast<ObstacleTableView*>(obstacleTable_)->widthForAllColumns() + (d->width() - d->widget()->width());
+    resizeDocks({d, beside}, {want, both - want}, Qt::Horizontal);
+    defaultState_ = saveState();
+}
 
 void MainWindow::buildDocks() {
     auto dock = [&](const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name) {
@@ -111,12 +137,11 @@ void MainWindow::buildDocks() {
     setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     obstacleModel_ = new ObstacleTableModel(doc_, this);
-    obstacleTable_ = new QTableView;
+    obstacleTable_ = new ObstacleTableView;
     obstacleTable_->setModel(obstacleModel_);
     obstacleTable_->setItemDelegate(new TextCellDelegate(obstacleTable_));
     obstacleTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    obstacleTable_->horizontalHeader()->setStretchLastSection(true);
-    QDockWidget* obstaclesDock = dock(tr("Obstacles"), obstacleTable_, Qt::BottomDockWidgetArea, "ObstaclesDock");
+    dock(tr("Obstacles"), obstacleTable_, Qt::BottomDockWidgetArea, "ObstaclesDock");
     // Selection in sync both ways: map to table and table to map.
     connect(map_, &MapView::selectionChanged, this, [this](const QList<int>& rows) {
         QItemSelection sel;
@@ -167,18 +192,16 @@ void MainWindow::buildDocks() {
         else if (!field.startsWith("/obstacles")) raise("SettingsDock");
     });
     chart_ = new ConvergenceChart;
-    chart_->setMinimumSize(420, 240);
+    chart_->setMinimumSize(380, 240);
     QDockWidget* chartDock = dock(tr("Convergence"), chart_, Qt::BottomDockWidgetArea, "ConvergenceDock");
     // The chart shares the problems' place: a plan needs no problems, and the chart comes forward when planning.
     tabifyDockWidget(problemsDock, chartDock);
     problemsDock->raise();
     connect(plan_, &QAction::triggered, chartDock, &QDockWidget::raise);
     profiles_ = new ProfileView;
-    profiles_->setMinimumSize(420, 240);
+    profiles_->setMinimumSize(380, 240);
     tabifyDockWidget(chartDock, dock(tr("Profiles"), profiles_, Qt::BottomDockWidgetArea, "ProfilesDock"));
     problemsDock->raise();
-    // Under the map, the obstacle table gets room for its name, latitude and longitude columns.
-    resizeDocks({obstaclesDock, problemsDock}, {440, 480}, Qt::Horizontal);
     results_ = new QLabel(tr("No plan yet."));
     results_->setWordWrap(true);
     results_->setAlignment(Qt::AlignTop | Qt::AlignLeft);

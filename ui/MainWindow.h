@@ -101,12 +101,17 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* e) override;
+    void showEvent(QShowEvent* e) override;
     bool eventFilter(QObject* watched, QEvent* e) override;
 
 private:
     void buildActions();
     void buildDocks();
     void buildViewMenu();
+    // The first time the window is shown with the default layout: the Obstacles panel as wide as its columns
+    // (as much as the panels beside it leave), which becomes the layout View > Restore the default layout gives.
+    void sizeObstacleDock();
+    bool stateRestored_ = false, shownOnce_ = false;
     void updateTitle();
     void updatePlanAction();
     void addRecent(const QString& path);
