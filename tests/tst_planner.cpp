@@ -21,6 +21,11 @@ Mission loadOrFail(const QString& rel) {
 
 class TestPlanner : public QObject {
     Q_OBJECT
+    static void osbsScenes() {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("line abreast") << "maps/osbs-029.mission.json";
+        QTest::newRow("triangle") << "maps/osbs-029-triangle.mission.json";
+    }
 private slots:
     void generatedScenesAreReadyToFly_data() {
         QTest::addColumn<QString>("kind");
@@ -46,9 +51,12 @@ private slots:
         QVERIFY(r.waypoints + 1 >= int(std::ceil(r.route.lengthM / legM)));
     }
 
-    // The scene drawn over the NEON tile: a line-abreast formation 6 m wide among five pines.
+    // The scenes drawn over the NEON tile: a line-abreast formation 6 m wide among five pines, and (drawn in
+    // session 5, after the planner's constants were chosen) the paper's triangle among eight.
+    void osbsSceneIsReadyAndNearTheFormationsShortestPath_data() { osbsScenes(); }
     void osbsSceneIsReadyAndNearTheFormationsShortestPath() {
-        const Mission m = loadOrFail("maps/osbs-029.mission.json");
+        QFETCH(QString, file);
+        const Mission m = loadOrFail(file);
         QVERIFY(m.reference && m.reference->formationDiscM > 0);
         for (std::uint64_t seed : {1, 2, 3}) {
             PlanOptions opt;
@@ -59,9 +67,11 @@ private slots:
         }
     }
 
+    void osbsSceneLiesOnTheTile_data() { osbsScenes(); }
     void osbsSceneLiesOnTheTile() {
         REQUIRE_SHARED();
-        const Mission m = loadOrFail("maps/osbs-029.mission.json");
+        QFETCH(QString, file);
+        const Mission m = loadOrFail(file);
         QVERIFY2(QFileInfo::exists(QString::fromStdString(m.imageryFile)), m.imageryFile.c_str());
         Diagnostics diags;
         const auto tile = GeoRaster::open(m.imageryFile, diags);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The ready-to-fly table of docs/results.md: generated scenes (hill-orchard, farm; seeds 1-5) and the scene drawn
-# over the NEON tile (maps/osbs-029.mission.json, plan seeds 1-5), each planned with the product's defaults.
+# over the NEON tile (maps/osbs-029.mission.json and maps/osbs-029-triangle.mission.json, plan seeds 1-5 each), each
+# planned with the product's defaults.
 # Usage: bash tools/ready-to-fly.sh [OUT]   (default OUT: studies/ready-to-fly); prints the table, writes table.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,4 +33,7 @@ PY
     done
   done
   for seed in 1 2 3 4 5; do row "osbs-029, plan seed $seed" maps/osbs-029.mission.json $seed "$out/osbs-029-$seed"; done
+  for seed in 1 2 3 4 5; do
+    row "osbs-029 triangle, plan seed $seed" maps/osbs-029-triangle.mission.json $seed "$out/osbs-029-triangle-$seed"
+  done
 } | tee "$out/table.md"
