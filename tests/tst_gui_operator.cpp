@@ -347,6 +347,30 @@ private slots:
         QVERIFY2(w.currentPlan()->cost.fitness() <= editedCost + 0.06, qPrintable(QString("%1 > %2").arg(w.currentPlan()->cost.fitness()).arg(editedCost)));
     }
 
+    // The planner may raise the mission's waypoint count (the ground's curvature, the route's corners): such a plan
+    // can be refined from too, and refining it takes the plan's count as the mission's.
+    void aPlanWithMoreWaypointsThanTheMissionCanBeRefined() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        Mission m = w.document()->mission();
+        m.waypoints = 2;
+        w.document()->apply(m, "two waypoints");
+        QSignalSpy done(w.planner(), &PlanController::finished);
+        w.planAction()->trigger();
+        QVERIFY(done.wait(60000));
+        const auto planned = w.currentPlan();
+        QVERIFY(planned);
+        const int free = int(planned->path.centroid.size()) - 2;
+        QVERIFY2(free > 2, qPrintable(QString::number(free)));
+        QVERIFY(w.planFromHereAction()->isEnabled());
+        w.planFromHereAction()->trigger();
+        QVERIFY(done.wait(60000));
+        QCOMPARE(w.document()->mission().waypoints, free);
+        QVERIFY(w.currentPlan() && w.currentPlan() != planned);
+        QVERIFY2(w.currentPlan()->cost.fitness() <= planned->cost.fitness() + 1e-9,
+                 qPrintable(QString("%1 > %2").arg(w.currentPlan()->cost.fitness()).arg(planned->cost.fitness())));
+    }
+
     void theViewMenuBringsPanelsBack() {
         MainWindow w;
         QVERIFY(showWindow(w, small()));

@@ -336,8 +336,9 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
                              15000);
     if (r->status == PlanStatus::Invalid) return;
     currentPlan_ = r;
-    planFromHere_->setEnabled(r->path.centroid.size() == size_t(doc_->mission().waypoints) + 2 ||
-                              r->message.rfind("Edited by hand", 0) == 0);
+    // Any plan can be refined from, edited or not, whatever its waypoint count (the planner may have raised the
+    // mission's; planFromHereNow takes the plan's count as the mission's).
+    planFromHere_->setEnabled(true);
     map_->setPlan(r);
     profiles_->setPlan(r);
     threeD_->show(doc_->mission(), r->workspace, r);
