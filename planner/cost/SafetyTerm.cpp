@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace fp {
 
@@ -37,69 +40,172 @@ SafetyTerm::SafetyTerm(const Workspace& ws) : ws_(ws) {
     for (const auto& o : ws.obstacles) circles.push_back({o.centerM, o.radiusM});
     index_ = ObstacleIndex(std::move(circles), ws.largestSafeRadiusM + ws.weights.safetyMarginM);
     const Eigen::Index n = Eigen::Index(ws.obstacles.size());
-    centerE_.resize(n);
-    centerN_.resize(n);
-    reach2_.resize(n);
+    centerE_.resize(size_t(n));
+    centerN_.resize(size_t(n));
+    reach_.resize(size_t(n));
+    reach2_.resize(size_t(n));
     for (Eigen::Index k = 0; k < n; ++k) {
         const Obstacle& o = ws.obstacles[size_t(k)];
         const double reach = o.radiusM + ws.largestSafeRadiusM + ws.weights.safetyMarginM;
-        centerE_[k] = o.centerM.x();
-        centerN_[k] = o.centerM.y();
+        centerE_[size_t(k)] = o.centerM.x();
+        centerN_[size_t(k)] = o.centerM.y();
         // A hair over the exact reach, so the reject never drops a circle the exact test would keep.
-        reach2_[k] = reach * reach * (1.0 + 1e-9) + 1e-12;
+        reach_[size_t(k)] = reach * (1.0 + 1e-9) + 1e-9;
+        reach2_[size_t(k)] = reach * reach * (1.0 + 1e-9) + 1e-12;
+    }
+}
+
+namespace {
+
+// legObstacleCost and, where it is positive, legPenetration in one pass: the two share everything up to the
+// radius (the same expressions in the same order as segmentCircle, so the sums are the reference's bit for bit).
+inline void addLegObstacle(const Eigen::Vector3d& a3, const Eigen::Vector3d& b3, const Obstacle& o, double safeR, double margin,
+                           SafetyResult& out) {
+    const Eigen::Vector2d a = a3.head<2>(), b = b3.head<2>();
+    const Eigen::Vector2d ab = b - a;
+    const Eigen::Vector2d ac = o.centerM - a;
+    const double len2 = ab.squaredNorm();
+    const double tClosest = len2 > 0 ? std::clamp(ac.dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double closest = (a + tClosest * ab - o.centerM).norm();
+    const double inflation = safeR + margin;
+    const double r = o.radiusM + inflation;
+    // Outside the grown circle, or a point leg (no length inside): the reference's cost is 0.
+    if (closest >= r || len2 <= 0) return;
+    const double len = std::sqrt(len2);
+    const double tMid = ac.dot(ab) / len2;
+    const double perp2 = std::max(0.0, ac.squaredNorm() - tMid * tMid * len2);
+    const double halfChord = std::sqrt(std::max(0.0, r * r - perp2)) / len;
+    const double tEnter = std::clamp(tMid - halfChord, 0.0, 1.0), tExit = std::clamp(tMid + halfChord, 0.0, 1.0);
+    const double l = (tExit - tEnter) * len;
+    if (lowestOver(a3, b3, tEnter, tExit) >= o.topM + inflation) return;
+    const double c = closest <= l ? r * l : r * l / closest;
+    if (c <= 0.0) return;
+    out.cost += o.danger * c;
+    const double rs = o.radiusM + safeR;
+    if (closest >= rs) return;
+    const double halfChordS = std::sqrt(std::max(0.0, rs * rs - perp2)) / len;
+    const double sEnter = std::clamp(tMid - halfChordS, 0.0, 1.0), sExit = std::clamp(tMid + halfChordS, 0.0, 1.0);
+    if (lowestOver(a3, b3, sEnter, sExit) < o.topM + safeR) {
+        out.penetrates = true;
+        out.violationM += (sExit - sEnter) * len + (o.radiusM + safeR - closest);
+    }
+}
+
+} // namespace
+
+void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const {
+    const double len2 = ab.squaredNorm();
+    const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
+    const double grow = growM * (1.0 + 1e-9) + 1e-9;
+    const double* cE = centerE_.data();
+    const double* cN = centerN_.data();
+    const double* reach = reach_.data();
+    const int n = int(centerE_.size());
+    int k = 0;
+#ifdef __SSE2__
+    const __m128d ax = _mm_set1_pd(a.x()), ay = _mm_set1_pd(a.y()), bx = _mm_set1_pd(ab.x()), by = _mm_set1_pd(ab.y());
+    const __m128d vinv = _mm_set1_pd(inv), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), vgrow = _mm_set1_pd(grow);
+    for (; k + 2 <= n; k += 2) {
+        const __m128d dx = _mm_sub_pd(_mm_loadu_pd(cE + k), ax), dy = _mm_sub_pd(_mm_loadu_pd(cN + k), ay);
+        __m128d t = _mm_mul_pd(_mm_add_pd(_mm_mul_pd(dx, bx), _mm_mul_pd(dy, by)), vinv);
+        t = _mm_min_pd(_mm_max_pd(t, zero), one);
+        const __m128d ex = _mm_sub_pd(_mm_mul_pd(t, bx), dx), ey = _mm_sub_pd(_mm_mul_pd(t, by), dy);
+        const __m128d d2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
+        const __m128d rr = _mm_add_pd(_mm_loadu_pd(reach + k), vgrow);
+        const int m = _mm_movemask_pd(_mm_cmplt_pd(d2, _mm_mul_pd(rr, rr)));
+        if (m) {
+            if (m & 1) near.push_back(k);
+            if (m & 2) near.push_back(k + 1);
+        }
+    }
+#endif
+    for (; k < n; ++k) {
+        const double dx = cE[k] - a.x(), dy = cN[k] - a.y();
+        const double t = std::clamp((dx * ab.x() + dy * ab.y()) * inv, 0.0, 1.0);
+        const double ex = t * ab.x() - dx, ey = t * ab.y() - dy, rr = reach[k] + grow;
+        if (ex * ex + ey * ey < rr * rr) near.push_back(k);
     }
 }
 
 SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>& paths, std::vector<int>& near) const {
-    // Per-thread: the leg each obstacle was last collected for (a thread evaluates one path at a time).
+    // Per-thread: the leg each obstacle was last collected for (a thread evaluates one path at a time), and the
+    // legs' shared candidate lists.
     thread_local std::vector<std::uint32_t> seenOnLeg;
     thread_local std::uint32_t leg = 0;
-    thread_local Eigen::ArrayXd t, d2;
-    const size_t n = size_t(reach2_.size());
+    thread_local std::vector<int> shared, sharedStart;
+    const size_t n = size_t(centerE_.size());
     if (seenOnLeg.size() < n) seenOnLeg.resize(n, 0);
-    // Cost of a walk per cell crossed against a sweep per obstacle (measured on the orchard and the farm: a cell
-    // with its few ids costs about as much as eight obstacles swept as arrays).
-    const double sweepCellsM = index_.cellM() * double(n) / (8.0 * (1.0 + index_.filedPerCell()));
     SafetyResult out;
+    if (paths.empty()) return out;
     const double margin = ws_.weights.safetyMarginM;
-    for (size_t i = 0; i < paths.size(); ++i) {
+    const size_t drones = paths.size(), legs = paths[0].size() > 0 ? paths[0].size() - 1 : 0;
+    bool sameLegs = true;
+    for (const auto& p : paths) sameLegs = sameLegs && p.size() == legs + 1;
+    // The drones fly leg j together: every point of drone i's leg is within rho of the same fraction of the mean
+    // leg (the mean of their ends), rho the largest distance of a drone's end from the mean's (plan view; by
+    // convexity). So one sweep of all obstacles against the mean leg grown by rho finds every obstacle any
+    // drone's leg can reach, in ascending id; each drone then meets only those. A sweep costs about as much as
+    // walking the index cells of one drone's leg when the leg crosses sweepCellsM of cells (a cell with its few
+    // ids about eight obstacles swept two at a time); shorter legs walk the index, each drone its own.
+    const double sweepCellsM = index_.cellM() * double(n) / (12.0 * (1.0 + index_.filedPerCell()));
+    shared.clear();
+    sharedStart.assign(legs + 1, 0);
+    thread_local std::vector<char> swept;
+    swept.assign(legs, 0);
+    if (sameLegs && drones > 1) {
+        for (size_t j = 0; j < legs; ++j) {
+            Eigen::Vector2d ma(0, 0), mb(0, 0);
+            for (const auto& p : paths) {
+                ma += p[j].head<2>();
+                mb += p[j + 1].head<2>();
+            }
+            ma /= double(drones);
+            mb /= double(drones);
+            double rho2 = 0.0;
+            for (const auto& p : paths)
+                rho2 = std::max({rho2, (p[j].head<2>() - ma).squaredNorm(), (p[j + 1].head<2>() - mb).squaredNorm()});
+            const Eigen::Vector2d ab = mb - ma;
+            if ((std::abs(ab.x()) + std::abs(ab.y())) * double(drones) > sweepCellsM) {
+                swept[j] = 1;
+                sweep(ma, ab, std::sqrt(rho2), shared);
+            }
+            sharedStart[j + 1] = int(shared.size());
+        }
+    }
+    for (size_t i = 0; i < drones; ++i) {
         const double safeR = ws_.drones[i].safeRadiusM;
         const auto& p = paths[i];
         for (size_t j = 0; j + 1 < p.size(); ++j) {
-            if (++leg == 0) {  // wrapped: forget every stamp
-                std::fill(seenOnLeg.begin(), seenOnLeg.end(), 0);
-                leg = 1;
-            }
-            const Eigen::Vector2d a = p[j].head<2>(), ab = p[j + 1].head<2>() - a;
-            const double len2 = ab.squaredNorm();
-            near.clear();
-            if (std::abs(ab.x()) + std::abs(ab.y()) > sweepCellsM) {
-                const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
-                t = (((centerE_ - a.x()) * ab.x() + (centerN_ - a.y()) * ab.y()) * inv).max(0.0).min(1.0);
-                d2 = (t * ab.x() - (centerE_ - a.x())).square() + (t * ab.y() - (centerN_ - a.y())).square();
-                for (size_t k = 0; k < n; ++k)
-                    if (d2[Eigen::Index(k)] < reach2_[Eigen::Index(k)]) near.push_back(int(k));
+            const int* ids;
+            size_t count;
+            if (j < legs && swept[j]) {
+                ids = shared.data() + sharedStart[j];
+                count = size_t(sharedStart[j + 1] - sharedStart[j]);
             } else {
-                index_.anyOnSegment(a, p[j + 1].head<2>(), [&](int k) {
-                    if (seenOnLeg[size_t(k)] == leg) return false;
-                    seenOnLeg[size_t(k)] = leg;
-                    const Eigen::Vector2d ac(centerE_[k] - a.x(), centerN_[k] - a.y());
-                    const double tk = len2 > 0 ? std::clamp(ac.dot(ab) / len2, 0.0, 1.0) : 0.0;
-                    if ((tk * ab - ac).squaredNorm() < reach2_[k]) near.push_back(k);
-                    return false;
-                });
-                std::sort(near.begin(), near.end());
-            }
-            for (int k : near) {
-                const Obstacle& o = ws_.obstacles[size_t(k)];
-                const double c = legObstacleCost(p[j], p[j + 1], o, safeR + margin, safeR + margin);
-                if (c <= 0.0) continue;
-                out.cost += o.danger * c;
-                if (const auto hit = legPenetration(p[j], p[j + 1], o, safeR)) {
-                    out.penetrates = true;
-                    out.violationM += hit->insideLengthM + (o.radiusM + safeR - hit->closestDistanceM);
+                if (++leg == 0) {  // wrapped: forget every stamp
+                    std::fill(seenOnLeg.begin(), seenOnLeg.end(), 0);
+                    leg = 1;
                 }
+                const Eigen::Vector2d a = p[j].head<2>(), ab = p[j + 1].head<2>() - a;
+                near.clear();
+                if (std::abs(ab.x()) + std::abs(ab.y()) > sweepCellsM) {
+                    sweep(a, ab, 0.0, near);
+                } else {
+                    const double len2 = ab.squaredNorm();
+                    index_.anyOnSegment(a, p[j + 1].head<2>(), [&](int k) {
+                        if (seenOnLeg[size_t(k)] == leg) return false;
+                        seenOnLeg[size_t(k)] = leg;
+                        const Eigen::Vector2d ac(centerE_[size_t(k)] - a.x(), centerN_[size_t(k)] - a.y());
+                        const double tk = len2 > 0 ? std::clamp(ac.dot(ab) / len2, 0.0, 1.0) : 0.0;
+                        if ((tk * ab - ac).squaredNorm() < reach2_[size_t(k)]) near.push_back(k);
+                        return false;
+                    });
+                    std::sort(near.begin(), near.end());
+                }
+                ids = near.data();
+                count = near.size();
             }
+            for (size_t q = 0; q < count; ++q) addLegObstacle(p[j], p[j + 1], ws_.obstacles[size_t(ids[q])], safeR, margin, out);
         }
     }
     return out;

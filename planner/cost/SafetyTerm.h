@@ -38,7 +38,8 @@ public:
     SafetyTerm(const Workspace& ws);
     // Each leg meets the obstacles it can reach, in ascending id so the sum is the reference's, bit for bit: either
     // those filed in the index cells it crosses, each once (a per-thread stamp instead of sorting the cells'
-    // lists), or, where the leg crosses so many cells that a sweep is cheaper, all obstacles at once as arrays.
+    // lists), or, where the legs cross so many cells that a sweep is cheaper, those one sweep of all obstacles
+    // (structure of arrays, two at a time) finds near the drones' mean leg, shared by every drone's leg j.
     // Those whose grown circle the leg's projection cannot reach are rejected on squared distances first.
     SafetyResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch) const;
     // The scalar reference: every candidate of candidatesOnSegment through legObstacleCost and legPenetration.
@@ -46,12 +47,14 @@ public:
     const ObstacleIndex& index() const { return index_; }
 
 private:
+    // Appends, in ascending id, every obstacle whose reach grown by growM the segment a .. a + ab may come within.
+    void sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const;
     const Workspace& ws_;
     ObstacleIndex index_;
-    // Structure of arrays: the obstacles' centres and (radius + largest safe radius + margin)^2, for the reject
-    // test, which runs over all of them at once (Eigen's vectorised arrays) when a leg would cross more index
-    // cells than that costs.
-    Eigen::ArrayXd centerE_, centerN_, reach2_;
+    // Structure of arrays: the obstacles' centres and reach (radius + largest safe radius + margin, a hair over)
+    // and its square, for the reject test, which runs over all of them at once when the legs would cross more
+    // index cells than that costs.
+    std::vector<double> centerE_, centerN_, reach_, reach2_;
 };
 
 } // namespace fp
