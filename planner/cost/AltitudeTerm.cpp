@@ -21,6 +21,12 @@ double longestLegInBandM(const Workspace& ws) {
 double altitudeSampleSpacingM(const Workspace& ws) { return 0.5 * longestLegInBandM(ws); }
 
 AltitudeResult AltitudeTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>& paths) const {
+    if (grid_) return evaluateWith(paths, [g = grid_](double e, double n) { return g->heightAt(e, n); });
+    return evaluateWith(paths, [&t = terrain_](double e, double n) { return t.heightM(e, n); });
+}
+
+template <class Height>
+AltitudeResult AltitudeTerm::evaluateWith(const std::vector<std::vector<Eigen::Vector3d>>& paths, Height&& height) const {
     AltitudeResult out;
     for (const auto& p : paths) {
         for (size_t j = 0; j + 1 < p.size(); ++j) {
@@ -33,7 +39,7 @@ AltitudeResult AltitudeTerm::evaluate(const std::vector<std::vector<Eigen::Vecto
             const BandM narrowed{band_.minM + strayM, std::max(band_.minM + strayM, band_.maxM - strayM)};
             for (int k = 1; k <= inside + 1; ++k) {
                 const Eigen::Vector3d q = a + (k * step) * d;
-                const double h = q.z() - terrain_.heightM(q.x(), q.y());
+                const double h = q.z() - height(q.x(), q.y());
                 const double dev = altitudeDeviationM(h, band_);
                 out.cost += dev;
                 if (h <= 0.0) {

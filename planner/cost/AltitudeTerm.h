@@ -2,6 +2,7 @@
 
 #include "mission/Mission.h"
 #include "mission/Workspace.h"
+#include "terrain/GridTerrain.h"
 #include "terrain/Terrain.h"
 
 #include <Eigen/Core>
@@ -30,11 +31,16 @@ public:
     // on the band narrowed by how far the ground can stray between two samples (k s^2 / 8), so a leg in band at
     // its samples is in band between them too. J_alt itself uses the band as it is.
     AltitudeTerm(const Terrain& terrain, BandM band, int samplesPerLeg = 3, double maxSpacingM = 0.0, double curvaturePerM = 0.0)
-        : terrain_(terrain), band_(band), samplesPerLeg_(samplesPerLeg), maxSpacingM_(maxSpacingM), curvaturePerM_(curvaturePerM) {}
+        : terrain_(terrain), grid_(asGridTerrain(terrain)), band_(band), samplesPerLeg_(samplesPerLeg),
+          maxSpacingM_(maxSpacingM), curvaturePerM_(curvaturePerM) {}
     AltitudeResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
 
 private:
+    // The loop over the samples, with the height lookup inlined where the terrain is a grid (a DEM).
+    template <class Height>
+    AltitudeResult evaluateWith(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, Height&& height) const;
     const Terrain& terrain_;
+    const GridTerrain* grid_;  // the same terrain when it is a grid, else null
     BandM band_;
     int samplesPerLeg_;
     double maxSpacingM_;  // 0: samplesPerLeg_ whatever the leg's length

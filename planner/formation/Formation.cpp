@@ -1,5 +1,7 @@
 #include "formation/Formation.h"
 
+#include "terrain/GridTerrain.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -85,18 +87,24 @@ bool limitHeadingChange(std::vector<double>& h, const std::vector<double>& maxSt
 
 void buildFormationPath(const Workspace& ws, FormationPath& path) {
     computeHeadings(ws, path.centroid, path.headingRad);
+    const size_t n = path.centroid.size();
     path.drones.resize(ws.drones.size());
-    for (size_t i = 0; i < ws.drones.size(); ++i) {
-        auto& d = path.drones[i];
-        d.resize(path.centroid.size());
-        for (size_t j = 0; j < path.centroid.size(); ++j) {
-            d[j] = path.centroid[j] + rotateOffset(ws.drones[i].offsetM, path.headingRad[j]);
+    for (auto& d : path.drones) d.resize(n);
+    const GridTerrain* grid = asGridTerrain(*ws.terrain);
+    auto ground = [&](double e, double nn) { return grid ? grid->heightAt(e, nn) : ws.terrain->heightM(e, nn); };
+    // Waypoint by waypoint: the heading's sine and cosine and the centroid's ground once for every drone (the
+    // same values rotateOffset and the terrain give each drone, so the paths are unchanged).
+    for (size_t j = 0; j < n; ++j) {
+        const Eigen::Vector3d& c = path.centroid[j];
+        const double s = std::sin(path.headingRad[j]), co = std::cos(path.headingRad[j]);
+        const double centroidGround = ws.heightsFollowTerrain ? ground(c.x(), c.y()) : 0.0;
+        for (size_t i = 0; i < ws.drones.size(); ++i) {
+            const Eigen::Vector3d& o = ws.drones[i].offsetM;
+            Eigen::Vector3d& q = path.drones[i][j];
+            q = c + Eigen::Vector3d(o.y() * s + o.x() * co, o.y() * co - o.x() * s, o.z());
             // Following the terrain, a drone keeps the centroid's height above the ground, over its own ground,
             // plus its up-offset: the band holds for every drone, not only for the centroid.
-            if (ws.heightsFollowTerrain) {
-                const Eigen::Vector3d& c = path.centroid[j];
-                d[j].z() += ws.terrain->heightM(d[j].x(), d[j].y()) - ws.terrain->heightM(c.x(), c.y());
-            }
+            if (ws.heightsFollowTerrain) q.z() += ground(q.x(), q.y()) - centroidGround;
         }
     }
 }

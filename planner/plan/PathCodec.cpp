@@ -1,5 +1,7 @@
 #include "plan/PathCodec.h"
 
+#include "terrain/GridTerrain.h"
+
 #include <algorithm>
 
 namespace fp {
@@ -41,9 +43,10 @@ Eigen::Vector3d PathProblem::landingAtCruise() const {
 void PathProblem::decode(const double* x, FormationPath& out) const {
     out.centroid.resize(size_t(n_ + 2));
     out.centroid.front() = takeoffAtCruise();
+    const GridTerrain* grid = asGridTerrain(*ws_->terrain);
     for (int j = 0; j < n_; ++j) {
         const double e = x[j], n = x[n_ + j];
-        out.centroid[size_t(j + 1)] = {e, n, ws_->terrain->heightM(e, n) + x[2 * n_ + j]};
+        out.centroid[size_t(j + 1)] = {e, n, (grid ? grid->heightAt(e, n) : ws_->terrain->heightM(e, n)) + x[2 * n_ + j]};
     }
     out.centroid.back() = landingAtCruise();
     buildFormationPath(*ws_, out);
