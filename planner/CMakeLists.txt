@@ -17,6 +17,7 @@ add_library(fp_planner STATIC
   mission/ObstacleImport.cpp
   geometry/SegmentCircle.cpp
   geometry/ObstacleIndex.cpp
+  geometry/NearestSurfaceGrid.cpp
   formation/Formation.cpp
   flight/CopterModel.cpp
   flight/FlightMetrics.cpp

@@ -6,6 +6,7 @@
 #include "mission/MissionJson.h"
 #include "optim/Random.h"
 #include "plan/PathCodec.h"
+#include "geometry/NearestSurfaceGrid.h"
 #include "study/SceneGenerator.h"
 
 #include <QtTest>
@@ -61,6 +62,17 @@ Mission sample() {
     return l.mission;
 }
 
+// The lowest id among the circles whose edge is nearest (the reference's plain loop).
+int nearestByLoop(const std::vector<ObstacleIndex::Circle>& circles, const Eigen::Vector2d& p) {
+    int best = -1;
+    double bestD = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < circles.size(); ++k) {
+        const double d = (p - circles[k].center).norm() - circles[k].radiusM;
+        if (d < bestD) { bestD = d; best = int(k); }
+    }
+    return best;
+}
+
 } // namespace
 
 class TestCostFast : public QObject {
@@ -69,6 +81,36 @@ private slots:
     void sameCostOnTheSample() { compareOn(sample(), 400, 1); }
     void sameCostOnAFarm() { compareOn(makeFarmMission(), 200, 2); }
     void sameCostOnAnOrchardBlock() { compareOn(makeOrchardBlockMission(2000, 3), 100, 3); }
+    // The per-cell lists against the plain loop: random circles, and a regular lattice of equal circles where
+    // points on cell edges and halfway between centres tie (the lowest id must win, as in the loop).
+    void nearestGridMatchesTheLoop() {
+        Random rng(7);
+        for (int layout = 0; layout < 2; ++layout) {
+            std::vector<ObstacleIndex::Circle> circles;
+            if (layout == 0)
+                for (int k = 0; k < 300; ++k) circles.push_back({{rng.uniform(0, 200), rng.uniform(0, 120)}, rng.uniform(0.2, 3.0)});
+            else
+                for (int y = 0; y < 12; ++y)
+                    for (int x = 0; x < 20; ++x) circles.push_back({{5.0 + 10.0 * x, 5.0 + 10.0 * y}, 1.0});
+            const NearestSurfaceGrid grid(circles, {0, 0}, {200, 120}, layout == 0 ? 3.7 : 5.0);
+            QVERIFY(grid.cellCount() > 0);
+            int inside = 0;
+            for (int i = 0; i < 20000; ++i) {
+                Eigen::Vector2d p(rng.uniform(-10, 210), rng.uniform(-10, 130));
+                if (layout == 1 && i % 2) p = {2.5 * std::round(p.x() / 2.5), 2.5 * std::round(p.y() / 2.5)};  // ties
+                const int id = grid.nearest(p);
+                if (id < 0) {
+                    QVERIFY(p.x() < 0 || p.y() < 0 || p.x() >= 200 || p.y() >= 120);
+                    continue;
+                }
+                ++inside;
+                QCOMPARE(id, nearestByLoop(circles, p));
+            }
+            QVERIFY(inside > 10000);
+            // A few candidates a cell, not all of them.
+            QVERIFY2(double(grid.storedIds()) / double(grid.cellCount()) < 12.0, qPrintable(QString::number(double(grid.storedIds()) / double(grid.cellCount()))));
+        }
+    }
     void sameCostOnASparseFarm() {
         Mission m = makeFarmMission(10, 4);
         compareOn(m, 200, 4);

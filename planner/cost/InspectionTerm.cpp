@@ -35,6 +35,11 @@ InspectionTerm::InspectionTerm(const Workspace& ws) : ws_(ws) {
     }
     const double areaPerTargetM2 = (hi - lo).prod() / double(circles.size());
     const double cellM = std::max({0.5, 2.0 * meanR, std::sqrt(areaPerTargetM2)});
+    // Over the workspace, where every cruise waypoint is: cells of about two per target, so each
+    // keeps a few candidates.
+    const Eigen::Vector2d boxSize = ws.boxMaxM - ws.boxMinM;
+    const double gridM = std::max(0.25, 0.7 * std::sqrt(boxSize.prod() / double(circles.size())));
+    grid_ = NearestSurfaceGrid(circles, ws.boxMinM, ws.boxMaxM, gridM);
     index_ = ObstacleIndex(std::move(circles), 0.0, cellM);
 }
 
@@ -44,7 +49,8 @@ double InspectionTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>&
     for (const auto& p : paths)
         for (size_t j = 1; j + 1 < p.size(); ++j) {
             double sideways = 0.0;
-            const int id = index_.nearestSurface(p[j].head<2>(), &sideways);
+            int id = grid_.nearest(p[j].head<2>());
+            if (id < 0) id = index_.nearestSurface(p[j].head<2>(), &sideways);
             if (id < 0) continue;
             sum += inspectionDeviationM(distanceToCylinderM(p[j], ws_.obstacles[size_t(targets_[size_t(id)])]), ws_.inspectionBandM);
         }

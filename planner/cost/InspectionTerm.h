@@ -1,5 +1,6 @@
 #pragma once
 
+#include "geometry/NearestSurfaceGrid.h"
 #include "geometry/ObstacleIndex.h"
 #include "mission/Workspace.h"
 
@@ -29,6 +30,7 @@ private:
     std::vector<int> targets_;  // obstacle ids flagged for inspection
     ObstacleIndex index_;       // over the targets only, cells sized to hold about one target each (so a sparse
                                 // farm's nearest-target search looks at a few cells, not hundreds of empty rings)
+    NearestSurfaceGrid grid_;   // over the workspace: each cell's few possible nearest targets (the index beyond it)
 };
 
 } // namespace fp
