@@ -97,9 +97,12 @@ int main(int argc, char** argv) {
         return m;
     }();
     static const Mission farmMission = makeFarmMission();
+    // The same farm with 36 trees: the obstacle count's own effect, on the same box, terrain and leg lengths.
+    static const Mission farm36Mission = makeFarmMission(36);
     static const Mission blocks[] = {makeOrchardBlockMission(2000), makeOrchardBlockMission(5000), makeOrchardBlockMission(20000)};
     benchmark::RegisterBenchmark("evaluate/orchard-36", evaluations, orchardMission);
     benchmark::RegisterBenchmark("evaluate/orchard-36-analytic", evaluations, orchardAnalytic);
+    benchmark::RegisterBenchmark("evaluate/farm-36", evaluations, farm36Mission);
     benchmark::RegisterBenchmark("evaluate/farm-600", evaluations, farmMission);
     for (const Mission& b : blocks)
         benchmark::RegisterBenchmark(("evaluate/" + b.name).c_str(), evaluations, b);
