@@ -35,7 +35,9 @@ bool svgToPng(const std::string& svg, const std::string& pngPath, int widthPx, s
     painter.setRenderHint(QPainter::Antialiasing);
     renderer.render(&painter);
     painter.end();
-    if (!image.save(QString::fromStdString(pngPath), "PNG")) {
+    // Opaque (a white page): written as RGB, not RGBA, at zlib's fast end (quality 70: level 2). A chart of flat
+    // colours compresses nearly as well, and a study's two charts were over half of a one-run study's time.
+    if (!image.convertToFormat(QImage::Format_RGB32).save(QString::fromStdString(pngPath), "PNG", 70)) {
         *error = pngPath + ": cannot be written";
         return false;
     }
