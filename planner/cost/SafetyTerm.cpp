@@ -145,9 +145,10 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     // leg (the mean of their ends), rho the largest distance of a drone's end from the mean's (plan view; by
     // convexity). So one sweep of all obstacles against the mean leg grown by rho finds every obstacle any
     // drone's leg can reach, in ascending id; each drone then meets only those. A sweep costs about as much as
-    // walking the index cells of one drone's leg when the leg crosses sweepCellsM of cells (a cell with its few
-    // ids about eight obstacles swept two at a time); shorter legs walk the index, each drone its own.
-    const double sweepCellsM = index_.cellM() * double(n) / (12.0 * (1.0 + index_.filedPerCell()));
+    // walking the index cells of the drones' legs when together they cross sweepCellsM of cells (a cell with its
+    // few ids about five obstacles swept two at a time, by callgrind's instruction counts on the sample, the farm
+    // and the blocks); shorter legs walk the index, each drone its own.
+    const double sweepCellsM = index_.cellM() * double(n) / (5.0 * (1.0 + index_.filedPerCell()));
     shared.clear();
     sharedStart.assign(legs + 1, 0);
     thread_local std::vector<char> swept;
