@@ -492,10 +492,12 @@ private slots:
         QSettings().clear();
         MainWindow w;
         w.setQuiet(true);
-        QVERIFY(w.openFile(small()));
         w.resize(1280, 800);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
+        // Shown empty, then filled (the click-through's new mission from an image, then obstacles placed): the
+        // panel follows its columns as they widen.
+        QVERIFY(w.openFile(small()));
         QTableView* t = w.obstacleTable();
         auto allShown = [t] { return t->horizontalHeader()->length() <= t->viewport()->width(); };
         QTRY_VERIFY2(allShown(), qPrintable(QString("columns %1 px in %2 px").arg(t->horizontalHeader()->length()).arg(t->viewport()->width())));

@@ -112,7 +112,14 @@ void MainWindow::showEvent(QShowEvent* e) {
 }
 
 void MainWindow::sizeObstacleDock() {
+    obstacleFitPending_ = false;
     auto* d = findChild<QDockWidget*>("ObstaclesDock");
+    if (autoObstacleWidth_ == -2) {  // a fit under way: fit again once it is applied
+        obstacleFitPending_ = true;
+        QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
+        return;
+    }
+    if (autoObstacleWidth_ >= 0 && d && d->width() != autoObstacleWidth_) return;  // the operator's width
     auto* beside = findChild<QDockWidget*>("ProblemsDock");  // the tabs beside it: problems, chart, profiles, flight
     if (!d || !beside || d->isFloating() || beside->isFloating() || dockWidgetArea(d) != Qt::BottomDockWidgetArea ||
         dockWidgetArea(beside) != Qt::BottomDockWidgetArea)
@@ -121,7 +128,12 @@ void MainWindow::sizeObstacleDock() {
     const int both = d->width() + beside->width();
     const int want = static_cast<ObstacleTableView*>(obstacleTable_)->widthForAllColumns() + (d->width() - d->widget()->width());
     resizeDocks({d, beside}, {want, both - want}, Qt::Horizontal);
-    defaultState_ = saveState();
+    // The layout applies the width on its next pass: note it then, as the width the panel was given.
+    autoObstacleWidth_ = -2;
+    QTimer::singleShot(0, this, [this, d] {
+        autoObstacleWidth_ = d->width();
+        defaultState_ = saveState();
+    });
 }
 
 void MainWindow::buildDocks() {
@@ -142,6 +154,11 @@ void MainWindow::buildDocks() {
     obstacleTable_->setItemDelegate(new TextCellDelegate(obstacleTable_));
     obstacleTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
     dock(tr("Obstacles"), obstacleTable_, Qt::BottomDockWidgetArea, "ObstaclesDock");
+    connect(obstacleTable_->horizontalHeader(), &QHeaderView::sectionResized, this, [this] {
+        if (!shownOnce_ || stateRestored_ || obstacleFitPending_) return;
+        obstacleFitPending_ = true;  // one fit for all the columns a model reset resizes
+        QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
+    });
     // Selection in sync both ways: map to table and table to map.
     connect(map_, &MapView::selectionChanged, this, [this](const QList<int>& rows) {
         QItemSelection sel;

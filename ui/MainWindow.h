@@ -110,8 +110,10 @@ private:
     void buildViewMenu();
     // The first time the window is shown with the default layout: the Obstacles panel as wide as its columns
     // (as much as the panels beside it leave), which becomes the layout View > Restore the default layout gives.
+    // Again when its columns widen (obstacles added, longer names), as long as the operator has not resized it.
     void sizeObstacleDock();
-    bool stateRestored_ = false, shownOnce_ = false;
+    bool stateRestored_ = false, shownOnce_ = false, obstacleFitPending_ = false;
+    int autoObstacleWidth_ = -1;  // the width the panel was last given; another means the operator chose one
     void updateTitle();
     void updatePlanAction();
     void addRecent(const QString& path);

@@ -266,6 +266,9 @@ void MainWindow::buildViewMenu() {
 
 void MainWindow::restoreDefaultLayout() {
     restoreState(defaultState_);
+    stateRestored_ = false;  // the default layout: the Obstacles panel follows its columns again
+    autoObstacleWidth_ = -1;
+    QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
     for (QDockWidget* d : findChildren<QDockWidget*>())
         if (d->isFloating()) d->setFloating(false);
 }
