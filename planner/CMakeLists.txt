@@ -5,6 +5,7 @@ add_library(fp_planner STATIC
   terrain/AnalyticTerrain.cpp
   terrain/GridTerrain.cpp
   terrain/DemTerrain.cpp
+  raster/BoundedRead.cpp
   raster/GeoRaster.cpp
   raster/SampleMap.cpp
   raster/TileFetcher.cpp

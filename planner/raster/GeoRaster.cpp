@@ -1,5 +1,6 @@
 #include "raster/GeoRaster.h"
 #include "io/TextFormat.h"
+#include "raster/BoundedRead.h"
 
 #include "geo/LocalFrame.h"
 
@@ -23,6 +24,9 @@ void ensureGdalRegistered() {
         GDALAllRegister();
         // Messages come back through our diagnostics, not GDAL's stderr.
         CPLSetErrorHandler(CPLQuietErrorHandler);
+        // GDAL's block cache defaults to 5 % of the RAM; a planner needs far less, and a bound keeps a huge
+        // image from taking gigabytes. An operator's GDAL_CACHEMAX still wins.
+        if (!CPLGetConfigOption("GDAL_CACHEMAX", nullptr)) GDALSetCacheMax64(256LL << 20);
     });
 }
 
@@ -63,6 +67,17 @@ std::unique_ptr<GeoRaster> GeoRaster::open(const std::string& path, Diagnostics&
     if (r->bands_ < 1 || r->width_ < 1 || r->height_ < 1) {
         d.error(path, "", "has no raster bands.", "use an image or elevation raster.");
         return nullptr;
+    }
+    // Any read decodes whole blocks: one bigger than the budget would cost that much for a single pixel.
+    for (int b = 1; b <= r->bands_; ++b) {
+        int blockW = 0, blockH = 0;
+        r->ds_->GetRasterBand(b)->GetBlockSize(&blockW, &blockH);
+        if (double(blockW) * double(blockH) > kMaxBlockPx) {
+            d.error(path, "", formatText("is stored in blocks of %d x %d pixels, too big to read a part of it (the limit is %.0f million pixels a block).",
+                                         blockW, blockH, kMaxBlockPx / 1e6),
+                    "retile it: gdal_translate -co TILED=YES in.tif out.tif.");
+            return nullptr;
+        }
     }
     const bool hasGt = r->ds_->GetGeoTransform(r->gt_) == CE_None;
     const OGRSpatialReference* srs = r->ds_->GetSpatialRef();
@@ -128,6 +143,10 @@ std::unique_ptr<GeoRaster> GeoRaster::open(const std::string& path, Diagnostics&
             return nullptr;
         }
     }
+    if (double(r->width_) * double(r->height_) > kDecodeBudgetPx && r->overviewCount() == 0)
+        d.warning(path, "", formatText("is %d x %d pixels with no overviews: zoomed out, it is drawn from samples (coarse) to stay quick.",
+                                       r->width_, r->height_),
+                  "build overviews for a smooth picture: gdaladdo -r average " + path + ".");
     return r;
 }
 
@@ -156,9 +175,6 @@ bool GeoRaster::readRgba(int x0, int y0, int w, int h, int outW, int outH, RgbaI
     out.width = outW;
     out.height = outH;
     out.pixels.assign(size_t(outW) * size_t(outH) * 4, 255);
-    GDALRasterIOExtraArg extra;
-    INIT_RASTERIO_EXTRA_ARG(extra);
-    extra.eResampleAlg = GRIORA_Bilinear;
     GDALRasterBand* first = ds_->GetRasterBand(1);
     const bool palette = bands_ == 1 && first->GetColorInterpretation() == GCI_PaletteIndex && first->GetColorTable();
     const bool grey = bands_ < 3 && !palette;
@@ -167,8 +183,9 @@ bool GeoRaster::readRgba(int x0, int y0, int w, int h, int outW, int outH, RgbaI
     const int channels = (palette || grey) ? 1 : std::min(bands_, 4);
     for (int c = 0; c < channels; ++c) {
         GDALRasterBand* band = ds_->GetRasterBand(c + 1);
-        if (band->RasterIO(GF_Read, x0, y0, w, h, buf.data(), outW, outH, GDT_Byte, 0, 0, palette ? nullptr : &extra) != CE_None) {
-            if (error) *error = path_ + ": " + lastGdalError();
+        std::string why;
+        if (!readWindowBounded(*ds_, {c + 1}, x0, y0, w, h, outW, outH, GDT_Byte, buf.data(), !palette, nullptr, &why)) {
+            if (error) *error = path_ + ": " + why;
             return false;
         }
         int hasNodata = 0;
@@ -212,6 +229,29 @@ bool GeoRaster::warpToLocal(const LocalFrame& frame, const Eigen::Vector2d& lo, 
         return false;
     }
     GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
+    const int srcBands = bands_ >= 3 ? 3 : 1;
+    // The source pixels under the destination. GDAL's warper would find them itself, but it takes no overview,
+    // and where its transformer fails at some points it reads the whole raster: so the window is ours, and past
+    // the budget the warp reads a bounded copy of it (an overview, or samples) held in memory.
+    int sx = 0, sy = 0, sw = width_, sh = height_;
+    if (!sourceWindow(frame, lo, hi, sx, sy, sw, sh)) {
+        sx = sy = 0;
+        sw = width_;
+        sh = height_;
+    }
+    if (sw < 1 || sh < 1) {  // nothing of the raster there
+        out.width = w;
+        out.height = h;
+        out.pixels.assign(size_t(w) * size_t(h) * 4, 0);
+        return true;
+    }
+    std::string why;
+    GDALDataset* reduced = nullptr;
+    if (double(sw) * double(sh) > kDecodeBudgetPx && !(reduced = reducedCopy(sx, sy, sw, sh, w, h, srcBands, &why))) {
+        if (error) *error = path_ + ": " + why;
+        return false;
+    }
+    GDALDataset* src = reduced ? reduced : ds_;
     const int outBands = 4;
     GDALDataset* dst = mem->Create("", w, h, outBands, GDT_Byte, nullptr);
     const OGRSpatialReference crs = localCrs(frame);
@@ -219,10 +259,9 @@ bool GeoRaster::warpToLocal(const LocalFrame& frame, const Eigen::Vector2d& lo, 
     double gt[6] = {lo.x(), res, 0, hi.y(), 0, -res};
     dst->SetGeoTransform(gt);
     GDALWarpOptions* wo = GDALCreateWarpOptions();
-    wo->hSrcDS = ds_;
+    wo->hSrcDS = src;
     wo->hDstDS = dst;
     wo->eResampleAlg = GRA_Bilinear;
-    const int srcBands = bands_ >= 3 ? 3 : 1;
     wo->nBandCount = srcBands;
     wo->panSrcBands = static_cast<int*>(CPLMalloc(sizeof(int) * size_t(srcBands)));
     wo->panDstBands = static_cast<int*>(CPLMalloc(sizeof(int) * size_t(srcBands)));
@@ -233,13 +272,14 @@ bool GeoRaster::warpToLocal(const LocalFrame& frame, const Eigen::Vector2d& lo, 
     wo->nDstAlphaBand = 4;
     char* dstWkt = nullptr;
     crs.exportToWkt(&dstWkt);
-    wo->pTransformerArg = GDALCreateGenImgProjTransformer(ds_, wkt_.c_str(), dst, dstWkt, FALSE, 0.0, 1);
+    wo->pTransformerArg = GDALCreateGenImgProjTransformer(src, wkt_.c_str(), dst, dstWkt, FALSE, 0.0, 1);
     CPLFree(dstWkt);
     wo->pfnTransformer = GDALGenImgProjTransform;
     bool ok = wo->pTransformerArg != nullptr;
     if (ok) {
         GDALWarpOperation op;
-        ok = op.Initialize(wo) == CE_None && op.ChunkAndWarpImage(0, 0, w, h) == CE_None;
+        ok = op.Initialize(wo) == CE_None &&
+             (reduced ? op.ChunkAndWarpImage(0, 0, w, h) : op.WarpRegion(0, 0, w, h, sx, sy, sw, sh)) == CE_None;
         GDALDestroyGenImgProjTransformer(wo->pTransformerArg);
     }
     GDALDestroyWarpOptions(wo);
@@ -254,11 +294,64 @@ bool GeoRaster::warpToLocal(const LocalFrame& frame, const Eigen::Vector2d& lo, 
     }
     if (!ok && error) *error = path_ + ": cannot be resampled to the local frame (" + lastGdalError() + ")";
     GDALClose(dst);
+    if (reduced) GDALClose(reduced);
     return ok;
 }
 
+bool GeoRaster::sourceWindow(const LocalFrame& frame, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int& x0, int& y0, int& w,
+                             int& h) const {
+    // The destination's edges, nine points a side, taken into the raster's pixels: the projections between
+    // the two are smooth over a map's extent, so the edges bound the window; two pixels of margin for the
+    // bilinear kernel.
+    double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
+    for (int i = 0; i <= 8; ++i) {
+        const double t = i / 8.0;
+        const Eigen::Vector2d edge[4] = {{lo.x() + t * (hi.x() - lo.x()), lo.y()}, {lo.x() + t * (hi.x() - lo.x()), hi.y()},
+                                         {lo.x(), lo.y() + t * (hi.y() - lo.y())}, {hi.x(), lo.y() + t * (hi.y() - lo.y())}};
+        for (const Eigen::Vector2d& p : edge) {
+            double px = 0, py = 0;
+            if (!geoToPixel(frame.toGeo(p), px, py) || !std::isfinite(px) || !std::isfinite(py)) return false;
+            minX = std::min(minX, px); maxX = std::max(maxX, px);
+            minY = std::min(minY, py); maxY = std::max(maxY, py);
+        }
+    }
+    const double cx0 = std::clamp(std::floor(minX) - 2, 0.0, double(width_)), cy0 = std::clamp(std::floor(minY) - 2, 0.0, double(height_));
+    const double cx1 = std::clamp(std::ceil(maxX) + 2, 0.0, double(width_)), cy1 = std::clamp(std::ceil(maxY) + 2, 0.0, double(height_));
+    x0 = int(cx0);
+    y0 = int(cy0);
+    w = int(cx1) - x0;
+    h = int(cy1) - y0;
+    return true;
+}
+
+GDALDataset* GeoRaster::reducedCopy(int x0, int y0, int w, int h, int dstW, int dstH, int srcBands, std::string* why) const {
+    const double windowPx = double(w) * double(h);
+    // Twice the destination's resolution each way is enough for a bilinear warp; never more than the budget.
+    const double scale = std::sqrt(windowPx / std::min(kDecodeBudgetPx, 4.0 * double(dstW) * double(dstH)));
+    const int sw = std::clamp(int(w / scale), 1, w), sh = std::clamp(int(h / scale), 1, h);
+    std::vector<std::uint8_t> pixels(size_t(sw) * size_t(sh) * size_t(srcBands));
+    std::vector<int> bandList;
+    for (int b = 1; b <= srcBands; ++b) bandList.push_back(b);
+    if (!readWindowBounded(*ds_, bandList, x0, y0, w, h, sw, sh, GDT_Byte, pixels.data(), true, nullptr, why)) return nullptr;
+    GDALDataset* reduced = GetGDALDriverManager()->GetDriverByName("MEM")->Create("", sw, sh, srcBands, GDT_Byte, nullptr);
+    if (!reduced) {
+        *why = "no memory for a reduced copy of the image";
+        return nullptr;
+    }
+    const double sx = double(w) / sw, sy = double(h) / sh;
+    double gt[6] = {gt_[0] + x0 * gt_[1] + y0 * gt_[2], gt_[1] * sx, gt_[2] * sy, gt_[3] + x0 * gt_[4] + y0 * gt_[5], gt_[4] * sx, gt_[5] * sy};
+    reduced->SetGeoTransform(gt);
+    reduced->SetProjection(wkt_.c_str());
+    if (reduced->RasterIO(GF_Write, 0, 0, sw, sh, pixels.data(), sw, sh, GDT_Byte, srcBands, nullptr, 0, 0, 0, nullptr) != CE_None) {
+        *why = "cannot hold a reduced copy of the image (" + lastGdalError() + ")";
+        GDALClose(reduced);
+        return nullptr;
+    }
+    return reduced;
+}
+
 bool GeoRaster::sampleLocalGrid(const LocalFrame& frame, const Eigen::Vector2d& origin, double spacing, int cols, int rows,
-                                std::vector<double>& heights, std::string* error) const {
+                                std::vector<double>& heights, std::string* error, std::string* fix) const {
     GDALRasterBand* band = ds_->GetRasterBand(1);
     int hasNodata = 0;
     const double nodata = band->GetNoDataValue(&hasNodata);
@@ -287,24 +380,46 @@ bool GeoRaster::sampleLocalGrid(const LocalFrame& frame, const Eigen::Vector2d& 
         return false;
     }
     const int w = x1 - x0 + 1, h = y1 - y0 + 1;
-    std::vector<double> block(size_t(w) * size_t(h));
-    CPLErrorReset();
-    if (band->RasterIO(GF_Read, x0, y0, w, h, block.data(), w, h, GDT_Float64, 0, 0, nullptr) != CE_None) {
-        if (error) *error = path_ + ": " + lastGdalError();
+    // Terrain is flown over, so it is never sampled coarser than the file: every pixel under the grid is read,
+    // in bands of rows of at most the decode budget each (memory stays bounded), up to a limit past which the
+    // file is refused with the way to make it fit.
+    if (double(w) * double(h) > kMaxDemWindowPx) {
+        if (error)
+            *error = path_ + formatText(": %d x %d pixels lie under the workspace, more than the %.0f million a DEM may have there",
+                                        w, h, kMaxDemWindowPx / 1e6);
+        if (fix) *fix = formatText("resample it to the planner's %.2f m grid first: gdalwarp -tr %.2f %.2f in.tif out.tif (in the DEM's units).",
+                                   spacing, spacing, spacing);
         return false;
     }
-    auto at = [&](int x, int y) -> double {
-        if (x < x0 || y < y0 || x > x1 || y > y1) return std::nan("");
-        const double v = block[size_t(y - y0) * size_t(w) + size_t(x - x0)];
-        return (hasNodata && v == nodata) || !std::isfinite(v) ? std::nan("") : v;
-    };
-    for (size_t i = 0; i < px.size(); ++i) {
-        const double fx = std::clamp(px[i], 0.0, double(width_ - 1)), fy = std::clamp(py[i], 0.0, double(height_ - 1));
-        const int ix = std::min(int(fx), width_ - 2 < 0 ? 0 : width_ - 2), iy = std::min(int(fy), height_ - 2 < 0 ? 0 : height_ - 2);
-        const double tx = fx - ix, ty = fy - iy;
-        const int ix1 = std::min(ix + 1, width_ - 1), iy1 = std::min(iy + 1, height_ - 1);
-        const double v = (at(ix, iy) * (1 - tx) + at(ix1, iy) * tx) * (1 - ty) + (at(ix, iy1) * (1 - tx) + at(ix1, iy1) * tx) * ty;
-        heights[i] = v;  // NaN when any neighbour is a hole
+    const int bandRows = std::clamp(int(kDecodeBudgetPx / w), 2, h);
+    std::vector<double> block;
+    for (int start = y0; start <= y1; start += bandRows - 1) {
+        const int end = std::min(y1, start + bandRows - 1), n = end - start + 1;
+        block.resize(size_t(w) * size_t(n));
+        CPLErrorReset();
+        // Read as stored, never sampled (the budget's sampling is for pictures): at full resolution GDAL decodes
+        // just the blocks under these rows.
+        if (band->RasterIO(GF_Read, x0, start, w, n, block.data(), w, n, GDT_Float64, 0, 0, nullptr) != CE_None) {
+            if (error) *error = path_ + ": " + lastGdalError();
+            return false;
+        }
+        auto at = [&](int x, int y) -> double {
+            if (x < x0 || y < start || x > x1 || y > end) return std::nan("");
+            const double v = block[size_t(y - start) * size_t(w) + size_t(x - x0)];
+            return (hasNodata && v == nodata) || !std::isfinite(v) ? std::nan("") : v;
+        };
+        for (size_t i = 0; i < px.size(); ++i) {
+            const double fx = std::clamp(px[i], 0.0, double(width_ - 1)), fy = std::clamp(py[i], 0.0, double(height_ - 1));
+            const int ix = std::min(int(fx), width_ - 2 < 0 ? 0 : width_ - 2), iy = std::min(int(fy), height_ - 2 < 0 ? 0 : height_ - 2);
+            const int iy1 = std::min(iy + 1, height_ - 1);
+            // A node in the band holding both its rows (bands share a row, so there is one); a node with a row
+            // outside the window stays NaN, as a hole.
+            if (iy < start || iy1 > end) continue;
+            const double tx = fx - ix, ty = fy - iy;
+            const int ix1 = std::min(ix + 1, width_ - 1);
+            const double v = (at(ix, iy) * (1 - tx) + at(ix1, iy) * tx) * (1 - ty) + (at(ix, iy1) * (1 - tx) + at(ix1, iy1) * tx) * ty;
+            heights[i] = v;  // NaN when any neighbour is a hole
+        }
     }
     return true;
 }

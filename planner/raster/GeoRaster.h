@@ -59,14 +59,20 @@ public:
     bool warpToLocal(const LocalFrame& frame, const Eigen::Vector2d& minM, const Eigen::Vector2d& maxM, double resolutionM,
                      RgbaImage& out, std::string* error) const;
 
-    // Band 1 as elevations over a local grid (bilinear), for DEMs; holes (nodata) reported as NaN.
+    // Band 1 as elevations over a local grid (bilinear), for DEMs; holes (nodata) reported as NaN. Every pixel
+    // under the grid is read, in bands of rows; a DEM with too many there is refused (*fix says how to resample it).
     bool sampleLocalGrid(const LocalFrame& frame, const Eigen::Vector2d& originM, double spacingM, int cols, int rows,
-                         std::vector<double>& heights, std::string* error) const;
+                         std::vector<double>& heights, std::string* error, std::string* fix = nullptr) const;
 
     GDALDataset* dataset() const { return ds_; }
 
 private:
     GeoRaster() = default;
+    // The pixel window (clamped to the raster) a local-frame rectangle covers; false when it cannot be placed.
+    bool sourceWindow(const LocalFrame& frame, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int& x0, int& y0, int& w, int& h) const;
+    // A window of the raster at about a warp destination's resolution (dstW x dstH pixels), in memory, read
+    // within the decode budget; null on failure, with *why set.
+    GDALDataset* reducedCopy(int x0, int y0, int w, int h, int dstW, int dstH, int srcBands, std::string* why) const;
     std::string path_;
     GDALDataset* ds_ = nullptr;
     int width_ = 0, height_ = 0, bands_ = 0;

@@ -94,9 +94,9 @@ std::shared_ptr<GridTerrain> resample(const std::string& path, const LocalFrame&
     }
     g.cols = int(cols);
     g.rows = int(rows);
-    std::string err;
-    if (!raster->sampleLocalGrid(frame, {g.originEastM, g.originNorthM}, spacing, g.cols, g.rows, g.heightsM, &err)) {
-        d.error(path, "", err + ".", "use a DEM that covers the workspace.");
+    std::string err, fix;
+    if (!raster->sampleLocalGrid(frame, {g.originEastM, g.originNorthM}, spacing, g.cols, g.rows, g.heightsM, &err, &fix)) {
+        d.error(path, "", err + ".", fix.empty() ? "use a DEM that covers the workspace." : fix);
         return nullptr;
     }
     auto inBox = [&](int c, int r) {

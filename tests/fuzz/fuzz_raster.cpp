@@ -1,6 +1,13 @@
 // libFuzzer target: a raster file (any format GDAL probes: GeoTIFF, PNG, ...) through GeoRaster::open, which
-// checks its georeference and decodes its first block, and a small RGBA read of what opens.
+// checks its georeference and decodes its first block, then what the app does with what opens: a small RGBA
+// read of the whole image, and the map view's first picture (the whole extent warped into a local frame at its
+// centre), here at 32 pixels a side instead of 4096.
 #include "FuzzSupport.h"
+
+#include "geo/LocalFrame.h"
+
+#include <algorithm>
+#include <cmath>
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
     fp::fuzz::quietGdal();
@@ -16,6 +23,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
     fp::RgbaImage img;
     std::string err;
     raster->readRgba(0, 0, raster->width(), raster->height(), 16, 16, img, &err);
-    (void)raster->cornersGeo();
+    const fp::LocalFrame frame(raster->pixelToGeo(raster->width() / 2.0, raster->height() / 2.0));
+    Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+    for (const fp::GeoPoint& c : raster->cornersGeo()) {
+        lo = lo.cwiseMin(frame.toLocal(c));
+        hi = hi.cwiseMax(frame.toLocal(c));
+    }
+    const double side = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+    if (std::isfinite(side) && side > 0) raster->warpToLocal(frame, lo, hi, side / 32.0, img, &err);
     return 0;
 }
