@@ -134,7 +134,7 @@ private slots:
         // The mission's imagery, shown on the map at once, one undo step; the dialog closed.
         QCOMPARE(QString::fromStdString(w.document()->mission().imageryFile), QFileInfo(out).absoluteFilePath());
         QVERIFY(w.map()->hasImagery());
-        QVERIFY(w.map()->imageryError().isEmpty());
+        QVERIFY(w.map()->imageryMessage().isEmpty());
         QVERIFY(w.document()->isModified());
         QTRY_VERIFY(d.isNull());
         w.document()->undoStack()->undo();

@@ -18,6 +18,7 @@
 #include "mission/MissionJson.h"
 #include "mission/Workspace.h"
 
+#include <cpl_string.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
@@ -34,6 +35,7 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTextBrowser>
 #include <QToolButton>
@@ -207,6 +209,30 @@ private slots:
         QCOMPARE(QString::fromStdString(w.document()->mission().imageryFile), QFileInfo(QString::fromStdString(tif)).absoluteFilePath());
         w.document()->undoStack()->undo();
         QVERIFY(w.document()->mission().imageryFile.empty());
+    }
+
+    void aHugeImageWithoutOverviewsIsDrawnAndTheOperatorHearsWhyItLooksCoarse() {
+        // 20,000 x 20,000 RGB whose tiles are never written (SPARSE_OK: kilobytes on disk, 1.2 GB decoded). Before
+        // the decode budget (issue 15) the map's first picture read every pixel of it, and said nothing.
+        QTemporaryDir dir;
+        const std::string tif = (dir.path() + "/survey.tif").toStdString();
+        GDALAllRegister();
+        char** co = CSLSetNameValue(CSLSetNameValue(nullptr, "TILED", "YES"), "SPARSE_OK", "TRUE");
+        GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(tif.c_str(), 20000, 20000, 3, GDT_Byte, co);
+        CSLDestroy(co);
+        QVERIFY(ds);
+        double gt[6] = {294000.0, 0.1, 0, 1354000.0, 0, -0.1};
+        ds->SetGeoTransform(gt);
+        OGRSpatialReference utm;
+        utm.importFromEPSG(32649);
+        ds->SetSpatialRef(&utm);
+        GDALClose(ds);
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        QVERIFY(w.setImageryFile(QString::fromStdString(tif)));
+        QVERIFY(w.map()->hasImagery());
+        QVERIFY2(w.statusBar()->currentMessage().contains("no overviews") && w.statusBar()->currentMessage().contains("gdaladdo"),
+                 qPrintable(w.statusBar()->currentMessage()));
     }
 
     void zoomButtonsZoomAboutTheCentre() {

@@ -25,44 +25,23 @@ app="$build/app/formation-planner"
 tile=${FP_TILE:-$src/../shared/maps/OSBS_029.tif}
 probe_py="$src/tools/clickthrough_probe.py"
 
-for tool in Xvfb xdotool import matchbox-window-manager python3; do
+for tool in Xvfb xdotool xprop import matchbox-window-manager python3; do
   command -v "$tool" >/dev/null || { echo "clickthrough: $tool is missing (tools/deps.sh installs it); skipped" >&2; exit 77; }
 done
 [ -f "$tile" ] || { echo "clickthrough: $tile is not there (../shared/maps/OSBS_029.tif); skipped" >&2; exit 77; }
 [ -x "$app" ] || { echo "clickthrough: $app is not built" >&2; exit 1; }
 [ -z "$shots" ] || mkdir -p "$shots"
 
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-trap "exit 1" INT TERM
+. "$src/tools/lib/xsession.sh"
 step="start"
 fail() { echo "clickthrough: FAILED at step '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
 
-# A private X server (its number chosen by Xvfb itself, written when it is ready) and a private home, so no
-# settings, recent files or autosave of another run change what the app shows.
-mkfifo "$work/displayfd"
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp -noreset 3>"$work/displayfd" >"$work/xvfb.log" 2>&1 &
-pids+=($!)
-read -r dnum <"$work/displayfd" || fail "Xvfb did not start"
-export DISPLAY=":$dnum"
+# A private X server and a private home, so no settings, recent files or autosave of another run change what
+# the app shows.
+xsession_begin
 export HOME="$work/home" XDG_CONFIG_HOME="$work/config" XDG_DATA_HOME="$work/data" XDG_CACHE_HOME="$work/cache"
-export XDG_RUNTIME_DIR="$work/run" QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1
-mkdir -p "$HOME" "$XDG_CONFIG_HOME" "$XDG_DATA_HOME" "$XDG_CACHE_HOME" "$XDG_RUNTIME_DIR"
-chmod 700 "$XDG_RUNTIME_DIR"
-matchbox-window-manager -use_titlebar no -use_cursor yes >"$work/wm.log" 2>&1 &
-pids+=($!)
-# The window manager is up when it has claimed the root window (EWMH's supporting-WM check).
-for _ in $(seq 600); do
-  xprop -root _NET_SUPPORTING_WM_CHECK 2>/dev/null | grep -q "window id" && break
-  sleep 0.05
-done
-xprop -root _NET_SUPPORTING_WM_CHECK | grep -q "window id" || fail "the window manager did not start"
+mkdir -p "$HOME" "$XDG_CONFIG_HOME" "$XDG_DATA_HOME" "$XDG_CACHE_HOME"
+xsession_wm -use_cursor yes
 
 probe="$work/probe.json"
 export FP_AUTOMATION_PROBE="$probe"

@@ -13,36 +13,23 @@ src=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$src/build}" && pwd)
 out=${2:-$src/docs/img/fetch-imagery-dialog.png}
 app="$build/app/formation-planner"
-for tool in Xvfb xdotool import convert matchbox-window-manager; do
+for tool in Xvfb xdotool xprop import convert matchbox-window-manager; do
   command -v "$tool" >/dev/null || { echo "fetch-imagery-screenshot: $tool is missing (tools/deps.sh installs it); skipped" >&2; exit 77; }
 done
 [ -x "$app" ] || { echo "fetch-imagery-screenshot: $app is not built" >&2; exit 1; }
 
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+. "$src/tools/lib/xsession.sh"
 home=${FP_SHOT_HOME:-$work/operator}
 mkdir -p "$home/orchard"
 cp "$src"/maps/orchard.mission.json "$src"/maps/orchard-ortho.tif "$src"/maps/orchard-dem.tif "$home/orchard/"
 
-mkfifo "$work/displayfd"
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp -noreset 3>"$work/displayfd" >"$work/xvfb.log" 2>&1 &
-pids+=($!)
-read -r dnum <"$work/displayfd"
-export DISPLAY=":$dnum" HOME="$home" XDG_CONFIG_HOME="$work/config" XDG_DATA_HOME="$work/data" XDG_CACHE_HOME="$home/.cache"
-export XDG_RUNTIME_DIR="$work/run" QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1
-mkdir -p "$XDG_CONFIG_HOME/FormationPlanner" "$XDG_DATA_HOME" "$XDG_CACHE_HOME" "$XDG_RUNTIME_DIR"
-chmod 700 "$XDG_RUNTIME_DIR"
+xsession_begin
+export HOME="$home" XDG_CONFIG_HOME="$work/config" XDG_DATA_HOME="$work/data" XDG_CACHE_HOME="$home/.cache"
+mkdir -p "$XDG_CONFIG_HOME/FormationPlanner" "$XDG_DATA_HOME" "$XDG_CACHE_HOME"
 # What an earlier fetch left remembered: the URL template and the zoom.
 printf '[fetchImagery]\nurlTemplate=https://tiles.example.com/{z}/{x}/{y}.jpg\nzoom=19\n' \
   >"$XDG_CONFIG_HOME/FormationPlanner/formation-planner.conf"
-matchbox-window-manager -use_titlebar no >"$work/wm.log" 2>&1 &
-pids+=($!)
+xsession_wm
 "$app" "$home/orchard/orchard.mission.json" >"$work/app.log" 2>&1 &
 pids+=($!)
 timeout 60 xdotool search --sync --onlyvisible --name "Formation Planner" >/dev/null

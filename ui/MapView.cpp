@@ -127,7 +127,7 @@ void MapView::rebuild() {
         detail_ = nullptr;
         raster_.reset();
         imageryPath_.clear();
-        imageryError_.clear();
+        imageryMessage_.clear();
     }
     loadImagery();
     for (QGraphicsItem* i : items_) delete i;

@@ -76,7 +76,8 @@ public:
     // Metres per pixel of the zoomed-in detail layer, 0 when it is not shown (tests).
     double detailResolutionM() const { return detailRes_; }
     void updateDetailNow();
-    QString imageryError() const { return imageryError_; }
+    // Why the imagery is not drawn, or what to know about how it is (empty when all is well).
+    QString imageryMessage() const { return imageryMessage_; }
 
 signals:
     void selectionChanged(const QList<int>& obstacles);
@@ -111,7 +112,7 @@ private:
     // The frame was chosen with nothing to place it (no box, no tile): the first box or tile re-places it.
     bool framePlaceholder_ = false;
     QString imageryPath_;
-    QString imageryError_;
+    QString imageryMessage_;
     QGraphicsPixmapItem* imagery_ = nullptr;
     // Large tiles: one overview-sized picture of the whole tile, plus a detail picture of just the visible part
     // at screen resolution, redrawn shortly after a zoom or pan settles.

@@ -28,9 +28,9 @@ namespace fp {
 
 void MapView::loadImagery() {
     const QString path = QString::fromStdString(doc_->mission().imageryFile);
-    if (path == imageryPath_ && (imagery_ || !imageryError_.isEmpty())) return;
+    if (path == imageryPath_ && (imagery_ || !imageryMessage_.isEmpty())) return;
     imageryPath_ = path;
-    imageryError_.clear();
+    imageryMessage_.clear();
     delete imagery_;
     imagery_ = nullptr;
     delete detail_;
@@ -41,11 +41,13 @@ void MapView::loadImagery() {
     Diagnostics d;
     auto raster = GeoRaster::open(path.toStdString(), d);
     if (!raster) {
-        imageryError_ = QString::fromStdString(d.toString()).trimmed();
+        imageryMessage_ = QString::fromStdString(d.toString()).trimmed();
         return;
     }
-    // The tile's extent in the view frame, resampled once at its own resolution (at most 4096 px a side: GDAL
-    // reads an overview for larger tiles), then drawn scaled by the view.
+    // Drawn, but with something the operator should hear (a big image without overviews looks coarse zoomed out).
+    imageryMessage_ = QString::fromStdString(d.toString()).trimmed();
+    // The tile's extent in the view frame, resampled once at its own resolution (at most 4096 px a side: the
+    // read takes an overview, or samples, for larger tiles), then drawn scaled by the view.
     double minE = 1e300, minN = 1e300, maxE = -1e300, maxN = -1e300;
     for (const GeoPoint& c : raster->cornersGeo()) {
         const Eigen::Vector2d en = viewFrame_.toLocal(c);
@@ -58,7 +60,7 @@ void MapView::loadImagery() {
     RgbaImage img;
     std::string err;
     if (!raster->warpToLocal(viewFrame_, {minE, minN}, {maxE, maxN}, res, img, &err)) {
-        imageryError_ = QString::fromStdString(err);
+        imageryMessage_ = QString::fromStdString(err);
         return;
     }
     QImage q(img.pixels.data(), img.width, img.height, img.width * 4, QImage::Format_RGBA8888);

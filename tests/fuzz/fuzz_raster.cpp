@@ -1,7 +1,9 @@
 // libFuzzer target: a raster file (any format GDAL probes: GeoTIFF, PNG, ...) through GeoRaster::open, which
 // checks its georeference and decodes its first block, then what the app does with what opens: a small RGBA
-// read of the whole image, and the map view's first picture (the whole extent warped into a local frame at its
-// centre), here at 32 pixels a side instead of 4096.
+// read of the whole image, and for one input in eight (by length, so the choice is the input's own) the map
+// view's first picture: the whole extent warped into a local frame at its centre, at 32 pixels a side instead of
+// 4096. The warp's set-up (PROJ transformations, two in-memory datasets) costs about 10 ms under ASan, twice what
+// the rest does: on every input it would put 10^6 inputs out of reach.
 #include "FuzzSupport.h"
 
 #include "geo/LocalFrame.h"
@@ -30,6 +32,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
         hi = hi.cwiseMax(frame.toLocal(c));
     }
     const double side = std::max(hi.x() - lo.x(), hi.y() - lo.y());
-    if (std::isfinite(side) && side > 0) raster->warpToLocal(frame, lo, hi, side / 32.0, img, &err);
+    if (size % 8 == 0 && std::isfinite(side) && side > 0) raster->warpToLocal(frame, lo, hi, side / 32.0, img, &err);
     return 0;
 }
