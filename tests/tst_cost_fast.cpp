@@ -1,6 +1,7 @@
 // The fast cost path (index walk with stamps or a vectorised sweep for safety; density-sized cells and a tight ring
 // bound for the nearest inspection target) against the scalar reference (PathCost::evaluateReference): the same
-// cost to 1e-9 on random and on converged paths, on the sample, a farm, an orchard block and a sparse farm.
+// cost to 1e-9 on random and on converged paths, on the sample, a farm, an orchard block and a sparse farm; the altitude
+// samples two at a time on the sample's DEM grid against one at a time.
 #include "TestPaths.h"
 
 #include "mission/MissionJson.h"
@@ -23,7 +24,7 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
     std::vector<double> lo, hi;
     problem.bounds(lo, hi);
     Random rng(seed);
-    int withCollisions = 0, withInspection = 0;
+    int withCollisions = 0, withInspection = 0, withAltitude = 0;
     for (int i = 0; i < paths; ++i) {
         std::vector<double> x(problem.dimension());
         for (size_t k = 0; k < x.size(); ++k) {
@@ -44,16 +45,20 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
         const CostBreakdown fast = problem.cost().evaluate(path), ref = problem.cost().evaluateReference(path);
         QVERIFY2(std::abs(fast.safe - ref.safe) <= 1e-9 * std::max(1.0, std::abs(ref.safe)), qPrintable(QString("%1 vs %2").arg(fast.safe).arg(ref.safe)));
         QVERIFY(std::abs(fast.mission - ref.mission) <= 1e-9 * std::max(1.0, std::abs(ref.mission)));
+        QVERIFY(std::abs(fast.alt - ref.alt) <= 1e-9 * std::max(1.0, std::abs(ref.alt)));
+        QVERIFY(std::abs(fast.bandViolationM - ref.bandViolationM) <= 1e-9 * std::max(1.0, std::abs(ref.bandViolationM)));
         QVERIFY(std::abs(fast.total - ref.total) <= 1e-9 * std::max(1.0, std::abs(ref.total)));
         QVERIFY(std::abs(fast.violation - ref.violation) <= 1e-9 * std::max(1.0, std::abs(ref.violation)));
         QCOMPARE(fast.feasible, ref.feasible);
         QCOMPARE(fast.collisionFree, ref.collisionFree);
         withCollisions += ref.safe > 0;
         withInspection += ref.mission > 0;
+        withAltitude += ref.alt > 0;
     }
     // The comparison means something only where both terms are at work.
     QVERIFY2(withCollisions > paths / 4, qPrintable(QString::number(withCollisions)));
     if (m.obstacles.size() > 0) QVERIFY(withInspection > 0);
+    QVERIFY(withAltitude > 0);
 }
 
 Mission sample() {

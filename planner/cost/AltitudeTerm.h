@@ -33,9 +33,24 @@ public:
     AltitudeTerm(const Terrain& terrain, BandM band, int samplesPerLeg = 3, double maxSpacingM = 0.0, double curvaturePerM = 0.0)
         : terrain_(terrain), grid_(asGridTerrain(terrain)), band_(band), samplesPerLeg_(samplesPerLeg),
           maxSpacingM_(maxSpacingM), curvaturePerM_(curvaturePerM) {}
+    // On a grid (a DEM) two samples at a time (GridTerrain::heightAt2), summed in the reference's order.
     AltitudeResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
+    // The scalar reference: one sample at a time through Terrain::heightM.
+    AltitudeResult evaluateReference(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
 
 private:
+    // A leg's sample count and step, and the band narrowed by how far the ground can stray between its samples.
+    struct LegSamples {
+        int count;  // samples in (0, 1]: inside + 1
+        double step, strayM;
+        BandM narrowed;
+    };
+    LegSamples legSamples(const Eigen::Vector3d& d) const;
+    // One sample's height above the ground added to the sums (the reference's expressions).
+    void add(double h, const LegSamples& leg, AltitudeResult& out) const;
+#ifdef __SSE2__
+    AltitudeResult evaluateGrid(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
+#endif
     // The loop over the samples, with the height lookup inlined where the terrain is a grid (a DEM).
     template <class Height>
     AltitudeResult evaluateWith(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, Height&& height) const;

@@ -10,21 +10,21 @@ PathCost::PathCost(std::shared_ptr<const Workspace> ws)
 
 CostBreakdown PathCost::evaluate(const FormationPath& path) const {
     thread_local std::vector<int> near;
-    return combine(path, safety_.evaluate(path.drones, near), inspection_.evaluate(path.drones));
+    return combine(path, safety_.evaluate(path.drones, near), inspection_.evaluate(path.drones), altitude_.evaluate(path.drones));
 }
 
 CostBreakdown PathCost::evaluateReference(const FormationPath& path) const {
     std::vector<int> near;
-    return combine(path, safety_.evaluateReference(path.drones, near), inspection_.evaluateReference(path.drones));
+    return combine(path, safety_.evaluateReference(path.drones, near), inspection_.evaluateReference(path.drones),
+                   altitude_.evaluateReference(path.drones));
 }
 
-CostBreakdown PathCost::combine(const FormationPath& path, const SafetyResult& s, double inspection) const {
+CostBreakdown PathCost::combine(const FormationPath& path, const SafetyResult& s, double inspection, const AltitudeResult& a) const {
     const CostWeights& w = ws_->weights;
     CostBreakdown c;
     c.range = w.range * pathLengthM(path.centroid);
     const SeparationResult apart = separation_.evaluate(path.drones);
     c.safe = w.safe * (s.cost + apart.deficitM);
-    const AltitudeResult a = altitude_.evaluate(path.drones);
     c.alt = w.alt * a.cost;
     c.mission = w.mission * inspection;
     c.total = c.range + c.safe + c.alt + c.mission;

@@ -25,8 +25,8 @@ public:
     const Workspace& workspace() const { return *ws_; }
 
 private:
-    // Range and altitude (one scalar code for both paths: the terrain lookups) combined with the other two terms.
-    CostBreakdown combine(const FormationPath& path, const SafetyResult& safety, double inspection) const;
+    // Range and separation (one code for both paths) combined with the other terms.
+    CostBreakdown combine(const FormationPath& path, const SafetyResult& safety, double inspection, const AltitudeResult& altitude) const;
     std::shared_ptr<const Workspace> ws_;
     SafetyTerm safety_;
     AltitudeTerm altitude_;
