@@ -27,6 +27,7 @@ add_library(fp_planner STATIC
   cost/AltitudeTerm.cpp
   cost/InspectionTerm.cpp
   cost/PathCost.cpp
+  cost/VectorWidth.cpp
   optim/ThreadPool.cpp
   optim/Gepso.cpp
   optim/Pso.cpp

@@ -1,9 +1,11 @@
 // The fast cost path (index walk with stamps or a vectorised sweep for safety; density-sized cells and a tight ring
 // bound for the nearest inspection target) against the scalar reference (PathCost::evaluateReference): the same
 // cost to 1e-9 on random and on converged paths, on the sample, a farm, an orchard block and a sparse farm; the altitude
-// samples two at a time on the sample's DEM grid against one at a time.
+// samples two or four at a time on the sample's DEM grid against one at a time; the AVX2 kernels against the SSE2
+// ones bit for bit.
 #include "TestPaths.h"
 
+#include "cost/VectorWidth.h"
 #include "mission/MissionJson.h"
 #include "optim/Random.h"
 #include "plan/PathCodec.h"
@@ -43,6 +45,15 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
         FormationPath path;
         problem.decode(x.data(), path);
         const CostBreakdown fast = problem.cost().evaluate(path), ref = problem.cost().evaluateReference(path);
+        // Four lanes (AVX2, where the CPU has it) and two (SSE2) give the same sums bit for bit.
+        allowCostAvx2(false);
+        const CostBreakdown narrow = problem.cost().evaluate(path);
+        allowCostAvx2(true);
+        QVERIFY(narrow.total == fast.total);
+        QVERIFY(narrow.safe == fast.safe);
+        QVERIFY(narrow.alt == fast.alt);
+        QVERIFY(narrow.violation == fast.violation);
+        QVERIFY(narrow.bandViolationM == fast.bandViolationM);
         QVERIFY2(std::abs(fast.safe - ref.safe) <= 1e-9 * std::max(1.0, std::abs(ref.safe)), qPrintable(QString("%1 vs %2").arg(fast.safe).arg(ref.safe)));
         QVERIFY(std::abs(fast.mission - ref.mission) <= 1e-9 * std::max(1.0, std::abs(ref.mission)));
         QVERIFY(std::abs(fast.alt - ref.alt) <= 1e-9 * std::max(1.0, std::abs(ref.alt)));

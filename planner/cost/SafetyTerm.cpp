@@ -1,11 +1,16 @@
 #include "cost/SafetyTerm.h"
 
+#include "cost/VectorWidth.h"
 #include "geometry/SegmentCircle.h"
 
 #include <algorithm>
 #include <cstdint>
 #ifdef __SSE2__
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define FP_SWEEP_AVX2 1
 #endif
 
 namespace fp {
@@ -93,6 +98,35 @@ inline void addLegObstacle(const Eigen::Vector3d& a3, const Eigen::Vector3d& b3,
 
 } // namespace
 
+namespace {
+
+#ifdef FP_SWEEP_AVX2
+// The sweep's SSE2 loop four obstacles at a time: the same operations lane by lane (AVX2 has no fused multiply-add
+// unless asked for), so the same obstacles in the same order. Returns where it stopped.
+__attribute__((target("avx2"))) int sweepAvx2(const double* cE, const double* cN, const double* reach, int n, double ax0,
+                                              double ay0, double bx0, double by0, double inv, double grow, std::vector<int>& near) {
+    const __m256d ax = _mm256_set1_pd(ax0), ay = _mm256_set1_pd(ay0), bx = _mm256_set1_pd(bx0), by = _mm256_set1_pd(by0);
+    const __m256d vinv = _mm256_set1_pd(inv), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), vgrow = _mm256_set1_pd(grow);
+    int k = 0;
+    for (; k + 4 <= n; k += 4) {
+        const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(cE + k), ax), dy = _mm256_sub_pd(_mm256_loadu_pd(cN + k), ay);
+        __m256d t = _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(dx, bx), _mm256_mul_pd(dy, by)), vinv);
+        t = _mm256_min_pd(_mm256_max_pd(t, zero), one);
+        const __m256d ex = _mm256_sub_pd(_mm256_mul_pd(t, bx), dx), ey = _mm256_sub_pd(_mm256_mul_pd(t, by), dy);
+        const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ey, ey));
+        const __m256d rr = _mm256_add_pd(_mm256_loadu_pd(reach + k), vgrow);
+        int m = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rr, rr), _CMP_LT_OQ));
+        while (m) {
+            near.push_back(k + __builtin_ctz(unsigned(m)));
+            m &= m - 1;
+        }
+    }
+    return k;
+}
+#endif
+
+} // namespace
+
 void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const {
     const double len2 = ab.squaredNorm();
     const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
@@ -102,6 +136,9 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
     const double* reach = reach_.data();
     const int n = int(centerE_.size());
     int k = 0;
+#ifdef FP_SWEEP_AVX2
+    if (costUsesAvx2()) k = sweepAvx2(cE, cN, reach, n, a.x(), a.y(), ab.x(), ab.y(), inv, grow, near);
+#endif
 #ifdef __SSE2__
     const __m128d ax = _mm_set1_pd(a.x()), ay = _mm_set1_pd(a.y()), bx = _mm_set1_pd(ab.x()), by = _mm_set1_pd(ab.y());
     const __m128d vinv = _mm_set1_pd(inv), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), vgrow = _mm_set1_pd(grow);
