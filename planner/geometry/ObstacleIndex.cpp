@@ -30,8 +30,9 @@ ObstacleIndex::ObstacleIndex(std::vector<Circle> circles, double paddingM, doubl
         cols_ = std::max(1, int(std::ceil((hi.x() - lo.x()) / cellM_)));
         rows_ = std::max(1, int(std::ceil((hi.y() - lo.y()) / cellM_)));
     }
-    std::vector<std::vector<int>> cells(size_t(cols_) * rows_);
-    for (int id = 0; id < int(circles_.size()); ++id) {
+    // CSR in two passes (count, then place), each cell's ids ascending: the route search builds one of these
+    // per search, over every obstacle of the block.
+    auto forEachCell = [&](int id, auto&& f) {
         const auto& c = circles_[size_t(id)];
         const double r = c.radiusM + paddingM_;
         const int x0 = std::clamp(int((c.center.x() - r - lo.x()) / cellM_), 0, cols_ - 1);
@@ -39,12 +40,15 @@ ObstacleIndex::ObstacleIndex(std::vector<Circle> circles, double paddingM, doubl
         const int y0 = std::clamp(int((c.center.y() - r - lo.y()) / cellM_), 0, rows_ - 1);
         const int y1 = std::clamp(int((c.center.y() + r - lo.y()) / cellM_), 0, rows_ - 1);
         for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) cells[size_t(cellIndex(x, y))].push_back(id);
-    }
-    cellStart_.assign(cells.size() + 1, 0);
-    for (size_t i = 0; i < cells.size(); ++i) cellStart_[i + 1] = cellStart_[i] + int(cells[i].size());
-    cellItems_.reserve(size_t(cellStart_.back()));
-    for (const auto& c : cells) cellItems_.insert(cellItems_.end(), c.begin(), c.end());
+            for (int x = x0; x <= x1; ++x) f(cellIndex(x, y));
+    };
+    const int n = int(circles_.size());
+    cellStart_.assign(size_t(cols_) * rows_ + 1, 0);
+    for (int id = 0; id < n; ++id) forEachCell(id, [&](int cell) { ++cellStart_[size_t(cell) + 1]; });
+    for (size_t i = 1; i < cellStart_.size(); ++i) cellStart_[i] += cellStart_[i - 1];
+    cellItems_.resize(size_t(cellStart_.back()));
+    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+    for (int id = 0; id < n; ++id) forEachCell(id, [&](int cell) { cellItems_[size_t(fill[size_t(cell)]++)] = id; });
 }
 
 void ObstacleIndex::candidatesOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::vector<int>& out) const {

@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <sstream>
 #include <limits>
+#include <cstdint>
 #include <queue>
 
 namespace fp {
@@ -124,6 +125,46 @@ Corridor makeCorridor(const Workspace& ws, bool footprint) {
     return c;
 }
 
+// Theta* asks the same sight line many times: every node beside t that is expanded with the same parent asks
+// whether that parent sees t (on a straight track all of them share one parent far back, and those are the long
+// lines). The answers, keyed by (from, to), in an open-addressing table; the search reads them instead of
+// walking the line again, so it takes every decision as before.
+class SightMemo {
+public:
+    SightMemo() : keys_(1024, 0), clear_(1024, 0) {}
+    template <class Test>
+    bool clear(int from, int to, Test&& test) {
+        const uint64_t key = ((uint64_t(uint32_t(from)) << 32) | uint32_t(to)) + 1;  // 0: an empty slot
+        size_t i = slot(key);
+        for (; keys_[i]; i = (i + 1) & (keys_.size() - 1))
+            if (keys_[i] == key) return clear_[i] != 0;
+        const bool c = test();
+        keys_[i] = key;
+        clear_[i] = c ? 1 : 0;
+        if (2 * ++used_ > keys_.size()) grow();
+        return c;
+    }
+
+private:
+    size_t slot(uint64_t key) const { return size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & (keys_.size() - 1); }
+    void grow() {
+        std::vector<uint64_t> keys(2 * keys_.size(), 0);
+        std::vector<unsigned char> clear(keys.size(), 0);
+        keys.swap(keys_);
+        clear.swap(clear_);
+        for (size_t j = 0; j < keys.size(); ++j) {
+            if (!keys[j]) continue;
+            size_t i = slot(keys[j]);
+            while (keys_[i]) i = (i + 1) & (keys_.size() - 1);
+            keys_[i] = keys[j];
+            clear_[i] = clear[j];
+        }
+    }
+    std::vector<uint64_t> keys_;
+    std::vector<unsigned char> clear_;
+    size_t used_ = 0;
+};
+
 // One Theta* pass on a grid of spacing cellM over [lo, hi]. Grid nodes are classified (inside a grown obstacle
 // or not) when first reached; every edge is an exact line-of-sight test.
 struct Pass {
@@ -169,6 +210,7 @@ Pass thetaStar(const Workspace& ws, const Corridor& corridor, const Eigen::Vecto
     int gx, gy;
     cellOf(goal, gx, gy);
     std::vector<int> next;
+    SightMemo sights;
     RouteProgress progress;
     progress.maxExpansions = control.maxExpansions;
     progress.cellM = cellM;
@@ -210,12 +252,14 @@ Pass thetaStar(const Workspace& ws, const Corridor& corridor, const Eigen::Vecto
             const int p = parent[size_t(id)];
             return p == id ? ws.takeoffHeadingRad : bearingRad(pos(p), pos(id));
         };
-        auto reachable = [&](int from, int to) {
+        auto sees = [&](int from, int to) {
             if (!corridor.footprint) return corridor.legClear(pos(from), pos(to));
             const double h = bearingRad(pos(from), pos(to));
             return corridor.legClear(pos(from), pos(to)) && corridor.turnClear(pos(from), headingInto(from), h) &&
                    (to != goalId || corridor.turnClear(pos(to), h, ws.landingHeadingRad));
         };
+        // from is closed (s, or the parent of a closed node), so its heading in, and the answer, never change.
+        auto reachable = [&](int from, int to) { return sights.clear(from, to, [&] { return sees(from, to); }); };
         for (int t : next) {
             if (closed[size_t(t)]) continue;
             const int ps = parent[size_t(s)];
