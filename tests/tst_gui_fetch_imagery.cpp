@@ -148,6 +148,39 @@ private slots:
         QTRY_VERIFY(again.isNull());
     }
 
+    void aMissionWithNoBoxTakesTheFetchedArea() {
+        const int z = 20;
+        QVERIFY(writeTiles(at("nobox"), sw_, ne_, z) >= 4);
+        MainWindow w;
+        QVERIFY(showWindow(w));  // a new, empty mission: no box yet
+        QVERIFY(isUnsetPlace(w.document()->mission().workspaceSw));
+        QPointer<FetchImageryDialog> d = openDialog(w);
+        QVERIFY(d);
+        QVERIFY(d->southWestField()->text().isEmpty());
+        d->southWestField()->setText(QString::fromStdString(formatLatLon(sw_)));
+        d->northEastField()->setText(QString::fromStdString(formatLatLon(ne_)));
+        d->urlField()->setText("file://" + at("nobox") + "/{z}/{x}/{y}.png");
+        d->zoomField()->setValue(z);
+        d->outputField()->setText(at("nobox.tif"));
+        QSignalSpy ended(d, &FetchImageryDialog::fetchEnded);
+        QTest::mouseClick(d->fetchButton(), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 1, 60000);
+        QVERIFY2(ended.at(0).at(0).toBool(), qPrintable(ended.at(0).at(2).toString()));
+        // The box is the fetched image's extent (whole tiles: it holds the corners typed), the imagery shown.
+        const Mission& m = w.document()->mission();
+        QVERIFY(w.map()->hasImagery());
+        QVERIFY(!isUnsetPlace(m.workspaceSw) && !isUnsetPlace(m.workspaceNe));
+        QVERIFY2(m.workspaceSw.latDeg <= sw_.latDeg + 1e-9 && m.workspaceSw.lonDeg <= sw_.lonDeg + 1e-9 &&
+                     m.workspaceNe.latDeg >= ne_.latDeg - 1e-9 && m.workspaceNe.lonDeg >= ne_.lonDeg - 1e-9,
+                 qPrintable(QString::fromStdString(formatLatLon(m.workspaceSw) + " / " + formatLatLon(m.workspaceNe))));
+        // Tiles at zoom 20 are about 38 m: the box is at most a tile wider each way than the corners asked for.
+        QVERIFY(ne_.latDeg - sw_.latDeg + 2 * 0.00035 > m.workspaceNe.latDeg - m.workspaceSw.latDeg);
+        // One undo step takes both back.
+        w.document()->undoStack()->undo();
+        QVERIFY(w.document()->mission().imageryFile.empty());
+        QVERIFY(isUnsetPlace(w.document()->mission().workspaceSw));
+    }
+
     void cancelStopsEarlyAndWritesNothing() {
         const int z = 20;
         QString fifo;

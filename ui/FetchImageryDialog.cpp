@@ -27,7 +27,6 @@ namespace fp {
 namespace {
 const char* kUrlKey = "fetchImagery/urlTemplate";
 const char* kZoomKey = "fetchImagery/zoom";
-bool unset(const GeoPoint& g) { return g.latDeg == 0.0 && g.lonDeg == 0.0; }
 QString sentence(const std::string& s) {
     QString t = QString::fromStdString(s);
     if (!t.isEmpty()) t[0] = t[0].toUpper();
@@ -64,7 +63,7 @@ FetchImageryDialog::FetchImageryDialog(const Mission& mission, const QString& fo
     ne_ = new QLineEdit;
     sw_->setObjectName("fetchSouthWest");
     ne_->setObjectName("fetchNorthEast");
-    if (!(unset(mission.workspaceSw) && unset(mission.workspaceNe))) {
+    if (!(isUnsetPlace(mission.workspaceSw) && isUnsetPlace(mission.workspaceNe))) {
         sw_->setText(QString::fromStdString(formatLatLon(mission.workspaceSw)));
         ne_->setText(QString::fromStdString(formatLatLon(mission.workspaceNe)));
     }

@@ -271,6 +271,16 @@ void MainWindow::chooseDem() {
     if (!p.isEmpty()) setDemFile(p);
 }
 
+namespace {
+// The box: the largest latitude/longitude rectangle inside the image (a projected image's edges are not quite
+// parallels and meridians), so there is imagery under all of it.
+void setBoxToImageExtent(const GeoRaster& raster, Mission& m) {
+    const auto c = raster.cornersGeo();  // upper left, upper right, lower right, lower left
+    m.workspaceSw = {std::max(c[2].latDeg, c[3].latDeg), std::max(c[0].lonDeg, c[3].lonDeg)};
+    m.workspaceNe = {std::min(c[0].latDeg, c[1].latDeg), std::min(c[1].lonDeg, c[2].lonDeg)};
+}
+} // namespace
+
 bool MainWindow::newMissionFromImage(const QString& path) {
     Diagnostics d;
     const auto raster = GeoRaster::open(path.toStdString(), d);
@@ -278,14 +288,10 @@ bool MainWindow::newMissionFromImage(const QString& path) {
         showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
         return false;
     }
-    // The box: the largest latitude/longitude rectangle inside the image (a projected image's edges are not
-    // quite parallels and meridians), so there is imagery under all of it.
-    const auto c = raster->cornersGeo();  // upper left, upper right, lower right, lower left
     Mission m = blankMission();
     m.name = QFileInfo(path).completeBaseName().toStdString();
     m.imageryFile = QFileInfo(path).absoluteFilePath().toStdString();
-    m.workspaceSw = {std::max(c[2].latDeg, c[3].latDeg), std::max(c[0].lonDeg, c[3].lonDeg)};
-    m.workspaceNe = {std::min(c[0].latDeg, c[1].latDeg), std::min(c[1].lonDeg, c[2].lonDeg)};
+    setBoxToImageExtent(*raster, m);
     doc_->newMission();
     doc_->apply(m, tr("New mission from %1").arg(QFileInfo(path).fileName()));
     map_->fitMission();
@@ -308,6 +314,23 @@ bool MainWindow::setImageryFile(const QString& path) {
 
 FetchImageryDialog* MainWindow::openFetchImageryDialog() {
     auto* dialog = new FetchImageryDialog(doc_->mission(), fileDialogFolder(), [this](const QString& path) {
+        // A mission with no box yet takes the fetched area's, in the same undo step: that area is what the
+        // operator just drew the corners of.
+        if (isUnsetPlace(doc_->mission().workspaceSw) && isUnsetPlace(doc_->mission().workspaceNe)) {
+            Diagnostics d;
+            const auto raster = GeoRaster::open(path.toStdString(), d);
+            if (!raster) {
+                showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
+                return false;
+            }
+            Mission m = doc_->mission();
+            m.imageryFile = QFileInfo(path).absoluteFilePath().toStdString();
+            setBoxToImageExtent(*raster, m);
+            doc_->apply(m, tr("Fetch imagery and set the box"));
+            map_->fitMission();
+            statusBar()->showMessage(tr("Imagery fetched: %1; the workspace box is its extent").arg(QFileInfo(path).fileName()), 15000);
+            return true;
+        }
         if (!setImageryFile(path)) return false;
         statusBar()->showMessage(tr("Imagery fetched: %1").arg(QFileInfo(path).fileName()), 15000);
         return true;

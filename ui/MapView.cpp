@@ -188,7 +188,7 @@ void MapView::rebuild() {
     auto ws = doc_->workspace();
     for (int which = 0; which < 2; ++which) {
         const GeoPoint g = which == 0 ? m.takeoff : m.landing;
-        if (g.latDeg == 0 && g.lonDeg == 0) continue;
+        if (isUnsetPlace(g)) continue;
         const QPointF p = sceneFromGeo(g);
         const QColor colour = which == 0 ? QColor(40, 200, 90) : QColor(230, 80, 200);
         QPen pen(problemAt(which == 0 ? "/takeoff" : "/landing") ? kMapProblem : colour, 0);

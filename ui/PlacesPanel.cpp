@@ -15,7 +15,6 @@
 namespace fp {
 
 namespace {
-bool unset(const GeoPoint& g) { return g.latDeg == 0 && g.lonDeg == 0; }
 void markInvalid(QLineEdit* e, const QString& why) {
     e->setStyleSheet(why.isEmpty() ? QString() : "QLineEdit { border: 2px solid #d22; }");
     e->setToolTip(why.isEmpty() ? e->property("tip").toString() : why);
@@ -71,9 +70,9 @@ QLineEdit* PlacesPanel::field(Place p) const { return fields_[int(p)]; }
 void PlacesPanel::refresh() {
     const Mission& m = doc_->mission();
     const GeoPoint places[4] = {m.workspaceSw, m.workspaceNe, m.takeoff, m.landing};
-    const bool boxUnset = unset(m.workspaceSw) && unset(m.workspaceNe);
+    const bool boxUnset = isUnsetPlace(m.workspaceSw) && isUnsetPlace(m.workspaceNe);
     for (int i = 0; i < 4; ++i) {
-        const bool none = i < 2 ? boxUnset : unset(places[i]);
+        const bool none = i < 2 ? boxUnset : isUnsetPlace(places[i]);
         const QString text = none ? QString() : QString::fromStdString(formatLatLon(places[i]));
         fields_[i]->setText(text);
         fields_[i]->setProperty("shownText", text);
@@ -99,7 +98,7 @@ void PlacesPanel::commit(Place p) {
         GeoPoint sw = m.workspaceSw, ne = m.workspaceNe;
         (p == Place::BoxSouthWest ? sw : ne) = g;
         // The first corner typed into a new mission: the other starts 50 m away, so there is a box to see.
-        if (unset(p == Place::BoxSouthWest ? ne : sw)) {
+        if (isUnsetPlace(p == Place::BoxSouthWest ? ne : sw)) {
             const double dLat = 50.0 / 111320.0, dLon = dLat / std::max(0.01, std::cos(g.latDeg * M_PI / 180.0));
             if (p == Place::BoxSouthWest) ne = {g.latDeg + dLat, g.lonDeg + dLon};
             else sw = {g.latDeg - dLat, g.lonDeg - dLon};

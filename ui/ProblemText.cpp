@@ -9,10 +9,9 @@ namespace {
 
 QString tr(const char* s) { return QCoreApplication::translate("ProblemText", s); }
 
-bool unsetPlace(const GeoPoint& g) { return g.latDeg == 0 && g.lonDeg == 0; }
 
 bool boxUnset(const Mission& m) {
-    return m.workspaceSw.latDeg == 0 && m.workspaceSw.lonDeg == 0 && m.workspaceNe.latDeg == 0 && m.workspaceNe.lonDeg == 0;
+    return isUnsetPlace(m.workspaceSw) && isUnsetPlace(m.workspaceNe);
 }
 
 // The settings panel's label for a field of the mission (either file format).
@@ -85,7 +84,7 @@ ProblemText problemText(const Diagnostic& d, const Mission& m) {
         t.place = settingName(f);
         if (t.place.isEmpty()) t.place = f;
     }
-    if ((f == "/takeoff" && unsetPlace(m.takeoff)) || (f == "/landing" && unsetPlace(m.landing))) {
+    if ((f == "/takeoff" && isUnsetPlace(m.takeoff)) || (f == "/landing" && isUnsetPlace(m.landing))) {
         const bool takeoff = f == "/takeoff";
         t.message = takeoff ? tr("there is no take-off yet.") : tr("there is no landing yet.");
         t.fix = takeoff ? tr("click it with the Take-off tool (T), right-click the map > Set take-off here, or type it in Places.")

@@ -8,4 +8,8 @@ struct GeoPoint {
     double lonDeg = 0.0;
 };
 
+// A mission's places (take-off, landing, the box's corners) start at 0, 0, which means "not set yet": nobody
+// flies an orchard at the intersection of the equator and the prime meridian.
+inline bool isUnsetPlace(const GeoPoint& g) { return g.latDeg == 0.0 && g.lonDeg == 0.0; }
+
 } // namespace fp

@@ -129,7 +129,7 @@ struct Checker {
         latLon(m.takeoff, "/takeoff");
         latLon(m.landing, "/landing");
         const bool boxOk = m.workspaceSw.latDeg < m.workspaceNe.latDeg && m.workspaceSw.lonDeg < m.workspaceNe.lonDeg;
-        const bool boxUnset = m.workspaceSw.latDeg == 0 && m.workspaceSw.lonDeg == 0 && m.workspaceNe.latDeg == 0 && m.workspaceNe.lonDeg == 0;
+        const bool boxUnset = isUnsetPlace(m.workspaceSw) && isUnsetPlace(m.workspaceNe);
         if (boxUnset)
             err("/workspace", "the workspace box is not set.", "give its south-west and north-east corners (sw, ne).");
         else if (!boxOk)
