@@ -37,6 +37,7 @@ add_library(fp_planner STATIC
   optim/RunTracker.cpp
   optim/OptimizerFactory.cpp
   plan/PathCodec.cpp
+  plan/RouteLowerBound.cpp
   plan/RouteSeeder.cpp
   plan/StartPoints.cpp
   plan/SafetyAudit.cpp

@@ -5,6 +5,7 @@
 #include "geo/LocalFrame.h"
 #include "geometry/SegmentCircle.h"
 #include "plan/Planner.h"
+#include "plan/RouteLowerBound.h"
 #include "plan/StartPoints.h"
 #include "study/SceneGenerator.h"
 
@@ -132,6 +133,52 @@ private slots:
         QVERIFY(r.gaveUp);
         QCOMPARE(r.expansions, 1000L);
         QVERIFY2(r.reason.find("gave up after 1000 grid nodes") != std::string::npos, r.reason.c_str());
+    }
+
+    // The coarse distance field (RouteLowerBound.h) on a wall of discs across a 40 x 30 m box with its way round
+    // at the top: the bound at take-off lies between the straight line and the shortest way round, and the
+    // search is told it is a maze; with the wall gone it is not.
+    void theCoarseBoundLiesBetweenTheStraightLineAndTheWayRound() {
+        std::vector<Eigen::Vector2d> centers;
+        std::vector<double> radii2;
+        for (double y = 0; y <= 25; y += 1.0) {
+            centers.push_back({20, y});
+            radii2.push_back(4.0);  // 2 m: thicker than two coarse cells (a coarse cell is open by its edges)
+        }
+        const Eigen::Vector2d lo(0, 0), start(5, 5), goal(35, 5);
+        const double cellM = 0.25;
+        const int cols = 161, rows = 121;
+        const RouteLowerBound wall(centers, radii2, lo, cellM, cols, rows, start, goal, 1.125);
+        QVERIFY(wall.maze());
+        // Round the wall's end (y = 27): at least twice the line from (5, 5) to (20, 27).
+        const double wayRoundM = 2 * std::hypot(15.0, 22.0);
+        const double atStart = wall.atNode(20, 20);
+        QVERIFY2(atStart > 1.125 * 30.0 && atStart <= wayRoundM, qPrintable(QString::number(atStart)));
+        // Never above the way round from anywhere on the take-off side, never negative.
+        for (int iy = 0; iy < rows; iy += 7)
+            for (int ix = 0; ix < 76; ix += 7) {
+                const Eigen::Vector2d p = lo + cellM * Eigen::Vector2d(ix, iy);
+                const Eigen::Vector2d top(20, 27);
+                const double round = (p - top).norm() + (top - goal).norm();
+                QVERIFY(wall.atNode(ix, iy) >= 0.0 && wall.atNode(ix, iy) <= round);
+            }
+        // The even rows are classified as the search's point test would; the odd ones are left to it.
+        const RouteLowerBound open({}, {}, lo, cellM, cols, rows, start, goal, 1.125);
+        QVERIFY(!open.maze());
+        QCOMPARE(int(wall.nodeStates()[size_t(0 * cols + 80)]), 2);   // (20, 0): in a disc
+        QCOMPARE(int(wall.nodeStates()[size_t(0 * cols + 20)]), 1);   // (5, 0): free
+        QCOMPARE(int(wall.nodeStates()[size_t(0 * cols + 88)]), 1);   // (22, 0): on the edge, free
+        QCOMPARE(int(wall.nodeStates()[size_t(1 * cols + 20)]), 0);   // an odd row
+    }
+
+    // On a block of tracks the search opens far fewer nodes than with the straight line as its estimate
+    // (39,819 on the 20,000-tree block; 12,784 on the 2,000-tree one), and the bigger block no more than 3 x.
+    void aBlockOfTracksIsSearchedAlongItsTracks() {
+        const RouteResult small = findProblemRoute(PathProblem(workspaceOf(makeOrchardBlockMission(2000, 1)), 10));
+        const RouteResult big = findProblemRoute(PathProblem(workspaceOf(makeOrchardBlockMission(20000, 1)), 10));
+        QVERIFY(small.found && big.found);
+        QVERIFY2(big.expansions < 10000 && big.expansions < 3 * small.expansions,
+                 qPrintable(QString("%1 / %2").arg(big.expansions).arg(small.expansions)));
     }
 
     void theGridCoarsensToStayWithinItsNodeBound() {

@@ -1,6 +1,7 @@
 #include "geometry/ObstacleIndex.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -32,23 +33,28 @@ ObstacleIndex::ObstacleIndex(std::vector<Circle> circles, double paddingM, doubl
     }
     // CSR in two passes (count, then place), each cell's ids ascending: the route search builds one of these
     // per search, over every obstacle of the block.
-    auto forEachCell = [&](int id, auto&& f) {
+    const int n = int(circles_.size());
+    std::vector<std::array<int, 4>> spans(static_cast<size_t>(n));  // x0, x1, y0, y1
+    for (int id = 0; id < n; ++id) {
         const auto& c = circles_[size_t(id)];
         const double r = c.radiusM + paddingM_;
-        const int x0 = std::clamp(int((c.center.x() - r - lo.x()) / cellM_), 0, cols_ - 1);
-        const int x1 = std::clamp(int((c.center.x() + r - lo.x()) / cellM_), 0, cols_ - 1);
-        const int y0 = std::clamp(int((c.center.y() - r - lo.y()) / cellM_), 0, rows_ - 1);
-        const int y1 = std::clamp(int((c.center.y() + r - lo.y()) / cellM_), 0, rows_ - 1);
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) f(cellIndex(x, y));
-    };
-    const int n = int(circles_.size());
+        spans[size_t(id)] = {std::clamp(int((c.center.x() - r - lo.x()) / cellM_), 0, cols_ - 1),
+                             std::clamp(int((c.center.x() + r - lo.x()) / cellM_), 0, cols_ - 1),
+                             std::clamp(int((c.center.y() - r - lo.y()) / cellM_), 0, rows_ - 1),
+                             std::clamp(int((c.center.y() + r - lo.y()) / cellM_), 0, rows_ - 1)};
+    }
     cellStart_.assign(size_t(cols_) * rows_ + 1, 0);
-    for (int id = 0; id < n; ++id) forEachCell(id, [&](int cell) { ++cellStart_[size_t(cell) + 1]; });
+    for (const auto& s : spans)
+        for (int y = s[2]; y <= s[3]; ++y)
+            for (int x = s[0]; x <= s[1]; ++x) ++cellStart_[size_t(cellIndex(x, y)) + 1];
     for (size_t i = 1; i < cellStart_.size(); ++i) cellStart_[i] += cellStart_[i - 1];
     cellItems_.resize(size_t(cellStart_.back()));
     std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
-    for (int id = 0; id < n; ++id) forEachCell(id, [&](int cell) { cellItems_[size_t(fill[size_t(cell)]++)] = id; });
+    for (int id = 0; id < n; ++id) {
+        const auto& s = spans[size_t(id)];
+        for (int y = s[2]; y <= s[3]; ++y)
+            for (int x = s[0]; x <= s[1]; ++x) cellItems_[size_t(fill[size_t(cellIndex(x, y))]++)] = id;
+    }
 }
 
 void ObstacleIndex::candidatesOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::vector<int>& out) const {

@@ -1,5 +1,7 @@
 #include "plan/RouteSeeder.h"
 
+#include "plan/RouteLowerBound.h"
+
 #include "formation/Formation.h"
 #include "geometry/ObstacleIndex.h"
 #include "geometry/SegmentCircle.h"
@@ -9,6 +11,7 @@
 #include <iomanip>
 #include <sstream>
 #include <limits>
+#include <memory>
 #include <cstdint>
 #include <queue>
 
@@ -40,6 +43,10 @@ Blockers makeBlockers(const Workspace& ws, double clearanceM, const std::vector<
     Blockers b;
     const double cruise = ws.cruiseHeightAboveGroundM();
     std::vector<ObstacleIndex::Circle> circles;
+    circles.reserve(ws.obstacles.size());
+    b.centers.reserve(ws.obstacles.size());
+    b.radii.reserve(ws.obstacles.size());
+    b.radii2.reserve(ws.obstacles.size());
     for (const auto& o : ws.obstacles) {
         const double ground = ws.terrain->heightM(o.centerM.x(), o.centerM.y());
         // Overflyable when its top plus the safe radius and margin stays 0.1 m under cruise height.
@@ -186,8 +193,22 @@ Pass thetaStar(const Workspace& ws, const Corridor& corridor, const Eigen::Vecto
         if (id == goalId) return goal;
         return lo + Eigen::Vector2d((id % cols) * cellM, (id / cols) * cellM);
     };
+    // A*'s estimate. Where the bound at take-off (RouteLowerBound.h) is within 12.5 % of the straight line, the
+    // straight line is a good estimate and stays (open scenes keep their routes: 0.98-1.10 on the generated
+    // farms, hill and dense orchards and the sample). Where the straight line falls further short (a block of
+    // tracks: 1.16-1.20 on the 2,000-20,000-tree blocks), 1.05 x the larger of the two (weighted A*: a route
+    // at most 5 % over the best the grid allows, for far fewer nodes opened where many tracks are nearly as
+    // short as the best). The footprint model keeps the straight line.
+    constexpr double mazeRatio = 1.125, weight = 1.05;
+    // Disc model: the even rows' nodes classified at once, and the bound (RouteLowerBound.h).
+    std::unique_ptr<RouteLowerBound> bound;
+    if (!corridor.footprint)
+        bound = std::make_unique<RouteLowerBound>(corridor.blockers.centers, corridor.blockers.radii2, lo, cellM, cols, rows, start,
+                                                  goal, mazeRatio);
     // 0 not yet known, 1 free, 2 inside a grown obstacle.
-    std::vector<unsigned char> state(size_t(cells), 0);
+    std::vector<unsigned char> ownState;
+    if (!bound) ownState.assign(size_t(cells), 0);
+    std::vector<unsigned char>& state = bound ? bound->nodeStates() : ownState;
     auto blocked = [&](int id) {
         unsigned char& s = state[size_t(id)];
         if (!s) s = corridor.nodeClear(pos(id)) ? 1 : 2;
@@ -199,7 +220,18 @@ Pass thetaStar(const Workspace& ws, const Corridor& corridor, const Eigen::Vecto
     std::vector<char> closed(size_t(cells + 2), 0);
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    auto h = [&](int id) { return (pos(id) - goal).norm(); };
+    auto straight = [&](int id) { return (pos(id) - goal).norm(); };
+    auto boundAt = [&](int id) {
+        if (id == startId)
+            return bound->atNode(std::clamp(int(std::floor((start.x() - lo.x()) / cellM)), 0, cols - 1),
+                                 std::clamp(int(std::floor((start.y() - lo.y()) / cellM)), 0, rows - 1));
+        return bound->atNode(id % cols, id / cols);
+    };
+    const bool maze = bound && bound->maze();
+    auto h = [&](int id) {
+        if (!maze || id == goalId) return straight(id);
+        return weight * std::max(straight(id), boundAt(id));
+    };
     g[size_t(startId)] = 0;
     parent[size_t(startId)] = startId;
     open.push({h(startId), startId});
@@ -214,7 +246,7 @@ Pass thetaStar(const Workspace& ws, const Corridor& corridor, const Eigen::Vecto
     RouteProgress progress;
     progress.maxExpansions = control.maxExpansions;
     progress.cellM = cellM;
-    progress.bestRemainingM = h(startId);
+    progress.bestRemainingM = straight(startId);
     while (!open.empty()) {
         const int s = open.top().second;
         open.pop();
@@ -235,7 +267,7 @@ Pass thetaStar(const Workspace& ws, const Corridor& corridor, const Eigen::Vecto
             out.gaveUp = true;
             return out;
         }
-        progress.bestRemainingM = std::min(progress.bestRemainingM, h(s));
+        progress.bestRemainingM = std::min(progress.bestRemainingM, straight(s));
         next.clear();
         int cx, cy;
         if (s == startId) cellOf(start, cx, cy); else { cx = s % cols; cy = s / cols; }
