@@ -1,7 +1,12 @@
 #include "cost/AltitudeTerm.h"
 
+#include "cost/VectorWidth.h"
+
 #include <algorithm>
 #include <cmath>
+#ifdef FP_ALTITUDE_AVX2
+#include <immintrin.h>
+#endif
 
 namespace fp {
 
@@ -21,6 +26,9 @@ double longestLegInBandM(const Workspace& ws) {
 double altitudeSampleSpacingM(const Workspace& ws) { return 0.5 * longestLegInBandM(ws); }
 
 AltitudeResult AltitudeTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>& paths) const {
+#ifdef FP_ALTITUDE_AVX2
+    if (grid_ && costUsesAvx2()) return evaluateGridAvx2(paths);
+#endif
 #ifdef __SSE2__
     if (grid_) return evaluateGrid(paths);
 #else
@@ -123,6 +131,85 @@ AltitudeResult AltitudeTerm::evaluateGrid(const std::vector<std::vector<Eigen::V
                 if (both) out.cost += _mm_cvtsd_f64(_mm_unpackhi_pd(dev, dev));
                 out.outOfBandM += _mm_cvtsd_f64(off);
                 if (both) out.outOfBandM += _mm_cvtsd_f64(_mm_unpackhi_pd(off, off));
+            }
+        }
+    }
+    return out;
+}
+#endif
+
+#ifdef FP_ALTITUDE_AVX2
+namespace {
+// GridTerrain::heightAt2 four lanes wide: the same clamps, cell arithmetic and interpolation, lane by lane.
+__attribute__((target("avx2"))) inline __m256d heightAt4(const GridTerrain::Params& g, __m256d e, __m256d n) {
+    const __m256d zero = _mm256_setzero_pd(), inv = _mm256_set1_pd(g.invSpacing);
+    __m256d fx = _mm256_mul_pd(_mm256_sub_pd(e, _mm256_set1_pd(g.originEastM)), inv);
+    __m256d fy = _mm256_mul_pd(_mm256_sub_pd(n, _mm256_set1_pd(g.originNorthM)), inv);
+    fx = _mm256_min_pd(_mm256_max_pd(fx, zero), _mm256_set1_pd(g.maxX));
+    fy = _mm256_min_pd(_mm256_max_pd(fy, zero), _mm256_set1_pd(g.maxY));
+    const __m256d x0 = _mm256_min_pd(_mm256_cvtepi32_pd(_mm256_cvttpd_epi32(fx)), _mm256_set1_pd(g.lastCellX));
+    const __m256d y0 = _mm256_min_pd(_mm256_cvtepi32_pd(_mm256_cvttpd_epi32(fy)), _mm256_set1_pd(g.lastCellY));
+    const __m256d tx = _mm256_sub_pd(fx, x0), ty = _mm256_sub_pd(fy, y0);
+    const __m128i at = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(y0, _mm256_set1_pd(g.cols)), x0));
+    // The masked gathers (every lane on) only because GCC 12 warns about the plain one's undefined source.
+    const __m256d none = _mm256_setzero_pd(), all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    const __m256d s0 = _mm256_mask_i32gather_pd(none, g.heights, at, all, 8);
+    const __m256d s1 = _mm256_mask_i32gather_pd(none, g.heights + g.stepX, at, all, 8);
+    const __m256d n0 = _mm256_mask_i32gather_pd(none, g.heights + g.stepY, at, all, 8);
+    const __m256d n1 = _mm256_mask_i32gather_pd(none, g.heights + g.stepY + g.stepX, at, all, 8);
+    const __m256d south = _mm256_add_pd(s0, _mm256_mul_pd(_mm256_sub_pd(s1, s0), tx));
+    const __m256d north = _mm256_add_pd(n0, _mm256_mul_pd(_mm256_sub_pd(n1, n0), tx));
+    return _mm256_add_pd(south, _mm256_mul_pd(_mm256_sub_pd(north, south), ty));
+}
+
+// deviation2 four lanes wide.
+__attribute__((target("avx2"))) inline __m256d deviation4(__m256d h, __m256d minM, __m256d maxM) {
+    const __m256d below = _mm256_sub_pd(minM, h);
+    const __m256d low = _mm256_blendv_pd(below, _mm256_add_pd(_mm256_set1_pd(kGroundContactPenaltyM), below),
+                                         _mm256_cmp_pd(h, _mm256_setzero_pd(), _CMP_NGT_UQ));
+    return _mm256_blendv_pd(_mm256_and_pd(_mm256_cmp_pd(h, minM, _CMP_NGE_UQ), low), _mm256_sub_pd(h, maxM),
+                            _mm256_cmp_pd(h, maxM, _CMP_GT_OQ));
+}
+} // namespace
+
+__attribute__((target("avx2"))) AltitudeResult AltitudeTerm::evaluateGridAvx2(const std::vector<std::vector<Eigen::Vector3d>>& paths) const {
+    AltitudeResult out;
+    const GridTerrain::Params g = grid_->params();
+    const __m256d zero = _mm256_setzero_pd(), bandMin = _mm256_set1_pd(band_.minM), bandMax = _mm256_set1_pd(band_.maxM);
+    const __m256d four = _mm256_set1_pd(4.0);
+    for (const auto& p : paths) {
+        for (size_t j = 0; j + 1 < p.size(); ++j) {
+            const Eigen::Vector3d& a = p[j];
+            const Eigen::Vector3d d = p[j + 1] - a;
+            const LegSamples leg = legSamples(d);
+            const BandM& outer = leg.strayM > 0 ? leg.narrowed : band_;
+            const __m256d lo = _mm256_set1_pd(std::max(band_.minM, outer.minM)), hi = _mm256_set1_pd(std::min(band_.maxM, outer.maxM));
+            const __m256d outerMin = _mm256_set1_pd(outer.minM), outerMax = _mm256_set1_pd(outer.maxM);
+            const __m256d ax = _mm256_set1_pd(a.x()), ay = _mm256_set1_pd(a.y()), az = _mm256_set1_pd(a.z());
+            const __m256d dx = _mm256_set1_pd(d.x()), dy = _mm256_set1_pd(d.y()), dz = _mm256_set1_pd(d.z());
+            const __m256d step = _mm256_set1_pd(leg.step);
+            __m256d kk = _mm256_set_pd(4.0, 3.0, 2.0, 1.0);
+            for (int k = 1; k <= leg.count; k += 4, kk = _mm256_add_pd(kk, four)) {
+                const __m256d t = _mm256_mul_pd(kk, step);
+                const __m256d qx = _mm256_add_pd(ax, _mm256_mul_pd(t, dx)), qy = _mm256_add_pd(ay, _mm256_mul_pd(t, dy));
+                const __m256d qz = _mm256_add_pd(az, _mm256_mul_pd(t, dz));
+                const __m256d h = _mm256_sub_pd(qz, heightAt4(g, qx, qy));
+                const int valid = std::min(4, leg.count - k + 1);
+                const int lanes = (1 << valid) - 1;
+                const __m256d quiet = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(h, lo, _CMP_GE_OQ), _mm256_cmp_pd(h, hi, _CMP_LE_OQ)),
+                                                    _mm256_cmp_pd(h, zero, _CMP_GT_OQ));
+                if ((_mm256_movemask_pd(quiet) & lanes) == lanes) continue;
+                alignas(32) double hs[4];
+                _mm256_store_pd(hs, h);
+                if (_mm256_movemask_pd(_mm256_cmp_pd(h, zero, _CMP_LE_OQ)) & lanes) {
+                    for (int l = 0; l < valid; ++l) add(hs[l], leg, out);
+                    continue;
+                }
+                alignas(32) double dev[4], off[4];
+                _mm256_store_pd(dev, deviation4(h, bandMin, bandMax));
+                _mm256_store_pd(off, deviation4(h, outerMin, outerMax));
+                for (int l = 0; l < valid; ++l) out.cost += dev[l];
+                for (int l = 0; l < valid; ++l) out.outOfBandM += off[l];
             }
         }
     }

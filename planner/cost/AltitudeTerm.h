@@ -8,6 +8,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#define FP_ALTITUDE_AVX2 1
+#endif
+
 namespace fp {
 
 // Eq. 11 for one height h above terrain: 0 inside [min, max], linear outside; at or under the ground a large
@@ -33,7 +37,8 @@ public:
     AltitudeTerm(const Terrain& terrain, BandM band, int samplesPerLeg = 3, double maxSpacingM = 0.0, double curvaturePerM = 0.0)
         : terrain_(terrain), grid_(asGridTerrain(terrain)), band_(band), samplesPerLeg_(samplesPerLeg),
           maxSpacingM_(maxSpacingM), curvaturePerM_(curvaturePerM) {}
-    // On a grid (a DEM) two samples at a time (GridTerrain::heightAt2), summed in the reference's order.
+    // On a grid (a DEM) two samples at a time (GridTerrain::heightAt2), or four with AVX2, summed in the
+    // reference's order.
     AltitudeResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
     // The scalar reference: one sample at a time through Terrain::heightM.
     AltitudeResult evaluateReference(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
@@ -50,6 +55,10 @@ private:
     void add(double h, const LegSamples& leg, AltitudeResult& out) const;
 #ifdef __SSE2__
     AltitudeResult evaluateGrid(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
+#endif
+#ifdef FP_ALTITUDE_AVX2
+    // The same four samples at a time (costUsesAvx2()).
+    AltitudeResult evaluateGridAvx2(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
 #endif
     // The loop over the samples, with the height lookup inlined where the terrain is a grid (a DEM).
     template <class Height>

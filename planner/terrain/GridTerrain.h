@@ -38,6 +38,16 @@ public:
     Lanes lanes() const;
     static inline __m128d heightAt2(const Lanes& g, __m128d eastM, __m128d northM);
 #endif
+    // The lookup's constants, for vector kernels elsewhere (the altitude term's four-lane one).
+    struct Params {
+        double originEastM, originNorthM, invSpacing, maxX, maxY, lastCellX, lastCellY, cols;
+        const double* heights;
+        int stepX, stepY;
+    };
+    Params params() const {
+        return {g_.originEastM, g_.originNorthM, invSpacing_, maxX_, maxY_, double(lastCellX_), double(lastCellY_), double(g_.cols),
+                g_.heightsM.data(), stepX_, stepY_};
+    }
     std::string describe() const override;
     const HeightGrid& grid() const { return g_; }
 
