@@ -8,6 +8,7 @@
 #include "cost/RangeTerm.h"
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <chrono>
@@ -114,11 +115,22 @@ StudyResult runStudy(const Mission& missionIn, const StudySpec& spec) {
         out.algorithms[a].runs.resize(size_t(spec.runs));
     }
     const size_t total = spec.algorithms.size() * size_t(spec.runs);
+    // Jobs are handed out longest first (by evaluations a run: TLBO's two a learner an iteration), so the threads
+    // finish together instead of one running the last long runs alone; each run's result goes to its own slot, so
+    // the order changes no result.
+    std::vector<size_t> order(total);
+    for (size_t i = 0; i < total; ++i) order[i] = i;
+    auto runCost = [&](size_t job) {
+        const size_t a = job / size_t(spec.runs);
+        return long(iterationsFor(names[a])) * (names[a] == "tlbo" ? 2 : 1);
+    };
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return runCost(x) > runCost(y); });
     std::atomic<int> done{0};
     std::atomic<bool> cancelled{false};
     std::mutex progressMutex;
     ThreadPool pool(spec.threads);
-    pool.parallelFor(total, [&](size_t job) {
+    pool.parallelFor(total, [&](size_t slot) {
+        const size_t job = order[slot];
         const size_t a = job / size_t(spec.runs), r = job % size_t(spec.runs);
         StudyRun& run = out.algorithms[a].runs[r];
         run.seed = spec.baseSeed + r;
