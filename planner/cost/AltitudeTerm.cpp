@@ -34,6 +34,7 @@ AltitudeResult AltitudeTerm::evaluate(const std::vector<std::vector<Eigen::Vecto
 #else
     if (grid_) return evaluateWith(paths, [g = grid_](double e, double n) { return g->heightAt(e, n); });
 #endif
+    if (hill_) return evaluateWith(paths, [h = hill_](double e, double n) { return h->heightAt(e, n); });
     return evaluateWith(paths, [&t = terrain_](double e, double n) { return t.heightM(e, n); });
 }
 

@@ -2,6 +2,7 @@
 
 #include "mission/Mission.h"
 #include "mission/Workspace.h"
+#include "terrain/AnalyticTerrain.h"
 #include "terrain/GridTerrain.h"
 #include "terrain/Terrain.h"
 
@@ -35,7 +36,7 @@ public:
     // on the band narrowed by how far the ground can stray between two samples (k s^2 / 8), so a leg in band at
     // its samples is in band between them too. J_alt itself uses the band as it is.
     AltitudeTerm(const Terrain& terrain, BandM band, int samplesPerLeg = 3, double maxSpacingM = 0.0, double curvaturePerM = 0.0)
-        : terrain_(terrain), grid_(asGridTerrain(terrain)), band_(band), samplesPerLeg_(samplesPerLeg),
+        : terrain_(terrain), grid_(asGridTerrain(terrain)), hill_(asSlopeHillTerrain(terrain)), band_(band), samplesPerLeg_(samplesPerLeg),
           maxSpacingM_(maxSpacingM), curvaturePerM_(curvaturePerM) {}
     // On a grid (a DEM) two samples at a time (GridTerrain::heightAt2), or four with AVX2, summed in the
     // reference's order.
@@ -65,6 +66,7 @@ private:
     AltitudeResult evaluateWith(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, Height&& height) const;
     const Terrain& terrain_;
     const GridTerrain* grid_;  // the same terrain when it is a grid, else null
+    const SlopeHillTerrain* hill_;  // the same terrain when it is the analytic slope+hill, else null
     BandM band_;
     int samplesPerLeg_;
     double maxSpacingM_;  // 0: samplesPerLeg_ whatever the leg's length

@@ -2,6 +2,9 @@
 
 #include "terrain/Terrain.h"
 
+#include <cmath>
+#include <typeinfo>
+
 namespace fp {
 
 // The scene files' "slope+hill" ground:
@@ -19,7 +22,12 @@ struct SlopeHillParams {
 class SlopeHillTerrain final : public Terrain {
 public:
     explicit SlopeHillTerrain(const SlopeHillParams& p);
-    double heightM(double eastM, double northM) const override;
+    double heightM(double eastM, double northM) const override { return heightAt(eastM, northM); }
+    // The same, inline (no virtual call): the altitude term's samples use it.
+    double heightAt(double e, double n) const {
+        const double de = e - p_.hillEastM, dn = n - p_.hillNorthM;
+        return p_.baseM + p_.slopeEast * e + p_.slopeNorth * n + p_.hillM * std::exp(-(de * de + dn * dn) * invTwoSigma2_);
+    }
     std::string describe() const override;
     const SlopeHillParams& params() const { return p_; }
 
@@ -27,5 +35,10 @@ private:
     SlopeHillParams p_;
     double invTwoSigma2_;
 };
+
+// The terrain as a slope+hill when it is one (SlopeHillTerrain is final), else null.
+inline const SlopeHillTerrain* asSlopeHillTerrain(const Terrain& t) {
+    return typeid(t) == typeid(SlopeHillTerrain) ? static_cast<const SlopeHillTerrain*>(&t) : nullptr;
+}
 
 } // namespace fp
