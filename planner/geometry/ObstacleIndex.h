@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -57,9 +58,30 @@ bool ObstacleIndex::walkCells(const Eigen::Vector2d& a, const Eigen::Vector2d& b
     if (circles_.empty()) return false;
     // Each circle is filed in every cell its padded disc overlaps, so these cells hold every circle the segment
     // can touch.
-    const Eigen::Vector2d pa = (a - origin_) / cellM_, pb = (b - origin_) / cellM_;
+    Eigen::Vector2d pa = (a - origin_) / cellM_, pb = (b - origin_) / cellM_;
+    if (!pa.allFinite() || !pb.allFinite()) return false;  // no segment: nothing on it
     const Eigen::Vector2d lo = pa.cwiseMin(pb), hi = pa.cwiseMax(pb);
     if (hi.x() < 0 || hi.y() < 0 || lo.x() >= cols_ || lo.y() >= rows_) return false;
+    // An end far outside the grid (the meeting point of two almost parallel legs) would overflow the int cell
+    // coordinates: clip the segment to the grid and a cell round it (Liang-Barsky). Segments near the grid, all
+    // of the planner's own, are walked exactly as they are.
+    const double farCells = 1e6;
+    if (lo.cwiseAbs().maxCoeff() > farCells || hi.cwiseAbs().maxCoeff() > farCells) {
+        const Eigen::Vector2d d = pb - pa;
+        double t0 = 0, t1 = 1;
+        auto clip = [&](double p, double q) {  // keeps the t where p * t <= q
+            if (p == 0) return q >= 0;
+            const double r = q / p;
+            if (p < 0) t0 = std::max(t0, r);
+            else t1 = std::min(t1, r);
+            return t0 <= t1;
+        };
+        if (!clip(-d.x(), pa.x() + 1) || !clip(d.x(), cols_ + 1 - pa.x()) || !clip(-d.y(), pa.y() + 1) || !clip(d.y(), rows_ + 1 - pa.y()))
+            return false;
+        const Eigen::Vector2d from = pa + t0 * d, to = pa + t1 * d;
+        pa = from;
+        pb = to;
+    }
     int cx = int(std::floor(pa.x())), cy = int(std::floor(pa.y()));
     const int ex = int(std::floor(pb.x())), ey = int(std::floor(pb.y()));
     const Eigen::Vector2d d = pb - pa;

@@ -431,6 +431,8 @@ void reduceCorners(std::vector<Eigen::Vector2d>& pts, const Corridor& corridor, 
             const double t = (w.x() * d2.y() - w.y() * d2.x()) / cross;
             if (t < 1.0) continue;  // the legs meet behind the corner, not beyond it
             const Eigen::Vector2d x = pts[i - 1] + t * d1;
+            // Almost parallel legs meet far away (4e16 m on the 20,000-tree block): never a shorter route.
+            if (!((x - pts[i - 1]).norm() <= 2.0 * (w.norm() + d1.norm() + d2.norm()))) continue;
             const double loss = (x - pts[i - 1]).norm() + (pts[i + 2] - x).norm() -
                                 ((pts[i] - pts[i - 1]).norm() + (pts[i + 1] - pts[i]).norm() + (pts[i + 2] - pts[i + 1]).norm());
             if (loss < bestLoss && clear(pts[i - 1], x) && clear(x, pts[i + 2])) {
