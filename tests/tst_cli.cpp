@@ -148,8 +148,16 @@ private slots:
         for (const char* f : {"curves.csv", "summary.csv", "summary.md", "convergence.svg", "convergence.png",
                               "convergence-by-evaluations.svg", "convergence-by-evaluations.png"})
             QVERIFY2(QFileInfo(out.filePath(f)).size() > 100, f);
-        QImage png(out.filePath("convergence.png"));
-        QCOMPARE(png.width(), 1350);
+        // Both charts are rendered (on two threads): full width, and drawn on, not a blank page.
+        for (const char* f : {"convergence.png", "convergence-by-evaluations.png"}) {
+            const QImage png(out.filePath(f));
+            QCOMPARE(png.width(), 1350);
+            int inked = 0;
+            for (int y = 0; y < png.height(); y += 4)
+                for (int x = 0; x < png.width(); x += 4) inked += png.pixel(x, y) != qRgb(255, 255, 255);
+            QVERIFY2(inked > 500, qPrintable(QString(f) + ": " + QString::number(inked) + " drawn pixels in the sample"));
+        }
+        QVERIFY2(QDir(out.path()).entryList({".*"}, QDir::Files | QDir::Hidden).isEmpty(), "a temporary file was left");
         // Two studies with the same seeds: the same summary apart from its wall-time column.
         QTemporaryDir again;
         QCOMPARE(cli({"compare", sourcePath("tests/fixtures/small.mission.json"), "--out", again.path(), "--runs", "3",

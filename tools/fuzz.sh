@@ -54,6 +54,10 @@ seed fuzz_raster tests/fixtures/reproducers/*.tif
 # Input length bound per target: large enough for the biggest seed's structure, small enough to mutate quickly.
 declare -A maxlen=([fuzz_mission]=16384 [fuzz_waypoints]=4096 [fuzz_qgc_plan]=12288 [fuzz_obstacles_csv]=2048
                    [fuzz_obstacles_geojson]=4096 [fuzz_raster]=16384)
+# Seconds one input may take before libFuzzer calls it a hang. fuzz_raster's is longer: a raster whose CRS is a
+# dynamic datum (ITRF2014) sends PROJ searching its database for operations, about 4 s under ASan on an idle core
+# and past 20 s on a loaded one; that is PROJ's work, not a hang (docs/reliability.md).
+declare -A timeout=([fuzz_raster]=90)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for t in "${targets[@]}"; do
@@ -62,7 +66,7 @@ for t in "${targets[@]}"; do
   [ "$mode" = runs ] && bound=(-runs="$runs" -seed="${FP_FUZZ_SEED:-1}")
   echo "== $t ${bound[*]}"
   log=build-fuzz/findings/$t.log
-  if ! build-fuzz/tests/fuzz/$t "${bound[@]}" -max_len="${maxlen[$t]}" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
+  if ! build-fuzz/tests/fuzz/$t "${bound[@]}" -max_len="${maxlen[$t]}" -timeout="${timeout[$t]:-20}" -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$root/build-fuzz/findings/$t-" "$root/build-fuzz/corpus/$t" > "$log" 2>&1; then
     tail -n 60 "$log"
     echo "fuzz: $t found a failing input (build-fuzz/findings/$t-*); log $log" >&2

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fp::cli {
 
@@ -30,7 +31,13 @@ int runMakeSampleMap(const Args& a);
 int runFetchTiles(const Args& a);
 int runImportObstacles(const Args& a);
 
-// Renders an SVG file's text to a PNG of the given width; false with a reason on failure.
-bool svgToPng(const std::string& svg, const std::string& pngPath, int widthPx, std::string* error);
+// A chart to render: an SVG file's text and the PNG to write it to.
+struct SvgChart {
+    std::string svg;
+    std::string pngPath;
+};
+// Renders each chart to a PNG of the given width (in parallel where the platform allows), each written atomically;
+// false with the reasons of every chart that failed (the others are written).
+bool svgToPngs(const std::vector<SvgChart>& charts, int widthPx, std::string* error);
 
 } // namespace fp::cli

@@ -61,7 +61,7 @@ int runCompare(const Args& a) {
         !writeOrSay((out / "summary.md").string(), summaryMarkdown(study, summary, reference)) ||
         !writeOrSay((out / "convergence.svg").string(), mainSvg) || !writeOrSay((out / (other + ".svg")).string(), otherSvg))
         return kExitIo;
-    if (!svgToPng(mainSvg, (out / "convergence.png").string(), 1350, &err) || !svgToPng(otherSvg, (out / (other + ".png")).string(), 1350, &err))
+    if (!svgToPngs({{mainSvg, (out / "convergence.png").string()}, {otherSvg, (out / (other + ".png")).string()}}, 1350, &err))
         std::cerr << "PNG not written: " << err << " (the SVG files are)\n";
     std::cerr << summaryMarkdown(study, summary, reference);
     std::cerr << "study wall time " << study.wallTimeS << " s; wrote " << out.string() << "/{curves.csv,summary.csv,summary.md,convergence.svg,convergence.png}\n";
