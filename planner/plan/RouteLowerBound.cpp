@@ -101,12 +101,19 @@ RouteLowerBound::RouteLowerBound(const std::vector<Eigen::Vector2d>& centers, co
     };
     const int goalCell = (gy + 2) * pw + gx + 2;
     // From the goal's cell over the open ones. With target >= 0: A* towards it (the straight line between cell
-    // centres is a consistent estimate for the 16 moves), returning its distance; otherwise every cell's.
-    auto search = [&](int target) {
+    // centres is a consistent estimate for the 16 moves), returning its distance, or stopping early (beyond set)
+    // once the cells it takes are estimated at more than stopAbove: a consistent estimate makes the taken f
+    // never decrease, and the target is taken at f = its distance, so that distance is over stopAbove too.
+    // Otherwise every cell's distance.
+    bool beyond = false;
+    auto search = [&](int target, double stopAbove) {
         std::fill(dist.begin(), dist.end(), inf);
         const int tx = target % pw, ty = target / pw;
         auto estimate = [&](int id) {
-            return target < 0 ? 0.0f : float(coarseM * std::hypot(double(id % pw - tx), double(id / pw - ty))) * 0.999f;
+            // Whole cell steps: dx^2 + dy^2 is exact, so its square root is the correctly rounded distance (what
+            // std::hypot computes, at a tenth of the cost; the A* calls this twice a cell).
+            const double dx = double(id % pw - tx), dy = double(id / pw - ty);
+            return target < 0 ? 0.0f : float(coarseM * std::sqrt(dx * dx + dy * dy)) * 0.999f;
         };
         std::priority_queue<uint64_t, std::vector<uint64_t>, std::greater<uint64_t>> queue;
         dist[size_t(goalCell)] = 0.0f;
@@ -121,6 +128,10 @@ RouteLowerBound::RouteLowerBound(const std::vector<Eigen::Vector2d>& centers, co
             std::memcpy(&f, &bits, sizeof f);
             const float d = dist[size_t(id)];
             if (f > d + estimate(id)) continue;  // a stale entry
+            if (double(f) > stopAbove) {
+                beyond = true;
+                return inf;
+            }
             for (const Move& m : moves) {
                 const int n = id + m.offset;
                 if (!padded[size_t(n)]) continue;
@@ -140,11 +151,23 @@ RouteLowerBound::RouteLowerBound(const std::vector<Eigen::Vector2d>& centers, co
     // First only the take-off's cell: is the straight line far short there? Only then the whole field.
     const int sx = std::min(std::clamp(int(std::floor((start.x() - lo.x()) / cellM)), 0, cols - 1) / k, ccols_ - 1);
     const int sy = std::min(std::clamp(int(std::floor((start.y() - lo.y()) / cellM)), 0, rows - 1) / k, crows_ - 1);
-    const double atStart = toBound(search((sy + 2) * pw + sx + 2)) - slackM_;
-    startRatio_ = atStart / std::max(1e-9, (start - goal).norm());
-    maze_ = atStart > mazeRatio * (start - goal).norm();
-    if (!maze_) return;
-    search(-1);
+    // In a maze the A* can stop well short of the start: once what it takes is estimated past the distance that
+    // makes a maze (with a millionth to spare for the float sums), the start's distance is past it too. On the
+    // 20,000-tree block that is most of the A*'s work; elsewhere it reaches the start as before, so every decision
+    // and every bound is the same as a search run to the end would give.
+    const double straightM = (start - goal).norm();
+    const double mazeDistance = (mazeRatio * straightM + slackM_) * excess / (1.0 - 1e-4) * (1.0 + 1e-6);
+    const int startCell = (sy + 2) * pw + sx + 2;
+    const float toStart = search(startCell, mazeDistance);
+    if (!beyond) {
+        const double atStart = toBound(toStart) - slackM_;
+        startRatio_ = atStart / std::max(1e-9, straightM);
+        maze_ = atStart > mazeRatio * straightM;
+        if (!maze_) return;
+    }
+    maze_ = true;
+    search(-1, std::numeric_limits<double>::infinity());
+    if (beyond) startRatio_ = (toBound(dist[size_t(startCell)]) - slackM_) / std::max(1e-9, straightM);
     dist_.assign(open_.size(), 0.0);
     for (int y = 0; y < crows_; ++y)
         for (int x = 0; x < ccols_; ++x)

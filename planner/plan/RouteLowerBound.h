@@ -21,8 +21,9 @@ namespace fp {
 // one coarse diagonal (the node's and the goal's place in their cells). A line can in principle cut the corner
 // of a cell without such a free node, so this bounds the routes the search finds, not every line through free
 // space. Where the goal's cell reaches no open path the bound is 0, never "unreachable".
-// The field is built only for a maze: an A* over the coarse cells first finds the bound at the start, and only
-// where that exceeds mazeRatio x the straight line does the Dijkstra run (maze()).
+// The field is built only for a maze: an A* over the coarse cells first finds the bound at the start (or stops
+// as soon as it knows the bound is past the maze's), and only where that exceeds mazeRatio x the straight line
+// does the Dijkstra run (maze()).
 //
 // Work: the obstacles' discs on half the grid's rows, one pass over those rows, an A* and (maze) a Dijkstra over
 // 1/16 of the grid's nodes.
