@@ -36,7 +36,7 @@ struct SvgChart {
     std::string svg;
     std::string pngPath;
 };
-// Renders each chart to a PNG of the given width (in parallel where the platform allows), each written atomically;
+// Renders each chart to a PNG of the given width (one thread a chart), each written atomically;
 // false with the reasons of every chart that failed (the others are written).
 bool svgToPngs(const std::vector<SvgChart>& charts, int widthPx, std::string* error);
 

@@ -62,15 +62,11 @@ bool svgToPngs(const std::vector<SvgChart>& charts, int widthPx, std::string* er
     // a chart (Qt 6 draws text on QImage from any thread; QFontDatabase::supportsThreadedFontRendering is gone).
     std::vector<std::string> errors(charts.size());
     std::vector<char> ok(charts.size(), 0);
-    if (charts.size() > 1) {
-        std::vector<std::thread> workers;
-        for (size_t i = 1; i < charts.size(); ++i)
-            workers.emplace_back([&, i] { ok[i] = renderOne(charts[i], widthPx, &errors[i]); });
-        ok[0] = renderOne(charts[0], widthPx, &errors[0]);
-        for (auto& w : workers) w.join();
-    } else {
-        for (size_t i = 0; i < charts.size(); ++i) ok[i] = renderOne(charts[i], widthPx, &errors[i]);
-    }
+    std::vector<std::thread> workers;
+    for (size_t i = 1; i < charts.size(); ++i)
+        workers.emplace_back([&, i] { ok[i] = renderOne(charts[i], widthPx, &errors[i]); });
+    if (!charts.empty()) ok[0] = renderOne(charts[0], widthPx, &errors[0]);
+    for (auto& w : workers) w.join();
     std::string all;
     for (size_t i = 0; i < charts.size(); ++i)
         if (!ok[i]) all += (all.empty() ? "" : "; ") + errors[i];
