@@ -112,8 +112,9 @@ RouteLowerBound::RouteLowerBound(const std::vector<Eigen::Vector2d>& centers, co
         auto estimate = [&](int id) {
             // Whole cell steps: dx^2 + dy^2 is exact, so its square root is the correctly rounded distance (what
             // std::hypot computes, at a tenth of the cost; the A* calls this twice a cell).
+            if (target < 0) return 0.0f;
             const double dx = double(id % pw - tx), dy = double(id / pw - ty);
-            return target < 0 ? 0.0f : float(coarseM * std::sqrt(dx * dx + dy * dy)) * 0.999f;
+            return float(coarseM * std::sqrt(dx * dx + dy * dy)) * 0.999f;
         };
         std::priority_queue<uint64_t, std::vector<uint64_t>, std::greater<uint64_t>> queue;
         dist[size_t(goalCell)] = 0.0f;
@@ -164,8 +165,9 @@ RouteLowerBound::RouteLowerBound(const std::vector<Eigen::Vector2d>& centers, co
         startRatio_ = atStart / std::max(1e-9, straightM);
         maze_ = atStart > mazeRatio * straightM;
         if (!maze_) return;
+    } else {
+        maze_ = true;
     }
-    maze_ = true;
     search(-1, std::numeric_limits<double>::infinity());
     if (beyond) startRatio_ = (toBound(dist[size_t(startCell)]) - slackM_) / std::max(1e-9, straightM);
     dist_.assign(open_.size(), 0.0);
