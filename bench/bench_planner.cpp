@@ -1,6 +1,8 @@
 // Cost evaluations per second, route searches and whole-plan wall time, on the orchard sample, a 600-obstacle farm
 // and orchard blocks of 2,000, 5,000 and 20,000 trees (planner/study/SceneGenerator.h).
-// Run: build/bench/bench_planner [--write-farm FILE] [--write-block TREES FILE] [Google Benchmark flags]
+// Run: build/bench/bench_planner [--write-farm FILE] [--write-block TREES FILE] [--evaluations N] [Google Benchmark flags]
+// --evaluations N: each evaluate/ benchmark makes exactly N calls (a multiple of its 100 paths weighs every path
+// alike: tools/count-instructions.sh averages instructions over them).
 #include "study/SceneGenerator.h"
 
 #include "mission/MissionJson.h"
@@ -11,6 +13,7 @@
 #include <benchmark/benchmark.h>
 #include <cstring>
 #include <iostream>
+#include <vector>
 
 using namespace fp;
 
@@ -83,10 +86,21 @@ bool save(const Mission& m, const char* path) {
 } // namespace
 
 int main(int argc, char** argv) {
+    benchmark::IterationCount evaluationCalls = 0;
     for (int i = 1; i + 1 < argc; ++i) {
         if (std::strcmp(argv[i], "--write-farm") == 0) return save(makeFarmMission(), argv[i + 1]) ? 0 : 1;
         if (std::strcmp(argv[i], "--write-block") == 0 && i + 2 < argc)
             return save(makeOrchardBlockMission(std::atoi(argv[i + 1])), argv[i + 2]) ? 0 : 1;
+        if (std::strcmp(argv[i], "--evaluations") == 0) {
+            evaluationCalls = std::atoll(argv[i + 1]);
+            if (evaluationCalls <= 0) {
+                std::cerr << "bench_planner: --evaluations needs a positive count, not '" << argv[i + 1] << "'\n";
+                return 2;
+            }
+            for (int k = i; k + 2 <= argc; ++k) argv[k] = argv[k + 2];  // not Google Benchmark's flag: drop it
+            argc -= 2;
+            --i;
+        }
     }
     static const Mission orchardMission = orchard();
     // The same orchard over the scene's analytic terrain instead of the sample's DEM grid.
@@ -100,12 +114,15 @@ int main(int argc, char** argv) {
     // The same farm with 36 trees: the obstacle count's own effect, on the same box, terrain and leg lengths.
     static const Mission farm36Mission = makeFarmMission(36);
     static const Mission blocks[] = {makeOrchardBlockMission(2000), makeOrchardBlockMission(5000), makeOrchardBlockMission(20000)};
-    benchmark::RegisterBenchmark("evaluate/orchard-36", evaluations, orchardMission);
-    benchmark::RegisterBenchmark("evaluate/orchard-36-analytic", evaluations, orchardAnalytic);
-    benchmark::RegisterBenchmark("evaluate/farm-36", evaluations, farm36Mission);
-    benchmark::RegisterBenchmark("evaluate/farm-600", evaluations, farmMission);
+    std::vector<benchmark::internal::Benchmark*> evaluate = {
+        benchmark::RegisterBenchmark("evaluate/orchard-36", evaluations, orchardMission),
+        benchmark::RegisterBenchmark("evaluate/orchard-36-analytic", evaluations, orchardAnalytic),
+        benchmark::RegisterBenchmark("evaluate/farm-36", evaluations, farm36Mission),
+        benchmark::RegisterBenchmark("evaluate/farm-600", evaluations, farmMission)};
     for (const Mission& b : blocks)
-        benchmark::RegisterBenchmark(("evaluate/" + b.name).c_str(), evaluations, b);
+        evaluate.push_back(benchmark::RegisterBenchmark(("evaluate/" + b.name).c_str(), evaluations, b));
+    if (evaluationCalls > 0)
+        for (benchmark::internal::Benchmark* b : evaluate) b->Iterations(evaluationCalls);
     benchmark::RegisterBenchmark("route/orchard-36", route, orchardMission)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("route/farm-600", route, farmMission)->Unit(benchmark::kMillisecond);
     for (const Mission& b : blocks)
