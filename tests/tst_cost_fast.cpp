@@ -2,9 +2,11 @@
 // bound for the nearest inspection target) against the scalar reference (PathCost::evaluateReference): the same
 // cost to 1e-9 on random and on converged paths, on the sample, a farm, an orchard block and a sparse farm; the altitude
 // samples two or four at a time on the sample's DEM grid against one at a time; the AVX2 kernels against the SSE2
-// ones bit for bit.
+// ones bit for bit; each way the safety term finds a leg's obstacles (fine index, sweep, coarse index) against the
+// reference bit for bit.
 #include "TestPaths.h"
 
+#include "cost/SafetyTerm.h"
 #include "cost/VectorWidth.h"
 #include "mission/MissionJson.h"
 #include "optim/Random.h"
@@ -23,6 +25,11 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
     const auto ws = buildWorkspace(m, d);
     QVERIFY2(ws, d.toString().c_str());
     const PathProblem problem(ws, m.waypoints);
+    // Each way of finding a leg's obstacles, forced on every leg, against the scalar reference.
+    const SafetyTerm reference(*ws);
+    const SafetyTerm fineOnly(*ws, SafetySearch::FineIndex), sweepOnly(*ws, SafetySearch::Sweep),
+        coarseOnly(*ws, SafetySearch::CoarseIndex);
+    std::vector<int> scratch;
     std::vector<double> lo, hi;
     problem.bounds(lo, hi);
     Random rng(seed);
@@ -62,6 +69,15 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
         QVERIFY(std::abs(fast.violation - ref.violation) <= 1e-9 * std::max(1.0, std::abs(ref.violation)));
         QCOMPARE(fast.feasible, ref.feasible);
         QCOMPARE(fast.collisionFree, ref.collisionFree);
+        // Every way finds a superset of the obstacles that count, in ascending id, and skips the rest: the
+        // reference's sums bit for bit, not only to 1e-9.
+        const SafetyResult exact = reference.evaluateReference(path.drones, scratch);
+        for (const SafetyTerm* way : {&reference, &fineOnly, &sweepOnly, &coarseOnly}) {
+            const SafetyResult r = way->evaluate(path.drones, scratch);
+            QVERIFY2(r.cost == exact.cost, qPrintable(QString("path %1: %2 vs %3").arg(i).arg(r.cost, 0, 'g', 17).arg(exact.cost, 0, 'g', 17)));
+            QVERIFY(r.violationM == exact.violationM);
+            QCOMPARE(r.penetrates, exact.penetrates);
+        }
         withCollisions += ref.safe > 0;
         withInspection += ref.mission > 0;
         withAltitude += ref.alt > 0;

@@ -152,12 +152,32 @@ __attribute__((target("avx2"))) inline __m256d heightAt4(const GridTerrain::Para
     const __m256d y0 = _mm256_min_pd(_mm256_cvtepi32_pd(_mm256_cvttpd_epi32(fy)), _mm256_set1_pd(g.lastCellY));
     const __m256d tx = _mm256_sub_pd(fx, x0), ty = _mm256_sub_pd(fy, y0);
     const __m128i at = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(y0, _mm256_set1_pd(g.cols)), x0));
-    // The masked gathers (every lane on) only because GCC 12 warns about the plain one's undefined source.
-    const __m256d none = _mm256_setzero_pd(), all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-    const __m256d s0 = _mm256_mask_i32gather_pd(none, g.heights, at, all, 8);
-    const __m256d s1 = _mm256_mask_i32gather_pd(none, g.heights + g.stepX, at, all, 8);
-    const __m256d n0 = _mm256_mask_i32gather_pd(none, g.heights + g.stepY, at, all, 8);
-    const __m256d n1 = _mm256_mask_i32gather_pd(none, g.heights + g.stepY + g.stepX, at, all, 8);
+    __m256d s0, s1, n0, n1;
+    if (g.stepX == 1) {
+        // A cell's two western and two eastern heights are neighbours in memory: a 16-byte load takes each pair
+        // and two unpacks sort them into lanes. The same values as the gathers, which are slow on some CPUs
+        // (several times these loads on AMD's first EPYCs).
+        alignas(16) int cell[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(cell), at);
+        const double* h = g.heights;
+        const __m256d south02 = _mm256_set_m128d(_mm_loadu_pd(h + cell[2]), _mm_loadu_pd(h + cell[0]));
+        const __m256d south13 = _mm256_set_m128d(_mm_loadu_pd(h + cell[3]), _mm_loadu_pd(h + cell[1]));
+        h += g.stepY;
+        const __m256d north02 = _mm256_set_m128d(_mm_loadu_pd(h + cell[2]), _mm_loadu_pd(h + cell[0]));
+        const __m256d north13 = _mm256_set_m128d(_mm_loadu_pd(h + cell[3]), _mm_loadu_pd(h + cell[1]));
+        s0 = _mm256_unpacklo_pd(south02, south13);
+        s1 = _mm256_unpackhi_pd(south02, south13);
+        n0 = _mm256_unpacklo_pd(north02, north13);
+        n1 = _mm256_unpackhi_pd(north02, north13);
+    } else {
+        // A single column (stepX 0): the masked gathers (every lane on) only because GCC 12 warns about the plain
+        // one's undefined source.
+        const __m256d none = _mm256_setzero_pd(), all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+        s0 = _mm256_mask_i32gather_pd(none, g.heights, at, all, 8);
+        s1 = _mm256_mask_i32gather_pd(none, g.heights + g.stepX, at, all, 8);
+        n0 = _mm256_mask_i32gather_pd(none, g.heights + g.stepY, at, all, 8);
+        n1 = _mm256_mask_i32gather_pd(none, g.heights + g.stepY + g.stepX, at, all, 8);
+    }
     const __m256d south = _mm256_add_pd(s0, _mm256_mul_pd(_mm256_sub_pd(s1, s0), tx));
     const __m256d north = _mm256_add_pd(n0, _mm256_mul_pd(_mm256_sub_pd(n1, n0), tx));
     return _mm256_add_pd(south, _mm256_mul_pd(_mm256_sub_pd(north, south), ty));
@@ -177,7 +197,6 @@ __attribute__((target("avx2"))) AltitudeResult AltitudeTerm::evaluateGridAvx2(co
     AltitudeResult out;
     const GridTerrain::Params g = grid_->params();
     const __m256d zero = _mm256_setzero_pd(), bandMin = _mm256_set1_pd(band_.minM), bandMax = _mm256_set1_pd(band_.maxM);
-    const __m256d four = _mm256_set1_pd(4.0);
     for (const auto& p : paths) {
         for (size_t j = 0; j + 1 < p.size(); ++j) {
             const Eigen::Vector3d& a = p[j];
@@ -189,29 +208,33 @@ __attribute__((target("avx2"))) AltitudeResult AltitudeTerm::evaluateGridAvx2(co
             const __m256d ax = _mm256_set1_pd(a.x()), ay = _mm256_set1_pd(a.y()), az = _mm256_set1_pd(a.z());
             const __m256d dx = _mm256_set1_pd(d.x()), dy = _mm256_set1_pd(d.y()), dz = _mm256_set1_pd(d.z());
             const __m256d step = _mm256_set1_pd(leg.step);
-            __m256d kk = _mm256_set_pd(4.0, 3.0, 2.0, 1.0);
-            for (int k = 1; k <= leg.count; k += 4, kk = _mm256_add_pd(kk, four)) {
+            // Samples k .. k + valid - 1 (valid 4 but in the last group): a literal 4 for the full groups lets the
+            // compiler drop the lane masks' arithmetic and unroll the sums.
+            auto group = [&](int k, int valid) __attribute__((target("avx2"), always_inline)) {
+                const __m256d kk = _mm256_add_pd(_mm256_set1_pd(double(k)), _mm256_set_pd(3.0, 2.0, 1.0, 0.0));
                 const __m256d t = _mm256_mul_pd(kk, step);
                 const __m256d qx = _mm256_add_pd(ax, _mm256_mul_pd(t, dx)), qy = _mm256_add_pd(ay, _mm256_mul_pd(t, dy));
                 const __m256d qz = _mm256_add_pd(az, _mm256_mul_pd(t, dz));
                 const __m256d h = _mm256_sub_pd(qz, heightAt4(g, qx, qy));
-                const int valid = std::min(4, leg.count - k + 1);
                 const int lanes = (1 << valid) - 1;
                 const __m256d quiet = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(h, lo, _CMP_GE_OQ), _mm256_cmp_pd(h, hi, _CMP_LE_OQ)),
                                                     _mm256_cmp_pd(h, zero, _CMP_GT_OQ));
-                if ((_mm256_movemask_pd(quiet) & lanes) == lanes) continue;
+                if ((_mm256_movemask_pd(quiet) & lanes) == lanes) return;
                 alignas(32) double hs[4];
                 _mm256_store_pd(hs, h);
                 if (_mm256_movemask_pd(_mm256_cmp_pd(h, zero, _CMP_LE_OQ)) & lanes) {
                     for (int l = 0; l < valid; ++l) add(hs[l], leg, out);
-                    continue;
+                    return;
                 }
                 alignas(32) double dev[4], off[4];
                 _mm256_store_pd(dev, deviation4(h, bandMin, bandMax));
                 _mm256_store_pd(off, deviation4(h, outerMin, outerMax));
                 for (int l = 0; l < valid; ++l) out.cost += dev[l];
                 for (int l = 0; l < valid; ++l) out.outOfBandM += off[l];
-            }
+            };
+            int k = 1;
+            for (; k + 3 <= leg.count; k += 4) group(k, 4);
+            if (k <= leg.count) group(k, leg.count - k + 1);
         }
     }
     return out;

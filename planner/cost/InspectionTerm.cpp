@@ -15,6 +15,9 @@ double inspectionDeviationM(double d, const BandM& band) {
 double distanceToCylinderM(const Eigen::Vector3d& p, const Obstacle& t) {
     const double side = std::max(0.0, (p.head<2>() - t.centerM).norm() - t.radiusM);
     const double above = std::max(0.0, p.z() - t.topM);
+    // hypot(x, 0) is |x| exactly (C99 F.9.4.3): beside the crown or over it, no library call.
+    if (above == 0.0) return side;
+    if (side == 0.0) return above;
     return std::hypot(side, above);
 }
 

@@ -4,6 +4,7 @@
 #include "geometry/SegmentCircle.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #ifdef __SSE2__
 #include <emmintrin.h>
@@ -39,10 +40,18 @@ std::optional<SegmentCircleHit> legPenetration(const Eigen::Vector3d& a, const E
     return std::nullopt;
 }
 
-SafetyTerm::SafetyTerm(const Workspace& ws) : ws_(ws) {
+SafetyTerm::SafetyTerm(const Workspace& ws, SafetySearch search) : ws_(ws), search_(search) {
     std::vector<ObstacleIndex::Circle> circles;
     circles.reserve(ws.obstacles.size());
     for (const auto& o : ws.obstacles) circles.push_back({o.centerM, o.radiusM});
+    // The formation's spread about the drones' mean offset (plan view; a rotation keeps it), with slack for the
+    // rounding of the positions it bounds; the coarse cells are padded a micrometre more than any leg that walks
+    // them is spread (evaluate checks), so the rounding of the walk and of the reach test cannot lose an obstacle.
+    Eigen::Vector2d meanOffset(0, 0);
+    for (const auto& d : ws.drones) meanOffset += d.offsetM.head<2>() / double(ws.drones.size());
+    for (const auto& d : ws.drones) rhoMaxM_ = std::max(rhoMaxM_, (d.offsetM.head<2>() - meanOffset).norm());
+    rhoMaxM_ = rhoMaxM_ * (1.0 + 1e-6) + 1e-6;
+    coarse_ = ObstacleIndex(circles, ws.largestSafeRadiusM + ws.weights.safetyMarginM + rhoMaxM_ + 1e-6);
     index_ = ObstacleIndex(std::move(circles), ws.largestSafeRadiusM + ws.weights.safetyMarginM);
     const Eigen::Index n = Eigen::Index(ws.obstacles.size());
     centerE_.resize(size_t(n));
@@ -62,27 +71,39 @@ SafetyTerm::SafetyTerm(const Workspace& ws) : ws_(ws) {
 
 namespace {
 
+// One drone's leg and what every obstacle's test on it shares (computed once a leg, the same values).
+struct Leg {
+    Eigen::Vector3d a3, b3;
+    Eigen::Vector2d a, ab;
+    double len2, len;
+    Leg(const Eigen::Vector3d& from, const Eigen::Vector3d& to)
+        : a3(from), b3(to), a(from.head<2>()), ab(to.head<2>() - from.head<2>()), len2(ab.squaredNorm()), len(std::sqrt(len2)) {}
+};
+
 // legObstacleCost and, where it is positive, legPenetration in one pass: the two share everything up to the
 // radius (the same expressions in the same order as segmentCircle, so the sums are the reference's bit for bit).
-inline void addLegObstacle(const Eigen::Vector3d& a3, const Eigen::Vector3d& b3, const Obstacle& o, double safeR, double margin,
-                           SafetyResult& out) {
-    const Eigen::Vector2d a = a3.head<2>(), b = b3.head<2>();
-    const Eigen::Vector2d ab = b - a;
+inline void addLegObstacle(const Leg& leg, const Obstacle& o, double safeR, double margin, SafetyResult& out) {
+    const Eigen::Vector2d& a = leg.a;
+    const Eigen::Vector2d& ab = leg.ab;
     const Eigen::Vector2d ac = o.centerM - a;
-    const double len2 = ab.squaredNorm();
+    const double len2 = leg.len2;
     const double tClosest = len2 > 0 ? std::clamp(ac.dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const double closest = (a + tClosest * ab - o.centerM).norm();
+    const double closest2 = (a + tClosest * ab - o.centerM).squaredNorm();
     const double inflation = safeR + margin;
     const double r = o.radiusM + inflation;
-    // Outside the grown circle, or a point leg (no length inside): the reference's cost is 0.
-    if (closest >= r || len2 <= 0) return;
-    const double len = std::sqrt(len2);
+    // Outside the grown circle, or a point leg (no length inside): the reference's cost is 0. Many candidates
+    // (those near the drones' mean leg grown by their spread) are outside, so squares first: a hair over r^2 means sqrt(closest2) >= r for certain (the square root
+    // is correctly rounded and r a double); nearer, the exact comparison decides, as in segmentCircle.
+    if (len2 <= 0 || closest2 >= r * r * (1.0 + 1e-12)) return;
+    const double closest = std::sqrt(closest2);  // what Eigen's norm() of the same vector is
+    if (closest >= r) return;
+    const double len = leg.len;
     const double tMid = ac.dot(ab) / len2;
     const double perp2 = std::max(0.0, ac.squaredNorm() - tMid * tMid * len2);
     const double halfChord = std::sqrt(std::max(0.0, r * r - perp2)) / len;
     const double tEnter = std::clamp(tMid - halfChord, 0.0, 1.0), tExit = std::clamp(tMid + halfChord, 0.0, 1.0);
     const double l = (tExit - tEnter) * len;
-    if (lowestOver(a3, b3, tEnter, tExit) >= o.topM + inflation) return;
+    if (lowestOver(leg.a3, leg.b3, tEnter, tExit) >= o.topM + inflation) return;
     const double c = closest <= l ? r * l : r * l / closest;
     if (c <= 0.0) return;
     out.cost += o.danger * c;
@@ -90,7 +111,7 @@ inline void addLegObstacle(const Eigen::Vector3d& a3, const Eigen::Vector3d& b3,
     if (closest >= rs) return;
     const double halfChordS = std::sqrt(std::max(0.0, rs * rs - perp2)) / len;
     const double sEnter = std::clamp(tMid - halfChordS, 0.0, 1.0), sExit = std::clamp(tMid + halfChordS, 0.0, 1.0);
-    if (lowestOver(a3, b3, sEnter, sExit) < o.topM + safeR) {
+    if (lowestOver(leg.a3, leg.b3, sEnter, sExit) < o.topM + safeR) {
         out.penetrates = true;
         out.violationM += (sExit - sEnter) * len + (o.radiusM + safeR - closest);
     }
@@ -164,6 +185,25 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
     }
 }
 
+void SafetyTerm::walkCoarse(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near,
+                            std::vector<std::uint32_t>& seen, std::uint32_t stamp) const {
+    const size_t first = near.size();
+    const double len2 = ab.squaredNorm();
+    const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
+    const double grow = growM * (1.0 + 1e-9) + 1e-9;
+    coarse_.anyOnSegment(a, a + ab, [&](int k) {
+        if (seen[size_t(k)] == stamp) return false;
+        seen[size_t(k)] = stamp;
+        // The sweep's test, one obstacle at a time.
+        const double dx = centerE_[size_t(k)] - a.x(), dy = centerN_[size_t(k)] - a.y();
+        const double t = std::clamp((dx * ab.x() + dy * ab.y()) * inv, 0.0, 1.0);
+        const double ex = t * ab.x() - dx, ey = t * ab.y() - dy, rr = reach_[size_t(k)] + grow;
+        if (ex * ex + ey * ey < rr * rr) near.push_back(k);
+        return false;
+    });
+    std::sort(near.begin() + std::ptrdiff_t(first), near.end());
+}
+
 SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>& paths, std::vector<int>& near) const {
     // Per-thread: the leg each obstacle was last collected for (a thread evaluates one path at a time), and the
     // legs' shared candidate lists.
@@ -172,6 +212,14 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     thread_local std::vector<int> shared, sharedStart;
     const size_t n = size_t(centerE_.size());
     if (seenOnLeg.size() < n) seenOnLeg.resize(n, 0);
+    // A new stamp for each leg's collection of candidates.
+    auto nextStamp = [&] {
+        if (++leg == 0) {  // wrapped: forget every stamp
+            std::fill(seenOnLeg.begin(), seenOnLeg.end(), 0);
+            leg = 1;
+        }
+        return leg;
+    };
     SafetyResult out;
     if (paths.empty()) return out;
     const double margin = ws_.weights.safetyMarginM;
@@ -180,12 +228,15 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     for (const auto& p : paths) sameLegs = sameLegs && p.size() == legs + 1;
     // The drones fly leg j together: every point of drone i's leg is within rho of the same fraction of the mean
     // leg (the mean of their ends), rho the largest distance of a drone's end from the mean's (plan view; by
-    // convexity). So one sweep of all obstacles against the mean leg grown by rho finds every obstacle any
-    // drone's leg can reach, in ascending id; each drone then meets only those. A sweep costs about as much as
-    // walking the index cells of the drones' legs when together they cross sweepCellsM of cells (a cell with its
-    // few ids about five obstacles swept two at a time, by callgrind's instruction counts on the sample, the farm
-    // and the blocks); shorter legs walk the index, each drone its own.
+    // convexity). So the obstacles within reach + rho of the mean leg, in ascending id, hold every obstacle any
+    // drone's leg can reach; each drone then meets only those. They are found by one sweep of all n obstacles or
+    // by one walk of the coarse index's cells along the mean leg; or each drone walks the fine index along its
+    // own leg. Whichever costs least, counted in obstacles swept: a cell with its few ids costs about five (by
+    // callgrind's instruction counts on the sample, the farm and the blocks). On the sample most legs sweep; on a
+    // farm or a block a long leg walks the coarse cells (a tenth to a fifth of their evaluation saved).
     const double sweepCellsM = index_.cellM() * double(n) / (5.0 * (1.0 + index_.filedPerCell()));
+    const double fineCostPerM = 5.0 * (1.0 + index_.filedPerCell()) / index_.cellM();
+    const double coarseCostPerM = 5.0 * (1.0 + coarse_.filedPerCell()) / coarse_.cellM();
     shared.clear();
     sharedStart.assign(legs + 1, 0);
     thread_local std::vector<char> swept;
@@ -203,9 +254,22 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             for (const auto& p : paths)
                 rho2 = std::max({rho2, (p[j].head<2>() - ma).squaredNorm(), (p[j + 1].head<2>() - mb).squaredNorm()});
             const Eigen::Vector2d ab = mb - ma;
-            if ((std::abs(ab.x()) + std::abs(ab.y())) * double(drones) > sweepCellsM) {
+            const double manhattanM = std::abs(ab.x()) + std::abs(ab.y());
+            const double rho = std::sqrt(rho2);
+            const double fineCost = manhattanM * double(drones) * fineCostPerM;
+            const double coarseCost = rho <= rhoMaxM_ ? manhattanM * coarseCostPerM : HUGE_VAL;
+            SafetySearch way = search_;
+            if (way == SafetySearch::Cheapest)
+                way = coarseCost < fineCost && coarseCost < double(n) ? SafetySearch::CoarseIndex
+                      : fineCost > double(n)                         ? SafetySearch::Sweep
+                                                                     : SafetySearch::FineIndex;
+            if (way == SafetySearch::CoarseIndex && !(rho <= rhoMaxM_)) way = SafetySearch::Sweep;
+            if (way == SafetySearch::CoarseIndex) {
                 swept[j] = 1;
-                sweep(ma, ab, std::sqrt(rho2), shared);
+                walkCoarse(ma, ab, rho, shared, seenOnLeg, nextStamp());
+            } else if (way == SafetySearch::Sweep) {
+                swept[j] = 1;
+                sweep(ma, ab, rho, shared);
             }
             sharedStart[j + 1] = int(shared.size());
         }
@@ -220,13 +284,10 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
                 ids = shared.data() + sharedStart[j];
                 count = size_t(sharedStart[j + 1] - sharedStart[j]);
             } else {
-                if (++leg == 0) {  // wrapped: forget every stamp
-                    std::fill(seenOnLeg.begin(), seenOnLeg.end(), 0);
-                    leg = 1;
-                }
+                nextStamp();
                 const Eigen::Vector2d a = p[j].head<2>(), ab = p[j + 1].head<2>() - a;
                 near.clear();
-                if (std::abs(ab.x()) + std::abs(ab.y()) > sweepCellsM) {
+                if (search_ != SafetySearch::FineIndex && std::abs(ab.x()) + std::abs(ab.y()) > sweepCellsM) {
                     sweep(a, ab, 0.0, near);
                 } else {
                     const double len2 = ab.squaredNorm();
@@ -243,7 +304,9 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
                 ids = near.data();
                 count = near.size();
             }
-            for (size_t q = 0; q < count; ++q) addLegObstacle(p[j], p[j + 1], ws_.obstacles[size_t(ids[q])], safeR, margin, out);
+            if (count == 0) continue;
+            const Leg legGeometry(p[j], p[j + 1]);
+            for (size_t q = 0; q < count; ++q) addLegObstacle(legGeometry, ws_.obstacles[size_t(ids[q])], safeR, margin, out);
         }
     }
     return out;

@@ -31,16 +31,21 @@ struct SafetyResult {
     bool penetrates = false;
 };
 
+// How SafetyTerm::evaluate finds each leg's obstacles: the cheapest way by its cost model, or one way always
+// (tests: every way gives the reference's sums bit for bit).
+enum class SafetySearch { Cheapest, FineIndex, Sweep, CoarseIndex };
+
 // Every drone's legs against every obstacle near them. Scored with the safety margin (so optima keep a few
 // centimetres off the cylinder); feasibility uses the true safe radius.
 class SafetyTerm {
 public:
-    SafetyTerm(const Workspace& ws);
+    explicit SafetyTerm(const Workspace& ws, SafetySearch search = SafetySearch::Cheapest);
     // Each leg meets the obstacles it can reach, in ascending id so the sum is the reference's, bit for bit: either
     // those filed in the index cells it crosses, each once (a per-thread stamp instead of sorting the cells'
-    // lists), or, where the legs cross so many cells that a sweep is cheaper, those one sweep of all obstacles
-    // (structure of arrays, two at a time) finds near the drones' mean leg, shared by every drone's leg j.
-    // Those whose grown circle the leg's projection cannot reach are rejected on squared distances first.
+    // lists), or, where the legs cross so many cells that another way is cheaper, those near the drones' mean
+    // leg, shared by every drone's leg j: from one sweep of all obstacles (structure of arrays, four at a time)
+    // or one walk of a coarser index along the mean leg. Those whose grown circle the leg's projection cannot
+    // reach are rejected on squared distances first.
     SafetyResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch) const;
     // The scalar reference: every candidate of candidatesOnSegment through legObstacleCost and legPenetration.
     SafetyResult evaluateReference(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch) const;
@@ -49,8 +54,18 @@ public:
 private:
     // Appends, in ascending id, every obstacle whose reach grown by growM the segment a .. a + ab may come within.
     void sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const;
+    // Appends, in ascending id, the obstacles filed in coarse_'s cells along the mean leg a .. a + ab that its
+    // grown reach may come within (a superset of what the sweep finds; the exact tests drop the rest).
+    void walkCoarse(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near,
+                    std::vector<std::uint32_t>& seen, std::uint32_t stamp) const;
     const Workspace& ws_;
+    SafetySearch search_;
     ObstacleIndex index_;
+    // The same obstacles filed with room for the formation's spread about its mean (rhoMaxM: every drone's plan
+    // position is within it of the drones' mean, whatever the heading), so one walk of the mean leg's cells finds
+    // what a sweep of all obstacles would: cheaper than the sweep on a long leg over many obstacles.
+    ObstacleIndex coarse_;
+    double rhoMaxM_ = 0.0;
     // Structure of arrays: the obstacles' centres and reach (radius + largest safe radius + margin, a hair over)
     // and its square, for the reject test, which runs over all of them at once when the legs would cross more
     // index cells than that costs.

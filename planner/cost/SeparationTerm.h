@@ -16,7 +16,6 @@ struct SeparationResult {
     double deficitM = 0.0;    // summed over legs and pairs: how far inside the required separation
     double violationM = 0.0;  // summed: how far inside the safe radii alone
     bool overlaps = false;    // some pair's safe radii overlap on some leg
-    double leastM = 1e9;      // least separation seen
 };
 
 class SeparationTerm {
@@ -24,8 +23,9 @@ public:
     explicit SeparationTerm(const Workspace& ws);
     SeparationResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& drones) const;
 
-    // The least of |d0 + s (d1 - d0)| over s in [0, 1].
+    // The least of |d0 + s (d1 - d0)| over s in [0, 1], and its square (the square root of which it is, exactly).
     static double leastDistance(const Eigen::Vector3d& d0, const Eigen::Vector3d& d1);
+    static double leastDistanceSquared(const Eigen::Vector3d& d0, const Eigen::Vector3d& d1);
 
 private:
     std::vector<double> touchingM_;   // per pair (a < b, row by row): safe radii summed

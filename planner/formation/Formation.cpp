@@ -32,11 +32,15 @@ void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& c,
     if (!ws.turnWithHeading || n == 0) return;
     h.front() = ws.takeoffHeadingRad;
     h.back() = ws.landingHeadingRad;
+    // Each leg's plan-view length once (the bisectors and the turn bounds below both use it).
+    thread_local std::vector<double> legM;
+    legM.resize(n - 1);
+    for (size_t j = 0; j + 1 < n; ++j) legM[j] = (c[j + 1] - c[j]).head<2>().norm();
     double previous = ws.takeoffHeadingRad;
     for (size_t j = 1; j + 1 < n; ++j) {
         Eigen::Vector2d in = (c[j] - c[j - 1]).head<2>();
         Eigen::Vector2d out = (c[j + 1] - c[j]).head<2>();
-        const double inLen = in.norm(), outLen = out.norm();
+        const double inLen = legM[j - 1], outLen = legM[j];
         Eigen::Vector2d dir = Eigen::Vector2d::Zero();
         if (inLen > 1e-9) dir += in / inLen;
         if (outLen > 1e-9) dir += out / outLen;
@@ -55,7 +59,7 @@ void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& c,
     steps.assign(n - 1, stepRad);
     if (radiusM > 1e-9)
         for (size_t j = 0; j + 1 < n; ++j)
-            steps[j] = std::min(stepRad, kHeadingTurnPerLegFraction * (c[j + 1] - c[j]).head<2>().norm() / radiusM);
+            steps[j] = std::min(stepRad, kHeadingTurnPerLegFraction * legM[j] / radiusM);
     limitHeadingChange(h, steps);
 }
 
@@ -98,28 +102,47 @@ bool limitHeadingChange(std::vector<double>& h, const std::vector<double>& maxSt
     return feasible;
 }
 
-void buildFormationPath(const Workspace& ws, FormationPath& path) {
+void buildFormationPath(const Workspace& ws, FormationPath& path, const double* centroidGroundM) {
     computeHeadings(ws, path.centroid, path.headingRad);
-    const size_t n = path.centroid.size();
-    path.drones.resize(ws.drones.size());
+    const size_t n = path.centroid.size(), drones = ws.drones.size();
+    path.drones.resize(drones);
     for (auto& d : path.drones) d.resize(n);
-    const GridTerrain* grid = asGridTerrain(*ws.terrain);
-    auto ground = [&](double e, double nn) { return grid ? grid->heightAt(e, nn) : ws.terrain->heightM(e, nn); };
-    // Waypoint by waypoint: the heading's sine and cosine and the centroid's ground once for every drone (the
-    // same values rotateOffset and the terrain give each drone, so the paths are unchanged).
+    // Waypoint by waypoint: the heading's sine and cosine once for every drone (the same values rotateOffset
+    // gives each drone, so the paths are unchanged).
     for (size_t j = 0; j < n; ++j) {
         const Eigen::Vector3d& c = path.centroid[j];
         const double s = std::sin(path.headingRad[j]), co = std::cos(path.headingRad[j]);
-        const double centroidGround = ws.heightsFollowTerrain ? ground(c.x(), c.y()) : 0.0;
-        for (size_t i = 0; i < ws.drones.size(); ++i) {
+        for (size_t i = 0; i < drones; ++i) {
             const Eigen::Vector3d& o = ws.drones[i].offsetM;
-            Eigen::Vector3d& q = path.drones[i][j];
-            q = c + Eigen::Vector3d(o.y() * s + o.x() * co, o.y() * co - o.x() * s, o.z());
-            // Following the terrain, a drone keeps the centroid's height above the ground, over its own ground,
-            // plus its up-offset: the band holds for every drone, not only for the centroid.
-            if (ws.heightsFollowTerrain) q.z() += ground(q.x(), q.y()) - centroidGround;
+            path.drones[i][j] = c + Eigen::Vector3d(o.y() * s + o.x() * co, o.y() * co - o.x() * s, o.z());
         }
     }
+    if (!ws.heightsFollowTerrain) return;
+    // Following the terrain, a drone keeps the centroid's height above the ground, over its own ground, plus its
+    // up-offset: the band holds for every drone, not only for the centroid. The grounds are looked up a path at
+    // a time (on a grid two at a time, the same heights), the centroid's only when the caller has not already.
+    const size_t spots = drones * n + (centroidGroundM ? 0 : n);
+    thread_local std::vector<double> east, north, ground;
+    east.resize(spots);
+    north.resize(spots);
+    ground.resize(spots);
+    for (size_t i = 0; i < drones; ++i)
+        for (size_t j = 0; j < n; ++j) {
+            east[i * n + j] = path.drones[i][j].x();
+            north[i * n + j] = path.drones[i][j].y();
+        }
+    if (!centroidGroundM)
+        for (size_t j = 0; j < n; ++j) {
+            east[drones * n + j] = path.centroid[j].x();
+            north[drones * n + j] = path.centroid[j].y();
+        }
+    if (const GridTerrain* grid = asGridTerrain(*ws.terrain))
+        grid->heightsAt(east.data(), north.data(), ground.data(), spots);
+    else
+        for (size_t k = 0; k < spots; ++k) ground[k] = ws.terrain->heightM(east[k], north[k]);
+    const double* centroidGround = centroidGroundM ? centroidGroundM : ground.data() + drones * n;
+    for (size_t i = 0; i < drones; ++i)
+        for (size_t j = 0; j < n; ++j) path.drones[i][j].z() += ground[i * n + j] - centroidGround[j];
 }
 
 Eigen::Vector2d droneGroundSpot(const Workspace& ws, size_t drone, bool takeoff) {

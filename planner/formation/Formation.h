@@ -34,7 +34,9 @@ inline constexpr double kHeadingTurnPerLegFraction = 0.75;
 
 // Fills headings and drone paths from path.centroid, reusing the vectors' storage. With ws.heightsFollowTerrain
 // each drone's waypoint is as high above its own ground as the centroid is above its ground, plus its up-offset.
-void buildFormationPath(const Workspace& ws, FormationPath& path);
+// centroidGroundM: the terrain's height under each centroid waypoint when the caller has it (ws.terrain's, at
+// exactly those points), else null and they are looked up here.
+void buildFormationPath(const Workspace& ws, FormationPath& path, const double* centroidGroundM = nullptr);
 
 // Where drone i stands on the ground at take-off or landing.
 Eigen::Vector2d droneGroundSpot(const Workspace& ws, size_t drone, bool takeoff);

@@ -7,7 +7,8 @@
 namespace fp {
 
 PathProblem::PathProblem(std::shared_ptr<const Workspace> ws, int freeWaypoints)
-    : ws_(std::move(ws)), n_(freeWaypoints), cost_(ws_) {
+    : ws_(std::move(ws)), n_(freeWaypoints), cost_(ws_), takeoffGroundM_(ws_->terrain->heightM(ws_->takeoffM.x(), ws_->takeoffM.y())),
+      landingGroundM_(ws_->terrain->heightM(ws_->landingM.x(), ws_->landingM.y())) {
     const double shrink = ws_->formationRadiusM;
     double e0 = ws_->boxMinM.x() + shrink, e1 = ws_->boxMaxM.x() - shrink;
     double n0 = ws_->boxMinM.y() + shrink, n1 = ws_->boxMaxM.y() - shrink;
@@ -30,26 +31,26 @@ void PathProblem::bounds(std::vector<double>& lower, std::vector<double>& upper)
     upper = upper_;
 }
 
-Eigen::Vector3d PathProblem::takeoffAtCruise() const {
-    const Eigen::Vector2d p = ws_->takeoffM;
-    return {p.x(), p.y(), ws_->terrain->heightM(p.x(), p.y()) + ws_->cruiseHeightAboveGroundM()};
-}
+Eigen::Vector3d PathProblem::takeoffAtCruise() const { return {ws_->takeoffM.x(), ws_->takeoffM.y(), takeoffGroundM_ + ws_->cruiseHeightAboveGroundM()}; }
 
-Eigen::Vector3d PathProblem::landingAtCruise() const {
-    const Eigen::Vector2d p = ws_->landingM;
-    return {p.x(), p.y(), ws_->terrain->heightM(p.x(), p.y()) + ws_->cruiseHeightAboveGroundM()};
-}
+Eigen::Vector3d PathProblem::landingAtCruise() const { return {ws_->landingM.x(), ws_->landingM.y(), landingGroundM_ + ws_->cruiseHeightAboveGroundM()}; }
 
 void PathProblem::decode(const double* x, FormationPath& out) const {
+    // The ground under every centroid waypoint, looked up once: the waypoints' heights are above it, and the
+    // formation's drones keep the centroid's height above their own ground.
+    thread_local std::vector<double> ground;
+    ground.resize(size_t(n_ + 2));
+    ground.front() = takeoffGroundM_;
+    ground.back() = landingGroundM_;
+    if (const GridTerrain* grid = asGridTerrain(*ws_->terrain))
+        grid->heightsAt(x, x + n_, ground.data() + 1, size_t(n_));
+    else
+        for (int j = 0; j < n_; ++j) ground[size_t(j + 1)] = ws_->terrain->heightM(x[j], x[n_ + j]);
     out.centroid.resize(size_t(n_ + 2));
     out.centroid.front() = takeoffAtCruise();
-    const GridTerrain* grid = asGridTerrain(*ws_->terrain);
-    for (int j = 0; j < n_; ++j) {
-        const double e = x[j], n = x[n_ + j];
-        out.centroid[size_t(j + 1)] = {e, n, (grid ? grid->heightAt(e, n) : ws_->terrain->heightM(e, n)) + x[2 * n_ + j]};
-    }
+    for (int j = 0; j < n_; ++j) out.centroid[size_t(j + 1)] = {x[j], x[n_ + j], ground[size_t(j + 1)] + x[2 * n_ + j]};
     out.centroid.back() = landingAtCruise();
-    buildFormationPath(*ws_, out);
+    buildFormationPath(*ws_, out, ground.data());
 }
 
 std::vector<double> PathProblem::encode(const std::vector<Eigen::Vector3d>& w) const {

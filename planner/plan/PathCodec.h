@@ -37,6 +37,7 @@ private:
     int n_;
     PathCost cost_;
     std::vector<double> lower_, upper_;
+    double takeoffGroundM_, landingGroundM_;  // the terrain under take-off and landing (the workspace is const)
 };
 
 } // namespace fp

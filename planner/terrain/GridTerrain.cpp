@@ -20,6 +20,15 @@ GridTerrain::GridTerrain(HeightGrid grid) : g_(std::move(grid)) {
     stepY_ = g_.rows > 1 ? g_.cols : 0;
 }
 
+void GridTerrain::heightsAt(const double* e, const double* n, double* h, size_t count) const {
+    size_t k = 0;
+#ifdef __SSE2__
+    const Lanes g = lanes();
+    for (; k + 2 <= count; k += 2) _mm_storeu_pd(h + k, heightAt2(g, _mm_loadu_pd(e + k), _mm_loadu_pd(n + k)));
+#endif
+    for (; k < count; ++k) h[k] = heightAt(e[k], n[k]);
+}
+
 std::string GridTerrain::describe() const {
     std::ostringstream s;
     s << "grid " << g_.cols << " x " << g_.rows << " at " << g_.spacingM << " m";
