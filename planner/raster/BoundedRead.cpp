@@ -1,5 +1,7 @@
 #include "raster/BoundedRead.h"
 
+#include "raster/GdalError.h"
+
 #include <gdal_priv.h>
 
 #include <algorithm>
@@ -61,8 +63,8 @@ bool readWindowBounded(GDALDataset& ds, const std::vector<int>& bands, int x0, i
         return true;
     };
     auto gdalFailure = [&]() {
-        const char* m = CPLGetLastErrorMsg();
-        return fail(m && *m ? std::string(m) : std::string("read error"));
+        const std::string why = lastGdalError();
+        return fail(why.empty() ? std::string("read error") : why);
     };
     GDALRasterBand* base = ds.GetRasterBand(bands.front());
     if (!base) return fail("no such band");

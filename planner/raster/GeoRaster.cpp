@@ -1,6 +1,7 @@
 #include "raster/GeoRaster.h"
 #include "io/TextFormat.h"
 #include "raster/BoundedRead.h"
+#include "raster/GdalError.h"
 
 #include "geo/LocalFrame.h"
 
@@ -29,13 +30,6 @@ void ensureGdalRegistered() {
         if (!CPLGetConfigOption("GDAL_CACHEMAX", nullptr)) GDALSetCacheMax64(256LL << 20);
     });
 }
-
-namespace {
-std::string lastGdalError() {
-    const char* m = CPLGetLastErrorMsg();
-    return m && *m ? std::string(m) : std::string();
-}
-} // namespace
 
 GeoRaster::~GeoRaster() {
     if (toWgs84_) OGRCoordinateTransformation::DestroyCT(toWgs84_);
