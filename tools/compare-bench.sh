@@ -2,7 +2,8 @@
 # Two builds of bench_planner timed against each other on a noisy machine: both run at the same moment, one on
 # each of the two cores (swapping cores every round), so what the host does to one it does to the other, and the
 # per-round ratio B/A is what is reported. On the session-8 machine one binary's medians moved 20-35 % between
-# runs minutes apart, but the ratio of a binary against itself stayed within 0.95-1.08 (median 1.01).
+# runs minutes apart, but the ratio of a binary against itself was 0.95-1.08 over 6 rounds (median 1.01; 0.98-1.14
+# over 2): take 10 rounds or more, and read a median under 0.95 or over 1.05 as a change.
 # Both run slower side by side than alone (they share caches and perhaps a physical core): the times are for the
 # comparison, not for the targets.
 #   bash tools/compare-bench.sh BENCH_A BENCH_B [ROUNDS] [FILTER]
