@@ -148,6 +148,13 @@ __attribute__((target("avx2"))) int sweepAvx2(const double* cE, const double* cN
 
 } // namespace
 
+inline bool SafetyTerm::mayReach(int k, const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double inv, double grow) const {
+    const double dx = centerE_[size_t(k)] - a.x(), dy = centerN_[size_t(k)] - a.y();
+    const double t = std::clamp((dx * ab.x() + dy * ab.y()) * inv, 0.0, 1.0);
+    const double ex = t * ab.x() - dx, ey = t * ab.y() - dy, rr = reach_[size_t(k)] + grow;
+    return ex * ex + ey * ey < rr * rr;
+}
+
 void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const {
     const double len2 = ab.squaredNorm();
     const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
@@ -177,12 +184,8 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
         }
     }
 #endif
-    for (; k < n; ++k) {
-        const double dx = cE[k] - a.x(), dy = cN[k] - a.y();
-        const double t = std::clamp((dx * ab.x() + dy * ab.y()) * inv, 0.0, 1.0);
-        const double ex = t * ab.x() - dx, ey = t * ab.y() - dy, rr = reach[k] + grow;
-        if (ex * ex + ey * ey < rr * rr) near.push_back(k);
-    }
+    for (; k < n; ++k)
+        if (mayReach(k, a, ab, inv, grow)) near.push_back(k);
 }
 
 void SafetyTerm::walkCoarse(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near,
@@ -194,11 +197,7 @@ void SafetyTerm::walkCoarse(const Eigen::Vector2d& a, const Eigen::Vector2d& ab,
     coarse_.anyOnSegment(a, a + ab, [&](int k) {
         if (seen[size_t(k)] == stamp) return false;
         seen[size_t(k)] = stamp;
-        // The sweep's test, one obstacle at a time.
-        const double dx = centerE_[size_t(k)] - a.x(), dy = centerN_[size_t(k)] - a.y();
-        const double t = std::clamp((dx * ab.x() + dy * ab.y()) * inv, 0.0, 1.0);
-        const double ex = t * ab.x() - dx, ey = t * ab.y() - dy, rr = reach_[size_t(k)] + grow;
-        if (ex * ex + ey * ey < rr * rr) near.push_back(k);
+        if (mayReach(k, a, ab, inv, grow)) near.push_back(k);
         return false;
     });
     std::sort(near.begin() + std::ptrdiff_t(first), near.end());
@@ -234,7 +233,6 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     // own leg. Whichever costs least, counted in obstacles swept: a cell with its few ids costs about five (by
     // callgrind's instruction counts on the sample, the farm and the blocks). On the sample most legs sweep; on a
     // farm or a block a long leg walks the coarse cells (a tenth to a fifth of their evaluation saved).
-    const double sweepCellsM = index_.cellM() * double(n) / (5.0 * (1.0 + index_.filedPerCell()));
     const double fineCostPerM = 5.0 * (1.0 + index_.filedPerCell()) / index_.cellM();
     const double coarseCostPerM = 5.0 * (1.0 + coarse_.filedPerCell()) / coarse_.cellM();
     shared.clear();
@@ -287,7 +285,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
                 nextStamp();
                 const Eigen::Vector2d a = p[j].head<2>(), ab = p[j + 1].head<2>() - a;
                 near.clear();
-                if (search_ != SafetySearch::FineIndex && std::abs(ab.x()) + std::abs(ab.y()) > sweepCellsM) {
+                if (search_ != SafetySearch::FineIndex && (std::abs(ab.x()) + std::abs(ab.y())) * fineCostPerM > double(n)) {
                     sweep(a, ab, 0.0, near);
                 } else {
                     const double len2 = ab.squaredNorm();
