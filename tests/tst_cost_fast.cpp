@@ -1,7 +1,8 @@
 // The fast cost path (index walk with stamps or a vectorised sweep for safety; density-sized cells and a tight ring
 // bound for the nearest inspection target) against the scalar reference (PathCost::evaluateReference): the same
 // cost to 1e-9 on random and on converged paths, on the sample, a farm, an orchard block and a sparse farm; the altitude
-// samples two or four at a time on the sample's DEM grid against one at a time; the AVX2 kernels against the SSE2
+// samples two or four at a time on the sample's DEM grid, and four at a time on the farms' and the block's analytic
+// ground, against one at a time, bit for bit; the AVX2 kernels against the SSE2
 // ones bit for bit; each way the safety term finds a leg's obstacles (fine index, sweep, coarse index) against the
 // reference bit for bit.
 #include "TestPaths.h"
@@ -64,6 +65,14 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
         QVERIFY2(std::abs(fast.safe - ref.safe) <= 1e-9 * std::max(1.0, std::abs(ref.safe)), qPrintable(QString("%1 vs %2").arg(fast.safe).arg(ref.safe)));
         QVERIFY(std::abs(fast.mission - ref.mission) <= 1e-9 * std::max(1.0, std::abs(ref.mission)));
         QVERIFY(std::abs(fast.alt - ref.alt) <= 1e-9 * std::max(1.0, std::abs(ref.alt)));
+        // The altitude samples (on a DEM grid; on the analytic slope+hill, with or without its hill) add the
+        // reference's terms in its order: its sums bit for bit.
+        const AltitudeResult alt = problem.cost().altitude().evaluate(path.drones),
+                             altRef = problem.cost().altitude().evaluateReference(path.drones);
+        QVERIFY2(alt.cost == altRef.cost, qPrintable(QString("path %1: %2 vs %3").arg(i).arg(alt.cost, 0, 'g', 17).arg(altRef.cost, 0, 'g', 17)));
+        QVERIFY(alt.outOfBandM == altRef.outOfBandM);
+        QVERIFY(alt.groundDepthM == altRef.groundDepthM);
+        QCOMPARE(alt.touchesGround, altRef.touchesGround);
         QVERIFY(std::abs(fast.bandViolationM - ref.bandViolationM) <= 1e-9 * std::max(1.0, std::abs(ref.bandViolationM)));
         QVERIFY(std::abs(fast.total - ref.total) <= 1e-9 * std::max(1.0, std::abs(ref.total)));
         QVERIFY(std::abs(fast.violation - ref.violation) <= 1e-9 * std::max(1.0, std::abs(ref.violation)));

@@ -28,6 +28,7 @@ double altitudeSampleSpacingM(const Workspace& ws) { return 0.5 * longestLegInBa
 AltitudeResult AltitudeTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>& paths) const {
 #ifdef FP_ALTITUDE_AVX2
     if (grid_ && costUsesAvx2()) return evaluateGridAvx2(paths);
+    if (hill_ && costUsesAvx2()) return evaluateHillAvx2(paths);
 #endif
 #ifdef __SSE2__
     if (grid_) return evaluateGrid(paths);
@@ -193,9 +194,11 @@ __attribute__((target("avx2"))) inline __m256d deviation4(__m256d h, __m256d min
 }
 } // namespace
 
-__attribute__((target("avx2"))) AltitudeResult AltitudeTerm::evaluateGridAvx2(const std::vector<std::vector<Eigen::Vector3d>>& paths) const {
+// The samples four at a time, their ground from heights4(e, n, valid) (valid: how many lanes are on the leg).
+template <class Heights4>
+__attribute__((target("avx2"), always_inline)) inline AltitudeResult AltitudeTerm::evaluateAvx2(const std::vector<std::vector<Eigen::Vector3d>>& paths,
+                                                                         Heights4&& heights4) const {
     AltitudeResult out;
-    const GridTerrain::Params g = grid_->params();
     const __m256d zero = _mm256_setzero_pd(), bandMin = _mm256_set1_pd(band_.minM), bandMax = _mm256_set1_pd(band_.maxM);
     for (const auto& p : paths) {
         for (size_t j = 0; j + 1 < p.size(); ++j) {
@@ -215,7 +218,7 @@ __attribute__((target("avx2"))) AltitudeResult AltitudeTerm::evaluateGridAvx2(co
                 const __m256d t = _mm256_mul_pd(kk, step);
                 const __m256d qx = _mm256_add_pd(ax, _mm256_mul_pd(t, dx)), qy = _mm256_add_pd(ay, _mm256_mul_pd(t, dy));
                 const __m256d qz = _mm256_add_pd(az, _mm256_mul_pd(t, dz));
-                const __m256d h = _mm256_sub_pd(qz, heightAt4(g, qx, qy));
+                const __m256d h = _mm256_sub_pd(qz, heights4(qx, qy, valid));
                 const int lanes = (1 << valid) - 1;
                 const __m256d quiet = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(h, lo, _CMP_GE_OQ), _mm256_cmp_pd(h, hi, _CMP_LE_OQ)),
                                                     _mm256_cmp_pd(h, zero, _CMP_GT_OQ));
@@ -238,6 +241,43 @@ __attribute__((target("avx2"))) AltitudeResult AltitudeTerm::evaluateGridAvx2(co
         }
     }
     return out;
+}
+
+__attribute__((target("avx2"))) AltitudeResult AltitudeTerm::evaluateGridAvx2(const std::vector<std::vector<Eigen::Vector3d>>& paths) const {
+    const GridTerrain::Params g = grid_->params();
+    return evaluateAvx2(paths, [&g](__m256d e, __m256d n, int) __attribute__((target("avx2"), always_inline)) { return heightAt4(g, e, n); });
+}
+
+// SlopeHillTerrain::heightAt four lanes wide, the same expressions in the same order; glibc's exp lane by lane (a
+// vector exp would round some results differently, and so move the plans), only for the lanes on the leg.
+__attribute__((target("avx2"))) AltitudeResult AltitudeTerm::evaluateHillAvx2(const std::vector<std::vector<Eigen::Vector3d>>& paths) const {
+    const SlopeHillParams& h = hill_->params();
+    const __m256d base = _mm256_set1_pd(h.baseM), slopeE = _mm256_set1_pd(h.slopeEast), slopeN = _mm256_set1_pd(h.slopeNorth);
+    const __m256d hillM = _mm256_set1_pd(h.hillM), hillE = _mm256_set1_pd(h.hillEastM), hillN = _mm256_set1_pd(h.hillNorthM);
+    const __m256d inv = _mm256_set1_pd(hill_->invTwoSigma2()), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
+    // -(de^2 + dn^2) / (2 sigma^2), exp's argument (the negation flips the sign bit, as the scalar unary minus),
+    // and the height given exp of it.
+    auto expArg = [&](__m256d e, __m256d n) __attribute__((target("avx2"), always_inline)) {
+        const __m256d de = _mm256_sub_pd(e, hillE), dn = _mm256_sub_pd(n, hillN);
+        return _mm256_mul_pd(_mm256_xor_pd(_mm256_add_pd(_mm256_mul_pd(de, de), _mm256_mul_pd(dn, dn)), sign), inv);
+    };
+    auto height = [&](__m256d e, __m256d n, __m256d expOfArg) __attribute__((target("avx2"), always_inline)) {
+        return _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(base, _mm256_mul_pd(slopeE, e)), _mm256_mul_pd(slopeN, n)), _mm256_mul_pd(hillM, expOfArg));
+    };
+    // No hill (a plain slope, as the generated blocks): hill * exp(x) is hill * 1 whatever x in [0, 1] exp gives
+    // (a zero of hill's sign), and NaN where x is NaN; so no exp is taken.
+    if (h.hillM == 0.0)
+        return evaluateAvx2(paths, [&](__m256d e, __m256d n, int) __attribute__((target("avx2"), always_inline)) {
+            const __m256d arg = expArg(e, n);
+            return height(e, n, _mm256_blendv_pd(one, arg, _mm256_cmp_pd(arg, arg, _CMP_UNORD_Q)));
+        });
+    return evaluateAvx2(paths, [&](__m256d e, __m256d n, int valid) __attribute__((target("avx2"), always_inline)) {
+        alignas(32) double x[4];
+        _mm256_store_pd(x, expArg(e, n));
+        for (int l = 0; l < valid; ++l) x[l] = std::exp(x[l]);
+        for (int l = valid; l < 4; ++l) x[l] = 0.0;
+        return height(e, n, _mm256_load_pd(x));
+    });
 }
 #endif
 

@@ -38,8 +38,8 @@ public:
     AltitudeTerm(const Terrain& terrain, BandM band, int samplesPerLeg = 3, double maxSpacingM = 0.0, double curvaturePerM = 0.0)
         : terrain_(terrain), grid_(asGridTerrain(terrain)), hill_(asSlopeHillTerrain(terrain)), band_(band), samplesPerLeg_(samplesPerLeg),
           maxSpacingM_(maxSpacingM), curvaturePerM_(curvaturePerM) {}
-    // On a grid (a DEM) two samples at a time (GridTerrain::heightAt2), or four with AVX2, summed in the
-    // reference's order.
+    // On a grid (a DEM) two samples at a time (GridTerrain::heightAt2), or four with AVX2; on the analytic
+    // slope+hill four at a time with AVX2; summed in the reference's order, so the reference's sums bit for bit.
     AltitudeResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
     // The scalar reference: one sample at a time through Terrain::heightM.
     AltitudeResult evaluateReference(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
@@ -58,8 +58,11 @@ private:
     AltitudeResult evaluateGrid(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
 #endif
 #ifdef FP_ALTITUDE_AVX2
-    // The same four samples at a time (costUsesAvx2()).
+    // The same four samples at a time (costUsesAvx2()), on a grid or on the analytic slope+hill.
+    template <class Heights4>
+    AltitudeResult evaluateAvx2(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, Heights4&& heights4) const;
     AltitudeResult evaluateGridAvx2(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
+    AltitudeResult evaluateHillAvx2(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths) const;
 #endif
     // The loop over the samples, with the height lookup inlined where the terrain is a grid (a DEM).
     template <class Height>

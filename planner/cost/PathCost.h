@@ -23,6 +23,8 @@ public:
     // nearest inspection target by a loop over all): the reference the fast path is tested against (1e-9).
     CostBreakdown evaluateReference(const FormationPath& path) const;
     const Workspace& workspace() const { return *ws_; }
+    // The altitude term as evaluate uses it (tests compare its fast samples with its reference bit for bit).
+    const AltitudeTerm& altitude() const { return altitude_; }
 
 private:
     // Range and separation (one code for both paths) combined with the other terms.

@@ -30,6 +30,8 @@ public:
     }
     std::string describe() const override;
     const SlopeHillParams& params() const { return p_; }
+    // 1 / (2 sigma^2), as heightAt multiplies by it (the altitude term's four-lane copy of heightAt).
+    double invTwoSigma2() const { return invTwoSigma2_; }
 
 private:
     SlopeHillParams p_;
