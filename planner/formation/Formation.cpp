@@ -1,6 +1,6 @@
 #include "formation/Formation.h"
 
-#include "terrain/GridTerrain.h"
+#include "terrain/Terrain.h"
 
 #include <algorithm>
 #include <cmath>
@@ -136,10 +136,7 @@ void buildFormationPath(const Workspace& ws, FormationPath& path, const double* 
             east[drones * n + j] = path.centroid[j].x();
             north[drones * n + j] = path.centroid[j].y();
         }
-    if (const GridTerrain* grid = asGridTerrain(*ws.terrain))
-        grid->heightsAt(east.data(), north.data(), ground.data(), spots);
-    else
-        for (size_t k = 0; k < spots; ++k) ground[k] = ws.terrain->heightM(east[k], north[k]);
+    ws.terrain->heightsAt(east.data(), north.data(), ground.data(), spots);
     const double* centroidGround = centroidGroundM ? centroidGroundM : ground.data() + drones * n;
     for (size_t i = 0; i < drones; ++i)
         for (size_t j = 0; j < n; ++j) path.drones[i][j].z() += ground[i * n + j] - centroidGround[j];

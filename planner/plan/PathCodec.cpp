@@ -1,6 +1,6 @@
 #include "plan/PathCodec.h"
 
-#include "terrain/GridTerrain.h"
+#include "terrain/Terrain.h"
 
 #include <algorithm>
 
@@ -42,10 +42,7 @@ void PathProblem::decode(const double* x, FormationPath& out) const {
     ground.resize(size_t(n_ + 2));
     ground.front() = takeoffGroundM_;
     ground.back() = landingGroundM_;
-    if (const GridTerrain* grid = asGridTerrain(*ws_->terrain))
-        grid->heightsAt(x, x + n_, ground.data() + 1, size_t(n_));
-    else
-        for (int j = 0; j < n_; ++j) ground[size_t(j + 1)] = ws_->terrain->heightM(x[j], x[n_ + j]);
+    ws_->terrain->heightsAt(x, x + n_, ground.data() + 1, size_t(n_));
     out.centroid.resize(size_t(n_ + 2));
     out.centroid.front() = takeoffAtCruise();
     for (int j = 0; j < n_; ++j) out.centroid[size_t(j + 1)] = {x[j], x[n_ + j], ground[size_t(j + 1)] + x[2 * n_ + j]};

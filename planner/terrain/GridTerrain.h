@@ -27,9 +27,8 @@ public:
     double heightM(double eastM, double northM) const override { return heightAt(eastM, northM); }
     // The same, inline (no virtual call): the cost's altitude samples and the formation's waypoints use it.
     inline double heightAt(double eastM, double northM) const;
-    // heightAt at count points (east[k], north[k]) into heightsM[k], two at a time where SSE2 is (heightAt2: the
-    // same heights bit for bit): the formation's waypoints and the decoded centroid, a path at a time.
-    void heightsAt(const double* eastM, const double* northM, double* heightsM, size_t count) const;
+    // heightAt at each point, two at a time where SSE2 is (heightAt2: the same heights bit for bit).
+    void heightsAt(const double* eastM, const double* northM, double* heightsM, size_t count) const override;
 #ifdef __SSE2__
     // Two lookups at once (lane by lane the same operations as heightAt, so the same heights bit for bit), with
     // the grid's constants broadcast once by lanes() and kept in registers by the caller's loop.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace fp {
@@ -10,6 +11,11 @@ class Terrain {
 public:
     virtual ~Terrain() = default;
     virtual double heightM(double eastM, double northM) const = 0;
+    // heightM at count points (eastM[k], northM[k]) into heightsM[k]: a path's waypoints at once (a grid two at a
+    // time, the same heights).
+    virtual void heightsAt(const double* eastM, const double* northM, double* heightsM, size_t count) const {
+        for (size_t k = 0; k < count; ++k) heightsM[k] = heightM(eastM[k], northM[k]);
+    }
     virtual std::string describe() const = 0;
 };
 
