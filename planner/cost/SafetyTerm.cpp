@@ -188,19 +188,31 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
         if (mayReach(k, a, ab, inv, grow)) near.push_back(k);
 }
 
-void SafetyTerm::walkCoarse(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near,
-                            std::vector<std::uint32_t>& seen, std::uint32_t stamp) const {
+namespace {
+// Appends, in ascending id, the obstacles filed in index's cells along a .. b that mayReach(k) keeps, each once
+// although filed in several cells (seen[k] == stamp once collected). One template for the fine index along a
+// drone's leg and the coarse one along the drones' mean leg, each with its own reach test, so the compiler inlines
+// the cell walk into each.
+template <class MayReach>
+inline void collectAlong(const ObstacleIndex& index, const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::vector<int>& near,
+                         std::vector<std::uint32_t>& seen, std::uint32_t stamp, MayReach&& mayReach) {
     const size_t first = near.size();
-    const double len2 = ab.squaredNorm();
-    const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
-    const double grow = growM * (1.0 + 1e-9) + 1e-9;
-    coarse_.anyOnSegment(a, a + ab, [&](int k) {
+    index.anyOnSegment(a, b, [&](int k) {
         if (seen[size_t(k)] == stamp) return false;
         seen[size_t(k)] = stamp;
-        if (mayReach(k, a, ab, inv, grow)) near.push_back(k);
+        if (mayReach(k)) near.push_back(k);
         return false;
     });
     std::sort(near.begin() + std::ptrdiff_t(first), near.end());
+}
+} // namespace
+
+void SafetyTerm::walkCoarse(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near,
+                            std::vector<std::uint32_t>& seen, std::uint32_t stamp) const {
+    const double len2 = ab.squaredNorm();
+    const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
+    const double grow = growM * (1.0 + 1e-9) + 1e-9;
+    collectAlong(coarse_, a, a + ab, near, seen, stamp, [&](int k) { return mayReach(k, a, ab, inv, grow); });
 }
 
 SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>& paths, std::vector<int>& near) const {
@@ -289,15 +301,11 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
                     sweep(a, ab, 0.0, near);
                 } else {
                     const double len2 = ab.squaredNorm();
-                    index_.anyOnSegment(a, p[j + 1].head<2>(), [&](int k) {
-                        if (seenOnLeg[size_t(k)] == leg) return false;
-                        seenOnLeg[size_t(k)] = leg;
+                    collectAlong(index_, a, p[j + 1].head<2>(), near, seenOnLeg, leg, [&](int k) {
                         const Eigen::Vector2d ac(centerE_[size_t(k)] - a.x(), centerN_[size_t(k)] - a.y());
                         const double tk = len2 > 0 ? std::clamp(ac.dot(ab) / len2, 0.0, 1.0) : 0.0;
-                        if ((tk * ab - ac).squaredNorm() < reach2_[size_t(k)]) near.push_back(k);
-                        return false;
+                        return (tk * ab - ac).squaredNorm() < reach2_[size_t(k)];
                     });
-                    std::sort(near.begin(), near.end());
                 }
                 ids = near.data();
                 count = near.size();
