@@ -152,6 +152,47 @@ private slots:
             QVERIFY2(double(grid.storedIds()) / double(grid.cellCount()) < 12.0, qPrintable(QString::number(double(grid.storedIds()) / double(grid.cellCount()))));
         }
     }
+    // Legs the random paths seldom give: stacked waypoints (no length), and lengths a hair under, at and over a
+    // whole number of sample spacings (where the sample count steps: it comes from a four-legs-at-a-time pass),
+    // for one to nine samples and a long leg, on the sample's DEM and on a farm's analytic ground: the reference's
+    // sums bit for bit, and the sums move (so the legs were sampled at all).
+    void altitudeOnOddLegs() {
+        for (const Mission& m : {sample(), makeFarmMission()}) {
+            Diagnostics d;
+            const auto ws = buildWorkspace(m, d);
+            QVERIFY2(ws, d.toString().c_str());
+            const PathProblem problem(ws, m.waypoints);
+            const double spacingM = altitudeSampleSpacingM(*ws);
+            QVERIFY(spacingM > 0);
+            const Eigen::Vector2d from = 0.5 * (ws->boxMinM + ws->boxMaxM);
+            std::vector<std::vector<Eigen::Vector3d>> paths(3);
+            Random rng(11);
+            int legs = 0;
+            for (auto& p : paths) {
+                Eigen::Vector3d at(from.x(), from.y(), 4.5);
+                p.push_back(at);
+                p.push_back(at);  // a leg of no length
+                for (int count = 1; count <= 10; ++count)
+                    for (const double scale : {1.0 - 1e-15, 1.0, 1.0 + 1e-15}) {
+                        const double lengthM = count == 10 ? 40.0 * spacingM : count * spacingM * scale;
+                        const double headingRad = rng.uniform(0.0, 2.0 * M_PI);
+                        at += Eigen::Vector3d(lengthM * std::sin(headingRad), lengthM * std::cos(headingRad), rng.uniform(-3.0, 3.0));
+                        // Back towards the middle when a leg would leave the box.
+                        if (!(at.head<2>().array() > ws->boxMinM.array()).all() || !(at.head<2>().array() < ws->boxMaxM.array()).all())
+                            at.head<2>() = from + 0.1 * (at.head<2>() - from);
+                        p.push_back(at);
+                    }
+                legs += int(p.size()) - 1;
+            }
+            QVERIFY(legs % 4 != 0);  // a last group of legs with lanes past the end
+            const AltitudeResult fast = problem.cost().altitude().evaluate(paths), ref = problem.cost().altitude().evaluateReference(paths);
+            QVERIFY2(fast.cost == ref.cost, qPrintable(QString("%1 vs %2").arg(fast.cost, 0, 'g', 17).arg(ref.cost, 0, 'g', 17)));
+            QVERIFY(fast.outOfBandM == ref.outOfBandM);
+            QVERIFY(fast.groundDepthM == ref.groundDepthM);
+            QCOMPARE(fast.touchesGround, ref.touchesGround);
+            QVERIFY(ref.cost > 0 && ref.outOfBandM > 0);
+        }
+    }
     void sameCostOnASparseFarm() {
         Mission m = makeFarmMission(10, 4);
         compareOn(m, 200, 4);

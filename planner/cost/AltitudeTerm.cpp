@@ -43,12 +43,15 @@ AltitudeResult AltitudeTerm::evaluateReference(const std::vector<std::vector<Eig
     return evaluateWith(paths, [&t = terrain_](double e, double n) { return t.heightM(e, n); });
 }
 
+inline AltitudeTerm::LegSamples AltitudeTerm::legSamplesOf(double planM, int inside, double step) const {
+    const double strayM = curvaturePerM_ * std::pow(step * planM, 2) / 8.0;
+    return {inside + 1, step, strayM, BandM{band_.minM + strayM, std::max(band_.minM + strayM, band_.maxM - strayM)}};
+}
+
 inline AltitudeTerm::LegSamples AltitudeTerm::legSamples(const Eigen::Vector3d& d) const {
     int inside = samplesPerLeg_;
     if (maxSpacingM_ > 0) inside = std::max(inside, int(std::ceil(d.head<2>().norm() / maxSpacingM_)) - 1);
-    const double step = 1.0 / double(inside + 1);
-    const double strayM = curvaturePerM_ * std::pow(step * d.head<2>().norm(), 2) / 8.0;
-    return {inside + 1, step, strayM, BandM{band_.minM + strayM, std::max(band_.minM + strayM, band_.maxM - strayM)}};
+    return legSamplesOf(d.head<2>().norm(), inside, 1.0 / double(inside + 1));
 }
 
 inline void AltitudeTerm::add(double h, const LegSamples& leg, AltitudeResult& out) const {
@@ -200,11 +203,50 @@ __attribute__((target("avx2"), always_inline)) inline AltitudeResult AltitudeTer
                                                                          Heights4&& heights4) const {
     AltitudeResult out;
     const __m256d zero = _mm256_setzero_pd(), bandMin = _mm256_set1_pd(band_.minM), bandMax = _mm256_set1_pd(band_.maxM);
+    // Every leg's plan-view length, inside sample count and step first, four legs at a time: the square root, the
+    // division and ceil are correctly rounded lane by lane, so these are legSamples' values, without a square root
+    // and two divisions in each leg's own chain (most legs here are one group of samples, and those were a sixth
+    // of this loop's time). A leg whose count would not fit an int is left to legSamples (inside -1 marks it).
+    thread_local std::vector<double> planM, steps;
+    thread_local std::vector<int> insides;
+    size_t legs = 0;
+    for (const auto& p : paths) legs += p.empty() ? 0 : p.size() - 1;
+    planM.resize(legs + 3);
+    steps.resize(legs + 3);
+    insides.resize(legs + 3);
+    {
+        size_t at = 0;
+        for (const auto& p : paths)
+            for (size_t j = 0; j + 1 < p.size(); ++j, ++at) {
+                const double dx = p[j + 1].x() - p[j].x(), dy = p[j + 1].y() - p[j].y();
+                planM[at] = dx * dx + dy * dy;  // squared here, the root below
+            }
+        for (size_t l = legs; l < legs + 3; ++l) planM[l] = 0.0;
+        const __m256d spacing = _mm256_set1_pd(maxSpacingM_ > 0 ? maxSpacingM_ : 1.0), least = _mm256_set1_pd(double(samplesPerLeg_));
+        const __m256d one = _mm256_set1_pd(1.0), fits = _mm256_set1_pd(double(1 << 30));
+        for (size_t l = 0; l < legs; l += 4) {
+            const __m256d len = _mm256_sqrt_pd(_mm256_loadu_pd(planM.data() + l));
+            _mm256_storeu_pd(planM.data() + l, len);
+            __m256d inside = least;
+            int bad = 0;
+            if (maxSpacingM_ > 0) {
+                const __m256d q = _mm256_round_pd(_mm256_div_pd(len, spacing), _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC);
+                bad = _mm256_movemask_pd(_mm256_cmp_pd(q, fits, _CMP_NLT_UQ));  // NaN or too long for an int
+                inside = _mm256_max_pd(inside, _mm256_sub_pd(q, one));       // int(q) - 1 exactly, where q fits
+            }
+            _mm256_storeu_pd(steps.data() + l, _mm256_div_pd(one, _mm256_add_pd(inside, one)));
+            const __m128i insideI = _mm256_cvttpd_epi32(inside);
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(insides.data() + l), insideI);
+            for (int b = 0; b < 4; ++b)
+                if (bad & (1 << b)) insides[l + size_t(b)] = -1;
+        }
+    }
+    size_t at = 0;
     for (const auto& p : paths) {
-        for (size_t j = 0; j + 1 < p.size(); ++j) {
+        for (size_t j = 0; j + 1 < p.size(); ++j, ++at) {
             const Eigen::Vector3d& a = p[j];
             const Eigen::Vector3d d = p[j + 1] - a;
-            const LegSamples leg = legSamples(d);
+            const LegSamples leg = insides[at] >= 0 ? legSamplesOf(planM[at], insides[at], steps[at]) : legSamples(d);
             const BandM& outer = leg.strayM > 0 ? leg.narrowed : band_;
             const __m256d lo = _mm256_set1_pd(std::max(band_.minM, outer.minM)), hi = _mm256_set1_pd(std::min(band_.maxM, outer.maxM));
             const __m256d outerMin = _mm256_set1_pd(outer.minM), outerMax = _mm256_set1_pd(outer.maxM);

@@ -52,6 +52,8 @@ private:
         BandM narrowed;
     };
     LegSamples legSamples(const Eigen::Vector3d& d) const;
+    // The same from the leg's plan-view length, inside sample count and step, once those are known.
+    LegSamples legSamplesOf(double planM, int inside, double step) const;
     // One sample's height above the ground added to the sums (the reference's expressions).
     void add(double h, const LegSamples& leg, AltitudeResult& out) const;
 #ifdef __SSE2__

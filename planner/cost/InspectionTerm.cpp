@@ -39,10 +39,12 @@ InspectionTerm::InspectionTerm(const Workspace& ws) : ws_(ws) {
     const double areaPerTargetM2 = (hi - lo).prod() / double(circles.size());
     const double cellM = std::max({0.5, 2.0 * meanR, std::sqrt(areaPerTargetM2)});
     // Over the workspace, where every cruise waypoint is: cells of about two per target, so each keeps a few
-    // candidates, and at least 1,024 cells, so a scene of a few dozen trees keeps a few a cell too (on the sample
-    // 6,300 -> 3,800 instructions an evaluation; built in 5 M instructions, about 1.5 ms).
+    // candidates, and at least 4,096 cells, so a scene of a few dozen trees keeps few a cell too (on the sample
+    // 6,300 -> 3,800 instructions an evaluation with 1,024 cells, 4,400 -> 4,100 in the study with 4,096; building
+    // the grids cost a study of the sample 5.1 M instructions instead of 1.1 M, a plan of the 600-tree farm 12.7 M
+    // instead of 6.3 M: a few milliseconds).
     const Eigen::Vector2d boxSize = ws.boxMaxM - ws.boxMinM;
-    const double gridM = std::max(0.25, std::min(0.7 * std::sqrt(boxSize.prod() / double(circles.size())), std::sqrt(boxSize.prod() / 1024.0)));
+    const double gridM = std::max(0.25, std::min(0.7 * std::sqrt(boxSize.prod() / double(circles.size())), std::sqrt(boxSize.prod() / 4096.0)));
     grid_ = NearestSurfaceGrid(circles, ws.boxMinM, ws.boxMaxM, gridM);
     index_ = ObstacleIndex(std::move(circles), 0.0, cellM);
 }
