@@ -7,6 +7,7 @@
 // reference bit for bit.
 #include "TestPaths.h"
 
+#include "cost/InspectionTerm.h"
 #include "cost/SafetyTerm.h"
 #include "cost/VectorWidth.h"
 #include "mission/MissionJson.h"
@@ -28,6 +29,7 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
     const PathProblem problem(ws, m.waypoints);
     // Each way of finding a leg's obstacles, forced on every leg, against the scalar reference.
     const SafetyTerm reference(*ws);
+    const InspectionTerm inspection(*ws);
     const SafetyTerm fineOnly(*ws, SafetySearch::FineIndex), sweepOnly(*ws, SafetySearch::Sweep),
         coarseOnly(*ws, SafetySearch::CoarseIndex);
     std::vector<int> scratch;
@@ -64,6 +66,10 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
         QVERIFY(narrow.bandViolationM == fast.bandViolationM);
         QVERIFY2(std::abs(fast.safe - ref.safe) <= 1e-9 * std::max(1.0, std::abs(ref.safe)), qPrintable(QString("%1 vs %2").arg(fast.safe).arg(ref.safe)));
         QVERIFY(std::abs(fast.mission - ref.mission) <= 1e-9 * std::max(1.0, std::abs(ref.mission)));
+        // The nearest targets from the grid, the reference's deviations in its order (those certainly in the band
+        // as the +0 they add): its sum bit for bit.
+        const double insp = inspection.evaluate(path.drones), inspRef = inspection.evaluateReference(path.drones);
+        QVERIFY2(insp == inspRef, qPrintable(QString("path %1: %2 vs %3").arg(i).arg(insp, 0, 'g', 17).arg(inspRef, 0, 'g', 17)));
         QVERIFY(std::abs(fast.alt - ref.alt) <= 1e-9 * std::max(1.0, std::abs(ref.alt)));
         // The altitude samples (on a DEM grid; on the analytic slope+hill, with or without its hill) add the
         // reference's terms in its order: its sums bit for bit.
@@ -192,6 +198,40 @@ private slots:
             QCOMPARE(fast.touchesGround, ref.touchesGround);
             QVERIFY(ref.cost > 0 && ref.outOfBandM > 0);
         }
+    }
+    // Waypoints above and beside a crown at slant distances on, a hair inside and a hair outside the inspection
+    // band's edges, and well inside (where the term skips hypot): each one's deviation is the reference's bit for
+    // bit, and those well inside add nothing.
+    void inspectionAtTheBandEdges() {
+        Mission m = sample();
+        Diagnostics d;
+        const auto ws = buildWorkspace(m, d);
+        QVERIFY2(ws, d.toString().c_str());
+        const InspectionTerm term(*ws);
+        QVERIFY(term.hasTargets());
+        const BandM band = ws->inspectionBandM;
+        QVERIFY(band.minM > 0 && band.maxM > band.minM);
+        Random rng(5);
+        int inside = 0, outside = 0;
+        for (size_t k = 0; k < ws->obstacles.size(); ++k) {
+            const Obstacle& t = ws->obstacles[k];
+            if (!t.inspect) continue;
+            for (const double slantM : {band.minM, band.maxM, 0.5 * (band.minM + band.maxM)})
+                for (const double scale : {1.0 - 4e-16, 1.0 - 2e-16, 1.0, 1.0 + 2e-16, 1.0 + 4e-16, 1.0 - 1e-13, 1.0 + 1e-13}) {
+                    // Up from the crown's edge at an angle, a slant of slantM * scale, the waypoint nearest this
+                    // target (outside the others' reach: skip it otherwise).
+                    const double angleRad = rng.uniform(0.1, 1.4), headingRad = rng.uniform(0.0, 2.0 * M_PI);
+                    const double r = slantM * scale;
+                    const Eigen::Vector2d out(std::sin(headingRad), std::cos(headingRad));
+                    const Eigen::Vector3d p((t.centerM + out * (t.radiusM + r * std::cos(angleRad))).x(),
+                                            (t.centerM + out * (t.radiusM + r * std::cos(angleRad))).y(), t.topM + r * std::sin(angleRad));
+                    const std::vector<std::vector<Eigen::Vector3d>> paths{{p - Eigen::Vector3d(1, 0, 0), p, p + Eigen::Vector3d(1, 0, 0)}};
+                    const double fast = term.evaluate(paths), ref = term.evaluateReference(paths);
+                    QVERIFY2(fast == ref, qPrintable(QString("target %1, slant %2: %3 vs %4").arg(k).arg(r, 0, 'g', 17).arg(fast, 0, 'g', 17).arg(ref, 0, 'g', 17)));
+                    (ref == 0.0 ? inside : outside) += 1;
+                }
+        }
+        QVERIFY2(inside > 30 && outside > 30, qPrintable(QString("%1 inside, %2 outside").arg(inside).arg(outside)));
     }
     void sameCostOnASparseFarm() {
         Mission m = makeFarmMission(10, 4);

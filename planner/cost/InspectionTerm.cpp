@@ -12,16 +12,26 @@ double inspectionDeviationM(double d, const BandM& band) {
     return 0.0;
 }
 
-double distanceToCylinderM(const Eigen::Vector3d& p, const Obstacle& t) {
-    const double side = std::max(0.0, (p.head<2>() - t.centerM).norm() - t.radiusM);
-    const double above = std::max(0.0, p.z() - t.topM);
+CylinderOffsetM cylinderOffsetM(const Eigen::Vector3d& p, const Obstacle& t) {
+    return {std::max(0.0, (p.head<2>() - t.centerM).norm() - t.radiusM), std::max(0.0, p.z() - t.topM)};
+}
+
+double distanceToCylinderM(const CylinderOffsetM& o) {
     // hypot(x, 0) is |x| exactly (C99 F.9.4.3): beside the crown or over it, no library call.
-    if (above == 0.0) return side;
-    if (side == 0.0) return above;
-    return std::hypot(side, above);
+    if (o.aboveM == 0.0) return o.sideM;
+    if (o.sideM == 0.0) return o.aboveM;
+    return std::hypot(o.sideM, o.aboveM);
 }
 
 InspectionTerm::InspectionTerm(const Workspace& ws) : ws_(ws) {
+    // side^2 + above^2 is within 2 ulp of the true square, hypot within 1 ulp of the true distance: 1e-12 in from
+    // each edge is far more than both. No such range when the band is empty or not finite.
+    const BandM& band = ws.inspectionBandM;
+    if (std::isfinite(band.minM) && std::isfinite(band.maxM) && band.maxM > std::max(0.0, band.minM)) {
+        const double from = std::max(0.0, band.minM);
+        insideFromM2_ = from * from * (1.0 + 1e-12) + 1e-300;
+        insideToM2_ = band.maxM * band.maxM * (1.0 - 1e-12);
+    }
     std::vector<ObstacleIndex::Circle> circles;
     for (size_t k = 0; k < ws.obstacles.size(); ++k)
         if (ws.obstacles[k].inspect) {
@@ -58,7 +68,15 @@ double InspectionTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>&
             int id = grid_.nearest(p[j].head<2>());
             if (id < 0) id = index_.nearestSurface(p[j].head<2>(), &sideways);
             if (id < 0) continue;
-            sum += inspectionDeviationM(distanceToCylinderM(p[j], ws_.obstacles[size_t(targets_[size_t(id)])]), ws_.inspectionBandM);
+            const CylinderOffsetM o = cylinderOffsetM(p[j], ws_.obstacles[size_t(targets_[size_t(id)])]);
+            // Above and beside the crown, and certainly in the band: the reference adds a deviation of +0 there
+            // (x + 0 is x, the sum starting at +0), so the slant distance is not needed. Most converged
+            // waypoints are; hypot was a tenth of this term's time.
+            if (o.aboveM != 0.0 && o.sideM != 0.0) {
+                const double d2 = o.sideM * o.sideM + o.aboveM * o.aboveM;
+                if (d2 >= insideFromM2_ && d2 <= insideToM2_) continue;
+            }
+            sum += inspectionDeviationM(distanceToCylinderM(o), ws_.inspectionBandM);
         }
     return sum;
 }

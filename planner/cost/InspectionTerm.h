@@ -12,8 +12,14 @@ namespace fp {
 // Eq. 13 for one distance d to the nearest inspection target: 0 inside [min, max], linear outside.
 double inspectionDeviationM(double distanceM, const BandM& band);
 
+// How far a point is beside a target's cylinder (0 over its disc) and above its top (0 below it).
+struct CylinderOffsetM {
+    double sideM, aboveM;
+};
+CylinderOffsetM cylinderOffsetM(const Eigen::Vector3d& p, const Obstacle& target);
 // Distance from a point to a target's solid cylinder surface: sideways beside it, slant above its top.
-double distanceToCylinderM(const Eigen::Vector3d& p, const Obstacle& target);
+double distanceToCylinderM(const CylinderOffsetM& offset);
+inline double distanceToCylinderM(const Eigen::Vector3d& p, const Obstacle& target) { return distanceToCylinderM(cylinderOffsetM(p, target)); }
 
 // Eq. 14 before p_mission: over every drone and every cruise waypoint W_1 .. W_n (the paper's q = 1..Q; take-off
 // and landing would only add a constant), the deviation from the band of the nearest inspection target.
@@ -27,6 +33,9 @@ public:
 
 private:
     const Workspace& ws_;
+    // Squared distances certainly inside the band (a hair in from its edges): a slant distance whose square is
+    // between them is in the band however hypot rounds, so its deviation is 0 without the call.
+    double insideFromM2_ = 0.0, insideToM2_ = -1.0;
     std::vector<int> targets_;  // obstacle ids flagged for inspection
     ObstacleIndex index_;       // over the targets only, cells sized to hold about one target each (so a sparse
                                 // farm's nearest-target search looks at a few cells, not hundreds of empty rings)
