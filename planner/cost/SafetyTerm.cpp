@@ -245,6 +245,11 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     // own leg. Whichever costs least, counted in obstacles swept: a cell with its few ids costs about five (by
     // callgrind's instruction counts on the sample, the farm and the blocks). On the sample most legs sweep; on a
     // farm or a block a long leg walks the coarse cells (a tenth to a fifth of their evaluation saved).
+    // A walk also costs about 30 obstacles swept before its first cell (the cell coordinates, steps and the sort):
+    // on the sample, 36 trees, whose converged legs of 5-10 m walked the coarse cells, the sweep is cheaper
+    // (candidate finding -14 % of its time, -3.6 % of the study's instructions; the farm's and the blocks'
+    // plans the same within 0.01 %).
+    constexpr double kWalkSetupCost = 30.0;
     const double fineCostPerM = 5.0 * (1.0 + index_.filedPerCell()) / index_.cellM();
     const double coarseCostPerM = 5.0 * (1.0 + coarse_.filedPerCell()) / coarse_.cellM();
     shared.clear();
@@ -266,8 +271,8 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             const Eigen::Vector2d ab = mb - ma;
             const double manhattanM = std::abs(ab.x()) + std::abs(ab.y());
             const double rho = std::sqrt(rho2);
-            const double fineCost = manhattanM * double(drones) * fineCostPerM;
-            const double coarseCost = rho <= rhoMaxM_ ? manhattanM * coarseCostPerM : HUGE_VAL;
+            const double fineCost = double(drones) * (kWalkSetupCost + manhattanM * fineCostPerM);
+            const double coarseCost = rho <= rhoMaxM_ ? kWalkSetupCost + manhattanM * coarseCostPerM : HUGE_VAL;
             SafetySearch way = search_;
             if (way == SafetySearch::Cheapest)
                 way = coarseCost < fineCost && coarseCost < double(n) ? SafetySearch::CoarseIndex
@@ -297,7 +302,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
                 nextStamp();
                 const Eigen::Vector2d a = p[j].head<2>(), ab = p[j + 1].head<2>() - a;
                 near.clear();
-                if (search_ != SafetySearch::FineIndex && (std::abs(ab.x()) + std::abs(ab.y())) * fineCostPerM > double(n)) {
+                if (search_ != SafetySearch::FineIndex && kWalkSetupCost + (std::abs(ab.x()) + std::abs(ab.y())) * fineCostPerM > double(n)) {
                     sweep(a, ab, 0.0, near);
                 } else {
                     const double len2 = ab.squaredNorm();
