@@ -233,6 +233,52 @@ private slots:
         }
         QVERIFY2(inside > 30 && outside > 30, qPrintable(QString("%1 inside, %2 outside").arg(inside).arg(outside)));
     }
+    // The sweep's east slice on layouts the scenes do not have: every obstacle at one east (one bucket), a single
+    // obstacle, and a column with a far outlier (buckets mostly empty): each way's sums are the reference's bit
+    // for bit on random and on short-hop paths, and some legs meet obstacles.
+    void sweepSliceOnOddLayouts() {
+        const Mission m = sample();
+        Diagnostics d;
+        const auto ws = buildWorkspace(m, d);
+        QVERIFY2(ws, d.toString().c_str());
+        const PathProblem problem(ws, m.waypoints);
+        std::vector<double> lo, hi;
+        problem.bounds(lo, hi);
+        const Eigen::Vector2d mid = 0.5 * (ws->boxMinM + ws->boxMaxM);
+        for (int layout = 0; layout < 3; ++layout) {
+            Workspace odd = *ws;
+            if (layout == 1) odd.obstacles.resize(1);
+            for (size_t k = 0; k < odd.obstacles.size(); ++k) odd.obstacles[k].centerM = {mid.x(), ws->boxMinM.y() + 2.0 + 1.5 * double(k)};
+            if (layout == 1) odd.obstacles[0].centerM = mid;
+            if (layout == 2) odd.obstacles.back().centerM = {ws->boxMaxM.x() - 1.0, mid.y()};
+            const SafetyTerm cheapest(odd), sweepOnly(odd, SafetySearch::Sweep), coarseOnly(odd, SafetySearch::CoarseIndex);
+            Random rng(21 + std::uint64_t(layout));
+            std::vector<int> scratch;
+            int meeting = 0;
+            for (int i = 0; i < 200; ++i) {
+                std::vector<double> x(problem.dimension());
+                for (size_t k = 0; k < x.size(); ++k) x[k] = rng.uniform(lo[k], hi[k]);
+                if (i % 2) {
+                    const size_t n = size_t(m.waypoints);
+                    for (size_t j = 1; j < n; ++j) {
+                        x[j] = std::clamp(mid.x() + rng.uniform(-6, 6), lo[j], hi[j]);
+                        x[n + j] = std::clamp(x[n] + rng.uniform(-6, 6), lo[n + j], hi[n + j]);
+                    }
+                }
+                FormationPath path;
+                problem.decode(x.data(), path);
+                const SafetyResult exact = cheapest.evaluateReference(path.drones, scratch);
+                for (const SafetyTerm* way : {&cheapest, &sweepOnly, &coarseOnly}) {
+                    const SafetyResult r = way->evaluate(path.drones, scratch);
+                    QVERIFY2(r.cost == exact.cost, qPrintable(QString("layout %1, path %2: %3 vs %4").arg(layout).arg(i).arg(r.cost, 0, 'g', 17).arg(exact.cost, 0, 'g', 17)));
+                    QVERIFY(r.violationM == exact.violationM);
+                    QCOMPARE(r.penetrates, exact.penetrates);
+                }
+                meeting += exact.cost > 0;
+            }
+            QVERIFY2(meeting > 20, qPrintable(QString("layout %1: %2 paths meet an obstacle").arg(layout).arg(meeting)));
+        }
+    }
     void sameCostOnASparseFarm() {
         Mission m = makeFarmMission(10, 4);
         compareOn(m, 200, 4);

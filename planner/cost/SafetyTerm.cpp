@@ -66,7 +66,38 @@ SafetyTerm::SafetyTerm(const Workspace& ws, SafetySearch search) : ws_(ws), sear
         // A hair over the exact reach, so the reject never drops a circle the exact test would keep.
         reach_[size_t(k)] = reach * (1.0 + 1e-9) + 1e-9;
         reach2_[size_t(k)] = reach * reach * (1.0 + 1e-9) + 1e-12;
+        maxReachM_ = std::max(maxReachM_, reach_[size_t(k)]);
+        maxAbsCoordM_ = std::max({maxAbsCoordM_, std::abs(o.centerM.x()), std::abs(o.centerM.y())});
     }
+    sortedId_.resize(size_t(n));
+    for (Eigen::Index k = 0; k < n; ++k) sortedId_[size_t(k)] = int(k);
+    std::sort(sortedId_.begin(), sortedId_.end(), [&](int p, int q) {
+        return centerE_[size_t(p)] < centerE_[size_t(q)] || (centerE_[size_t(p)] == centerE_[size_t(q)] && p < q);
+    });
+    for (const int k : sortedId_) {
+        sortedE_.push_back(centerE_[size_t(k)]);
+        sortedN_.push_back(centerN_[size_t(k)]);
+        sortedReach_.push_back(reach_[size_t(k)]);
+    }
+    // About one obstacle a bucket, at most 4,096 buckets. bucketOf is monotonic in east, so the sorted positions'
+    // buckets never decrease.
+    if (n > 0) {
+        const int buckets = int(std::clamp<Eigen::Index>(n, 1, 4096));
+        const double spanM = sortedE_.back() - sortedE_.front();
+        bucketOriginE_ = sortedE_.front();
+        bucketsPerM_ = spanM > 0 ? double(buckets) / spanM : 0.0;
+        bucketFirst_.assign(size_t(buckets) + 1, int(n));
+        for (Eigen::Index k = n; k-- > 0;) bucketFirst_[size_t(bucketOf(sortedE_[size_t(k)]))] = int(k);
+        for (int b = buckets; b-- > 0;) bucketFirst_[size_t(b)] = std::min(bucketFirst_[size_t(b)], bucketFirst_[size_t(b) + 1]);
+    }
+}
+
+int SafetyTerm::bucketOf(double eastM) const {
+    const double f = (eastM - bucketOriginE_) * bucketsPerM_;
+    const int last = int(bucketFirst_.size()) - 2;
+    if (!(f > 0)) return 0;
+    if (f >= double(last)) return last;
+    return int(f);
 }
 
 namespace {
@@ -148,21 +179,41 @@ __attribute__((target("avx2"))) int sweepAvx2(const double* cE, const double* cN
 
 } // namespace
 
-inline bool SafetyTerm::mayReach(int k, const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double inv, double grow) const {
-    const double dx = centerE_[size_t(k)] - a.x(), dy = centerN_[size_t(k)] - a.y();
+namespace {
+// The sweep's reject for the obstacle at k of the arrays (centre cE, cN, reach), scalar.
+inline bool reaches(const double* cE, const double* cN, const double* reach, int k, const Eigen::Vector2d& a, const Eigen::Vector2d& ab,
+                    double inv, double grow) {
+    const double dx = cE[k] - a.x(), dy = cN[k] - a.y();
     const double t = std::clamp((dx * ab.x() + dy * ab.y()) * inv, 0.0, 1.0);
-    const double ex = t * ab.x() - dx, ey = t * ab.y() - dy, rr = reach_[size_t(k)] + grow;
+    const double ex = t * ab.x() - dx, ey = t * ab.y() - dy, rr = reach[k] + grow;
     return ex * ex + ey * ey < rr * rr;
+}
+} // namespace
+
+inline bool SafetyTerm::mayReach(int k, const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double inv, double grow) const {
+    return reaches(centerE_.data(), centerN_.data(), reach_.data(), k, a, ab, inv, grow);
 }
 
 void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const {
+    if (sortedE_.empty()) return;
     const double len2 = ab.squaredNorm();
     const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
     const double grow = growM * (1.0 + 1e-9) + 1e-9;
-    const double* cE = centerE_.data();
-    const double* cN = centerN_.data();
-    const double* reach = reach_.data();
-    const int n = int(centerE_.size());
+    // The reach test measures from a point a + t ab of the leg, whose east is within the leg's east extent: an
+    // obstacle further east or west of it than the largest reach grown by grow (and a micrometre, and a billionth
+    // of the coordinates, for the rounding) cannot pass. A leg that is not finite sweeps every obstacle.
+    const double west = std::min(a.x(), a.x() + ab.x()), east = std::max(a.x(), a.x() + ab.x());
+    const double slackM = maxReachM_ + grow + 1e-6 + 1e-9 * (std::abs(west) + std::abs(east) + maxAbsCoordM_);
+    int from = 0, to = int(sortedE_.size());
+    if (std::isfinite(west - slackM) && std::isfinite(east + slackM)) {
+        from = bucketFirst_[size_t(bucketOf(west - slackM))];
+        to = bucketFirst_[size_t(bucketOf(east + slackM)) + 1];
+    }
+    const size_t first = near.size();
+    const double* cE = sortedE_.data() + from;
+    const double* cN = sortedN_.data() + from;
+    const double* reach = sortedReach_.data() + from;
+    const int n = to - from;
     int k = 0;
 #ifdef FP_SWEEP_AVX2
     if (costUsesAvx2()) k = sweepAvx2(cE, cN, reach, n, a.x(), a.y(), ab.x(), ab.y(), inv, grow, near);
@@ -185,7 +236,10 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
     }
 #endif
     for (; k < n; ++k)
-        if (mayReach(k, a, ab, inv, grow)) near.push_back(k);
+        if (reaches(cE, cN, reach, k, a, ab, inv, grow)) near.push_back(k);
+    // Positions in the slice to ids, ascending (the exact tests add in id order).
+    for (size_t q = first; q < near.size(); ++q) near[q] = sortedId_[size_t(from + near[q])];
+    std::sort(near.begin() + std::ptrdiff_t(first), near.end());
 }
 
 namespace {

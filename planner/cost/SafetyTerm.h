@@ -73,6 +73,13 @@ private:
     // and its square, for the reject test, which runs over all of them at once when the legs would cross more
     // index cells than that costs.
     std::vector<double> centerE_, centerN_, reach_, reach2_;
+    // The same arrays sorted by east (ties by id), with each position's id, for the sweep: only the slice whose
+    // east is within the largest reach of the leg's east extent can pass. Buckets over the east range give a slice
+    // holding it without a search: bucketFirst_[b] is the first sorted position in bucket b or after.
+    std::vector<double> sortedE_, sortedN_, sortedReach_;
+    std::vector<int> sortedId_, bucketFirst_;
+    double bucketOriginE_ = 0.0, bucketsPerM_ = 0.0, maxReachM_ = 0.0, maxAbsCoordM_ = 0.0;
+    int bucketOf(double eastM) const;
 };
 
 } // namespace fp
