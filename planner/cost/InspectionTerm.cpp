@@ -12,8 +12,12 @@ double inspectionDeviationM(double d, const BandM& band) {
     return 0.0;
 }
 
+CylinderOffsetM cylinderOffsetM(double edgeDistanceM, double heightM, const Obstacle& t) {
+    return {std::max(0.0, edgeDistanceM), std::max(0.0, heightM - t.topM)};
+}
+
 CylinderOffsetM cylinderOffsetM(const Eigen::Vector3d& p, const Obstacle& t) {
-    return {std::max(0.0, (p.head<2>() - t.centerM).norm() - t.radiusM), std::max(0.0, p.z() - t.topM)};
+    return cylinderOffsetM((p.head<2>() - t.centerM).norm() - t.radiusM, p.z(), t);
 }
 
 double distanceToCylinderM(const CylinderOffsetM& o) {
@@ -64,11 +68,13 @@ double InspectionTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>&
     double sum = 0.0;
     for (const auto& p : paths)
         for (size_t j = 1; j + 1 < p.size(); ++j) {
-            double sideways = 0.0;
-            int id = grid_.nearest(p[j].head<2>());
-            if (id < 0) id = index_.nearestSurface(p[j].head<2>(), &sideways);
+            // The nearest target's edge distance comes with it: (p - centre).norm() - radius, the same value
+            // cylinderOffsetM would compute again.
+            double edgeM = 0.0;
+            int id = grid_.nearest(p[j].head<2>(), &edgeM);
+            if (id < 0) id = index_.nearestSurface(p[j].head<2>(), &edgeM);
             if (id < 0) continue;
-            const CylinderOffsetM o = cylinderOffsetM(p[j], ws_.obstacles[size_t(targets_[size_t(id)])]);
+            const CylinderOffsetM o = cylinderOffsetM(edgeM, p[j].z(), ws_.obstacles[size_t(targets_[size_t(id)])]);
             // Above and beside the crown, and certainly in the band: the reference adds a deviation of +0 there
             // (x + 0 is x, the sum starting at +0), so the slant distance is not needed. Most converged
             // waypoints are; hypot was a tenth of this term's time.

@@ -17,6 +17,8 @@ struct CylinderOffsetM {
     double sideM, aboveM;
 };
 CylinderOffsetM cylinderOffsetM(const Eigen::Vector3d& p, const Obstacle& target);
+// The same from the point's plan-view edge distance, (p - centre).norm() - radius, and its height.
+CylinderOffsetM cylinderOffsetM(double edgeDistanceM, double heightM, const Obstacle& target);
 // Distance from a point to a target's solid cylinder surface: sideways beside it, slant above its top.
 double distanceToCylinderM(const CylinderOffsetM& offset);
 inline double distanceToCylinderM(const Eigen::Vector3d& p, const Obstacle& target) { return distanceToCylinderM(cylinderOffsetM(p, target)); }

@@ -20,8 +20,9 @@ public:
                        double cellM);
 
     // The id of the circle whose edge is nearest to p, or -1 when p is outside the region (or there are no
-    // circles): the caller then asks the index.
-    int nearest(const Eigen::Vector2d& p) const {
+    // circles): the caller then asks the index. edgeDistanceM, if given, gets that edge's distance,
+    // (p - centre).norm() - radius (< 0 inside), as the caller would compute it.
+    int nearest(const Eigen::Vector2d& p, double* edgeDistanceM = nullptr) const {
         const double fx = (p.x() - lo_.x()) * invCellM_, fy = (p.y() - lo_.y()) * invCellM_;
         if (!(fx >= 0 && fy >= 0 && fx < double(cols_) && fy < double(rows_))) return -1;
         const size_t c = size_t(int(fy)) * size_t(cols_) + size_t(int(fx));
@@ -36,6 +37,7 @@ public:
                 best = id;
             }
         }
+        if (edgeDistanceM) *edgeDistanceM = bestD;
         return best;
     }
     size_t cellCount() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
