@@ -234,8 +234,9 @@ private slots:
         QVERIFY2(inside > 30 && outside > 30, qPrintable(QString("%1 inside, %2 outside").arg(inside).arg(outside)));
     }
     // The sweep's east slice on layouts the scenes do not have: every obstacle at one east (one bucket), a single
-    // obstacle, and a column with a far outlier (buckets mostly empty): each way's sums are the reference's bit
-    // for bit on random and on short-hop paths, and some legs meet obstacles.
+    // obstacle, and two columns at the box's west and east (the buckets between them empty, a leg near one column
+    // sweeping half): each way's sums are the reference's bit for bit on random and on short-hop paths, and some
+    // legs meet obstacles.
     void sweepSliceOnOddLayouts() {
         const Mission m = sample();
         Diagnostics d;
@@ -250,7 +251,8 @@ private slots:
             if (layout == 1) odd.obstacles.resize(1);
             for (size_t k = 0; k < odd.obstacles.size(); ++k) odd.obstacles[k].centerM = {mid.x(), ws->boxMinM.y() + 2.0 + 1.5 * double(k)};
             if (layout == 1) odd.obstacles[0].centerM = mid;
-            if (layout == 2) odd.obstacles.back().centerM = {ws->boxMaxM.x() - 1.0, mid.y()};
+            if (layout == 2)  // every other one in a second column at the far east: buckets between them empty
+                for (size_t k = 1; k < odd.obstacles.size(); k += 2) odd.obstacles[k].centerM.x() = ws->boxMaxM.x() - 3.0;
             const SafetyTerm cheapest(odd), sweepOnly(odd, SafetySearch::Sweep), coarseOnly(odd, SafetySearch::CoarseIndex);
             Random rng(21 + std::uint64_t(layout));
             std::vector<int> scratch;
@@ -261,7 +263,7 @@ private slots:
                 if (i % 2) {
                     const size_t n = size_t(m.waypoints);
                     for (size_t j = 1; j < n; ++j) {
-                        x[j] = std::clamp(mid.x() + rng.uniform(-6, 6), lo[j], hi[j]);
+                        x[j] = std::clamp((layout == 2 && i % 4 == 1 ? ws->boxMaxM.x() - 3.0 : mid.x()) + rng.uniform(-6, 6), lo[j], hi[j]);
                         x[n + j] = std::clamp(x[n] + rng.uniform(-6, 6), lo[n + j], hi[n + j]);
                     }
                 }
