@@ -54,8 +54,8 @@ public:
 private:
     // Appends, in ascending id, every obstacle whose reach grown by growM the segment a .. a + ab may come within.
     void sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const;
-    // The sweep's reject, one obstacle: may obstacle k's reach grown by grow come within the segment a .. a + ab
-    // (inv = 1 / |ab|^2, or 0 for a point)?
+    // The coarse walk's reject, one obstacle (the sweep's test, on the arrays in id order): may obstacle k's reach
+    // grown by grow come within the segment a .. a + ab (inv = 1 / |ab|^2, or 0 for a point)?
     inline bool mayReach(int k, const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double inv, double grow) const;
     // Appends, in ascending id, the obstacles filed in coarse_'s cells along the mean leg a .. a + ab that its
     // grown reach may come within (a superset of what the sweep finds; the exact tests drop the rest).
