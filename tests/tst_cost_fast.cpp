@@ -22,10 +22,16 @@ using namespace fp;
 
 namespace {
 
-void compareOn(const Mission& m, int paths, std::uint64_t seed) {
+// The mission's workspace (a fixture that does not build stops the test with its diagnostics).
+std::shared_ptr<const Workspace> workspaceOf(const Mission& m) {
     Diagnostics d;
-    const auto ws = buildWorkspace(m, d);
-    QVERIFY2(ws, d.toString().c_str());
+    auto ws = buildWorkspace(m, d);
+    if (!ws) qFatal("%s", d.toString().c_str());
+    return ws;
+}
+
+void compareOn(const Mission& m, int paths, std::uint64_t seed) {
+    const auto ws = workspaceOf(m);
     const PathProblem problem(ws, m.waypoints);
     // Each way of finding a leg's obstacles, forced on every leg, against the scalar reference.
     const SafetyTerm reference(*ws);
@@ -164,9 +170,7 @@ private slots:
     // sums bit for bit, and the sums move (so the legs were sampled at all).
     void altitudeOnOddLegs() {
         for (const Mission& m : {sample(), makeFarmMission()}) {
-            Diagnostics d;
-            const auto ws = buildWorkspace(m, d);
-            QVERIFY2(ws, d.toString().c_str());
+            const auto ws = workspaceOf(m);
             const PathProblem problem(ws, m.waypoints);
             const double spacingM = altitudeSampleSpacingM(*ws);
             QVERIFY(spacingM > 0);
@@ -204,9 +208,7 @@ private slots:
     // bit, and those well inside add nothing.
     void inspectionAtTheBandEdges() {
         Mission m = sample();
-        Diagnostics d;
-        const auto ws = buildWorkspace(m, d);
-        QVERIFY2(ws, d.toString().c_str());
+        const auto ws = workspaceOf(m);
         const InspectionTerm term(*ws);
         QVERIFY(term.hasTargets());
         const BandM band = ws->inspectionBandM;
@@ -239,9 +241,7 @@ private slots:
     // legs meet obstacles.
     void sweepSliceOnOddLayouts() {
         const Mission m = sample();
-        Diagnostics d;
-        const auto ws = buildWorkspace(m, d);
-        QVERIFY2(ws, d.toString().c_str());
+        const auto ws = workspaceOf(m);
         const PathProblem problem(ws, m.waypoints);
         std::vector<double> lo, hi;
         problem.bounds(lo, hi);
