@@ -1,5 +1,7 @@
 #pragma once
 
+#include <limits>
+
 namespace fp {
 
 // One evaluated path: the four weighted terms of Eq. 6, their sum, and feasibility.
@@ -14,15 +16,24 @@ struct CostBreakdown {
     bool feasible = true;     // what feasibility-first compares: collision-free (and in band, when the band is a constraint)
     bool collisionFree = true; // no drone's leg enters an obstacle's safety cylinder or touches the ground
     double unsafePenalty = 0.0;
+    // Evaluated against a bound (Problem::evaluateAgainst) and stopped once it could not be betterThan it: the
+    // path is worse than that bound (or ties it), and nothing else about it is known; the other fields are unset.
+    bool abandoned = false;
 
-    // A scalar that orders like betterThan for plotting: an unsafe path sits above every safe one.
-    double fitness() const { return feasible ? total : total + unsafePenalty + violation + bandViolationM; }
+    // A scalar that orders like betterThan for plotting: an unsafe path sits above every safe one. NaN when
+    // abandoned (no cost is known).
+    double fitness() const {
+        if (abandoned) return std::numeric_limits<double>::quiet_NaN();
+        return feasible ? total : total + unsafePenalty + violation + bandViolationM;
+    }
 };
 
 // Feasibility first (the paper's pseudo-code lines 18-19): a feasible path beats any infeasible one; among
 // infeasible ones a collision-free one wins, then less collision, then (the band a constraint) less band
-// violation; otherwise the lower cost.
+// violation; otherwise the lower cost. An abandoned a is better than nothing (it lost to its bound, which every
+// caller holds as good as or better than what it compares a with); b is never abandoned.
 inline bool betterThan(const CostBreakdown& a, const CostBreakdown& b) {
+    if (a.abandoned) return false;
     if (a.feasible != b.feasible) return a.feasible;
     if (!a.feasible) {
         if (a.violation != b.violation) return a.violation < b.violation;

@@ -2,11 +2,18 @@
 
 #include "cost/RangeTerm.h"
 
+#include <cmath>
+
 namespace fp {
 
 PathCost::PathCost(std::shared_ptr<const Workspace> ws)
     : ws_(std::move(ws)), safety_(*ws_), altitude_(*ws_->terrain, ws_->altitudeBandM, 3, altitudeSampleSpacingM(*ws_), ws_->terrainCurvaturePerM),
-      inspection_(*ws_), separation_(*ws_) {}
+      inspection_(*ws_), separation_(*ws_) {
+    const CostWeights& w = ws_->weights;
+    auto weight = [](double v) { return v >= 0 && std::isfinite(v); };
+    stopsEarly_ = weight(w.range) && weight(w.safe) && weight(w.alt) && weight(w.mission);
+    for (const Obstacle& o : ws_->obstacles) stopsEarly_ = stopsEarly_ && o.danger >= 0;
+}
 
 CostBreakdown PathCost::evaluate(const FormationPath& path) const {
     thread_local std::vector<int> near;
@@ -19,11 +26,51 @@ CostBreakdown PathCost::evaluateReference(const FormationPath& path) const {
                    altitude_.evaluateReference(path.drones));
 }
 
+double PathCost::rangeCost(const FormationPath& path) const { return ws_->weights.range * pathLengthM(path.centroid); }
+
+CostBreakdown PathCost::evaluateAgainst(const FormationPath& path, const CostBreakdown& bound) const {
+    if (!stopsEarly_ || bound.abandoned) return evaluate(path);
+    CostBreakdown hopeless;
+    hopeless.abandoned = true;
+    // The terms cheapest first. What each test knows is a lower bound on the path's total (the sums as combine
+    // takes them: range + safe, then + alt, then + mission) or on its violation ((safety + ground) + separation),
+    // or that it is infeasible; against a feasible bound infeasible loses, against an infeasible one more
+    // violation loses. A NaN compares false and goes on to the full evaluation, whose NaNs beat nothing either.
+    const CostWeights& w = ws_->weights;
+    const double range = rangeCost(path);
+    if (bound.feasible && range >= bound.total) return hopeless;
+    const SeparationResult apart = separation_.evaluate(path.drones);
+    if (bound.feasible && apart.overlaps) return hopeless;
+    // Infeasible against a feasible bound, or with more violation than an infeasible one: the safety term stops
+    // at the leg where that becomes certain, and so does this.
+    SafetyStop stop;
+    stop.alreadyInfeasible = apart.overlaps;
+    stop.addedViolationM = apart.violationM;
+    stop.overViolationM = bound.feasible ? -HUGE_VAL : bound.violation;
+    thread_local std::vector<int> near;
+    const SafetyResult s = safety_.evaluate(path.drones, near, stop);
+    if (s.stoppedEarly) return hopeless;
+    if (s.penetrates || apart.overlaps) {
+        if (bound.feasible || s.violationM + apart.violationM > bound.violation) return hopeless;
+    }
+    const double rangeSafe = range + w.safe * (s.cost + apart.deficitM);
+    if (bound.feasible && rangeSafe >= bound.total) return hopeless;
+    const AltitudeResult a = altitude_.evaluate(path.drones);
+    // Everything but the mission term: exact but for the total, which the mission term can only raise (x + 0 is
+    // x here), so if this does not beat the bound the path does not either.
+    if (!betterThan(combine(range, apart, s, 0.0, a), bound)) return hopeless;
+    return combine(range, apart, s, inspection_.evaluate(path.drones), a);
+}
+
 CostBreakdown PathCost::combine(const FormationPath& path, const SafetyResult& s, double inspection, const AltitudeResult& a) const {
+    return combine(rangeCost(path), separation_.evaluate(path.drones), s, inspection, a);
+}
+
+CostBreakdown PathCost::combine(double range, const SeparationResult& apart, const SafetyResult& s, double inspection,
+                                const AltitudeResult& a) const {
     const CostWeights& w = ws_->weights;
     CostBreakdown c;
-    c.range = w.range * pathLengthM(path.centroid);
-    const SeparationResult apart = separation_.evaluate(path.drones);
+    c.range = range;
     c.safe = w.safe * (s.cost + apart.deficitM);
     c.alt = w.alt * a.cost;
     c.mission = w.mission * inspection;

@@ -19,6 +19,16 @@ class PathCost {
 public:
     explicit PathCost(std::shared_ptr<const Workspace> ws);
     CostBreakdown evaluate(const FormationPath& path) const;
+    // evaluate(path) while the path may be betterThan(bound); once it certainly is not, an abandoned breakdown
+    // (Problem::evaluateAgainst). Every term and violation is >= 0 and summed in one order, so a partial sum at
+    // or over the bound's is final (rounding is monotone). With a weight or danger level < 0 or not finite (never
+    // in a valid mission), or an abandoned bound, evaluate(path).
+    CostBreakdown evaluateAgainst(const FormationPath& path, const CostBreakdown& bound) const;
+    // The range term alone, as evaluate computes it: the first, cheapest test of evaluateAgainst (the centroid
+    // path only, so a caller may test it before the drones' paths are built).
+    double rangeCost(const FormationPath& path) const;
+    // Whether evaluateAgainst may stop early (the weights and danger levels are >= 0).
+    bool stopsEarly() const { return stopsEarly_; }
     // The same terms by the plain scalar code (every candidate obstacle through the term's own formula, the
     // nearest inspection target by a loop over all): the reference the fast path is tested against (1e-9).
     CostBreakdown evaluateReference(const FormationPath& path) const;
@@ -29,11 +39,14 @@ public:
 private:
     // Range and separation (one code for both paths) combined with the other terms.
     CostBreakdown combine(const FormationPath& path, const SafetyResult& safety, double inspection, const AltitudeResult& altitude) const;
+    CostBreakdown combine(double range, const SeparationResult& apart, const SafetyResult& safety, double inspection,
+                          const AltitudeResult& altitude) const;
     std::shared_ptr<const Workspace> ws_;
     SafetyTerm safety_;
     AltitudeTerm altitude_;
     InspectionTerm inspection_;
     SeparationTerm separation_;
+    bool stopsEarly_;
 };
 
 } // namespace fp

@@ -269,7 +269,8 @@ void SafetyTerm::walkCoarse(const Eigen::Vector2d& a, const Eigen::Vector2d& ab,
     collectAlong(coarse_, a, a + ab, near, seen, stamp, [&](int k) { return mayReach(k, a, ab, inv, grow); });
 }
 
-SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>& paths, std::vector<int>& near) const {
+SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>>& paths, std::vector<int>& near,
+                                  const SafetyStop& stop) const {
     // Per-thread: the leg each obstacle was last collected for (a thread evaluates one path at a time), and the
     // legs' shared candidate lists.
     thread_local std::vector<std::uint32_t> seenOnLeg;
@@ -310,43 +311,45 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     sharedStart.assign(legs + 1, 0);
     thread_local std::vector<char> swept;
     swept.assign(legs, 0);
-    if (sameLegs && drones > 1) {
-        for (size_t j = 0; j < legs; ++j) {
-            Eigen::Vector2d ma(0, 0), mb(0, 0);
-            for (const auto& p : paths) {
-                ma += p[j].head<2>();
-                mb += p[j + 1].head<2>();
-            }
-            ma /= double(drones);
-            mb /= double(drones);
-            double rho2 = 0.0;
-            for (const auto& p : paths)
-                rho2 = std::max({rho2, (p[j].head<2>() - ma).squaredNorm(), (p[j + 1].head<2>() - mb).squaredNorm()});
-            const Eigen::Vector2d ab = mb - ma;
-            const double manhattanM = std::abs(ab.x()) + std::abs(ab.y());
-            const double rho = std::sqrt(rho2);
-            const double fineCost = double(drones) * (kWalkSetupCost + manhattanM * fineCostPerM);
-            const double coarseCost = rho <= rhoMaxM_ ? kWalkSetupCost + manhattanM * coarseCostPerM : HUGE_VAL;
-            SafetySearch way = search_;
-            if (way == SafetySearch::Cheapest)
-                way = coarseCost < fineCost && coarseCost < double(n) ? SafetySearch::CoarseIndex
-                      : fineCost > double(n)                         ? SafetySearch::Sweep
-                                                                     : SafetySearch::FineIndex;
-            if (way == SafetySearch::CoarseIndex && !(rho <= rhoMaxM_)) way = SafetySearch::Sweep;
-            if (way == SafetySearch::CoarseIndex) {
-                swept[j] = 1;
-                walkCoarse(ma, ab, rho, shared, seenOnLeg, nextStamp());
-            } else if (way == SafetySearch::Sweep) {
-                swept[j] = 1;
-                sweep(ma, ab, rho, shared);
-            }
-            sharedStart[j + 1] = int(shared.size());
+    // Leg j's shared candidates, found as the first drone reaches it (legs in order, so the same lists in the
+    // same places as finding them all first; a path stopped early never finds the rest).
+    const bool sharing = sameLegs && drones > 1;
+    auto collectShared = [&](size_t j) {
+        Eigen::Vector2d ma(0, 0), mb(0, 0);
+        for (const auto& p : paths) {
+            ma += p[j].head<2>();
+            mb += p[j + 1].head<2>();
         }
-    }
+        ma /= double(drones);
+        mb /= double(drones);
+        double rho2 = 0.0;
+        for (const auto& p : paths)
+            rho2 = std::max({rho2, (p[j].head<2>() - ma).squaredNorm(), (p[j + 1].head<2>() - mb).squaredNorm()});
+        const Eigen::Vector2d ab = mb - ma;
+        const double manhattanM = std::abs(ab.x()) + std::abs(ab.y());
+        const double rho = std::sqrt(rho2);
+        const double fineCost = double(drones) * (kWalkSetupCost + manhattanM * fineCostPerM);
+        const double coarseCost = rho <= rhoMaxM_ ? kWalkSetupCost + manhattanM * coarseCostPerM : HUGE_VAL;
+        SafetySearch way = search_;
+        if (way == SafetySearch::Cheapest)
+            way = coarseCost < fineCost && coarseCost < double(n) ? SafetySearch::CoarseIndex
+                  : fineCost > double(n)                         ? SafetySearch::Sweep
+                                                                 : SafetySearch::FineIndex;
+        if (way == SafetySearch::CoarseIndex && !(rho <= rhoMaxM_)) way = SafetySearch::Sweep;
+        if (way == SafetySearch::CoarseIndex) {
+            swept[j] = 1;
+            walkCoarse(ma, ab, rho, shared, seenOnLeg, nextStamp());
+        } else if (way == SafetySearch::Sweep) {
+            swept[j] = 1;
+            sweep(ma, ab, rho, shared);
+        }
+        sharedStart[j + 1] = int(shared.size());
+    };
     for (size_t i = 0; i < drones; ++i) {
         const double safeR = ws_.drones[i].safeRadiusM;
         const auto& p = paths[i];
         for (size_t j = 0; j + 1 < p.size(); ++j) {
+            if (sharing && i == 0) collectShared(j);
             const int* ids;
             size_t count;
             if (j < legs && swept[j]) {
@@ -372,6 +375,10 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             if (count == 0) continue;
             const Leg legGeometry(p[j], p[j + 1]);
             for (size_t q = 0; q < count; ++q) addLegObstacle(legGeometry, ws_.obstacles[size_t(ids[q])], safeR, margin, out);
+            if ((out.penetrates || stop.alreadyInfeasible) && out.violationM + stop.addedViolationM > stop.overViolationM) {
+                out.stoppedEarly = true;
+                return out;
+            }
         }
     }
     return out;

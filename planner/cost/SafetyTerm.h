@@ -5,6 +5,7 @@
 #include "mission/Workspace.h"
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -29,6 +30,16 @@ struct SafetyResult {
     double cost = 0.0;          // sum over drones, legs and obstacles of s_k times the leg cost (unweighted)
     double violationM = 0.0;    // total length of legs inside a true safety cylinder
     bool penetrates = false;
+    bool stoppedEarly = false;  // SafetyStop's condition met: the sums are partial (those of the legs so far)
+};
+
+// When SafetyTerm::evaluate may stop before the last leg (the cost's early stop, PathCost::evaluateAgainst): once
+// the path is certainly infeasible (a leg penetrates, or alreadyInfeasible) and violationM + addedViolationM is
+// over overViolationM. The default never stops.
+struct SafetyStop {
+    bool alreadyInfeasible = false;
+    double addedViolationM = 0.0;
+    double overViolationM = HUGE_VAL;
 };
 
 // How SafetyTerm::evaluate finds each leg's obstacles: the cheapest way by its cost model, or one way always
@@ -46,7 +57,9 @@ public:
     // leg, shared by every drone's leg j: from one sweep of all obstacles (structure of arrays, four at a time)
     // or one walk of a coarser index along the mean leg. Those whose grown circle the leg's projection cannot
     // reach are rejected on squared distances first.
-    SafetyResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch) const;
+    // With a stop, the drones' legs are taken (and the shared candidates found) one by one until it holds.
+    SafetyResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch,
+                          const SafetyStop& stop = {}) const;
     // The scalar reference: every candidate of candidatesOnSegment through legObstacleCost and legPenetration.
     SafetyResult evaluateReference(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch) const;
     const ObstacleIndex& index() const { return index_; }

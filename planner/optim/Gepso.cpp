@@ -191,7 +191,7 @@ OptimizerResult Gepso::run(const Problem& problem, const std::vector<std::vector
                 x[i][k] = xk;
             }
         }
-        run.evaluate(x, cost);
+        run.evaluate(x, cost, &pBestCost);
         keepPersonalBests(x, cost, pBest, pBestCost);
         gBest = run.bestX();
         fPrev2 = fPrev1;

@@ -30,6 +30,10 @@ struct RunControl {
     std::function<void(const IterationReport&, const std::vector<double>& bestX)> onBest;
     ThreadPool* pool = nullptr;                              // empty: evaluate on the calling thread
     long maxEvaluations = 0;                                 // 0: no limit beyond the iteration count
+    // Each evaluation against what the optimiser would keep it only if it beat (a particle's own best, a learner's
+    // current cost; Problem::evaluateAgainst), so that a hopeless one may stop early. The same bests, curves and
+    // results, but the population's meanFitness may be NaN (where a current position's cost was abandoned): for studies, which record only the best.
+    bool stopHopelessEvaluations = false;
 };
 
 struct OptimizerResult {
@@ -51,9 +55,10 @@ public:
                                 std::uint64_t seed, const RunControl& control) const = 0;
 };
 
-// Evaluates a batch of points, in parallel where control has a pool; results by index.
+// Evaluates a batch of points, in parallel where control has a pool; results by index. With bounds (one a point)
+// and control.stopHopelessEvaluations, point i through evaluateAgainst(bounds[i]).
 void evaluateBatch(const Problem& problem, const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out,
-                   const RunControl& control);
+                   const RunControl& control, const std::vector<CostBreakdown>* bounds = nullptr);
 
 // Builds an optimiser by name ("gepso", ...) from a JSON object of its parameters; on failure returns null and
 // says which parameter is wrong and why.

@@ -11,9 +11,10 @@
 namespace fp {
 
 void evaluateBatch(const Problem& problem, const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out,
-                   const RunControl& control) {
+                   const RunControl& control, const std::vector<CostBreakdown>* bounds) {
     out.resize(points.size());
-    auto body = [&](size_t i) { out[i] = problem.evaluate(points[i].data()); };
+    const bool against = bounds && control.stopHopelessEvaluations;
+    auto body = [&](size_t i) { out[i] = against ? problem.evaluateAgainst(points[i].data(), (*bounds)[i]) : problem.evaluate(points[i].data()); };
     if (control.pool)
         control.pool->parallelFor(points.size(), body);
     else

@@ -76,7 +76,7 @@ OptimizerResult Pso::run(const Problem& problem, const std::vector<std::vector<d
                 v[i][k] = vk;
                 x[i][k] = xk;
             }
-        run.evaluate(x, cost);
+        run.evaluate(x, cost, &pBestCost);
         keepPersonalBests(x, cost, pBest, pBestCost);
         gBest = run.bestX();
         run.endIteration(t, meanFitness(cost));
@@ -95,11 +95,16 @@ public:
         lower.assign(dimension(), -M_PI / 2);
         upper.assign(dimension(), M_PI / 2);
     }
-    CostBreakdown evaluate(const double* theta) const override {
+    CostBreakdown evaluate(const double* theta) const override { return inner_.evaluate(toX(theta)); }
+    CostBreakdown evaluateAgainst(const double* theta, const CostBreakdown& bound) const override {
+        return inner_.evaluateAgainst(toX(theta), bound);
+    }
+    // Into per-thread scratch.
+    const double* toX(const double* theta) const {
         thread_local std::vector<double> x;
         x.resize(dimension());
         toX(theta, x.data());
-        return inner_.evaluate(x.data());
+        return x.data();
     }
     void toX(const double* theta, double* x) const {
         for (size_t k = 0; k < dimension(); ++k) x[k] = ((hi_[k] - lo_[k]) * std::sin(theta[k]) + hi_[k] + lo_[k]) / 2;

@@ -6,8 +6,9 @@
 
 namespace fp {
 
-void RunTracker::evaluate(const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out) {
-    evaluateBatch(problem_, points, out, control_);
+void RunTracker::evaluate(const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out,
+                          const std::vector<CostBreakdown>* bounds) {
+    evaluateBatch(problem_, points, out, control_, bounds);
     result_.evaluations += long(points.size());
     for (size_t i = 0; i < points.size(); ++i) consider(points[i], out[i]);
 }

@@ -10,8 +10,10 @@ class RunTracker {
 public:
     RunTracker(const Problem& problem, const RunControl& control) : problem_(problem), control_(control) {}
 
-    // Evaluates a batch (in parallel where the control has a pool), counts it and keeps the best.
-    void evaluate(const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out);
+    // Evaluates a batch (in parallel where the control has a pool), counts it and keeps the best. bounds: what
+    // each point is kept only if it beats (evaluateBatch), each one evaluated before and offered to consider().
+    void evaluate(const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out,
+                  const std::vector<CostBreakdown>* bounds = nullptr);
     // Whether the next batch of n evaluations may start: false once cancelled (result().cancelled is set) or
     // when it would exceed the evaluation budget.
     bool mayContinue(size_t nextBatch);
@@ -39,6 +41,7 @@ class Random;
 std::vector<std::vector<double>> initialPopulation(const std::vector<double>& lower, const std::vector<double>& upper,
                                                    const std::vector<std::vector<double>>& startPoints, size_t count, Random& rng);
 
+// NaN when a cost was abandoned (RunControl::stopHopelessEvaluations).
 double meanFitness(const std::vector<CostBreakdown>& costs);
 
 // Swarm bookkeeping shared by the PSO family: each particle keeps its best position so far (feasibility first).

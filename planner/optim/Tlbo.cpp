@@ -50,7 +50,7 @@ OptimizerResult Tlbo::run(const Problem& problem, const std::vector<std::vector<
             for (size_t k = 0; k < dim; ++k)
                 trial[i][k] = std::clamp(x[i][k] + rng.uniform() * (best[k] - teachingFactor * mean[k]), lo[k], hi[k]);
         }
-        run.evaluate(trial, trialCost);
+        run.evaluate(trial, trialCost, &cost);
         accept();
         // Learner phase.
         for (size_t i = 0; i < np; ++i) {
@@ -62,7 +62,7 @@ OptimizerResult Tlbo::run(const Problem& problem, const std::vector<std::vector<
                 trial[i][k] = std::clamp(x[i][k] + rng.uniform() * step, lo[k], hi[k]);
             }
         }
-        run.evaluate(trial, trialCost);
+        run.evaluate(trial, trialCost, &cost);
         accept();
         run.endIteration(t, meanFitness(cost));
     }

@@ -39,6 +39,11 @@ void PathProblem::decode(const double* x, FormationPath& out) const {
     // The ground under every centroid waypoint, looked up once: the waypoints' heights are above it, and the
     // formation's drones keep the centroid's height above their own ground.
     thread_local std::vector<double> ground;
+    decodeCentroid(x, out, ground);
+    buildFormationPath(*ws_, out, ground.data());
+}
+
+void PathProblem::decodeCentroid(const double* x, FormationPath& out, std::vector<double>& ground) const {
     ground.resize(size_t(n_ + 2));
     ground.front() = takeoffGroundM_;
     ground.back() = landingGroundM_;
@@ -47,7 +52,6 @@ void PathProblem::decode(const double* x, FormationPath& out) const {
     out.centroid.front() = takeoffAtCruise();
     for (int j = 0; j < n_; ++j) out.centroid[size_t(j + 1)] = {x[j], x[n_ + j], ground[size_t(j + 1)] + x[2 * n_ + j]};
     out.centroid.back() = landingAtCruise();
-    buildFormationPath(*ws_, out, ground.data());
 }
 
 std::vector<double> PathProblem::encode(const std::vector<Eigen::Vector3d>& w) const {
@@ -64,6 +68,20 @@ CostBreakdown PathProblem::evaluate(const double* x) const {
     thread_local FormationPath path;
     decode(x, path);
     return cost_.evaluate(path);
+}
+
+CostBreakdown PathProblem::evaluateAgainst(const double* x, const CostBreakdown& bound) const {
+    thread_local FormationPath path;
+    thread_local std::vector<double> ground;
+    decodeCentroid(x, path, ground);
+    // A centroid path already as long as a feasible bound's whole cost: the formation is not worth building.
+    if (cost_.stopsEarly() && bound.feasible && !bound.abandoned && cost_.rangeCost(path) >= bound.total) {
+        CostBreakdown hopeless;
+        hopeless.abandoned = true;
+        return hopeless;
+    }
+    buildFormationPath(*ws_, path, ground.data());
+    return cost_.evaluateAgainst(path, bound);
 }
 
 CostBreakdown PathProblem::evaluatePath(FormationPath& path) const {

@@ -18,6 +18,8 @@ public:
     size_t dimension() const override { return size_t(3 * n_); }
     void bounds(std::vector<double>& lower, std::vector<double>& upper) const override;
     CostBreakdown evaluate(const double* x) const override;
+    // PathCost::evaluateAgainst, the range term tested before the drones' paths are built.
+    CostBreakdown evaluateAgainst(const double* x, const CostBreakdown& bound) const override;
 
     int freeWaypoints() const { return n_; }
     const Workspace& workspace() const { return *ws_; }
@@ -33,6 +35,8 @@ public:
     Eigen::Vector3d landingAtCruise() const;
 
 private:
+    // decode's first half: the centroid's path, and the ground under its waypoints into ground (n + 2 heights).
+    void decodeCentroid(const double* x, FormationPath& out, std::vector<double>& ground) const;
     std::shared_ptr<const Workspace> ws_;
     int n_;
     PathCost cost_;

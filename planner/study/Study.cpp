@@ -143,6 +143,7 @@ StudyResult runStudy(const Mission& missionIn, const StudySpec& spec) {
         auto optimizer = makeOptimizer(names[a], out.particles, iterationsFor(names[a]), params[a], &err);
         RunControl control;
         control.maxEvaluations = out.evaluationBudget;
+        control.stopHopelessEvaluations = true;  // a study records only the best (its curves are the best so far)
         control.shouldStop = [&] { return cancelled.load() || (spec.shouldStop && spec.shouldStop()); };
         const OptimizerResult res = optimizer->run(problem, starts[r], run.seed, control);
         if (res.cancelled) cancelled = true;
