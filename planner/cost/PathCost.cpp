@@ -32,24 +32,22 @@ CostBreakdown PathCost::evaluateAgainst(const FormationPath& path, const CostBre
     if (!stopsEarly_ || bound.abandoned) return evaluate(path);
     CostBreakdown hopeless;
     hopeless.abandoned = true;
-    // The terms cheapest first. What each test knows is a lower bound on the path's total (the sums as combine
-    // takes them: range + safe, then + alt, then + mission) or on its violation ((safety + ground) + separation),
-    // or that it is infeasible; against a feasible bound infeasible loses, against an infeasible one more
+    // The terms cheapest first, near enough (separation costs less than safety but seldom decides). What each test
+    // knows is a lower bound on the path's total (the sums as combine takes them: range + safe, then + alt, then
+    // + mission) or on its violation ((safety + ground) + separation), or that it is infeasible; against a feasible bound infeasible loses, against an infeasible one more
     // violation loses. A NaN compares false and goes on to the full evaluation, whose NaNs beat nothing either.
     const CostWeights& w = ws_->weights;
     const double range = rangeCost(path);
     if (bound.feasible && range >= bound.total) return hopeless;
-    const SeparationResult apart = separation_.evaluate(path.drones);
-    if (bound.feasible && apart.overlaps) return hopeless;
     // Infeasible against a feasible bound, or with more violation than an infeasible one: the safety term stops
-    // at the leg where that becomes certain, and so does this.
+    // at the leg where that becomes certain (its violation alone a lower bound on the path's), and so does this.
+    // Separation after it: most hopeless paths are found by the safety term and never need it.
     SafetyStop stop;
-    stop.alreadyInfeasible = apart.overlaps;
-    stop.addedViolationM = apart.violationM;
     stop.overViolationM = bound.feasible ? -HUGE_VAL : bound.violation;
     thread_local std::vector<int> near;
     const SafetyResult s = safety_.evaluate(path.drones, near, stop);
     if (s.stoppedEarly) return hopeless;
+    const SeparationResult apart = separation_.evaluate(path.drones);
     if (s.penetrates || apart.overlaps) {
         if (bound.feasible || s.violationM + apart.violationM > bound.violation) return hopeless;
     }

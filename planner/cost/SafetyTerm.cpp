@@ -375,7 +375,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             if (count == 0) continue;
             const Leg legGeometry(p[j], p[j + 1]);
             for (size_t q = 0; q < count; ++q) addLegObstacle(legGeometry, ws_.obstacles[size_t(ids[q])], safeR, margin, out);
-            if ((out.penetrates || stop.alreadyInfeasible) && out.violationM + stop.addedViolationM > stop.overViolationM) {
+            if (out.penetrates && out.violationM > stop.overViolationM) {
                 out.stoppedEarly = true;
                 return out;
             }

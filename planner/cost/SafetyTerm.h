@@ -34,11 +34,8 @@ struct SafetyResult {
 };
 
 // When SafetyTerm::evaluate may stop before the last leg (the cost's early stop, PathCost::evaluateAgainst): once
-// the path is certainly infeasible (a leg penetrates, or alreadyInfeasible) and violationM + addedViolationM is
-// over overViolationM. The default never stops.
+// a leg penetrates and violationM is over overViolationM. The default never stops.
 struct SafetyStop {
-    bool alreadyInfeasible = false;
-    double addedViolationM = 0.0;
     double overViolationM = HUGE_VAL;
 };
 
