@@ -265,6 +265,11 @@ private slots:
         QCOMPARE(std::count(row.begin(), row.end(), '\t'), 11L);  // 12 fields, not cut into 132
         QVERIFY(row.size() > 300);
         QCOMPARE(formatText("%s-%d", std::string(5000, 'x').c_str(), 7).size(), size_t(5002));
+        // Either side of the first pass's buffer (256 bytes with the terminating zero): whole, and the same text.
+        for (size_t n : {254, 255, 256, 257}) {
+            const std::string want = std::string(n - 2, 'y') + "-7";
+            QCOMPARE(formatText("%s-%d", std::string(n - 2, 'y').c_str(), 7), want);
+        }
     }
 
     // --- obstacle files ---

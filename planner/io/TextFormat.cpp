@@ -6,13 +6,19 @@
 namespace fp {
 
 std::string formatText(const char* format, ...) {
+    // Most texts (a coordinate, a .waypoints row) fit a small buffer: formatted once. Only a longer one is
+    // measured by that first pass and formatted again into a string of its size (printing floating point is
+    // most of writing a 20,000-tree plan's files, so twice for every text was a sixth of that plan).
+    char small[256];
     va_list args, again;
     va_start(args, format);
     va_copy(again, args);
-    const int n = std::vsnprintf(nullptr, 0, format, args);
+    const int n = std::vsnprintf(small, sizeof small, format, args);
     va_end(args);
     std::string out;
-    if (n > 0) {
+    if (n > 0 && size_t(n) < sizeof small) {
+        out.assign(small, size_t(n));
+    } else if (n > 0) {
         out.resize(size_t(n) + 1);
         std::vsnprintf(out.data(), out.size(), format, again);
         out.resize(size_t(n));
