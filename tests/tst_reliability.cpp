@@ -10,6 +10,7 @@
 #include "mission/MissionJson.h"
 #include "mission/ObstacleImport.h"
 #include "mission/Workspace.h"
+#include "optim/Random.h"
 #include "optim/ThreadPool.h"
 #include "plan/SafetyAudit.h"
 #include "terrain/GridTerrain.h"
@@ -269,6 +270,32 @@ private slots:
         for (size_t n : {254, 255, 256, 257}) {
             const std::string want = std::string(n - 2, 'y') + "-7";
             QCOMPARE(formatText("%s-%d", std::string(n - 2, 'y').c_str(), 7), want);
+        }
+    }
+
+    // appendFixed (std::to_chars) prints what printf's %.Nf prints: ties of every kind, signs, zeros, the extremes,
+    // NaN and infinities, and 200,000 coordinates of the kind plan.kml holds.
+    void fixedDecimalsAsPrintf() {
+        auto same = [](double x, int decimals) {
+            std::string fast;
+            appendFixed(fast, x, decimals);
+            const std::string slow = formatText("%.*f", decimals, x);
+            if (fast != slow) qWarning("%.17g to %d decimals: %s, printf %s", x, decimals, fast.c_str(), slow.c_str());
+            return fast == slow;
+        };
+        const double special[] = {0.0, -0.0, 0.5, 1.5, 2.5, -2.5, 0.125, 0.375, 1.0005, 2.675, 1e-9, -1e-9, 5e-9, 1e300, -1e300,
+                                  1.7976931348623157e308, 4.9e-324, 123456789.123456789, NAN, -NAN, INFINITY, -INFINITY};
+        for (double x : special)
+            for (int d : {0, 1, 3, 6, 8, 17}) QVERIFY(same(x, d));
+        Random rng(7);
+        for (int i = 0; i < 200000; ++i) {
+            const double lon = rng.uniform(-180.0, 180.0), alt = rng.uniform(-50.0, 9000.0);
+            // Exact binary ties at the last printed digit: k / 2^11 has at most 11 binary places, so to 3 decimals
+            // some are exactly halfway.
+            const double tie = double(rng.below(1 << 20)) / 2048.0;
+            QVERIFY(same(lon, 8));
+            QVERIFY(same(alt, 3));
+            QVERIFY(same(tie, 3));
         }
     }
 

@@ -23,7 +23,13 @@ std::string escape(const std::string& s) {
 
 std::string coord(const Workspace& ws, const Eigen::Vector2d& en, double altM) {
     const GeoPoint g = ws.frame.toGeo(en);
-    return formatText("%.8f,%.8f,%.3f", g.lonDeg, g.latDeg, altM);
+    std::string text;  // "%.8f,%.8f,%.3f"
+    appendFixed(text, g.lonDeg, 8);
+    text += ',';
+    appendFixed(text, g.latDeg, 8);
+    text += ',';
+    appendFixed(text, altM, 3);
+    return text;
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "io/TextFormat.h"
 
+#include <charconv>
 #include <cstdarg>
 #include <cstdio>
 
@@ -25,6 +26,13 @@ std::string formatText(const char* format, ...) {
     }
     va_end(again);
     return out;
+}
+
+void appendFixed(std::string& out, double x, int decimals) {
+    char text[400];  // the largest double has 309 digits before the point
+    const std::to_chars_result r = std::to_chars(text, text + sizeof text, x, std::chars_format::fixed, decimals);
+    if (r.ec == std::errc()) out.append(text, r.ptr);
+    else out += formatText("%.*f", decimals, x);  // more decimals than the buffer holds
 }
 
 } // namespace fp
