@@ -174,19 +174,20 @@ private slots:
         }
         // And an abandoned bound (no cost known) is never taken for one.
         const PathProblem fine(workspaceOf(sample()), sample().waypoints);
-        CostBreakdown unknown;
-        unknown.abandoned = true;
+        const CostBreakdown unknown = abandonedCost();
         for (const auto& x : mixedPoints(fine, 8, 5)) QVERIFY(sameBreakdown(fine.evaluateAgainst(x.data(), unknown), fine.evaluate(x.data())));
     }
 
     void abandonedNeverWins() {
-        CostBreakdown hopeless, worst;
-        hopeless.abandoned = true;
+        const CostBreakdown hopeless = abandonedCost();
+        CostBreakdown worst;
         worst.feasible = false;
         worst.violation = 1e300;
         worst.total = 1e300;
         QVERIFY(!betterThan(hopeless, worst));
         QVERIFY(std::isnan(hopeless.fitness()));
+        // Nothing in it reads as a result to a caller that looks past the flag.
+        QVERIFY(!hopeless.feasible && !hopeless.collisionFree && std::isnan(hopeless.total) && std::isnan(hopeless.violation));
         QVERIFY(std::isnan(meanFitness({worst, hopeless})));
     }
 

@@ -28,10 +28,21 @@ struct CostBreakdown {
     }
 };
 
+// What an abandoned evaluation returns: nothing known, and nothing in it that reads as a result (infeasible, not
+// collision-free, NaN sums), should a caller look past the flag.
+inline CostBreakdown abandonedCost() {
+    const double unknown = std::numeric_limits<double>::quiet_NaN();
+    CostBreakdown c;
+    c.range = c.safe = c.alt = c.mission = c.total = c.violation = c.bandViolationM = unknown;
+    c.feasible = c.collisionFree = false;
+    c.abandoned = true;
+    return c;
+}
+
 // Feasibility first (the paper's pseudo-code lines 18-19): a feasible path beats any infeasible one; among
 // infeasible ones a collision-free one wins, then less collision, then (the band a constraint) less band
-// violation; otherwise the lower cost. An abandoned a is better than nothing (it lost to its bound, which every
-// caller holds as good as or better than what it compares a with); b is never abandoned.
+// violation; otherwise the lower cost. An abandoned a never wins: it lost to its bound, which every caller holds
+// at least as good as what it compares a with. b must not be abandoned.
 inline bool betterThan(const CostBreakdown& a, const CostBreakdown& b) {
     if (a.abandoned) return false;
     if (a.feasible != b.feasible) return a.feasible;

@@ -30,12 +30,12 @@ double PathCost::rangeCost(const FormationPath& path) const { return ws_->weight
 
 CostBreakdown PathCost::evaluateAgainst(const FormationPath& path, const CostBreakdown& bound) const {
     if (!stopsEarly_ || bound.abandoned) return evaluate(path);
-    CostBreakdown hopeless;
-    hopeless.abandoned = true;
+    const CostBreakdown hopeless = abandonedCost();
     // The terms cheapest first, near enough (separation costs less than safety but seldom decides). What each test
     // knows is a lower bound on the path's total (the sums as combine takes them: range + safe, then + alt, then
-    // + mission) or on its violation ((safety + ground) + separation), or that it is infeasible; against a feasible bound infeasible loses, against an infeasible one more
-    // violation loses. A NaN compares false and goes on to the full evaluation, whose NaNs beat nothing either.
+    // + mission) or on its violation ((safety + ground) + separation), or that it is infeasible; against a
+    // feasible bound infeasible loses, against an infeasible one more violation loses. A NaN compares false and
+    // goes on to the full evaluation, whose NaNs beat nothing either.
     const CostWeights& w = ws_->weights;
     const double range = rangeCost(path);
     if (bound.feasible && range >= bound.total) return hopeless;

@@ -32,7 +32,8 @@ struct RunControl {
     long maxEvaluations = 0;                                 // 0: no limit beyond the iteration count
     // Each evaluation against what the optimiser would keep it only if it beat (a particle's own best, a learner's
     // current cost; Problem::evaluateAgainst), so that a hopeless one may stop early. The same bests, curves and
-    // results, but the population's meanFitness may be NaN (where a current position's cost was abandoned): for studies, which record only the best.
+    // results, but the population's meanFitness may be NaN (where a current position's cost was abandoned): for
+    // studies, which record only the best.
     bool stopHopelessEvaluations = false;
 };
 

@@ -75,11 +75,7 @@ CostBreakdown PathProblem::evaluateAgainst(const double* x, const CostBreakdown&
     thread_local std::vector<double> ground;
     decodeCentroid(x, path, ground);
     // A centroid path already as long as a feasible bound's whole cost: the formation is not worth building.
-    if (cost_.stopsEarly() && bound.feasible && !bound.abandoned && cost_.rangeCost(path) >= bound.total) {
-        CostBreakdown hopeless;
-        hopeless.abandoned = true;
-        return hopeless;
-    }
+    if (cost_.stopsEarly() && bound.feasible && !bound.abandoned && cost_.rangeCost(path) >= bound.total) return abandonedCost();
     buildFormationPath(*ws_, path, ground.data());
     return cost_.evaluateAgainst(path, bound);
 }
