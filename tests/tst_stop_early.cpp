@@ -7,6 +7,7 @@
 #include "optim/Optimizer.h"
 #include "optim/Random.h"
 #include "optim/RunTracker.h"
+#include "optim/ThreadPool.h"
 #include "plan/PathCodec.h"
 #include "plan/StartPoints.h"
 #include "study/SceneGenerator.h"
@@ -192,7 +193,7 @@ private slots:
     }
 
     // The study's four algorithms from the study's start points: the same bests, positions and evaluation counts
-    // with and without stopping early, while a good part of the evaluations did stop early.
+    // with and without stopping early (and on one thread or two), while a good part of the evaluations stopped.
     void sameRunsEitherWay_data() {
         QTest::addColumn<QString>("algorithm");
         for (const char* a : {"gepso", "pso", "theta-pso", "tlbo"}) QTest::newRow(a) << QString(a);
@@ -208,8 +209,11 @@ private slots:
         const auto optimizer = makeOptimizer(algorithm.toStdString(), 40, 40, "{}", &err);
         QVERIFY2(optimizer, err.c_str());
         const Counting counted(problem);
+        // The early run on two threads: the per-thread scratch of evaluateAgainst must not mix points.
+        ThreadPool pool(2);
         RunControl plain, early;
         early.stopHopelessEvaluations = true;
+        early.pool = &pool;
         const OptimizerResult a = optimizer->run(problem, starts, 11, plain);
         const OptimizerResult b = optimizer->run(counted, starts, 11, early);
         QCOMPARE(b.evaluations, a.evaluations);
