@@ -65,10 +65,9 @@ QString describe(const CostBreakdown& c) {
         .arg(c.feasible ? "feasible" : "infeasible").arg(c.violation, 0, 'g', 17).arg(c.bandViolationM, 0, 'g', 17).arg(c.total, 0, 'g', 17);
 }
 
-// Decision vectors of every kind a run meets: what a short GEPSO run from the route asks about, taken evenly over
-// the run (the random first population, colliding and out of band; feasible ones far from and near the best;
-// half of them feasible),
-// and a few random ones anywhere in the box.
+// Decision vectors of every kind a run meets: what a short GEPSO run from the route asks about (the random first
+// population, colliding and out of band; feasible ones far from and near the best), half of them feasible, taken
+// evenly over the run; and an eighth random anywhere in the box.
 std::vector<std::vector<double>> mixedPoints(const PathProblem& problem, int count, std::uint64_t seed) {
     RouteResult route;
     const std::vector<std::vector<double>> starts = routeStartPoints(problem, 30, seed, route);
@@ -105,7 +104,7 @@ void everyPairOn(const Mission& m, int count, std::uint64_t seed) {
     for (const auto& c : full) feasible += c.feasible;
     // Bounds of both kinds, and paths that beat bounds of both kinds: else the test could pass by abandoning all.
     QVERIFY2(feasible >= count / 5 && feasible <= count - count / 5, qPrintable(QString::number(feasible)));
-    int abandonedFeasible = 0, abandonedInfeasible = 0, beatFeasible = 0, beatInfeasible = 0, fullButLost = 0;
+    int abandonedFeasible = 0, abandonedInfeasible = 0, beatFeasible = 0, beatInfeasible = 0;
     for (size_t i = 0; i < points.size(); ++i)
         for (size_t j = 0; j < points.size(); ++j) {
             const CostBreakdown& bound = full[j];
@@ -120,13 +119,10 @@ void everyPairOn(const Mission& m, int count, std::uint64_t seed) {
             QVERIFY2(sameBreakdown(r, full[i]), qPrintable(QString("path %1 against %2: %3 vs %4").arg(i).arg(j)
                                                                   .arg(r.total, 0, 'g', 17).arg(full[i].total, 0, 'g', 17)));
             if (wins) (bound.feasible ? beatFeasible : beatInfeasible) += 1;
-            else ++fullButLost;
         }
     QVERIFY2(abandonedFeasible > 0 && abandonedInfeasible > 0 && beatFeasible > 0 && beatInfeasible > 0,
              qPrintable(QString("abandoned %1 / %2, beaten %3 / %4 (feasible / infeasible bounds)")
                             .arg(abandonedFeasible).arg(abandonedInfeasible).arg(beatFeasible).arg(beatInfeasible)));
-    // A path against its own cost ties it, so it never beats it; that is abandoned or evaluated in full, either way.
-    Q_UNUSED(fullButLost);
 }
 
 // A problem that counts what evaluateAgainst abandons.
