@@ -1,6 +1,6 @@
 // Evaluations stopped once hopeless (Problem::evaluateAgainst, RunControl::stopHopelessEvaluations): a path's
-// cost against a bound is either the full evaluation bit for bit or abandoned, and abandoned only where the full
-// evaluation would not have beaten the bound; the four algorithms of the study give the same runs either way.
+// cost against a bound is either the full evaluation bit for bit or abandoned, and abandoned only where the bound
+// beats the full evaluation; the four algorithms of the study, and jDE, give the same runs either way.
 #include "TestPaths.h"
 
 #include "mission/MissionJson.h"
@@ -111,8 +111,8 @@ void everyPairOn(const Mission& m, int count, std::uint64_t seed) {
             const CostBreakdown r = problem.evaluateAgainst(points[i].data(), bound);
             const bool wins = betterThan(full[i], bound);
             if (r.abandoned) {
-                QVERIFY2(!wins, qPrintable(QString("path %1 abandoned against path %2's cost, which it beats: %3 vs %4")
-                                               .arg(i).arg(j).arg(describe(full[i]), describe(bound))));
+                QVERIFY2(betterThan(bound, full[i]), qPrintable(QString("path %1 abandoned against path %2's cost, which does not beat it: %3 vs %4")
+                                                               .arg(i).arg(j).arg(describe(full[i]), describe(bound))));
                 (bound.feasible ? abandonedFeasible : abandonedInfeasible) += 1;
                 continue;
             }
@@ -182,17 +182,19 @@ private slots:
         worst.violation = 1e300;
         worst.total = 1e300;
         QVERIFY(!betterThan(hopeless, worst));
+        QVERIFY(betterThan(worst, hopeless));  // what jDE asks of its target against an abandoned trial
         QVERIFY(std::isnan(hopeless.fitness()));
         // Nothing in it reads as a result to a caller that looks past the flag.
         QVERIFY(!hopeless.feasible && !hopeless.collisionFree && std::isnan(hopeless.total) && std::isnan(hopeless.violation));
         QVERIFY(std::isnan(meanFitness({worst, hopeless})));
     }
 
-    // The study's four algorithms from the study's start points: the same bests, positions and evaluation counts
-    // with and without stopping early (and on one thread or two), while a good part of the evaluations stopped.
+    // The study's four algorithms and jDE from the study's start points: the same bests, positions and evaluation
+    // counts with and without stopping early (and on one thread or two), while a good part of the evaluations
+    // stopped.
     void sameRunsEitherWay_data() {
         QTest::addColumn<QString>("algorithm");
-        for (const char* a : {"gepso", "pso", "theta-pso", "tlbo"}) QTest::newRow(a) << QString(a);
+        for (const char* a : {"gepso", "pso", "theta-pso", "tlbo", "jde"}) QTest::newRow(a) << QString(a);
     }
     void sameRunsEitherWay() {
         QFETCH(QString, algorithm);
@@ -226,8 +228,8 @@ private slots:
         QCOMPARE(counted.against.load(), a.evaluations - 40);
         QVERIFY2(counted.abandoned > counted.against / 4 && counted.abandoned < counted.against,
                  qPrintable(QString("%1 of %2").arg(counted.abandoned.load()).arg(counted.against.load())));
-        // The PSO family's mean is over where the particles are now, TLBO's over the learners it kept.
-        QCOMPARE(bool(std::isnan(b.history.back().meanFitness)), algorithm != "tlbo");
+        // The PSO family's mean is over where the particles are now, TLBO's and jDE's over what they kept.
+        QCOMPARE(bool(std::isnan(b.history.back().meanFitness)), algorithm != "tlbo" && algorithm != "jde");
     }
 };
 

@@ -16,8 +16,8 @@ struct CostBreakdown {
     bool feasible = true;     // what feasibility-first compares: collision-free (and in band, when the band is a constraint)
     bool collisionFree = true; // no drone's leg enters an obstacle's safety cylinder or touches the ground
     double unsafePenalty = 0.0;
-    // Evaluated against a bound (Problem::evaluateAgainst) and stopped once it could not be betterThan it: the
-    // path is worse than that bound (or ties it), and nothing else about it is known; the other fields are unset.
+    // Evaluated against a bound (Problem::evaluateAgainst) and stopped once the bound was certainly betterThan it:
+    // the path is worse than that bound, and nothing else about it is known; the other fields are unset.
     bool abandoned = false;
 
     // A scalar that orders like betterThan for plotting: an unsafe path sits above every safe one. NaN when
@@ -41,10 +41,11 @@ inline CostBreakdown abandonedCost() {
 
 // Feasibility first (the paper's pseudo-code lines 18-19): a feasible path beats any infeasible one; among
 // infeasible ones a collision-free one wins, then less collision, then (the band a constraint) less band
-// violation; otherwise the lower cost. An abandoned a never wins: it lost to its bound, which every caller holds
-// at least as good as what it compares a with. b must not be abandoned.
+// violation; otherwise the lower cost. An abandoned cost lost to its bound, and callers compare it only with
+// that bound or what is at least as good: so it never wins, and anything not abandoned beats it.
 inline bool betterThan(const CostBreakdown& a, const CostBreakdown& b) {
     if (a.abandoned) return false;
+    if (b.abandoned) return true;
     if (a.feasible != b.feasible) return a.feasible;
     if (!a.feasible) {
         if (a.violation != b.violation) return a.violation < b.violation;

@@ -34,11 +34,12 @@ CostBreakdown PathCost::evaluateAgainst(const FormationPath& path, const CostBre
     // The terms cheapest first, near enough (separation costs less than safety but seldom decides). What each test
     // knows is a lower bound on the path's total (the sums as combine takes them: range + safe, then + alt, then
     // + mission) or on its violation ((safety + ground) + separation), or that it is infeasible; against a
-    // feasible bound infeasible loses, against an infeasible one more violation loses. A NaN compares false and
+    // feasible bound infeasible or a larger J loses, against an infeasible one more violation loses (a tie is
+    // not a loss: jDE keeps a trial that ties). A NaN compares false and
     // goes on to the full evaluation, whose NaNs beat nothing either.
     const CostWeights& w = ws_->weights;
     const double range = rangeCost(path);
-    if (bound.feasible && range >= bound.total) return hopeless;
+    if (bound.feasible && range > bound.total) return hopeless;
     // Infeasible against a feasible bound, or with more violation than an infeasible one: the safety term stops
     // at the leg where that becomes certain (its violation alone a lower bound on the path's), and so does this.
     // Separation after it: most hopeless paths are found by the safety term and never need it.
@@ -52,11 +53,11 @@ CostBreakdown PathCost::evaluateAgainst(const FormationPath& path, const CostBre
         if (bound.feasible || s.violationM + apart.violationM > bound.violation) return hopeless;
     }
     const double rangeSafe = range + w.safe * (s.cost + apart.deficitM);
-    if (bound.feasible && rangeSafe >= bound.total) return hopeless;
+    if (bound.feasible && rangeSafe > bound.total) return hopeless;
     const AltitudeResult a = altitude_.evaluate(path.drones);
     // Everything but the mission term: exact but for the total, which the mission term can only raise (x + 0 is
-    // x here), so if this does not beat the bound the path does not either.
-    if (!betterThan(combine(range, apart, s, 0.0, a), bound)) return hopeless;
+    // x here), so if the bound beats this it beats the path.
+    if (betterThan(bound, combine(range, apart, s, 0.0, a))) return hopeless;
     return combine(range, apart, s, inspection_.evaluate(path.drones), a);
 }
 

@@ -19,9 +19,9 @@ class PathCost {
 public:
     explicit PathCost(std::shared_ptr<const Workspace> ws);
     CostBreakdown evaluate(const FormationPath& path) const;
-    // evaluate(path) while the path may be betterThan(bound); once it certainly is not, an abandoned breakdown
-    // (Problem::evaluateAgainst). Every term and violation is >= 0 and summed in one order, so a partial sum at
-    // or over the bound's is final (rounding is monotone). With a weight or danger level < 0 or not finite (never
+    // evaluate(path) unless betterThan(bound, result): once that is certain, an abandoned breakdown
+    // (Problem::evaluateAgainst). Every term and violation is >= 0 and summed in one order, so a partial sum over
+    // the bound's is final (rounding is monotone). With a weight or danger level < 0 or not finite (never
     // in a valid mission), or an abandoned bound, evaluate(path).
     CostBreakdown evaluateAgainst(const FormationPath& path, const CostBreakdown& bound) const;
     // The range term alone, as evaluate computes it: the first, cheapest test of evaluateAgainst (the centroid

@@ -69,7 +69,7 @@ OptimizerResult Jde::run(const Problem& problem, const std::vector<std::vector<d
                 }
             }
         }
-        run.evaluate(trial, trialCost);
+        run.evaluate(trial, trialCost, &cost);
         for (size_t i = 0; i < np; ++i)
             if (!betterThan(cost[i], trialCost[i])) {
                 x[i] = trial[i];

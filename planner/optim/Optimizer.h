@@ -30,10 +30,10 @@ struct RunControl {
     std::function<void(const IterationReport&, const std::vector<double>& bestX)> onBest;
     ThreadPool* pool = nullptr;                              // empty: evaluate on the calling thread
     long maxEvaluations = 0;                                 // 0: no limit beyond the iteration count
-    // Each evaluation against what the optimiser would keep it only if it beat (a particle's own best, a learner's
-    // current cost; Problem::evaluateAgainst), so that a hopeless one may stop early. The same bests, curves and
-    // results, but the population's meanFitness may be NaN (where a current position's cost was abandoned): for
-    // studies, which record only the best.
+    // Each evaluation against what the optimiser keeps it only if it beat (a particle's own best, a learner's
+    // current cost, jDE's target, which a tie replaces; Problem::evaluateAgainst), so that a hopeless one may
+    // stop early. The same bests, curves and results, but the population's meanFitness may be NaN (where a
+    // current position's cost was abandoned): for studies, which record only the best.
     bool stopHopelessEvaluations = false;
 };
 

@@ -15,8 +15,8 @@ public:
     virtual std::size_t dimension() const = 0;
     virtual void bounds(std::vector<double>& lower, std::vector<double>& upper) const = 0;
     virtual CostBreakdown evaluate(const double* x) const = 0;
-    // evaluate(x) when it may be betterThan(result, bound); once it certainly is not, a problem may stop and
-    // return a breakdown with abandoned set (an optimiser that only keeps x if it beats the bound loses nothing).
+    // evaluate(x) unless betterThan(bound, result): once that is certain, a problem may stop and return a
+    // breakdown with abandoned set (an optimiser that keeps x only if it beats or ties the bound loses nothing).
     // Whatever is returned not abandoned is evaluate(x) exactly. The default never stops early.
     virtual CostBreakdown evaluateAgainst(const double* x, const CostBreakdown& bound) const {
         (void)bound;
