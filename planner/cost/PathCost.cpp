@@ -28,8 +28,12 @@ CostBreakdown PathCost::evaluateReference(const FormationPath& path) const {
 
 double PathCost::rangeCost(const FormationPath& path) const { return ws_->weights.range * pathLengthM(path.centroid); }
 
-CostBreakdown PathCost::evaluateAgainst(const FormationPath& path, const CostBreakdown& bound) const {
-    if (!stopsEarly_ || bound.abandoned) return evaluate(path);
+CostBreakdown PathCost::evaluateAgainst(FormationPath& path, const CostBreakdown& bound,
+                                        const std::function<void(FormationPath&)>& buildDrones) const {
+    if (!stopsEarly_ || bound.abandoned) {
+        if (buildDrones) buildDrones(path);
+        return evaluate(path);
+    }
     const CostBreakdown hopeless = abandonedCost();
     // The terms cheapest first, near enough (separation costs less than safety but seldom decides). What each test
     // knows is a lower bound on the path's total (the sums as combine takes them: range + safe, then + alt, then
@@ -40,6 +44,7 @@ CostBreakdown PathCost::evaluateAgainst(const FormationPath& path, const CostBre
     const CostWeights& w = ws_->weights;
     const double range = rangeCost(path);
     if (bound.feasible && range > bound.total) return hopeless;
+    if (buildDrones) buildDrones(path);
     // Infeasible against a feasible bound, or with more violation than an infeasible one: the safety term stops
     // at the leg where that becomes certain (its violation alone a lower bound on the path's), and so does this.
     // Separation after it: most hopeless paths are found by the safety term and never need it.

@@ -7,6 +7,7 @@
 #include "cost/SeparationTerm.h"
 #include "formation/Formation.h"
 
+#include <functional>
 #include <memory>
 
 namespace fp {
@@ -23,10 +24,10 @@ public:
     // (Problem::evaluateAgainst). Every term and violation is >= 0 and summed in one order, so a partial sum over
     // the bound's is final (rounding is monotone). With a weight or danger level < 0 or not finite (never
     // in a valid mission), or an abandoned bound, evaluate(path).
-    CostBreakdown evaluateAgainst(const FormationPath& path, const CostBreakdown& bound) const;
-    // The range term alone, as evaluate computes it: the first, cheapest test of evaluateAgainst (the centroid
-    // path only, so a caller may test it before the drones' paths are built).
-    double rangeCost(const FormationPath& path) const;
+    // buildDrones, if given, fills path.drones after the first test (the range term, from the centroid alone), so
+    // a path that fails it never has its formation built.
+    CostBreakdown evaluateAgainst(FormationPath& path, const CostBreakdown& bound,
+                                  const std::function<void(FormationPath&)>& buildDrones = {}) const;
     // Whether evaluateAgainst may stop early (the weights and danger levels are >= 0).
     bool stopsEarly() const { return stopsEarly_; }
     // The same terms by the plain scalar code (every candidate obstacle through the term's own formula, the
@@ -37,6 +38,8 @@ public:
     const AltitudeTerm& altitude() const { return altitude_; }
 
 private:
+    // The range term alone, as evaluate computes it.
+    double rangeCost(const FormationPath& path) const;
     // Range and separation (one code for both paths) combined with the other terms.
     CostBreakdown combine(const FormationPath& path, const SafetyResult& safety, double inspection, const AltitudeResult& altitude) const;
     CostBreakdown combine(double range, const SeparationResult& apart, const SafetyResult& safety, double inspection,

@@ -74,10 +74,8 @@ CostBreakdown PathProblem::evaluateAgainst(const double* x, const CostBreakdown&
     thread_local FormationPath path;
     thread_local std::vector<double> ground;
     decodeCentroid(x, path, ground);
-    // A centroid path already longer than a feasible bound's whole cost: the formation is not worth building.
-    if (cost_.stopsEarly() && bound.feasible && !bound.abandoned && cost_.rangeCost(path) > bound.total) return abandonedCost();
-    buildFormationPath(*ws_, path, ground.data());
-    return cost_.evaluateAgainst(path, bound);
+    // The formation is built only if the centroid's range term leaves the path a chance against the bound.
+    return cost_.evaluateAgainst(path, bound, [&](FormationPath& p) { buildFormationPath(*ws_, p, ground.data()); });
 }
 
 CostBreakdown PathProblem::evaluatePath(FormationPath& path) const {

@@ -18,7 +18,7 @@ public:
     size_t dimension() const override { return size_t(3 * n_); }
     void bounds(std::vector<double>& lower, std::vector<double>& upper) const override;
     CostBreakdown evaluate(const double* x) const override;
-    // PathCost::evaluateAgainst, the range term tested before the drones' paths are built.
+    // PathCost::evaluateAgainst, the drones' paths built only once the range term leaves the path a chance.
     CostBreakdown evaluateAgainst(const double* x, const CostBreakdown& bound) const override;
 
     int freeWaypoints() const { return n_; }
