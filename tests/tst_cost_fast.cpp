@@ -5,7 +5,7 @@
 // ground, against one at a time, bit for bit; the AVX2 kernels against the SSE2
 // ones bit for bit; each way the safety term finds a leg's obstacles (fine index, sweep, coarse index) against the
 // reference bit for bit.
-#include "TestPaths.h"
+#include "TestMissions.h"
 
 #include "cost/InspectionTerm.h"
 #include "cost/SafetyTerm.h"
@@ -21,14 +21,6 @@
 using namespace fp;
 
 namespace {
-
-// The mission's workspace (a fixture that does not build stops the test with its diagnostics).
-std::shared_ptr<const Workspace> workspaceOf(const Mission& m) {
-    Diagnostics d;
-    auto ws = buildWorkspace(m, d);
-    if (!ws) qFatal("%s", d.toString().c_str());
-    return ws;
-}
 
 void compareOn(const Mission& m, int paths, std::uint64_t seed) {
     const auto ws = workspaceOf(m);
@@ -109,12 +101,6 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
     QVERIFY(withAltitude > 0);
 }
 
-Mission sample() {
-    const MissionLoad l = loadMissionFile(sourcePath("maps/orchard.mission.json").toStdString());
-    if (!l.ok) qFatal("%s", l.errorString().c_str());
-    return l.mission;
-}
-
 // The lowest id among the circles whose edge is nearest (the reference's plain loop).
 int nearestByLoop(const std::vector<ObstacleIndex::Circle>& circles, const Eigen::Vector2d& p) {
     int best = -1;
@@ -131,7 +117,7 @@ int nearestByLoop(const std::vector<ObstacleIndex::Circle>& circles, const Eigen
 class TestCostFast : public QObject {
     Q_OBJECT
 private slots:
-    void sameCostOnTheSample() { compareOn(sample(), 400, 1); }
+    void sameCostOnTheSample() { compareOn(sampleMission(), 400, 1); }
     void sameCostOnAFarm() { compareOn(makeFarmMission(), 200, 2); }
     void sameCostOnAnOrchardBlock() { compareOn(makeOrchardBlockMission(2000, 3), 100, 3); }
     // The per-cell lists against the plain loop: random circles, and a regular lattice of equal circles where
@@ -169,7 +155,7 @@ private slots:
     // for one to nine samples and a long leg, on the sample's DEM and on a farm's analytic ground: the reference's
     // sums bit for bit, and the sums move (so the legs were sampled at all).
     void altitudeOnOddLegs() {
-        for (const Mission& m : {sample(), makeFarmMission()}) {
+        for (const Mission& m : {sampleMission(), makeFarmMission()}) {
             const auto ws = workspaceOf(m);
             const PathProblem problem(ws, m.waypoints);
             const double spacingM = altitudeSampleSpacingM(*ws);
@@ -207,7 +193,7 @@ private slots:
     // band's edges, and well inside (where the term skips hypot): each one's deviation is the reference's bit for
     // bit, and those well inside add nothing.
     void inspectionAtTheBandEdges() {
-        Mission m = sample();
+        Mission m = sampleMission();
         const auto ws = workspaceOf(m);
         const InspectionTerm term(*ws);
         QVERIFY(term.hasTargets());
@@ -240,7 +226,7 @@ private slots:
     // sweeping half): each way's sums are the reference's bit for bit on random and on short-hop paths, and some
     // legs meet obstacles.
     void sweepSliceOnOddLayouts() {
-        const Mission m = sample();
+        const Mission m = sampleMission();
         const auto ws = workspaceOf(m);
         const PathProblem problem(ws, m.waypoints);
         std::vector<double> lo, hi;

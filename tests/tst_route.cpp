@@ -1,6 +1,6 @@
 // The route search (planner/plan/RouteSeeder.h) on orchards of thousands of trees: it finds the tracks, keeps its
 // clearance, stops when asked, reports progress and says so when its work bound runs out.
-#include "TestPaths.h"
+#include "TestMissions.h"
 
 #include "geo/LocalFrame.h"
 #include "geometry/SegmentCircle.h"
@@ -14,13 +14,6 @@
 using namespace fp;
 
 namespace {
-
-std::shared_ptr<const Workspace> workspaceOf(const Mission& m) {
-    Diagnostics d;
-    auto ws = buildWorkspace(m, d);
-    if (!ws) qFatal("%s", d.toString().c_str());
-    return ws;
-}
 
 // Independently of the search: every leg of the route keeps the clearance from every obstacle too tall to overfly.
 double leastMarginM(const Workspace& ws, const RouteResult& r) {

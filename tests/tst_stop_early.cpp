@@ -1,7 +1,7 @@
 // Evaluations stopped once hopeless (Problem::evaluateAgainst, RunControl::stopHopelessEvaluations): a path's
 // cost against a bound is either the full evaluation bit for bit or abandoned, and abandoned only where the bound
 // beats the full evaluation; the four algorithms of the study, and jDE, give the same runs either way.
-#include "TestPaths.h"
+#include "TestMissions.h"
 
 #include "mission/MissionJson.h"
 #include "optim/Optimizer.h"
@@ -21,19 +21,6 @@
 using namespace fp;
 
 namespace {
-
-Mission sample() {
-    const MissionLoad l = loadMissionFile(sourcePath("maps/orchard.mission.json").toStdString());
-    if (!l.ok) qFatal("%s", l.errorString().c_str());
-    return l.mission;
-}
-
-std::shared_ptr<const Workspace> workspaceOf(const Mission& m) {
-    Diagnostics d;
-    auto ws = buildWorkspace(m, d);
-    if (!ws) qFatal("%s", d.toString().c_str());
-    return ws;
-}
 
 // Bit for bit, every field (a NaN equals a NaN with the same bits).
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -149,7 +136,7 @@ private:
 class TestStopEarly : public QObject {
     Q_OBJECT
 private slots:
-    void everyPairOnTheSample() { everyPairOn(sample(), 60, 1); }
+    void everyPairOnTheSample() { everyPairOn(sampleMission(), 60, 1); }
     void everyPairOnAnOrchardBlock() { everyPairOn(makeOrchardBlockMission(2000, 3), 40, 3); }
     void everyPairOnTheAnalyticOrchard() {
         REQUIRE_SHARED();
@@ -161,16 +148,16 @@ private slots:
     // A weight below zero (the validator refuses it; a workspace built in code may hold it) would let a later
     // term lower the total: then nothing stops early.
     void aNegativeWeightNeverStops() {
-        Workspace ws = *workspaceOf(sample());
+        Workspace ws = *workspaceOf(sampleMission());
         ws.weights.mission = -1.0;
-        const PathProblem problem(std::make_shared<const Workspace>(ws), sample().waypoints);
+        const PathProblem problem(std::make_shared<const Workspace>(ws), sampleMission().waypoints);
         QVERIFY(!problem.cost().stopsEarly());
         for (const auto& x : mixedPoints(problem, 8, 4)) {
             CostBreakdown bound;  // feasible, total 0: every path is hopeless against it
             QVERIFY(!problem.evaluateAgainst(x.data(), bound).abandoned);
         }
         // And an abandoned bound (no cost known) is never taken for one.
-        const PathProblem fine(workspaceOf(sample()), sample().waypoints);
+        const PathProblem fine(workspaceOf(sampleMission()), sampleMission().waypoints);
         const CostBreakdown unknown = abandonedCost();
         for (const auto& x : mixedPoints(fine, 8, 5)) QVERIFY(sameBreakdown(fine.evaluateAgainst(x.data(), unknown), fine.evaluate(x.data())));
     }
@@ -198,7 +185,7 @@ private slots:
     }
     void sameRunsEitherWay() {
         QFETCH(QString, algorithm);
-        const Mission m = sample();
+        const Mission m = sampleMission();
         const PathProblem problem(workspaceOf(m), m.waypoints);
         RouteResult route;
         const auto starts = routeStartPoints(problem, 40, 11, route);
