@@ -267,6 +267,51 @@ private slots:
             QVERIFY2(meeting > 20, qPrintable(QString("layout %1: %2 paths meet an obstacle").arg(layout).arg(meeting)));
         }
     }
+    // The four-lane kernel takes the pairs of many legs at once (one stream to the end of the path without a stop,
+    // leg by leg with one); a leg of no length goes to the scalar loop between them (which adds nothing for it).
+    // Paths with stacked waypoints among their legs, drones flying different numbers of legs (each then finds its
+    // own candidates), both modes: the reference's sums bit for bit, with and without AVX2.
+    void pairStreamAroundZeroLengthLegs() {
+        const Mission m = sampleMission();
+        const auto ws = workspaceOf(m);
+        const SafetyTerm term(*ws), sweepOnly(*ws, SafetySearch::Sweep), fineOnly(*ws, SafetySearch::FineIndex);
+        Random rng(31);
+        std::vector<int> scratch;
+        int stacked = 0, meeting = 0;
+        for (int i = 0; i < 300; ++i) {
+            std::vector<std::vector<Eigen::Vector3d>> drones(ws->drones.size());
+            const size_t points = 4 + size_t(i % 9);
+            for (size_t d = 0; d < drones.size(); ++d) {
+                const size_t count = i % 3 == 0 ? points + d : points;  // a third of the paths: unequal lengths
+                for (size_t j = 0; j < count; ++j) {
+                    if (j > 0 && rng.uniform(0, 1) < 0.3) {
+                        drones[d].push_back(drones[d].back());  // stacked: a leg of no length
+                        ++stacked;
+                        continue;
+                    }
+                    drones[d].push_back({rng.uniform(ws->boxMinM.x(), ws->boxMaxM.x()), rng.uniform(ws->boxMinM.y(), ws->boxMaxM.y()),
+                                         rng.uniform(-1.0, 12.0)});
+                }
+            }
+            const SafetyResult exact = term.evaluateReference(drones, scratch);
+            for (const bool avx2 : {true, false}) {
+                allowCostAvx2(avx2);
+                for (const SafetyTerm* way : {&term, &sweepOnly, &fineOnly})
+                    for (const double limit : {HUGE_VAL, 1e300}) {  // no stop: one stream; a stop never met: leg by leg
+                        SafetyStop stop;
+                        stop.overViolationM = limit;
+                        const SafetyResult r = way->evaluate(drones, scratch, stop);
+                        QVERIFY2(r.cost == exact.cost, qPrintable(QString("path %1: %2 vs %3").arg(i).arg(r.cost, 0, 'g', 17).arg(exact.cost, 0, 'g', 17)));
+                        QVERIFY(r.violationM == exact.violationM);
+                        QCOMPARE(r.penetrates, exact.penetrates);
+                        QVERIFY(!r.stoppedEarly);
+                    }
+            }
+            allowCostAvx2(true);
+            meeting += exact.penetrates;
+        }
+        QVERIFY2(stacked > 300 && meeting > 100, qPrintable(QString("%1 stacked, %2 meeting").arg(stacked).arg(meeting)));
+    }
     void sameCostOnASparseFarm() {
         Mission m = makeFarmMission(10, 4);
         compareOn(m, 200, 4);

@@ -58,11 +58,17 @@ SafetyTerm::SafetyTerm(const Workspace& ws, SafetySearch search) : ws_(ws), sear
     centerN_.resize(size_t(n));
     reach_.resize(size_t(n));
     reach2_.resize(size_t(n));
+    radius_.resize(size_t(n));
+    top_.resize(size_t(n));
+    danger_.resize(size_t(n));
     for (Eigen::Index k = 0; k < n; ++k) {
         const Obstacle& o = ws.obstacles[size_t(k)];
         const double reach = o.radiusM + ws.largestSafeRadiusM + ws.weights.safetyMarginM;
         centerE_[size_t(k)] = o.centerM.x();
         centerN_[size_t(k)] = o.centerM.y();
+        radius_[size_t(k)] = o.radiusM;
+        top_[size_t(k)] = o.topM;
+        danger_[size_t(k)] = o.danger;
         // A hair over the exact reach, so the reject never drops a circle the exact test would keep.
         reach_[size_t(k)] = reach * (1.0 + 1e-9) + 1e-9;
         reach2_[size_t(k)] = reach * reach * (1.0 + 1e-9) + 1e-12;
@@ -148,9 +154,189 @@ inline void addLegObstacle(const Leg& leg, const Obstacle& o, double safeR, doub
     }
 }
 
+// A leg's candidates beside each other (structure of arrays, in the list's order) for the four-lane kernel, with
+// three lanes of room past the last so a group's loads stay inside.
+struct CandidateArrays {
+    std::vector<double> e, n, radius, top, danger;
+    size_t size = 0;
+    void clear() { size = 0; }
+    void append(const int* ids, size_t count, const double* cE, const double* cN, const double* rad, const double* top_,
+                const double* danger_) {
+        if (e.size() < size + count + 3) {
+            const size_t room = 2 * (size + count) + 8;
+            for (auto* v : {&e, &n, &radius, &top, &danger}) v->resize(room, 0.0);
+        }
+        for (size_t q = 0; q < count; ++q) {
+            const size_t k = size_t(ids[q]);
+            e[size + q] = cE[k];
+            n[size + q] = cN[k];
+            radius[size + q] = rad[k];
+            top[size + q] = top_[k];
+            danger[size + q] = danger_[k];
+        }
+        size += count;
+    }
+};
+
+// Leg-obstacle pairs for the four-lane kernel, each with its leg (structure of arrays, in the order the scalar
+// loop meets them: drone by drone, leg by leg, candidate by candidate), so a group of four may span legs: a
+// drone's leg holds a few candidates, and taken leg by leg each group's long chain of divisions and square
+// roots waited on the one before.
+struct PairStream {
+    std::vector<double> e, n, radius, top, danger, ax, ay, abx, aby, len2, len, az, dz, safeR;
+    size_t size = 0;
+    void clear() { size = 0; }
+    // Room for count more pairs, and three lanes past them.
+    void grow(size_t count) {
+        if (e.size() >= size + count + 3) return;
+        const size_t room = 2 * (size + count) + 8;
+        for (auto* v : {&e, &n, &radius, &top, &danger, &ax, &ay, &abx, &aby, &len2, &len, &az, &dz, &safeR}) v->resize(room, 0.0);
+    }
+    // The leg's fields for the count pairs just written.
+    void addLeg(const Leg& leg, double safeRadiusM, size_t count) {
+        const double dzM = leg.b3.z() - leg.a3.z();
+        for (size_t q = size; q < size + count; ++q) {
+            ax[q] = leg.a.x();
+            ay[q] = leg.a.y();
+            abx[q] = leg.ab.x();
+            aby[q] = leg.ab.y();
+            len2[q] = leg.len2;
+            len[q] = leg.len;
+            az[q] = leg.a3.z();
+            dz[q] = dzM;
+            safeR[q] = safeRadiusM;
+        }
+        size += count;
+    }
+    // The candidates at from .. from + count of c (a shared list), against the leg.
+    void add(const Leg& leg, double safeRadiusM, const CandidateArrays& c, size_t from, size_t count) {
+        grow(count);
+        std::copy_n(c.e.data() + from, count, e.data() + size);
+        std::copy_n(c.n.data() + from, count, n.data() + size);
+        std::copy_n(c.radius.data() + from, count, radius.data() + size);
+        std::copy_n(c.top.data() + from, count, top.data() + size);
+        std::copy_n(c.danger.data() + from, count, danger.data() + size);
+        addLeg(leg, safeRadiusM, count);
+    }
+    // The obstacles ids[0 .. count) (a drone's own list), from the arrays by id, against the leg.
+    void add(const Leg& leg, double safeRadiusM, const int* ids, size_t count, const double* cE, const double* cN, const double* rad,
+             const double* top_, const double* danger_) {
+        grow(count);
+        for (size_t q = 0; q < count; ++q) {
+            const size_t k = size_t(ids[q]);
+            e[size + q] = cE[k];
+            n[size + q] = cN[k];
+            radius[size + q] = rad[k];
+            top[size + q] = top_[k];
+            danger[size + q] = danger_[k];
+        }
+        addLeg(leg, safeRadiusM, count);
+    }
+};
+
 } // namespace
 
 namespace {
+
+#ifdef FP_SWEEP_AVX2
+// std::clamp(v, 0, 1) lane by lane: v < 0 ? 0 : (1 < v ? 1 : v), so NaN and -0 come out as the scalar's.
+__attribute__((target("avx2"), always_inline)) inline __m256d clamp01(__m256d v) {
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    return _mm256_blendv_pd(_mm256_blendv_pd(v, one, _mm256_cmp_pd(one, v, _CMP_LT_OQ)), zero, _mm256_cmp_pd(v, zero, _CMP_LT_OQ));
+}
+
+// The four values of v at the positions at[0 .. 3] (AMD's first EPYCs gather slower than four loads).
+__attribute__((target("avx2"), always_inline)) inline __m256d gather(const std::vector<double>& v, const int* at) {
+    return _mm256_set_pd(v[size_t(at[3])], v[size_t(at[2])], v[size_t(at[1])], v[size_t(at[0])]);
+}
+
+// addLegObstacle on every pair of the stream, four at a time: each lane the scalar's expressions in its order
+// (max_pd(v, 0) is std::max(0.0, v), min_pd(y, x) std::min(x, y), NaN included; no fused multiply-add), a lane
+// going on only where the scalar would not have returned; the sums then taken lane by lane in the stream's order,
+// so they are the scalar loop's bit for bit. Every pair's leg has a length (len2 > 0).
+// In two passes: the first reject over every pair, then the rest over the pairs it keeps (fewer than half),
+// packed four to a group: the rest's square roots and divisions, several times a multiplication's cost, are
+// then taken for lanes that need them (on the sample a group of four held one or two such pairs).
+__attribute__((target("avx2"))) void addPairs4(const PairStream& p, double margin, SafetyResult& out) {
+    thread_local std::vector<int> kept;
+    thread_local std::vector<double> tMids, closest2s, ac2s;
+    if (kept.size() < p.size + 4) {
+        kept.resize(p.size + 4);
+        tMids.resize(p.size + 4);
+        closest2s.resize(p.size + 4);
+        ac2s.resize(p.size + 4);
+    }
+    alignas(16) static const int lanesOf[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+                                                  {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+                                                  {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+    const __m256d zero = _mm256_setzero_pd(), vMargin = _mm256_set1_pd(margin), slack = _mm256_set1_pd(1.0 + 1e-12);
+    size_t keptCount = 0;
+    for (size_t k = 0; k < p.size; k += 4) {
+        const size_t left = p.size - k;
+        const int lanes = left >= 4 ? 15 : (1 << left) - 1;
+        const __m256d ax = _mm256_loadu_pd(p.ax.data() + k), ay = _mm256_loadu_pd(p.ay.data() + k);
+        const __m256d abx = _mm256_loadu_pd(p.abx.data() + k), aby = _mm256_loadu_pd(p.aby.data() + k);
+        const __m256d ce = _mm256_loadu_pd(p.e.data() + k), cn = _mm256_loadu_pd(p.n.data() + k);
+        const __m256d acx = _mm256_sub_pd(ce, ax), acy = _mm256_sub_pd(cn, ay);
+        const __m256d tMid = _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(acx, abx), _mm256_mul_pd(acy, aby)), _mm256_loadu_pd(p.len2.data() + k));
+        const __m256d tClosest = clamp01(tMid);
+        const __m256d ex = _mm256_sub_pd(_mm256_add_pd(ax, _mm256_mul_pd(tClosest, abx)), ce);
+        const __m256d ey = _mm256_sub_pd(_mm256_add_pd(ay, _mm256_mul_pd(tClosest, aby)), cn);
+        const __m256d closest2 = _mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ey, ey));
+        const __m256d r = _mm256_add_pd(_mm256_loadu_pd(p.radius.data() + k), _mm256_add_pd(_mm256_loadu_pd(p.safeR.data() + k), vMargin));
+        const int live = _mm256_movemask_pd(_mm256_cmp_pd(closest2, _mm256_mul_pd(_mm256_mul_pd(r, r), slack), _CMP_NGE_UQ)) & lanes;
+        _mm256_storeu_pd(tMids.data() + k, tMid);
+        _mm256_storeu_pd(closest2s.data() + k, closest2);
+        _mm256_storeu_pd(ac2s.data() + k, _mm256_add_pd(_mm256_mul_pd(acx, acx), _mm256_mul_pd(acy, acy)));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(kept.data() + keptCount),
+                         _mm_add_epi32(_mm_set1_epi32(int(k)), _mm_load_si128(reinterpret_cast<const __m128i*>(lanesOf[live]))));
+        keptCount += size_t(__builtin_popcount(unsigned(live)));
+    }
+    for (size_t g = keptCount; g < keptCount + 4; ++g) kept[g] = kept[0];  // a valid pair for the idle lanes
+    for (size_t g = 0; g < keptCount; g += 4) {
+        const int* at = kept.data() + g;
+        const size_t left = keptCount - g;
+        int live = left >= 4 ? 15 : (1 << left) - 1;
+        const __m256d safeR = gather(p.safeR, at), radius = gather(p.radius, at);
+        const __m256d inflation = _mm256_add_pd(safeR, vMargin);
+        const __m256d r = _mm256_add_pd(radius, inflation), r2 = _mm256_mul_pd(r, r);
+        const __m256d closest = _mm256_sqrt_pd(gather(closest2s, at));
+        live &= _mm256_movemask_pd(_mm256_cmp_pd(closest, r, _CMP_NGE_UQ));
+        if (!live) continue;
+        const __m256d tMid = gather(tMids, at), len2 = gather(p.len2, at), len = gather(p.len, at);
+        const __m256d az = gather(p.az, at), dz = gather(p.dz, at), top = gather(p.top, at);
+        const __m256d perp2 = _mm256_max_pd(_mm256_sub_pd(gather(ac2s, at), _mm256_mul_pd(_mm256_mul_pd(tMid, tMid), len2)), zero);
+        const __m256d halfChord = _mm256_div_pd(_mm256_sqrt_pd(_mm256_max_pd(_mm256_sub_pd(r2, perp2), zero)), len);
+        const __m256d tEnter = clamp01(_mm256_sub_pd(tMid, halfChord)), tExit = clamp01(_mm256_add_pd(tMid, halfChord));
+        const __m256d l = _mm256_mul_pd(_mm256_sub_pd(tExit, tEnter), len);
+        const __m256d lowest = _mm256_min_pd(_mm256_add_pd(az, _mm256_mul_pd(tExit, dz)), _mm256_add_pd(az, _mm256_mul_pd(tEnter, dz)));
+        live &= _mm256_movemask_pd(_mm256_cmp_pd(lowest, _mm256_add_pd(top, inflation), _CMP_NGE_UQ));
+        const __m256d rl = _mm256_mul_pd(r, l);
+        const __m256d cost = _mm256_blendv_pd(_mm256_div_pd(rl, closest), rl, _mm256_cmp_pd(closest, l, _CMP_LE_OQ));
+        live &= _mm256_movemask_pd(_mm256_cmp_pd(cost, zero, _CMP_NLE_UQ));
+        if (!live) continue;
+        alignas(32) double add[4], violation[4];
+        _mm256_store_pd(add, _mm256_mul_pd(gather(p.danger, at), cost));
+        const __m256d rs = _mm256_add_pd(radius, safeR);
+        int inside = _mm256_movemask_pd(_mm256_cmp_pd(closest, rs, _CMP_NGE_UQ)) & live;
+        if (inside) {
+            const __m256d halfChordS = _mm256_div_pd(_mm256_sqrt_pd(_mm256_max_pd(_mm256_sub_pd(_mm256_mul_pd(rs, rs), perp2), zero)), len);
+            const __m256d sEnter = clamp01(_mm256_sub_pd(tMid, halfChordS)), sExit = clamp01(_mm256_add_pd(tMid, halfChordS));
+            const __m256d lowestS = _mm256_min_pd(_mm256_add_pd(az, _mm256_mul_pd(sExit, dz)), _mm256_add_pd(az, _mm256_mul_pd(sEnter, dz)));
+            inside &= _mm256_movemask_pd(_mm256_cmp_pd(lowestS, _mm256_add_pd(top, safeR), _CMP_LT_OQ));
+            _mm256_store_pd(violation, _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(sExit, sEnter), len), _mm256_sub_pd(rs, closest)));
+        }
+        for (int b = 0; b < 4; ++b) {
+            if (!(live & (1 << b))) continue;
+            out.cost += add[b];
+            if (inside & (1 << b)) {
+                out.penetrates = true;
+                out.violationM += violation[b];
+            }
+        }
+    }
+}
+#endif
 
 #ifdef FP_SWEEP_AVX2
 // The sweep's SSE2 loop four obstacles at a time: the same operations lane by lane (AVX2 has no fused multiply-add
@@ -159,6 +345,13 @@ __attribute__((target("avx2"))) int sweepAvx2(const double* cE, const double* cN
                                               double ay0, double bx0, double by0, double inv, double grow, std::vector<int>& near) {
     const __m256d ax = _mm256_set1_pd(ax0), ay = _mm256_set1_pd(ay0), bx = _mm256_set1_pd(bx0), by = _mm256_set1_pd(by0);
     const __m256d vinv = _mm256_set1_pd(inv), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), vgrow = _mm256_set1_pd(grow);
+    // Each group's passing positions written at once (a table of the mask's lanes), not pushed one by one: the
+    // pushes' branches mispredicted on the random outcomes.
+    alignas(16) static const int lanesOf[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+                                                  {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+                                                  {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+    size_t at = near.size();
+    near.resize(at + size_t(n) + 4);
     int k = 0;
     for (; k + 4 <= n; k += 4) {
         const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(cE + k), ax), dy = _mm256_sub_pd(_mm256_loadu_pd(cN + k), ay);
@@ -167,12 +360,12 @@ __attribute__((target("avx2"))) int sweepAvx2(const double* cE, const double* cN
         const __m256d ex = _mm256_sub_pd(_mm256_mul_pd(t, bx), dx), ey = _mm256_sub_pd(_mm256_mul_pd(t, by), dy);
         const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ey, ey));
         const __m256d rr = _mm256_add_pd(_mm256_loadu_pd(reach + k), vgrow);
-        int m = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rr, rr), _CMP_LT_OQ));
-        while (m) {
-            near.push_back(k + __builtin_ctz(unsigned(m)));
-            m &= m - 1;
-        }
+        const int m = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rr, rr), _CMP_LT_OQ));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(near.data() + at),
+                         _mm_add_epi32(_mm_set1_epi32(k), _mm_load_si128(reinterpret_cast<const __m128i*>(lanesOf[m]))));
+        at += size_t(__builtin_popcount(unsigned(m)));
     }
+    near.resize(at);
     return k;
 }
 #endif
@@ -210,9 +403,16 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
         to = bucketFirst_[size_t(bucketOf(east + slackM)) + 1];
     }
     const size_t first = near.size();
-    const double* cE = sortedE_.data() + from;
-    const double* cN = sortedN_.data() + from;
-    const double* reach = sortedReach_.data() + from;
+    // A slice of most obstacles (a long leg over a small scene, as the sample's): all of them in id order instead,
+    // a few more tests but no ids to map and sort.
+    const bool byId = 2 * (to - from) >= int(sortedE_.size());
+    if (byId) {
+        from = 0;
+        to = int(sortedE_.size());
+    }
+    const double* cE = (byId ? centerE_.data() : sortedE_.data()) + from;
+    const double* cN = (byId ? centerN_.data() : sortedN_.data()) + from;
+    const double* reach = (byId ? reach_.data() : sortedReach_.data()) + from;
     const int n = to - from;
     int k = 0;
 #ifdef FP_SWEEP_AVX2
@@ -237,6 +437,7 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
 #endif
     for (; k < n; ++k)
         if (reaches(cE, cN, reach, k, a, ab, inv, grow)) near.push_back(k);
+    if (byId) return;
     // Positions in the slice to ids, ascending (the exact tests add in id order).
     for (size_t q = first; q < near.size(); ++q) near[q] = sortedId_[size_t(from + near[q])];
     std::sort(near.begin() + std::ptrdiff_t(first), near.end());
@@ -307,7 +508,22 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     constexpr double kWalkSetupCost = 30.0;
     const double fineCostPerM = 5.0 * (1.0 + index_.filedPerCell()) / index_.cellM();
     const double coarseCostPerM = 5.0 * (1.0 + coarse_.filedPerCell()) / coarse_.cellM();
+    // The four-lane kernel's arrays: the shared lists' candidates beside them, and the pairs it has yet to take.
+    // Where the stop can never hold (no bound: the full evaluation) every leg's pairs go in one stream, taken at
+    // the end; else leg by leg, so the stop is tested where the scalar loop tests it.
+    thread_local CandidateArrays sharedArrays;
+    thread_local PairStream pairs;
+    const bool wide = costUsesAvx2();
+    const bool oneStream = !(stop.overViolationM < HUGE_VAL);
+    pairs.clear();
+    auto flush = [&] {
+#ifdef FP_SWEEP_AVX2
+        if (pairs.size > 0) addPairs4(pairs, margin, out);
+#endif
+        pairs.clear();
+    };
     shared.clear();
+    sharedArrays.clear();
     sharedStart.assign(legs + 1, 0);
     thread_local std::vector<char> swept;
     swept.assign(legs, 0);
@@ -344,6 +560,9 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             sweep(ma, ab, rho, shared);
         }
         sharedStart[j + 1] = int(shared.size());
+        if (wide)
+            sharedArrays.append(shared.data() + sharedStart[j], size_t(sharedStart[j + 1] - sharedStart[j]), centerE_.data(),
+                                centerN_.data(), radius_.data(), top_.data(), danger_.data());
     };
     for (size_t i = 0; i < drones; ++i) {
         const double safeR = ws_.drones[i].safeRadiusM;
@@ -351,10 +570,13 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
         for (size_t j = 0; j + 1 < p.size(); ++j) {
             if (sharing && i == 0) collectShared(j);
             const int* ids;
-            size_t count;
+            size_t count, from = 0;
+            bool fromShared = false;
             if (j < legs && swept[j]) {
-                ids = shared.data() + sharedStart[j];
-                count = size_t(sharedStart[j + 1] - sharedStart[j]);
+                fromShared = true;
+                from = size_t(sharedStart[j]);
+                ids = shared.data() + from;
+                count = size_t(sharedStart[j + 1]) - from;
             } else {
                 nextStamp();
                 const Eigen::Vector2d a = p[j].head<2>(), ab = p[j + 1].head<2>() - a;
@@ -374,13 +596,23 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             }
             if (count == 0) continue;
             const Leg legGeometry(p[j], p[j + 1]);
-            for (size_t q = 0; q < count; ++q) addLegObstacle(legGeometry, ws_.obstacles[size_t(ids[q])], safeR, margin, out);
+            if (wide && legGeometry.len2 > 0) {
+                if (fromShared)
+                    pairs.add(legGeometry, safeR, sharedArrays, from, count);
+                else
+                    pairs.add(legGeometry, safeR, ids, count, centerE_.data(), centerN_.data(), radius_.data(), top_.data(), danger_.data());
+                if (!oneStream) flush();
+            } else {
+                flush();  // the pairs before this leg's first, in order
+                for (size_t q = 0; q < count; ++q) addLegObstacle(legGeometry, ws_.obstacles[size_t(ids[q])], safeR, margin, out);
+            }
             if (out.penetrates && out.violationM > stop.overViolationM) {
                 out.stoppedEarly = true;
                 return out;
             }
         }
     }
+    flush();
     return out;
 }
 

@@ -54,6 +54,8 @@ public:
     // leg, shared by every drone's leg j: from one sweep of all obstacles (structure of arrays, four at a time)
     // or one walk of a coarser index along the mean leg. Those whose grown circle the leg's projection cannot
     // reach are rejected on squared distances first.
+    // With AVX2 the exact tests take four leg-obstacle pairs at a time, from a stream of every leg's pairs (the
+    // first reject over all of them, the rest over those it keeps), their sums in the scalar loop's order.
     // With a stop, the drones' legs are taken (and the shared candidates found) one by one until it holds.
     SafetyResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch,
                           const SafetyStop& stop = {}) const;
@@ -83,6 +85,8 @@ private:
     // and its square, for the reject test, which runs over all of them at once when the legs would cross more
     // index cells than that costs.
     std::vector<double> centerE_, centerN_, reach_, reach2_;
+    // And what the exact test reads, by id, copied beside each leg's candidates for the four-lane kernel.
+    std::vector<double> radius_, top_, danger_;
     // The same arrays sorted by east (ties by id), with each position's id, for the sweep: only the slice whose
     // east is within the largest reach of the leg's east extent can pass. Buckets over the east range give a slice
     // holding it without a search: bucketFirst_[b] is the first sorted position in bucket b or after.
