@@ -178,59 +178,25 @@ struct CandidateArrays {
     }
 };
 
-// Leg-obstacle pairs for the four-lane kernel, each with its leg (structure of arrays, in the order the scalar
-// loop meets them: drone by drone, leg by leg, candidate by candidate), so a group of four may span legs: a
-// drone's leg holds a few candidates, and taken leg by leg each group's long chain of divisions and square
-// roots waited on the one before.
-struct PairStream {
-    std::vector<double> e, n, radius, top, danger, ax, ay, abx, aby, len2, len, az, dz, safeR;
-    size_t size = 0;
-    void clear() { size = 0; }
-    // Room for count more pairs, and three lanes past them.
-    void grow(size_t count) {
-        if (e.size() >= size + count + 3) return;
-        const size_t room = 2 * (size + count) + 8;
-        for (auto* v : {&e, &n, &radius, &top, &danger, &ax, &ay, &abx, &aby, &len2, &len, &az, &dz, &safeR}) v->resize(room, 0.0);
-    }
-    // The leg's fields for the count pairs just written.
-    void addLeg(const Leg& leg, double safeRadiusM, size_t count) {
-        const double dzM = leg.b3.z() - leg.a3.z();
-        for (size_t q = size; q < size + count; ++q) {
-            ax[q] = leg.a.x();
-            ay[q] = leg.a.y();
-            abx[q] = leg.ab.x();
-            aby[q] = leg.ab.y();
-            len2[q] = leg.len2;
-            len[q] = leg.len;
-            az[q] = leg.a3.z();
-            dz[q] = dzM;
-            safeR[q] = safeRadiusM;
-        }
-        size += count;
-    }
-    // The candidates at from .. from + count of c (a shared list), against the leg.
-    void add(const Leg& leg, double safeRadiusM, const CandidateArrays& c, size_t from, size_t count) {
-        grow(count);
-        std::copy_n(c.e.data() + from, count, e.data() + size);
-        std::copy_n(c.n.data() + from, count, n.data() + size);
-        std::copy_n(c.radius.data() + from, count, radius.data() + size);
-        std::copy_n(c.top.data() + from, count, top.data() + size);
-        std::copy_n(c.danger.data() + from, count, danger.data() + size);
-        addLeg(leg, safeRadiusM, count);
-    }
-    // The obstacles ids[0 .. count) (a drone's own list), from the arrays by id, against the leg.
-    void add(const Leg& leg, double safeRadiusM, const int* ids, size_t count, const double* cE, const double* cN, const double* rad,
-             const double* top_, const double* danger_) {
-        grow(count);
-        for (size_t q = 0; q < count; ++q) {
-            const size_t k = size_t(ids[q]);
-            e[size + q] = cE[k];
-            n[size + q] = cN[k];
-            radius[size + q] = rad[k];
-            top[size + q] = top_[k];
-            danger[size + q] = danger_[k];
-        }
-        addLeg(leg, safeRadiusM, count);
+// A drone's leg as the four-lane kernel reads it.
+struct LegFields {
+    double ax, ay, abx, aby, len2, len, az, dz, safeR;
+};
+
+// The pairs the kernel's first reject kept, in the order the scalar loop meets them (drone by drone, leg by leg,
+// candidate by candidate): each with its candidate's position in the arrays, its leg, and what the first pass
+// computed for it (tMid, closest2, ac2, at the pair's place in the pass's order).
+struct KeptPairs {
+    std::vector<int> pairAt, candidateAt, legAt;
+    std::vector<double> tMid, closest2, ac2;
+    size_t count = 0, pairs = 0;
+    void clear() { count = pairs = 0; }
+    // Room for a leg of n more pairs, and three lanes past them.
+    void grow(size_t n) {
+        if (pairAt.size() < count + n + 4)
+            for (auto* v : {&pairAt, &candidateAt, &legAt}) v->resize(2 * (count + n) + 8);
+        if (tMid.size() < pairs + n + 4)
+            for (auto* v : {&tMid, &closest2, &ac2}) v->resize(2 * (pairs + n) + 8);
     }
 };
 
@@ -245,67 +211,92 @@ __attribute__((target("avx2"), always_inline)) inline __m256d clamp01(__m256d v)
     return _mm256_blendv_pd(_mm256_blendv_pd(v, one, _mm256_cmp_pd(one, v, _CMP_LT_OQ)), zero, _mm256_cmp_pd(v, zero, _CMP_LT_OQ));
 }
 
-// The four values of v at the positions at[0 .. 3] (AMD's first EPYCs gather slower than four loads).
-__attribute__((target("avx2"), always_inline)) inline __m256d gather(const std::vector<double>& v, const int* at) {
-    return _mm256_set_pd(v[size_t(at[3])], v[size_t(at[2])], v[size_t(at[1])], v[size_t(at[0])]);
+alignas(16) constexpr int kLanesOf[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+                                             {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+                                             {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+
+// Writes first + each lane set in mask (ascending) at out, four ints whatever the mask; returns how many count.
+__attribute__((target("avx2"), always_inline)) inline int storeLanes(int* out, int first, int mask) {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out),
+                     _mm_add_epi32(_mm_set1_epi32(first), _mm_load_si128(reinterpret_cast<const __m128i*>(kLanesOf[mask]))));
+    return __builtin_popcount(unsigned(mask));
 }
 
-// addLegObstacle on every pair of the stream, four at a time: each lane the scalar's expressions in its order
-// (max_pd(v, 0) is std::max(0.0, v), min_pd(y, x) std::min(x, y), NaN included; no fused multiply-add), a lane
-// going on only where the scalar would not have returned; the sums then taken lane by lane in the stream's order,
-// so they are the scalar loop's bit for bit. Every pair's leg has a length (len2 > 0).
-// In two passes: the first reject over every pair, then the rest over the pairs it keeps (fewer than half),
-// packed four to a group: the rest's square roots and divisions, several times a multiplication's cost, are
-// then taken for lanes that need them (on the sample a group of four held one or two such pairs).
-__attribute__((target("avx2"))) void addPairs4(const PairStream& p, double margin, SafetyResult& out) {
-    thread_local std::vector<int> kept;
-    thread_local std::vector<double> tMids, closest2s, ac2s;
-    if (kept.size() < p.size + 4) {
-        kept.resize(p.size + 4);
-        tMids.resize(p.size + 4);
-        closest2s.resize(p.size + 4);
-        ac2s.resize(p.size + 4);
-    }
-    alignas(16) static const int lanesOf[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
-                                                  {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
-                                                  {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
-    const __m256d zero = _mm256_setzero_pd(), vMargin = _mm256_set1_pd(margin), slack = _mm256_set1_pd(1.0 + 1e-12);
-    size_t keptCount = 0;
-    for (size_t k = 0; k < p.size; k += 4) {
-        const size_t left = p.size - k;
+// addLegObstacle four lanes at a time, in two passes: the first reject (the scalar's first return) on one leg's
+// candidates, keeping the pairs it passes; then the rest over the kept pairs of many legs, packed four to a group,
+// so the rest's square roots and divisions (on AMD's first EPYCs several times a multiplication; a leg holds few
+// candidates, and fewer than half pass) are taken for lanes that need them. Each lane is the scalar's expressions
+// in its order (clamp01 as std::clamp, max_pd(v, 0) as std::max(0.0, v), min_pd(y, x) as std::min(x, y), NaN
+// included; no fused multiply-add), and the sums are taken lane by lane in the pairs' order: the scalar loop's
+// bit for bit.
+// The first pass: the candidates at from .. from + count of c against leg legIndex (which has a length).
+__attribute__((target("avx2"))) void keepReaching4(const LegFields& leg, int legIndex, const CandidateArrays& c, size_t from, size_t count,
+                                                   double margin, KeptPairs& kept) {
+    kept.grow(count);
+    const __m256d ax = _mm256_set1_pd(leg.ax), ay = _mm256_set1_pd(leg.ay), abx = _mm256_set1_pd(leg.abx), aby = _mm256_set1_pd(leg.aby);
+    const __m256d len2 = _mm256_set1_pd(leg.len2), inflation = _mm256_set1_pd(leg.safeR + margin), slack = _mm256_set1_pd(1.0 + 1e-12);
+    const __m128i legs = _mm_set1_epi32(legIndex);
+    for (size_t k = 0; k < count; k += 4) {
+        const size_t left = count - k;
         const int lanes = left >= 4 ? 15 : (1 << left) - 1;
-        const __m256d ax = _mm256_loadu_pd(p.ax.data() + k), ay = _mm256_loadu_pd(p.ay.data() + k);
-        const __m256d abx = _mm256_loadu_pd(p.abx.data() + k), aby = _mm256_loadu_pd(p.aby.data() + k);
-        const __m256d ce = _mm256_loadu_pd(p.e.data() + k), cn = _mm256_loadu_pd(p.n.data() + k);
+        const size_t at = from + k, pair = kept.pairs + k;
+        const __m256d ce = _mm256_loadu_pd(c.e.data() + at), cn = _mm256_loadu_pd(c.n.data() + at);
         const __m256d acx = _mm256_sub_pd(ce, ax), acy = _mm256_sub_pd(cn, ay);
-        const __m256d tMid = _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(acx, abx), _mm256_mul_pd(acy, aby)), _mm256_loadu_pd(p.len2.data() + k));
+        const __m256d tMid = _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(acx, abx), _mm256_mul_pd(acy, aby)), len2);
         const __m256d tClosest = clamp01(tMid);
         const __m256d ex = _mm256_sub_pd(_mm256_add_pd(ax, _mm256_mul_pd(tClosest, abx)), ce);
         const __m256d ey = _mm256_sub_pd(_mm256_add_pd(ay, _mm256_mul_pd(tClosest, aby)), cn);
         const __m256d closest2 = _mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ey, ey));
-        const __m256d r = _mm256_add_pd(_mm256_loadu_pd(p.radius.data() + k), _mm256_add_pd(_mm256_loadu_pd(p.safeR.data() + k), vMargin));
+        const __m256d r = _mm256_add_pd(_mm256_loadu_pd(c.radius.data() + at), inflation);
         const int live = _mm256_movemask_pd(_mm256_cmp_pd(closest2, _mm256_mul_pd(_mm256_mul_pd(r, r), slack), _CMP_NGE_UQ)) & lanes;
-        _mm256_storeu_pd(tMids.data() + k, tMid);
-        _mm256_storeu_pd(closest2s.data() + k, closest2);
-        _mm256_storeu_pd(ac2s.data() + k, _mm256_add_pd(_mm256_mul_pd(acx, acx), _mm256_mul_pd(acy, acy)));
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(kept.data() + keptCount),
-                         _mm_add_epi32(_mm_set1_epi32(int(k)), _mm_load_si128(reinterpret_cast<const __m128i*>(lanesOf[live]))));
-        keptCount += size_t(__builtin_popcount(unsigned(live)));
+        if (!live) continue;  // outside the grown circle
+        _mm256_storeu_pd(kept.tMid.data() + pair, tMid);
+        _mm256_storeu_pd(kept.closest2.data() + pair, closest2);
+        _mm256_storeu_pd(kept.ac2.data() + pair, _mm256_add_pd(_mm256_mul_pd(acx, acx), _mm256_mul_pd(acy, acy)));
+        storeLanes(kept.pairAt.data() + kept.count, int(pair), live);
+        storeLanes(kept.candidateAt.data() + kept.count, int(at), live);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(kept.legAt.data() + kept.count), legs);
+        kept.count += size_t(__builtin_popcount(unsigned(live)));
     }
-    for (size_t g = keptCount; g < keptCount + 4; ++g) kept[g] = kept[0];  // a valid pair for the idle lanes
-    for (size_t g = 0; g < keptCount; g += 4) {
-        const int* at = kept.data() + g;
-        const size_t left = keptCount - g;
+    kept.pairs += count;
+}
+
+// The four values of v at the positions at[0 .. 3] (AMD's first EPYCs gather slower than four loads).
+__attribute__((target("avx2"), always_inline)) inline __m256d gather(const std::vector<double>& v, const int* at) {
+    return _mm256_set_pd(v[size_t(at[3])], v[size_t(at[2])], v[size_t(at[1])], v[size_t(at[0])]);
+}
+template <double LegFields::*field>
+__attribute__((target("avx2"), always_inline)) inline __m256d gatherLeg(const std::vector<LegFields>& legs, const int* at) {
+    return _mm256_set_pd(legs[size_t(at[3])].*field, legs[size_t(at[2])].*field, legs[size_t(at[1])].*field, legs[size_t(at[0])].*field);
+}
+
+// The second pass, on every kept pair (the legs by index, the candidates by position in c); then none is kept.
+__attribute__((target("avx2"))) void addKept4(KeptPairs& kept, const CandidateArrays& c, const std::vector<LegFields>& legs, double margin,
+                                              SafetyResult& out) {
+    const size_t n = kept.count;
+    if (n == 0) {
+        kept.clear();
+        return;
+    }
+    for (size_t g = n; g < n + 4; ++g) {  // a valid pair for the idle lanes
+        kept.pairAt[g] = kept.pairAt[0];
+        kept.candidateAt[g] = kept.candidateAt[0];
+        kept.legAt[g] = kept.legAt[0];
+    }
+    const __m256d zero = _mm256_setzero_pd(), vMargin = _mm256_set1_pd(margin);
+    for (size_t g = 0; g < n; g += 4) {
+        const int *pair = kept.pairAt.data() + g, *cand = kept.candidateAt.data() + g, *leg = kept.legAt.data() + g;
+        const size_t left = n - g;
         int live = left >= 4 ? 15 : (1 << left) - 1;
-        const __m256d safeR = gather(p.safeR, at), radius = gather(p.radius, at);
+        const __m256d safeR = gatherLeg<&LegFields::safeR>(legs, leg), radius = gather(c.radius, cand);
         const __m256d inflation = _mm256_add_pd(safeR, vMargin);
         const __m256d r = _mm256_add_pd(radius, inflation), r2 = _mm256_mul_pd(r, r);
-        const __m256d closest = _mm256_sqrt_pd(gather(closest2s, at));
+        const __m256d closest = _mm256_sqrt_pd(gather(kept.closest2, pair));
         live &= _mm256_movemask_pd(_mm256_cmp_pd(closest, r, _CMP_NGE_UQ));
         if (!live) continue;
-        const __m256d tMid = gather(tMids, at), len2 = gather(p.len2, at), len = gather(p.len, at);
-        const __m256d az = gather(p.az, at), dz = gather(p.dz, at), top = gather(p.top, at);
-        const __m256d perp2 = _mm256_max_pd(_mm256_sub_pd(gather(ac2s, at), _mm256_mul_pd(_mm256_mul_pd(tMid, tMid), len2)), zero);
+        const __m256d tMid = gather(kept.tMid, pair), len2 = gatherLeg<&LegFields::len2>(legs, leg), len = gatherLeg<&LegFields::len>(legs, leg);
+        const __m256d az = gatherLeg<&LegFields::az>(legs, leg), dz = gatherLeg<&LegFields::dz>(legs, leg), top = gather(c.top, cand);
+        const __m256d perp2 = _mm256_max_pd(_mm256_sub_pd(gather(kept.ac2, pair), _mm256_mul_pd(_mm256_mul_pd(tMid, tMid), len2)), zero);
         const __m256d halfChord = _mm256_div_pd(_mm256_sqrt_pd(_mm256_max_pd(_mm256_sub_pd(r2, perp2), zero)), len);
         const __m256d tEnter = clamp01(_mm256_sub_pd(tMid, halfChord)), tExit = clamp01(_mm256_add_pd(tMid, halfChord));
         const __m256d l = _mm256_mul_pd(_mm256_sub_pd(tExit, tEnter), len);
@@ -316,7 +307,7 @@ __attribute__((target("avx2"))) void addPairs4(const PairStream& p, double margi
         live &= _mm256_movemask_pd(_mm256_cmp_pd(cost, zero, _CMP_NLE_UQ));
         if (!live) continue;
         alignas(32) double add[4], violation[4];
-        _mm256_store_pd(add, _mm256_mul_pd(gather(p.danger, at), cost));
+        _mm256_store_pd(add, _mm256_mul_pd(gather(c.danger, cand), cost));
         const __m256d rs = _mm256_add_pd(radius, safeR);
         int inside = _mm256_movemask_pd(_mm256_cmp_pd(closest, rs, _CMP_NGE_UQ)) & live;
         if (inside) {
@@ -335,6 +326,7 @@ __attribute__((target("avx2"))) void addPairs4(const PairStream& p, double margi
             }
         }
     }
+    kept.clear();
 }
 #endif
 
@@ -347,11 +339,9 @@ __attribute__((target("avx2"))) int sweepAvx2(const double* cE, const double* cN
     const __m256d vinv = _mm256_set1_pd(inv), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), vgrow = _mm256_set1_pd(grow);
     // Each group's passing positions written at once (a table of the mask's lanes), not pushed one by one: the
     // pushes' branches mispredicted on the random outcomes.
-    alignas(16) static const int lanesOf[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
-                                                  {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
-                                                  {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
-    size_t at = near.size();
-    near.resize(at + size_t(n) + 4);
+    thread_local std::vector<int> passed;  // only grows: no clearing of room a call may not use
+    if (passed.size() < size_t(n) + 4) passed.resize(size_t(n) + 4);
+    size_t at = 0;
     int k = 0;
     for (; k + 4 <= n; k += 4) {
         const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(cE + k), ax), dy = _mm256_sub_pd(_mm256_loadu_pd(cN + k), ay);
@@ -361,11 +351,9 @@ __attribute__((target("avx2"))) int sweepAvx2(const double* cE, const double* cN
         const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ey, ey));
         const __m256d rr = _mm256_add_pd(_mm256_loadu_pd(reach + k), vgrow);
         const int m = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rr, rr), _CMP_LT_OQ));
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(near.data() + at),
-                         _mm_add_epi32(_mm_set1_epi32(k), _mm_load_si128(reinterpret_cast<const __m128i*>(lanesOf[m]))));
-        at += size_t(__builtin_popcount(unsigned(m)));
+        if (m) at += size_t(storeLanes(passed.data() + at, k, m));  // most groups of a large scene's slice pass none
     }
-    near.resize(at);
+    near.insert(near.end(), passed.begin(), passed.begin() + std::ptrdiff_t(at));
     return k;
 }
 #endif
@@ -403,9 +391,9 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
         to = bucketFirst_[size_t(bucketOf(east + slackM)) + 1];
     }
     const size_t first = near.size();
-    // A slice of most obstacles (a long leg over a small scene, as the sample's): all of them in id order instead,
-    // a few more tests but no ids to map and sort.
-    const bool byId = 2 * (to - from) >= int(sortedE_.size());
+    // A slice of nearly all obstacles (a long leg over a small scene, as the sample's): all of them in id order
+    // instead, a few more tests but no ids to map and sort.
+    const bool byId = 8 * (to - from) >= 7 * int(sortedE_.size());
     if (byId) {
         from = 0;
         to = int(sortedE_.size());
@@ -508,22 +496,26 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     constexpr double kWalkSetupCost = 30.0;
     const double fineCostPerM = 5.0 * (1.0 + index_.filedPerCell()) / index_.cellM();
     const double coarseCostPerM = 5.0 * (1.0 + coarse_.filedPerCell()) / coarse_.cellM();
-    // The four-lane kernel's arrays: the shared lists' candidates beside them, and the pairs it has yet to take.
-    // Where the stop can never hold (no bound: the full evaluation) every leg's pairs go in one stream, taken at
-    // the end; else leg by leg, so the stop is tested where the scalar loop tests it.
-    thread_local CandidateArrays sharedArrays;
-    thread_local PairStream pairs;
+    // The four-lane kernel's arrays: every candidate list (the shared ones as found, a drone's own as its leg
+    // comes), the legs, and the pairs the first pass keeps. Where the stop can never hold (no bound: the full
+    // evaluation) the second pass takes every leg's kept pairs at the end; else leg by leg, so the stop is tested
+    // where the scalar loop tests it.
+    thread_local CandidateArrays candidates;
+    thread_local std::vector<size_t> sharedAt;
+    thread_local std::vector<LegFields> legTable;
+    thread_local KeptPairs kept;
     const bool wide = costUsesAvx2();
     const bool oneStream = !(stop.overViolationM < HUGE_VAL);
-    pairs.clear();
+    candidates.clear();
+    sharedAt.assign(legs, 0);
+    legTable.clear();
+    kept.clear();
     auto flush = [&] {
 #ifdef FP_SWEEP_AVX2
-        if (pairs.size > 0) addPairs4(pairs, margin, out);
+        addKept4(kept, candidates, legTable, margin, out);
 #endif
-        pairs.clear();
     };
     shared.clear();
-    sharedArrays.clear();
     sharedStart.assign(legs + 1, 0);
     thread_local std::vector<char> swept;
     swept.assign(legs, 0);
@@ -560,9 +552,11 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             sweep(ma, ab, rho, shared);
         }
         sharedStart[j + 1] = int(shared.size());
-        if (wide)
-            sharedArrays.append(shared.data() + sharedStart[j], size_t(sharedStart[j + 1] - sharedStart[j]), centerE_.data(),
-                                centerN_.data(), radius_.data(), top_.data(), danger_.data());
+        if (wide) {
+            sharedAt[j] = candidates.size;
+            candidates.append(shared.data() + sharedStart[j], size_t(sharedStart[j + 1] - sharedStart[j]), centerE_.data(), centerN_.data(),
+                              radius_.data(), top_.data(), danger_.data());
+        }
     };
     for (size_t i = 0; i < drones; ++i) {
         const double safeR = ws_.drones[i].safeRadiusM;
@@ -570,13 +564,11 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
         for (size_t j = 0; j + 1 < p.size(); ++j) {
             if (sharing && i == 0) collectShared(j);
             const int* ids;
-            size_t count, from = 0;
-            bool fromShared = false;
+            size_t count, from = 0;  // from: where the list is in candidates
             if (j < legs && swept[j]) {
-                fromShared = true;
-                from = size_t(sharedStart[j]);
-                ids = shared.data() + from;
-                count = size_t(sharedStart[j + 1]) - from;
+                ids = shared.data() + sharedStart[j];
+                count = size_t(sharedStart[j + 1] - sharedStart[j]);
+                from = sharedAt[j];
             } else {
                 nextStamp();
                 const Eigen::Vector2d a = p[j].head<2>(), ab = p[j + 1].head<2>() - a;
@@ -597,10 +589,15 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             if (count == 0) continue;
             const Leg legGeometry(p[j], p[j + 1]);
             if (wide && legGeometry.len2 > 0) {
-                if (fromShared)
-                    pairs.add(legGeometry, safeR, sharedArrays, from, count);
-                else
-                    pairs.add(legGeometry, safeR, ids, count, centerE_.data(), centerN_.data(), radius_.data(), top_.data(), danger_.data());
+                if (!(j < legs && swept[j])) {
+                    from = candidates.size;
+                    candidates.append(ids, count, centerE_.data(), centerN_.data(), radius_.data(), top_.data(), danger_.data());
+                }
+                legTable.push_back({legGeometry.a.x(), legGeometry.a.y(), legGeometry.ab.x(), legGeometry.ab.y(), legGeometry.len2, legGeometry.len,
+                                    legGeometry.a3.z(), legGeometry.b3.z() - legGeometry.a3.z(), safeR});
+#ifdef FP_SWEEP_AVX2
+                keepReaching4(legTable.back(), int(legTable.size() - 1), candidates, from, count, margin, kept);
+#endif
                 if (!oneStream) flush();
             } else {
                 flush();  // the pairs before this leg's first, in order
