@@ -337,11 +337,6 @@ __attribute__((target("avx2"))) int sweepAvx2(const double* cE, const double* cN
                                               double ay0, double bx0, double by0, double inv, double grow, std::vector<int>& near) {
     const __m256d ax = _mm256_set1_pd(ax0), ay = _mm256_set1_pd(ay0), bx = _mm256_set1_pd(bx0), by = _mm256_set1_pd(by0);
     const __m256d vinv = _mm256_set1_pd(inv), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), vgrow = _mm256_set1_pd(grow);
-    // Each group's passing positions written at once (a table of the mask's lanes), not pushed one by one: the
-    // pushes' branches mispredicted on the random outcomes.
-    thread_local std::vector<int> passed;  // only grows: no clearing of room a call may not use
-    if (passed.size() < size_t(n) + 4) passed.resize(size_t(n) + 4);
-    size_t at = 0;
     int k = 0;
     for (; k + 4 <= n; k += 4) {
         const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(cE + k), ax), dy = _mm256_sub_pd(_mm256_loadu_pd(cN + k), ay);
@@ -350,10 +345,12 @@ __attribute__((target("avx2"))) int sweepAvx2(const double* cE, const double* cN
         const __m256d ex = _mm256_sub_pd(_mm256_mul_pd(t, bx), dx), ey = _mm256_sub_pd(_mm256_mul_pd(t, by), dy);
         const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ey, ey));
         const __m256d rr = _mm256_add_pd(_mm256_loadu_pd(reach + k), vgrow);
-        const int m = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rr, rr), _CMP_LT_OQ));
-        if (m) at += size_t(storeLanes(passed.data() + at, k, m));  // most groups of a large scene's slice pass none
+        int m = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rr, rr), _CMP_LT_OQ));
+        while (m) {
+            near.push_back(k + __builtin_ctz(unsigned(m)));
+            m &= m - 1;
+        }
     }
-    near.insert(near.end(), passed.begin(), passed.begin() + std::ptrdiff_t(at));
     return k;
 }
 #endif
@@ -391,16 +388,9 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
         to = bucketFirst_[size_t(bucketOf(east + slackM)) + 1];
     }
     const size_t first = near.size();
-    // A slice of nearly all obstacles (a long leg over a small scene, as the sample's): all of them in id order
-    // instead, a few more tests but no ids to map and sort.
-    const bool byId = 8 * (to - from) >= 7 * int(sortedE_.size());
-    if (byId) {
-        from = 0;
-        to = int(sortedE_.size());
-    }
-    const double* cE = (byId ? centerE_.data() : sortedE_.data()) + from;
-    const double* cN = (byId ? centerN_.data() : sortedN_.data()) + from;
-    const double* reach = (byId ? reach_.data() : sortedReach_.data()) + from;
+    const double* cE = sortedE_.data() + from;
+    const double* cN = sortedN_.data() + from;
+    const double* reach = sortedReach_.data() + from;
     const int n = to - from;
     int k = 0;
 #ifdef FP_SWEEP_AVX2
@@ -425,7 +415,6 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
 #endif
     for (; k < n; ++k)
         if (reaches(cE, cN, reach, k, a, ab, inv, grow)) near.push_back(k);
-    if (byId) return;
     // Positions in the slice to ids, ascending (the exact tests add in id order).
     for (size_t q = first; q < near.size(); ++q) near[q] = sortedId_[size_t(from + near[q])];
     std::sort(near.begin() + std::ptrdiff_t(first), near.end());
@@ -497,19 +486,20 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     const double fineCostPerM = 5.0 * (1.0 + index_.filedPerCell()) / index_.cellM();
     const double coarseCostPerM = 5.0 * (1.0 + coarse_.filedPerCell()) / coarse_.cellM();
     // The four-lane kernel's arrays: every candidate list (the shared ones as found, a drone's own as its leg
-    // comes), the legs, and the pairs the first pass keeps. Where the stop can never hold (no bound: the full
-    // evaluation) the second pass takes every leg's kept pairs at the end; else leg by leg, so the stop is tested
-    // where the scalar loop tests it.
+    // comes), the legs, and the pairs the first pass keeps, for the second pass at the end. Only where the stop
+    // can never hold (no bound: the full evaluation): against a bound most paths stop within a few legs, whose
+    // pairs the scalar loop takes faster (a 30-run study of the sample 4.0-4.2 s -> 4.3-4.8 s with the kernel).
     thread_local CandidateArrays candidates;
     thread_local std::vector<size_t> sharedAt;
     thread_local std::vector<LegFields> legTable;
     thread_local KeptPairs kept;
-    const bool wide = costUsesAvx2();
-    const bool oneStream = !(stop.overViolationM < HUGE_VAL);
-    candidates.clear();
-    sharedAt.assign(legs, 0);
-    legTable.clear();
-    kept.clear();
+    const bool kernel = costUsesAvx2() && !(stop.overViolationM < HUGE_VAL);
+    if (kernel) {
+        candidates.clear();
+        sharedAt.resize(legs);
+        legTable.clear();
+        kept.clear();
+    }
     auto flush = [&] {
 #ifdef FP_SWEEP_AVX2
         addKept4(kept, candidates, legTable, margin, out);
@@ -552,7 +542,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             sweep(ma, ab, rho, shared);
         }
         sharedStart[j + 1] = int(shared.size());
-        if (wide) {
+        if (kernel) {
             sharedAt[j] = candidates.size;
             candidates.append(shared.data() + sharedStart[j], size_t(sharedStart[j + 1] - sharedStart[j]), centerE_.data(), centerN_.data(),
                               radius_.data(), top_.data(), danger_.data());
@@ -588,7 +578,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             }
             if (count == 0) continue;
             const Leg legGeometry(p[j], p[j + 1]);
-            if (wide && legGeometry.len2 > 0) {
+            if (kernel && legGeometry.len2 > 0) {
                 if (!(j < legs && swept[j])) {
                     from = candidates.size;
                     candidates.append(ids, count, centerE_.data(), centerN_.data(), radius_.data(), top_.data(), danger_.data());
@@ -598,9 +588,8 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
 #ifdef FP_SWEEP_AVX2
                 keepReaching4(legTable.back(), int(legTable.size() - 1), candidates, from, count, margin, kept);
 #endif
-                if (!oneStream) flush();
             } else {
-                flush();  // the pairs before this leg's first, in order
+                if (kernel) flush();  // the pairs before this leg's first, in order
                 for (size_t q = 0; q < count; ++q) addLegObstacle(legGeometry, ws_.obstacles[size_t(ids[q])], safeR, margin, out);
             }
             if (out.penetrates && out.violationM > stop.overViolationM) {
