@@ -23,6 +23,7 @@ add_library(fp_planner STATIC
   flight/CopterModel.cpp
   flight/FlightMetrics.cpp
   cost/RangeTerm.cpp
+  cost/SafetyPairs.cpp
   cost/SafetyTerm.cpp
   cost/SeparationTerm.cpp
   cost/AltitudeTerm.cpp

@@ -54,8 +54,9 @@ public:
     // leg, shared by every drone's leg j: from one sweep of all obstacles (structure of arrays, four at a time)
     // or one walk of a coarser index along the mean leg. Those whose grown circle the leg's projection cannot
     // reach are rejected on squared distances first.
-    // With AVX2 the exact tests take four leg-obstacle pairs at a time, from a stream of every leg's pairs (the
-    // first reject over all of them, the rest over those it keeps), their sums in the scalar loop's order.
+    // With AVX2 and no stop (the full evaluation), the exact tests take four leg-obstacle pairs at a time
+    // (cost/SafetyPairs.h: the first reject leg by leg, the rest over every pair it kept), summed in the scalar
+    // loop's order.
     // With a stop, the drones' legs are taken (and the shared candidates found) one by one until it holds.
     SafetyResult evaluate(const std::vector<std::vector<Eigen::Vector3d>>& dronePaths, std::vector<int>& scratch,
                           const SafetyStop& stop = {}) const;
@@ -85,7 +86,8 @@ private:
     // and its square, for the reject test, which runs over all of them at once when the legs would cross more
     // index cells than that costs.
     std::vector<double> centerE_, centerN_, reach_, reach2_;
-    // And what the exact test reads, by id, copied beside each leg's candidates for the four-lane kernel.
+    // And what the exact test reads, by id, copied beside each leg's candidates for the four-lane kernel
+    // (cost/SafetyPairs.h).
     std::vector<double> radius_, top_, danger_;
     // The same arrays sorted by east (ties by id), with each position's id, for the sweep: only the slice whose
     // east is within the largest reach of the leg's east extent can pass. Buckets over the east range give a slice
