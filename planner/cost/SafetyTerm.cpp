@@ -329,9 +329,9 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
         legTable.clear();
         kept.clear();
     }
-    auto flush = [&] {
+    auto flush = [&] {  // only the kernel's own pairs (another call's, left by an exception, were cleared above)
 #ifdef FP_SAFETY_PAIRS_AVX2
-        addKept4(kept, candidates, legTable, margin, out);
+        if (kernel) addKept4(kept, candidates, legTable, margin, out);
 #endif
     };
     shared.clear();
@@ -418,7 +418,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
                 keepReaching4(legTable.back(), int(legTable.size() - 1), candidates, from, count, margin, kept);
 #endif
             } else {
-                if (kernel) flush();  // the pairs before this leg's first, in order
+                flush();  // the pairs before this leg's first, in order
                 for (size_t q = 0; q < count; ++q) addLegObstacle(legGeometry, ws_.obstacles[size_t(ids[q])], safeR, margin, out);
             }
             if (out.penetrates && out.violationM > stop.overViolationM) {
