@@ -25,19 +25,19 @@ struct CandidateArrays {
     std::vector<double> e, n, radius, top, danger;
     size_t size = 0;
     void clear() { size = 0; }
-    void append(const int* ids, size_t count, const double* cE, const double* cN, const double* rad, const double* top_,
-                const double* danger_) {
+    // The obstacles ids[0 .. count) of obstacles, as the next list.
+    void append(const int* ids, size_t count, const std::vector<Obstacle>& obstacles) {
         if (e.size() < size + count + 3) {
             const size_t room = 2 * (size + count) + 8;
             for (auto* v : {&e, &n, &radius, &top, &danger}) v->resize(room, 0.0);
         }
         for (size_t q = 0; q < count; ++q) {
-            const size_t k = size_t(ids[q]);
-            e[size + q] = cE[k];
-            n[size + q] = cN[k];
-            radius[size + q] = rad[k];
-            top[size + q] = top_[k];
-            danger[size + q] = danger_[k];
+            const Obstacle& o = obstacles[size_t(ids[q])];
+            e[size + q] = o.centerM.x();
+            n[size + q] = o.centerM.y();
+            radius[size + q] = o.radiusM;
+            top[size + q] = o.topM;
+            danger[size + q] = o.danger;
         }
         size += count;
     }

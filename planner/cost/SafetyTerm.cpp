@@ -59,17 +59,11 @@ SafetyTerm::SafetyTerm(const Workspace& ws, SafetySearch search) : ws_(ws), sear
     centerN_.resize(size_t(n));
     reach_.resize(size_t(n));
     reach2_.resize(size_t(n));
-    radius_.resize(size_t(n));
-    top_.resize(size_t(n));
-    danger_.resize(size_t(n));
     for (Eigen::Index k = 0; k < n; ++k) {
         const Obstacle& o = ws.obstacles[size_t(k)];
         const double reach = o.radiusM + ws.largestSafeRadiusM + ws.weights.safetyMarginM;
         centerE_[size_t(k)] = o.centerM.x();
         centerN_[size_t(k)] = o.centerM.y();
-        radius_[size_t(k)] = o.radiusM;
-        top_[size_t(k)] = o.topM;
-        danger_[size_t(k)] = o.danger;
         // A hair over the exact reach, so the reject never drops a circle the exact test would keep.
         reach_[size_t(k)] = reach * (1.0 + 1e-9) + 1e-9;
         reach2_[size_t(k)] = reach * reach * (1.0 + 1e-9) + 1e-12;
@@ -373,8 +367,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
         sharedStart[j + 1] = int(shared.size());
         if (kernel) {
             sharedAt[j] = candidates.size;
-            candidates.append(shared.data() + sharedStart[j], size_t(sharedStart[j + 1] - sharedStart[j]), centerE_.data(), centerN_.data(),
-                              radius_.data(), top_.data(), danger_.data());
+            candidates.append(shared.data() + sharedStart[j], size_t(sharedStart[j + 1] - sharedStart[j]), ws_.obstacles);
         }
     };
     for (size_t i = 0; i < drones; ++i) {
@@ -384,7 +377,8 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             if (sharing && i == 0) collectShared(j);
             const int* ids;
             size_t count, from = 0;  // from: where the list is in candidates
-            if (j < legs && swept[j]) {
+            const bool sharedList = j < legs && swept[j];
+            if (sharedList) {
                 ids = shared.data() + sharedStart[j];
                 count = size_t(sharedStart[j + 1] - sharedStart[j]);
                 from = sharedAt[j];
@@ -408,9 +402,9 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             if (count == 0) continue;
             const Leg legGeometry(p[j], p[j + 1]);
             if (kernel && legGeometry.len2 > 0) {
-                if (!(j < legs && swept[j])) {
+                if (!sharedList) {
                     from = candidates.size;
-                    candidates.append(ids, count, centerE_.data(), centerN_.data(), radius_.data(), top_.data(), danger_.data());
+                    candidates.append(ids, count, ws_.obstacles);
                 }
                 legTable.push_back({legGeometry.a.x(), legGeometry.a.y(), legGeometry.ab.x(), legGeometry.ab.y(), legGeometry.len2, legGeometry.len,
                                     legGeometry.a3.z(), legGeometry.b3.z() - legGeometry.a3.z(), safeR});

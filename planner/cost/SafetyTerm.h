@@ -86,9 +86,6 @@ private:
     // and its square, for the reject test, which runs over all of them at once when the legs would cross more
     // index cells than that costs.
     std::vector<double> centerE_, centerN_, reach_, reach2_;
-    // And what the exact test reads, by id, copied beside each leg's candidates for the four-lane kernel
-    // (cost/SafetyPairs.h).
-    std::vector<double> radius_, top_, danger_;
     // The same arrays sorted by east (ties by id), with each position's id, for the sweep: only the slice whose
     // east is within the largest reach of the leg's east extent can pass. Buckets over the east range give a slice
     // holding it without a search: bucketFirst_[b] is the first sorted position in bucket b or after.
