@@ -267,6 +267,52 @@ private slots:
             QVERIFY2(meeting > 20, qPrintable(QString("layout %1: %2 paths meet an obstacle").arg(layout).arg(meeting)));
         }
     }
+    // The sweep tests the smaller of two slices, of the obstacles sorted by east or by north (the north one only
+    // where it saves more than 64). The farm's 600 trees in one north-south column and in one east-west row: the
+    // east (north) slice of a leg near the column (row) holds every tree, the other a few; random and short-hop
+    // paths, each way against the reference bit for bit, many meeting trees.
+    void sweepTakesTheSmallerSlice() {
+        const Mission m = makeFarmMission();
+        const auto ws = workspaceOf(m);
+        const PathProblem problem(ws, m.waypoints);
+        std::vector<double> lo, hi;
+        problem.bounds(lo, hi);
+        const Eigen::Vector2d mid = 0.5 * (ws->boxMinM + ws->boxMaxM), size = ws->boxMaxM - ws->boxMinM;
+        for (int layout = 0; layout < 2; ++layout) {
+            Workspace line = *ws;
+            const double stepM = (layout == 0 ? size.y() : size.x()) / double(line.obstacles.size() + 1);
+            for (size_t k = 0; k < line.obstacles.size(); ++k)
+                line.obstacles[k].centerM = layout == 0 ? Eigen::Vector2d(mid.x(), ws->boxMinM.y() + stepM * double(k + 1))
+                                                        : Eigen::Vector2d(ws->boxMinM.x() + stepM * double(k + 1), mid.y());
+            const SafetyTerm cheapest(line), sweepOnly(line, SafetySearch::Sweep);
+            Random rng(31 + std::uint64_t(layout));
+            std::vector<int> scratch;
+            int meeting = 0;
+            for (int i = 0; i < 200; ++i) {
+                std::vector<double> x(problem.dimension());
+                for (size_t k = 0; k < x.size(); ++k) x[k] = rng.uniform(lo[k], hi[k]);
+                if (i % 2) {  // short hops across the line
+                    const size_t n = size_t(m.waypoints);
+                    const double e0 = layout == 0 ? mid.x() : x[0], n0 = layout == 1 ? mid.y() : x[n];
+                    for (size_t j = 0; j < n; ++j) {
+                        x[j] = std::clamp(e0 + rng.uniform(-8, 8), lo[j], hi[j]);
+                        x[n + j] = std::clamp(n0 + rng.uniform(-8, 8), lo[n + j], hi[n + j]);
+                    }
+                }
+                FormationPath path;
+                problem.decode(x.data(), path);
+                const SafetyResult exact = cheapest.evaluateReference(path.drones, scratch);
+                for (const SafetyTerm* way : {&cheapest, &sweepOnly}) {
+                    const SafetyResult r = way->evaluate(path.drones, scratch);
+                    QVERIFY2(r.cost == exact.cost, qPrintable(QString("layout %1, path %2: %3 vs %4").arg(layout).arg(i).arg(r.cost, 0, 'g', 17).arg(exact.cost, 0, 'g', 17)));
+                    QVERIFY(r.violationM == exact.violationM);
+                    QCOMPARE(r.penetrates, exact.penetrates);
+                }
+                meeting += exact.cost > 0;
+            }
+            QVERIFY2(meeting > 60, qPrintable(QString("layout %1: %2 paths meet a tree").arg(layout).arg(meeting)));
+        }
+    }
     // The four-lane kernel takes the pairs of many legs at once (one stream to the end of the path without a stop,
     // leg by leg with one); a leg of no length goes to the scalar loop between them (which adds nothing for it).
     // Paths with stacked waypoints among their legs, drones flying different numbers of legs (each then finds its

@@ -316,9 +316,12 @@ __attribute__((target("avx2"))) AltitudeResult AltitudeTerm::evaluateHillAvx2(co
     return evaluateAvx2(paths, [&](__m256d e, __m256d n, int valid) __attribute__((target("avx2"), always_inline)) {
         alignas(32) double x[4];
         _mm256_store_pd(x, expArg(e, n));
-        for (int l = 0; l < valid; ++l) x[l] = std::exp(x[l]);
-        for (int l = valid; l < 4; ++l) x[l] = 0.0;
-        return height(e, n, _mm256_load_pd(x));
+        // The results in four scalars put together in registers: four 8-byte stores read back as one 32-byte
+        // load cannot be forwarded, and that stall was a sixth of this term's time on the farm.
+        const double x0 = std::exp(x[0]), x1 = valid > 1 ? std::exp(x[1]) : 0.0;
+        const double x2 = valid > 2 ? std::exp(x[2]) : 0.0, x3 = valid > 3 ? std::exp(x[3]) : 0.0;
+        return height(e, n, _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_unpacklo_pd(_mm_set_sd(x0), _mm_set_sd(x1))),
+                                                 _mm_unpacklo_pd(_mm_set_sd(x2), _mm_set_sd(x3)), 1));
     });
 }
 #endif

@@ -70,35 +70,53 @@ SafetyTerm::SafetyTerm(const Workspace& ws, SafetySearch search) : ws_(ws), sear
         maxReachM_ = std::max(maxReachM_, reach_[size_t(k)]);
         maxAbsCoordM_ = std::max({maxAbsCoordM_, std::abs(o.centerM.x()), std::abs(o.centerM.y())});
     }
-    sortedId_.resize(size_t(n));
-    for (Eigen::Index k = 0; k < n; ++k) sortedId_[size_t(k)] = int(k);
-    std::sort(sortedId_.begin(), sortedId_.end(), [&](int p, int q) {
-        return centerE_[size_t(p)] < centerE_[size_t(q)] || (centerE_[size_t(p)] == centerE_[size_t(q)] && p < q);
-    });
-    for (const int k : sortedId_) {
-        sortedE_.push_back(centerE_[size_t(k)]);
-        sortedN_.push_back(centerN_[size_t(k)]);
-        sortedReach_.push_back(reach_[size_t(k)]);
-    }
-    // About one obstacle a bucket, at most 4,096 buckets. bucketOf is monotonic in east, so the sorted positions'
-    // buckets never decrease.
-    if (n > 0) {
-        const int buckets = int(std::clamp<Eigen::Index>(n, 1, 4096));
-        const double spanM = sortedE_.back() - sortedE_.front();
-        bucketOriginE_ = sortedE_.front();
-        bucketsPerM_ = spanM > 0 ? double(buckets) / spanM : 0.0;
-        bucketFirst_.assign(size_t(buckets) + 1, int(n));
-        for (Eigen::Index k = n; k-- > 0;) bucketFirst_[size_t(bucketOf(sortedE_[size_t(k)]))] = int(k);
-        for (int b = buckets; b-- > 0;) bucketFirst_[size_t(b)] = std::min(bucketFirst_[size_t(b)], bucketFirst_[size_t(b) + 1]);
-    }
+    byEast_ = sortedAlong(0);
+    byNorth_ = sortedAlong(1);
 }
 
-int SafetyTerm::bucketOf(double eastM) const {
-    const double f = (eastM - bucketOriginE_) * bucketsPerM_;
-    const int last = int(bucketFirst_.size()) - 2;
+SafetyTerm::SweepOrder SafetyTerm::sortedAlong(int axis) const {
+    SweepOrder o;
+    o.axis = axis;
+    const std::vector<double>& key = axis == 0 ? centerE_ : centerN_;
+    const int n = int(key.size());
+    o.id.resize(size_t(n));
+    for (int k = 0; k < n; ++k) o.id[size_t(k)] = k;
+    std::sort(o.id.begin(), o.id.end(), [&](int p, int q) { return key[size_t(p)] < key[size_t(q)] || (key[size_t(p)] == key[size_t(q)] && p < q); });
+    for (const int k : o.id) {
+        o.e.push_back(centerE_[size_t(k)]);
+        o.n.push_back(centerN_[size_t(k)]);
+        o.reach.push_back(reach_[size_t(k)]);
+    }
+    // About one obstacle a bucket, at most 4,096 buckets. bucketOf is monotonic in the coordinate, so the sorted
+    // positions' buckets never decrease.
+    if (n > 0) {
+        const std::vector<double>& sorted = axis == 0 ? o.e : o.n;
+        const int buckets = std::clamp(n, 1, 4096);
+        const double spanM = sorted.back() - sorted.front();
+        o.origin = sorted.front();
+        o.bucketsPerM = spanM > 0 ? double(buckets) / spanM : 0.0;
+        o.bucketFirst.assign(size_t(buckets) + 1, n);
+        for (int k = n; k-- > 0;) o.bucketFirst[size_t(o.bucketOf(sorted[size_t(k)]))] = k;
+        for (int b = buckets; b-- > 0;) o.bucketFirst[size_t(b)] = std::min(o.bucketFirst[size_t(b)], o.bucketFirst[size_t(b) + 1]);
+    }
+    return o;
+}
+
+int SafetyTerm::SweepOrder::bucketOf(double coordM) const {
+    const double f = (coordM - origin) * bucketsPerM;
+    const int last = int(bucketFirst.size()) - 2;
     if (!(f > 0)) return 0;
     if (f >= double(last)) return last;
     return int(f);
+}
+
+void SafetyTerm::SweepOrder::slice(double lo, double hi, double slackM, int& from, int& to) const {
+    from = 0;
+    to = int(id.size());
+    if (!id.empty() && std::isfinite(lo - slackM) && std::isfinite(hi + slackM)) {
+        from = bucketFirst[size_t(bucketOf(lo - slackM))];
+        to = bucketFirst[size_t(bucketOf(hi + slackM)) + 1];
+    }
 }
 
 namespace {
@@ -195,25 +213,45 @@ inline bool SafetyTerm::mayReach(int k, const Eigen::Vector2d& a, const Eigen::V
     return reaches(centerE_.data(), centerN_.data(), reach_.data(), k, a, ab, inv, grow);
 }
 
+const SafetyTerm::SweepOrder& SafetyTerm::sweepSlice(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double grow, int& from,
+                                                      int& to) const {
+    // The reach test measures from a point a + t ab of the leg, whose east (north) is within the leg's east
+    // (north) extent: an obstacle further from it along the axis than the largest reach grown by grow (and a
+    // micrometre, and a billionth of the coordinates, for the rounding) cannot pass. A leg that is not finite
+    // sweeps every obstacle.
+    const double west = std::min(a.x(), a.x() + ab.x()), east = std::max(a.x(), a.x() + ab.x());
+    const double south = std::min(a.y(), a.y() + ab.y()), north = std::max(a.y(), a.y() + ab.y());
+    const double slackE = maxReachM_ + grow + 1e-6 + 1e-9 * (std::abs(west) + std::abs(east) + maxAbsCoordM_);
+    const double slackN = maxReachM_ + grow + 1e-6 + 1e-9 * (std::abs(south) + std::abs(north) + maxAbsCoordM_);
+    byEast_.slice(west, east, slackE, from, to);
+    // The north order only where it can save more than its own slice costs to find (and the ids it gives, out of
+    // the east order some missions' ids follow, cost the sort): on the sample (36 trees) finding it was 10 % of
+    // an evaluation.
+    if (to - from <= kNorthSliceLeast) return byEast_;
+    int fromN = 0, toN = 0;
+    byNorth_.slice(south, north, slackN, fromN, toN);
+    if ((to - from) - (toN - fromN) <= kNorthSliceLeast) return byEast_;
+    from = fromN;
+    to = toN;
+    return byNorth_;
+}
+
 void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const {
-    if (sortedE_.empty()) return;
+    const double grow = sweepGrowM(growM);
+    int from = 0, to = 0;
+    const SweepOrder& order = sweepSlice(a, ab, grow, from, to);
+    sweep(order, from, to, a, ab, grow, near);
+}
+
+void SafetyTerm::sweep(const SweepOrder& order, int from, int to, const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double grow,
+                       std::vector<int>& near) const {
+    if (centerE_.empty()) return;
     const double len2 = ab.squaredNorm();
     const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
-    const double grow = growM * (1.0 + 1e-9) + 1e-9;
-    // The reach test measures from a point a + t ab of the leg, whose east is within the leg's east extent: an
-    // obstacle further east or west of it than the largest reach grown by grow (and a micrometre, and a billionth
-    // of the coordinates, for the rounding) cannot pass. A leg that is not finite sweeps every obstacle.
-    const double west = std::min(a.x(), a.x() + ab.x()), east = std::max(a.x(), a.x() + ab.x());
-    const double slackM = maxReachM_ + grow + 1e-6 + 1e-9 * (std::abs(west) + std::abs(east) + maxAbsCoordM_);
-    int from = 0, to = int(sortedE_.size());
-    if (std::isfinite(west - slackM) && std::isfinite(east + slackM)) {
-        from = bucketFirst_[size_t(bucketOf(west - slackM))];
-        to = bucketFirst_[size_t(bucketOf(east + slackM)) + 1];
-    }
     const size_t first = near.size();
-    const double* cE = sortedE_.data() + from;
-    const double* cN = sortedN_.data() + from;
-    const double* reach = sortedReach_.data() + from;
+    const double* cE = order.e.data() + from;
+    const double* cN = order.n.data() + from;
+    const double* reach = order.reach.data() + from;
     const int n = to - from;
     int k = 0;
 #ifdef FP_SWEEP_AVX2
@@ -239,7 +277,7 @@ void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, doub
     for (; k < n; ++k)
         if (reaches(cE, cN, reach, k, a, ab, inv, grow)) near.push_back(k);
     // Positions in the slice to ids, ascending (the exact tests add in id order).
-    for (size_t q = first; q < near.size(); ++q) near[q] = sortedId_[size_t(from + near[q])];
+    for (size_t q = first; q < near.size(); ++q) near[q] = order.id[size_t(from + near[q])];
     std::sort(near.begin() + std::ptrdiff_t(first), near.end());
 }
 
@@ -305,7 +343,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
     // on the sample, 36 trees, whose converged legs of 5-10 m walked the coarse cells, the sweep is cheaper
     // (candidate finding -14 % of its time, -3.6 % of the study's instructions; the farm's and the blocks'
     // plans the same within 0.01 %).
-    constexpr double kWalkSetupCost = 30.0;
+    constexpr double kWalkSetupCost = 30.0, kSweepSetupCost = 10.0;
     const double fineCostPerM = 5.0 * (1.0 + index_.filedPerCell()) / index_.cellM();
     const double coarseCostPerM = 5.0 * (1.0 + coarse_.filedPerCell()) / coarse_.cellM();
     // The four-lane kernel's arrays: every candidate list (the shared ones as found, a drone's own as its leg
@@ -352,17 +390,23 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
         const double fineCost = double(drones) * (kWalkSetupCost + manhattanM * fineCostPerM);
         const double coarseCost = rho <= rhoMaxM_ ? kWalkSetupCost + manhattanM * coarseCostPerM : HUGE_VAL;
         SafetySearch way = search_;
-        if (way == SafetySearch::Cheapest)
-            way = coarseCost < fineCost && coarseCost < double(n) ? SafetySearch::CoarseIndex
-                  : fineCost > double(n)                         ? SafetySearch::Sweep
+        // The sweep tests only its slice of the obstacles (and sorts what it keeps).
+        const double grow = sweepGrowM(rho);
+        int from = 0, to = 0;
+        const SweepOrder& order = sweepSlice(ma, ab, grow, from, to);
+        if (way == SafetySearch::Cheapest) {
+            const double sweepCost = kSweepSetupCost + double(to - from);
+            way = coarseCost < fineCost && coarseCost < sweepCost ? SafetySearch::CoarseIndex
+                  : fineCost > sweepCost                         ? SafetySearch::Sweep
                                                                  : SafetySearch::FineIndex;
+        }
         if (way == SafetySearch::CoarseIndex && !(rho <= rhoMaxM_)) way = SafetySearch::Sweep;
         if (way == SafetySearch::CoarseIndex) {
             swept[j] = 1;
             walkCoarse(ma, ab, rho, shared, seenOnLeg, nextStamp());
         } else if (way == SafetySearch::Sweep) {
             swept[j] = 1;
-            sweep(ma, ab, rho, shared);
+            sweep(order, from, to, ma, ab, grow, shared);
         }
         sharedStart[j + 1] = int(shared.size());
         if (kernel) {

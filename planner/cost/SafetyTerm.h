@@ -67,6 +67,12 @@ public:
 private:
     // Appends, in ascending id, every obstacle whose reach grown by growM the segment a .. a + ab may come within.
     void sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const;
+    struct SweepOrder;
+    // The same over the positions [from, to) of order that sweepSlice gave for grow = sweepGrowM(growM).
+    void sweep(const SweepOrder& order, int from, int to, const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double grow,
+               std::vector<int>& near) const;
+    // growM a hair over, for the rounding of the reach test.
+    static double sweepGrowM(double growM) { return growM * (1.0 + 1e-9) + 1e-9; }
     // The coarse walk's reject, one obstacle (the sweep's test, on the arrays in id order): may obstacle k's reach
     // grown by grow come within the segment a .. a + ab (inv = 1 / |ab|^2, or 0 for a point)?
     inline bool mayReach(int k, const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double inv, double grow) const;
@@ -86,13 +92,25 @@ private:
     // and its square, for the reject test, which runs over all of them at once when the legs would cross more
     // index cells than that costs.
     std::vector<double> centerE_, centerN_, reach_, reach2_;
-    // The same arrays sorted by east (ties by id), with each position's id, for the sweep: only the slice whose
-    // east is within the largest reach of the leg's east extent can pass. Buckets over the east range give a slice
-    // holding it without a search: bucketFirst_[b] is the first sorted position in bucket b or after.
-    std::vector<double> sortedE_, sortedN_, sortedReach_;
-    std::vector<int> sortedId_, bucketFirst_;
-    double bucketOriginE_ = 0.0, bucketsPerM_ = 0.0, maxReachM_ = 0.0, maxAbsCoordM_ = 0.0;
-    int bucketOf(double eastM) const;
+    // The same arrays sorted along one axis (ties by id), with each position's id, for the sweep: only the slice
+    // whose coordinate on that axis is within the largest reach of the leg's extent on it can pass. Buckets over
+    // the axis's range give a slice holding it without a search: bucketFirst[b] is the first sorted position in
+    // bucket b or after. One order by east and one by north: a sweep takes the smaller of its two slices.
+    struct SweepOrder {
+        std::vector<double> e, n, reach;
+        std::vector<int> id, bucketFirst;
+        double origin = 0.0, bucketsPerM = 0.0;
+        int axis = 0;  // 0 east, 1 north
+        int bucketOf(double coordM) const;
+        // The sorted positions [from, to) whose axis coordinate is within slackM of lo .. hi.
+        void slice(double lo, double hi, double slackM, int& from, int& to) const;
+    };
+    SweepOrder byEast_, byNorth_;
+    static constexpr int kNorthSliceLeast = 64;
+    double maxReachM_ = 0.0, maxAbsCoordM_ = 0.0;
+    SweepOrder sortedAlong(int axis) const;
+    // The order and its sorted positions [from, to) the sweep of a .. a + ab grown by grow (already padded) tests.
+    const SweepOrder& sweepSlice(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double grow, int& from, int& to) const;
 };
 
 } // namespace fp
