@@ -22,6 +22,20 @@ using namespace fp;
 
 namespace {
 
+// Each way's safety sums on one path against the reference's, bit for bit; counts the paths that meet an obstacle.
+void sameSafetyEveryWay(const SafetyTerm& reference, std::initializer_list<const SafetyTerm*> ways, const FormationPath& path,
+                        const QString& where, int& meeting) {
+    std::vector<int> scratch;
+    const SafetyResult exact = reference.evaluateReference(path.drones, scratch);
+    for (const SafetyTerm* way : ways) {
+        const SafetyResult r = way->evaluate(path.drones, scratch);
+        QVERIFY2(r.cost == exact.cost, qPrintable(QString("%1: %2 vs %3").arg(where).arg(r.cost, 0, 'g', 17).arg(exact.cost, 0, 'g', 17)));
+        QVERIFY(r.violationM == exact.violationM);
+        QCOMPARE(r.penetrates, exact.penetrates);
+    }
+    meeting += exact.cost > 0;
+}
+
 void compareOn(const Mission& m, int paths, std::uint64_t seed) {
     const auto ws = workspaceOf(m);
     const PathProblem problem(ws, m.waypoints);
@@ -241,7 +255,6 @@ private slots:
                 for (size_t k = 1; k < odd.obstacles.size(); k += 2) odd.obstacles[k].centerM.x() = ws->boxMaxM.x() - 3.0;
             const SafetyTerm cheapest(odd), sweepOnly(odd, SafetySearch::Sweep), coarseOnly(odd, SafetySearch::CoarseIndex);
             Random rng(21 + std::uint64_t(layout));
-            std::vector<int> scratch;
             int meeting = 0;
             for (int i = 0; i < 200; ++i) {
                 std::vector<double> x(problem.dimension());
@@ -255,14 +268,8 @@ private slots:
                 }
                 FormationPath path;
                 problem.decode(x.data(), path);
-                const SafetyResult exact = cheapest.evaluateReference(path.drones, scratch);
-                for (const SafetyTerm* way : {&cheapest, &sweepOnly, &coarseOnly}) {
-                    const SafetyResult r = way->evaluate(path.drones, scratch);
-                    QVERIFY2(r.cost == exact.cost, qPrintable(QString("layout %1, path %2: %3 vs %4").arg(layout).arg(i).arg(r.cost, 0, 'g', 17).arg(exact.cost, 0, 'g', 17)));
-                    QVERIFY(r.violationM == exact.violationM);
-                    QCOMPARE(r.penetrates, exact.penetrates);
-                }
-                meeting += exact.cost > 0;
+                sameSafetyEveryWay(cheapest, {&cheapest, &sweepOnly, &coarseOnly}, path, QString("layout %1, path %2").arg(layout).arg(i), meeting);
+                if (QTest::currentTestFailed()) return;
             }
             QVERIFY2(meeting > 20, qPrintable(QString("layout %1: %2 paths meet an obstacle").arg(layout).arg(meeting)));
         }
@@ -286,7 +293,6 @@ private slots:
                                                         : Eigen::Vector2d(ws->boxMinM.x() + stepM * double(k + 1), mid.y());
             const SafetyTerm cheapest(line), sweepOnly(line, SafetySearch::Sweep);
             Random rng(31 + std::uint64_t(layout));
-            std::vector<int> scratch;
             int meeting = 0;
             for (int i = 0; i < 200; ++i) {
                 std::vector<double> x(problem.dimension());
@@ -301,14 +307,8 @@ private slots:
                 }
                 FormationPath path;
                 problem.decode(x.data(), path);
-                const SafetyResult exact = cheapest.evaluateReference(path.drones, scratch);
-                for (const SafetyTerm* way : {&cheapest, &sweepOnly}) {
-                    const SafetyResult r = way->evaluate(path.drones, scratch);
-                    QVERIFY2(r.cost == exact.cost, qPrintable(QString("layout %1, path %2: %3 vs %4").arg(layout).arg(i).arg(r.cost, 0, 'g', 17).arg(exact.cost, 0, 'g', 17)));
-                    QVERIFY(r.violationM == exact.violationM);
-                    QCOMPARE(r.penetrates, exact.penetrates);
-                }
-                meeting += exact.cost > 0;
+                sameSafetyEveryWay(cheapest, {&cheapest, &sweepOnly}, path, QString("layout %1, path %2").arg(layout).arg(i), meeting);
+                if (QTest::currentTestFailed()) return;
             }
             QVERIFY2(meeting > 60, qPrintable(QString("layout %1: %2 paths meet a tree").arg(layout).arg(meeting)));
         }
