@@ -425,7 +425,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
             if (sharedList) {
                 ids = shared.data() + sharedStart[j];
                 count = size_t(sharedStart[j + 1] - sharedStart[j]);
-                from = sharedAt[j];
+                if (kernel) from = sharedAt[j];  // sharedAt is only kept for the kernel
             } else {
                 nextStamp();
                 const Eigen::Vector2d a = p[j].head<2>(), ab = p[j + 1].head<2>() - a;
