@@ -31,6 +31,7 @@
 #include <QSignalSpy>
 #include <QHeaderView>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QToolBar>
 #include <QToolButton>
@@ -229,13 +230,18 @@ private slots:
         for (int i = 0; i <= 1500; ++i) chart.addReport(report(i, 200.0 - i * 0.05));
         chart.flush();
         QCOMPARE(chart.xAxisMax(), 1500.0);
+        // One run: no legend (the axes' titles name the curves), so the mean axis keeps its labels' width.
+        QVERIFY2(chart.legendEntries().isEmpty(), qPrintable(chart.legendEntries().join(", ")));
         chart.beginRun("short", 100);
         for (int i = 0; i <= 100; ++i) chart.addReport(report(i, 90.0 - i * 0.01));
         chart.flush();
         QVERIFY2(chart.xAxisMax() <= 110, qPrintable(QString::number(chart.xAxisMax())));
         QVERIFY2(chart.yAxisMin() > 80, qPrintable(QString::number(chart.yAxisMin())));
         QCOMPARE(chart.runCount(), 2);
+        // Two runs: one entry each, the run's name, no mean lines.
+        QCOMPARE(chart.legendEntries(), QStringList({"1. long", "2. short"}));
         chart.clearRuns();
+        QVERIFY(chart.legendEntries().isEmpty());
         QCOMPARE(chart.runCount(), 0);
         QCOMPARE(chart.pointCount(), 0);
     }
@@ -483,6 +489,24 @@ private slots:
             for (QDockWidget* e : shown)
                 QVERIFY2(d == e || !d->geometry().intersects(e->geometry()), qPrintable(d->objectName() + " overlaps " + e->objectName()));
         }
+    }
+
+    // Seen in the click-through's screenshots: at 1280 x 800 the Formation table's headers were clipped ("orward m",
+    // "afe radius"); each header now fits its column.
+    void theFormationHeadersFitAt1280x800() {
+        QSettings().clear();
+        MainWindow w;
+        w.setQuiet(true);
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openFile(small()));
+        QCoreApplication::processEvents();
+        auto* t = w.formationPanel()->findChild<QTableWidget*>("formationTable");
+        QVERIFY(t);
+        for (int c = 0; c < t->columnCount(); ++c)
+            QVERIFY2(t->horizontalHeader()->sectionSize(c) >= t->horizontalHeader()->sectionSizeHint(c) - 1,
+                     qPrintable(QString("%1: %2 px for %3").arg(t->horizontalHeaderItem(c)->text()).arg(t->horizontalHeader()->sectionSize(c)).arg(t->horizontalHeader()->sectionSizeHint(c))));
     }
 
     // Found by the click-through: at 1280 x 800 the Obstacles panel showed only the Name column (a resizeDocks at

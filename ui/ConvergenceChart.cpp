@@ -10,6 +10,8 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QLineSeries>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLogValueAxis>
 #include <QPainter>
 #include <QSvgGenerator>
@@ -25,9 +27,10 @@ namespace fp {
 ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     chart_ = new QChart;
     // No title (the dock has one) and a legend at the side: in a dock 200 px high, Qt Charts otherwise elides
-    // the axis labels to "...".
+    // the axis labels to "...". The legend only once there are runs to tell apart (updateLegend).
     chart_->setMargins(QMargins(4, 4, 4, 4));
     chart_->legend()->setAlignment(Qt::AlignRight);
+    chart_->legend()->setVisible(false);
     x_ = new QValueAxis;
     y_ = new QValueAxis;
     meanAxis_ = new QLogValueAxis;
@@ -109,7 +112,28 @@ void ConvergenceChart::beginRun(const QString& label, int plannedIterations) {
     run.mean->attachAxis(x_);
     run.mean->attachAxis(meanAxis_);
     runs_.push_back(run);
+    updateLegend();
     startedMs_ = QDateTime::currentMSecsSinceEpoch();
+}
+
+void ConvergenceChart::updateLegend() {
+    // One run: the axes' titles, in the curves' colours, say which is which, and a legend at the side took a third
+    // of the dock's width (the mean axis's labels were elided to "1..."). Several: a line for each run's best,
+    // named by the run (only the current run shows its mean, named by its axis).
+    QLegend* legend = chart_->legend();
+    legend->setVisible(runs_.size() >= 2);
+    for (const Run& r : runs_) {
+        for (QLegendMarker* m : legend->markers(r.mean)) m->setVisible(false);
+        for (QLegendMarker* m : legend->markers(r.best)) m->setLabel(r.label);
+    }
+}
+
+QStringList ConvergenceChart::legendEntries() const {
+    QStringList entries;
+    if (!chart_->legend()->isVisible()) return entries;
+    for (const Run& r : runs_)
+        for (QLegendMarker* m : chart_->legend()->markers(r.best)) entries << m->label();
+    return entries;
 }
 
 void ConvergenceChart::addReport(const IterationReport& r) { pending_.push_back(r); }
@@ -182,6 +206,7 @@ void ConvergenceChart::clearRuns() {
     runs_.clear();
     pending_.clear();
     runCount_ = 0;
+    updateLegend();
     terms_->setText(tr("No run yet."));
 }
 

@@ -32,6 +32,8 @@ public:
     int pointCount() const;
     int runCount() const { return int(runs_.size()); }
     void clearRuns();
+    // What the legend lists (nothing while it is hidden: a single run).
+    QStringList legendEntries() const;
     double xAxisMax() const;
     double yAxisMin() const;
     bool exportCsv(const QString& path, QString* error) const;
@@ -45,6 +47,7 @@ private:
         QLineSeries* mean = nullptr;
         int plannedIterations = 0;
     };
+    void updateLegend();
     QChart* chart_;
     QChartView* view_;
     QValueAxis *x_, *y_;

@@ -28,8 +28,15 @@ FormationPanel::FormationPanel(MissionDocument* doc, QWidget* parent) : QWidget(
     turn_->setToolTip(tr("Off: the formation keeps a fixed north-up orientation (survey patterns)"));
     layout->addWidget(turn_);
     table_ = new QTableWidget(0, 5);
-    table_->setHorizontalHeaderLabels({tr("Name"), tr("Right m"), tr("Forward m"), tr("Up m"), tr("Safe radius m")});
+    table_->setObjectName("formationTable");
+    // Two lines each: in the dock's 1280 x 800 width one line clipped them ("orward m", "afe radius").
+    table_->setHorizontalHeaderLabels({tr("Name"), tr("Right\nm"), tr("Forward\nm"), tr("Up\nm"), tr("Safe\nradius m")});
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);  // the names are short: the offsets get the room
+    // Rows a line of text high, no row numbers (the names say which drone): the two-line headers would otherwise
+    // leave one drone in sight in the dock's height at 1280 x 800.
+    table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);
+    table_->verticalHeader()->hide();
     const char* columnTips[5] = {
         "The drone's name: its mission file is NAME.waypoints",
         "How far the drone flies to the right of the formation's centre, metres (negative: left; part of its offset dT_n)",
