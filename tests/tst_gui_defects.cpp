@@ -491,15 +491,20 @@ private slots:
         }
     }
 
-    // Seen in the click-through's screenshots: at 1280 x 800 the Formation table's headers were clipped ("orward m",
-    // "afe radius"); each header now fits its column.
-    void theFormationHeadersFitAt1280x800() {
-        QSettings().clear();
-        MainWindow w;
+    // The window at a laptop's 1280 x 800 (the click-through's screen), shown.
+    static bool showAtLaptopSize(MainWindow& w) {
         w.setQuiet(true);
         w.resize(1280, 800);
         w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        return QTest::qWaitForWindowExposed(&w);
+    }
+
+    // Seen in the click-through's screenshots: at 1280 x 800 the Formation table's headers were clipped ("orward m",
+    // "afe radius"); each header now fits its column.
+    void theFormationHeadersFitAt1280x800() {
+        QSettings().clear();  // the default layout (before the window reads the settings)
+        MainWindow w;
+        QVERIFY(showAtLaptopSize(w));
         QVERIFY(w.openFile(small()));
         QCoreApplication::processEvents();
         auto* t = w.formationPanel()->findChild<QTableWidget*>("formationTable");
@@ -513,12 +518,9 @@ private slots:
     // construction did nothing); now all its columns show, sized to their contents, and Restore the default layout
     // gives that width back.
     void theObstaclesPanelShowsAllItsColumnsAt1280x800() {
-        QSettings().clear();
+        QSettings().clear();  // the default layout (before the window reads the settings)
         MainWindow w;
-        w.setQuiet(true);
-        w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showAtLaptopSize(w));
         // Shown empty, then filled (the click-through's new mission from an image, then obstacles placed): the
         // panel follows its columns as they widen.
         QVERIFY(w.openFile(small()));
