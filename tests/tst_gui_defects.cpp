@@ -232,6 +232,17 @@ private slots:
         QCOMPARE(chart.xAxisMax(), 1500.0);
         // One run: no legend (the axes' titles name the curves), so the mean axis keeps its labels' width.
         QVERIFY2(chart.legendEntries().isEmpty(), qPrintable(chart.legendEntries().join(", ")));
+        // The text under it: three lines, each within the dock's width (a wrapped paragraph lost its first and last
+        // lines to the label's fixed height at the click-through's 1280 x 800).
+        chart.resize(410, 240);
+        chart.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&chart));
+        chart.flush();
+        const QStringList lines = chart.termsShown().split('\n');
+        QCOMPARE(lines.size(), int(ConvergenceChart::kTermsLines));
+        QVERIFY2(lines[0].startsWith("Iteration 1500 of 1500"), qPrintable(lines[0]));
+        for (const QString& line : lines)
+            QVERIFY2(chart.fontMetrics().horizontalAdvance(line) <= chart.width(), qPrintable(line));
         chart.beginRun("short", 100);
         for (int i = 0; i <= 100; ++i) chart.addReport(report(i, 90.0 - i * 0.01));
         chart.flush();

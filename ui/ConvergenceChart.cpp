@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QLineSeries>
 #include <QLegend>
 #include <QLegendMarker>
@@ -51,11 +52,11 @@ ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     view_ = new QChartView(chart_);
     view_->setRenderHint(QPainter::Antialiasing);
     terms_ = new QLabel(tr("No run yet."));
-    terms_->setWordWrap(true);
+    termsLines_ = {terms_->text()};
     // Its text changes ten times a second: a fixed height of two lines and no width of its own keep that from
     // re-laying out the main window each time (8-14 ms a pass under Xvfb).
     terms_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
-    terms_->setFixedHeight(2 * terms_->fontMetrics().lineSpacing() + 4);
+    terms_->setFixedHeight(kTermsLines * terms_->fontMetrics().lineSpacing() + 4);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(view_, 1);
     auto* row = new QHBoxLayout;
@@ -185,11 +186,28 @@ void ConvergenceChart::flush() {
     meanAxis_->setRange(std::pow(10, std::floor(std::log10(meanMin))), std::pow(10, std::ceil(std::log10(meanMax * 1.0001))));
     const IterationReport& last = run.reports.back();
     const double seconds = std::max(1e-3, (QDateTime::currentMSecsSinceEpoch() - startedMs_) / 1000.0);
-    terms_->setText(tr("Iteration %1, %2 evaluations (%3 per second). Best %4 (%5): range %6, safe %7, altitude %8, mission %9.")
-                        .arg(run.plannedIterations > 0 ? tr("%1 of %2").arg(last.iteration).arg(run.plannedIterations) : QString::number(last.iteration)).arg(last.evaluations).arg(double(last.evaluations) / seconds, 0, 'f', 0)
-                        .arg(last.best.fitness(), 0, 'f', 3).arg(last.best.feasible ? tr("feasible") : last.best.collisionFree ? tr("outside the band") : tr("UNSAFE"))
-                        .arg(last.best.range, 0, 'f', 2).arg(last.best.safe, 0, 'f', 2).arg(last.best.alt, 0, 'f', 2)
-                        .arg(last.best.mission, 0, 'f', 2));
+    const QString iteration = run.plannedIterations > 0 ? tr("%1 of %2").arg(last.iteration).arg(run.plannedIterations) : QString::number(last.iteration);
+    termsLines_ = {tr("Iteration %1, %2 evaluations, %3 a second").arg(iteration).arg(last.evaluations).arg(double(last.evaluations) / seconds, 0, 'f', 0),
+                   tr("Best %1 (%2)").arg(last.best.fitness(), 0, 'f', 3).arg(last.best.feasible ? tr("feasible") : last.best.collisionFree ? tr("outside the band") : tr("UNSAFE")),
+                   tr("range %1, safe %2, altitude %3, mission %4").arg(last.best.range, 0, 'f', 2).arg(last.best.safe, 0, 'f', 2)
+                       .arg(last.best.alt, 0, 'f', 2).arg(last.best.mission, 0, 'f', 2)};
+    showTerms();
+}
+
+void ConvergenceChart::showTerms() {
+    // A line each, cut with an ellipsis to the label's width (wrapped, the text ran past the label's fixed height
+    // and lost its first and last lines); the whole in the tooltip.
+    QStringList shown;
+    for (const QString& line : termsLines_) shown << terms_->fontMetrics().elidedText(line, Qt::ElideRight, std::max(1, terms_->width()));
+    terms_->setText(shown.join('\n'));
+    terms_->setToolTip(termsLines_.join('\n'));
+}
+
+QString ConvergenceChart::termsShown() const { return terms_->text(); }
+
+void ConvergenceChart::resizeEvent(QResizeEvent* e) {
+    QWidget::resizeEvent(e);
+    showTerms();
 }
 
 double ConvergenceChart::xAxisMax() const { return x_->max(); }
@@ -207,7 +225,8 @@ void ConvergenceChart::clearRuns() {
     pending_.clear();
     runCount_ = 0;
     updateLegend();
-    terms_->setText(tr("No run yet."));
+    termsLines_ = {tr("No run yet.")};
+    showTerms();
 }
 
 int ConvergenceChart::pointCount() const { return runs_.empty() ? 0 : int(runs_.back().reports.size()); }

@@ -34,6 +34,9 @@ public:
     void clearRuns();
     // What the legend lists (nothing while it is hidden: a single run).
     QStringList legendEntries() const;
+    // The text under the chart as shown (kTermsLines lines, each cut to the width) and in full (its tooltip).
+    QString termsShown() const;
+    static constexpr int kTermsLines = 3;
     double xAxisMax() const;
     double yAxisMin() const;
     bool exportCsv(const QString& path, QString* error) const;
@@ -48,6 +51,9 @@ private:
         int plannedIterations = 0;
     };
     void updateLegend();
+    void showTerms();
+    void resizeEvent(QResizeEvent* e) override;
+    QStringList termsLines_;
     QChart* chart_;
     QChartView* view_;
     QValueAxis *x_, *y_;
