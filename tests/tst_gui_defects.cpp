@@ -249,6 +249,16 @@ private slots:
         QVERIFY2(chart.xAxisMax() <= 110, qPrintable(QString::number(chart.xAxisMax())));
         QVERIFY2(chart.yAxisMin() > 80, qPrintable(QString::number(chart.yAxisMin())));
         QCOMPARE(chart.runCount(), 2);
+        // A best that does not move: a span of a thousandth of it each side (applyNiceNumbers may widen it), not a
+        // millionth (seen live on the sample at 10,000 iterations: ticks 77.869676 .. 77.869679).
+        chart.beginRun("flat", 100);
+        for (int i = 0; i <= 100; ++i) chart.addReport(report(i, 77.869677));
+        chart.flush();
+        QVERIFY2(chart.yAxisMax() - chart.yAxisMin() >= 2 * 1e-3 * 77.869677 - 1e-9 && chart.yAxisMin() < 77.869677 && chart.yAxisMax() > 77.869677,
+                 qPrintable(QString("%1 .. %2").arg(chart.yAxisMin(), 0, 'g', 10).arg(chart.yAxisMax(), 0, 'g', 10)));
+        chart.clearRuns();
+        chart.beginRun("long", 1500);
+        chart.beginRun("short", 100);
         // Two runs: one entry each, the run's name, no mean lines.
         QCOMPARE(chart.legendEntries(), QStringList({"1. long", "2. short"}));
         chart.clearRuns();

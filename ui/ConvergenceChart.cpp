@@ -41,7 +41,7 @@ ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     y_->setTitleText(tr("best cost"));
     // The swarm's mean is usually orders of magnitude above the best (penalised particles): its own log axis on
     // the right keeps both readable.
-    meanAxis_->setTitleText(tr("mean cost (log)"));
+    meanAxis_->setTitleText(tr("mean (log)"));  // short: the plot is about 100 px high in the dock at 1280 x 800
     meanAxis_->setLabelFormat("%.3g");
     meanAxis_->setBase(10);
     meanAxis_->setLabelsColor(kMeanColour);
@@ -176,7 +176,10 @@ void ConvergenceChart::flush() {
         meanMin = std::min(meanMin, std::max(r.meanFitness, kLogFloor));
         meanMax = std::max(meanMax, std::max(r.meanFitness, kLogFloor));
     }
-    const double pad = std::max(1e-6, (yMax - yMin) * 0.08);
+    // A best that has not moved (or barely) still gets a readable span: a thousandth of its size each side, not
+    // the microscopic one its own range gives (ticks read "77.869677, 77.869678, ...", and their width elided the
+    // mean axis's title).
+    const double pad = std::max({1e-6, (yMax - yMin) * 0.08, 1e-3 * std::max(std::abs(yMin), std::abs(yMax))});
     x_->setRange(0, xMax);
     y_->setRange(yMin - pad, yMax + pad);
     y_->applyNiceNumbers();
@@ -212,6 +215,7 @@ void ConvergenceChart::resizeEvent(QResizeEvent* e) {
 
 double ConvergenceChart::xAxisMax() const { return x_->max(); }
 double ConvergenceChart::yAxisMin() const { return y_->min(); }
+double ConvergenceChart::yAxisMax() const { return y_->max(); }
 
 void ConvergenceChart::clearRuns() {
     flush();

@@ -39,6 +39,7 @@ public:
     static constexpr int kTermsLines = 3;
     double xAxisMax() const;
     double yAxisMin() const;
+    double yAxisMax() const;
     bool exportCsv(const QString& path, QString* error) const;
     bool exportImage(const QString& path, QString* error);   // .png or .svg by extension
 
