@@ -53,7 +53,7 @@ ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     view_->setRenderHint(QPainter::Antialiasing);
     terms_ = new QLabel(tr("No run yet."));
     termsLines_ = {terms_->text()};
-    // Its text changes ten times a second: a fixed height of two lines and no width of its own keep that from
+    // Its text changes ten times a second: a fixed height of kTermsLines lines and no width of its own keep that from
     // re-laying out the main window each time (8-14 ms a pass under Xvfb).
     terms_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     terms_->setFixedHeight(kTermsLines * terms_->fontMetrics().lineSpacing() + 4);

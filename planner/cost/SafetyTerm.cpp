@@ -76,7 +76,6 @@ SafetyTerm::SafetyTerm(const Workspace& ws, SafetySearch search) : ws_(ws), sear
 
 SafetyTerm::SweepOrder SafetyTerm::sortedAlong(int axis) const {
     SweepOrder o;
-    o.axis = axis;
     const std::vector<double>& key = axis == 0 ? centerE_ : centerN_;
     const int n = int(key.size());
     o.id.resize(size_t(n));
@@ -220,14 +219,14 @@ const SafetyTerm::SweepOrder& SafetyTerm::sweepSlice(const Eigen::Vector2d& a, c
     // micrometre, and a billionth of the coordinates, for the rounding) cannot pass. A leg that is not finite
     // sweeps every obstacle.
     const double west = std::min(a.x(), a.x() + ab.x()), east = std::max(a.x(), a.x() + ab.x());
-    const double south = std::min(a.y(), a.y() + ab.y()), north = std::max(a.y(), a.y() + ab.y());
     const double slackE = maxReachM_ + grow + 1e-6 + 1e-9 * (std::abs(west) + std::abs(east) + maxAbsCoordM_);
-    const double slackN = maxReachM_ + grow + 1e-6 + 1e-9 * (std::abs(south) + std::abs(north) + maxAbsCoordM_);
     byEast_.slice(west, east, slackE, from, to);
     // The north order only where it can save more than its own slice costs to find (and the ids it gives, out of
     // the east order some missions' ids follow, cost the sort): on the sample (36 trees) finding it was 10 % of
     // an evaluation.
     if (to - from <= kNorthSliceLeast) return byEast_;
+    const double south = std::min(a.y(), a.y() + ab.y()), north = std::max(a.y(), a.y() + ab.y());
+    const double slackN = maxReachM_ + grow + 1e-6 + 1e-9 * (std::abs(south) + std::abs(north) + maxAbsCoordM_);
     int fromN = 0, toN = 0;
     byNorth_.slice(south, north, slackN, fromN, toN);
     if ((to - from) - (toN - fromN) <= kNorthSliceLeast) return byEast_;
@@ -237,7 +236,7 @@ const SafetyTerm::SweepOrder& SafetyTerm::sweepSlice(const Eigen::Vector2d& a, c
 }
 
 void SafetyTerm::sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const {
-    const double grow = sweepGrowM(growM);
+    const double grow = paddedGrowM(growM);
     int from = 0, to = 0;
     const SweepOrder& order = sweepSlice(a, ab, grow, from, to);
     sweep(order, from, to, a, ab, grow, near);
@@ -304,7 +303,7 @@ void SafetyTerm::walkCoarse(const Eigen::Vector2d& a, const Eigen::Vector2d& ab,
                             std::vector<std::uint32_t>& seen, std::uint32_t stamp) const {
     const double len2 = ab.squaredNorm();
     const double inv = len2 > 0 ? 1.0 / len2 : 0.0;
-    const double grow = growM * (1.0 + 1e-9) + 1e-9;
+    const double grow = paddedGrowM(growM);
     collectAlong(coarse_, a, a + ab, near, seen, stamp, [&](int k) { return mayReach(k, a, ab, inv, grow); });
 }
 
@@ -391,7 +390,7 @@ SafetyResult SafetyTerm::evaluate(const std::vector<std::vector<Eigen::Vector3d>
         const double coarseCost = rho <= rhoMaxM_ ? kWalkSetupCost + manhattanM * coarseCostPerM : HUGE_VAL;
         SafetySearch way = search_;
         // The sweep tests only its slice of the obstacles (and sorts what it keeps).
-        const double grow = sweepGrowM(rho);
+        const double grow = paddedGrowM(rho);
         int from = 0, to = 0;
         const SweepOrder& order = sweepSlice(ma, ab, grow, from, to);
         if (way == SafetySearch::Cheapest) {

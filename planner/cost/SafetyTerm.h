@@ -68,11 +68,11 @@ private:
     // Appends, in ascending id, every obstacle whose reach grown by growM the segment a .. a + ab may come within.
     void sweep(const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double growM, std::vector<int>& near) const;
     struct SweepOrder;
-    // The same over the positions [from, to) of order that sweepSlice gave for grow = sweepGrowM(growM).
+    // The same over the positions [from, to) of order that sweepSlice gave for grow = paddedGrowM(growM).
     void sweep(const SweepOrder& order, int from, int to, const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double grow,
                std::vector<int>& near) const;
-    // growM a hair over, for the rounding of the reach test.
-    static double sweepGrowM(double growM) { return growM * (1.0 + 1e-9) + 1e-9; }
+    // growM a hair over, for the rounding of the reach test (the sweep's and the coarse walk's).
+    static double paddedGrowM(double growM) { return growM * (1.0 + 1e-9) + 1e-9; }
     // The coarse walk's reject, one obstacle (the sweep's test, on the arrays in id order): may obstacle k's reach
     // grown by grow come within the segment a .. a + ab (inv = 1 / |ab|^2, or 0 for a point)?
     inline bool mayReach(int k, const Eigen::Vector2d& a, const Eigen::Vector2d& ab, double inv, double grow) const;
@@ -100,7 +100,6 @@ private:
         std::vector<double> e, n, reach;
         std::vector<int> id, bucketFirst;
         double origin = 0.0, bucketsPerM = 0.0;
-        int axis = 0;  // 0 east, 1 north
         int bucketOf(double coordM) const;
         // The sorted positions [from, to) whose axis coordinate is within slackM of lo .. hi.
         void slice(double lo, double hi, double slackM, int& from, int& to) const;
