@@ -13,6 +13,7 @@ function(fp_add_test name)
 endfunction()
 
 fp_add_test(tst_geo)
+fp_add_test(tst_locale)
 fp_add_test(tst_terrain)
 fp_add_test(tst_raster)
 fp_add_test(tst_raster_budget)
@@ -106,6 +107,15 @@ target_compile_definitions(tst_gui_plan PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DI
 add_dependencies(tst_gui_plan formation-planner-cli)
 add_test(NAME tst_gui_plan COMMAND tst_gui_plan)
 set_tests_properties(tst_gui_plan PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# The app's files byte for byte the command line's, and its coordinates typed and shown, under the comma-decimal
+# locales operators use (Qt sets the user's locale in the app; issue 30): the tests fail if the locale is missing.
+foreach(loc de_DE.UTF-8 vi_VN.UTF-8)
+  string(REGEX REPLACE "\\..*" "" short ${loc})
+  add_test(NAME tst_gui_plan_${short} COMMAND tst_gui_plan appPlansShowsAndExportsWhatTheCommandLineWrites)
+  set_tests_properties(tst_gui_plan_${short} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=${loc}")
+  add_test(NAME tst_gui_operator_${short} COMMAND tst_gui_operator placesAreTypedAndPasted)
+  set_tests_properties(tst_gui_operator_${short} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=${loc}")
+endforeach()
 if(XVFB_RUN)
   add_test(NAME tst_gui_plan_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:tst_gui_plan> threeDViewRendersTerrainAndPaths)
   set_tests_properties(tst_gui_plan_xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -5,6 +5,8 @@
 #include <QLineEdit>
 #include <QtTest>
 
+#include <clocale>
+
 // The main window as an operator has it: shown at 1200 x 800, errors recorded instead of message boxes, and
 // (when given) a mission open. False when the window was not exposed or the file did not open.
 inline bool showWindow(fp::MainWindow& w, const QString& missionPath = QString()) {
@@ -13,6 +15,18 @@ inline bool showWindow(fp::MainWindow& w, const QString& missionPath = QString()
     w.show();
     if (!QTest::qWaitForWindowExposed(&w)) return false;
     return missionPath.isEmpty() || w.openFile(missionPath);
+}
+
+// Empty when the locale the test was started under (LC_ALL, as CI runs the GUI tests under de_DE.UTF-8 and vi_VN)
+// is the C library's locale now; else why not. QApplication calls setlocale(LC_ALL, "") as the app does, and a
+// locale this machine lacks silently leaves "C": a test of comma-decimal behaviour would then prove nothing.
+inline QString requestedLocaleProblem() {
+    const QByteArray wanted = qgetenv("LC_ALL");
+    if (wanted.isEmpty()) return {};
+    const char* now = std::setlocale(LC_NUMERIC, nullptr);
+    if (now && wanted == now) return {};
+    return QString("LC_ALL=%1 was asked for but the C library runs in \"%2\": generate the locale (locale-gen)")
+        .arg(QString::fromLatin1(wanted), QString::fromLatin1(now ? now : "?"));
 }
 
 // What a hand does, sent to a widget as events: a mouse event, a press-move-release drag in eight steps, a click,

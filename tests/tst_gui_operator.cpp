@@ -10,6 +10,7 @@
 #include "MainWindow.h"
 #include "MapView.h"
 #include "MissionDocument.h"
+#include "ObstacleTableModel.h"
 #include "PlacesPanel.h"
 #include "PlanController.h"
 #include "ProblemsPanel.h"
@@ -108,7 +109,29 @@ private slots:
         QCoreApplication::setOrganizationName("FormationPlannerTest");
         QCoreApplication::setApplicationName("tst_gui_operator");
         QStandardPaths::setTestModeEnabled(true);
+        QVERIFY2(requestedLocaleProblem().isEmpty(), qPrintable(requestedLocaleProblem()));
         QSettings().clear();
+    }
+
+    // A table cell takes "2.5" always and "2,5" where the user's locale writes a comma; a group separator is never
+    // read as one ("1,500" in en_US is refused, not 1500). Files stay in the C locale (tst_locale).
+    void tableNumbersAreTypedTheUsersWay() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        MissionDocument* doc = w.document();
+        QAbstractItemModel* model = w.obstacleTable()->model();
+        const QModelIndex radius = model->index(0, ObstacleTableModel::Radius);
+        const QLocale before;
+        QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+        QVERIFY(model->setData(radius, QString("2,5")));
+        QCOMPARE(doc->mission().obstacles[0].radiusM, 2.5);
+        QVERIFY(model->setData(radius, QString("2.25")));
+        QCOMPARE(doc->mission().obstacles[0].radiusM, 2.25);
+        QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+        QVERIFY(!model->setData(radius, QString("1,500")));
+        QCOMPARE(doc->mission().obstacles[0].radiusM, 2.25);
+        QVERIFY(!model->setData(radius, QString("2,5")));
+        QLocale::setDefault(before);
     }
 
     void placesAreTypedAndPasted() {

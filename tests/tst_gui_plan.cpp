@@ -88,6 +88,7 @@ private slots:
         QCoreApplication::setOrganizationName("FormationPlannerTest");
         QCoreApplication::setApplicationName("tst_gui_plan");
         QStandardPaths::setTestModeEnabled(true);
+        QVERIFY2(requestedLocaleProblem().isEmpty(), qPrintable(requestedLocaleProblem()));
     }
 
     void workerSignalsArriveInOrderAndTheBestNeverRises() {

@@ -1,6 +1,7 @@
 #include "FormationPanel.h"
 
 #include "MissionDocument.h"
+#include "UserNumber.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -125,7 +126,7 @@ void FormationPanel::commitFromTable() {
     for (int r = 0; r < table_->rowCount() && r < int(drones.size()); ++r) {
         auto num = [&](int c, double fallback) {
             bool ok = false;
-            const double v = table_->item(r, c) ? table_->item(r, c)->text().toDouble(&ok) : 0;
+            const double v = table_->item(r, c) ? userNumber(table_->item(r, c)->text(), &ok) : 0;
             return ok ? v : fallback;
         };
         DroneSpec& d = drones[size_t(r)];

@@ -1,6 +1,7 @@
 #include "ObstacleTableModel.h"
 
 #include "MissionDocument.h"
+#include "UserNumber.h"
 
 namespace fp {
 
@@ -71,7 +72,7 @@ bool ObstacleTableModel::setData(const QModelIndex& index, const QVariant& value
     if (!index.isValid() || index.row() >= rowCount()) return false;
     ObstacleSpec o = doc_->mission().obstacles[size_t(index.row())];
     bool ok = true;
-    const double v = value.toDouble(&ok);
+    const double v = userNumber(value, &ok);
     switch (index.column()) {
     case Name: o.name = value.toString().toStdString(); ok = true; break;
     case Latitude: o.center.latDeg = v; break;

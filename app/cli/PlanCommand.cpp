@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "io/FolderTransaction.h"
+#include "io/TextFormat.h"
 #include "export/WaypointsWriter.h"
 #include "interop/Kml.h"
 #include "interop/QgcPlan.h"
@@ -38,7 +39,7 @@ int runPlan(const Args& a) {
     if (a.has("speed")) {
         char* end = nullptr;
         const std::string s = *a.get("speed");
-        const double v = std::strtod(s.c_str(), &end);
+        const double v = fp::parseDecimal(s.c_str(), &end);
         if (s.empty() || *end || !(v >= 0.2 && v <= 20)) return usage("--speed takes the centroid's cruise speed in metres per second, 0.2 to 20 (WPNAV_SPEED's range), not \"" + s + "\"");
         cruiseSpeed = v;
     }

@@ -8,6 +8,7 @@
 #include "interop/FlightFromMission.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
+#include "io/TextFormat.h"
 #include "mission/JsonFields.h"
 
 #include <nlohmann/json.hpp>
@@ -98,7 +99,7 @@ int runSimulate(const Args& a) {
         if (!a.has(o.name)) continue;
         const std::string s = *a.get(o.name);
         char* end = nullptr;
-        const double v = std::strtod(s.c_str(), &end);
+        const double v = fp::parseDecimal(s.c_str(), &end);
         if (s.empty() || *end || !(v >= o.lo && v <= o.hi)) {
             std::ostringstream m;
             m << "--" << o.name << " takes a number from " << o.lo << " to " << o.hi << ", not \"" << s << "\"";
@@ -230,16 +231,10 @@ int runSimulate(const Args& a) {
     std::string csv = "time_s";
     for (const auto& f : flights) csv += "," + f.name + "_east_m," + f.name + "_north_m," + f.name + "_up_m";
     csv += ",formation_error_m,least_separation_m\n";
-    char buf[64];
     for (const auto& row : fm.series) {
-        std::snprintf(buf, sizeof buf, "%.3f", row.timeS);
-        csv += buf;
-        for (const auto& p : row.positionsM) {
-            std::snprintf(buf, sizeof buf, ",%.4f,%.4f,%.4f", p.x(), p.y(), p.z());
-            csv += buf;
-        }
-        std::snprintf(buf, sizeof buf, ",%.4f,%.4f\n", row.formationErrorM, row.leastSeparationM);
-        csv += buf;
+        csv += fp::formatText("%.3f", row.timeS);
+        for (const auto& p : row.positionsM) csv += fp::formatText(",%.4f,%.4f,%.4f", p.x(), p.y(), p.z());
+        csv += fp::formatText(",%.4f,%.4f\n", row.formationErrorM, row.leastSeparationM);
     }
     fs::create_directories(outDir, ec);
     if (!writeOrSay((outDir / "simulation.json").string(), j.dump(1) + "\n") || !writeOrSay((outDir / "simulation.csv").string(), csv))

@@ -5,8 +5,14 @@
 #include <QApplication>
 #include <QCommandLineParser>
 
+#include <clocale>
+
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
+    // QApplication has set the user's locale in the C library. The core never depends on it (io/TextFormat.h; the
+    // tests run it under de_DE and vi_VN), but GDAL, PROJ and Mesa are C code too: as Qt's documentation advises,
+    // numbers go back to the C locale's '.' there. What the user sees follows QLocale, which this does not touch.
+    std::setlocale(LC_NUMERIC, "C");
     QApplication::setApplicationName("formation-planner");
     QApplication::setOrganizationName("FormationPlanner");
     QCommandLineParser parser;

@@ -1,5 +1,7 @@
 #include "geo/CoordinateText.h"
 
+#include "io/TextFormat.h"
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -20,7 +22,7 @@ bool parseLatLon(const std::string& text, GeoPoint& out, std::string* why) {
     while (*s) {
         if (std::isdigit(static_cast<unsigned char>(*s)) || ((*s == '-' || *s == '+' || *s == '.') && (std::isdigit(static_cast<unsigned char>(s[1])) || s[1] == '.'))) {
             char* end = nullptr;
-            const double v = std::strtod(s, &end);
+            const double v = parseDecimal(s, &end);
             if (end == s) return fail("\"" + text + "\" is not a latitude and longitude.");
             values.push_back(v);
             hemisphere.push_back(0);
@@ -51,9 +53,7 @@ bool parseLatLon(const std::string& text, GeoPoint& out, std::string* why) {
 }
 
 std::string formatLatLon(const GeoPoint& p) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.8f, %.8f", p.latDeg, p.lonDeg);
-    return buf;
+    return formatText("%.8f, %.8f", p.latDeg, p.lonDeg);
 }
 
 } // namespace fp

@@ -41,7 +41,7 @@ bool toInt(const std::string& s, int& out) {
 
 bool toDouble(const std::string& s, double& out) {
     char* end = nullptr;
-    out = std::strtod(s.c_str(), &end);
+    out = parseDecimal(s.c_str(), &end);
     return !s.empty() && !*end;
 }
 

@@ -1,12 +1,39 @@
 #include "io/TextFormat.h"
 
+#include <cctype>
 #include <charconv>
+#include <clocale>
 #include <cstdarg>
 #include <cstdio>
+#include <cstdlib>
+#include <locale.h>
 
 namespace fp {
 
+namespace {
+
+// The C locale as a locale object, made once (newlocale is thread-safe; the object is never freed).
+locale_t cLocale() {
+    static const locale_t c = newlocale(LC_ALL_MASK, "C", locale_t(nullptr));
+    return c;
+}
+
+// Switches this thread (only this one: uselocale is per thread) to the C locale for a scope.
+class CLocaleScope {
+public:
+    CLocaleScope() : previous_(uselocale(cLocale())) {}
+    ~CLocaleScope() { uselocale(previous_); }
+    CLocaleScope(const CLocaleScope&) = delete;
+    CLocaleScope& operator=(const CLocaleScope&) = delete;
+
+private:
+    locale_t previous_;
+};
+
+} // namespace
+
 std::string formatText(const char* format, ...) {
+    const CLocaleScope c;
     // Most texts (a coordinate, a .waypoints row) fit a small buffer: formatted once. Only a longer one is
     // measured by that first pass and formatted again into a string of its size (printing floating point is
     // most of writing a 20,000-tree plan's files, so twice for every text was a sixth of that plan).
@@ -33,6 +60,19 @@ void appendFixed(std::string& out, double x, int decimals) {
     const std::to_chars_result r = std::to_chars(text, text + sizeof text, x, std::chars_format::fixed, decimals);
     if (r.ec == std::errc()) out.append(text, r.ptr);
     else out += formatText("%.*f", decimals, x);  // more decimals than the buffer holds
+}
+
+std::string decimalText(double x) { return formatText("%f", x); }
+
+double parseDecimal(const char* text, char** end) { return strtod_l(text, end, cLocale()); }
+
+bool parseDecimal(const std::string& text, double& out) {
+    const char* s = text.c_str();
+    char* end = nullptr;
+    out = parseDecimal(s, &end);
+    if (end == s) return false;
+    while (*end && std::isspace(static_cast<unsigned char>(*end))) ++end;
+    return *end == '\0';
 }
 
 } // namespace fp

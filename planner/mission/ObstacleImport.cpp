@@ -1,5 +1,6 @@
 #include "mission/ObstacleImport.h"
 
+#include "io/TextFormat.h"
 #include "raster/GeoRaster.h"
 
 #include <cpl_string.h>
@@ -30,7 +31,7 @@ bool toNumber(OGRFeature* f, int field, double& out) {
     if (field < 0 || !f->IsFieldSetAndNotNull(field)) return false;
     const char* s = f->GetFieldAsString(field);
     char* end = nullptr;
-    out = std::strtod(s, &end);
+    out = parseDecimal(s, &end);
     while (end && std::isspace(static_cast<unsigned char>(*end))) ++end;
     return end && *end == '\0' && end != s && std::isfinite(out);
 }

@@ -1,5 +1,6 @@
 #include "optim/CmaEs.h"
 
+#include "io/TextFormat.h"
 #include "optim/ParamsJson.h"
 #include "optim/Random.h"
 #include "optim/RunTracker.h"
@@ -15,9 +16,9 @@ namespace fp {
 std::optional<std::string> CmaEsParams::validate() const {
     if (population < 4) return "population must be >= 4 (got " + std::to_string(population) + ")";
     if (iterations < 1) return "iterations must be >= 1 (got " + std::to_string(iterations) + ")";
-    if (!(initialSigma > 0 && initialSigma <= 1)) return "initial_sigma must be in (0, 1] (got " + std::to_string(initialSigma) + ")";
-    if (!(startSigma > 0 && startSigma <= 1)) return "start_sigma must be in (0, 1] (got " + std::to_string(startSigma) + ")";
-    if (!(tolX > 0)) return "tol_x must be > 0 (got " + std::to_string(tolX) + ")";
+    if (!(initialSigma > 0 && initialSigma <= 1)) return "initial_sigma must be in (0, 1] (got " + decimalText(initialSigma) + ")";
+    if (!(startSigma > 0 && startSigma <= 1)) return "start_sigma must be in (0, 1] (got " + decimalText(startSigma) + ")";
+    if (!(tolX > 0)) return "tol_x must be > 0 (got " + decimalText(tolX) + ")";
     return std::nullopt;
 }
 

@@ -1,5 +1,6 @@
 #include "optim/Gepso.h"
 
+#include "io/TextFormat.h"
 #include "optim/ParamsJson.h"
 
 #include <nlohmann/json.hpp>
@@ -39,16 +40,16 @@ std::optional<std::string> GepsoParams::validate() const {
                                                       {"velocity_clamp_fraction", velocityClampFraction},
                                                       {"velocity_clamp_final_fraction", velocityClampFinalFraction}};
     for (const auto& [name, v] : positive)
-        if (!(v > 0) || !std::isfinite(v)) return std::string(name) + " must be a finite number > 0 (got " + std::to_string(v) + ")";
+        if (!(v > 0) || !std::isfinite(v)) return std::string(name) + " must be a finite number > 0 (got " + decimalText(v) + ")";
     const std::pair<const char*, double> nonNegative[] = {{"w1", w1}, {"w2", w2}, {"w3", w3}, {"w4", w4}, {"w5", w5},
                                                          {"alpha1", alpha1}, {"alpha2", alpha2}, {"alpha3", alpha3},
                                                          {"initial_velocity_fraction", initialVelocityFraction}};
     for (const auto& [name, v] : nonNegative)
-        if (!(v >= 0) || !std::isfinite(v)) return std::string(name) + " must be a finite number >= 0 (got " + std::to_string(v) + ")";
-    if (!(wMin >= 0 && wMin <= wMax)) return "w_min must be >= 0 and <= w_max (got w_min " + std::to_string(wMin) + ", w_max " + std::to_string(wMax) + ")";
-    if (velocityClampFraction > 1.0) return "velocity_clamp_fraction must be <= 1 (got " + std::to_string(velocityClampFraction) + ")";
+        if (!(v >= 0) || !std::isfinite(v)) return std::string(name) + " must be a finite number >= 0 (got " + decimalText(v) + ")";
+    if (!(wMin >= 0 && wMin <= wMax)) return "w_min must be >= 0 and <= w_max (got w_min " + decimalText(wMin) + ", w_max " + decimalText(wMax) + ")";
+    if (velocityClampFraction > 1.0) return "velocity_clamp_fraction must be <= 1 (got " + decimalText(velocityClampFraction) + ")";
     if (velocityClampFinalFraction > velocityClampFraction)
-        return "velocity_clamp_final_fraction must be <= velocity_clamp_fraction (got " + std::to_string(velocityClampFinalFraction) + ")";
+        return "velocity_clamp_final_fraction must be <= velocity_clamp_fraction (got " + decimalText(velocityClampFinalFraction) + ")";
     return std::nullopt;
 }
 

@@ -1,5 +1,6 @@
 #include "optim/Jde.h"
 
+#include "io/TextFormat.h"
 #include "optim/ParamsJson.h"
 #include "optim/Random.h"
 #include "optim/RunTracker.h"
@@ -14,9 +15,9 @@ std::optional<std::string> JdeParams::validate() const {
     if (iterations < 1) return "iterations must be >= 1 (got " + std::to_string(iterations) + ")";
     const std::pair<const char*, double> unit[] = {{"tau1", tau1}, {"tau2", tau2}, {"initial_cr", initialCr}};
     for (const auto& [name, v] : unit)
-        if (!(v >= 0 && v <= 1)) return std::string(name) + " must be in [0, 1] (got " + std::to_string(v) + ")";
+        if (!(v >= 0 && v <= 1)) return std::string(name) + " must be in [0, 1] (got " + decimalText(v) + ")";
     if (!(fLower > 0 && fRange >= 0 && fLower + fRange <= 2)) return "f_lower must be > 0 and f_lower + f_range <= 2";
-    if (!(initialF > 0 && initialF <= 2)) return "initial_f must be in (0, 2] (got " + std::to_string(initialF) + ")";
+    if (!(initialF > 0 && initialF <= 2)) return "initial_f must be in (0, 2] (got " + decimalText(initialF) + ")";
     return std::nullopt;
 }
 

@@ -1,5 +1,6 @@
 #include "optim/Pso.h"
 
+#include "io/TextFormat.h"
 #include "optim/ParamsJson.h"
 #include "optim/Random.h"
 #include "optim/RunTracker.h"
@@ -16,9 +17,9 @@ std::optional<std::string> PsoParams::validate() const {
     const std::pair<const char*, double> nonNegative[] = {{"w", w}, {"c1", c1}, {"c2", c2}, {"w_start", wStart}, {"w_end", wEnd},
                                                          {"initial_velocity_fraction", initialVelocityFraction}};
     for (const auto& [name, v] : nonNegative)
-        if (!(v >= 0) || !std::isfinite(v)) return std::string(name) + " must be a finite number >= 0 (got " + std::to_string(v) + ")";
+        if (!(v >= 0) || !std::isfinite(v)) return std::string(name) + " must be a finite number >= 0 (got " + decimalText(v) + ")";
     if (!(velocityClampFraction > 0 && velocityClampFraction <= 1))
-        return "velocity_clamp_fraction must be in (0, 1] (got " + std::to_string(velocityClampFraction) + ")";
+        return "velocity_clamp_fraction must be in (0, 1] (got " + decimalText(velocityClampFraction) + ")";
     return std::nullopt;
 }
 

@@ -1,5 +1,6 @@
 #include "study/Study.h"
 
+#include "io/TextFormat.h"
 #include "mission/Validation.h"
 #include "optim/ThreadPool.h"
 #include "plan/Planner.h"
@@ -34,7 +35,7 @@ bool parseAlgorithmToken(const std::string& token, std::string& name, std::strin
             }
             const std::string key = part.substr(0, eq), value = part.substr(eq + 1);
             char* end = nullptr;
-            const double number = std::strtod(value.c_str(), &end);
+            const double number = parseDecimal(value.c_str(), &end);
             if (end && *end == '\0') params[key] = number;
             else params[key] = value;
         }

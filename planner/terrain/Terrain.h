@@ -1,5 +1,7 @@
 #pragma once
 
+#include "io/TextFormat.h"
+
 #include <cstddef>
 #include <string>
 
@@ -23,7 +25,7 @@ class FlatTerrain final : public Terrain {
 public:
     explicit FlatTerrain(double elevationM = 0.0) : elevationM_(elevationM) {}
     double heightM(double, double) const override { return elevationM_; }
-    std::string describe() const override { return "flat at " + std::to_string(elevationM_) + " m"; }
+    std::string describe() const override { return "flat at " + decimalText(elevationM_) + " m"; }
     double elevationM() const { return elevationM_; }
 
 private:
