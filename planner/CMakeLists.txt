@@ -15,12 +15,16 @@ add_library(fp_planner STATIC
   mission/Validation.cpp
   mission/DroneFileName.cpp
   mission/Workspace.cpp
+  mission/VehicleParams.cpp
   mission/ObstacleImport.cpp
   geometry/SegmentCircle.cpp
   geometry/ObstacleIndex.cpp
   geometry/NearestSurfaceGrid.cpp
   formation/Formation.cpp
-  flight/CopterModel.cpp
+  flight/SCurve.cpp
+  flight/WaypointNav.cpp
+  flight/AutoFlight.cpp
+  flight/FlownTrack.cpp
   flight/FlightMetrics.cpp
   cost/RangeTerm.cpp
   cost/SafetyPairs.cpp
@@ -45,6 +49,8 @@ add_library(fp_planner STATIC
   plan/StartPoints.cpp
   plan/SafetyAudit.cpp
   plan/FlightSchedule.cpp
+  plan/FlightReport.cpp
+  plan/PlanFolder.cpp
   plan/FlightCheck.cpp
   plan/Verdict.cpp
   plan/Untangle.cpp
@@ -55,6 +61,7 @@ add_library(fp_planner STATIC
   study/Study.cpp
   study/StudyReport.cpp
   io/TextFormat.cpp
+  io/BoundedFile.cpp
   io/AtomicFile.cpp
   io/FolderTransaction.cpp
   export/WaypointsWriter.cpp
@@ -63,7 +70,8 @@ add_library(fp_planner STATIC
   interop/QgcPlan.cpp
   interop/Kml.cpp
   interop/MissionImport.cpp
-  interop/FlightFromMission.cpp
+  interop/AutoFromMission.cpp
+  interop/ParamFile.cpp
 )
 target_include_directories(fp_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(fp_planner PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GEOGRAPHICLIB_LIBRARY} GDAL::GDAL Threads::Threads)

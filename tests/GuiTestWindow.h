@@ -29,6 +29,13 @@ inline QString requestedLocaleProblem() {
         .arg(QString::fromLatin1(wanted), QString::fromLatin1(now ? now : "?"));
 }
 
+// An export's options as the dialog gives them, with a start at noon UTC (the flight is the same at any start).
+inline fp::FlightCheckOptions noonStart() {
+    fp::FlightCheckOptions o;
+    o.startSecondOfDay = 12 * 3600;
+    return o;
+}
+
 // What a hand does, sent to a widget as events: a mouse event, a press-move-release drag in eight steps, a click,
 // a field's text replaced and Enter pressed.
 inline void send(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButtons buttons, Qt::KeyboardModifiers mods = {}) {

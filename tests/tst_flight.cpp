@@ -1,11 +1,15 @@
-// The formation as it is flown: the flight model against hand-computed times, the schedule (equal leg times,
-// speed caps), pairwise separation on hand-built crossing and parallel legs, and the heading-rate limit.
+// The formation as ArduCopter flies it: the AUTO model (planner/flight/AutoFlight.h) on hand-built missions
+// against hand-derived times and behaviours (take-off and the synchronised start, blended corners and when a
+// DO_CHANGE_SPEED takes effect, stops, NAV_DELAY's time of day), the schedule (equal legs, turning legs flown from
+// stop to stop), pairwise separation on crossing and parallel legs, and the heading-rate limit.
 #include "cost/PathCost.h"
 #include "cost/SeparationTerm.h"
 #include "export/WaypointsWriter.h"
-#include "flight/CopterModel.h"
+#include "flight/AutoFlight.h"
 #include "flight/FlightMetrics.h"
+#include "flight/SCurve.h"
 #include "formation/Formation.h"
+#include "plan/FlightCheck.h"
 #include "plan/FlightSchedule.h"
 #include "plan/Planner.h"
 
@@ -13,6 +17,7 @@
 
 using namespace fp;
 using V3 = Eigen::Vector3d;
+using Kind = AutoCommand::Kind;
 
 namespace {
 
@@ -25,6 +30,7 @@ Workspace flatWorkspace() {
     ws.landingM = {10, 60};
     ws.takeoffHeadingRad = 0.0;
     ws.landingHeadingRad = 0.0;
+    ws.boxMaxM = {100, 100};
     return ws;
 }
 
@@ -35,26 +41,77 @@ FormationPath pathThrough(const Workspace& ws, std::vector<V3> centroid) {
     return p;
 }
 
-// Two drones, one leg each, at 2 m/s: the least distance between them over the flight.
+AutoCommand takeoff(double heightM) {
+    AutoCommand c;
+    c.kind = Kind::Takeoff;
+    c.positionM = {0, 0, heightM};
+    return c;
+}
+AutoCommand waypoint(const V3& p, double holdS = 0) {
+    AutoCommand c;
+    c.kind = Kind::Waypoint;
+    c.positionM = p;
+    c.holdS = holdS;
+    return c;
+}
+AutoCommand speed(double mps) {
+    AutoCommand c;
+    c.kind = Kind::ChangeSpeed;
+    c.speedMps = mps;
+    return c;
+}
+AutoCommand delayUntil(int h, int m, int s) {
+    AutoCommand c;
+    c.kind = Kind::Delay;
+    c.utcHour = h;
+    c.utcMinute = m;
+    c.utcSecond = s;
+    return c;
+}
+AutoCommand land(const V3& p) {
+    AutoCommand c;
+    c.kind = Kind::Land;
+    c.positionM = {p.x(), p.y(), 0};
+    return c;
+}
+// A drone standing at `at` (ground 0) that takes off to 4.5 m, waits at its slot for 12:00:10, then flies `legs`.
+AutoMission startAndFly(const V3& at, const std::vector<AutoCommand>& legs) {
+    AutoMission m = {takeoff(4.5), waypoint({at.x(), at.y(), 4.5}), delayUntil(12, 0, 10)};
+    m.insert(m.end(), legs.begin(), legs.end());
+    return m;
+}
+constexpr double kNoon = 12 * 3600.0;
+
+FlownTrack fly(const AutoMission& m, const V3& ground, double switchOnS = kNoon, double dtS = 0.0025) {
+    AutoStart s;
+    s.switchOnS = switchOnS;
+    s.dtS = dtS;
+    s.maxDurationS = 600;
+    return flyAuto(m, ground, VehicleParams{}, s);
+}
+
+double restToRest(const V3& leg, double speedMps) {
+    const VehicleParams p;
+    SCurve s;
+    s.calculateTrack(V3::Zero(), leg, speedMps, p.wpnavSpeedUpMps, p.wpnavSpeedDnMps, p.wpnavAccelMps2, p.wpnavAccelZMps2, scurveSnapMps4(p), scurveJerkMps3(p));
+    return s.timeEnd();
+}
+
+// Two drones, one leg each at 2 m/s from the same start: the least distance between them over the flight.
 FlightMetrics twoDrones(const V3& aFrom, const V3& aTo, const V3& bFrom, const V3& bTo) {
-    FlightSpec spec;
-    std::vector<DroneTrajectory> flights;
+    Workspace ws = flatWorkspace();
+    ws.drones.resize(2);
+    ws.drones[0].name = "A";
+    ws.drones[1].name = "B";
+    ws.drones[0].offsetM = {0, 0, 0};
+    ws.drones[1].offsetM = {(bFrom - aFrom).x(), (bFrom - aFrom).y(), 0};
+    std::vector<FlownTrack> flights;
     for (auto [from, to, name] : {std::tuple{aFrom, aTo, "A"}, std::tuple{bFrom, bTo, "B"}}) {
-        DroneFlightPlan p;
-        p.name = name;
-        p.groundM = {from.x(), from.y(), 0};
-        p.takeoffHeightM = from.z();
-        p.waypointsM = {to};
-        p.legSpeedMps = {2.0};
-        p.landM = {to.x(), to.y(), 0};
-        flights.push_back(flyDrone(p, spec));
+        FlownTrack t = fly(startAndFly(from, {speed(2.0), waypoint(to), land(to)}), {from.x(), from.y(), 0});
+        t.name = name;
+        flights.push_back(std::move(t));
     }
-    std::vector<DroneSpec> specs(2);
-    specs[0].offsetM = {0, 0, 0};
-    specs[1].offsetM = {(bFrom - aFrom).x(), (bFrom - aFrom).y(), 0};
-    MeasureOptions mo;
-    mo.stepS = 0.01;
-    return measureFlight(flights, specs, mo);
+    return measureFlight(ws, flights);
 }
 
 } // namespace
@@ -62,160 +119,231 @@ FlightMetrics twoDrones(const V3& aFrom, const V3& aTo, const V3& bFrom, const V
 class TestFlight : public QObject {
     Q_OBJECT
 private slots:
-    void aLegAcceleratesCruisesAndBrakes() {
-        // 10 m at 2 m/s with 2.5 m/s^2: 0.8 s up to speed (0.8 m), 4.2 s cruising, 0.8 s braking: 5.8 s.
-        DroneFlightPlan p;
-        p.groundM = {0, 0, 0};
-        p.takeoffHeightM = 0;
-        p.waypointsM = {V3(10, 0, 0)};
-        p.legSpeedMps = {2.0};
-        p.landM = {10, 0, 0};
-        const DroneTrajectory t = flyDrone(p, FlightSpec{});
-        QCOMPARE(t.waypointTimesS.size(), size_t(1));
-        QVERIFY(std::abs(t.waypointTimesS[0] - 5.8) < 1e-9);
-        QVERIFY(std::abs(t.positionAt(0.8).x() - 0.8) < 1e-9);
-        QVERIFY(std::abs(t.positionAt(2.9).x() - 5.0) < 1e-9);
-        QVERIFY(std::abs(t.velocityAt(2.9).x() - 2.0) < 1e-9);
-    }
-
-    void twoLegMissionAgainstHandComputedTimes() {
-        // TAKEOFF to 5 m at WPNAV_SPEED_UP 2.5 with WPNAV_ACCEL_Z 1: too short to reach 2.5 m/s, it peaks at
-        // sqrt(1 * 5) = 2.236 m/s after 2.236 s: 4.472 s. Leg 1: 10 m east at 2 m/s (5.8 s). Leg 2: 10 m north at
-        // 2 m/s; the corner is flown through, the legs overlapping by 0.8 s (the braking of one, the acceleration
-        // of the other; the rounded corner's innermost point is 0.283 m from the waypoint, inside WPNAV_RADIUS).
-        // LAND: 5 m down at LAND_SPEED 0.5 with 1 m/s^2: 0.5 s, 9.5 s, 0.5 s.
-        DroneFlightPlan p;
-        p.groundM = {0, 0, 0};
-        p.takeoffHeightM = 5;
-        p.waypointsM = {V3(10, 0, 5), V3(10, 10, 5)};
-        p.legSpeedMps = {2.0, 2.0};
-        p.landM = {10, 10, 0};
-        const DroneTrajectory t = flyDrone(p, FlightSpec{});
-        const double takeoff = 2 * std::sqrt(5.0);
-        QVERIFY(std::abs(t.takeoffDoneS - takeoff) < 1e-9);
-        QCOMPARE(t.waypointTimesS.size(), size_t(2));
-        QVERIFY(std::abs(t.waypointTimesS[0] - (takeoff + 5.8 - 0.4)) < 1e-9);
-        QVERIFY(std::abs(t.waypointTimesS[1] - (takeoff + 5.8 - 0.8 + 5.8)) < 1e-9);
-        QVERIFY(std::abs(t.landingStartS - t.waypointTimesS[1]) < 1e-9);
-        QVERIFY(std::abs(t.touchdownS - (t.landingStartS + 10.5)) < 1e-9);
-        // Mid-corner: 0.2 m short of the waypoint on the first leg plus 0.2 m along the second.
-        const V3 corner = t.positionAt(t.waypointTimesS[0]);
-        QVERIFY((corner - V3(9.8, 0.2, 5)).norm() < 1e-9);
-        // Through the corner the speed does not drop to zero (it is not stopped at): sqrt(2) m/s at its middle.
-        QVERIFY(std::abs(t.velocityAt(t.waypointTimesS[0]).norm() - std::sqrt(2.0)) < 1e-9);
-        QCOMPARE(t.phaseAt(1.0), FlightPhase::TakingOff);
-        QCOMPARE(t.phaseAt(8.0), FlightPhase::Cruising);
-        QCOMPARE(t.phaseAt(t.touchdownS - 1), FlightPhase::Landing);
+    // Switched on at 12:00:00: spool and throttle slew (MOT_SPOOL_TIME 0.5 + TKOFF_SLEW_TIME 2 s) before lift-off,
+    // the climb, the slot reached, the wait; the first leg begins the first loop after 12:00:10 and is one S-curve
+    // from rest to rest: its time is the leg's own (hand-checked in tst_scurve).
+    void theDroneWaitsAtItsSlotForTheStart() {
+        const V3 to(0, 20, 4.5);
+        const FlownTrack t = fly(startAndFly({0, 0, 0}, {speed(2.0), waypoint(to), land(to)}), {0, 0, 0});
+        QVERIFY(t.completed);
+        QVERIFY(std::abs(t.liftoffS - (kNoon + 2.5)) < 0.01);
+        QVERIFY(t.takeoffDoneS > t.liftoffS + 1.0 && t.takeoffDoneS < kNoon + 10);
+        QVERIFY2(std::abs(t.firstLegS - (kNoon + 10)) < 0.006, qPrintable(QString::number(t.firstLegS - kNoon)));
+        const double leg = restToRest(V3(0, 20, 0), 2.0);
+        QCOMPARE(t.waypointReachedS.size(), size_t(2));
+        QVERIFY2(std::abs(t.waypointReachedS[1] - (t.firstLegS + leg)) < 0.006,
+                 qPrintable(QString("%1 vs %2").arg(t.waypointReachedS[1] - t.firstLegS).arg(leg)));
+        // Waiting, it hovers over its spot at the take-off height.
+        QVERIFY((t.positionAt(kNoon + 9.5) - V3(0, 0, 4.5)).norm() < 1e-6);
+        // LAND at 0.5 m/s from 4.5 m (below LAND_ALT_LOW), then the land detector's second.
+        QVERIFY(t.touchdownS > t.waypointReachedS[1] + 4.5 / 0.5);
         QVERIFY(std::abs(t.positionAt(t.touchdownS + 1).z()) < 1e-9);
+        // The same drone switched on 7 s later leaves at the same time: the delay absorbs it.
+        const FlownTrack late = fly(startAndFly({0, 0, 0}, {speed(2.0), waypoint(to), land(to)}), {0, 0, 0}, kNoon + 3.0);
+        QVERIFY(std::abs(late.firstLegS - t.firstLegS) < 0.006);
+        QVERIFY(std::abs(late.waypointReachedS[1] - t.waypointReachedS[1]) < 0.006);
     }
 
-    void aClimbingLegIsHeldToTheClimbRate() {
-        // 4 m east and 3 m up at a 10 m/s setting: the vertical limit (2.5 m/s up) holds the track to 2.5 / 0.6
-        // = 4.17 m/s along it, 3.33 m/s over the ground.
-        double v = 0, a = 0;
-        trackLimits(V3(0.8, 0, 0.6), 10.0, FlightSpec{}, v, a);
-        QVERIFY(std::abs(v - 2.5 / 0.6) < 1e-9);
-        QVERIFY(std::abs(a - 1.0 / 0.6) < 1e-9);  // WPNAV_ACCEL_Z governs too
+    // A NAV_DELAY to a time already past waits for the next day's (AP_RTC::get_time_utc); the seconds-only form
+    // (hour and minute -1) for the next minute's; without GPS time it does not wait at all.
+    void navDelayToATimeOfDay() {
+        const V3 to(0, 20, 4.5);
+        const FlownTrack past = fly(startAndFly({0, 0, 0}, {speed(2.0), waypoint(to), land(to)}), {0, 0, 0}, kNoon + 20);
+        QVERIFY(!past.completed);
+        QVERIFY(std::isnan(past.firstLegS));
+        AutoMission m = {takeoff(4.5), waypoint({0, 0, 4.5}), delayUntil(-1, -1, 5), speed(2.0), waypoint(to), land(to)};
+        const FlownTrack minute = fly(m, {0, 0, 0}, kNoon + 20);  // lands at its slot 12:00:27 or so: waits for 12:01:05
+        QVERIFY2(std::abs(minute.firstLegS - (kNoon + 65)) < 0.006, qPrintable(QString::number(minute.firstLegS - kNoon)));
+        AutoStart noClock;
+        noClock.switchOnS = kNoon + 20;
+        noClock.gpsTime = false;
+        const FlownTrack blind = flyAuto(m, {0, 0, 0}, VehicleParams{}, noClock);
+        QVERIFY(blind.firstLegS < kNoon + 40);
+        QVERIFY(!blind.notes.empty());
     }
 
-    void aTranslatingFormationFliesAtTheCruiseSpeedTogether() {
-        Workspace ws = flatWorkspace();
-        const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 30, 4.5), V3(10, 60, 4.5)});
-        const FlightSchedule s = scheduleFlight(ws, path);
-        QVERIFY(s.ok);
-        QCOMPARE(s.drones.size(), size_t(3));
-        for (const auto& d : s.drones) {
-            QCOMPARE(d.legSpeedMps.size(), size_t(2));
-            for (double v : d.legSpeedMps) QVERIFY(std::abs(v - 2.0) < 1e-3);
-        }
-        // Equal leg times: every drone passes every waypoint at the same moment.
-        for (size_t k = 0; k < 2; ++k)
-            for (const auto& f : s.flights) QVERIFY(std::abs(f.waypointTimesS[k] - s.flights[0].waypointTimesS[k]) < 1e-3);
-        QVERIFY(s.maxTimingErrorS < 1e-3);
+    // A waypoint followed by another is flown through (its corner blended: the drone never stops and cuts inside
+    // the corner by less than WPNAV_RADIUS); followed by a NAV_DELAY or with a hold it is stopped at, exactly.
+    void fastWaypointsAreBlendedAndDelaysStop() {
+        const V3 a(0, 20, 4.5), b(20, 20, 4.5);
+        const FlownTrack through = fly(startAndFly({0, 0, 0}, {speed(3.0), waypoint(a), speed(3.0), waypoint(b), land(b)}), {0, 0, 0});
+        AutoCommand pause;
+        pause.kind = Kind::Delay;
+        pause.delayS = 1.0;
+        const FlownTrack stop = fly(startAndFly({0, 0, 0}, {speed(3.0), waypoint(a), pause, speed(3.0), waypoint(b), land(b)}), {0, 0, 0});
+        QVERIFY(through.completed && stop.completed);
+        auto closestTo = [&](const FlownTrack& t, const V3& p, double& slowest) {
+            double best = 1e9;
+            slowest = 1e9;
+            for (size_t k = 0; k < t.positionsM.size(); ++k) {
+                const double d = (t.positionsM[k] - p).norm();
+                if (d < best) best = d;
+                if (d < 2.0) slowest = std::min(slowest, t.velocitiesMps[k].norm());
+            }
+            return best;
+        };
+        double slowThrough = 0, slowStop = 0;
+        const double cut = closestTo(through, a, slowThrough);
+        QVERIFY2(cut > 0.1 && cut < 2.0, qPrintable(QString::number(cut)));
+        QVERIFY2(slowThrough > 0.5, qPrintable(QString::number(slowThrough)));
+        QVERIFY(closestTo(stop, a, slowStop) < 1e-6);
+        QVERIFY(slowStop < 1e-6);
+        // The stop costs the deceleration, the second's pause and the acceleration.
+        QVERIFY(stop.waypointReachedS[2] > through.waypointReachedS[2] + 2.0);
     }
 
-    void aTurningFormationGivesTheOuterDroneMoreSpeed() {
-        Workspace ws = flatWorkspace();
-        ws.landingM = {40, 40};
-        ws.landingHeadingRad = M_PI / 2;
-        ws.flight.maxHeadingChangeDeg = 180;
-        const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 40, 4.5), V3(40, 40, 4.5)});
-        const FlightSchedule s = scheduleFlight(ws, path);
-        QVERIFY(s.ok);
-        // Turning right (north to east) the left drone (UAV2, offset [-2, -1]) flies further than the right one.
-        const double left = (path.drones[1][1] - path.drones[1][0]).head<2>().norm();
-        const double right = (path.drones[2][1] - path.drones[2][0]).head<2>().norm();
-        QVERIFY(left > right + 0.5);
-        QVERIFY(s.drones[1].legSpeedMps[0] > s.drones[2].legSpeedMps[0]);
-        for (size_t k = 0; k < 2; ++k)
-            for (const auto& f : s.flights) QVERIFY(std::abs(f.waypointTimesS[k] - s.flights[0].waypointTimesS[k]) < 0.01);
-    }
-
-    void aLegOverADronesLimitSlowsTheWholeFormation() {
-        Workspace ws = flatWorkspace();
-        ws.flight.cruiseSpeedMps = 2.0;
-        ws.flight.maxSpeedMps = 2.0;  // no drone may fly faster than the centroid
-        ws.landingM = {40, 40};
-        ws.landingHeadingRad = M_PI / 2;
-        ws.flight.maxHeadingChangeDeg = 180;
-        const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 40, 4.5), V3(40, 40, 4.5)});
-        const FlightSchedule s = scheduleFlight(ws, path);
-        for (const auto& d : s.drones)
-            for (double v : d.legSpeedMps) QVERIFY(v <= 2.0 + 1e-9);
-        // The outer drone's leg is longer than the centroid's: the leg takes longer than 30 m / 2 m/s.
-        const double outer = (path.drones[1][1] - path.drones[1][0]).head<2>().norm();
-        QVERIFY(outer > 30.5);
-        QVERIFY(s.legDurationS[0] >= outer / 2.0 - 1e-6);
-        QVERIFY(!s.legLimitedBy[0].empty());
-        QVERIFY(s.legLimitedBy[0].find("UAV2") != std::string::npos);
-        QVERIFY(s.maxTimingErrorS < kScheduleToleranceS);
-    }
-
-    void theExportWritesEachLegsSpeedBeforeIt() {
-        Workspace ws = flatWorkspace();
-        ws.frame = LocalFrame({12.0, 109.0});
-        const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 30, 4.5), V3(10, 60, 4.5)});
-        const FlightSchedule s = scheduleFlight(ws, path);
-        WaypointsOptions opt;
-        opt.legSpeedsMps = s.drones[0].legSpeedMps;
-        const auto items = droneMissionItems(ws, path, 0, opt);
-        // home, TAKEOFF, then DO_CHANGE_SPEED + NAV_WAYPOINT per leg, LAND.
-        QCOMPARE(items.size(), size_t(2 + 2 * 2 + 1));
-        for (size_t k = 0; k < 2; ++k) {
-            const MissionItem& speed = items[2 + 2 * k];
-            QCOMPARE(speed.command, int(mav::DoChangeSpeed));
-            QCOMPARE(speed.param1, 1.0);  // ground speed
-            QCOMPARE(speed.param2, s.drones[0].legSpeedMps[k]);
-            QCOMPARE(items[3 + 2 * k].command, int(mav::NavWaypoint));
-        }
-        QCOMPARE(items.back().command, int(mav::NavLand));
+    // When a DO_CHANGE_SPEED takes effect: AP_Mission runs it when the waypoint before it is reached, which on a fast
+    // waypoint is half way through the corner, and the next leg was already planned at the speed in force before; the
+    // change is made only where that leg's cruise has room for about 12 jerk times (SCurve::set_speed_max).
+    void aSpeedChangeTakesEffectOnlyWhereTheLegHasRoom() {
+        auto peakOnLastLeg = [&](double lastLegM) {
+            const V3 a(0, 20, 4.5), b(0, 20 + lastLegM, 4.5);
+            const FlownTrack t = fly(startAndFly({0, 0, 0}, {speed(2.0), waypoint(a), speed(4.0), waypoint(b), land(b)}), {0, 0, 0});
+            double peak = 0;
+            for (size_t k = 0; k < t.positionsM.size(); ++k)
+                if (t.positionsM[k].y() > a.y() + 0.5) peak = std::max(peak, t.velocitiesMps[k].norm());
+            return peak;
+        };
+        QVERIFY2(std::abs(peakOnLastLeg(60.0) - 4.0) < 0.01, qPrintable(QString::number(peakOnLastLeg(60.0))));
+        QVERIFY2(std::abs(peakOnLastLeg(8.0) - 2.0) < 0.01, qPrintable(QString::number(peakOnLastLeg(8.0))));
+        // With the drone stopped before the leg (a NAV_DELAY), the leg is planned at the new speed whatever its length.
+        AutoCommand pause;
+        pause.kind = Kind::Delay;
+        pause.delayS = 1.0;
+        const V3 a(0, 20, 4.5), b(0, 28, 4.5);
+        const FlownTrack t = fly(startAndFly({0, 0, 0}, {speed(2.0), waypoint(a), pause, speed(4.0), waypoint(b), land(b)}), {0, 0, 0});
+        QVERIFY(std::abs(t.waypointReachedS[2] - t.commandDoneS[size_t(t.waypointCommand[1]) + 1] - restToRest(b - a, 4.0)) < 0.006);
     }
 
     void crossingLegsAreCaughtAtTheMomentTheyMeet() {
-        // A flies south-west to north-east, B south-east to north-west, both at 2 m/s at the same height: they
-        // meet in the middle at the same moment.
-        const FlightMetrics m = twoDrones(V3(0, 0, 4), V3(10, 10, 4), V3(10, 0, 4), V3(0, 10, 4));
+        // A east to west, B west to east, 8 m apart at 4.5 m: they meet half way, the same time after the start.
+        const FlightMetrics m = twoDrones(V3(4, 20, 4.5), V3(-4, 20, 4.5), V3(-4, 20, 4.5), V3(4, 20, 4.5));
         QVERIFY(m.minSeparationM < 0.05);
-        // At the middle of the leg: take-off 4 m (4 s with a triangle profile at 1 m/s^2) then half the leg.
-        const double takeoff = 2 * std::sqrt(4.0);
-        const double leg = std::sqrt(200.0) / 2.0 + 2.0 / 2.5;
-        QVERIFY(std::abs(m.minSeparationAtS - (takeoff + leg / 2)) < 0.02);
+        QVERIFY(std::abs(m.minSeparationAtS - (kNoon + 10 + restToRest(V3(8, 0, 0), 2.0) / 2)) < 0.02);
         QVERIFY(m.worstSeparationDeficitM > 1.0);
         QCOMPARE(m.separationPair, std::string("A-B"));
     }
 
     void crossingPathsAtDifferentTimesAreNotAMeeting() {
-        // The same crossing, but B's leg starts from further back: it reaches the crossing point later.
-        const FlightMetrics m = twoDrones(V3(0, 0, 4), V3(10, 10, 4), V3(20, -10, 4), V3(0, 10, 4));
+        // B crosses A's track well after A has passed.
+        const FlightMetrics m = twoDrones(V3(0, 10, 4.5), V3(0, 40, 4.5), V3(-30, 40, 4.5), V3(-30, 80, 4.5));
         QVERIFY(m.minSeparationM > 2.0);
     }
 
     void parallelLegsKeepTheirDistance() {
-        const FlightMetrics m = twoDrones(V3(0, 0, 4), V3(30, 0, 4), V3(0, 3, 4), V3(30, 3, 4));
+        const FlightMetrics m = twoDrones(V3(0, 10, 4.5), V3(0, 30, 4.5), V3(3, 10, 4.5), V3(3, 30, 4.5));
         QVERIFY(std::abs(m.minSeparationM - 3.0) < 1e-9);
         QVERIFY(m.maxFormationErrorM < 1e-9);
         QVERIFY(m.maxArrivalSpreadS < 1e-9);
         QVERIFY(m.worstSeparationDeficitM < 0);
+    }
+
+    // A formation that only translates: the three drones' legs are the same vectors, so they get the same speeds
+    // and fly the same S-curves; no stop is needed and the formation holds exactly.
+    void aTranslatingFormationFliesTogetherWithoutStops() {
+        Workspace ws = flatWorkspace();
+        ws.turnWithHeading = false;
+        const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(12, 25, 4.5), V3(11, 40, 4.5), V3(10, 60, 4.5)});
+        FlightScheduleOptions o;
+        o.startSecondOfDay = 12 * 3600;
+        const FlightSchedule s = scheduleFlight(ws, path, o);
+        QVERIFY(s.ok);
+        QVERIFY(s.stops.empty());
+        for (size_t j = 0; j < s.legSpeedMps.size(); ++j) {
+            QVERIFY(!s.legTurns[j]);
+            for (const auto& d : s.droneLegSpeedsMps) QCOMPARE(d[j], s.droneLegSpeedsMps[0][j]);
+        }
+        const FlightMetrics m = measureFlight(ws, s.flights);
+        QVERIFY2(m.maxFormationErrorM < 1e-6, qPrintable(QString::number(m.maxFormationErrorM)));
+        QVERIFY(m.maxArrivalSpreadS < 0.006);
+        // The cruise: the legs blended at 2 m/s, plus the start and the stop at the ends.
+        QVERIFY2(s.cruiseFactor > 1.0 && s.cruiseFactor < 1.3, qPrintable(QString::number(s.cruiseFactor)));
+    }
+
+    // Where the formation turns, its drones' legs differ: the turning leg is flown from a stop to a stop, each drone
+    // at its own speed so that all take the same time, and they leave each stop together at a whole second.
+    void aTurningLegIsFlownFromStopToStop() {
+        Workspace ws = flatWorkspace();
+        ws.landingM = {40, 40};
+        ws.landingHeadingRad = M_PI / 2;
+        const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 25, 4.5), V3(12, 35, 4.5), V3(20, 40, 4.5),
+                                                    V3(30, 40, 4.5), V3(40, 40, 4.5)});
+        FlightScheduleOptions o;
+        o.startSecondOfDay = 12 * 3600;
+        const FlightSchedule s = scheduleFlight(ws, path, o);
+        QVERIFY(s.ok);
+        bool turns = false;
+        for (size_t j = 0; j < s.legTurns.size(); ++j) {
+            if (!s.legTurns[j]) continue;
+            turns = true;
+            // Both ends are stops (or the path's ends).
+            for (size_t k : {j, j + 1}) {
+                if (k == 0 || k + 1 == path.centroid.size()) continue;
+                bool stop = false;
+                for (const auto& st : s.stops) stop = stop || st.pathPoint == int(k);
+                QVERIFY2(stop, qPrintable(QString("leg %1 turns; waypoint %2 is no stop").arg(j + 1).arg(k)));
+            }
+            // Each drone's rest-to-rest time on it is the same.
+            const double t0 = restToRest(path.drones[0][j + 1] - path.drones[0][j], s.droneLegSpeedsMps[0][j]);
+            for (size_t i = 1; i < path.drones.size(); ++i)
+                QVERIFY(std::abs(restToRest(path.drones[i][j + 1] - path.drones[i][j], s.droneLegSpeedsMps[i][j]) - t0) < 1e-4);
+        }
+        QVERIFY(turns);
+        // They leave every stop at its second together.
+        for (size_t st = 0; st < s.stops.size(); ++st)
+            for (const auto& f : s.flights) {
+                const size_t delay = size_t(f.waypointCommand[size_t(s.stops[st].pathPoint)]) + 1;
+                QVERIFY(std::abs(f.commandDoneS[delay] - (s.startS + s.stops[st].secondsAfterStart)) < 0.006);
+            }
+        const FlightMetrics m = measureFlight(ws, s.flights);
+        QVERIFY2(m.maxFormationErrorM < kFlightFormationToleranceM, qPrintable(QString::number(m.maxFormationErrorM)));
+        QVERIFY(m.maxArrivalSpreadS < kArrivalSpreadToleranceS);
+    }
+
+    // The rows: home, TAKEOFF, the slot, the start's NAV_DELAY (-1, hour, minute, second), then a DO_CHANGE_SPEED and a
+    // NAV_WAYPOINT per point, a stop's NAV_DELAY (-1, -1, -1, its second of the minute) after its waypoint, LAND.
+    void theExportWritesTheStartTheSpeedsAndTheStops() {
+        Workspace ws = flatWorkspace();
+        ws.landingM = {40, 40};
+        ws.landingHeadingRad = M_PI / 2;
+        const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 25, 4.5), V3(12, 35, 4.5), V3(20, 40, 4.5),
+                                                    V3(30, 40, 4.5), V3(40, 40, 4.5)});
+        FlightScheduleOptions o;
+        o.startSecondOfDay = 23 * 3600 + 59 * 60 + 50;  // just before midnight: the stops' seconds wrap
+        const FlightSchedule s = scheduleFlight(ws, path, o);
+        QVERIFY(!s.stops.empty());
+        const auto& rows = s.items[1];
+        QCOMPARE(rows[1].command, int(mav::NavTakeoff));
+        QCOMPARE(rows[2].command, int(mav::NavWaypoint));
+        QCOMPARE(rows[2].latDeg, rows[0].latDeg);  // the slot: over its own spot
+        QCOMPARE(rows[3].command, int(mav::NavDelay));
+        QCOMPARE(rows[3].param1, -1.0);
+        QCOMPARE(rows[3].param2, 23.0);
+        QCOMPARE(rows[3].param3, 59.0);
+        QCOMPARE(rows[3].param4, 50.0);
+        size_t r = 4;
+        for (size_t j = 1; j < path.centroid.size(); ++j) {
+            QCOMPARE(rows[r].command, int(mav::DoChangeSpeed));
+            QCOMPARE(rows[r].param2, s.droneLegSpeedsMps[1][j - 1]);
+            QCOMPARE(rows[++r].command, int(mav::NavWaypoint));
+            ++r;
+            for (const auto& st : s.stops)
+                if (st.pathPoint == int(j)) {
+                    QCOMPARE(rows[r].command, int(mav::NavDelay));
+                    QCOMPARE(rows[r].param2, -1.0);
+                    QCOMPARE(rows[r].param3, -1.0);
+                    QCOMPARE(int(rows[r].param4), (23 * 3600 + 59 * 60 + 50 + st.secondsAfterStart) % 60);
+                    ++r;
+                }
+        }
+        QCOMPARE(rows[r].command, int(mav::NavLand));
+        QCOMPARE(r + 1, rows.size());
+        // Flown across midnight as at noon.
+        FlightScheduleOptions noon;
+        noon.startSecondOfDay = 12 * 3600;
+        const FlightSchedule n = scheduleFlight(ws, path, noon);
+        for (size_t i = 0; i < s.flights.size(); ++i)
+            QVERIFY(std::abs((s.flights[i].lastWaypointS - s.startS) - (n.flights[i].lastWaypointS - n.startS)) < 1e-6);
     }
 
     void aFormationThatTurnsAboutInOneLegIsUnsafe() {
@@ -230,7 +358,7 @@ private slots:
         QVERIFY(c.metrics.minSeparationM < 1.0);
         QVERIFY(!c.findings.empty());
         QCOMPARE(c.findings.front().kind, std::string("drones_too_close"));
-        QCOMPARE(c.findings.front().severity, FindingSeverity::Safety);
+        QVERIFY(c.findings.front().severity == FindingSeverity::Safety);
         QVERIFY(c.findings.front().message.find("apart") != std::string::npos);
         Verdict v;
         for (const auto& f : c.findings) v.add(f);
@@ -319,10 +447,17 @@ private slots:
                                                     V3(30, 40, 4.5), V3(40, 40, 4.5)});
         for (size_t j = 1; j < path.headingRad.size(); ++j)
             QVERIFY(std::abs(std::remainder(path.headingRad[j] - path.headingRad[j - 1], 2 * M_PI)) <= 25.0 * M_PI / 180.0 + 1e-9);
-        const FlightCheck c = checkFlight(ws, path);
+        FlightCheckOptions o;
+        o.startSecondOfDay = 12 * 3600;
+        const FlightCheck c = checkFlight(ws, path, o);
         QVERIFY2(c.metrics.maxFormationErrorM < 0.3, qPrintable(QString::number(c.metrics.maxFormationErrorM)));
         QVERIFY(c.metrics.maxArrivalSpreadS < 0.25);
-        for (const auto& f : c.findings) QCOMPARE(f.severity, FindingSeverity::Note);
+        for (const auto& f : c.findings) QVERIFY2(f.severity == FindingSeverity::Note, f.message.c_str());
+        // Without a start time the same flight is not ready: three drones cannot be switched on together by hand.
+        const FlightCheck unsynced = checkFlight(ws, path);
+        bool noStart = false;
+        for (const auto& f : unsynced.findings) noStart = noStart || (f.kind == "no_start_time" && f.severity == FindingSeverity::Requirement);
+        QVERIFY(noStart);
     }
 };
 

@@ -149,7 +149,7 @@ private slots:
                 dialog.screen()->grabWindow(dialog.winId()).save(qEnvironmentVariable("FP_SCREENSHOT_DIR") + "/guide-export.png");
         }
         const bool ready = w.currentPlan()->status == PlanStatus::ReadyToFly;
-        QVERIFY2(w.exportPlanTo(out, !ready), qPrintable(w.lastError()));
+        QVERIFY2(w.exportPlanTo(out, !ready, noonStart()), qPrintable(w.lastError()));
         QStringList files;
         for (const char* d : {"UAV1", "UAV2", "UAV3"}) files << out + "/" + d + ".waypoints" << out + "/" + d + ".plan";
         QProcess check;

@@ -586,7 +586,7 @@ private slots:
         QCOMPARE(QDir(w.fileDialogFolder()).absolutePath(), QDir(dir.path()).absolutePath());
         QVERIFY(planAndWait(w));
         QVERIFY(QDir().mkpath(dir.filePath("out/there")));
-        QVERIFY(w.exportPlanTo(dir.filePath("out/there"), false));
+        QVERIFY(w.exportPlanTo(dir.filePath("out/there"), false, noonStart()));
         QCOMPARE(w.exportFolder(), dir.filePath("out/there"));
     }
 };

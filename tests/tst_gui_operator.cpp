@@ -367,12 +367,12 @@ private slots:
         QVERIFY2(w.resultsText().contains("UNSAFE") && w.resultsText().contains("Edited by hand"), qPrintable(w.resultsText()));
         QVERIFY(map->violatingLegs() > 0);
         QTemporaryDir dir;
-        QVERIFY(!w.exportPlanTo(dir.path(), false));
+        QVERIFY(!w.exportPlanTo(dir.path(), false, noonStart()));
         // Dragged back: ready to fly again, and that path is what is exported.
         drag(map->viewport(), viewOf(ws.obstacles[0].centerM), at);
         edited = w.currentPlan();
         QCOMPARE(int(edited->status), int(PlanStatus::ReadyToFly));
-        QVERIFY2(w.exportPlanTo(dir.path(), false), qPrintable(w.lastError()));
+        QVERIFY2(w.exportPlanTo(dir.path(), false, noonStart()), qPrintable(w.lastError()));
         // Delete a waypoint, insert one, from the right-click menu.
         const size_t n = edited->path.centroid.size();
         std::unique_ptr<QMenu> menu(map->contextMenuAt(viewOf(edited->path.centroid[2].head<2>())));

@@ -176,7 +176,7 @@ private slots:
             w.chart()->grab().save(qEnvironmentVariable("FP_SCREENSHOT_DIR") + "/convergence.png");
         }
         QTemporaryDir app, cli;
-        QVERIFY(w.exportPlanTo(app.path(), false));
+        QVERIFY(w.exportPlanTo(app.path(), false, noonStart()));
         QProcess p;
         p.start(QStringLiteral(FP_CLI), {"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", cli.path(), "--quiet"});
         QVERIFY(p.waitForFinished(120000));
@@ -200,7 +200,7 @@ private slots:
             put(out + "/UAV9.waypoints", "QGC WPL 110\n");
             put(out + "/MANIFEST.txt", "# an earlier plan\nUAV9.waypoints\t12\n");
             put(out + "/notes.txt", "the operator's own file\n");
-            QVERIFY2(w.exportPlanTo(out, false), qPrintable(w.lastError()));
+            QVERIFY2(w.exportPlanTo(out, false, noonStart()), qPrintable(w.lastError()));
             const QStringList expected = {"MANIFEST.txt", "UAV1.plan", "UAV1.waypoints", "UAV2.plan", "UAV2.waypoints",
                                           "UAV3.plan", "UAV3.waypoints", "notes.txt", "plan.kml"};
             QCOMPARE(QDir(out).entryList(QDir::Files | QDir::Hidden, QDir::Name), expected);
@@ -212,7 +212,7 @@ private slots:
             QFile::remove(out + "/plan.kml");
             QVERIFY(QFile::setPermissions(out, QFileDevice::ReadOwner | QFileDevice::ExeOwner));
             w.setQuiet(true);
-            const bool exported = w.exportPlanTo(out, false);
+            const bool exported = w.exportPlanTo(out, false, noonStart());
             QFile::setPermissions(out, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
             QVERIFY(!exported);
             QVERIFY2(w.lastError().contains("read-only"), qPrintable(w.lastError()));
@@ -296,10 +296,10 @@ private slots:
         QVERIFY(w.resultsText().contains("UNSAFE"));
         QVERIFY(w.map()->violatingLegs() > 0);
         QTemporaryDir dir;
-        QVERIFY(!w.exportPlanTo(dir.path(), false));
+        QVERIFY(!w.exportPlanTo(dir.path(), false, noonStart()));
         QVERIFY(w.lastError().contains("not safe"));
         QVERIFY(QDir(dir.path()).entryList({"*.waypoints"}).isEmpty());
-        QVERIFY(w.exportPlanTo(dir.path(), true));
+        QVERIFY(w.exportPlanTo(dir.path(), true, noonStart()));
         ExportDialog dialog(w.planner()->lastResult());
         dialog.setFolder(dir.path());
         QVERIFY(!dialog.exportButton()->isEnabled());  // refused until the override is ticked
@@ -317,7 +317,7 @@ private slots:
         QVERIFY2(w.resultsText().contains("COLLISION-FREE BUT NOT READY TO FLY"), qPrintable(w.resultsText()));
         QVERIFY2(w.statusBar()->currentMessage().contains("above the altitude band"), qPrintable(w.statusBar()->currentMessage()));
         QTemporaryDir dir;
-        QVERIFY(!w.exportPlanTo(dir.path(), false));
+        QVERIFY(!w.exportPlanTo(dir.path(), false, noonStart()));
         QVERIFY2(w.lastError().contains("not ready to fly"), qPrintable(w.lastError()));
         QVERIFY(QDir(dir.path()).entryList({"*.waypoints"}).isEmpty());
         ExportDialog dialog(w.planner()->lastResult());
@@ -327,7 +327,7 @@ private slots:
         QVERIFY(!dialog.exportButton()->isEnabled());
         dialog.overrideBox()->setChecked(true);
         QVERIFY(dialog.exportButton()->isEnabled());
-        QVERIFY(w.exportPlanTo(dir.path(), true));
+        QVERIFY(w.exportPlanTo(dir.path(), true, noonStart()));
         QCOMPARE(QDir(dir.path()).entryList({"*.waypoints"}).size(), 3);
     }
 

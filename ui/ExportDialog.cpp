@@ -1,9 +1,11 @@
 #include "ExportDialog.h"
 
+#include "interop/WaypointsFile.h"
 #include "plan/Planner.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -14,7 +16,10 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QTimeEdit>
 #include <QVBoxLayout>
+
+#include <cmath>
 
 namespace fp {
 
@@ -40,6 +45,18 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     auto* speedRow = new QHBoxLayout;
     speedRow->addWidget(useSpeed_);
     speedRow->addWidget(speed_);
+    start_ = new QTimeEdit;
+    start_->setObjectName("exportStart");
+    start_->setDisplayFormat("HH:mm:ss");
+    start_->setTimeSpec(Qt::UTC);
+    // A few minutes ahead, on a whole minute: time to carry the controllers out and switch the drones on.
+    const QTime now = QDateTime::currentDateTimeUtc().time();
+    start_->setTime(QTime(now.hour(), now.minute()).addSecs(5 * 60));
+    start_->setToolTip(tr("The UTC time of day the formation leaves its take-off spots together. Each drone waits for it at its own "
+                          "spot after its take-off (a NAV_DELAY), so switch them to AUTO one after another beforehand, each once it "
+                          "has GPS time. A time already past today means tomorrow."));
+    startNote_ = new QLabel;
+    startNote_->setWordWrap(true);
     folder_ = new QLineEdit;
     folder_->setObjectName("exportFolder");
     folder_->setToolTip(tr("The folder the files go into: one .waypoints and one .plan per drone, plan.kml and MANIFEST.txt; "
@@ -56,6 +73,8 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     drone_->setToolTip(tr("Whose file the preview below shows, row by row as it will be written"));
     form->addRow(tr("Altitude frame"), frame_);
     form->addRow(tr("Cruise speed"), speedRow);
+    form->addRow(tr("Start (UTC)"), start_);
+    form->addRow(QString(), startNote_);
     form->addRow(tr("Export to folder"), folderRow);
     form->addRow(tr("Show the file of"), drone_);
     layout->addLayout(form);
@@ -95,6 +114,7 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
         connect(qobject_cast<QComboBox*>(o), &QComboBox::currentIndexChanged, this, &ExportDialog::refresh);
     connect(useSpeed_, &QCheckBox::toggled, this, &ExportDialog::refresh);
     connect(speed_, &QDoubleSpinBox::valueChanged, this, &ExportDialog::refresh);
+    connect(start_, &QTimeEdit::timeChanged, this, &ExportDialog::refresh);
     connect(override_, &QCheckBox::toggled, this, &ExportDialog::refresh);
     connect(folder_, &QLineEdit::textChanged, this, &ExportDialog::refresh);
     connect(browse, &QPushButton::clicked, this, [this] {
@@ -104,12 +124,16 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     refresh();
 }
 
-WaypointsOptions ExportDialog::options() const {
-    WaypointsOptions o;
+FlightCheckOptions ExportDialog::options() const {
+    FlightCheckOptions o;
     o.frame = AltitudeFrame(frame_->currentIndex());
     if (useSpeed_->isChecked()) o.cruiseSpeedMps = speed_->value();
+    const QTime t = start_->time();
+    o.startSecondOfDay = t.hour() * 3600 + t.minute() * 60 + t.second();
     return o;
 }
+
+QString ExportDialog::startText() const { return startNote_->text(); }
 
 QString ExportDialog::folder() const { return folder_->text(); }
 void ExportDialog::setFolder(const QString& dir) { folder_->setText(dir); }
@@ -122,33 +146,43 @@ QString ExportDialog::warningText() const { return warning_->isVisibleTo(const_c
 
 void ExportDialog::refresh() {
     const bool have = plan_ && plan_->workspace && plan_->status != PlanStatus::Invalid;
-    const bool safe = have && plan_->status == PlanStatus::ReadyToFly;
+    exported_.reset();
     if (have) {
-        // The flight as it will be flown: the plan's own schedule, or one made again at the chosen speed.
-        FlightCheck check;
-        if (useSpeed_->isChecked()) check = checkFlightAt(*plan_->workspace, plan_->path, speed_->value());
-        else check = {plan_->schedule, plan_->flight, {}};
-        if (!useSpeed_->isChecked())
-            for (const auto& f : plan_->verdict.findings)
-                if (f.kind == "drones_too_close" || f.kind == "schedule" || f.kind == "formation_in_flight" || f.kind == "arrivals")
-                    check.findings.push_back(f);
+        // The flight as it will be flown: the rows these options write, flown with the model, judged again.
+        auto e = std::make_shared<PlanResult>(rescheduleFlight(*plan_, options()));
+        exported_ = e;
+        FlightCheck check{e->schedule, e->flight, {}};
+        for (const auto& f : e->verdict.findings)
+            if (f.severity != FindingSeverity::Note) check.findings.push_back(f);
         flight_->setText(QString::fromStdString(flightSummary(check)));
         const int drone = drone_->currentIndex();
-        if (drone >= 0) {
-            WaypointsOptions o = options();
-            if (size_t(drone) < check.schedule.drones.size()) o.legSpeedsMps = check.schedule.drones[size_t(drone)].legSpeedMps;
-            preview_->setPlainText(QString::fromStdString(waypointsText(*plan_->workspace, plan_->path, size_t(drone), o)));
-        }
+        if (drone >= 0 && size_t(drone) < e->schedule.items.size())
+            preview_->setPlainText(QString::fromStdString(formatWaypoints(e->schedule.items[size_t(drone)])));
+        // When to switch the drones on, and whether the chosen time leaves enough for it.
+        const int needS = int(std::ceil(e->schedule.takeoffNeedS + kSwitchOnMarginS));
+        const QTime now = QDateTime::currentDateTimeUtc().time();
+        int leftS = now.secsTo(start_->time());
+        if (leftS < 0) leftS += 86400;
+        QString note = tr("Switch each drone to AUTO, once it has GPS time, at least %1 s before the start (its take-off takes %2 s). "
+                          "A drone switched on later waits for the next day's start: land it.")
+                           .arg(needS)
+                           .arg(e->schedule.takeoffNeedS, 0, 'f', 1);
+        const bool tooSoon = leftS < needS + 60;
+        if (tooSoon) note = tr("The start is %1 s from now: too soon to switch three drones on and let them climb. ").arg(leftS) + note;
+        else if (leftS > 12 * 3600) note = tr("The start is %1 h from now (a time already past today is tomorrow's). ").arg(leftS / 3600.0, 0, 'f', 1) + note;
+        startNote_->setText(note);
+        startNote_->setStyleSheet(tooSoon ? "color: #c02020" : "");
     }
+    const bool safe = exported_ && exported_->status == PlanStatus::ReadyToFly;
     warning_->setVisible(have && !safe);
     override_->setVisible(have && !safe);
     if (have && !safe) {
         // The same override as for an unsafe plan, saying which of the verdict's levels it overrides and why.
-        const QString why = QString::fromStdString(plan_->message);
-        if (plan_->status == PlanStatus::NotReady) {
-            warning_->setText(tr("This plan is collision-free but NOT ready to fly: %1").arg(why));
+        const QString why = QString::fromStdString(exported_->message);
+        if (exported_->status == PlanStatus::NotReady) {
+            warning_->setText(why);
             override_->setText(tr("Export it anyway: I have read why it is not ready to fly"));
-        } else if (plan_->status == PlanStatus::Cancelled) {
+        } else if (exported_->status == PlanStatus::Cancelled) {
             warning_->setText(tr("This plan was cancelled: %1").arg(why));
             override_->setText(tr("Export the best path so far anyway (for inspection, not for flight)"));
         } else {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "export/WaypointsWriter.h"
+#include "plan/FlightCheck.h"
 
 #include <QDialog>
 
@@ -11,6 +11,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLineEdit;
 class QPlainTextEdit;
+class QTimeEdit;
 class QPushButton;
 class QLabel;
 
@@ -19,13 +20,18 @@ namespace fp {
 struct PlanResult;
 
 // Export of a plan: one Mission Planner file per drone (named after the drone), the altitude frame, an optional
-// cruise speed, a preview of the rows exactly as they will be written; a plan not ready to fly (unsafe, or
-// collision-free but outside the band) is refused unless the operator ticks the override, and the dialog says why.
+// cruise speed, the start time (UTC: the drones wait at their slots for it, so they can be switched to AUTO one by
+// one beforehand), a preview of the rows exactly as they will be written and the flown figures of those rows; a
+// plan not ready to fly is refused unless the operator ticks the override, and the dialog says why.
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
     ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* parent = nullptr);
-    WaypointsOptions options() const;
+    FlightCheckOptions options() const;
+    // The plan as these options export it (its schedule, flight and verdict made again for them).
+    std::shared_ptr<const PlanResult> exported() const { return exported_; }
+    QTimeEdit* startEdit() const { return start_; }
+    QString startText() const;  // when to switch the drones on, and any warning about the chosen time
     QString folder() const;
     void setFolder(const QString& dir);
     bool overrideUnsafe() const;
@@ -41,9 +47,12 @@ public:
 private:
     void refresh();
     std::shared_ptr<const PlanResult> plan_;
+    std::shared_ptr<const PlanResult> exported_;
     QComboBox *frame_, *drone_;
     QCheckBox* useSpeed_;
     QDoubleSpinBox* speed_;
+    QTimeEdit* start_;
+    QLabel* startNote_;
     QLineEdit* folder_;
     QPlainTextEdit* preview_;
     QCheckBox* override_;

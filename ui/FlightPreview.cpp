@@ -7,6 +7,7 @@
 #include <QBrush>
 #include <QChart>
 #include <QChartView>
+#include <QComboBox>
 #include <QGraphicsEllipseItem>
 #include <QGraphicsScene>
 #include <QHBoxLayout>
@@ -46,12 +47,19 @@ FlightPreview::FlightPreview(QWidget* parent) : QWidget(parent) {
     slider_ = new QSlider(Qt::Horizontal);
     slider_->setRange(0, 0);
     slider_->setToolTip(tr("The moment of the flight shown: drag to move the drones on the map and in 3D along the schedule"));
+    speed_ = new QComboBox;
+    speed_->addItem(tr("1x"), 1.0);
+    speed_->addItem(tr("4x"), 4.0);
+    speed_->addItem(tr("16x"), 16.0);
+    speed_->setToolTip(tr("How fast the flight plays: real time, four or sixteen times faster"));
     worst_ = new QPushButton(tr("Worst moment"));
-    worst_->setToolTip(tr("Go to the moment two drones come closest to what they must keep apart, or the formation strays most"));
+    worst_->setToolTip(tr("Go to the moment the flown tracks come nearest a limit: two drones closest to what they must keep apart, "
+                          "the formation's largest error, or a drone closest to an obstacle's safety cylinder"));
     label_ = new QLabel(tr("No plan"));
     label_->setMinimumWidth(320);
     row->addWidget(play_);
     row->addWidget(slider_, 1);
+    row->addWidget(speed_);
     row->addWidget(worst_);
     layout->addLayout(row);
     layout->addWidget(label_);
@@ -87,7 +95,7 @@ FlightPreview::FlightPreview(QWidget* parent) : QWidget(parent) {
             setPlaying(false);
             return;
         }
-        setTimeS(std::min(durationS_, timeS_ + kTimerMs / 1000.0));
+        setTimeS(std::min(durationS_, timeS_ + playbackRate() * kTimerMs / 1000.0));
     });
     connect(play_, &QToolButton::toggled, this, [this](bool on) { setPlaying(on); });
     connect(slider_, &QSlider::valueChanged, this, [this](int v) {
@@ -115,23 +123,29 @@ void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan) {
     error_->clear();
     separation_->clear();
     worstS_ = 0.0;
+    clockStartS_ = have ? plan_->flight.firstSwitchOnS : 0.0;
     if (have) {
-        // Sampled as the flight check samples it; the worst moment is the one nearest a limit.
+        // Measured as the flight check measures it; the worst moment is the one nearest a limit.
         MeasureOptions mo;
-        mo.stepS = kPlotStepS;
         mo.separationMarginM = plan_->workspace->flight.separationMarginM;
         mo.keepSeries = true;
-        const FlightMetrics m = measureFlight(plan_->schedule.flights, plan_->workspace->drones, mo);
+        mo.seriesStepS = kPlotStepS;
+        const FlightMetrics m = measureFlight(*plan_->workspace, plan_->schedule.flights, mo);
         QList<QPointF> e, s;
         for (const auto& row : m.series) {
-            e << QPointF(row.timeS, row.formationErrorM);
-            s << QPointF(row.timeS, row.leastSeparationM);
+            e << QPointF(row.timeS - clockStartS_, row.formationErrorM);
+            s << QPointF(row.timeS - clockStartS_, row.leastSeparationM);
         }
         error_->replace(e);
         separation_->replace(s);
-        const double separationUse = plan_->flight.separationRequiredM / std::max(1e-9, plan_->flight.minSeparationM);
-        const double errorUse = plan_->flight.maxFormationErrorM / kFlightFormationToleranceM;
-        worstS_ = separationUse >= errorUse ? plan_->flight.minSeparationAtS : plan_->flight.maxFormationErrorAtS;
+        const FlightMetrics& f = plan_->flight;
+        const double separationUse = f.separationRequiredM / std::max(1e-9, f.minSeparationM);
+        const double errorUse = f.maxFormationErrorM / kFlightFormationToleranceM;
+        const double clearanceUse = f.hasObstacles ? 1.0 - f.leastClearanceM : 0.0;  // 1 at the cylinder's surface
+        worstS_ = (separationUse >= errorUse && separationUse >= clearanceUse ? f.minSeparationAtS
+                   : errorUse >= clearanceUse                                ? f.maxFormationErrorAtS
+                                                                            : f.leastClearanceAtS) - clockStartS_;
+        if (s.isEmpty()) s << QPointF(0, 1.0);
         auto axes = chart_->axes();
         for (QAbstractAxis* a : axes) {
             auto* v = qobject_cast<QValueAxis*>(a);
@@ -161,7 +175,7 @@ int FlightPreview::plottedPoints() const { return int(error_->count()); }
 std::vector<Eigen::Vector3d> FlightPreview::positionsAt(double t) const {
     std::vector<Eigen::Vector3d> p;
     if (!plan_) return p;
-    for (const auto& f : plan_->schedule.flights) p.push_back(f.positionAt(t));
+    for (const auto& f : plan_->schedule.flights) p.push_back(f.positionAt(clockStartS_ + t));
     return p;
 }
 
@@ -211,6 +225,8 @@ void FlightPreview::setPlaying(bool on) {
 }
 
 bool FlightPreview::playing() const { return timer_->isActive(); }
+
+double FlightPreview::playbackRate() const { return speed_->currentData().toDouble(); }
 
 void FlightPreview::drawMarkers() {
     if (!plan_ || !plan_->workspace || plan_->schedule.flights.empty()) return;

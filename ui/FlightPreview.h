@@ -9,6 +9,7 @@
 #include <vector>
 
 class QChart;
+class QComboBox;
 class QGraphicsEllipseItem;
 class QLabel;
 class QLineSeries;
@@ -23,10 +24,11 @@ namespace fp {
 class MapView;
 class ThreeDView;
 
-// The plan as it will be flown: the schedule's flight (the flight model, planner/flight/) under a time slider
-// with play/pause, the drones moving on the map and in the 3D view, a plot of the formation error and the least
-// separation against time, and the worst moment one click away. It draws what the core computed: positions come
-// from the plan's DroneTrajectory, the figures from the same sampling as report.json's.
+// The plan as it will be flown: the flight model's flight of the exported rows (planner/flight/AutoFlight.h)
+// under a time slider with play/pause at 1x, 4x or 16x, the drones moving on the map and in the 3D view, a plot
+// of the formation error and the least separation against time, and the worst moment one click away. It draws
+// what the core computed: positions from the plan's flown tracks, the figures from the same measure as report.json's.
+// Times are seconds from the moment the first drone is switched on.
 class FlightPreview : public QWidget {
     Q_OBJECT
 public:
@@ -48,6 +50,8 @@ public:
     std::vector<Eigen::Vector3d> positionsAt(double t) const;
 
     QSlider* slider() const { return slider_; }
+    QComboBox* speedBox() const { return speed_; }
+    double playbackRate() const;  // 1, 4 or 16 times real time
     QToolButton* playButton() const { return play_; }
     QPushButton* worstButton() const { return worst_; }
     QString readout() const;
@@ -65,8 +69,10 @@ private:
     MapView* map_ = nullptr;
     ThreeDView* view3d_ = nullptr;
     double timeS_ = 0.0, durationS_ = 0.0, worstS_ = 0.0;
+    double clockStartS_ = 0.0;  // the shared clock at time 0 (the first switch-on)
     QSlider* slider_;
     QToolButton* play_;
+    QComboBox* speed_;
     QPushButton* worst_;
     QLabel* label_;
     QChart* chart_;

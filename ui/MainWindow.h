@@ -1,6 +1,7 @@
 #pragma once
 
 #include "export/WaypointsWriter.h"
+#include "plan/FlightCheck.h"
 
 #include <QMainWindow>
 
@@ -70,7 +71,9 @@ public:
     void planFromHereNow();
     QAction* planFromHereAction() const { return planFromHere_; }
     // Writes every drone's .waypoints and .plan and the plan's KML into dir; an unsafe plan only with override.
-    bool exportPlanTo(const QString& dir, bool overrideUnsafe, const WaypointsOptions& options = {});
+    // Writes the plan as the export's options fly it (its start time, cruise speed and frame: the schedule and
+    // verdict made again for them), with the same files as the command line's plan (plan/PlanFolder.h).
+    bool exportPlanTo(const QString& dir, bool overrideUnsafe, const FlightCheckOptions& options);
     // Where a crash's work is kept (written each minute while there are unsaved changes).
     static QString autosavePath();
     // Offers the autosave back if one is newer than the last save; used at start-up.

@@ -24,6 +24,7 @@
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
 #include "io/FolderTransaction.h"
+#include "plan/PlanFolder.h"
 
 #include "mission/MissionJson.h"
 #include "mission/ObstacleImport.h"
@@ -76,37 +77,35 @@ std::string joinNames(const std::vector<std::string>& names) {
 }
 } // namespace
 
-bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const WaypointsOptions& options) {
-    auto r = currentPlan_;
-    if (!r || !r->workspace || r->status == PlanStatus::Invalid) {
+bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const FlightCheckOptions& options) {
+    if (!currentPlan_ || !currentPlan_->workspace || currentPlan_->status == PlanStatus::Invalid) {
         showError(tr("Export"), tr("There is no plan to export."));
         return false;
     }
-    if (r->status != PlanStatus::ReadyToFly && !overrideUnsafe) {
-        showError(tr("Export"), (r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly (%1); it is exported only with an explicit override.")
-                                                                    : tr("The plan is not safe (%1); it is exported only with an explicit override."))
-                                    .arg(QString::fromStdString(r->message)));
+    if (!options.startSecondOfDay) {
+        showError(tr("Export"), tr("Give the start time: the drones wait for it at their take-off spots, so they can be switched on one by one."));
         return false;
     }
-    if (options.frame == AltitudeFrame::Absolute && !absoluteFrameProblem(*r->workspace).empty()) {
-        showError(tr("Export"), QString::fromStdString(absoluteFrameProblem(*r->workspace)));
+    // The plan as these options fly it: the schedule, its flight and the verdict made again for them.
+    const PlanResult r = rescheduleFlight(*currentPlan_, options);
+    if (r.status != PlanStatus::ReadyToFly && !overrideUnsafe) {
+        showError(tr("Export"), (r.status == PlanStatus::NotReady ? tr("The plan is not ready to fly (%1); it is exported only with an explicit override.")
+                                                                   : tr("The plan is not safe (%1); it is exported only with an explicit override."))
+                                    .arg(QString::fromStdString(r.message)));
         return false;
     }
-    // Composed in memory, then put in the folder as one change, as the CLI's plan does (io/FolderTransaction.h):
-    // the folder holds this export's files or the earlier ones, never some of each, whatever stops the app.
-    FolderChange change;
-    // Each leg's speed from the plan's schedule, or from one made again at the dialog's cruise speed.
-    const FlightSchedule schedule = options.cruiseSpeedMps ? checkFlightAt(*r->workspace, r->path, *options.cruiseSpeedMps).schedule : r->schedule;
-    const double cruise = options.cruiseSpeedMps.value_or(r->workspace->flight.cruiseSpeedMps);
-    for (size_t i = 0; i < r->workspace->drones.size(); ++i) {
-        WaypointsOptions droneOptions = options;
-        if (i < schedule.drones.size()) droneOptions.legSpeedsMps = schedule.drones[i].legSpeedMps;
-        const auto items = droneMissionItems(*r->workspace, r->path, i, droneOptions);
-        const std::string base = waypointsFileName(r->workspace->drones[i].name, "");
-        change.write.emplace_back(base + ".waypoints", formatWaypoints(items));
-        change.write.emplace_back(base + ".plan", qgcPlanText(*r->workspace, items, i, {cruise, 3.0}));
+    if (options.frame == AltitudeFrame::Absolute && !absoluteFrameProblem(*r.workspace).empty()) {
+        showError(tr("Export"), QString::fromStdString(absoluteFrameProblem(*r.workspace)));
+        return false;
     }
-    change.write.emplace_back("plan.kml", kmlText(*r->workspace, r->path, doc_->mission().name));
+    // Composed in memory, the same files as the CLI's plan, then put in the folder as one change
+    // (io/FolderTransaction.h): the folder holds this export's files or the earlier ones, never some of each.
+    const PlanFolderFiles folder = planFolderFiles(doc_->mission(), r, true);
+    if (!folder.ok) {
+        showError(tr("Export"), QString::fromStdString(folder.error));
+        return false;
+    }
+    const FolderChange& change = folder.change;
     std::error_code ec;
     std::filesystem::create_directories(dir.toStdString(), ec);
     const FolderCommit commit = commitFolder(dir.toStdString(), change);
@@ -119,7 +118,7 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Way
     QVariantMap folders = s.value("exportFolders").toMap();
     folders[doc_->filePath()] = dir;
     s.setValue("exportFolders", folders);
-    QString said = tr("Exported %1 drones' missions to %2").arg(r->workspace->drones.size()).arg(dir);
+    QString said = tr("Exported %1 drones' missions to %2").arg(r.workspace->drones.size()).arg(dir);
     if (!commit.removed.empty())
         said += tr(" (removed %1 from the earlier plan there)").arg(QString::fromStdString(joinNames(commit.removed)));
     if (!commit.whole)

@@ -14,6 +14,8 @@ void PlanWorker::plan(const Mission& mission) {
     opt.onIteration = [this](const IterationReport& r) { emit iteration(r); };
     opt.onBestPath = [this](const BestPathReport& b) { emit bestPath(std::make_shared<const BestPathReport>(b)); };
     if (!startCentroid.empty()) opt.startCentroid = startCentroid;
+    // The app judges the plan for the start time its export dialog will give (every export has one).
+    opt.flight.requireStartTime = false;
     auto result = std::make_shared<PlanResult>(planMission(mission, opt));
     emit finished(result);
 }

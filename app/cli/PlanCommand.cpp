@@ -7,7 +7,9 @@
 #include "interop/Kml.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
-#include "plan/PlanReport.h"
+#include "interop/ParamFile.h"
+#include "plan/FlightReport.h"
+#include "plan/PlanFolder.h"
 #include "plan/Planner.h"
 
 #include <cmath>
@@ -57,7 +59,25 @@ int runPlan(const Args& a) {
     if (!mission) return kExitBadInput;
     if (cruiseSpeed) {
         mission->flight.cruiseSpeedMps = *cruiseSpeed;
-        if (mission->flight.maxSpeedMps < *cruiseSpeed) mission->flight.maxSpeedMps = *cruiseSpeed;
+        if (mission->flight.vehicle.wpnavSpeedMps < *cruiseSpeed) mission->flight.vehicle.wpnavSpeedMps = *cruiseSpeed;
+    }
+    opt.flight.frame = wopt.frame;
+    if (a.has("start-utc")) {
+        int second = 0;
+        if (!fp::parseUtcTimeOfDay(*a.get("start-utc"), second))
+            return usage("--start-utc takes the UTC time of day the formation leaves its take-off spots, HH:MM:SS, not \"" + *a.get("start-utc") + "\"");
+        opt.flight.startSecondOfDay = second;
+    }
+    if (a.has("vehicle-params")) {
+        const std::string path = *a.get("vehicle-params");
+        const fp::ParamFileRead file = fp::readParamFile(path);
+        fp::Diagnostics d = file.diagnostics;
+        if (!fp::applyParamFile(file, path, mission->flight.vehicle, d)) {
+            std::cerr << d.toString();
+            return kExitBadInput;
+        }
+        for (const auto& w : d.items)
+            if (!w.isError()) std::cerr << w.toString() << "\n";
     }
     const std::filesystem::path outDir = *a.get("out");
     std::error_code ec;
@@ -96,46 +116,19 @@ int runPlan(const Args& a) {
         return kExitBadInput;
     }
 
-    // Validation keeps every figure finite; a figure that is not means a bug, and nothing is written from it.
-    if (const std::string bad = fp::firstNonFiniteOutput(result); !bad.empty()) {
-        std::cerr << "formation-planner-cli: internal error: the plan's " << bad << " is not a finite number; nothing was written to "
-                  << outDir.string() << ".\n";
-        return 70;
-    }
     // Written: a plan ready to fly; a collision-free one that is not only when the operator asks for it.
     const bool notReady = result.status == fp::PlanStatus::NotReady;
     const bool writeFiles = result.status == fp::PlanStatus::ReadyToFly || (notReady && allowOutOfBand);
-    // The whole output is composed first, then put in the folder as one change (io/FolderTransaction.h): the folder
-    // holds this plan's files or the earlier plan's, never some of each, whatever stops the program.
-    fp::FolderChange change;
-    std::vector<std::string> files;
-    for (size_t i = 0; i < result.workspace->drones.size(); ++i) {
-        const std::string name = fp::waypointsFileName(result.workspace->drones[i].name);
-        const std::string planName = fp::waypointsFileName(result.workspace->drones[i].name, ".plan");
-        if (writeFiles) {
-            if (i < result.schedule.drones.size()) wopt.legSpeedsMps = result.schedule.drones[i].legSpeedMps;
-            const auto items = fp::droneMissionItems(*result.workspace, result.path, i, wopt);
-            for (const auto& it : items)
-                if (!std::isfinite(it.latDeg) || !std::isfinite(it.lonDeg) || !std::isfinite(it.altM)) {
-                    std::cerr << "formation-planner-cli: internal error: " << name << " row " << it.seq
-                              << " has a position that is not a finite number; nothing was written to " << outDir.string() << ".\n";
-                    return 70;
-                }
-            fp::PlanExportOptions popt;
-            popt.cruiseSpeedMps = result.workspace->flight.cruiseSpeedMps;
-            change.write.emplace_back(name, fp::formatWaypoints(items));
-            change.write.emplace_back(planName, fp::qgcPlanText(*result.workspace, items, i, popt));
-            files.push_back(name);
-        } else {
-            // Files from an earlier run beside a report that withholds them could be flown by mistake.
-            change.remove.push_back(name);
-            change.remove.push_back(planName);
-        }
+    // The whole output is composed first (the app's export composes the same), then put in the folder as one
+    // change (io/FolderTransaction.h): the folder holds this plan's files or the earlier plan's, never some of
+    // each, whatever stops the program.
+    const fp::PlanFolderFiles folder = fp::planFolderFiles(*mission, result, writeFiles);
+    if (!folder.ok) {
+        std::cerr << "formation-planner-cli: " << folder.error << "; nothing was written to " << outDir.string() << ".\n";
+        return 70;
     }
-    change.write.emplace_back("report.json", fp::planReportJson(*mission, result, files));
-    change.write.emplace_back("convergence.csv", fp::convergenceCsv(result));
-    if (writeFiles) change.write.emplace_back("plan.kml", fp::kmlText(*result.workspace, result.path, mission->name));
-    else change.remove.push_back("plan.kml");
+    const fp::FolderChange& change = folder.change;
+    const std::vector<std::string>& files = folder.missionFiles;
     const fp::FolderCommit commit = fp::commitFolder(outDir.string(), change);
     std::cerr << result.message << "\n";
     if (!commit.ok) {

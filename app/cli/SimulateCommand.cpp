@@ -1,44 +1,104 @@
 // formation-planner-cli simulate: flies a formation's missions (a plan's output folder, or one .waypoints/.plan
-// file per drone and the mission) with the flight model of ArduCopter's waypoint navigation and says how the
-// formation holds: flight times, formation error, least separation, arrival spread; JSON and a CSV time series.
+// file per drone and the mission) with the flight model of ArduCopter's AUTO mode (planner/flight/AutoFlight.h),
+// each drone switched to AUTO by hand --start-skew seconds after the one before, and says how the formation
+// holds: formation error, least separation, arrival spread, clearance of the flown track, heights; and the
+// largest skew the files tolerate. JSON and a CSV time series.
 #include "Commands.h"
 
 #include "export/WaypointsWriter.h"
+#include "flight/AutoFlight.h"
 #include "flight/FlightMetrics.h"
-#include "interop/FlightFromMission.h"
+#include "interop/AutoFromMission.h"
+#include "interop/ParamFile.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
+#include "io/BoundedFile.h"
 #include "io/TextFormat.h"
 #include "mission/JsonFields.h"
+#include "plan/FlightCheck.h"
+#include "plan/FlightReport.h"
+#include "terrain/Terrain.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 namespace fp::cli {
 
 namespace {
 
-bool readText(const std::string& path, std::string& text) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-    return true;
-}
-
-double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
+constexpr size_t kMaxMissionFileBytes = 16u << 20;
 
 struct Limits {
-    double maxFormationErrorM = 0.3;
-    double maxArrivalSpreadS = 0.25;
+    double maxFormationErrorM = kFlightFormationToleranceM;
+    double maxArrivalSpreadS = kArrivalSpreadToleranceS;
 };
+
+// One drone's file, read and converted for the model.
+struct DroneMission {
+    std::string file;
+    size_t drone = 0;  // the mission's drone it flies
+    AutoFromMission mission;
+    bool startsAtTime = false;  // a NAV_DELAY to a time of day before the first leg
+    int startSecondOfDay = 0;
+};
+
+// The start time a mission waits for: the first NAV_DELAY to a time of day, before any waypoint away from the slot.
+bool startTimeOf(const AutoMission& m, int& secondOfDay) {
+    int waypoints = 0;
+    for (const auto& c : m) {
+        if (c.kind == AutoCommand::Kind::Waypoint && ++waypoints > 1) return false;
+        if (c.kind == AutoCommand::Kind::Delay && c.delayS <= 0 && c.utcHour >= 0 && c.utcMinute >= 0 && c.utcSecond >= 0) {
+            secondOfDay = c.utcHour * 3600 + c.utcMinute * 60 + c.utcSecond;
+            return true;
+        }
+    }
+    return false;
+}
+
+std::vector<FlownTrack> flyAll(const Workspace& ws, const std::vector<DroneMission>& missions, const std::vector<double>& switchOnS, double dtS) {
+    std::vector<FlownTrack> out;
+    const Terrain* terrain = ws.terrain.get();
+    for (size_t k = 0; k < missions.size(); ++k) {
+        AutoStart st;
+        st.switchOnS = switchOnS[k];
+        st.dtS = dtS;
+        FlownTrack t = flyAuto(missions[k].mission.mission, missions[k].mission.homeGroundM, ws.flight.vehicle, st,
+                               [terrain](double x, double y) { return terrain->heightM(x, y); });
+        t.name = ws.drones[missions[k].drone].name;
+        out.push_back(std::move(t));
+    }
+    return out;
+}
+
+// What the flight breaks of the limits, as sentences.
+std::vector<std::string> brokenLimits(const Workspace& ws, const FlightMetrics& fm, const Limits& limits, double startS, size_t drones) {
+    std::vector<std::string> broken;
+    auto at = [&](double t) { return utcTimeOfDay(t) + " UTC (" + formatText("%+.1f", t - startS) + " s)"; };
+    if (fm.hasObstacles && fm.leastClearanceM < 0)
+        broken.push_back(fm.clearanceDrone + " passes " + formatText("%.2f", -fm.leastClearanceM) + " m inside obstacle " +
+                         std::to_string(fm.clearanceObstacle + 1) + "'s safety cylinder at " + at(fm.leastClearanceAtS));
+    if (fm.worstSeparationDeficitM > 0)
+        broken.push_back(fm.separationPair + " come " + formatText("%.2f", fm.minSeparationM) + " m apart at " + at(fm.minSeparationAtS) +
+                         " (least allowed " + formatText("%.2f", fm.separationRequiredM) + " m: their safe radii plus " +
+                         formatText("%.2f", ws.flight.separationMarginM) + " m)");
+    if (fm.maxFormationErrorM > limits.maxFormationErrorM)
+        broken.push_back("the formation is out by " + formatText("%.2f", fm.maxFormationErrorM) + " m (" + fm.formationErrorPair + ") at " +
+                         at(fm.maxFormationErrorAtS) + ", more than " + formatText("%.2f", limits.maxFormationErrorM) + " m");
+    if (fm.maxArrivalSpreadS > limits.maxArrivalSpreadS)
+        broken.push_back("the drones pass waypoint " + std::to_string(fm.worstArrivalWaypoint - 1) + " " + formatText("%.2f", fm.maxArrivalSpreadS) +
+                         " s apart, more than " + formatText("%.2f", limits.maxArrivalSpreadS) + " s");
+    if (fm.arrivalSpreadS.empty() && drones > 1)
+        broken.push_back("the drones' missions have different numbers of waypoints: they cannot pass them together");
+    const BandM band = ws.altitudeBandM;
+    if (fm.cruiseEndS > fm.cruiseStartS && (fm.minHeightM < band.minM - 0.01 || fm.maxHeightM > band.maxM + 0.01))
+        broken.push_back("heights above the ground over the cruise span " + formatText("%.2f .. %.2f", fm.minHeightM, fm.maxHeightM) +
+                         " m, outside the band " + formatText("%.2f .. %.2f", band.minM, band.maxM) + " m");
+    return broken;
+}
 
 } // namespace
 
@@ -52,9 +112,9 @@ int runSimulate(const Args& a) {
     if (a.positional.size() == 1 && fs::is_directory(a.positional[0], ec)) {
         const fs::path dir = a.positional[0];
         const std::string reportPath = (dir / "report.json").string();
-        std::string text;
-        if (!readText(reportPath, text)) {
-            std::cerr << reportPath << ": cannot be read. Fix: give the folder `formation-planner-cli plan --out` wrote, or the files and --mission.\n";
+        std::string text, why;
+        if (!readFileBounded(reportPath, kMaxMissionFileBytes, text, &why)) {
+            std::cerr << reportPath << ": " << why << " Fix: give the folder `formation-planner-cli plan --out` or the app's export wrote, or the files and --mission.\n";
             return kExitBadInput;
         }
         Diagnostics d;
@@ -84,30 +144,34 @@ int runSimulate(const Args& a) {
         return kExitBadInput;
     }
 
-    // ArduCopter's parameters: the mission's, overridden by the options (each defaults to ArduCopter's own).
-    FlightSpec spec = mission->flight;
-    double wpnavSpeed = 10.0;  // WPNAV_SPEED: the speed of legs no DO_CHANGE_SPEED has set
+    // The vehicle's parameters: the mission's, an operator's .param file, then single overrides.
+    VehicleParams& vp = mission->flight.vehicle;
+    if (a.has("vehicle-params")) {
+        const std::string path = *a.get("vehicle-params");
+        const ParamFileRead file = readParamFile(path);
+        Diagnostics d = file.diagnostics;
+        if (!applyParamFile(file, path, vp, d)) {
+            std::cerr << d.toString();
+            return kExitBadInput;
+        }
+    }
     Limits limits;
-    double stepS = 0.05;
+    double stepS = 0.0025, skewS = 0.0, leadS = 60.0;
     struct Opt { const char* name; double* value; double lo, hi; };
-    const Opt opts[] = {{"wpnav-speed", &wpnavSpeed, 0.2, 20}, {"speed-up", &spec.climbSpeedMps, 0.1, 10},
-                        {"speed-dn", &spec.descentSpeedMps, 0.1, 5}, {"accel", &spec.accelMps2, 0.5, 5},
-                        {"accel-z", &spec.accelZMps2, 0.5, 5}, {"land-speed", &spec.landSpeedMps, 0.3, 2},
-                        {"radius", &spec.waypointRadiusM, 0.05, 10}, {"step", &stepS, 0.001, 1},
+    const Opt opts[] = {{"wpnav-speed", &vp.wpnavSpeedMps, 0.1, 20}, {"speed-up", &vp.wpnavSpeedUpMps, 0.1, 10},
+                        {"speed-dn", &vp.wpnavSpeedDnMps, 0.1, 5}, {"accel", &vp.wpnavAccelMps2, 0.5, 5},
+                        {"accel-z", &vp.wpnavAccelZMps2, 0.5, 5}, {"land-speed", &vp.landSpeedMps, 0.3, 2},
+                        {"radius", &vp.wpnavRadiusM, 0.05, 10}, {"step", &stepS, 0.0005, 0.1},
+                        {"start-skew", &skewS, 0, 3600}, {"lead", &leadS, 0, 86400},
                         {"max-formation-error", &limits.maxFormationErrorM, 0, 100}, {"max-arrival-spread", &limits.maxArrivalSpreadS, 0, 100}};
     for (const Opt& o : opts) {
         if (!a.has(o.name)) continue;
         const std::string s = *a.get(o.name);
-        char* end = nullptr;
-        const double v = fp::parseDecimal(s.c_str(), &end);
-        if (s.empty() || *end || !(v >= o.lo && v <= o.hi)) {
-            std::ostringstream m;
-            m << "--" << o.name << " takes a number from " << o.lo << " to " << o.hi << ", not \"" << s << "\"";
-            return usage(m.str());
-        }
+        double v = 0;
+        if (!parseDecimal(s, v) || !(v >= o.lo && v <= o.hi))
+            return usage(std::string("--") + o.name + " takes a number from " + formatText("%g", o.lo) + " to " + formatText("%g", o.hi) + ", not \"" + s + "\"");
         *o.value = v;
     }
-    spec.maxSpeedMps = std::max(spec.maxSpeedMps, wpnavSpeed);
 
     Diagnostics d;
     auto ws = buildWorkspace(*mission, d);
@@ -115,13 +179,13 @@ int runSimulate(const Args& a) {
         std::cerr << d.toString();
         return kExitBadInput;
     }
-    // Each file is matched to the mission's drone of its name (UAV1.waypoints is UAV1), else taken in order.
-    std::vector<DroneSpec> drones;
-    std::vector<DroneTrajectory> flights;
+    // Each file is one of the mission's drones, by its name (UAV1.waypoints is UAV1); one file per drone.
+    std::vector<DroneMission> missions;
+    std::vector<bool> taken(ws->drones.size(), false);
     for (size_t f = 0; f < files.size(); ++f) {
-        std::string text;
-        if (!readText(files[f], text)) {
-            std::cerr << files[f] << ": cannot be opened. Fix: check the path.\n";
+        std::string text, why;
+        if (!readFileBounded(files[f], kMaxMissionFileBytes, text, &why)) {
+            std::cerr << files[f] << ": " << why << " Fix: check the path.\n";
             return kExitBadInput;
         }
         const bool isPlan = fs::path(files[f]).extension() == ".plan";
@@ -141,90 +205,119 @@ int runSimulate(const Args& a) {
             return kExitBadInput;
         }
         const std::string stem = fs::path(files[f]).stem().string();
-        size_t match = f;
+        size_t match = ws->drones.size();
         for (size_t i = 0; i < ws->drones.size(); ++i)
             if (waypointsFileName(ws->drones[i].name, "") == stem) match = i;
-        if (match >= ws->drones.size()) {
-            std::cerr << files[f] << ": the mission has only " << ws->drones.size() << " drones and none is named \"" << stem
-                      << "\". Fix: name the files after the mission's drones, or give as many files as it has drones.\n";
+        if (match == ws->drones.size()) {
+            std::cerr << files[f] << ": the mission's drones are ";
+            for (size_t i = 0; i < ws->drones.size(); ++i) std::cerr << (i ? ", " : "") << ws->drones[i].name;
+            std::cerr << "; none is \"" << stem << "\". Fix: give each drone's file under its name (UAV1.waypoints for UAV1).\n";
             return kExitBadInput;
         }
-        FlightFromMission m = flightFromMissionItems(*ws, items, files[f], wpnavSpeed);
-        for (const auto& n : m.notes) std::cerr << n << "\n";
-        if (!m.ok) {
-            std::cerr << m.error << "\n";
+        if (taken[match]) {
+            std::cerr << files[f] << ": a second file for " << ws->drones[match].name << ". Fix: give one file per drone.\n";
             return kExitBadInput;
         }
-        m.plan.name = ws->drones[match].name;
-        drones.push_back(ws->drones[match]);
-        flights.push_back(flyDrone(m.plan, spec));
+        taken[match] = true;
+        DroneMission m;
+        m.file = files[f];
+        m.drone = match;
+        m.mission = autoFromMissionItems(*ws, items, files[f]);
+        for (const auto& n : m.mission.notes) std::cerr << n << "\n";
+        if (!m.mission.ok) {
+            std::cerr << m.mission.error << "\n";
+            return kExitBadInput;
+        }
+        // A file of another mission: its positions outside this mission's box (a margin for the drones' offsets).
+        const double margin = ws->formationRadiusM + 5.0;
+        for (const auto& c : m.mission.mission)
+            if ((c.kind == AutoCommand::Kind::Waypoint || c.kind == AutoCommand::Kind::Land) && c.hasPosition) {
+                const Eigen::Vector2d p = c.positionM.head<2>();
+                if ((p.array() < ws->boxMinM.array() - margin).any() || (p.array() > ws->boxMaxM.array() + margin).any()) {
+                    std::cerr << files[f] << ": row " << c.row << " is " << formatText("%.0f", (p - 0.5 * (ws->boxMinM + ws->boxMaxM)).norm())
+                              << " m from the middle of " << missionPath << "'s workspace, outside it: these are not this mission's files. "
+                              << "Fix: give the mission the files were planned for.\n";
+                    return kExitBadInput;
+                }
+            }
+        m.startsAtTime = startTimeOf(m.mission.mission, m.startSecondOfDay);
+        missions.push_back(std::move(m));
     }
-    MeasureOptions mo;
-    mo.stepS = stepS;
-    mo.separationMarginM = spec.separationMarginM;
-    mo.keepSeries = true;
-    const FlightMetrics fm = measureFlight(flights, drones, mo);
+    if (missions.size() != ws->drones.size()) {
+        std::cerr << "simulate: " << missions.size() << " files for a formation of " << ws->drones.size()
+                  << " drones. Fix: give one file per drone of the mission.\n";
+        return kExitBadInput;
+    }
+    std::sort(missions.begin(), missions.end(), [](const DroneMission& x, const DroneMission& y) { return x.drone < y.drone; });
 
-    // The verdict: which of the limits the flight breaks.
-    std::vector<std::string> broken;
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(2);
-    if (fm.worstSeparationDeficitM > 0) {
-        s << fm.separationPair << " come " << fm.minSeparationM << " m apart at " << fm.minSeparationAtS << " s (least allowed "
-          << fm.separationRequiredM << " m: their safe radii plus " << spec.separationMarginM << " m)";
-        broken.push_back(s.str());
-        s.str("");
+    // The shared clock: with a start time in every file, the first drone is switched on --lead seconds before it
+    // (a day's seconds added so the clock is never negative); else the first drone is switched on at 0.
+    bool timed = true;
+    for (const auto& m : missions) timed = timed && m.startsAtTime && m.startSecondOfDay == missions.front().startSecondOfDay;
+    const double startS = timed ? 86400.0 + missions.front().startSecondOfDay : 0.0;
+    const double firstOnS = timed ? startS - leadS : 0.0;
+    auto switchOnTimes = [&](double skew) {
+        std::vector<double> on;
+        for (size_t k = 0; k < missions.size(); ++k) on.push_back(firstOnS + double(k) * skew);
+        return on;
+    };
+    const std::vector<FlownTrack> flights = flyAll(*ws, missions, switchOnTimes(skewS), stepS);
+    MeasureOptions mo;
+    mo.separationMarginM = ws->flight.separationMarginM;
+    mo.keepSeries = true;
+    const FlightMetrics fm = measureFlight(*ws, flights, mo);
+    std::vector<std::string> broken = brokenLimits(*ws, fm, limits, startS, missions.size());
+    for (const auto& f : flights)
+        if (!f.completed) broken.push_back(f.name + "'s flight does not end in a landing" + (f.notes.empty() ? std::string() : ": " + f.notes.back()));
+    for (const auto& f : flights)
+        for (const auto& n : f.notes) std::cerr << f.name << ": " << n << "\n";
+
+    // The largest skew the files tolerate: with a start time, each drone must be waiting at its slot by then; without
+    // one, the largest skew at which the flight still keeps every limit (searched with the model).
+    double tolerated = 0.0;
+    std::string toleratedHow;
+    if (timed) {
+        tolerated = 1e9;
+        for (size_t k = 1; k < flights.size(); ++k) {
+            const FlownTrack& t = flights[k];
+            const double needS = t.commandDoneS.size() > 1 && !std::isnan(t.commandDoneS[1]) ? t.commandDoneS[1] - t.startS : 0.0;
+            tolerated = std::min(tolerated, (leadS - needS) / double(k));
+        }
+        if (flights.size() < 2) tolerated = leadS;
+        tolerated = std::max(0.0, tolerated);
+        toleratedHow = "every drone waits at its slot for the start " + utcTimeOfDay(startS) + " UTC when the first is switched on " +
+                       formatText("%.0f", leadS) + " s before it";
+    } else {
+        double lo = 0.0, hi = 2.0;
+        auto holds = [&](double skew) {
+            const auto fl = flyAll(*ws, missions, switchOnTimes(skew), std::max(stepS, 0.01));
+            return brokenLimits(*ws, measureFlight(*ws, fl, mo), limits, startS, missions.size()).empty();
+        };
+        if (holds(0.0)) {
+            for (int k = 0; k < 12; ++k) {
+                const double mid = 0.5 * (lo + hi);
+                (holds(mid) ? lo : hi) = mid;
+            }
+            tolerated = lo;
+        }
+        toleratedHow = "the files have no common start time: the drones must be switched on this close together";
     }
-    if (fm.maxFormationErrorM > limits.maxFormationErrorM) {
-        s << "the formation is out by " << fm.maxFormationErrorM << " m (" << fm.formationErrorPair << ") at " << fm.maxFormationErrorAtS
-          << " s, more than " << limits.maxFormationErrorM << " m";
-        broken.push_back(s.str());
-        s.str("");
-    }
-    if (fm.maxArrivalSpreadS > limits.maxArrivalSpreadS) {
-        s << "the drones pass waypoint " << fm.worstArrivalWaypoint << " " << fm.maxArrivalSpreadS << " s apart, more than "
-          << limits.maxArrivalSpreadS << " s";
-        broken.push_back(s.str());
-        s.str("");
-    }
-    if (fm.arrivalSpreadS.empty() && flights.size() > 1)
-        broken.push_back("the drones' missions have different numbers of waypoints: they cannot pass them together");
 
     nlohmann::ordered_json j;
     j["mission"] = missionPath;
     j["files"] = files;
-    j["model"] = {{"wpnav_speed_mps", wpnavSpeed}, {"speed_up_mps", spec.climbSpeedMps}, {"speed_dn_mps", spec.descentSpeedMps},
-                  {"accel_mps2", spec.accelMps2}, {"accel_z_mps2", spec.accelZMps2}, {"land_speed_mps", spec.landSpeedMps},
-                  {"land_alt_low_m", spec.landAltLowM}, {"waypoint_radius_m", spec.waypointRadiusM}, {"step_s", stepS}};
-    nlohmann::ordered_json perDrone = nlohmann::ordered_json::array();
-    for (size_t i = 0; i < flights.size(); ++i) {
-        nlohmann::ordered_json w = nlohmann::ordered_json::array();
-        for (double t : flights[i].waypointTimesS) w.push_back(round3(t));
-        nlohmann::ordered_json v = nlohmann::ordered_json::array();
-        for (double x : flights[i].legPeakMps) v.push_back(round3(x));
-        perDrone.push_back({{"name", flights[i].name}, {"flight_time_s", round3(flights[i].touchdownS)},
-                            {"takeoff_done_s", round3(flights[i].takeoffDoneS)}, {"landing_start_s", round3(flights[i].landingStartS)},
-                            {"waypoint_times_s", w}, {"leg_peak_ground_speed_mps", v}});
-    }
-    j["drones"] = perDrone;
-    nlohmann::ordered_json spread = nlohmann::ordered_json::array();
-    for (double x : fm.arrivalSpreadS) spread.push_back(round3(x));
-    j["formation"] = {{"mission_time_s", round3(fm.missionTimeS)},
-                      {"all_airborne_s", {round3(fm.allAirborneFromS), round3(fm.allAirborneToS)}},
-                      {"max_formation_error_m", round3(fm.maxFormationErrorM)},
-                      {"max_formation_error_at_s", round3(fm.maxFormationErrorAtS)},
-                      {"max_formation_error_pair", fm.formationErrorPair},
-                      {"min_separation_m", round3(fm.minSeparationM)},
-                      {"min_separation_at_s", round3(fm.minSeparationAtS)},
-                      {"min_separation_pair", fm.separationPair},
-                      {"min_separation_allowed_m", round3(fm.separationRequiredM)},
-                      {"nominal_distance_of_that_pair_m", round3(fm.separationNominalM)},
-                      {"arrival_spread_s", spread},
-                      {"max_arrival_spread_s", round3(fm.maxArrivalSpreadS)},
-                      {"worst_arrival_waypoint", fm.worstArrivalWaypoint}};
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (const auto& info : vehicleParamTable()) params[info.name] = vp.*info.member / info.fileToSi;
+    j["vehicle_params"] = params;
+    j["step_s"] = stepS;
+    j["start_utc"] = timed ? nlohmann::ordered_json(utcTimeOfDay(startS)) : nlohmann::ordered_json(nullptr);
+    j["start_skew_s"] = skewS;
+    j["lead_s"] = timed ? nlohmann::ordered_json(leadS) : nlohmann::ordered_json(nullptr);
+    j["largest_skew_s"] = std::round(tolerated * 1000.0) / 1000.0;
+    j["largest_skew_means"] = toleratedHow;
+    j["flight"] = flightMetricsJson(fm, timed ? startS : firstOnS);
     j["limits"] = {{"max_formation_error_m", limits.maxFormationErrorM}, {"max_arrival_spread_s", limits.maxArrivalSpreadS},
-                   {"separation_margin_m", spec.separationMarginM}};
+                   {"separation_margin_m", ws->flight.separationMarginM}};
     j["limits_broken"] = broken;
     j["ok"] = broken.empty();
 
@@ -232,27 +325,27 @@ int runSimulate(const Args& a) {
     for (const auto& f : flights) csv += "," + f.name + "_east_m," + f.name + "_north_m," + f.name + "_up_m";
     csv += ",formation_error_m,least_separation_m\n";
     for (const auto& row : fm.series) {
-        csv += fp::formatText("%.3f", row.timeS);
-        for (const auto& p : row.positionsM) csv += fp::formatText(",%.4f,%.4f,%.4f", p.x(), p.y(), p.z());
-        csv += fp::formatText(",%.4f,%.4f\n", row.formationErrorM, row.leastSeparationM);
+        csv += formatText("%.3f", row.timeS - (timed ? startS : firstOnS));
+        for (const auto& p : row.positionsM) csv += formatText(",%.4f,%.4f,%.4f", p.x(), p.y(), p.z());
+        csv += formatText(",%.4f,%.4f\n", row.formationErrorM, row.leastSeparationM);
     }
     fs::create_directories(outDir, ec);
     if (!writeOrSay((outDir / "simulation.json").string(), j.dump(1) + "\n") || !writeOrSay((outDir / "simulation.csv").string(), csv))
         return kExitIo;
 
     for (size_t i = 0; i < flights.size(); ++i)
-        std::printf("%-8s flight %6.1f s (take-off done %5.1f s, landing from %6.1f s)\n", flights[i].name.c_str(), flights[i].touchdownS,
-                    flights[i].takeoffDoneS, flights[i].landingStartS);
-    std::printf("formation: %.1f s; largest formation error %.3f m (%s, at %.1f s); least separation %.3f m (%s, at %.1f s, "
-                "allowed %.2f m); arrivals within %.3f s (worst: waypoint %d)\n",
-                fm.missionTimeS, fm.maxFormationErrorM, fm.formationErrorPair.c_str(), fm.maxFormationErrorAtS, fm.minSeparationM,
-                fm.separationPair.c_str(), fm.minSeparationAtS, fm.separationRequiredM, fm.maxArrivalSpreadS, fm.worstArrivalWaypoint);
+        std::printf("%-8s switched on %s, flight %6.1f s\n", flights[i].name.c_str(), formatText("%+.1f s", flights[i].startS - (timed ? startS : firstOnS)).c_str(),
+                    fm.flightTimeS[i]);
+    std::printf("%s", formatText("formation within %.3f m (%s); least separation %.3f m (%s); arrivals within %.3f s; least clearance %.3f m; "
+                                 "largest skew the files tolerate %.2f s (%s)\n",
+                                 fm.maxFormationErrorM, fm.formationErrorPair.c_str(), fm.minSeparationM, fm.separationPair.c_str(),
+                                 fm.maxArrivalSpreadS, fm.leastClearanceM, tolerated, toleratedHow.c_str()).c_str());
     std::cerr << "wrote " << (outDir / "simulation.json").string() << " and " << (outDir / "simulation.csv").string() << "\n";
     if (!broken.empty()) {
         for (const auto& b : broken) std::cerr << "LIMIT BROKEN: " << b << "\n";
         return kExitUnsafe;
     }
-    std::cerr << "Every limit holds in the model's flight (docs/planner.md says where the model is optimistic).\n";
+    std::cerr << "Every limit holds in the model's flight (docs/planner.md says what the model leaves out and the margins for it).\n";
     return kExitOk;
 }
 

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
                                    {"out", "algorithm", "seed", "particles", "iterations", "waypoints", "threads", "speed",
                                     "altitude-frame", "runs", "algorithms", "evaluations", "mission", "drone", "image", "dem", "url", "box", "zoom", "cache", "crs",
                                     "wpnav-speed", "speed-up", "speed-dn", "accel", "accel-z", "land-speed", "radius", "step",
-                                    "max-formation-error", "max-arrival-spread"},
+                                    "max-formation-error", "max-arrival-spread", "start-utc", "vehicle-params", "start-skew", "lead"},
                                    {"no-route-seed", "allow-out-of-band", "quiet", "help"}, &err);
     if (!args) return usage(err);
     if (args->has("help") || args->command == "help") {

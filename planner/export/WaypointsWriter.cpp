@@ -45,13 +45,40 @@ std::vector<MissionItem> droneMissionItems(const Workspace& ws, const FormationP
         speed.param3 = -1;
         items.push_back(speed);
     };
+    auto delayUntil = [&](int hour, int minute, int second) {
+        // p1 = -1: until the time of day in p2 .. p4 (UTC; -1 leaves a field free: AP_RTC::get_time_utc).
+        MissionItem delay = item(mav::NavDelay, mav::GlobalRelativeAlt, {0, 0}, 0);
+        delay.param1 = -1;
+        delay.param2 = hour;
+        delay.param3 = minute;
+        delay.param4 = second;
+        items.push_back(delay);
+    };
+    // The drone's slot: its take-off spot at the take-off height (the climb ends here on every release).
+    items.push_back(item(mav::NavWaypoint, frame, homeGeo, takeoffAlt));
+    if (opt.startSecondOfDay) {
+        const int s = ((*opt.startSecondOfDay % 86400) + 86400) % 86400;
+        delayUntil(s / 3600, (s / 60) % 60, s % 60);
+    }
     if (opt.legSpeedsMps.empty() && opt.cruiseSpeedMps) changeSpeed(*opt.cruiseSpeedMps);
     for (size_t j = 1; j < p.size(); ++j) {
-        // AP_Mission starts the DO commands between two NAV commands when the first completes, so this speed
-        // is in force on the leg that ends at p[j].
+        // AP_Mission starts the DO commands between two NAV commands when the first completes: this speed is set
+        // as the waypoint before is reached, for the leg that ends at p[j].
         if (j - 1 < opt.legSpeedsMps.size()) changeSpeed(opt.legSpeedsMps[j - 1]);
         const double alt = altitude(p[j]);
         items.push_back(item(mav::NavWaypoint, frame, ws.frame.toGeo(p[j].head<2>()), alt));
+        for (const WaypointStop& stop : opt.stops)
+            if (stop.pathPoint == int(j) && j + 1 < p.size()) {
+                if (opt.startSecondOfDay) {
+                    delayUntil(-1, -1, (((*opt.startSecondOfDay + stop.secondsAfterStart) % 60) + 60) % 60);
+                } else {
+                    MissionItem pause = item(mav::NavDelay, mav::GlobalRelativeAlt, {0, 0}, 0);
+                    pause.param1 = 1;
+                    pause.param2 = pause.param3 = pause.param4 = -1;
+                    items.push_back(pause);
+                }
+                break;
+            }
     }
     const double landAlt = altitude({land.x(), land.y(), ws.terrain->heightM(land.x(), land.y())});
     items.push_back(item(mav::NavLand, frame, ws.frame.toGeo(land), landAlt));

@@ -132,6 +132,10 @@ bool JsonFields::vector3(const json& value, const std::string& path, double out[
 }
 
 void JsonFields::warnUnknown(const json& obj, const std::string& path, std::initializer_list<const char*> known) {
+    warnUnknown(obj, path, std::vector<const char*>(known));
+}
+
+void JsonFields::warnUnknown(const json& obj, const std::string& path, const std::vector<const char*>& known) {
     if (!obj.is_object()) return;
     for (auto it = obj.begin(); it != obj.end(); ++it) {
         bool ok = false;

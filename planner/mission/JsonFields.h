@@ -38,6 +38,7 @@ public:
     bool vector3(const json& value, const std::string& path, double out[3]);
 
     void warnUnknown(const json& obj, const std::string& path, std::initializer_list<const char*> known);
+    void warnUnknown(const json& obj, const std::string& path, const std::vector<const char*>& known);
 
     void error(const std::string& path, const std::string& message, const std::string& fix) { diags_.error(file_, path, message, fix); }
     const std::string& file() const { return file_; }

@@ -4,6 +4,7 @@
 #include "mission/JsonFields.h"
 #include "mission/Validation.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -142,19 +143,35 @@ void readFlight(JsonFields& f, const json& root, Mission& m) {
     if (!o) return;
     const std::string p = "/flight";
     FlightSpec& s = m.flight;
+    VehicleParams& v = s.vehicle;
     const std::string mps = "give metres per second > 0.";
     s.cruiseSpeedMps = f.number(*o, p, "cruise_speed_mps", s.cruiseSpeedMps, false, mps);
-    s.maxSpeedMps = f.number(*o, p, "max_speed_mps", s.maxSpeedMps, false, mps);
-    s.climbSpeedMps = f.number(*o, p, "climb_speed_mps", s.climbSpeedMps, false, mps);
-    s.descentSpeedMps = f.number(*o, p, "descent_speed_mps", s.descentSpeedMps, false, mps);
-    s.accelMps2 = f.number(*o, p, "accel_mps2", s.accelMps2, false, "give metres per second squared > 0.");
-    s.accelZMps2 = f.number(*o, p, "accel_z_mps2", s.accelZMps2, false, "give metres per second squared > 0.");
-    s.landSpeedMps = f.number(*o, p, "land_speed_mps", s.landSpeedMps, false, mps);
-    s.waypointRadiusM = f.number(*o, p, "waypoint_radius_m", s.waypointRadiusM, false, "give metres > 0.");
     s.maxHeadingChangeDeg = f.number(*o, p, "max_heading_change_deg", s.maxHeadingChangeDeg, false, "give degrees, 1 to 180.");
     s.separationMarginM = f.number(*o, p, "separation_margin_m", s.separationMarginM, false, "give metres >= 0.");
-    f.warnUnknown(*o, p, {"cruise_speed_mps", "max_speed_mps", "climb_speed_mps", "descent_speed_mps", "accel_mps2",
-                          "accel_z_mps2", "land_speed_mps", "waypoint_radius_m", "max_heading_change_deg", "separation_margin_m"});
+    // The earlier names of some autopilot parameters, in SI units (still read; written as vehicle_params).
+    v.wpnavSpeedMps = f.number(*o, p, "max_speed_mps", v.wpnavSpeedMps, false, mps);
+    v.wpnavSpeedUpMps = f.number(*o, p, "climb_speed_mps", v.wpnavSpeedUpMps, false, mps);
+    v.wpnavSpeedDnMps = f.number(*o, p, "descent_speed_mps", v.wpnavSpeedDnMps, false, mps);
+    v.wpnavAccelMps2 = f.number(*o, p, "accel_mps2", v.wpnavAccelMps2, false, "give metres per second squared > 0.");
+    v.wpnavAccelZMps2 = f.number(*o, p, "accel_z_mps2", v.wpnavAccelZMps2, false, "give metres per second squared > 0.");
+    v.landSpeedMps = f.number(*o, p, "land_speed_mps", v.landSpeedMps, false, mps);
+    v.wpnavRadiusM = f.number(*o, p, "waypoint_radius_m", v.wpnavRadiusM, false, "give metres > 0.");
+    // ArduPilot's own names and units, as a Mission Planner .param file has them (WPNAV_SPEED in cm/s, ...).
+    if (const json* params = f.object(*o, p, "vehicle_params", false)) {
+        const std::string pp = p + "/vehicle_params";
+        std::vector<const char*> known;
+        for (const VehicleParamInfo& info : vehicleParamTable()) {
+            known.push_back(info.name);
+            if (!params->contains(info.name)) continue;
+            const double fileValue = f.number(*params, pp, info.name, v.*info.member / info.fileToSi, false,
+                                              std::string("give the parameter's value as ArduPilot stores it (") + info.meaning + ").");
+            v.*info.member = fileValue * info.fileToSi;
+            v.fromFile.push_back(info.name);
+        }
+        f.warnUnknown(*params, pp, known);
+    }
+    f.warnUnknown(*o, p, {"cruise_speed_mps", "max_speed_mps", "climb_speed_mps", "descent_speed_mps", "accel_mps2", "accel_z_mps2",
+                          "land_speed_mps", "waypoint_radius_m", "max_heading_change_deg", "separation_margin_m", "vehicle_params"});
 }
 
 void readReference(JsonFields& f, const json& root, Mission& m) {
@@ -390,11 +407,17 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
     if (!params.is_discarded() && params.is_object() && !params.empty()) opt["params"] = params;
     root["optimizer"] = opt;
     const FlightSpec& fs = m.flight;
-    root["flight"] = {{"cruise_speed_mps", fs.cruiseSpeedMps}, {"max_speed_mps", fs.maxSpeedMps},
-                      {"climb_speed_mps", fs.climbSpeedMps}, {"descent_speed_mps", fs.descentSpeedMps},
-                      {"accel_mps2", fs.accelMps2}, {"accel_z_mps2", fs.accelZMps2}, {"land_speed_mps", fs.landSpeedMps},
-                      {"waypoint_radius_m", fs.waypointRadiusM}, {"max_heading_change_deg", fs.maxHeadingChangeDeg},
-                      {"separation_margin_m", fs.separationMarginM}};
+    ordered_json flight = {{"cruise_speed_mps", fs.cruiseSpeedMps}, {"max_heading_change_deg", fs.maxHeadingChangeDeg},
+                           {"separation_margin_m", fs.separationMarginM}};
+    // The autopilot parameters that differ from ArduCopter's defaults, or that an operator's file gave.
+    ordered_json vehicle = ordered_json::object();
+    const VehicleParams defaults;
+    for (const VehicleParamInfo& info : vehicleParamTable()) {
+        const bool given = std::find(fs.vehicle.fromFile.begin(), fs.vehicle.fromFile.end(), info.name) != fs.vehicle.fromFile.end();
+        if (given || fs.vehicle.*info.member != defaults.*info.member) vehicle[info.name] = fs.vehicle.*info.member / info.fileToSi;
+    }
+    if (!vehicle.empty()) flight["vehicle_params"] = vehicle;
+    root["flight"] = flight;
     root["waypoints"] = m.waypoints;
     root["seed_route"] = m.seedRoute;
     root["seed"] = m.seed;

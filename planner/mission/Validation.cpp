@@ -56,14 +56,16 @@ void validateFlight(const FlightSpec& s, Err err) {
             err(std::string("/flight/") + key, m.str(), fix);
         }
     };
-    range(s.maxSpeedMps, 0.2, 20.0, "max_speed_mps", "WPNAV_SPEED", "give the drones' horizontal speed limit, e.g. 10.");
-    range(s.cruiseSpeedMps, 0.2, s.maxSpeedMps, "cruise_speed_mps", "the centroid's speed (at most max_speed_mps)", "use e.g. 5.");
-    range(s.climbSpeedMps, 0.1, 10.0, "climb_speed_mps", "WPNAV_SPEED_UP", "use ArduCopter's default, 2.5.");
-    range(s.descentSpeedMps, 0.1, 5.0, "descent_speed_mps", "WPNAV_SPEED_DN", "use ArduCopter's default, 1.5.");
-    range(s.accelMps2, 0.5, 5.0, "accel_mps2", "WPNAV_ACCEL", "use ArduCopter's default, 2.5.");
-    range(s.accelZMps2, 0.5, 5.0, "accel_z_mps2", "WPNAV_ACCEL_Z", "use ArduCopter's default, 1.");
-    range(s.landSpeedMps, 0.3, 2.0, "land_speed_mps", "LAND_SPEED", "use ArduCopter's default, 0.5.");
-    range(s.waypointRadiusM, 0.05, 10.0, "waypoint_radius_m", "WPNAV_RADIUS", "use ArduCopter's default, 2.");
+    range(s.cruiseSpeedMps, 0.2, s.vehicle.wpnavSpeedMps, "cruise_speed_mps", "the centroid's speed (at most WPNAV_SPEED)", "use e.g. 2.");
+    for (const VehicleParamInfo& info : vehicleParamTable()) {
+        const double v = s.vehicle.*info.member;
+        if (!(v >= info.minSi && v <= info.maxSi)) {
+            std::ostringstream m;
+            m << info.name << " is " << v / info.fileToSi << "; ArduCopter takes " << info.minSi / info.fileToSi << " to " << info.maxSi / info.fileToSi
+              << " (" << info.meaning << ").";
+            err(std::string("/flight/vehicle_params/") + info.name, m.str(), "give the drones' own value from their parameter list.");
+        }
+    }
     range(s.maxHeadingChangeDeg, 1.0, 180.0, "max_heading_change_deg", "the heading change per waypoint", "use the default, 25.");
     range(s.separationMarginM, 0.0, 10.0, "separation_margin_m", "the separation margin", "use e.g. 0.2.");
 }

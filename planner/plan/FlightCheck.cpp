@@ -1,108 +1,123 @@
 #include "plan/FlightCheck.h"
 
+#include "io/TextFormat.h"
+
 #include <algorithm>
-#include <iomanip>
-#include <sstream>
+#include <cmath>
 
 namespace fp {
 
-FlightCheck checkFlight(const Workspace& ws, const FormationPath& path) {
+namespace {
+
+// A time on the shared clock as "12:00:07" (the UTC time of day) and as seconds after the start.
+std::string clockText(double tS, double startS) {
+    const long s = long(std::floor(std::fmod(std::fmod(tS, 86400.0) + 86400.0, 86400.0)));
+    return formatText("%02ld:%02ld:%02ld UTC, %+.1f s from the start", s / 3600, (s / 60) % 60, s % 60, tS - startS);
+}
+
+} // namespace
+
+FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const FlightCheckOptions& opt) {
     FlightCheck c;
+    FlightScheduleOptions so;
+    so.cruiseSpeedMps = opt.cruiseSpeedMps;
+    so.startSecondOfDay = opt.startSecondOfDay;
+    so.frame = opt.frame;
+    c.schedule = scheduleFlight(ws, path, so);
     MeasureOptions mo;
     mo.separationMarginM = ws.flight.separationMarginM;
-    c.schedule = scheduleFlight(ws, path);
-    c.metrics = measureFlight(c.schedule.flights, ws.drones, mo);
-    // Where the flown formation strays beyond its tolerances (shape, arrivals, or a schedule a drone cannot
-    // keep on a leg too short to reach its speed), the legs round the worst place are flown slower: each drone's
-    // accelerations and corners then take less time and need less speed, and the drones stay in step. The best
-    // flight found is kept (slowing never moves a drone off the path).
-    auto badness = [](const FlightSchedule& sc, const FlightMetrics& m) {
-        return std::max({m.maxFormationErrorM / kFlightFormationToleranceM, m.maxArrivalSpreadS / kArrivalSpreadToleranceS,
-                         sc.maxTimingErrorS / kScheduleToleranceS});
-    };
-    const size_t legs = c.schedule.legDurationS.size();
-    std::vector<double> scale(legs, 1.0);
-    double bad = badness(c.schedule, c.metrics);
-    for (int round = 0; round < kFlightSlowRounds && bad > 1.0 && legs > 0; ++round) {
-        size_t worst = 0;
-        if (c.metrics.maxFormationErrorM / kFlightFormationToleranceM >= bad) {
-            while (worst + 1 < legs && worst < c.schedule.waypointTimeS.size() && c.schedule.waypointTimeS[worst] < c.metrics.maxFormationErrorAtS)
-                ++worst;
-        } else if (c.metrics.worstArrivalWaypoint >= 1) {
-            worst = std::min(legs - 1, size_t(c.metrics.worstArrivalWaypoint - 1));  // the leg that ends there
-        }
-        bool slowed = false;
-        for (size_t k = worst > 0 ? worst - 1 : 0; k <= std::min(legs - 1, worst + 1); ++k)
-            if (scale[k] > kFlightLeastSpeedScale) {
-                scale[k] = std::max(kFlightLeastSpeedScale, scale[k] * 0.7);
-                slowed = true;
-            }
-        if (!slowed) break;
-        FlightSchedule schedule = scheduleFlight(ws, path, scale);
-        FlightMetrics metrics = measureFlight(schedule.flights, ws.drones, mo);
-        if (const double b = badness(schedule, metrics); b < bad) {
-            bad = b;
-            c.schedule = std::move(schedule);
-            c.metrics = std::move(metrics);
-        }
-    }
+    c.metrics = measureFlight(ws, c.schedule.flights, mo);
     const FlightMetrics& f = c.metrics;
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(2);
+    const double start = c.schedule.startS;
+
+    if (!c.schedule.ok)
+        c.findings.push_back({FindingSeverity::Requirement, "schedule", "", -1, 0.0,
+                              c.schedule.problems.empty() ? std::string("the flight cannot be scheduled") : c.schedule.problems.back()});
+    if (f.hasObstacles && f.leastClearanceM < 0)
+        c.findings.push_back({FindingSeverity::Safety, "flown_collision", f.clearanceDrone, -1, -f.leastClearanceM,
+                              "flown as ArduCopter flies the files, " + f.clearanceDrone + " passes " + formatText("%.2f", -f.leastClearanceM) +
+                                  " m inside obstacle " + std::to_string(f.clearanceObstacle + 1) + "'s safety cylinder at " +
+                                  clockText(f.leastClearanceAtS, start)});
     if (f.worstSeparationDeficitM > 0) {
         const double touchingM = f.separationRequiredM - ws.flight.separationMarginM;
         const bool overlap = f.minSeparationM < touchingM;
-        s << f.separationPair << " pass " << f.minSeparationM << " m apart, centre to centre, " << std::setprecision(1)
-          << f.minSeparationAtS << " s into the flight" << std::setprecision(2);
-        if (overlap) s << ": their safe radii (" << touchingM << " m together) overlap";
-        else s << ": closer than their safe radii plus the margin, " << f.separationRequiredM << " m";
+        std::string s = "flown, " + f.separationPair + " pass " + formatText("%.2f", f.minSeparationM) + " m apart, centre to centre, at " +
+                        clockText(f.minSeparationAtS, start);
+        s += overlap ? ": their safe radii (" + formatText("%.2f", touchingM) + " m together) overlap"
+                     : ": closer than their safe radii plus the margin, " + formatText("%.2f", f.separationRequiredM) + " m";
         c.findings.push_back({overlap ? FindingSeverity::Safety : FindingSeverity::Requirement, "drones_too_close", f.separationPair, -1,
-                              f.separationRequiredM - f.minSeparationM, s.str()});
-        s.str("");
+                              f.separationRequiredM - f.minSeparationM, s});
     }
-    if (!c.schedule.ok)
-        c.findings.push_back({FindingSeverity::Requirement, "schedule", "", -1, 0.0, c.schedule.problems.back()});
-    if (f.maxFormationErrorM > kFlightFormationToleranceM) {
-        s << "flown, the formation is out by " << f.maxFormationErrorM << " m (" << f.formationErrorPair << ", " << std::setprecision(1)
-          << f.maxFormationErrorAtS << " s into the flight" << std::setprecision(2) << "; tolerance " << kFlightFormationToleranceM
-          << " m): lower flight.cruise_speed_mps or flight.max_heading_change_deg";
-        c.findings.push_back({FindingSeverity::Requirement, "formation_in_flight", f.formationErrorPair, -1, f.maxFormationErrorM, s.str()});
-        s.str("");
+    if (f.maxFormationErrorM > kFlightFormationToleranceM)
+        c.findings.push_back({FindingSeverity::Requirement, "formation_in_flight", f.formationErrorPair, -1, f.maxFormationErrorM,
+                              "flown, the formation is out by " + formatText("%.2f", f.maxFormationErrorM) + " m (" + f.formationErrorPair + ", at " +
+                                  clockText(f.maxFormationErrorAtS, start) + "; tolerance " + formatText("%.2f", kFlightFormationToleranceM) +
+                                  " m): a lower cruise speed turns the formation more gently"});
+    if (f.maxArrivalSpreadS > kArrivalSpreadToleranceS)
+        c.findings.push_back({FindingSeverity::Requirement, "arrivals", "", -1, 0.0,
+                              "flown, the drones pass waypoint " + std::to_string(f.worstArrivalWaypoint - 1) + " " +
+                                  formatText("%.2f", f.maxArrivalSpreadS) + " s apart (tolerance " + formatText("%.2f", kArrivalSpreadToleranceS) + " s)"});
+    const BandM band = ws.altitudeBandM;
+    if (f.cruiseEndS > f.cruiseStartS) {
+        if (f.minHeightM < band.minM - kBandToleranceM)
+            c.findings.push_back({f.minHeightM <= 0 ? FindingSeverity::Safety : FindingSeverity::Requirement, "altitude_band_flown", f.minHeightDrone, -1,
+                                  band.minM - f.minHeightM,
+                                  "flown, " + f.minHeightDrone + " is " + formatText("%.2f", f.minHeightM) + " m above the ground at " +
+                                      clockText(f.minHeightAtS, start) + ", under the band's " + formatText("%.2f", band.minM) + " m"});
+        if (f.maxHeightM > band.maxM + kBandToleranceM)
+            c.findings.push_back({FindingSeverity::Requirement, "altitude_band_flown", f.maxHeightDrone, -1, f.maxHeightM - band.maxM,
+                                  "flown, " + f.maxHeightDrone + " is " + formatText("%.2f", f.maxHeightM) + " m above the ground at " +
+                                      clockText(f.maxHeightAtS, start) + ", over the band's " + formatText("%.2f", band.maxM) + " m"});
     }
-    if (f.maxArrivalSpreadS > kArrivalSpreadToleranceS) {
-        s << "the drones pass waypoint " << f.worstArrivalWaypoint << " " << f.maxArrivalSpreadS << " s apart (tolerance "
-          << kArrivalSpreadToleranceS << " s)";
-        c.findings.push_back({FindingSeverity::Requirement, "arrivals", "", -1, 0.0, s.str()});
-        s.str("");
+    if (opt.requireStartTime && !c.schedule.startGiven)
+        c.findings.push_back({FindingSeverity::Requirement, "no_start_time", "", -1, 0.0,
+                              "the files have no start time, so the drones cannot be started together by hand: give one "
+                              "(--start-utc HH:MM:SS, or the export's start time)"});
+    // The parameters the plan assumes and the operator's file does not give.
+    const VehicleParams& vp = ws.flight.vehicle;
+    if (!vp.fromFile.empty()) {
+        std::string missing;
+        for (const VehicleParamInfo& info : vehicleParamTable())
+            if (std::find(vp.fromFile.begin(), vp.fromFile.end(), info.name) == vp.fromFile.end())
+                missing += (missing.empty() ? "" : ", ") + std::string(info.name);
+        if (!missing.empty())
+            c.findings.push_back({FindingSeverity::Requirement, "vehicle_params", "", -1, 0.0,
+                                  "the vehicle's parameter file lacks " + missing + ", which the plan assumes at ArduCopter's defaults (" +
+                                      std::string(kFlightModelFirmware) + "): check the drones' firmware"});
     }
+    for (const auto& t : c.schedule.flights)
+        for (const auto& n : t.notes) c.findings.push_back({FindingSeverity::Note, "flight_model", t.name, -1, 0.0, t.name + ": " + n});
+    if (c.schedule.cruiseFactor > kCruiseFactorLimit)
+        c.findings.push_back({FindingSeverity::Note, "slow_cruise", "", -1, 0.0,
+                              "the cruise takes " + formatText("%.1f", c.schedule.cruiseS) + " s, " + formatText("%.2f", c.schedule.cruiseFactor) +
+                                  " x the centroid's path at the cruise speed (the stops where the formation turns cost the rest)"});
+    for (size_t s = 0; s < c.schedule.stops.size(); ++s)
+        c.findings.push_back({FindingSeverity::Note, "stop", "", c.schedule.stops[s].pathPoint, 0.0,
+                              "the drones stop at waypoint " + std::to_string(c.schedule.stops[s].pathPoint) + " (" + c.schedule.stopReasons[s] +
+                                  ") and leave together " + std::to_string(c.schedule.stops[s].secondsAfterStart) + " s after the start"});
     std::string slowed;
     for (size_t k = 0; k < c.schedule.legLimitedBy.size(); ++k)
-        if (!c.schedule.legLimitedBy[k].empty()) slowed += (slowed.empty() ? "" : ", ") + std::to_string(k) + " (" + c.schedule.legLimitedBy[k] + ")";
+        if (!c.schedule.legLimitedBy[k].empty()) slowed += (slowed.empty() ? "" : ", ") + std::to_string(k + 1) + " (" + c.schedule.legLimitedBy[k] + ")";
     if (!slowed.empty())
-        c.findings.push_back({FindingSeverity::Note, "schedule_slowed", "", -1, 0.0,
-                              "the formation flies slower than its cruise speed on legs " + slowed});
+        c.findings.push_back({FindingSeverity::Note, "schedule_slowed", "", -1, 0.0, "the formation flies slower than its cruise speed on legs " + slowed});
+    c.findings.push_back({FindingSeverity::Note, "switch_on", "", -1, c.schedule.takeoffNeedS,
+                          "switch each drone to AUTO, once it has GPS time, at least " + formatText("%.0f", std::ceil(c.schedule.takeoffNeedS + kSwitchOnMarginS)) +
+                              " s before the start (its take-off takes " + formatText("%.1f", c.schedule.takeoffNeedS) + " s); a drone switched on after the "
+                              "start waits at its slot for the next day's: land it"});
     return c;
-}
-
-FlightCheck checkFlightAt(const Workspace& ws, const FormationPath& path, double cruiseSpeedMps) {
-    Workspace at = ws;
-    at.flight.cruiseSpeedMps = cruiseSpeedMps;
-    at.flight.maxSpeedMps = std::max(at.flight.maxSpeedMps, cruiseSpeedMps);
-    return checkFlight(at, path);
 }
 
 std::string flightSummary(const FlightCheck& c) {
     const FlightMetrics& f = c.metrics;
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(1) << "Flight time " << f.missionTimeS << " s. Flown with the flight model: formation within "
-      << std::setprecision(2) << f.maxFormationErrorM << " m, drones at least " << f.minSeparationM << " m apart (" << f.separationPair
-      << ", " << std::setprecision(1) << f.minSeparationAtS << " s), waypoints passed within " << std::setprecision(2) << f.maxArrivalSpreadS
-      << " s of each other: ";
+    std::string s = "Flight " + formatText("%.1f", f.missionTimeS) + " s (cruise " + formatText("%.1f", c.schedule.cruiseS) + " s, " +
+                    formatText("%.2f", c.schedule.cruiseFactor) + " x the path at " + formatText("%.1f", c.schedule.cruiseSpeedMps) +
+                    " m/s). Flown as ArduCopter flies the files: formation within " + formatText("%.2f", f.maxFormationErrorM) + " m, drones at least " +
+                    formatText("%.2f", f.minSeparationM) + " m apart, waypoints passed within " + formatText("%.2f", f.maxArrivalSpreadS) + " s" +
+                    (f.hasObstacles ? ", least clearance " + formatText("%.2f", f.leastClearanceM) + " m" : std::string()) + ": ";
     std::string broken;
     for (const auto& x : c.findings)
         if (x.severity != FindingSeverity::Note) broken += (broken.empty() ? "" : "; ") + x.message;
-    s << (broken.empty() ? std::string("holds.") : "BREAKS: " + broken + ".");
-    return s.str();
+    return s + (broken.empty() ? std::string("holds.") : "BREAKS: " + broken + ".");
 }
 
 } // namespace fp

@@ -1,142 +1,347 @@
 #include "plan/FlightSchedule.h"
 
+#include "flight/AutoFlight.h"
+#include "flight/FlightMetrics.h"
+#include "flight/SCurve.h"
+#include "interop/AutoFromMission.h"
+#include "io/TextFormat.h"
+#include "terrain/Terrain.h"
+
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
+#include <map>
+#include <set>
 
 namespace fp {
 
 namespace {
 
-std::string fixed(double v, int decimals) {
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(decimals) << v;
-    return s.str();
+// How long a drone takes over a leg flown from rest to rest at a commanded horizontal speed (one S-curve leg).
+double restToRestS(const Eigen::Vector3d& legM, double speedXyMps, const VehicleParams& p) {
+    SCurve s;
+    s.calculateTrack(Eigen::Vector3d::Zero(), legM, speedXyMps, p.wpnavSpeedUpMps, p.wpnavSpeedDnMps, p.wpnavAccelMps2, p.wpnavAccelZMps2,
+                     scurveSnapMps4(p), scurveJerkMps3(p));
+    return s.timeEnd();
 }
 
+// The commanded speed at which a rest-to-rest leg takes durationS (bisection: the time falls as the speed rises,
+// until the leg is too short to reach the speed). The fastest the drone may fly when even that is too slow.
+double speedForDuration(const Eigen::Vector3d& legM, double durationS, const VehicleParams& p) {
+    double lo = kLeastChangeSpeedMps, hi = p.wpnavSpeedMps;
+    if (restToRestS(legM, hi, p) >= durationS) return hi;
+    if (restToRestS(legM, lo, p) <= durationS) return lo;
+    for (int k = 0; k < 60 && hi - lo > 1e-7; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (restToRestS(legM, mid, p) > durationS ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+FlownTrack flyItems(const Workspace& ws, const std::vector<MissionItem>& items, const std::string& name, double switchOnS, double dtS,
+                    double maxDurationS = 4.0 * 3600.0) {
+    const AutoFromMission m = autoFromMissionItems(ws, items, name);
+    FlownTrack t;
+    t.name = name;
+    if (!m.ok) {
+        t.notes.push_back(m.error);
+        return t;
+    }
+    AutoStart start;
+    start.switchOnS = switchOnS;
+    start.dtS = dtS;
+    start.maxDurationS = maxDurationS;
+    const Terrain* terrain = ws.terrain.get();
+    t = flyAuto(m.mission, m.homeGroundM, ws.flight.vehicle, start, [terrain](double x, double y) { return terrain->heightM(x, y); });
+    t.name = name;
+    return t;
+}
+
+
+// A stretch of a path flown alone from rest to rest: the drone hovers at point a as after a stop, then flies
+// DO_CHANGE_SPEED and NAV_WAYPOINT to each point up to b, and stops there (a NAV_DELAY follows).
+struct StretchFlight {
+    std::vector<double> reachedS;  // per point a + 1 .. b, from the stretch's start
+    double totalS = 0.0;           // to b
+    bool ok = false;
+};
+
+StretchFlight flyStretch(const Workspace& ws, const std::vector<Eigen::Vector3d>& points, int a, int b, const std::vector<double>& speeds, double dtS) {
+    AutoMission m;
+    for (int k = a + 1; k <= b; ++k) {
+        AutoCommand speed;
+        speed.kind = AutoCommand::Kind::ChangeSpeed;
+        speed.speedMps = speeds[size_t(k - a - 1)];
+        m.push_back(speed);
+        AutoCommand wp;
+        wp.kind = AutoCommand::Kind::Waypoint;
+        wp.positionM = points[size_t(k)];
+        m.push_back(wp);
+    }
+    AutoCommand pause;
+    pause.kind = AutoCommand::Kind::Delay;
+    pause.delayS = 0.01;
+    m.push_back(pause);
+    AutoStart start;
+    start.dtS = dtS;
+    start.hoverAtM = points[size_t(a)];
+    start.maxDurationS = 7200.0;
+    const FlownTrack t = flyAuto(m, points[size_t(a)], ws.flight.vehicle, start);
+    StretchFlight f;
+    f.reachedS = t.waypointReachedS;
+    f.ok = !f.reachedS.empty() && !std::isnan(f.reachedS.back());
+    f.totalS = f.ok ? f.reachedS.back() : 0.0;
+    return f;
+}
+
+// Each speed of a stretch for one drone, so that it passes the stretch's points at the reference's times
+// (Levenberg-Marquardt on the flight model's passages; a speed takes effect on the leg after the waypoint where it
+// is set, and on its own leg only where that has room, so both neighbours move). slowest: the largest time any
+// drone so far takes over the stretch, raised by this one's.
+std::vector<double> fitStretch(const Workspace& ws, const std::vector<Eigen::Vector3d>& points, int a, int b, const std::vector<double>& referenceSpeeds,
+                               const std::vector<double>& targetS, const std::vector<Eigen::Vector3d>& centroid, double dtS, double* slowest) {
+    const VehicleParams& vp = ws.flight.vehicle;
+    const size_t m = size_t(b - a);
+    std::vector<double> x(m);
+    for (size_t q = 0; q < m; ++q) {
+        const int k = a + int(q) + 1;
+        const double own = (points[size_t(k)] - points[size_t(k - 1)]).head<2>().norm();
+        const double theirs = (centroid[size_t(k)] - centroid[size_t(k - 1)]).head<2>().norm();
+        x[q] = std::clamp(theirs > 1e-3 ? referenceSpeeds[q] * own / theirs : referenceSpeeds[q], kLeastChangeSpeedMps, vp.wpnavSpeedMps);
+    }
+    auto residuals = [&](const std::vector<double>& speeds, Eigen::VectorXd& res) {
+        const StretchFlight f = flyStretch(ws, points, a, b, speeds, dtS);
+        res.resize(Eigen::Index(m));
+        for (size_t q = 0; q < m; ++q) res[Eigen::Index(q)] = (q < f.reachedS.size() && !std::isnan(f.reachedS[q]) ? f.reachedS[q] : 1e6) - targetS[q];
+        return f.totalS;
+    };
+    Eigen::VectorXd res;
+    double total = residuals(x, res);
+    double cost = res.squaredNorm(), lambda = 1e-2;
+    for (int iter = 0; iter < 12 && res.cwiseAbs().maxCoeff() > 1.5 * dtS; ++iter) {
+        const Eigen::Index n = Eigen::Index(m);
+        Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n, n);
+        for (size_t q = 0; q < m; ++q) {
+            std::vector<double> y = x;
+            const double h = y[q] + 0.05 <= vp.wpnavSpeedMps ? 0.05 : -0.05;
+            y[q] += h;
+            Eigen::VectorXd r2;
+            residuals(y, r2);
+            jac.col(Eigen::Index(q)) = (r2 - res) / h;
+        }
+        const Eigen::MatrixXd jtj = jac.transpose() * jac;
+        const Eigen::VectorXd g = jac.transpose() * res;
+        bool improved = false;
+        for (int tries = 0; tries < 6 && !improved; ++tries) {
+            Eigen::MatrixXd a2 = jtj;
+            for (Eigen::Index d = 0; d < a2.rows(); ++d) a2(d, d) += lambda * std::max(jtj(d, d), 1e-6);
+            const Eigen::VectorXd step = a2.ldlt().solve(-g);
+            std::vector<double> y = x;
+            for (size_t q = 0; q < m; ++q) y[q] = std::clamp(y[q] + step[Eigen::Index(q)], kLeastChangeSpeedMps, vp.wpnavSpeedMps);
+            Eigen::VectorXd r2;
+            const double t2 = residuals(y, r2);
+            if (r2.squaredNorm() < cost) {
+                x = y;
+                res = r2;
+                cost = r2.squaredNorm();
+                total = t2;
+                lambda = std::max(lambda / 3.0, 1e-6);
+                improved = true;
+            } else {
+                lambda *= 10.0;
+            }
+        }
+        if (!improved) break;
+    }
+    if (slowest) *slowest = std::max(*slowest, total);
+    return x;
+}
+
+// The rows of drone i for the schedule so far.
+std::vector<MissionItem> rowsFor(const Workspace& ws, const FormationPath& path, const FlightSchedule& s, size_t i) {
+    WaypointsOptions o = s.exportOptions;
+    o.legSpeedsMps = s.droneLegSpeedsMps[i];
+    return droneMissionItems(ws, path, i, o);
+}
+
+// Index of the mission command of a path point's NAV_WAYPOINT in drone rows: rows are home, TAKEOFF, the slot,
+// [the start's NAV_DELAY], then per point a DO_CHANGE_SPEED, its NAV_WAYPOINT and perhaps a stop.
 } // namespace
 
-FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, const std::vector<double>& legSpeedScale) {
+std::vector<MissionItem> scheduledMissionItems(const Workspace& ws, const FormationPath& path, const FlightSchedule& s, size_t drone) {
+    if (drone < s.items.size()) return s.items[drone];
+    return rowsFor(ws, path, s, drone);
+}
+
+FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, const FlightScheduleOptions& opt) {
     FlightSchedule r;
-    const FlightSpec& spec = ws.flight;
-    const size_t nd = path.drones.size(), nw = path.centroid.size();
-    if (nd == 0 || nw < 2) {
+    const VehicleParams& vp = ws.flight.vehicle;
+    const size_t nd = path.drones.size(), np = path.centroid.size();
+    r.cruiseSpeedMps = opt.cruiseSpeedMps.value_or(ws.flight.cruiseSpeedMps);
+    r.startGiven = opt.startSecondOfDay.has_value();
+    r.startSecondOfDay = opt.startSecondOfDay.value_or(kPlaceholderStartSecondOfDay);
+    if (nd == 0 || np < 2) {
         r.ok = false;
         r.problems.push_back("the path has no legs to schedule");
         return r;
     }
-    const size_t legs = nw - 1;
-    // Leg durations from the centroid's cruise speed, stretched where a drone would break a limit.
-    r.legDurationS.assign(legs, 0.0);
+    const size_t legs = np - 1;
+    auto name = [&](size_t i) { return i < ws.drones.size() ? ws.drones[i].name : "drone " + std::to_string(i + 1); };
+
+    // The centroid's speed per leg: the cruise speed, lowered where a drone would exceed its horizontal limit
+    // or its climb or descent rate at that pace.
+    r.legSpeedMps.assign(legs, r.cruiseSpeedMps);
     r.legLimitedBy.assign(legs, "");
+    r.legTurns.assign(legs, false);
     for (size_t j = 0; j < legs; ++j) {
-        const double scale = j < legSpeedScale.size() ? legSpeedScale[j] : 1.0;
-        double t = (path.centroid[j + 1] - path.centroid[j]).head<2>().norm() / (spec.cruiseSpeedMps * scale);
-        if (scale < 1.0) r.legLimitedBy[j] = "the formation's shape in flight";
+        const double centroidXy = (path.centroid[j + 1] - path.centroid[j]).head<2>().norm();
+        r.centroidHorizontalM += centroidXy;
         for (size_t i = 0; i < nd; ++i) {
             const Eigen::Vector3d d = path.drones[i][j + 1] - path.drones[i][j];
-            const double byXy = d.head<2>().norm() / spec.maxSpeedMps;
-            const double byZ = d.z() >= 0 ? d.z() / spec.climbSpeedMps : -d.z() / spec.descentSpeedMps;
-            if (byXy > t + 1e-9) { t = byXy; r.legLimitedBy[j] = ws.drones[i].name + "'s speed limit"; }
-            if (byZ > t + 1e-9) { t = byZ; r.legLimitedBy[j] = ws.drones[i].name + (d.z() >= 0 ? "'s climb rate" : "'s descent rate"); }
-        }
-        r.legDurationS[j] = std::max(t, 1e-3);
-        if (!r.legLimitedBy[j].empty() && scale >= 1.0)
-            r.problems.push_back("leg " + std::to_string(j) + " is slowed to " + fixed(r.legDurationS[j], 2) + " s by " + r.legLimitedBy[j]);
-    }
-    // Each drone's mission: the rows the export writes (TAKEOFF over its spot, a waypoint per path point after the
-    // first, LAND on its spot), each leg at the speed that fits the leg's duration.
-    r.drones.resize(nd);
-    for (size_t i = 0; i < nd; ++i) {
-        DroneFlightPlan& p = r.drones[i];
-        p.name = ws.drones[i].name;
-        const Eigen::Vector2d home = droneGroundSpot(ws, i, true), land = droneGroundSpot(ws, i, false);
-        p.groundM = {home.x(), home.y(), ws.terrain->heightM(home.x(), home.y())};
-        p.landM = {land.x(), land.y(), ws.terrain->heightM(land.x(), land.y())};
-        p.takeoffHeightM = path.drones[i][0].z();
-        for (size_t j = 1; j < nw; ++j) p.waypointsM.push_back(path.drones[i][j]);
-        for (size_t j = 0; j < legs; ++j) {
-            const double xy = (path.drones[i][j + 1] - path.drones[i][j]).head<2>().norm();
-            p.legSpeedMps.push_back(std::clamp(xy / r.legDurationS[j], spec.minSpeedMps, spec.maxSpeedMps));
-        }
-    }
-    auto fly = [&] {
-        r.flights.clear();
-        for (const auto& p : r.drones) r.flights.push_back(flyDrone(p, spec));
-    };
-    fly();
-    // Targets: each waypoint when the latest drone passes it (the middle of its rounded corner) at its leg's
-    // constant speed; the others slow a little to wait for it (slowing is always possible, speeding up only to
-    // the limit).
-    r.waypointTimeS.assign(legs, 0.0);
-    std::vector<double> increment(legs, 0.0);
-    for (size_t i = 0; i < nd; ++i) {
-        r.waypointTimeS[0] = std::max(r.waypointTimeS[0], r.flights[i].waypointTimesS[0]);
-        for (size_t k = 1; k < legs; ++k)
-            increment[k] = std::max(increment[k], r.flights[i].waypointTimesS[k] - r.flights[i].waypointTimesS[k - 1]);
-    }
-    for (size_t k = 1; k < legs; ++k) r.waypointTimeS[k] = r.waypointTimeS[k - 1] + increment[k];
-    // Correct the speeds leg by leg, in order, sweeping until every drone passes every waypoint on time: a
-    // passage depends on the legs before it and, through the corner's overlap, a little on the one after. A
-    // passage comes no later as its leg's speed rises (until the leg is too short to reach it), so each speed is
-    // found by bisection on the model's own flight.
-    for (int sweep = 0; sweep < 20; ++sweep) {
-        for (size_t k = 0; k < legs; ++k)
-            for (size_t i = 0; i < nd; ++i) {
-                const double xy = (path.drones[i][k + 1] - path.drones[i][k]).head<2>().norm();
-                if (xy < 0.01) continue;  // a leg straight up or down: its time is the climb's, not the speed's
-                double& v = r.drones[i].legSpeedMps[k];
-                auto lateAt = [&](double speed) {
-                    v = speed;
-                    r.flights[i] = flyDrone(r.drones[i], spec);
-                    return r.flights[i].waypointTimesS[k] - r.waypointTimeS[k];
-                };
-                if (std::abs(lateAt(v)) < 2e-4) continue;
-                const double lateAtMax = lateAt(spec.maxSpeedMps);
-                if (lateAtMax > 1e-6 && sweep > 0) {
-                    // Too fast for this drone (its speed limit, or a leg too short to reach the speed): the
-                    // formation waits for it from this waypoint on.
-                    const double neededMps = xy / std::max(1e-3, k == 0 ? r.waypointTimeS[0] : r.waypointTimeS[k] - r.waypointTimeS[k - 1]);
-                    for (size_t m = k; m < legs; ++m) r.waypointTimeS[m] += lateAtMax;
-                    r.legLimitedBy[k] = ws.drones[i].name + (neededMps > spec.maxSpeedMps ? "'s speed limit" : "'s acceleration on a short leg");
-                    continue;
-                }
-                if (lateAtMax > 0) continue;
-                if (lateAt(spec.minSpeedMps) < 0) continue;  // early even at the least speed: reported below
-                double lo = spec.minSpeedMps, hi = spec.maxSpeedMps;
-                for (int step = 0; step < 50 && hi - lo > 1e-6; ++step) {
-                    const double mid = 0.5 * (lo + hi);
-                    (lateAt(mid) > 0 ? lo : hi) = mid;
-                }
-                lateAt(hi);
+            const Eigen::Vector3d d0 = path.drones[0][j + 1] - path.drones[0][j];
+            if ((d - d0).head<2>().norm() > kLegsEqualM) r.legTurns[j] = true;
+            if (centroidXy < 1e-3) continue;  // a leg straight up or down: its pace is the climb's
+            const double xyRatio = d.head<2>().norm() / centroidXy;
+            if (xyRatio * r.legSpeedMps[j] > vp.wpnavSpeedMps) {
+                r.legSpeedMps[j] = vp.wpnavSpeedMps / xyRatio;
+                r.legLimitedBy[j] = name(i) + "'s WPNAV_SPEED";
             }
-        double worst = 0.0;
-        for (size_t i = 0; i < nd; ++i)
-            for (size_t k = 0; k < legs; ++k) worst = std::max(worst, std::abs(r.flights[i].waypointTimesS[k] - r.waypointTimeS[k]));
-        if (worst < 1e-3) break;
-    }
-    r.maxTimingErrorS = 0.0;
-    size_t worstDrone = 0, worstWaypoint = 0;
-    for (size_t i = 0; i < nd; ++i)
-        for (size_t k = 0; k < legs; ++k) {
-            const double e = std::abs(r.flights[i].waypointTimesS[k] - r.waypointTimeS[k]);
-            if (e > r.maxTimingErrorS) { r.maxTimingErrorS = e; worstDrone = i; worstWaypoint = k + 1; }
+            const double vz = d.z() >= 0 ? vp.wpnavSpeedUpMps : vp.wpnavSpeedDnMps;
+            if (std::abs(d.z()) > 1e-6 && std::abs(d.z()) * r.legSpeedMps[j] / centroidXy > vz) {
+                r.legSpeedMps[j] = vz * centroidXy / std::abs(d.z());
+                r.legLimitedBy[j] = name(i) + (d.z() >= 0 ? "'s climb rate (WPNAV_SPEED_UP)" : "'s descent rate (WPNAV_SPEED_DN)");
+            }
         }
-    for (size_t k = 0; k < legs; ++k) r.legDurationS[k] = k == 0 ? r.waypointTimeS[0] - r.flights[0].takeoffDoneS
-                                                                 : r.waypointTimeS[k] - r.waypointTimeS[k - 1];
-    for (size_t i = 0; i < nd; ++i)
-        for (size_t k = 0; k < legs; ++k) {
-            const double xy = (path.drones[i][k + 1] - path.drones[i][k]).head<2>().norm();
-            if (xy >= 0.01 && xy / r.legDurationS[k] < spec.minSpeedMps)
-                r.problems.push_back(ws.drones[i].name + " leg " + std::to_string(k) + " needs " + fixed(xy / r.legDurationS[k], 2) +
-                                     " m/s, below ArduCopter's least speed " + fixed(spec.minSpeedMps, 1) + " m/s: it arrives early");
-        }
-    if (r.maxTimingErrorS > kScheduleToleranceS) {
-        r.ok = false;
-        r.problems.push_back("cannot be scheduled: " + ws.drones[worstDrone].name + " passes waypoint " + std::to_string(worstWaypoint) +
-                             " " + fixed(r.maxTimingErrorS, 2) + " s off the formation's time");
+        r.legSpeedMps[j] = std::max(r.legSpeedMps[j], kLeastChangeSpeedMps);
+        if (!r.legLimitedBy[j].empty())
+            r.problems.push_back("leg " + std::to_string(j + 1) + " is flown at " + formatText("%.2f", r.legSpeedMps[j]) + " m/s for " + r.legLimitedBy[j]);
     }
+
+    // Stops: none to begin with; the flight model then shows where the drones must stop (below).
+    std::set<int> stopAt;
+    std::vector<std::string> reasonAt(np);
+
+    r.exportOptions.frame = opt.frame;
+    r.droneLegSpeedsMps.assign(nd, std::vector<double>(legs, 0.0));
+    std::vector<FlownTrack> flights;
+    // A stretch's fit depends only on its ends: kept across rounds, so a new stop refits only the stretch it splits.
+    struct StretchFit {
+        std::vector<std::vector<double>> speeds;  // [drone][leg of the stretch]
+        double slowestS = 0.0;
+    };
+    std::map<std::pair<int, int>, StretchFit> fits;
+    const double fitStepS = std::max(opt.dtS, kFitStepS);
+    for (int round = 0; round <= kMaxStopRounds; ++round) {
+        // Each stretch between two stops (or the path's ends) is flown from rest to rest: its speeds are fitted with
+        // the flight model so that every drone passes each of its waypoints when the centroid, flown the same way at
+        // its speeds, passes them (the drones leave the stretch's first point together).
+        std::vector<int> ends = {0};
+        for (int k : stopAt) ends.push_back(k);
+        ends.push_back(int(np) - 1);
+        std::vector<double> stretchS;  // per stretch: the slowest drone's time over it
+        for (size_t e = 0; e + 1 < ends.size(); ++e) {
+            const int a = ends[e], b = ends[e + 1];
+            auto cached = fits.find({a, b});
+            if (cached == fits.end()) {
+                StretchFit fit;
+                std::vector<double> referenceSpeeds;
+                for (int k = a + 1; k <= b; ++k) referenceSpeeds.push_back(r.legSpeedMps[size_t(k - 1)]);
+                const StretchFlight reference = flyStretch(ws, path.centroid, a, b, referenceSpeeds, fitStepS);
+                fit.slowestS = reference.totalS;
+                bool turns = false;
+                for (int k = a; k < b; ++k) turns = turns || r.legTurns[size_t(k)];
+                for (size_t i = 0; i < nd; ++i)
+                    fit.speeds.push_back(turns ? fitStretch(ws, path.drones[i], a, b, referenceSpeeds, reference.reachedS, path.centroid, fitStepS, &fit.slowestS)
+                                               : referenceSpeeds);
+                cached = fits.emplace(std::make_pair(a, b), std::move(fit)).first;
+            }
+            for (size_t i = 0; i < nd; ++i)
+                for (int k = a + 1; k <= b; ++k) r.droneLegSpeedsMps[i][size_t(k - 1)] = cached->second.speeds[i][size_t(k - a - 1)];
+            stretchS.push_back(cached->second.slowestS);
+        }
+        // Each stop's whole second: after the slowest drone's arrival, with the margin.
+        double leaveS = 0.0;
+        r.stops.clear();
+        r.stopReasons.clear();
+        size_t m = 0;
+        for (int k : stopAt) {
+            leaveS = std::ceil(leaveS + stretchS[m++] + kSyncMarginS);
+            r.stops.push_back({k, int(leaveS)});
+            r.stopReasons.push_back(reasonAt[size_t(k)]);
+        }
+        // The flight as exported: the start time, the stops' seconds; the drones switched on by hand, one after
+        // another, the last with time to spare for its take-off.
+        r.exportOptions.startSecondOfDay = r.startSecondOfDay;
+        r.exportOptions.stops = r.stops;
+        r.startS = double(r.startSecondOfDay) + 86400.0;  // the shared clock: a day's seconds, so a start just after midnight is not before 0
+        r.items.assign(nd, {});
+        flights.clear();
+        double takeoffNeed = 0.0;
+        for (size_t i = 0; i < nd; ++i) {
+            r.items[i] = rowsFor(ws, path, r, i);
+            // The take-off's time: a drone switched on long before the start, until it waits at its slot.
+            const FlownTrack early = flyItems(ws, r.items[i], name(i), r.startS - 600.0, 0.01, 600.0);
+            if (early.commandDoneS.size() > 1 && !std::isnan(early.commandDoneS[1])) takeoffNeed = std::max(takeoffNeed, early.commandDoneS[1] - early.startS);
+        }
+        r.takeoffNeedS = takeoffNeed;
+        const double lastOn = r.startS - std::ceil(takeoffNeed + kSwitchOnMarginS);
+        r.switchOnS.assign(nd, 0.0);
+        for (size_t i = 0; i < nd; ++i) {
+            r.switchOnS[i] = lastOn - double(nd - 1 - i) * kSwitchOnSkewS;
+            flights.push_back(flyItems(ws, r.items[i], name(i), r.switchOnS[i], opt.dtS));
+        }
+        // Where the flown track cuts a blended corner into an obstacle's safety cylinder, or the formation strays
+        // by more than its tolerance, the drones stop at the waypoint nearest that moment, and all is flown again.
+        MeasureOptions mo;
+        mo.separationMarginM = ws.flight.separationMarginM;
+        const FlightMetrics fm = measureFlight(ws, flights, mo);
+        int worstPoint = -1;
+        std::string why;
+        auto nearestBlendedPoint = [&](double tS) {
+            int best = -1;
+            double bestGap = 1e300;
+            for (const auto& f : flights)
+                for (size_t w = 1; w < f.waypointReachedS.size() && w + 1 < np; ++w) {
+                    if (stopAt.count(int(w)) || std::isnan(f.waypointReachedS[w])) continue;
+                    const double gap = std::abs(f.waypointReachedS[w] - tS);
+                    if (gap < bestGap) {
+                        bestGap = gap;
+                        best = int(w);
+                    }
+                }
+            return best;
+        };
+        if (fm.hasObstacles && fm.leastClearanceM < 0) {
+            worstPoint = nearestBlendedPoint(fm.leastClearanceAtS);
+            why = "the rounded corner would bring " + fm.clearanceDrone + " into obstacle " + std::to_string(fm.clearanceObstacle + 1) + "'s safety cylinder";
+        } else if (fm.maxFormationErrorM > kStopFormationErrorM && fm.maxFormationErrorAtS > r.startS) {
+            worstPoint = nearestBlendedPoint(fm.maxFormationErrorAtS);
+            why = "flown through, the formation would stray by " + formatText("%.2f", fm.maxFormationErrorM) + " m there";
+        } else if (fm.maxArrivalSpreadS > kStopArrivalSpreadS && fm.worstArrivalWaypoint >= 2) {
+            worstPoint = fm.worstArrivalWaypoint - 1;
+            if (stopAt.count(worstPoint)) worstPoint = -1;
+            why = "flown through, the drones would pass it " + formatText("%.2f", fm.maxArrivalSpreadS) + " s apart";
+        }
+        if (worstPoint < 0 || round == kMaxStopRounds) break;
+        stopAt.insert(worstPoint);
+        reasonAt[size_t(worstPoint)] = why;
+    }
+    r.flights = std::move(flights);
+    for (size_t s = 0; s < r.stops.size(); ++s)
+        r.problems.push_back("the drones stop at waypoint " + std::to_string(r.stops[s].pathPoint) + " and leave together " +
+                             std::to_string(r.stops[s].secondsAfterStart) + " s after the start: " + r.stopReasons[s]);
+    double first = 1e300, last = -1e300;
+    for (const auto& f : r.flights) {
+        if (!std::isnan(f.firstLegS)) first = std::min(first, f.firstLegS);
+        if (!std::isnan(f.lastWaypointS)) last = std::max(last, f.lastWaypointS);
+        if (!f.completed) {
+            r.ok = false;
+            r.problems.push_back(f.name + "'s flight does not end in a landing" + (f.notes.empty() ? std::string() : ": " + f.notes.back()));
+        }
+    }
+    r.cruiseS = last > first ? last - first : 0.0;
+    r.cruiseFactor = r.centroidHorizontalM > 1e-9 ? r.cruiseS / (r.centroidHorizontalM / r.cruiseSpeedMps) : 0.0;
     return r;
 }
 

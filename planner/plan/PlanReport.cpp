@@ -1,4 +1,5 @@
 #include "plan/PlanReport.h"
+#include "plan/FlightReport.h"
 #include "io/TextFormat.h"
 
 #include <nlohmann/json.hpp>
@@ -69,36 +70,17 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
         for (size_t i = 0; i < r.workspace->drones.size(); ++i) {
             nlohmann::ordered_json d = {{"name", r.workspace->drones[i].name}};
             if (i < files.size()) d["file"] = files[i];
-            if (i < r.schedule.flights.size()) {
-                d["flight_time_s"] = round3(r.schedule.flights[i].touchdownS);
-                d["takeoff_done_s"] = round3(r.schedule.flights[i].takeoffDoneS);
+            if (i < r.schedule.droneLegSpeedsMps.size()) {
                 nlohmann::ordered_json speeds = nlohmann::ordered_json::array();
-                for (double v : r.schedule.drones[i].legSpeedMps) speeds.push_back(round3(v));
+                for (double v : r.schedule.droneLegSpeedsMps[i]) speeds.push_back(round3(v));
                 d["leg_speeds_mps"] = speeds;
             }
             drones.push_back(d);
         }
     j["drones"] = drones;
     if (r.workspace && !r.schedule.flights.empty()) {
-        const FlightSchedule& s = r.schedule;
-        const FlightMetrics& f = r.flight;
-        nlohmann::ordered_json legs = nlohmann::ordered_json::array();
-        for (size_t k = 0; k < s.legDurationS.size(); ++k)
-            legs.push_back({{"duration_s", round3(s.legDurationS[k])}, {"arrive_s", round3(s.waypointTimeS[k])},
-                            {"limited_by", s.legLimitedBy[k]}});
-        j["flight"] = {{"cruise_speed_mps", r.workspace->flight.cruiseSpeedMps},
-                       {"scheduled", s.ok},
-                       {"max_timing_error_s", round3(s.maxTimingErrorS)},
-                       {"mission_time_s", round3(f.missionTimeS)},
-                       {"max_formation_error_m", round3(f.maxFormationErrorM)},
-                       {"max_formation_error_at_s", round3(f.maxFormationErrorAtS)},
-                       {"formation_error_pair", f.formationErrorPair},
-                       {"min_separation_m", round3(f.minSeparationM)},
-                       {"min_separation_at_s", round3(f.minSeparationAtS)},
-                       {"min_separation_pair", f.separationPair},
-                       {"separation_required_m", round3(f.separationRequiredM)},
-                       {"max_arrival_spread_s", round3(f.maxArrivalSpreadS)},
-                       {"legs", legs}};
+        j["schedule"] = flightScheduleJson(r.schedule);
+        j["flight"] = flightMetricsJson(r.flight, r.schedule.startS);
     }
     return j.dump(1) + "\n";
 }

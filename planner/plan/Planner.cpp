@@ -69,7 +69,7 @@ void spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Cos
 void judgeAndDescribe(PlanResult& r, const RouteResult* route) {
     r.verdict = judgePlan(*r.workspace, r.audit, r.cost, route);
     // The formation as it is flown (the schedule, drone-to-drone separation, the heading rate) is part of the verdict.
-    FlightCheck flight = checkFlight(*r.workspace, r.path);
+    FlightCheck flight = checkFlight(*r.workspace, r.path, r.flightOptions);
     for (auto& f : flight.findings) r.verdict.add(std::move(f));
     r.schedule = std::move(flight.schedule);
     r.flight = std::move(flight.metrics);
@@ -78,7 +78,7 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route) {
     // Notes (the route search's failure among them) are said at every level: they explain an odd path.
     std::string routeNote;
     for (const auto& f : r.verdict.findings)
-        if (f.severity == FindingSeverity::Note) routeNote += " Note: " + f.message + ".";
+        if (f.severity == FindingSeverity::Note && (f.kind == "route_search" || f.kind == "slow_cruise")) routeNote += " Note: " + f.message + ".";
     switch (r.verdict.level) {
     case VerdictLevel::ReadyToFly:
         r.status = PlanStatus::ReadyToFly;
@@ -86,7 +86,10 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route) {
         if (r.audit.hasClearance()) msg << "least clearance " << std::setprecision(3) << r.audit.minClearanceM << " m, ";
         else msg << "no obstacle in the mission, ";
         msg << "heights " << std::setprecision(2) << r.audit.minHeightAboveTerrainM << " .. "
-            << r.audit.maxHeightAboveTerrainM << " m above the ground." << routeNote;
+            << r.audit.maxHeightAboveTerrainM << " m above the ground; flown as ArduCopter flies it, formation within "
+            << r.flight.maxFormationErrorM << " m, cruise " << std::setprecision(1) << r.schedule.cruiseS << " s ("
+            << std::setprecision(2) << r.schedule.cruiseFactor << " x). Switch each drone to AUTO at least "
+            << std::setprecision(0) << std::ceil(r.schedule.takeoffNeedS + kSwitchOnMarginS) << " s before the start." << routeNote;
         break;
     case VerdictLevel::NotReady:
         r.status = PlanStatus::NotReady;
@@ -131,6 +134,16 @@ PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vec
     return r;
 }
 
+PlanResult rescheduleFlight(const PlanResult& base, const FlightCheckOptions& options) {
+    PlanResult r = base;
+    if (!r.workspace || r.status == PlanStatus::Invalid) return r;
+    r.flightOptions = options;
+    const bool cancelled = r.optimizer.cancelled;
+    judgeAndDescribe(r, r.route.found || r.route.reason.empty() ? nullptr : &r.route);
+    r.optimizer.cancelled = cancelled;
+    return r;
+}
+
 int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResult& route) {
     const double legM = longestLegInBandM(ws);
     const double lengthM = route.found ? route.lengthM : (ws.landingM - ws.takeoffM).norm();
@@ -152,6 +165,7 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     if (opt.seedRoute) m.seedRoute = *opt.seedRoute;
     r.algorithm = m.optimizer.algorithm;
     r.seed = m.seed;
+    r.flightOptions = opt.flight;
     r.particles = m.optimizer.particles;
     r.iterations = m.optimizer.iterations;
     r.waypoints = m.waypoints;

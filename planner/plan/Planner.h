@@ -41,6 +41,9 @@ struct PlanOptions {
     // The best path so far, decoded, whenever an iteration improves it (on the optimiser's thread): what a live
     // view draws while the swarm flies. The final plan may still differ (stacked waypoints are spread after).
     std::function<void(const BestPathReport&)> onBestPath;
+    // How the files will be flown: the export's start time, cruise speed and altitude frame (the schedule and
+    // the verdict fly exactly those rows).
+    FlightCheckOptions flight;
 };
 
 
@@ -58,8 +61,9 @@ struct PlanResult {
     CostBreakdown cost;                  // of that path
     AuditResult audit;
     Verdict verdict;                     // of that path: ready to fly, not ready (and why), unsafe (and where)
-    FlightSchedule schedule;             // leg speeds that keep the drones together in time
-    FlightMetrics flight;                // the flight model's flight of the schedule (separation, formation, arrivals)
+    FlightCheckOptions flightOptions;    // the export's start, speed and frame the schedule was made for
+    FlightSchedule schedule;             // what the files say (speeds, stops, start) and the model's flight of them
+    FlightMetrics flight;                // measured on that flight (formation, separation, arrivals, clearance, heights)
     RouteResult route;
     OptimizerResult optimizer;
     std::string algorithm;
@@ -81,6 +85,10 @@ int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResul
 // The whole job (docs/planner.md): compile the mission, find a coarse safe route, seed the swarm with it, run the
 // optimiser, tidy stacked waypoints, and audit the result independently. Never throws on bad input.
 PlanResult planMission(const Mission& mission, const PlanOptions& options = {});
+
+// The same plan flown as another export gives it (a start time, a cruise speed, an altitude frame): the schedule,
+// its flight and the verdict made again; the path, cost and audit unchanged.
+PlanResult rescheduleFlight(const PlanResult& base, const FlightCheckOptions& options);
 
 // A plan whose centroid path was edited by hand (a waypoint dragged, inserted or deleted): the drones' paths,
 // cost, audit and verdict recomputed for centroid (take-off and landing included, heights absolute).

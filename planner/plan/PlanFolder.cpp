@@ -1,0 +1,68 @@
+#include "plan/PlanFolder.h"
+
+#include "export/WaypointsWriter.h"
+#include "interop/Kml.h"
+#include "interop/ParamFile.h"
+#include "interop/QgcPlan.h"
+#include "interop/WaypointsFile.h"
+#include "plan/FlightReport.h"
+#include "plan/PlanReport.h"
+
+#include <cmath>
+
+namespace fp {
+
+PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result, bool writeMissions) {
+    PlanFolderFiles out;
+    if (!result.workspace) {
+        out.error = "there is no plan to write";
+        return out;
+    }
+    // Validation keeps every figure finite; a figure that is not means a bug, and nothing is written from it.
+    if (const std::string bad = firstNonFiniteOutput(result); !bad.empty()) {
+        out.error = "internal error: the plan's " + bad + " is not a finite number";
+        return out;
+    }
+    const Workspace& ws = *result.workspace;
+    for (size_t i = 0; i < ws.drones.size(); ++i) {
+        const std::string name = waypointsFileName(ws.drones[i].name);
+        const std::string planName = waypointsFileName(ws.drones[i].name, ".plan");
+        if (!writeMissions || i >= result.schedule.items.size()) {
+            // Files from an earlier run beside a report that withholds them could be flown by mistake.
+            out.change.remove.push_back(name);
+            out.change.remove.push_back(planName);
+            continue;
+        }
+        const auto& items = result.schedule.items[i];
+        for (const auto& it : items)
+            if (!std::isfinite(it.latDeg) || !std::isfinite(it.lonDeg) || !std::isfinite(it.altM) || !std::isfinite(it.param2)) {
+                out.error = "internal error: " + name + " row " + std::to_string(it.seq) + " has a figure that is not a finite number";
+                out.change = {};
+                out.missionFiles.clear();
+                return out;
+            }
+        PlanExportOptions popt;
+        popt.cruiseSpeedMps = result.schedule.cruiseSpeedMps;
+        out.change.write.emplace_back(name, formatWaypoints(items));
+        out.change.write.emplace_back(planName, qgcPlanText(ws, items, i, popt));
+        out.missionFiles.push_back(name);
+    }
+    if (writeMissions && !out.missionFiles.empty()) {
+        out.change.write.emplace_back("plan.kml", kmlText(ws, result.path, mission.name));
+        out.change.write.emplace_back("vehicle.param",
+                                      paramFileText(ws.flight.vehicle, "The ArduCopter parameters the plan \"" + mission.name +
+                                                                           "\" was made for: load them into each drone (Mission Planner: Config > "
+                                                                           "Full Parameter List > Load from file) or plan with the drones' own "
+                                                                           "(--vehicle-params).\nStart " +
+                                                                           (result.schedule.startGiven ? utcTimeOfDay(result.schedule.startS) + " UTC" : std::string("not given")) + "."));
+    } else {
+        out.change.remove.push_back("plan.kml");
+        out.change.remove.push_back("vehicle.param");
+    }
+    out.change.write.emplace_back("report.json", planReportJson(mission, result, out.missionFiles));
+    out.change.write.emplace_back("convergence.csv", convergenceCsv(result));
+    out.ok = true;
+    return out;
+}
+
+} // namespace fp
