@@ -36,14 +36,23 @@ void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& c,
     thread_local std::vector<double> legM;
     legM.resize(n - 1);
     for (size_t j = 0; j + 1 < n; ++j) legM[j] = (c[j + 1] - c[j]).head<2>().norm();
+    // The path's direction at the formation's scale: the chord between the points kHeadingSpanM before and after
+    // the waypoint along the path (or the take-off and landing). An optimiser's path wiggles by a few degrees and
+    // has short legs; following each leg would turn the formation at every waypoint.
+    const double spanM = kHeadingSpanM;
     double previous = ws.takeoffHeadingRad;
     for (size_t j = 1; j + 1 < n; ++j) {
-        Eigen::Vector2d in = (c[j] - c[j - 1]).head<2>();
-        Eigen::Vector2d out = (c[j + 1] - c[j]).head<2>();
-        const double inLen = legM[j - 1], outLen = legM[j];
-        Eigen::Vector2d dir = Eigen::Vector2d::Zero();
-        if (inLen > 1e-9) dir += in / inLen;
-        if (outLen > 1e-9) dir += out / outLen;
+        size_t k = j;
+        double restM = spanM;
+        while (k > 0 && legM[k - 1] < restM) restM -= legM[--k];
+        const Eigen::Vector2d before = k == 0 ? Eigen::Vector2d(c[0].head<2>())
+                                              : Eigen::Vector2d(c[k].head<2>() + (c[k - 1] - c[k]).head<2>() * (restM / legM[k - 1]));
+        k = j;
+        restM = spanM;
+        while (k + 1 < n && legM[k] < restM) restM -= legM[k++];
+        const Eigen::Vector2d after = k + 1 == n ? Eigen::Vector2d(c[n - 1].head<2>())
+                                                 : Eigen::Vector2d(c[k].head<2>() + (c[k + 1] - c[k]).head<2>() * (restM / legM[k]));
+        const Eigen::Vector2d dir = after - before;
         // A U-turn or stacked waypoints leave no direction: keep the previous heading.
         h[j] = dir.norm() > 1e-9 ? std::atan2(dir.x(), dir.y()) : previous;
         previous = h[j];
@@ -60,6 +69,17 @@ void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& c,
     if (radiusM > 1e-9)
         for (size_t j = 0; j + 1 < n; ++j)
             steps[j] = std::min(stepRad, kHeadingTurnPerLegFraction * legM[j] / radiusM);
+    // Hold the heading where the path allows: a waypoint keeps the heading before it unless the path's direction
+    // there differs from it by more than kHeadingHoldRad. A formation that translates without turning gives its
+    // drones the same legs, which ArduCopter flies the same whatever the details of its navigation; it is turning
+    // that makes the legs, and so the flights, differ (plan/FlightSchedule.h).
+    if (const double hold = kHeadingHoldRad; hold > 0) {
+        double held = ws.takeoffHeadingRad;
+        for (size_t j = 1; j + 1 < n; ++j) {
+            if (std::abs(wrapPi(h[j] - held)) <= hold) h[j] = held;
+            else held = h[j];
+        }
+    }
     limitHeadingChange(h, steps);
 }
 

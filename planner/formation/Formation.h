@@ -29,6 +29,11 @@ bool limitHeadingChange(std::vector<double>& headingRad, double maxStepRad);
 // The same with a step per leg (leg j from waypoint j to j + 1).
 bool limitHeadingChange(std::vector<double>& headingRad, const std::vector<double>& maxStepPerLegRad);
 
+// The scale at which the formation's heading follows the path's direction (about the formation's size, twice).
+inline constexpr double kHeadingSpanM = 8.0;
+// The formation keeps its heading at a waypoint where the path's direction there is within this of it.
+inline constexpr double kHeadingHoldRad = 20.0 * M_PI / 180.0;
+
 // A leg of length L turns the formation by at most this x L / (its largest offset from the centroid, plan view).
 inline constexpr double kHeadingTurnPerLegFraction = 0.75;
 

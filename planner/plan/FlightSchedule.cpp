@@ -158,6 +158,36 @@ std::vector<double> fitStretch(const Workspace& ws, const std::vector<Eigen::Vec
     return x;
 }
 
+// The stretch (between consecutive stops) the flight was in at time tS: the last stop any drone had left before it.
+std::pair<int, int> stretchAt(const std::vector<FlownTrack>& flights, const std::vector<int>& ends, double tS) {
+    size_t e = 0;
+    for (size_t k = 1; k + 1 < ends.size(); ++k) {
+        bool left = false;
+        for (const auto& f : flights) {
+            const size_t w = size_t(ends[k]);
+            if (w < f.waypointReachedS.size() && !std::isnan(f.waypointReachedS[w]) && f.waypointReachedS[w] <= tS) left = true;
+        }
+        if (left) e = k;
+    }
+    return {ends[e], ends[e + 1]};
+}
+
+// The leg (index: from point k to k + 1) being flown at time tS: the drones have all reached point k, not all k + 1.
+int legAt(const std::vector<FlownTrack>& flights, size_t points, double tS) {
+    for (size_t w = 1; w < points; ++w)
+        for (const auto& f : flights)
+            if (w >= f.waypointReachedS.size() || std::isnan(f.waypointReachedS[w]) || f.waypointReachedS[w] > tS) return int(w) - 1;
+    return int(points) - 2;
+}
+
+// When the first drone reached path point w.
+double earliestReached(const std::vector<FlownTrack>& flights, size_t w) {
+    double t = 1e300;
+    for (const auto& f : flights)
+        if (w < f.waypointReachedS.size() && !std::isnan(f.waypointReachedS[w])) t = std::min(t, f.waypointReachedS[w]);
+    return t;
+}
+
 // The rows of drone i for the schedule so far.
 std::vector<MissionItem> rowsFor(const Workspace& ws, const FormationPath& path, const FlightSchedule& s, size_t i) {
     WaypointsOptions o = s.exportOptions;
@@ -277,15 +307,17 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
         r.startS = double(r.startSecondOfDay) + 86400.0;  // the shared clock: a day's seconds, so a start just after midnight is not before 0
         r.items.assign(nd, {});
         flights.clear();
-        double takeoffNeed = 0.0;
-        for (size_t i = 0; i < nd; ++i) {
-            r.items[i] = rowsFor(ws, path, r, i);
+        for (size_t i = 0; i < nd; ++i) r.items[i] = rowsFor(ws, path, r, i);
+        if (round == 0) {
             // The take-off's time: a drone switched on long before the start, until it waits at its slot.
-            const FlownTrack early = flyItems(ws, r.items[i], name(i), r.startS - 600.0, 0.01, 600.0);
-            if (early.commandDoneS.size() > 1 && !std::isnan(early.commandDoneS[1])) takeoffNeed = std::max(takeoffNeed, early.commandDoneS[1] - early.startS);
+            double takeoffNeed = 0.0;
+            for (size_t i = 0; i < nd; ++i) {
+                const FlownTrack early = flyItems(ws, r.items[i], name(i), r.startS - 600.0, 0.01, 600.0);
+                if (early.commandDoneS.size() > 1 && !std::isnan(early.commandDoneS[1])) takeoffNeed = std::max(takeoffNeed, early.commandDoneS[1] - early.startS);
+            }
+            r.takeoffNeedS = takeoffNeed;
         }
-        r.takeoffNeedS = takeoffNeed;
-        const double lastOn = r.startS - std::ceil(takeoffNeed + kSwitchOnMarginS);
+        const double lastOn = r.startS - std::ceil(r.takeoffNeedS + kSwitchOnMarginS);
         r.switchOnS.assign(nd, 0.0);
         for (size_t i = 0; i < nd; ++i) {
             r.switchOnS[i] = lastOn - double(nd - 1 - i) * kSwitchOnSkewS;
@@ -296,8 +328,13 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
         MeasureOptions mo;
         mo.separationMarginM = ws.flight.separationMarginM;
         const FlightMetrics fm = measureFlight(ws, flights, mo);
-        int worstPoint = -1;
-        std::string why;
+        // Remedies, one a round: a corner whose rounded track cuts into an obstacle's safety cylinder becomes a stop;
+        // where the formation strays (its legs differ only where it turns), the turning leg nearest the moment is
+        // flown from a stop to a stop, and if it is already, it is flown slower (the drones' jerk-limited
+        // accelerations differ less at a lower speed); a stretch that strays without turning is flown slower.
+        const bool cut = fm.hasObstacles && fm.leastClearanceM < 0;
+        const bool strays = fm.maxFormationErrorM > kStopFormationErrorM || fm.maxArrivalSpreadS > kStopArrivalSpreadS;
+        if ((!cut && !strays) || round == kMaxStopRounds) break;
         auto nearestBlendedPoint = [&](double tS) {
             int best = -1;
             double bestGap = 1e300;
@@ -312,20 +349,52 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
                 }
             return best;
         };
-        if (fm.hasObstacles && fm.leastClearanceM < 0) {
-            worstPoint = nearestBlendedPoint(fm.leastClearanceAtS);
-            why = "the rounded corner would bring " + fm.clearanceDrone + " into obstacle " + std::to_string(fm.clearanceObstacle + 1) + "'s safety cylinder";
-        } else if (fm.maxFormationErrorM > kStopFormationErrorM && fm.maxFormationErrorAtS > r.startS) {
-            worstPoint = nearestBlendedPoint(fm.maxFormationErrorAtS);
-            why = "flown through, the formation would stray by " + formatText("%.2f", fm.maxFormationErrorM) + " m there";
-        } else if (fm.maxArrivalSpreadS > kStopArrivalSpreadS && fm.worstArrivalWaypoint >= 2) {
-            worstPoint = fm.worstArrivalWaypoint - 1;
-            if (stopAt.count(worstPoint)) worstPoint = -1;
-            why = "flown through, the drones would pass it " + formatText("%.2f", fm.maxArrivalSpreadS) + " s apart";
+        auto slow = [&](int from, int to) {  // legs from .. to - 1
+            bool slowed = false;
+            for (int k = from; k < to; ++k)
+                if (r.legSpeedMps[size_t(k)] > kLeastStretchSpeedMps + 1e-9) {
+                    r.legSpeedMps[size_t(k)] = std::max(kLeastStretchSpeedMps, r.legSpeedMps[size_t(k)] * 0.75);
+                    r.legLimitedBy[size_t(k)] = "the formation's shape in flight";
+                    slowed = true;
+                }
+            return slowed;
+        };
+        const double worstAtS = cut ? fm.leastClearanceAtS
+                                : fm.maxFormationErrorM > kStopFormationErrorM ? fm.maxFormationErrorAtS
+                                                                              : earliestReached(flights, size_t(std::max(1, fm.worstArrivalWaypoint - 1)));
+        const std::pair<int, int> stretch = stretchAt(flights, ends, worstAtS);
+        bool changed = false;
+        if (cut) {
+            const int w = nearestBlendedPoint(worstAtS);
+            if (w >= 0) {
+                stopAt.insert(w);
+                reasonAt[size_t(w)] = "the rounded corner would bring " + fm.clearanceDrone + " into obstacle " + std::to_string(fm.clearanceObstacle + 1) +
+                                      "'s safety cylinder";
+                changed = true;
+            }
+        } else {
+            // The leg flown at that moment, and the turning leg of its stretch nearest to it.
+            const int leg = legAt(flights, np, worstAtS);
+            int turning = -1;
+            for (int k = stretch.first; k < stretch.second; ++k)
+                if (r.legTurns[size_t(k)] && (turning < 0 || std::abs(k - leg) < std::abs(turning - leg))) turning = k;
+            if (turning >= 0) {
+                for (int k : {turning, turning + 1})
+                    if (k > 0 && k + 1 < int(np) && stopAt.insert(k).second) {
+                        reasonAt[size_t(k)] = "the formation turns on leg " + std::to_string(turning + 1);
+                        changed = true;
+                    }
+                if (!changed) {
+                    changed = slow(turning, turning + 1);
+                    fits.erase(stretch);
+                }
+            }
         }
-        if (worstPoint < 0 || round == kMaxStopRounds) break;
-        stopAt.insert(worstPoint);
-        reasonAt[size_t(worstPoint)] = why;
+        if (!changed) {
+            changed = slow(stretch.first, stretch.second);
+            fits.erase(stretch);
+        }
+        if (!changed) break;
     }
     r.flights = std::move(flights);
     for (size_t s = 0; s < r.stops.size(); ++s)
