@@ -39,6 +39,7 @@
 
 #include <QAction>
 #include <QProcess>
+#include <QSemaphore>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -127,6 +128,38 @@ private slots:
         // worker is a few ~1 ms iterations ahead when the cancel is made: bounded far below the 100,000 asked for.
         QVERIFY2(r->optimizer.iterations >= 2 && r->optimizer.iterations < 1000, qPrintable(QString::number(r->optimizer.iterations)));
         QCOMPARE(r->path.centroid.size(), size_t(m.waypoints + 2));
+    }
+
+    // Issue 30, point 2: an edit's cancel made after Plan, before the worker has begun the run, is kept (the
+    // worker used to clear the flag as it began). The worker thread is held on a job queued ahead of the run, so
+    // the cancel certainly comes first; and that run's cancel does not stop the next run.
+    void aCancelBeforeTheWorkerBeginsIsKept() {
+        PlanController c;
+        QSemaphore holding, release;
+        auto* gate = new QObject;  // a job on the worker's thread, queued before the run's request
+        gate->moveToThread(c.workerThread());
+        connect(c.workerThread(), &QThread::finished, gate, &QObject::deleteLater);
+        QMetaObject::invokeMethod(gate, [&] { holding.release(); release.acquire(); }, Qt::QueuedConnection);
+        holding.acquire();
+        QSignalSpy done(&c, &PlanController::finished);
+        QList<IterationReport> reports;
+        connect(&c, &PlanController::iteration, this, [&](const IterationReport& r) { reports << r; });
+        Mission m = fixture("maps/orchard.mission.json");
+        m.optimizer.iterations = 100000;  // minutes, if the cancel were lost
+        c.start(m);
+        c.cancel();
+        release.release();
+        QVERIFY(done.wait(60000));
+        QCOMPARE(int(c.lastResult()->status), int(PlanStatus::Cancelled));
+        QCOMPARE(c.lastResult()->optimizer.iterations, 0);
+        QVERIFY2(reports.size() <= 1, qPrintable(QString::number(reports.size())));
+        // The next run has a token of its own: it runs its whole budget.
+        Mission next = fixture("tests/fixtures/small.mission.json");
+        reports.clear();
+        c.start(next);
+        QVERIFY(done.wait(60000));
+        QCOMPARE(int(c.lastResult()->status), int(PlanStatus::ReadyToFly));
+        QCOMPARE(reports.size(), next.optimizer.iterations + 1);
     }
 
     void appPlansShowsAndExportsWhatTheCommandLineWrites() {

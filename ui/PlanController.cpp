@@ -4,17 +4,16 @@
 
 namespace fp {
 
-void PlanWorker::plan(const Mission& mission) {
-    stop = false;
+void PlanWorker::plan(const PlanRequest& request) {
     PlanOptions opt;
     // Leave a core to the GUI thread (and Qt3D's), so the window stays fluid while the swarm flies. The result
     // does not depend on the thread count.
     opt.threads = std::max(1, QThread::idealThreadCount() - 1);
-    opt.shouldStop = [this] { return stop.load(); };
+    opt.shouldStop = [cancel = request.cancel] { return cancel.cancelled(); };
     opt.onIteration = [this](const IterationReport& r) { emit iteration(r); };
     opt.onBestPath = [this](const BestPathReport& b) { emit bestPath(std::make_shared<const BestPathReport>(b)); };
-    if (!startCentroid.empty()) opt.startCentroid = startCentroid;
-    auto result = std::make_shared<PlanResult>(planMission(mission, opt));
+    if (!request.startCentroid.empty()) opt.startCentroid = request.startCentroid;
+    auto result = std::make_shared<PlanResult>(planMission(request.mission, opt));
     emit finished(result);
 }
 
@@ -22,7 +21,7 @@ PlanController::PlanController(QObject* parent) : QObject(parent), worker_(new P
     static const int registered = [] {
         qRegisterMetaType<IterationReport>();
         qRegisterMetaType<std::shared_ptr<const PlanResult>>();
-        qRegisterMetaType<Mission>();
+        qRegisterMetaType<PlanRequest>();
         qRegisterMetaType<std::shared_ptr<const BestPathReport>>();
         return 0;
     }();
@@ -43,7 +42,7 @@ PlanController::PlanController(QObject* parent) : QObject(parent), worker_(new P
 }
 
 PlanController::~PlanController() {
-    worker_->stop = true;
+    current_.cancel();
     thread_.quit();
     thread_.wait();
 }
@@ -51,14 +50,13 @@ PlanController::~PlanController() {
 void PlanController::start(const Mission& mission, const std::vector<Eigen::Vector3d>& startCentroid) {
     if (running_) return;
     running_ = true;
-    // Read by the worker when the queued request arrives (the event queue orders the write before the read).
-    worker_->startCentroid = startCentroid;
+    current_ = CancelToken();
     emit started();
-    emit requestPlan(mission);
+    emit requestPlan(PlanRequest{mission, startCentroid, current_});
 }
 
 void PlanController::cancel() {
-    if (running_) worker_->stop = true;
+    if (running_) current_.cancel();
 }
 
 } // namespace fp
