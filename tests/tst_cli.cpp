@@ -1,5 +1,7 @@
 #include "TestPaths.h"
 
+#include "../app/cli/ExitCodes.h"
+
 #include <QtTest>
 #include <cmath>
 #include <QImage>
@@ -9,6 +11,8 @@
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+
+#include <sys/resource.h>
 
 namespace {
 struct Run {
@@ -21,6 +25,49 @@ Run cli(const QStringList& args, QString* out = nullptr) {
     p.waitForFinished(-1);  // bounded by the run's iterations, not by a clock
     if (out) *out = QString::fromUtf8(p.readAllStandardOutput());
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardError())};
+}
+// The same, with the process's address space limited to addressSpaceBytes (thread stacks are 8 MB each).
+Run cliWithAddressSpace(const QStringList& args, rlim_t addressSpaceBytes) {
+    QProcess p;
+    p.setChildProcessModifier([addressSpaceBytes] {
+        rlimit lim{};
+        lim.rlim_cur = lim.rlim_max = addressSpaceBytes;
+        ::setrlimit(RLIMIT_AS, &lim);
+    });
+    p.start(QStringLiteral(FP_CLI), args);
+    p.waitForFinished(-1);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardError())};
+}
+QString readText(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+QString oneLine(QString s) { return s.simplified(); }
+// The "--name" words of a text, without --help (every command takes it).
+QSet<QString> optionNames(const QString& text) {
+    QSet<QString> names;
+    static const QRegularExpression option("--([a-z][a-z-]*)");
+    for (auto it = option.globalMatch(text); it.hasNext();) names.insert(it.next().captured(1));
+    names.remove("help");
+    return names;
+}
+// Each command's synopsis in a usage text: the line that starts with `prefix` and the command, and the lines
+// indented under it.
+QMap<QString, QString> synopses(const QString& text, const QString& prefix) {
+    QMap<QString, QString> out;
+    QString current;
+    for (const QString& line : text.split('\n')) {
+        const QString t = line.trimmed();
+        if (t.startsWith(prefix + " ")) {
+            current = t.mid(prefix.size() + 1).section(' ', 0, 0);
+            out[current] += t.mid(prefix.size() + 1 + current.size());
+        } else if (!current.isEmpty() && line.startsWith("  ") && !t.isEmpty()) {
+            out[current] += " " + t;
+        } else {
+            current.clear();
+        }
+    }
+    return out;
 }
 QJsonObject readJson(const QString& path) {
     QFile f(path);
@@ -267,6 +314,120 @@ private slots:
         QCOMPARE(cli({"generate", "dense-orchard", "--seed", "3", "--out", out.filePath("d.json")}).exitCode, 0);
         QCOMPARE(cli({"validate", out.filePath("d.json")}).exitCode, 0);
         QCOMPARE(cli({"generate", "moon", "--out", out.filePath("m.json")}).exitCode, 64);
+    }
+
+    // Issue 30, point 6: each command takes its own options; any other is refused (64) by its name and the
+    // command's, before anything is read or written.
+    void aCommandRefusesAnOptionItDoesNotTake() {
+        QTemporaryDir dir;
+        const QString small = sourcePath("tests/fixtures/small.mission.json");
+        struct Case { QStringList args; QStringList refused; };
+        const Case cases[] = {
+            {{"plan", small, "--out", dir.filePath("plan"), "--zoom", "3"}, {"--zoom"}},
+            {{"plan", small, "--out", dir.filePath("plan"), "--runs", "3", "--image", "x.tif", "--quiet"}, {"--runs", "--image"}},
+            {{"compare", small, "--out", dir.filePath("cmp"), "--allow-out-of-band"}, {"--allow-out-of-band"}},
+            {{"simulate", dir.path(), "--mission", small, "--seed", "1"}, {"--seed"}},
+            {{"validate", small, "--out", dir.filePath("v.json")}, {"--out"}},
+            {{"generate", "farm", "--seed", "1", "--out", dir.filePath("g.json"), "--iterations", "5"}, {"--iterations"}},
+            {{"fetch-tiles", "--url", "file:///x/{z}/{x}/{y}.png", "--box", "1,2,3,4", "--zoom", "3", "--out", dir.filePath("t.tif"), "--quiet"}, {"--quiet"}},
+            {{"inspect", small, "--drone", "UAV1", "--threads", "2"}, {"--threads"}},
+            {{"plan", small, "--out", dir.filePath("plan"), "--frobnicate"}, {"--frobnicate"}},
+        };
+        for (const Case& c : cases) {
+            const Run r = cli(c.args);
+            const QString what = c.args.join(' ') + "\n" + r.err;
+            QVERIFY2(r.exitCode == fp::cli::kExitUsage, qPrintable(QString::number(r.exitCode) + ": " + what));
+            const QString first = r.err.section('\n', 0, 0);
+            QVERIFY2(first.contains(c.args[0] + " does not take"), qPrintable(what));
+            for (const QString& o : c.refused) QVERIFY2(first.contains(o), qPrintable(o + " not named: " + what));
+        }
+        QVERIFY2(QDir(dir.path()).isEmpty(), qPrintable(QDir(dir.path()).entryList().join(", ")));
+        // A flag given a value, and options before the command, are refused too.
+        QCOMPARE(cli({"plan", small, "--out", dir.filePath("plan"), "--quiet=yes"}).exitCode, fp::cli::kExitUsage);
+        QCOMPARE(cli({"--quiet", "plan", small, "--out", dir.filePath("plan")}).exitCode, fp::cli::kExitUsage);
+        QCOMPARE(cli({"plan", "--help"}).exitCode, fp::cli::kExitOk);
+    }
+
+    // What each command takes is one list: the options the command says it takes when it refuses one, its
+    // synopsis in the usage text, and its synopsis in the README.
+    void everyCommandTakesItsOwnOptions() {
+        QString usage;
+        QCOMPARE(cli({"help"}, &usage).exitCode, 0);
+        const QMap<QString, QString> inUsage = synopses(usage, "formation-planner-cli");
+        const QString readme = readText(sourcePath("README.md"));
+        const QString block = readme.section("## Command line", 1).section("```sh", 1).section("```", 0, 0);
+        const QMap<QString, QString> inReadme = synopses(block, "build/app/formation-planner-cli");
+        QVERIFY2(inUsage.size() >= 10, qPrintable(QStringList(inUsage.keys()).join(", ")));
+        QStringList commands = inUsage.keys();
+        commands.removeAll("help");
+        QCOMPARE(QStringList(inReadme.keys()), commands);
+        for (const QString& command : commands) {
+            const Run r = cli({command, "--not-an-option-of-any-command"});
+            QCOMPARE(r.exitCode, fp::cli::kExitUsage);
+            const QString said = r.err.section('\n', 0, 0).section(command + "'s options:", 1);
+            QVERIFY2(!said.isEmpty(), qPrintable(command + ": " + r.err.section('\n', 0, 0)));
+            QSet<QString> takes = optionNames(said);
+            takes.remove("not-an-option-of-any-command");
+            auto sorted = [](const QSet<QString>& s) { QStringList l(s.begin(), s.end()); l.sort(); return l.join(' '); };
+            QCOMPARE(sorted(optionNames(inUsage[command])), sorted(takes));
+            QCOMPARE(sorted(optionNames(inReadme[command])), sorted(takes));
+        }
+    }
+
+    // Issue 30, point 7: one list of exit statuses (app/cli/ExitCodes.h), and the usage text and the README give
+    // exactly it.
+    void theExitStatusesAreOneList() {
+        QString usage;
+        QCOMPARE(cli({"help"}, &usage).exitCode, 0);
+        const QString usageList = usage.section("exit status:\n", 1);
+        QMap<int, QString> inUsage;
+        for (const QString& line : usageList.split('\n', Qt::SkipEmptyParts)) {
+            const QString t = line.trimmed();
+            inUsage[t.section(' ', 0, 0).toInt()] = oneLine(t.section(' ', 1));
+        }
+        // The README's list: one bullet a status, "- **N** meaning...", continued on indented lines.
+        QMap<int, QString> inReadme;
+        const QString readme = readText(sourcePath("README.md"));
+        static const QRegularExpression bullet(R"(\n- \*\*(\d+)\*\* ((?:[^\n]|\n  )*))");
+        for (auto it = bullet.globalMatch(readme); it.hasNext();) {
+            const auto m = it.next();
+            QVERIFY2(!inReadme.contains(m.captured(1).toInt()), qPrintable("twice in the README: " + m.captured(1)));
+            inReadme[m.captured(1).toInt()] = oneLine(m.captured(2));
+        }
+        QList<int> codes;
+        for (const fp::cli::ExitStatus& s : fp::cli::kExitStatuses) {
+            codes << s.code;
+            const QString meaning = oneLine(s.meaning);
+            QVERIFY2(inUsage.value(s.code) == meaning, qPrintable(QString("usage, %1: \"%2\"").arg(s.code).arg(inUsage.value(s.code))));
+            QVERIFY2(inReadme.value(s.code).startsWith(meaning),
+                     qPrintable(QString("README, %1: \"%2\", not \"%3...\"").arg(s.code).arg(inReadme.value(s.code), meaning)));
+        }
+        QCOMPARE(inUsage.keys(), codes);
+        QCOMPARE(inReadme.keys(), codes);
+        for (int c : {fp::cli::kExitOk, fp::cli::kExitUnsafe, fp::cli::kExitNotReady, fp::cli::kExitUsage, fp::cli::kExitBadInput,
+                      fp::cli::kExitInternal, fp::cli::kExitThreads, fp::cli::kExitIo})
+            QVERIFY(codes.contains(c));
+    }
+
+    // 71 when the system will not start the threads asked for, from plan (the planner reports it) and from
+    // compare (the study throws): 1,024 threads' 8 MB stacks in a 1 GB address space.
+    void theSystemRefusingThreadsExits71() {
+#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
+        QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes)");
+#endif
+        QTemporaryDir dir;
+        const QString small = sourcePath("tests/fixtures/small.mission.json");
+        const rlim_t oneGiB = rlim_t(1) << 30;
+        const Run plan = cliWithAddressSpace({"plan", small, "--out", dir.filePath("plan"), "--quiet", "--threads", "1024"}, oneGiB);
+        QVERIFY2(plan.exitCode == fp::cli::kExitThreads, qPrintable(QString::number(plan.exitCode) + ": " + plan.err));
+        QVERIFY2(plan.err.contains("cannot start thread") && plan.err.contains("--threads"), qPrintable(plan.err));
+        QVERIFY(QDir(dir.filePath("plan")).entryList({"*.waypoints"}).isEmpty());
+        const Run compare = cliWithAddressSpace({"compare", small, "--out", dir.filePath("cmp"), "--quiet", "--runs", "1",
+                                                 "--iterations", "2", "--algorithms", "gepso", "--threads", "1024"}, oneGiB);
+        QVERIFY2(compare.exitCode == fp::cli::kExitThreads, qPrintable(QString::number(compare.exitCode) + ": " + compare.err));
+        // The limit is what refused them: the same plan on two threads is made under it.
+        QCOMPARE(cliWithAddressSpace({"plan", small, "--out", dir.filePath("plan"), "--quiet", "--threads", "2"}, oneGiB).exitCode,
+                 fp::cli::kExitOk);
     }
 
     void badCommandLines() {

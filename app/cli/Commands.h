@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Args.h"
+#include "ExitCodes.h"
 
 #include "mission/Mission.h"
 
@@ -9,13 +10,6 @@
 #include <vector>
 
 namespace fp::cli {
-
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitUsage = 64;     // bad command line
-inline constexpr int kExitBadInput = 65;  // the mission or scene file is invalid
-inline constexpr int kExitUnsafe = 2;     // planned, but no safe path
-inline constexpr int kExitNotReady = 3;   // planned, collision-free, but not ready to fly (outside the band, ...)
-inline constexpr int kExitIo = 74;        // cannot write outputs
 
 int usage(const std::string& why);
 // Loads and validates, printing warnings and errors to stderr.

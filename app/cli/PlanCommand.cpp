@@ -93,14 +93,14 @@ int runPlan(const Args& a) {
     if (result.status == fp::PlanStatus::Invalid) {
         std::cerr << result.message;
         if (!result.message.empty() && result.message.back() != '\n') std::cerr << "\n";
-        return kExitBadInput;
+        return result.threadsRefused ? kExitThreads : kExitBadInput;
     }
 
     // Validation keeps every figure finite; a figure that is not means a bug, and nothing is written from it.
     if (const std::string bad = fp::firstNonFiniteOutput(result); !bad.empty()) {
         std::cerr << "formation-planner-cli: internal error: the plan's " << bad << " is not a finite number; nothing was written to "
                   << outDir.string() << ".\n";
-        return 70;
+        return kExitInternal;
     }
     // Written: a plan ready to fly; a collision-free one that is not only when the operator asks for it.
     const bool notReady = result.status == fp::PlanStatus::NotReady;
@@ -119,7 +119,7 @@ int runPlan(const Args& a) {
                 if (!std::isfinite(it.latDeg) || !std::isfinite(it.lonDeg) || !std::isfinite(it.altM)) {
                     std::cerr << "formation-planner-cli: internal error: " << name << " row " << it.seq
                               << " has a position that is not a finite number; nothing was written to " << outDir.string() << ".\n";
-                    return 70;
+                    return kExitInternal;
                 }
             fp::PlanExportOptions popt;
             popt.cruiseSpeedMps = result.workspace->flight.cruiseSpeedMps;

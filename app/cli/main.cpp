@@ -9,13 +9,16 @@
 
 namespace fp::cli {
 
-const char* kUsage =
+// The commands' synopses. Each command's options here are the ones its table entry below declares, and the
+// README's synopsis gives the same (tst_cli's everyCommandTakesItsOwnOptions compares the three).
+const char* kSynopses =
     "usage:\n"
     "  formation-planner-cli plan MISSION_OR_SCENE --out DIR [--algorithm A] [--seed N] [--particles N]\n"
     "                        [--iterations N] [--waypoints N] [--threads N] [--no-route-seed] [--speed M_S]\n"
     "                        [--altitude-frame relative|absolute|terrain] [--allow-out-of-band] [--quiet]\n"
     "  formation-planner-cli compare MISSION_OR_SCENE --out DIR [--runs 30] [--algorithms gepso,pso,theta-pso,tlbo]\n"
     "                        [--particles N] [--iterations N | --evaluations N] [--seed N] [--threads N] [--no-route-seed]\n"
+    "                        [--quiet]\n"
     "  formation-planner-cli generate KIND --seed N --out MISSION   (KIND: farm, dense-orchard, hill-orchard)\n"
     "  formation-planner-cli inspect MISSION_FILE.waypoints|.txt|.plan [--mission M [--drone NAME]]   (read and audit a GCS mission)\n"
     "  formation-planner-cli simulate PLAN_DIR | FILE.waypoints|.plan... --mission M [--out DIR] [--wpnav-speed 10]\n"
@@ -27,12 +30,18 @@ const char* kUsage =
     "  formation-planner-cli import-obstacles FILE.csv|.geojson --mission M --out NEW_M [--crs EPSG:N]   (points as obstacles)\n"
     "  formation-planner-cli validate MISSION_OR_SCENE\n"
     "  formation-planner-cli convert SCENE --out MISSION   (a benchmark scene as a mission file)\n"
-    "exit status: 0 ready to fly (or valid file), 3 collision-free but not ready to fly (outside the altitude band,\n"
-    "             formation not kept: no mission file unless --allow-out-of-band), 2 no safe path found, 64 usage,\n"
-    "             65 invalid input, 70 internal error, 71 the system refused threads, 74 cannot write\n";
+    "  formation-planner-cli help | COMMAND --help\n";
+
+// The synopses, then every exit status from the one list (ExitCodes.h).
+std::string usageText() {
+    std::string text = kSynopses;
+    text += "exit status:\n";
+    for (const ExitStatus& s : kExitStatuses) text += "  " + std::to_string(s.code) + (s.code < 10 ? "   " : "  ") + s.meaning + "\n";
+    return text;
+}
 
 int usage(const std::string& why) {
-    std::cerr << "formation-planner-cli: " << why << "\n" << kUsage;
+    std::cerr << "formation-planner-cli: " << why << "\n" << usageText();
     return kExitUsage;
 }
 
@@ -75,40 +84,70 @@ int runConvert(const Args& a) {
     return kExitOk;
 }
 
+struct Command {
+    const char* name;
+    int (*run)(const Args&);
+    CommandOptions options;
+};
+
+// Every command and the options it takes, as kSynopses gives them.
+const std::vector<Command>& commands() {
+    static const std::vector<Command> table = {
+        {"plan", runPlan,
+         {{"out", "algorithm", "seed", "particles", "iterations", "waypoints", "threads", "speed", "altitude-frame"},
+          {"no-route-seed", "allow-out-of-band", "quiet"}}},
+        {"compare", runCompare,
+         {{"out", "runs", "algorithms", "particles", "iterations", "evaluations", "seed", "threads"}, {"no-route-seed", "quiet"}}},
+        {"generate", runGenerate, {{"seed", "out"}, {}}},
+        {"inspect", runInspect, {{"mission", "drone"}, {}}},
+        {"simulate", runSimulate,
+         {{"mission", "out", "wpnav-speed", "speed-up", "speed-dn", "accel", "accel-z", "land-speed", "radius", "step",
+           "max-formation-error", "max-arrival-spread"},
+          {}}},
+        {"make-sample-map", runMakeSampleMap, {{"image", "dem"}, {}}},
+        {"fetch-tiles", runFetchTiles, {{"url", "box", "zoom", "out", "cache"}, {}}},
+        {"import-obstacles", runImportObstacles, {{"mission", "out", "crs"}, {}}},
+        {"validate", runValidate, {{}, {}}},
+        {"convert", runConvert, {{"out"}, {}}},
+        {"help", nullptr, {{}, {}}},
+    };
+    return table;
+}
+
+const Command* findCommand(const std::string& name) {
+    for (const Command& c : commands())
+        if (name == c.name) return &c;
+    return nullptr;
+}
+
 } // namespace fp::cli
 
 int main(int argc, char** argv) {
     using namespace fp::cli;
+    // "formation-planner-cli --help" alone is the usage, as "help" is.
+    if (argc == 2 && std::string(argv[1]) == "--help") {
+        std::cout << usageText();
+        return kExitOk;
+    }
     std::string err;
-    auto args = parseArgs(argc, argv,
-                                   {"out", "algorithm", "seed", "particles", "iterations", "waypoints", "threads", "speed",
-                                    "altitude-frame", "runs", "algorithms", "evaluations", "mission", "drone", "image", "dem", "url", "box", "zoom", "cache", "crs",
-                                    "wpnav-speed", "speed-up", "speed-dn", "accel", "accel-z", "land-speed", "radius", "step",
-                                    "max-formation-error", "max-arrival-spread"},
-                                   {"no-route-seed", "allow-out-of-band", "quiet", "help"}, &err);
+    auto args = parseArgs(argc, argv, [](const std::string& name) -> const CommandOptions* {
+        const Command* c = findCommand(name);
+        return c ? &c->options : nullptr;
+    }, &err);
     if (!args) return usage(err);
-    if (args->has("help") || args->command == "help") {
-        std::cout << kUsage;
+    const Command* command = findCommand(args->command);
+    if (!command->run || args->has("help")) {
+        std::cout << usageText();
         return kExitOk;
     }
     try {
-        if (args->command == "plan") return runPlan(*args);
-        if (args->command == "validate") return runValidate(*args);
-        if (args->command == "compare") return runCompare(*args);
-        if (args->command == "generate") return runGenerate(*args);
-        if (args->command == "inspect") return runInspect(*args);
-        if (args->command == "simulate") return runSimulate(*args);
-        if (args->command == "make-sample-map") return runMakeSampleMap(*args);
-        if (args->command == "fetch-tiles") return runFetchTiles(*args);
-        if (args->command == "convert") return runConvert(*args);
-        if (args->command == "import-obstacles") return runImportObstacles(*args);
+        return command->run(*args);
     } catch (const fp::ThreadStartError& e) {
         std::cerr << "formation-planner-cli: " << e.what() << ". Fix: ask for fewer threads (--threads, or 0 for one per core).\n";
-        return 71;
+        return kExitThreads;
     } catch (const std::exception& e) {
         // Nothing should throw this far; if it does, say so rather than abort with a core dump.
         std::cerr << "formation-planner-cli: internal error: " << e.what() << "\n";
-        return 70;
+        return kExitInternal;
     }
-    return usage(args->command.empty() ? "no command given" : "unknown command \"" + args->command + "\"");
 }

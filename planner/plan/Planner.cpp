@@ -208,6 +208,7 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     try {
         pool = std::make_unique<ThreadPool>(m.optimizer.threads);
     } catch (const ThreadStartError& e) {
+        r.threadsRefused = true;
         r.message = (m.sourcePath.empty() ? std::string("<mission>") : m.sourcePath) + ": /optimizer/threads: " + e.what() +
                     ". Fix: ask for fewer threads (optimizer.threads or --threads; 0 uses one per core).";
         return r;

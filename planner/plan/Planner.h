@@ -53,6 +53,7 @@ const char* headline(PlanStatus s);  // "Ready to fly", "Collision-free but NOT 
 struct PlanResult {
     PlanStatus status = PlanStatus::Invalid;
     std::string message;                 // one plain sentence for the operator
+    bool threadsRefused = false;         // Invalid because the system would not start the threads asked for
     std::shared_ptr<const Workspace> workspace;
     FormationPath path;                  // what is flown and exported
     CostBreakdown cost;                  // of that path
