@@ -316,6 +316,42 @@ private slots:
         QCOMPARE(cli({"generate", "moon", "--out", out.filePath("m.json")}).exitCode, 64);
     }
 
+    // Issue 30, point 5: progress says what the optimiser's cost judged (clear of the obstacles, in the band where
+    // the band is a constraint), never "ready", which only the verdict says. The soft band: the cost's best is
+    // clear and the verdict NOT ready (it leaves the band), which progress used to call "(ready)".
+    void progressSaysWhatTheCostJudgedNotTheVerdict() {
+        QTemporaryDir dir;
+        QFile in(sourcePath("tests/fixtures/low-wall.mission.json"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QJsonObject m = QJsonDocument::fromJson(in.readAll()).object();
+        QJsonObject weights = m["cost_weights"].toObject();
+        weights["altitude_band"] = "soft";
+        m["cost_weights"] = weights;
+        QFile soft(dir.filePath("low-wall-soft.mission.json"));
+        QVERIFY(soft.open(QIODevice::WriteOnly));
+        soft.write(QJsonDocument(m).toJson());
+        soft.close();
+        struct Case { QString mission; int exit; const char* label; };
+        const Case cases[] = {
+            {soft.fileName(), fp::cli::kExitNotReady, "(clear)"},
+            {sourcePath("tests/fixtures/low-wall.mission.json"), fp::cli::kExitNotReady, "(clear, out of band)"},
+            {sourcePath("tests/fixtures/wall.mission.json"), fp::cli::kExitUnsafe, "(UNSAFE)"},
+            {sourcePath("tests/fixtures/small.mission.json"), fp::cli::kExitOk, "(clear, in band)"},
+        };
+        for (const Case& c : cases) {
+            const Run r = cli({"plan", c.mission, "--out", dir.filePath("out")});
+            QVERIFY2(r.exitCode == c.exit, qPrintable(c.mission + ": exit " + QString::number(r.exitCode) + "\n" + r.err));
+            QStringList progress;
+            for (const QString& line : r.err.split('\n'))
+                if (line.startsWith("iteration ")) progress << line;
+            QVERIFY2(progress.size() >= 4, qPrintable(r.err));  // a log: every tenth iteration and the last
+            for (const QString& line : progress) QVERIFY2(!line.contains("ready", Qt::CaseInsensitive), qPrintable(line));
+            QVERIFY2(progress.last().contains(QString(c.label) + " "), qPrintable(c.mission + ": " + progress.last()));
+            QVERIFY2(r.err.contains("the optimiser's best path by its cost"), qPrintable(r.err));
+            if (c.exit == fp::cli::kExitNotReady) QVERIFY2(r.err.contains("NOT ready to fly"), qPrintable(r.err));
+        }
+    }
+
     // Issue 30, point 6: each command takes its own options; any other is refused (64) by its name and the
     // command's, before anything is read or written.
     void aCommandRefusesAnOptionItDoesNotTake() {

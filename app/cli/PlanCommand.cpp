@@ -18,6 +18,19 @@
 
 namespace fp::cli {
 
+namespace {
+// What the optimiser's cost judged its best path: clear of the obstacles and the ground or not, and, where the
+// band is a constraint, inside it at the cost's samples or not (the soft band is only a term of the cost). Not
+// the verdict, which after the run audits every leg and flies the plan (issue 30: progress said "ready" beside a
+// verdict of NOT ready). One width, so the columns stay put.
+const char* costJudgement(const fp::CostBreakdown& c, bool bandIsConstraint) {
+    if (!c.collisionFree) return "(UNSAFE)            ";
+    if (!bandIsConstraint) return "(clear)             ";
+    if (c.bandViolationM > 0) return "(clear, out of band)";
+    return "(clear, in band)    ";
+}
+} // namespace
+
 int runPlan(const Args& a) {
     if (a.positional.size() != 1) return usage("plan takes one mission or scene file");
     if (!a.has("out")) return usage("plan needs --out DIR");
@@ -68,14 +81,16 @@ int runPlan(const Args& a) {
     }
     const bool terminal = ::isatty(2);
     const int lastIteration = opt.iterations.value_or(mission->optimizer.iterations);
-    if (!quiet)
-        opt.onIteration = [terminal, lastIteration](const fp::IterationReport& r) {
+    if (!quiet) {
+        std::fprintf(stderr, "the optimiser's best path by its cost (the verdict, after the run, judges the plan as flown):\n");
+        const bool bandIsConstraint = mission->weights.altitudeBandIsConstraint;
+        opt.onIteration = [terminal, lastIteration, bandIsConstraint](const fp::IterationReport& r) {
             // On a terminal one line rewritten in place; in a log every tenth iteration.
             if (!terminal && r.iteration % 10 != 0 && r.iteration != lastIteration) return;
             std::fprintf(stderr, "%siteration %4d  evaluations %7ld  best %10.3f %s  mean %12.3f%s", terminal ? "\r" : "",
-                         r.iteration, r.evaluations, r.best.fitness(), r.best.feasible ? "(ready) " : r.best.collisionFree ? "(band)  " : "(UNSAFE)", r.meanFitness,
-                         terminal ? "" : "\n");
+                         r.iteration, r.evaluations, r.best.fitness(), costJudgement(r.best, bandIsConstraint), r.meanFitness, terminal ? "" : "\n");
         };
+    }
     if (wopt.frame == fp::AltitudeFrame::Absolute) {
         // Refused before planning: absolute altitudes need the site's stated height above sea level.
         fp::Diagnostics ignored;  // an invalid mission is reported by planMission below
