@@ -1,6 +1,20 @@
 # QtTest suites under ctest. Each is bounded by iterations and seeds, never by wall-clock time.
 set(FP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared material beside the repository (optional)")
 
+# Every QtTest suite runs through tests/qtest.sh: QtTest exits 0 when it skips, and the script turns a pass with
+# skips into 77, ctest's SKIP_RETURN_CODE here, so ctest reports the suite as skipped rather than passed (a
+# failure stays a failure). fp_add_qtest(NAME n COMMAND cmd... [EXCEPT functions...] [ENVIRONMENT vars...])
+function(fp_add_qtest)
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME" "COMMAND;EXCEPT;ENVIRONMENT")
+  set(except)
+  if(arg_EXCEPT)
+    list(JOIN arg_EXCEPT "," joined)
+    set(except --except ${joined})
+  endif()
+  add_test(NAME ${arg_NAME} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/qtest.sh ${except} ${arg_COMMAND})
+  set_tests_properties(${arg_NAME} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${arg_ENVIRONMENT}")
+endfunction()
+
 function(fp_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE fp_planner Qt6::Test Qt6::Gui GDAL::GDAL)
@@ -8,8 +22,7 @@ function(fp_add_test name)
     FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FP_SHARED_DIR="${FP_SHARED_DIR}"
     FP_CLI="$<TARGET_FILE:formation-planner-cli>")
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  fp_add_qtest(NAME ${name} COMMAND $<TARGET_FILE:${name}> ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
 fp_add_test(tst_geo)
@@ -38,8 +51,10 @@ fp_add_test(tst_reliability)
 add_dependencies(tst_reliability formation-planner-cli)
 add_dependencies(tst_cli formation-planner-cli)
 
-# Every export (three frames, with and without a cruise speed) against each reader's rules (Python, tools/check_mission_files.py).
+# Every export (three frames, with and without a cruise speed) against each reader's rules (Python, tools/check_mission_files.py);
+# skipped (77) where ../shared's real ground-station files are absent.
 add_test(NAME mission_file_readers COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_exports.sh $<TARGET_FILE:formation-planner-cli>)
+set_tests_properties(mission_file_readers PROPERTIES SKIP_RETURN_CODE 77)
 
 # kill -9 during a plan's writes into a folder holding an earlier plan: never a mixed folder (docs/reliability.md
 # has the 200-trial figure; CI runs 40).
@@ -47,76 +62,65 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME kill_plan_folder COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/kill_plan_folder.py
            $<TARGET_FILE:formation-planner-cli> ${CMAKE_SOURCE_DIR}/tests/fixtures/small.mission.json 40)
+  # A skipped suite is reported as skipped, and a missing ../shared fails where FP_REQUIRE_SHARED says it is there.
+  add_test(NAME skips_are_reported COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_skips.py
+           ${CMAKE_CURRENT_SOURCE_DIR}/qtest.sh $<TARGET_FILE:tst_interop> ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CTEST_COMMAND})
+  set_tests_properties(skips_are_reported PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
 
 if(NOT FP_BUILD_GUI)
   return()
 endif()
 
-# The desktop app's setup, clicked through offscreen; and the same rendered on a real X server (Xvfb).
-add_executable(tst_gui_setup tst_gui_setup.cpp)
-target_link_libraries(tst_gui_setup PRIVATE fp_ui Qt6::Test GDAL::GDAL)
-target_compile_definitions(tst_gui_setup PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
-add_test(NAME tst_gui_setup COMMAND tst_gui_setup)
-set_tests_properties(tst_gui_setup PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# A suite of the desktop app: run offscreen, and on a real X server (Xvfb) for what needs pixels.
+#   fp_add_gui_test(NAME [CLI] [ONLY_XVFB] [XVFB f...] [XVFB_ONLY f...] [LOCALES f...])
+# CLI: it runs formation-planner-cli (FP_CLI). XVFB: functions run offscreen and again under Xvfb (NAME_xvfb).
+# XVFB_ONLY: functions that need a real X server, left out of the offscreen run and run under Xvfb. ONLY_XVFB: the
+# whole suite runs under Xvfb only. LOCALES: functions run again under each comma-decimal locale operators use
+# (NAME_de_DE, NAME_vi_VN; Qt sets the user's locale in the app, issue 30), failing if the locale is missing.
+# Without xvfb-run, NAME_xvfb is reported as skipped, saying why.
 find_program(XVFB_RUN xvfb-run)
-if(XVFB_RUN)
-  add_test(NAME tst_gui_setup_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:tst_gui_setup> windowShowsTheTileAndTheItems)
-  set_tests_properties(tst_gui_setup_xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
-endif()
+function(fp_add_gui_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "CLI;ONLY_XVFB" "" "XVFB;XVFB_ONLY;LOCALES")
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE fp_ui Qt6::Test GDAL::GDAL)
+  target_compile_definitions(${name} PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
+  if(arg_CLI)
+    target_compile_definitions(${name} PRIVATE FP_CLI="$<TARGET_FILE:formation-planner-cli>")
+    add_dependencies(${name} formation-planner-cli)
+  endif()
+  if(NOT arg_ONLY_XVFB)
+    fp_add_qtest(NAME ${name} COMMAND $<TARGET_FILE:${name}> EXCEPT ${arg_XVFB_ONLY} ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
+  if(arg_ONLY_XVFB OR arg_XVFB OR arg_XVFB_ONLY)
+    if(XVFB_RUN)
+      fp_add_qtest(NAME ${name}_xvfb
+        COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}> ${arg_XVFB} ${arg_XVFB_ONLY}
+        ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+    else()
+      add_test(NAME ${name}_xvfb COMMAND bash -c "echo 'SKIP: xvfb-run is not installed, so the tests of ${name} on a real X server did not run (tools/deps.sh installs it)'; exit 77")
+      set_tests_properties(${name}_xvfb PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endif()
+  foreach(loc de_DE.UTF-8 vi_VN.UTF-8)
+    if(arg_LOCALES)
+      string(REGEX REPLACE "\\..*" "" short ${loc})
+      fp_add_qtest(NAME ${name}_${short} COMMAND $<TARGET_FILE:${name}> ${arg_LOCALES}
+        ENVIRONMENT QT_QPA_PLATFORM=offscreen LC_ALL=${loc})
+    endif()
+  endforeach()
+endfunction()
 
-# Issue 13's defects, each on the real widgets.
-add_executable(tst_gui_defects tst_gui_defects.cpp)
-target_link_libraries(tst_gui_defects PRIVATE fp_ui Qt6::Test GDAL::GDAL)
-target_compile_definitions(tst_gui_defects PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
-add_test(NAME tst_gui_defects COMMAND tst_gui_defects)
-set_tests_properties(tst_gui_defects PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-if(XVFB_RUN)
-  add_test(NAME tst_gui_defects_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:tst_gui_defects>
-    theScaleBarStaysPutWhilePanning theToolbarDoesNotJump)
-  set_tests_properties(tst_gui_defects_xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
-endif()
-
-# What an operator expects of the app (issue 13).
-add_executable(tst_gui_operator tst_gui_operator.cpp)
-target_link_libraries(tst_gui_operator PRIVATE fp_ui Qt6::Test GDAL::GDAL)
-target_compile_definitions(tst_gui_operator PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
-add_test(NAME tst_gui_operator COMMAND tst_gui_operator)
-set_tests_properties(tst_gui_operator PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-
+# The desktop app's setup, clicked through; the window's pixels on Xvfb.
+fp_add_gui_test(tst_gui_setup XVFB windowShowsTheTileAndTheItems)
+# Issue 13's defects, each on the real widgets; the scale bar's and the toolbar's pixels on Xvfb.
+fp_add_gui_test(tst_gui_defects XVFB theToolbarDoesNotJump XVFB_ONLY theScaleBarStaysPutWhilePanning)
+# What an operator expects of the app (issue 13); coordinates typed and shown in the comma-decimal locales.
+fp_add_gui_test(tst_gui_operator LOCALES placesAreTypedAndPasted)
 # Mission > Fetch imagery on the real dialog, with file:// tiles the test writes.
-add_executable(tst_gui_fetch_imagery tst_gui_fetch_imagery.cpp)
-target_link_libraries(tst_gui_fetch_imagery PRIVATE fp_ui Qt6::Test)
-target_compile_definitions(tst_gui_fetch_imagery PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
-add_test(NAME tst_gui_fetch_imagery COMMAND tst_gui_fetch_imagery)
-set_tests_properties(tst_gui_fetch_imagery PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-
-# The whole job on the shared real tile, under Xvfb (skips without it).
-add_executable(tst_gui_clickthrough tst_gui_clickthrough.cpp)
-target_link_libraries(tst_gui_clickthrough PRIVATE fp_ui Qt6::Test)
-target_compile_definitions(tst_gui_clickthrough PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
-if(XVFB_RUN)
-  add_test(NAME tst_gui_clickthrough_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:tst_gui_clickthrough>)
-  set_tests_properties(tst_gui_clickthrough_xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
-endif()
-
-add_executable(tst_gui_plan tst_gui_plan.cpp)
-target_link_libraries(tst_gui_plan PRIVATE fp_ui Qt6::Test)
-target_compile_definitions(tst_gui_plan PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}"
-  FP_CLI="$<TARGET_FILE:formation-planner-cli>")
-add_dependencies(tst_gui_plan formation-planner-cli)
-add_test(NAME tst_gui_plan COMMAND tst_gui_plan)
-set_tests_properties(tst_gui_plan PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-# The app's files byte for byte the command line's, and its coordinates typed and shown, under the comma-decimal
-# locales operators use (Qt sets the user's locale in the app; issue 30): the tests fail if the locale is missing.
-foreach(loc de_DE.UTF-8 vi_VN.UTF-8)
-  string(REGEX REPLACE "\\..*" "" short ${loc})
-  add_test(NAME tst_gui_plan_${short} COMMAND tst_gui_plan appPlansShowsAndExportsWhatTheCommandLineWrites)
-  set_tests_properties(tst_gui_plan_${short} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=${loc}")
-  add_test(NAME tst_gui_operator_${short} COMMAND tst_gui_operator placesAreTypedAndPasted)
-  set_tests_properties(tst_gui_operator_${short} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=${loc}")
-endforeach()
-if(XVFB_RUN)
-  add_test(NAME tst_gui_plan_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:tst_gui_plan> threeDViewRendersTerrainAndPaths)
-  set_tests_properties(tst_gui_plan_xvfb PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
-endif()
+fp_add_gui_test(tst_gui_fetch_imagery)
+# The whole job on the shared real tile, under Xvfb.
+fp_add_gui_test(tst_gui_clickthrough ONLY_XVFB)
+# Planning in the app: the app's files byte for byte the command line's, also in the comma-decimal locales; the
+# 3D view's pixels on Xvfb.
+fp_add_gui_test(tst_gui_plan CLI XVFB threeDViewRendersTerrainAndPaths LOCALES appPlansShowsAndExportsWhatTheCommandLineWrites)

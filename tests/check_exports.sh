@@ -50,11 +50,15 @@ if $check --reader mp "$src/tests/fixtures/interop-cases/fractional_speed_header
 fi
 $check --reader qgc "$src/tests/fixtures/interop-cases/fractional_speed_header.plan" > /dev/null || { echo "QGC reads a fractional cruiseSpeed"; exit 1; }
 # And the checkers are no stricter than the readers on files those programs wrote themselves (../shared/interop).
-shared="$src/../shared/interop"
+shared="${FP_SHARED_DIR:-$src/../shared}/interop"
 if [ -d "$shared" ]; then
   for r in qgc mp pymavlink; do $check --reader $r "$shared"/*.txt "$shared"/*.waypoints > /dev/null || { echo "the $r checker refuses a real file"; exit 1; }; done
   for r in qgc mavsdk; do $check --reader $r "$shared"/*.plan > /dev/null || { echo "the $r checker refuses MAVSDK's sample plan"; exit 1; }; done
-else
-  echo "SKIP: $shared is absent; the checkers were not tried on real ground-station files"
 fi
 echo "$n exports checked against QGroundControl, Mission Planner, pymavlink and MAVSDK"
+if [ ! -d "$shared" ]; then
+  # Reported as skipped (ctest's SKIP_RETURN_CODE), not passed; on CI, which has ../shared, a failure.
+  [ -n "${FP_REQUIRE_SHARED:-}" ] && { echo "FAIL: $shared is absent and FP_REQUIRE_SHARED says this machine has it"; exit 1; }
+  echo "SKIP: $shared is absent; the checkers were not tried on real ground-station files"
+  exit 77
+fi

@@ -62,7 +62,7 @@ private slots:
     void aMissionOverTheRealTileFromStartToFlight() {
         if (QGuiApplication::platformName() != "xcb") QSKIP("needs a real X server (xvfb-run, QT_QPA_PLATFORM=xcb)");
         const QString tile = sharedPath("maps/OSBS_029.tif");
-        if (!QFileInfo::exists(tile)) QSKIP("../shared/maps/OSBS_029.tif is not beside this checkout (only the team's machines have it)");
+        REQUIRE_SHARED_FILE(tile);
         MainWindow w;
         w.setQuiet(true);
         w.resize(1500, 950);

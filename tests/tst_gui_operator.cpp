@@ -212,7 +212,7 @@ private slots:
 
     void theRealTileMakesAMission() {
         const QString osbs = sharedPath("maps/OSBS_029.tif");
-        if (!QFileInfo::exists(osbs)) QSKIP("../shared/maps/OSBS_029.tif is not beside this checkout (only the team's machines have it)");
+        REQUIRE_SHARED_FILE(osbs);
         MainWindow w;
         QVERIFY(showWindow(w));
         QVERIFY2(w.newMissionFromImage(osbs), qPrintable(w.lastError()));

@@ -64,7 +64,7 @@ class TestRaster : public QObject {
 
 private slots:
     void sharedUtmImageLandsWhereUtmSays() {
-        REQUIRE_SHARED();
+        REQUIRE_SHARED_FILE(sharedPath("maps/OSBS_029.tif"));
         Diagnostics d;
         auto r = GeoRaster::open(sharedPath("maps/OSBS_029.tif").toStdString(), d);
         QVERIFY2(r, errorsOf(d).c_str());
@@ -86,7 +86,7 @@ private slots:
     }
 
     void sharedImageWarpsIntoTheLocalFrame() {
-        REQUIRE_SHARED();
+        REQUIRE_SHARED_FILE(sharedPath("maps/OSBS_029.tif"));
         Diagnostics d;
         auto r = GeoRaster::open(sharedPath("maps/OSBS_029.tif").toStdString(), d);
         QVERIFY(r);
