@@ -3,6 +3,7 @@
 #include "BenchmarkFunctions.h"
 
 #include "optim/Optimizer.h"
+#include "optim/Random.h"
 #include "optim/ThreadPool.h"
 
 #include <QtTest>
@@ -11,17 +12,19 @@ using namespace fp;
 
 namespace {
 // Budgets (population x iterations) per function, and the mean best of seeds 1-3 each algorithm must beat.
-// Random search with the same evaluations reaches: sphere-10 12.7, sphere-30 107, Rosenbrock-10 189,
-// Rosenbrock-30 3121, Rastrigin-10 66.6, Rastrigin-30 330; a broken update rule stays near those.
+// A broken update rule does about as well as random search, so every limit is also checked to be one that
+// random search with the same evaluations and seeds misses by a quarter or more (kRandomSearchMargin; it reaches
+// about sphere-10 15, sphere-30 109, Rosenbrock-10 159, Rosenbrock-30 3135, Rastrigin-10 67, Rastrigin-30 342).
 struct Case { BenchmarkFunction::Kind kind; size_t dim; int population, iterations; const char* name; };
 const Case kCases[] = {{BenchmarkFunction::Sphere, 10, 40, 200, "sphere10"},       {BenchmarkFunction::Sphere, 30, 100, 300, "sphere30"},
                        {BenchmarkFunction::Rosenbrock, 10, 50, 400, "rosenbrock10"}, {BenchmarkFunction::Rosenbrock, 30, 100, 300, "rosenbrock30"},
                        {BenchmarkFunction::Rastrigin, 10, 50, 300, "rastrigin10"},   {BenchmarkFunction::Rastrigin, 30, 100, 300, "rastrigin30"}};
 struct Limits { const char* algorithm; double limit[6]; };
-// About three to five times what each reaches (docs/results.md lists the measured values).
+// About three to five times what each reaches (docs/results.md lists the measured values); gepso-paper's
+// Rastrigin limits closer (1.25 and 1.1 times), as it is only 1.9 and 1.5 times better than random search there.
 const Limits kLimits[] = {
     {"gepso", {1e-2, 5e-2, 30, 100, 25, 70}},
-    {"gepso-paper", {6, 50, 100, 1000, 55, 290}},
+    {"gepso-paper", {6, 50, 100, 1000, 45, 250}},
     {"pso", {1e-6, 1e-4, 15, 100, 20, 90}},
     {"pso-ldw", {1e-6, 1e-3, 15, 100, 20, 110}},
     {"theta-pso", {1e-6, 1e-3, 15, 200, 20, 110}},
@@ -29,6 +32,22 @@ const Limits kLimits[] = {
     {"cmaes", {1e-8, 1e-8, 5, 80, 40, 200}},
     {"jde", {1e-5, 1e-2, 15, 100, 5, 100}},
 };
+
+// A limit at most this fraction of random search's mean best with the same evaluations and seeds.
+constexpr double kRandomSearchMargin = 0.75;
+
+// Random search, the yardstick of a broken update rule: the best of `evaluations` uniform points in the bounds.
+double randomSearchBest(const Problem& f, long evaluations, std::uint64_t seed) {
+    std::vector<double> lo, hi, x(f.dimension());
+    f.bounds(lo, hi);
+    Random rng(seed);
+    double best = HUGE_VAL;
+    for (long e = 0; e < evaluations; ++e) {
+        for (size_t i = 0; i < x.size(); ++i) x[i] = rng.uniform(lo[i], hi[i]);
+        best = std::min(best, f.evaluate(x.data()).total);
+    }
+    return best;
+}
 
 std::unique_ptr<Optimizer> make(const std::string& name, int population, int iterations) {
     std::string err;
@@ -56,9 +75,16 @@ private slots:
         QFETCH(double, limit);
         const Case& c = kCases[caseIndex];
         const BenchmarkFunction f(c.kind, c.dim);
-        double mean = 0;
-        for (int seed = 1; seed <= 3; ++seed) mean += make(algorithm.toStdString(), c.population, c.iterations)->run(f, {}, seed, {}).best.total / 3;
+        double mean = 0, randomMean = 0;
+        for (int seed = 1; seed <= 3; ++seed) {
+            const OptimizerResult r = make(algorithm.toStdString(), c.population, c.iterations)->run(f, {}, seed, {});
+            mean += r.best.total / 3;
+            randomMean += randomSearchBest(f, r.evaluations, std::uint64_t(seed)) / 3;
+        }
         QVERIFY2(mean < limit, qPrintable(QString("mean best %1, limit %2").arg(mean).arg(limit)));
+        // The limit tells an optimiser from random search (issue 30: random search nearly met gepso-paper's).
+        QVERIFY2(limit <= kRandomSearchMargin * randomMean,
+                 qPrintable(QString("limit %1, random search's mean best %2: a broken update rule would pass").arg(limit).arg(randomMean)));
     }
 
     void everyAlgorithmIsReproducibleAndThreadIndependent_data() {
