@@ -35,6 +35,7 @@
 #include <QTemporaryDir>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QRegularExpression>
 #include <QScreen>
 #include <QtTest>
@@ -50,6 +51,16 @@ QStringList* g_messages = nullptr;
 void collect(QtMsgType type, const QMessageLogContext&, const QString& msg) {
     if (g_messages && type != QtDebugMsg) g_messages->append(msg);
 }
+
+// Counts a widget's paint events. Widgets paint and flush to the window in one pass of the event loop, so once the
+// count has risen a grab of the screen shows that paint (no fixed wait that a slow machine could outlast).
+struct PaintCounter : QObject {
+    int paints = 0;
+    bool eventFilter(QObject*, QEvent* e) override {
+        if (e->type() == QEvent::Paint) ++paints;
+        return false;
+    }
+};
 
 bool planAndWait(MainWindow& w) {
     QSignalSpy done(w.planner(), &PlanController::finished);
@@ -188,6 +199,9 @@ private slots:
         auto* altMin = w.findChild<QDoubleSpinBox*>("altitudeBandMin");
         QVERIFY(altMin);
         const double before = w.document()->mission().altitudeBandM.minM;
+        QUndoStack* undo = w.document()->undoStack();
+        const int stepsBefore = undo->index();
+        QVERIFY(undo->isClean() && !w.isWindowModified());
         altMin->setFocus();
         altMin->selectAll();
         QTest::keyClicks(altMin, "3.25");
@@ -202,7 +216,13 @@ private slots:
         QTest::keyClick(QApplication::focusWidget(), Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(w.document()->mission().altitudeBandM.minM, before);
         QCOMPARE(altMin->value(), before);
-        QVERIFY(!w.isWindowModified() || w.document()->undoStack()->index() >= 0);
+        QCOMPARE(altMin->cleanText(), altMin->textFromValue(before));  // shown, not only held (value() ignores typing)
+        // Back where it started: the committed step undone, the typing taken back without a step of its own (and
+        // without undoing one more), the document clean again.
+        QCOMPARE(undo->index(), stepsBefore);
+        QCOMPARE(undo->count(), stepsBefore + 1);  // the committed edit, to redo
+        QVERIFY(undo->isClean());
+        QVERIFY(!w.isWindowModified());
         // Ctrl+E opens Export with the focus in the field.
         QVERIFY(planAndWait(w));
         QVERIFY(w.exportAction()->isEnabled());
@@ -399,9 +419,12 @@ private slots:
         MainWindow w;
         QVERIFY(showWindow(w, small()));
         MapView* map = w.map();
-        map->fitMission();
-        QTest::qWait(200);
         QWidget* vp = map->viewport();
+        PaintCounter painted;
+        vp->installEventFilter(&painted);
+        map->fitMission();
+        vp->update();
+        QTRY_VERIFY(painted.paints > 0);
         // The bar's corner of the map: near-white pixels there are the bar and its label (the grid is dark).
         auto whiteInCorner = [&] {
             const QImage img = w.screen()->grabWindow(w.winId()).toImage();
@@ -425,11 +448,14 @@ private slots:
         mouse(QEvent::MouseButtonPress, at, Qt::MiddleButton, Qt::MiddleButton);
         for (int i = 0; i < 12; ++i) {
             at += QPoint(6, -3);
+            const int paintsBefore = painted.paints;
             mouse(QEvent::MouseMove, at, Qt::NoButton, Qt::MiddleButton);
-            QTest::qWait(30);
+            QTRY_VERIFY(painted.paints > paintsBefore);  // the scrolled view painted, step by step
         }
         mouse(QEvent::MouseButtonRelease, at, Qt::MiddleButton, Qt::NoButton);
-        QTest::qWait(200);
+        QCoreApplication::processEvents();
+        // Seen in issue 30: under Xvfb with Qt 6.4 each of these steps repaints the whole viewport (818 x 417), the
+        // view scrolling no pixels, so this catches the smear only where the view does scroll its pixels.
         const int after = whiteInCorner();
         QVERIFY2(std::abs(after - before) <= before / 10, qPrintable(QString("white pixels in the corner %1 before, %2 after panning").arg(before).arg(after)));
     }

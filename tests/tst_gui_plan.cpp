@@ -31,6 +31,7 @@
 #include <QScreen>
 
 #include <QCheckBox>
+#include <QLabel>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QPushButton>
@@ -43,6 +44,7 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
 using namespace fp;
@@ -423,7 +425,25 @@ private slots:
         ThreeDView v;
         QVERIFY(!v.rendering());
         QVERIFY(v.message().contains("OpenGL"));
-        v.show(fixture("tests/fixtures/small.mission.json"), nullptr, nullptr);  // no crash, nothing to show
+        // The message is what it shows, in place of a 3D window.
+        auto* label = v.findChild<QLabel*>();
+        QVERIFY(label);
+        QCOMPARE(label->text(), v.message());
+        QVERIFY(v.findChildren<QWidget*>().size() == 1);
+        // The scene is still built (a mission and its plan), and emptied when there is no workspace.
+        const Mission m = fixture("tests/fixtures/small.mission.json");
+        const auto plan = std::make_shared<const PlanResult>(planMission(m));
+        QVERIFY(plan->workspace);
+        v.show(m, plan->workspace, plan);
+        QVERIFY(!v.rendering());
+        auto direct = [&](const char* name) { return v.sceneRoot()->findChild<Qt3DCore::QEntity*>(name, Qt::FindDirectChildrenOnly); };
+        QVERIFY(direct("mission"));
+        QVERIFY(direct("plan"));
+        QVERIFY(direct("mission")->findChild<Qt3DCore::QEntity*>("terrain"));
+        v.show(m, nullptr, nullptr);
+        QVERIFY(!direct("mission"));
+        QVERIFY(!direct("plan"));
+        QCOMPARE(label->text(), v.message());
     }
 
     void threeDViewRendersTerrainAndPaths() {
@@ -545,6 +565,9 @@ private slots:
         QVERIFY(!direct("preview"));
     }
 
+    // Editing cancels the run, and no best-so-far path of the old mission is drawn over the edited one, not even
+    // one already on its way when the edit was made. The preview's timer is fired at once (no wait for its
+    // 250 ms tick that a slow machine could outlast), and one such path is replayed through the planner's signal.
     void editingDuringARunCancelsIt() {
         MainWindow w;
         w.setQuiet(true);
@@ -552,17 +575,32 @@ private slots:
         Mission m = w.document()->mission();
         m.optimizer.iterations = 100000;
         w.document()->apply(m, "long run");
-        QSignalSpy started(w.planner(), &PlanController::iteration);
+        auto* tick = w.findChild<QTimer*>("previewTimer");
+        QVERIFY(tick);
+        auto fireTick = [&] {  // the preview's next tick, now; false if it did not fire
+            if (!tick->isActive()) return true;
+            tick->start(0);
+            return QTest::qWaitFor([&] { return !tick->isActive(); });
+        };
+        QSignalSpy best(w.planner(), &PlanController::bestPath);
         QSignalSpy done(w.planner(), &PlanController::finished);
         w.planAction()->trigger();
-        QVERIFY(started.wait(60000));
+        QVERIFY(best.wait(60000));
+        const auto stale = best.last().first().value<std::shared_ptr<const BestPathReport>>();
+        QVERIFY(stale && stale->workspace);
+        // Before the edit a best path is drawn on the tick: what the checks below would see if it were not stopped.
+        QVERIFY(fireTick());
+        QTRY_VERIFY_WITH_TIMEOUT(w.map()->showsPreview(), 10000);
         ObstacleSpec o = w.document()->mission().obstacles[0];
         o.heightM += 1;
         w.document()->setObstacle(0, o, "edit during the run");
-        // No best-so-far path of the old mission is drawn over the edited one, not even one already on its way.
+        QVERIFY(!w.map()->showsPreview());
+        emit w.planner()->bestPath(stale);  // made before the edit, arriving after it
+        QVERIFY(fireTick());
         QVERIFY(!w.map()->showsPreview());
         QVERIFY(done.wait(60000));
-        QTest::qWait(400);  // past the preview timer
+        emit w.planner()->bestPath(stale);
+        QVERIFY(fireTick());
         QVERIFY(!w.map()->showsPreview());
         QCOMPARE(int(w.planner()->lastResult()->status), int(PlanStatus::Cancelled));
         QVERIFY(w.resultsText().contains("changed"));

@@ -247,6 +247,7 @@ void MainWindow::buildDocks() {
     connect(planner_, &PlanController::finished, this, &MainWindow::planFinished);
     connect(map_, &MapView::centroidEdited, this, &MainWindow::editPlan);
     previewTimer_ = new QTimer(this);
+    previewTimer_->setObjectName("previewTimer");  // a test fires it at once rather than wait for it
     previewTimer_->setSingleShot(true);
     previewTimer_->setInterval(250);
     connect(previewTimer_, &QTimer::timeout, this, &MainWindow::showPendingPreview);
