@@ -20,6 +20,7 @@ add_library(fp_planner STATIC
   geometry/ObstacleIndex.cpp
   geometry/NearestSurfaceGrid.cpp
   formation/Formation.cpp
+  formation/HeadingTurn.cpp
   flight/CopterModel.cpp
   flight/FlightMetrics.cpp
   cost/RangeTerm.cpp
@@ -48,6 +49,7 @@ add_library(fp_planner STATIC
   plan/FlightCheck.cpp
   plan/Verdict.cpp
   plan/Untangle.cpp
+  plan/StackedWaypoints.cpp
   plan/Planner.cpp
   plan/PlanReport.cpp
   study/SceneGenerator.cpp

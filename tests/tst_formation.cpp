@@ -1,4 +1,5 @@
 #include "formation/Formation.h"
+#include "formation/HeadingTurn.h"
 
 #include <QtTest>
 
@@ -74,6 +75,59 @@ private slots:
         computeHeadings(ws, {V3(0, 0, 5), V3(0, 10, 5), V3(0, 10, 5), V3(0, 0, 5), V3(20, 20, 5)}, h);
         QVERIFY(std::isfinite(h[2]));
         QVERIFY(std::isfinite(h[3]));
+    }
+
+    // Issue 30: the sample with its take-off typed as 12.2332, 109.11456 planned this centroid path (east/north from
+    // the take-off): W_3 is 3 cm behind W_2. As bisectors the headings there swung round so far that UAV1's bearing
+    // from the centroid went 71, 107, 143, ... 359, 35, 71 degrees: a full pirouette, the drones' tracks crossing.
+    static std::vector<V3> pathWithAJog(double jogShare = 1.0) {
+        std::vector<V3> c = {V3(0.000, 0.000, 4.5),   V3(6.684, 6.985, 4.5),   V3(15.351, 9.852, 4.5),  V3(15.325, 9.833, 4.5),
+                             V3(19.777, 15.323, 4.5), V3(32.250, 17.021, 4.5), V3(36.894, 16.583, 4.5), V3(42.576, 17.417, 4.5),
+                             V3(45.736, 17.051, 4.5), V3(51.755, 17.449, 4.5), V3(57.481, 17.276, 4.5), V3(68.213, 23.331, 4.5)};
+        c[3] = c[2] + jogShare * (c[3] - c[2]);
+        return c;
+    }
+    static Workspace sampleLikeWorkspace() {
+        Workspace ws = triangleWorkspace(true);
+        ws.takeoffM = {0, 0};
+        ws.landingM = {68.213, 23.331};
+        // The mission's default: both the bearing from take-off to landing.
+        ws.takeoffHeadingRad = ws.landingHeadingRad = bearingRad(ws.takeoffM, ws.landingM);
+        return ws;
+    }
+
+    void aJogOfCentimetresDoesNotSpinTheFormation() {
+        const Workspace ws = sampleLikeWorkspace();
+        FormationPath p;
+        p.centroid = pathWithAJog();
+        buildFormationPath(ws, p);
+        // The heading, unwrapped step by step (each the short way round), stays within a quarter turn of where
+        // it started: the path itself wanders between 39 and 95 degrees.
+        double u = p.headingRad[0], lo = u, hi = u;
+        for (size_t j = 1; j < p.headingRad.size(); ++j) {
+            u += std::remainder(p.headingRad[j] - p.headingRad[j - 1], 2 * M_PI);
+            lo = std::min(lo, u);
+            hi = std::max(hi, u);
+        }
+        QVERIFY2(hi - lo < M_PI / 2, qPrintable(QString("the heading spans %1 degrees").arg((hi - lo) * 180 / M_PI)));
+        // Measured from the drones' own positions, it turns no more than the path does.
+        const HeadingTurn t = measureHeadingTurn(ws, p);
+        QVERIFY2(t.formationDeg <= t.pathDeg + kHeadingTurnToleranceDeg, qPrintable(QString("%1 > %2").arg(t.formationDeg).arg(t.pathDeg)));
+    }
+
+    void theHeadingIsContinuousAsALegShrinksToNothing() {
+        // The 3 cm leg of the path above shrunk step by step to none: no heading jumps on the way.
+        const Workspace ws = sampleLikeWorkspace();
+        std::vector<double> before;
+        for (double share : {1.0, 0.5, 0.1, 0.01, 0.001, 0.0}) {
+            std::vector<double> h;
+            computeHeadings(ws, pathWithAJog(share), h);
+            if (!before.empty())
+                for (size_t j = 0; j < h.size(); ++j)
+                    QVERIFY2(std::abs(std::remainder(h[j] - before[j], 2 * M_PI)) < 2.0 * M_PI / 180,
+                             qPrintable(QString("waypoint %1 at %2 of the jog: %3 -> %4 degrees").arg(j).arg(share).arg(before[j] * 180 / M_PI).arg(h[j] * 180 / M_PI)));
+            before = h;
+        }
     }
 
     void triangleIsRigidAtEveryWaypoint() {

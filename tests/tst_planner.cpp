@@ -1,6 +1,7 @@
 #include "TestPaths.h"
 
 #include "cost/RangeTerm.h"
+#include "formation/HeadingTurn.h"
 #include "geometry/SegmentCircle.h"
 #include "mission/MissionJson.h"
 #include "plan/Planner.h"
@@ -12,11 +13,48 @@
 using namespace fp;
 
 namespace {
+// Whether segments ab and cd cross strictly inside both (plan view).
+bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+    const Eigen::Vector2d r = b - a, s = d - c, q = c - a;
+    const double den = r.x() * s.y() - r.y() * s.x();
+    if (std::abs(den) < 1e-12) return false;
+    const double t = (q.x() * s.y() - q.y() * s.x()) / den, u = (q.x() * r.y() - q.y() * r.x()) / den;
+    return t > 0 && t < 1 && u > 0 && u < 1;
+}
+
 Mission loadOrFail(const QString& rel) {
     const MissionLoad l = loadMissionFile(sourcePath(rel).toStdString());
     if (!l.ok) qFatal("%s", l.errorString().c_str());
     return l.mission;
 }
+// Issue 30: a formation that follows its path, checked from the drones' positions. The formation turns no more
+// than its path (and no heading_turn finding), no centroid leg is stacked, no drone's track crosses another's in
+// plan view, and UAV1's bearing from the centroid, unwrapped step by step, spans less than maxSpanDeg.
+void checkTheFormationFollowsItsPath(const PlanResult& r, double maxSpanDeg) {
+    const HeadingTurn& t = r.audit.headingTurn;
+    QVERIFY2(t.formationDeg <= t.pathDeg + kHeadingTurnToleranceDeg, qPrintable(QString("formation %1 deg, path %2").arg(t.formationDeg).arg(t.pathDeg)));
+    for (const auto& f : r.verdict.findings) QVERIFY2(f.kind != "heading_turn", f.message.c_str());
+    const auto& c = r.path.centroid;
+    for (size_t j = 0; j + 1 < c.size(); ++j)
+        QVERIFY2((c[j + 1] - c[j]).norm() >= kStackedLegM, qPrintable(QString("leg %1 is %2 m").arg(j).arg((c[j + 1] - c[j]).norm())));
+    const auto& d = r.path.drones;
+    for (size_t i = 0; i < d.size(); ++i)
+        for (size_t k = i + 1; k < d.size(); ++k)
+            for (size_t a = 0; a + 1 < d[i].size(); ++a)
+                for (size_t b = 0; b + 1 < d[k].size(); ++b)
+                    QVERIFY2(!segmentsCross(d[i][a].head<2>(), d[i][a + 1].head<2>(), d[k][b].head<2>(), d[k][b + 1].head<2>()),
+                             qPrintable(QString("drone %1 leg %2 crosses drone %3 leg %4").arg(i + 1).arg(a).arg(k + 1).arg(b)));
+    double u = 0, lo = 0, hi = 0, before = 0;
+    for (size_t j = 0; j < c.size(); ++j) {
+        const double bearing = bearingRad(c[j].head<2>(), d[0][j].head<2>());
+        if (j > 0) u += std::remainder(bearing - before, 2 * M_PI);
+        before = bearing;
+        lo = std::min(lo, u);
+        hi = std::max(hi, u);
+    }
+    QVERIFY2((hi - lo) * 180 / M_PI < maxSpanDeg, qPrintable(QString("UAV1's bearing from the centroid spans %1 degrees").arg((hi - lo) * 180 / M_PI)));
+}
+
 } // namespace
 
 class TestPlanner : public QObject {
@@ -64,6 +102,43 @@ private slots:
             const PlanResult r = planMission(m, opt);
             QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
             QVERIFY2(r.audit.centroidLengthM <= 1.10 * m.reference->formationDiscM, qPrintable(QString::number(r.audit.centroidLengthM)));
+        }
+    }
+
+    // Issue 30: on the real tile, as drawn and with the take-off moved 0.7 m north (as on the sample below).
+    void osbsSceneTurnsNoMoreThanItsPath_data() { osbsScenes(); }
+    void osbsSceneTurnsNoMoreThanItsPath() {
+        REQUIRE_SHARED();
+        QFETCH(QString, file);
+        Mission m = loadOrFail(file);
+        QVERIFY2(QFileInfo::exists(QString::fromStdString(m.imageryFile)), m.imageryFile.c_str());
+        for (double northDeg : {0.0, 6.3e-6}) {
+            m.takeoff.latDeg += northDeg;
+            for (std::uint64_t seed : {1, 2, 3}) {
+                PlanOptions opt;
+                opt.seed = seed;
+                const PlanResult r = planMission(m, opt);
+                QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
+                checkTheFormationFollowsItsPath(r, 180.0);
+                if (QTest::currentTestFailed()) return;
+            }
+        }
+    }
+
+    // Issue 30: the sample with its take-off typed as 12.2332, 109.11456 (0.7 m from the sample's). Before, seed 1
+    // spun the formation a full turn (UAV1's bearing 71, 107, 143, ... 359, 35, 71) beside two waypoints 3 cm apart
+    // and called it ready to fly.
+    void aTakeOffMovedSlightlyDoesNotSpinTheFormation() {
+        Mission m = loadOrFail("maps/orchard.mission.json");
+        m.takeoff = {12.2332, 109.11456};
+        for (std::uint64_t seed : {1, 2, 3}) {
+            PlanOptions opt;
+            opt.seed = seed;
+            const PlanResult r = planMission(m, opt);
+            QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
+            // The path runs between 39 and 95 degrees: the formation never faces further apart than that.
+            checkTheFormationFollowsItsPath(r, 90.0);
+            if (QTest::currentTestFailed()) return;
         }
     }
 

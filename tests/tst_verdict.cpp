@@ -129,6 +129,30 @@ private slots:
         QVERIFY(first(v, "formation"));
     }
 
+    void aFormationThatTurnsMoreThanItsPathIsNotReady() {
+        // Issue 30: a straight path east, the formation turned a quarter at each free waypoint, a full turn in all.
+        auto ws = handWorkspace();
+        FormationPath p = path(*ws, {{30, 30, 4.5}, {50, 30, 4.5}, {70, 30, 4.5}});
+        QVERIFY(!first(judge(*ws, p), "heading_turn"));  // as planned: it faces east all the way
+        const double east = M_PI / 2;
+        for (size_t j = 0; j < p.centroid.size(); ++j) {
+            const double headingRad = east + M_PI / 2 * double(j);
+            for (size_t i = 0; i < p.drones.size(); ++i)
+                p.drones[i][j] = p.centroid[j] + rotateOffset(ws->drones[i].offsetM, headingRad);
+        }
+        const AuditResult a = auditPlan(*ws, p);
+        QVERIFY2(std::abs(a.headingTurn.formationDeg - 360.0) < 1e-6, qPrintable(QString::number(a.headingTurn.formationDeg)));
+        QVERIFY2(a.headingTurn.pathDeg < 1e-6, qPrintable(QString::number(a.headingTurn.pathDeg)));
+        const Verdict v = judge(*ws, p);
+        QCOMPARE(int(v.level), int(VerdictLevel::NotReady));
+        const Finding* f = first(v, "heading_turn");
+        QVERIFY(f);
+        QCOMPARE(f->severity, FindingSeverity::Requirement);
+        // The figure: the extra arc the outermost drone sweeps, a full turn of the formation's radius.
+        QVERIFY2(std::abs(f->amountM - 2 * M_PI * ws->formationRadiusM) < 1e-6, qPrintable(QString::number(f->amountM)));
+        QVERIFY2(f->message.find("360 degrees") != std::string::npos, f->message.c_str());
+    }
+
     void aFailedRouteSearchIsANoteAtEveryLevel() {
         auto ws = handWorkspace();
         RouteResult route;

@@ -26,6 +26,13 @@ double wrapPi(double a) {
 
 } // namespace
 
+double headingSpanM(const Workspace& ws) {
+    // From the offsets themselves (as the turn bound below), so a workspace built by hand gets the same.
+    double radiusM = 0.0;
+    for (const auto& d : ws.drones) radiusM = std::max(radiusM, d.offsetM.head<2>().norm());
+    return std::max(radiusM, kStackedLegM);
+}
+
 void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& c, std::vector<double>& h) {
     const size_t n = c.size();
     h.assign(n, 0.0);
@@ -36,14 +43,33 @@ void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& c,
     thread_local std::vector<double> legM;
     legM.resize(n - 1);
     for (size_t j = 0; j + 1 < n; ++j) legM[j] = (c[j + 1] - c[j]).head<2>().norm();
+    // The direction of the path at the formation's own scale: the chord between the points headingSpanM before and
+    // after the waypoint along the path (plan view). Where both legs are that long it is the bisector of the two
+    // legs, so the formation turns half before and half after a corner. Where a leg is shorter the chord reaches
+    // past it: a jog of centimetres or a leg that doubles back for less than the formation's size points anywhere,
+    // backwards too, and as a bisector it swung the heading round so far that the formation spun a full turn
+    // beside it (issue 30). The chord also keeps the heading continuous as such a leg shrinks to nothing.
+    const double spanM = headingSpanM(ws);
     double previous = ws.takeoffHeadingRad;
     for (size_t j = 1; j + 1 < n; ++j) {
-        Eigen::Vector2d in = (c[j] - c[j - 1]).head<2>();
-        Eigen::Vector2d out = (c[j + 1] - c[j]).head<2>();
-        const double inLen = legM[j - 1], outLen = legM[j];
-        Eigen::Vector2d dir = Eigen::Vector2d::Zero();
-        if (inLen > 1e-9) dir += in / inLen;
-        if (outLen > 1e-9) dir += out / outLen;
+        const Eigen::Vector2d in = (c[j] - c[j - 1]).head<2>(), out = (c[j + 1] - c[j]).head<2>();
+        Eigen::Vector2d dir;
+        if (legM[j - 1] >= spanM && legM[j] >= spanM) {
+            dir = in / legM[j - 1] + out / legM[j];
+        } else {
+            // Back along the path from W_j by spanM (or to the take-off), and on (or to the landing).
+            size_t k = j;
+            double restM = spanM;
+            while (k > 0 && legM[k - 1] < restM) restM -= legM[--k];
+            const Eigen::Vector2d before = k == 0 ? Eigen::Vector2d(c[0].head<2>())
+                                                  : Eigen::Vector2d(c[k].head<2>() + (c[k - 1] - c[k]).head<2>() * (restM / legM[k - 1]));
+            k = j;
+            restM = spanM;
+            while (k + 1 < n && legM[k] < restM) restM -= legM[k++];
+            const Eigen::Vector2d after = k + 1 == n ? Eigen::Vector2d(c[n - 1].head<2>())
+                                                     : Eigen::Vector2d(c[k].head<2>() + (c[k + 1] - c[k]).head<2>() * (restM / legM[k]));
+            dir = after - before;
+        }
         // A U-turn or stacked waypoints leave no direction: keep the previous heading.
         h[j] = dir.norm() > 1e-9 ? std::atan2(dir.x(), dir.y()) : previous;
         previous = h[j];

@@ -16,10 +16,19 @@ struct FormationPath {
     std::vector<std::vector<Eigen::Vector3d>> drones;  // [drone][waypoint]
 };
 
-// Heading at each waypoint: take-off and landing headings at the ends; in between the bisector of the incoming
-// and outgoing legs, so the formation turns half before and half after a corner, turning at most the mission's
-// max_heading_change_deg from one waypoint to the next. Fixed north-up when the
-// mission says the offsets do not turn.
+// A centroid leg shorter than this is stacked: an autopilot's acceptance radius will not fly it, and the planner
+// spreads or merges it (plan/StackedWaypoints.h).
+inline constexpr double kStackedLegM = 0.5;
+// The scale at which the formation's heading follows its path: the formation's radius (its largest offset from the
+// centroid, plan view), at least kStackedLegM. Turns of the path over a shorter stretch than this (a jog, a leg that doubles back) are not
+// the formation's to follow.
+double headingSpanM(const Workspace& ws);
+
+// Heading at each waypoint: take-off and landing headings at the ends; in between the direction of the chord
+// between the points headingSpanM before and after it along the path (plan view): where both legs are at least
+// that long, the bisector of the incoming and outgoing legs, so the formation turns half before and half after a
+// corner. Each step the short way round, at most the mission's max_heading_change_deg from one waypoint to the
+// next. Fixed north-up when the mission says the offsets do not turn.
 void computeHeadings(const Workspace& ws, const std::vector<Eigen::Vector3d>& centroid, std::vector<double>& headingRad);
 
 // Limits the change between consecutive headings to maxStepRad, keeping the first and last: the formation

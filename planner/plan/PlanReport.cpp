@@ -56,6 +56,7 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
     j["height_above_terrain_m"] = {{"min", a.minHeightAboveTerrainM}, {"max", a.maxHeightAboveTerrainM}, {"in_band", a.heightsInBand}};
     j["formation_max_error_m"] = a.maxFormationErrorM;
     j["shortest_leg_m"] = a.shortestLegM;
+    j["heading_turn_deg"] = {{"formation", a.headingTurn.formationDeg}, {"path", a.headingTurn.pathDeg}};
     j["problems"] = a.problems;
     j["route_seed"] = {{"found", r.route.found}, {"length_m", r.route.lengthM}, {"clearance_m", r.route.clearanceM}, {"reason", r.route.reason},
                        {"grid_m", r.route.cellM}, {"expansions", r.route.expansions}, {"gave_up", r.route.gaveUp}, {"cancelled", r.route.cancelled}};

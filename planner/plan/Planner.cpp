@@ -2,6 +2,7 @@
 
 #include "mission/Validation.h"
 #include "optim/ThreadPool.h"
+#include "plan/StackedWaypoints.h"
 #include "plan/StartPoints.h"
 #include "plan/Untangle.h"
 
@@ -37,32 +38,6 @@ const char* headline(PlanStatus s) {
 }
 
 namespace {
-
-// Waypoints stacked on each other (legs of a few centimetres) are not flyable: an autopilot's acceptance
-// radius swallows them. Move each such waypoint to the middle of the longest leg, which keeps the path's
-// shape, and keep the change only if the path stays as good (re-scored: what is scored is what is flown).
-void spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, CostBreakdown& cost) {
-    const double minLegM = 0.5;
-    for (int pass = 0; pass < problem.freeWaypoints(); ++pass) {
-        auto& c = path.centroid;
-        size_t stacked = 0;
-        for (size_t j = 1; j + 1 < c.size() && !stacked; ++j)
-            if ((c[j] - c[j - 1]).norm() < minLegM || (c[j + 1] - c[j]).norm() < minLegM) stacked = j;
-        if (!stacked) return;
-        FormationPath trial = path;
-        trial.centroid.erase(trial.centroid.begin() + long(stacked));
-        size_t longest = 1;
-        for (size_t j = 1; j < trial.centroid.size(); ++j)
-            if ((trial.centroid[j] - trial.centroid[j - 1]).norm() > (trial.centroid[longest] - trial.centroid[longest - 1]).norm())
-                longest = j;
-        trial.centroid.insert(trial.centroid.begin() + long(longest), 0.5 * (trial.centroid[longest] + trial.centroid[longest - 1]));
-        const CostBreakdown trialCost = problem.evaluatePath(trial);
-        if (!trialCost.feasible && cost.feasible) return;
-        if (trialCost.total > cost.total + 0.05) return;
-        path = std::move(trial);
-        cost = trialCost;
-    }
-}
 
 // The verdict on r's path and what the operator is told (status and message); shared by a planned path and one
 // edited by hand.
@@ -131,12 +106,15 @@ PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vec
     return r;
 }
 
-int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResult& route) {
+int bandWaypointsFor(const Workspace& ws, const RouteResult& route) {
     const double legM = longestLegInBandM(ws);
     const double lengthM = route.found ? route.lengthM : (ws.landingM - ws.takeoffM).norm();
-    const int forBand = legM > 0 ? int(std::ceil(lengthM / legM)) - 1 : 0;
+    return legM > 0 ? std::min(kMaxFreeWaypoints, int(std::ceil(lengthM / legM)) - 1) : 0;
+}
+
+int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResult& route) {
     // At least one free waypoint per corner the route cannot do without, so that the swarm's start follows it.
-    return std::max(missionWaypoints, std::min(kMaxFreeWaypoints, std::max(forBand, routeCornersNeeded(ws, route))));
+    return std::max(missionWaypoints, std::min(kMaxFreeWaypoints, std::max(bandWaypointsFor(ws, route), routeCornersNeeded(ws, route))));
 }
 
 PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
@@ -230,7 +208,9 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     problem.decode(r.optimizer.bestX.data(), r.path);
     r.cost = problem.cost().evaluate(r.path);
     spreadStackedWaypoints(problem, r.path, r.cost);
+    mergeStackedWaypoints(problem, r.path, r.cost, bandWaypointsFor(*r.workspace, r.route));
     untanglePath(problem, r.path, r.cost);
+    r.waypoints = int(r.path.centroid.size()) - 2;  // fewer where stacked waypoints were merged
     r.audit = auditPlan(*r.workspace, r.path);
 
     judgeAndDescribe(r, m.seedRoute ? &r.route : nullptr);

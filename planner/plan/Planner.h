@@ -77,9 +77,11 @@ inline constexpr int kMaxFreeWaypoints = 200;
 // route's length, or the straight line where none was found; and at least the corners the route needs
 // (routeCornersNeeded).
 int freeWaypointsFor(const Workspace& ws, int missionWaypoints, const RouteResult& route);
+// Of those, what the ground alone needs: ceil(length / longestLegInBandM) - 1, 0 where the ground does not bend.
+int bandWaypointsFor(const Workspace& ws, const RouteResult& route);
 
 // The whole job (docs/planner.md): compile the mission, find a coarse safe route, seed the swarm with it, run the
-// optimiser, tidy stacked waypoints, and audit the result independently. Never throws on bad input.
+// optimiser, spread or merge stacked waypoints, and audit the result independently. Never throws on bad input.
 PlanResult planMission(const Mission& mission, const PlanOptions& options = {});
 
 // A plan whose centroid path was edited by hand (a waypoint dragged, inserted or deleted): the drones' paths,

@@ -26,6 +26,7 @@ AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double spa
     r.centroidHorizontalLengthM = horizontalPathLengthM(path.centroid);
     for (size_t j = 1; j + 2 < path.centroid.size(); ++j)
         r.shortestLegM = std::min(r.shortestLegM, (path.centroid[j + 1] - path.centroid[j]).norm());
+    r.headingTurn = measureHeadingTurn(ws, path);
     const BandM band = ws.altitudeBandM;
     std::ostringstream s;
     s << std::fixed << std::setprecision(2);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "formation/Formation.h"
+#include "formation/HeadingTurn.h"
 
 #include <string>
 #include <vector>
@@ -44,6 +45,7 @@ struct AuditResult {
     double centroidLengthM = 0.0;
     double centroidHorizontalLengthM = 0.0;
     double shortestLegM = 1e9;        // shortest centroid leg between free waypoints
+    HeadingTurn headingTurn;          // how far the formation turns, from the drones' positions, against its path
     double sampleSpacingM = 0.25;     // what the legs were sampled at
     std::vector<AuditPenetration> penetrations;
     std::vector<AuditBandExcursion> bandExcursions;

@@ -1,6 +1,7 @@
 #include "plan/Untangle.h"
 
 #include "plan/SafetyAudit.h"
+#include "plan/StackedWaypoints.h"
 
 #include <optional>
 
@@ -39,21 +40,6 @@ size_t firstDoubleBack(const std::vector<Eigen::Vector3d>& c, double cosLimit) {
     return 0;
 }
 
-double heightAboveGround(const Workspace& ws, const Eigen::Vector3d& p) { return p.z() - ws.terrain->heightM(p.x(), p.y()); }
-
-// Splits the longest leg until the path has `count` points; a new point's height above the ground is the mean of
-// its leg's ends (a midpoint of absolute heights would cut into a hill).
-void refill(const Workspace& ws, std::vector<Eigen::Vector3d>& c, size_t count) {
-    while (c.size() < count) {
-        size_t longest = 1;
-        for (size_t j = 1; j < c.size(); ++j)
-            if ((c[j] - c[j - 1]).head<2>().norm() > (c[longest] - c[longest - 1]).head<2>().norm()) longest = j;
-        Eigen::Vector3d m = 0.5 * (c[longest] + c[longest - 1]);
-        m.z() = ws.terrain->heightM(m.x(), m.y()) + 0.5 * (heightAboveGround(ws, c[longest]) + heightAboveGround(ws, c[longest - 1]));
-        c.insert(c.begin() + long(longest), m);
-    }
-}
-
 } // namespace
 
 bool hasSelfCrossing(const std::vector<Eigen::Vector3d>& c) {
@@ -84,7 +70,7 @@ int untanglePath(const PathProblem& problem, FormationPath& path, CostBreakdown&
         } else {
             break;
         }
-        refill(ws, c, count);
+        splitLongestLegs(ws, c, count);
         const CostBreakdown trialCost = problem.evaluatePath(trial);
         const bool asGood = !betterThan(cost, trialCost) || (trialCost.feasible && cost.feasible && trialCost.total <= cost.total + 0.05);
         if (!asGood) break;

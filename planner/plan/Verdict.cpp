@@ -1,6 +1,7 @@
 #include "plan/Verdict.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -104,6 +105,17 @@ Verdict judgePlan(const Workspace& ws, const AuditResult& a, const CostBreakdown
         v.add({FindingSeverity::Requirement, "formation", "", -1, a.maxFormationErrorM,
                "the formation's spacing changes by up to " + metres(a.maxFormationErrorM) + " (tolerance " +
                    metres(formationToleranceM) + ")"});
+
+    // The formation's heading follows its path: turning more than the path does is a pirouette, the drones'
+    // tracks crossing. The figure is the extra arc its outermost drone sweeps.
+    if (const HeadingTurn& t = a.headingTurn; t.excessDeg() > kHeadingTurnToleranceDeg) {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(0) << "the formation turns " << t.formationDeg << " degrees in all, "
+          << t.excessDeg() << " more than its path (" << t.pathDeg
+          << " from the take-off heading to the landing heading; most between waypoints " << t.sharpestLeg << " and "
+          << t.sharpestLeg + 1 << ", " << t.sharpestDeg << ")";
+        v.add({FindingSeverity::Requirement, "heading_turn", "", t.sharpestLeg, t.excessDeg() * M_PI / 180.0 * ws.formationRadiusM, s.str()});
+    }
 
     // The route search's failure is said at every level: it explains a long or odd path even when it is clear.
     if (route && !route->found)
