@@ -8,6 +8,8 @@
 
 #include <QtTest>
 
+#include <random>
+
 using namespace fp;
 using V3 = Eigen::Vector3d;
 
@@ -182,6 +184,45 @@ private slots:
         QVERIFY(betterThan(safeLong, unsafeShort));
         QVERIFY(!betterThan(unsafeShort, safeLong));
         QVERIFY(betterThan(unsafeShorter, unsafeShort));  // less violation wins over a lower cost
+    }
+
+    void aBetterPathNeverReadsWorseUnderTheCostItIsRankedBy() {
+        // Issue 30: whatever betterThan prefers, rankedBy moves only from collision towards cost, and under one
+        // rankedBy the value never rises. Random breakdowns as the cost makes them (a collision-free path has no
+        // violation; feasible is collision-free and in band), with ties on purpose.
+        std::mt19937 rng(30);
+        auto pick = [&](std::initializer_list<double> values) { return *(values.begin() + std::uniform_int_distribution<int>(0, int(values.size()) - 1)(rng)); };
+        std::vector<CostBreakdown> costs(400);
+        for (auto& c : costs) {
+            c.collisionFree = pick({0, 1}) > 0.5;
+            c.violation = c.collisionFree ? 0.0 : pick({0.0, 0.5, 2.0, 7.0});
+            c.bandViolationM = pick({0.0, 0.0, 3.0, 40.0});
+            c.feasible = c.collisionFree && c.bandViolationM == 0.0;
+            c.total = pick({70.0, 80.0, 5000.0, 200000.0});
+            c.unsafePenalty = 1000.0;
+        }
+        int better = 0;
+        for (const auto& a : costs)
+            for (const auto& b : costs) {
+                if (!betterThan(a, b)) continue;
+                ++better;
+                QVERIFY(int(a.rankedBy()) <= int(b.rankedBy()));
+                if (a.rankedBy() == b.rankedBy()) QVERIFY(a.rankedValue() <= b.rankedValue());
+            }
+        QVERIFY(better > 10000);
+        // The fitness, J plus the penalties, does not: the reason a run's best is recorded by rank.
+        bool fitnessRises = false;
+        for (const auto& a : costs)
+            for (const auto& b : costs) fitnessRises = fitnessRises || (betterThan(a, b) && a.fitness() > b.fitness());
+        QVERIFY(fitnessRises);
+        CostBreakdown grazing;  // penetrates without length inside: a collision, ranked after any collision-free path
+        grazing.feasible = grazing.collisionFree = false;
+        CostBreakdown over = grazing;
+        over.collisionFree = true;
+        over.bandViolationM = 50.0;
+        QVERIFY(betterThan(over, grazing) && !betterThan(grazing, over));
+        QCOMPARE(int(grazing.rankedBy()), int(RankedBy::Collision));
+        QCOMPARE(int(over.rankedBy()), int(RankedBy::BandViolation));
     }
 
     void theBandIsAConstraintByDefault() {

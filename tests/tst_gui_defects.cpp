@@ -287,7 +287,7 @@ private slots:
         QVERIFY(showWindow(b, sourcePath("tests/fixtures/wall.mission.json")));
         QVERIFY(planAndWait(b));
         QVERIFY(b.resultsText().contains("UNSAFE"));
-        const double best = b.planner()->lastResult()->cost.fitness();
+        const double best = b.planner()->lastResult()->cost.rankedValue();
         QVERIFY2(b.resultsText().contains(QString::number(best, 'f', 3)), qPrintable(b.resultsText() + " / " + QString::number(best, 'f', 3)));
     }
 

@@ -4,11 +4,14 @@
 #include "formation/HeadingTurn.h"
 #include "geometry/SegmentCircle.h"
 #include "mission/MissionJson.h"
+#include "plan/PlanReport.h"
 #include "plan/Planner.h"
 #include "raster/GeoRaster.h"
 #include "study/SceneGenerator.h"
 
 #include <QtTest>
+
+#include <nlohmann/json.hpp>
 
 using namespace fp;
 
@@ -140,6 +143,71 @@ private slots:
             checkTheFormationFollowsItsPath(r, 90.0);
             if (QTest::currentTestFailed()) return;
         }
+    }
+
+    // Issue 30 point 4: the sample with one obstacle 28 m in radius and 6 m tall across the box. No path stays in
+    // the band (the formation must climb over it), so every best is collision-free and out of band, ranked by its
+    // metres outside the band: convergence.csv's best_fitness (J plus the penalties) rose from 6,797 at iteration 50
+    // to 215,511 at 60 as the band violation fell and J_safe (the scoring margin over the top) jumped, and the app
+    // said "unsafe penalty 1000.00" beside "collision-free". The recorded best never rises under the cost it is
+    // ranked by, the report says which cost that is, and the final terms agree with the verdict.
+    void theRecordedBestNeverGetsWorseUnderItsOwnCost() {
+        Mission m = loadOrFail("maps/orchard.mission.json");
+        ObstacleSpec wall;
+        wall.name = "big";
+        wall.kind = "building";
+        wall.center = {0.5 * (m.workspaceSw.latDeg + m.workspaceNe.latDeg), 0.5 * (m.workspaceSw.lonDeg + m.workspaceNe.lonDeg)};
+        wall.radiusM = 28.0;
+        wall.heightM = 6.0;
+        m.obstacles = {wall};
+        PlanOptions opt;
+        opt.seed = 1;
+        const PlanResult r = planMission(m, opt);
+        QCOMPARE(int(r.verdict.level), int(VerdictLevel::NotReady));
+        const auto& history = r.optimizer.history;
+        QCOMPARE(history.size(), size_t(101));
+        // The case the issue saw: J plus the penalties rises somewhere while the best improves by the ranking.
+        bool penalisedRose = false;
+        for (size_t k = 1; k < history.size(); ++k) penalisedRose = penalisedRose || history[k].best.fitness() > history[k - 1].best.fitness();
+        QVERIFY(penalisedRose);
+        // What betterThan ranks a best under, from its own fields: 2 in collision, 1 out of band, 0 feasible.
+        auto tier = [](const CostBreakdown& c) { return c.feasible ? 0 : !c.collisionFree || c.violation > 0 ? 2 : 1; };
+        const char* tierName[] = {"cost", "band_violation_m", "collision_m"};
+        const auto report = nlohmann::json::parse(planReportJson(m, r, {}));
+        const auto& curve = report.at("best_cost_per_iteration");
+        QCOMPARE(curve.size(), history.size());
+        for (size_t k = 1; k < history.size(); ++k) {
+            QVERIFY(tier(history[k].best) <= tier(history[k - 1].best));
+            if (tier(history[k].best) == tier(history[k - 1].best))
+                QVERIFY2(curve[k].get<double>() <= curve[k - 1].get<double>(),
+                         qPrintable(QString("iteration %1: best %2 after %3").arg(k).arg(curve[k].get<double>()).arg(curve[k - 1].get<double>())));
+        }
+        // Each number says which cost it is under, and convergence.csv says the same.
+        QVERIFY(report.contains("best_ranked_by_per_iteration"));
+        const auto& names = report.at("best_ranked_by_per_iteration");
+        const QStringList rows = QString::fromStdString(convergenceCsv(r)).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(rows.size(), int(history.size()) + 1);
+        const QStringList header = rows[0].split(',');
+        const int byColumn = int(header.indexOf("ranked_by")), bestColumn = int(header.indexOf("best"));
+        QVERIFY2(byColumn >= 0 && bestColumn >= 0, qPrintable(rows[0]));
+        for (size_t k = 0; k < history.size(); ++k) {
+            QCOMPARE(QString::fromStdString(names[k].get<std::string>()), QString(tierName[tier(history[k].best)]));
+            const QStringList cells = rows[int(k) + 1].split(',');
+            QCOMPARE(cells[byColumn], QString(tierName[tier(history[k].best)]));
+            QVERIFY(std::abs(cells[bestColumn].toDouble() - curve[k].get<double>()) <= 1e-6 * std::max(1.0, std::abs(curve[k].get<double>())));
+        }
+        // The plan's own terms agree with the verdict: collision-free, out of band (by the figure the audit found).
+        const auto& cost = report.at("cost");
+        QCOMPARE(cost.at("collision_free").get<bool>(), true);
+        QCOMPARE(cost.at("feasible").get<bool>(), false);
+        QCOMPARE(QString::fromStdString(cost.at("ranked_by").get<std::string>()), QString("band_violation_m"));
+        QVERIFY(cost.at("band_violation_m").get<double>() > 0);
+        bool outOfBand = false;
+        for (const auto& f : r.verdict.findings) {
+            QVERIFY2(f.severity != FindingSeverity::Safety, f.message.c_str());
+            outOfBand = outOfBand || f.kind == "altitude_band";
+        }
+        QVERIFY(outOfBand);
     }
 
     void osbsSceneLiesOnTheTile_data() { osbsScenes(); }

@@ -38,7 +38,7 @@ ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     x_->setTitleText(tr("iteration"));
     x_->setLabelFormat("%d");
     y_->setLabelFormat("%.1f");
-    y_->setTitleText(tr("best cost"));
+    y_->setTitleText(tr("best"));  // J, or metres outside the band or in collision: the terms line says which
     // The swarm's mean is usually orders of magnitude above the best (penalised particles): its own log axis on
     // the right keeps both readable.
     meanAxis_->setTitleText(tr("mean (log)"));  // short: the plot is about 100 px high in the dock at 1280 x 800
@@ -148,17 +148,22 @@ void ConvergenceChart::flush() {
     // cost more than the last (0.8 s after 2000 iterations, bench_gui). Beyond kMaxPlotted points the curves are
     // thinned to every k-th iteration, always keeping the latest.
     const size_t n = run.reports.size(), stride = std::max<size_t>(1, (n + kMaxPlotted - 1) / kMaxPlotted);
+    // The best under the cost it is ranked by now (J, or metres outside the band or in collision), from the
+    // iteration it reached that cost: it never rises there; numbers under an earlier cost are in other units.
+    const RankedBy rankedBy = run.reports.back().best.rankedBy();
+    size_t from = n - 1;
+    while (from > 0 && run.reports[from - 1].best.rankedBy() == rankedBy) --from;
     QList<QPointF> best, mean;
     best.reserve(qsizetype(n / stride + 2));
     mean.reserve(qsizetype(n / stride + 2));
     for (size_t i = 0; i < n; i += stride) {
         const IterationReport& r = run.reports[i];
-        best.append(QPointF(r.iteration, r.best.fitness()));
+        if (i >= from) best.append(QPointF(r.iteration, r.best.rankedValue()));
         mean.append(QPointF(r.iteration, std::max(r.meanFitness, kLogFloor)));
     }
     if ((n - 1) % stride != 0) {
         const IterationReport& r = run.reports.back();
-        best.append(QPointF(r.iteration, r.best.fitness()));
+        best.append(QPointF(r.iteration, r.best.rankedValue()));
         mean.append(QPointF(r.iteration, std::max(r.meanFitness, kLogFloor)));
     }
     run.best->replace(best);
@@ -167,10 +172,12 @@ void ConvergenceChart::flush() {
     // to a little above its highest, so the best curve's fall stays readable even when the mean is far above
     // it. Earlier runs are drawn clipped to that: a long earlier run must not squeeze this one against x = 0.
     double xMax = std::max(1.0, double(run.plannedIterations)), yMin = 1e300, yMax = -1e300, meanMin = 1e300, meanMax = 0;
-    for (const auto& r : run.reports) {
+    for (size_t i = 0; i < n; ++i) {
+        const IterationReport& r = run.reports[i];
         xMax = std::max(xMax, double(r.iteration));
-        yMin = std::min(yMin, r.best.fitness());
-        yMax = std::max(yMax, r.best.fitness());
+        if (i < from) continue;
+        yMin = std::min(yMin, r.best.rankedValue());
+        yMax = std::max(yMax, r.best.rankedValue());
     }
     for (const auto& r : run.reports) {
         meanMin = std::min(meanMin, std::max(r.meanFitness, kLogFloor));
@@ -191,7 +198,9 @@ void ConvergenceChart::flush() {
     const double seconds = std::max(1e-3, (QDateTime::currentMSecsSinceEpoch() - startedMs_) / 1000.0);
     const QString iteration = run.plannedIterations > 0 ? tr("%1 of %2").arg(last.iteration).arg(run.plannedIterations) : QString::number(last.iteration);
     termsLines_ = {tr("Iteration %1, %2 evaluations, %3 a second").arg(iteration).arg(last.evaluations).arg(double(last.evaluations) / seconds, 0, 'f', 0),
-                   tr("Best %1 (%2)").arg(last.best.fitness(), 0, 'f', 3).arg(last.best.feasible ? tr("feasible") : last.best.collisionFree ? tr("outside the band") : tr("UNSAFE")),
+                   rankedBy == RankedBy::Cost            ? tr("Best %1 (feasible)").arg(last.best.rankedValue(), 0, 'f', 3)
+                   : rankedBy == RankedBy::BandViolation ? tr("Best %1 m outside the band (cost %2)").arg(last.best.rankedValue(), 0, 'f', 3).arg(last.best.total, 0, 'f', 2)
+                                                         : tr("Best %1 m in collision: UNSAFE (cost %2)").arg(last.best.rankedValue(), 0, 'f', 3).arg(last.best.total, 0, 'f', 2),
                    tr("range %1, safe %2, altitude %3, mission %4").arg(last.best.range, 0, 'f', 2).arg(last.best.safe, 0, 'f', 2)
                        .arg(last.best.alt, 0, 'f', 2).arg(last.best.mission, 0, 'f', 2)};
     showTerms();
@@ -241,11 +250,12 @@ bool ConvergenceChart::exportCsv(const QString& path, QString* error) const {
         if (error) *error = path + ": " + f.errorString();
         return false;
     }
-    f.write("run,iteration,evaluations,best,mean,range,safe,alt,mission,feasible\n");
+    // best is under ranked_by (convergence.csv's columns).
+    f.write("run,iteration,evaluations,ranked_by,best,mean,range,safe,alt,mission,feasible\n");
     for (const auto& run : runs_)
         for (const auto& r : run.reports)
-            f.write(QString("%1,%2,%3,%4,%5,%6,%7,%8,%9,%10\n").arg(run.label).arg(r.iteration).arg(r.evaluations)
-                        .arg(r.best.fitness(), 0, 'f', 6).arg(r.meanFitness, 0, 'f', 6).arg(r.best.range, 0, 'f', 6)
+            f.write(QString("%1,%2,%3,%4,%5,%6,%7,%8,%9,%10,%11\n").arg(run.label).arg(r.iteration).arg(r.evaluations)
+                        .arg(toString(r.best.rankedBy())).arg(r.best.rankedValue(), 0, 'f', 6).arg(r.meanFitness, 0, 'f', 6).arg(r.best.range, 0, 'f', 6)
                         .arg(r.best.safe, 0, 'f', 6).arg(r.best.alt, 0, 'f', 6).arg(r.best.mission, 0, 'f', 6)
                         .arg(r.best.feasible ? 1 : 0).toUtf8());
     return true;

@@ -336,13 +336,17 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     const CostBreakdown& c = r->cost;
     // The verdict's headline in the colour of its level: green ready, amber not ready, red unsafe.
     const char* colour = r->status == PlanStatus::ReadyToFly ? "#1a7f1a" : r->status == PlanStatus::NotReady ? "#b06000" : "#c02020";
-    // The cost as the chart counts it (an unsafe path carries the penalty and its violation), then its terms.
-    const QString penalty = c.feasible ? QString() : tr(" + unsafe penalty %1 + violation %2").arg(c.unsafePenalty, 0, 'f', 2).arg(c.violation, 0, 'f', 2);
+    // J and its terms; an infeasible path is ranked first by what makes it so (the chart's best), named as the
+    // verdict names it: outside the band is collision-free, not unsafe.
+    const QString penalty = c.rankedBy() == RankedBy::Cost ? QString()
+                            : c.rankedBy() == RankedBy::BandViolation
+                                ? tr("; not feasible: ranked first by its %1 m outside the altitude band (summed over the samples)").arg(c.rankedValue(), 0, 'f', 3)
+                                : tr("; not feasible: ranked first by its %1 m in collision (inside safety cylinders, under the ground, between drones)").arg(c.rankedValue(), 0, 'f', 3);
     results_->setText(tr("<b><font color=\"%16\">%1</font></b><br>%2<br><br>Cost %3: range %4, safe %5, altitude %6, mission %7%17<br>"
                          "Centroid path %8 m (horizontal %9 m)<br>Least clearance %10 m beyond the safe radius<br>Height above terrain %11 .. %12 m%13<br>"
                          "%14 evaluations in %15 s")
                           .arg(QString(headline(r->status)).toUpper(), QString::fromStdString(r->message).toHtmlEscaped())
-                          .arg(c.fitness(), 0, 'f', 3).arg(c.range, 0, 'f', 2).arg(c.safe, 0, 'f', 2).arg(c.alt, 0, 'f', 2).arg(c.mission, 0, 'f', 2)
+                          .arg(c.total, 0, 'f', 3).arg(c.range, 0, 'f', 2).arg(c.safe, 0, 'f', 2).arg(c.alt, 0, 'f', 2).arg(c.mission, 0, 'f', 2)
                           .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
                           .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
                           .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2).arg(QString(colour))

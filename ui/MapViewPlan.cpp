@@ -57,10 +57,12 @@ void MapView::drawPreview() {
     const Workspace& ws = *preview_->workspace;
     const FormationPath& path = preview_->path;
     auto scenePt = [&](const Eigen::Vector3d& p) { return sceneFromGeo(ws.frame.toGeo(p.head<2>())); };
-    const QString tip = tr("Best so far, iteration %1: cost %2 (%3)")
+    const CostBreakdown& b = preview_->report.best;
+    const QString tip = tr("Best so far, iteration %1: %2")
                             .arg(preview_->report.iteration)
-                            .arg(preview_->report.best.fitness(), 0, 'f', 3)
-                            .arg(preview_->report.best.collisionFree ? tr("safe") : tr("not safe yet"));
+                            .arg(b.rankedBy() == RankedBy::Cost            ? tr("cost %1").arg(b.rankedValue(), 0, 'f', 3)
+                                 : b.rankedBy() == RankedBy::BandViolation ? tr("%1 m outside the band (safe)").arg(b.rankedValue(), 0, 'f', 3)
+                                                                           : tr("%1 m in collision (not safe yet)").arg(b.rankedValue(), 0, 'f', 3));
     auto polyline = [&](const std::vector<Eigen::Vector3d>& pts, QColor colour, Qt::PenStyle style) {
         QPainterPath pp;
         for (size_t j = 0; j < pts.size(); ++j) {

@@ -70,10 +70,11 @@ int runPlan(const Args& a) {
     const int lastIteration = opt.iterations.value_or(mission->optimizer.iterations);
     if (!quiet)
         opt.onIteration = [terminal, lastIteration](const fp::IterationReport& r) {
-            // On a terminal one line rewritten in place; in a log every tenth iteration.
+            // On a terminal one line rewritten in place; in a log every tenth iteration. The best under the cost it
+            // is ranked by: J when ready, metres outside the band ("band"), metres in collision ("UNSAFE").
             if (!terminal && r.iteration % 10 != 0 && r.iteration != lastIteration) return;
             std::fprintf(stderr, "%siteration %4d  evaluations %7ld  best %10.3f %s  mean %12.3f%s", terminal ? "\r" : "",
-                         r.iteration, r.evaluations, r.best.fitness(), r.best.feasible ? "(ready) " : r.best.collisionFree ? "(band)  " : "(UNSAFE)", r.meanFitness,
+                         r.iteration, r.evaluations, r.best.rankedValue(), r.best.feasible ? "(ready) " : r.best.collisionFree ? "(band)  " : "(UNSAFE)", r.meanFitness,
                          terminal ? "" : "\n");
         };
     if (wopt.frame == fp::AltitudeFrame::Absolute) {

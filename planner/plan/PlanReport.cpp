@@ -12,7 +12,9 @@ double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
 
 nlohmann::ordered_json costJson(const CostBreakdown& c) {
     return {{"total", c.total}, {"range", c.range}, {"safe", c.safe}, {"alt", c.alt}, {"mission", c.mission},
-            {"feasible", c.feasible}, {"violation", c.violation}, {"fitness", c.fitness()}};
+            {"feasible", c.feasible}, {"collision_free", c.collisionFree}, {"violation", c.violation},
+            {"band_violation_m", c.bandViolationM}, {"ranked_by", toString(c.rankedBy())}, {"ranked_value", c.rankedValue()},
+            {"fitness", c.fitness()}};
 }
 } // namespace
 
@@ -62,9 +64,14 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
                        {"grid_m", r.route.cellM}, {"expansions", r.route.expansions}, {"gave_up", r.route.gaveUp}, {"cancelled", r.route.cancelled}};
     j["evaluations"] = r.evaluations;
     j["wall_time_s"] = r.wallTimeS;
-    nlohmann::ordered_json curve = nlohmann::ordered_json::array();
-    for (const auto& it : r.optimizer.history) curve.push_back(it.best.fitness());
+    // The best under the cost it is ranked by (never rising while that cost stays), and which cost that is.
+    nlohmann::ordered_json curve = nlohmann::ordered_json::array(), rankedBy = nlohmann::ordered_json::array();
+    for (const auto& it : r.optimizer.history) {
+        curve.push_back(it.best.rankedValue());
+        rankedBy.push_back(toString(it.best.rankedBy()));
+    }
     j["best_cost_per_iteration"] = curve;
+    j["best_ranked_by_per_iteration"] = rankedBy;
     nlohmann::ordered_json drones = nlohmann::ordered_json::array();
     if (r.workspace)
         for (size_t i = 0; i < r.workspace->drones.size(); ++i) {
@@ -107,7 +114,7 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
 namespace {
 std::string firstNonFiniteCost(const CostBreakdown& c, const std::string& where) {
     for (auto [v, k] : {std::pair{c.range, "range"}, {c.safe, "safe"}, {c.alt, "alt"}, {c.mission, "mission"}, {c.total, "total"},
-                        {c.violation, "violation"}, {c.fitness(), "fitness"}})
+                        {c.violation, "violation"}, {c.bandViolationM, "band_violation_m"}, {c.fitness(), "fitness"}})
         if (!std::isfinite(v)) return where + "." + k;
     return {};
 }
@@ -132,11 +139,14 @@ std::string firstNonFiniteOutput(const PlanResult& r) {
 }
 
 std::string convergenceCsv(const PlanResult& r) {
-    std::string s = "iteration,evaluations,best_fitness,best_total,range,safe,alt,mission,feasible,mean_fitness\n";
+    // best: the best so far under ranked_by (cost: J; band_violation_m, collision_m: metres), never rising while
+    // ranked_by stays. mean_fitness: the swarm's mean of J plus the penalties (CostBreakdown::fitness).
+    std::string s = "iteration,evaluations,ranked_by,best,best_total,range,safe,alt,mission,feasible,collision_m,band_violation_m,mean_fitness\n";
     for (const auto& it : r.optimizer.history) {
-        s += formatText("%d,%ld,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6f\n", it.iteration, it.evaluations,
-                      it.best.fitness(), it.best.total, it.best.range, it.best.safe, it.best.alt, it.best.mission,
-                      it.best.feasible ? 1 : 0, it.meanFitness);
+        s += formatText("%d,%ld,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.6f\n", it.iteration, it.evaluations,
+                        toString(it.best.rankedBy()), it.best.rankedValue(), it.best.total, it.best.range, it.best.safe,
+                        it.best.alt, it.best.mission, it.best.feasible ? 1 : 0, it.best.violation, it.best.bandViolationM,
+                        it.meanFitness);
     }
     return s;
 }
