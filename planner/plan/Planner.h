@@ -39,7 +39,7 @@ struct PlanOptions {
     // The route search's progress (before the first iteration), on the planning thread; shouldStop stops it too.
     std::function<void(const RouteProgress&)> onRouteProgress;
     // The best path so far, decoded, whenever an iteration improves it (on the optimiser's thread): what a live
-    // view draws while the swarm flies. The final plan may still differ (stacked waypoints are spread after).
+    // view draws while the swarm flies. The final plan may still differ (stacked waypoints are spread or merged after).
     std::function<void(const BestPathReport&)> onBestPath;
 };
 
