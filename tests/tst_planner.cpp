@@ -1,22 +1,63 @@
 #include "TestPaths.h"
 
 #include "cost/RangeTerm.h"
+#include "formation/HeadingTurn.h"
 #include "geometry/SegmentCircle.h"
 #include "mission/MissionJson.h"
+#include "plan/PlanReport.h"
 #include "plan/Planner.h"
 #include "raster/GeoRaster.h"
 #include "study/SceneGenerator.h"
 
 #include <QtTest>
 
+#include <nlohmann/json.hpp>
+
 using namespace fp;
 
 namespace {
+// Whether segments ab and cd cross strictly inside both (plan view).
+bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+    const Eigen::Vector2d r = b - a, s = d - c, q = c - a;
+    const double den = r.x() * s.y() - r.y() * s.x();
+    if (std::abs(den) < 1e-12) return false;
+    const double t = (q.x() * s.y() - q.y() * s.x()) / den, u = (q.x() * r.y() - q.y() * r.x()) / den;
+    return t > 0 && t < 1 && u > 0 && u < 1;
+}
+
 Mission loadOrFail(const QString& rel) {
     const MissionLoad l = loadMissionFile(sourcePath(rel).toStdString());
     if (!l.ok) qFatal("%s", l.errorString().c_str());
     return l.mission;
 }
+// Issue 30: a formation that follows its path, checked from the drones' positions. The formation turns no more
+// than its path (and no heading_turn finding), no centroid leg is stacked, no drone's track crosses another's in
+// plan view, and UAV1's bearing from the centroid, unwrapped step by step, spans less than maxSpanDeg.
+void checkTheFormationFollowsItsPath(const PlanResult& r, double maxSpanDeg) {
+    const HeadingTurn& t = r.audit.headingTurn;
+    QVERIFY2(t.formationDeg <= t.pathDeg + kHeadingTurnToleranceDeg, qPrintable(QString("formation %1 deg, path %2").arg(t.formationDeg).arg(t.pathDeg)));
+    for (const auto& f : r.verdict.findings) QVERIFY2(f.kind != "heading_turn", f.message.c_str());
+    const auto& c = r.path.centroid;
+    for (size_t j = 0; j + 1 < c.size(); ++j)
+        QVERIFY2((c[j + 1] - c[j]).norm() >= kStackedLegM, qPrintable(QString("leg %1 is %2 m").arg(j).arg((c[j + 1] - c[j]).norm())));
+    const auto& d = r.path.drones;
+    for (size_t i = 0; i < d.size(); ++i)
+        for (size_t k = i + 1; k < d.size(); ++k)
+            for (size_t a = 0; a + 1 < d[i].size(); ++a)
+                for (size_t b = 0; b + 1 < d[k].size(); ++b)
+                    QVERIFY2(!segmentsCross(d[i][a].head<2>(), d[i][a + 1].head<2>(), d[k][b].head<2>(), d[k][b + 1].head<2>()),
+                             qPrintable(QString("drone %1 leg %2 crosses drone %3 leg %4").arg(i + 1).arg(a).arg(k + 1).arg(b)));
+    double u = 0, lo = 0, hi = 0, before = 0;
+    for (size_t j = 0; j < c.size(); ++j) {
+        const double bearing = bearingRad(c[j].head<2>(), d[0][j].head<2>());
+        if (j > 0) u += std::remainder(bearing - before, 2 * M_PI);
+        before = bearing;
+        lo = std::min(lo, u);
+        hi = std::max(hi, u);
+    }
+    QVERIFY2((hi - lo) * 180 / M_PI < maxSpanDeg, qPrintable(QString("UAV1's bearing from the centroid spans %1 degrees").arg((hi - lo) * 180 / M_PI)));
+}
+
 } // namespace
 
 class TestPlanner : public QObject {
@@ -65,6 +106,108 @@ private slots:
             QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
             QVERIFY2(r.audit.centroidLengthM <= 1.10 * m.reference->formationDiscM, qPrintable(QString::number(r.audit.centroidLengthM)));
         }
+    }
+
+    // Issue 30: on the real tile, as drawn and with the take-off moved 0.7 m north (as on the sample below).
+    void osbsSceneTurnsNoMoreThanItsPath_data() { osbsScenes(); }
+    void osbsSceneTurnsNoMoreThanItsPath() {
+        REQUIRE_SHARED();
+        QFETCH(QString, file);
+        Mission m = loadOrFail(file);
+        QVERIFY2(QFileInfo::exists(QString::fromStdString(m.imageryFile)), m.imageryFile.c_str());
+        for (double northDeg : {0.0, 6.3e-6}) {
+            m.takeoff.latDeg += northDeg;
+            for (std::uint64_t seed : {1, 2, 3}) {
+                PlanOptions opt;
+                opt.seed = seed;
+                const PlanResult r = planMission(m, opt);
+                QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
+                checkTheFormationFollowsItsPath(r, 180.0);
+                if (QTest::currentTestFailed()) return;
+            }
+        }
+    }
+
+    // Issue 30: the sample with its take-off typed as 12.2332, 109.11456 (0.7 m from the sample's). Before, seed 1
+    // spun the formation a full turn (UAV1's bearing 71, 107, 143, ... 359, 35, 71) beside two waypoints 3 cm apart
+    // and called it ready to fly.
+    void aTakeOffMovedSlightlyDoesNotSpinTheFormation() {
+        Mission m = loadOrFail("maps/orchard.mission.json");
+        m.takeoff = {12.2332, 109.11456};
+        for (std::uint64_t seed : {1, 2, 3}) {
+            PlanOptions opt;
+            opt.seed = seed;
+            const PlanResult r = planMission(m, opt);
+            QVERIFY2(r.status == PlanStatus::ReadyToFly, r.message.c_str());
+            // The path runs between 39 and 95 degrees: the formation never faces further apart than that.
+            checkTheFormationFollowsItsPath(r, 90.0);
+            if (QTest::currentTestFailed()) return;
+        }
+    }
+
+    // Issue 30 point 4: the sample with one obstacle 28 m in radius and 6 m tall across the box. No path stays in
+    // the band (the formation must climb over it), so every best is collision-free and out of band, ranked by its
+    // metres outside the band: convergence.csv's best_fitness (J plus the penalties) rose from 6,797 at iteration 50
+    // to 215,511 at 60 as the band violation fell and J_safe (the scoring margin over the top) jumped, and the app
+    // said "unsafe penalty 1000.00" beside "collision-free". The recorded best never rises under the cost it is
+    // ranked by, the report says which cost that is, and the final terms agree with the verdict.
+    void theRecordedBestNeverGetsWorseUnderItsOwnCost() {
+        Mission m = loadOrFail("maps/orchard.mission.json");
+        ObstacleSpec wall;
+        wall.name = "big";
+        wall.kind = "building";
+        wall.center = {0.5 * (m.workspaceSw.latDeg + m.workspaceNe.latDeg), 0.5 * (m.workspaceSw.lonDeg + m.workspaceNe.lonDeg)};
+        wall.radiusM = 28.0;
+        wall.heightM = 6.0;
+        m.obstacles = {wall};
+        PlanOptions opt;
+        opt.seed = 1;
+        const PlanResult r = planMission(m, opt);
+        QCOMPARE(int(r.verdict.level), int(VerdictLevel::NotReady));
+        const auto& history = r.optimizer.history;
+        QCOMPARE(history.size(), size_t(101));
+        // The case the issue saw: J plus the penalties rises somewhere while the best improves by the ranking.
+        bool penalisedRose = false;
+        for (size_t k = 1; k < history.size(); ++k) penalisedRose = penalisedRose || history[k].best.fitness() > history[k - 1].best.fitness();
+        QVERIFY(penalisedRose);
+        // What betterThan ranks a best under, from its own fields: 2 in collision, 1 out of band, 0 feasible.
+        auto tier = [](const CostBreakdown& c) { return c.feasible ? 0 : !c.collisionFree || c.violation > 0 ? 2 : 1; };
+        const char* tierName[] = {"cost", "band_violation_m", "collision_m"};
+        const auto report = nlohmann::json::parse(planReportJson(m, r, {}));
+        const auto& curve = report.at("best_cost_per_iteration");
+        QCOMPARE(curve.size(), history.size());
+        for (size_t k = 1; k < history.size(); ++k) {
+            QVERIFY(tier(history[k].best) <= tier(history[k - 1].best));
+            if (tier(history[k].best) == tier(history[k - 1].best))
+                QVERIFY2(curve[k].get<double>() <= curve[k - 1].get<double>(),
+                         qPrintable(QString("iteration %1: best %2 after %3").arg(k).arg(curve[k].get<double>()).arg(curve[k - 1].get<double>())));
+        }
+        // Each number says which cost it is under, and convergence.csv says the same.
+        QVERIFY(report.contains("best_ranked_by_per_iteration"));
+        const auto& names = report.at("best_ranked_by_per_iteration");
+        const QStringList rows = QString::fromStdString(convergenceCsv(r)).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(rows.size(), int(history.size()) + 1);
+        const QStringList header = rows[0].split(',');
+        const int byColumn = int(header.indexOf("ranked_by")), bestColumn = int(header.indexOf("best"));
+        QVERIFY2(byColumn >= 0 && bestColumn >= 0, qPrintable(rows[0]));
+        for (size_t k = 0; k < history.size(); ++k) {
+            QCOMPARE(QString::fromStdString(names[k].get<std::string>()), QString(tierName[tier(history[k].best)]));
+            const QStringList cells = rows[int(k) + 1].split(',');
+            QCOMPARE(cells[byColumn], QString(tierName[tier(history[k].best)]));
+            QVERIFY(std::abs(cells[bestColumn].toDouble() - curve[k].get<double>()) <= 1e-6 * std::max(1.0, std::abs(curve[k].get<double>())));
+        }
+        // The plan's own terms agree with the verdict: collision-free, out of band (by the figure the audit found).
+        const auto& cost = report.at("cost");
+        QCOMPARE(cost.at("collision_free").get<bool>(), true);
+        QCOMPARE(cost.at("feasible").get<bool>(), false);
+        QCOMPARE(QString::fromStdString(cost.at("ranked_by").get<std::string>()), QString("band_violation_m"));
+        QVERIFY(cost.at("band_violation_m").get<double>() > 0);
+        bool outOfBand = false;
+        for (const auto& f : r.verdict.findings) {
+            QVERIFY2(f.severity != FindingSeverity::Safety, f.message.c_str());
+            outOfBand = outOfBand || f.kind == "altitude_band";
+        }
+        QVERIFY(outOfBand);
     }
 
     void osbsSceneLiesOnTheTile_data() { osbsScenes(); }

@@ -85,10 +85,11 @@ int runPlan(const Args& a) {
         std::fprintf(stderr, "the optimiser's best path by its cost (the verdict, after the run, judges the plan as flown):\n");
         const bool bandIsConstraint = mission->weights.altitudeBandIsConstraint;
         opt.onIteration = [terminal, lastIteration, bandIsConstraint](const fp::IterationReport& r) {
-            // On a terminal one line rewritten in place; in a log every tenth iteration.
+            // On a terminal one line rewritten in place; in a log every tenth iteration. The best under the cost it
+            // is ranked by: J when the path is clear and in band, else its metres outside the band or in collision.
             if (!terminal && r.iteration % 10 != 0 && r.iteration != lastIteration) return;
             std::fprintf(stderr, "%siteration %4d  evaluations %7ld  best %10.3f %s  mean %12.3f%s", terminal ? "\r" : "",
-                         r.iteration, r.evaluations, r.best.fitness(), costJudgement(r.best, bandIsConstraint), r.meanFitness, terminal ? "" : "\n");
+                         r.iteration, r.evaluations, r.best.rankedValue(), costJudgement(r.best, bandIsConstraint), r.meanFitness, terminal ? "" : "\n");
         };
     }
     if (wopt.frame == fp::AltitudeFrame::Absolute) {
