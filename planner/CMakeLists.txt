@@ -25,6 +25,7 @@ add_library(fp_planner STATIC
   flight/WaypointNav.cpp
   flight/AutoFlight.cpp
   flight/FlownTrack.cpp
+  formation/HeadingTurn.cpp
   flight/FlightMetrics.cpp
   cost/RangeTerm.cpp
   cost/SafetyPairs.cpp
@@ -54,6 +55,7 @@ add_library(fp_planner STATIC
   plan/FlightCheck.cpp
   plan/Verdict.cpp
   plan/Untangle.cpp
+  plan/StackedWaypoints.cpp
   plan/Planner.cpp
   plan/PlanReport.cpp
   study/SceneGenerator.cpp
