@@ -14,7 +14,7 @@ n=0
 for frame in relative absolute terrain; do
   for speed in "" 1.5; do  # fractional: it goes in the DO_CHANGE_SPEED items (a faster formation is not ready to fly)
     dir="$out/$frame${speed:+-speed}"
-    args=(plan "$src/maps/orchard.mission.json" --out "$dir" --altitude-frame $frame --iterations 20 --quiet)
+    args=(plan "$src/maps/orchard.mission.json" --out "$dir" --altitude-frame $frame --iterations 20 --quiet --start-utc 12:00:00)
     [ -n "$speed" ] && args+=(--speed "$speed")
     # The absolute frame needs the site's elevation: the sample states it (terrain.datum_amsl_m or a DEM datum).
     "$cli" "${args[@]}"
@@ -30,11 +30,13 @@ for frame in relative absolute terrain; do
       if [ "$frame" = terrain ]; then [ "$unscaled" -gt 0 ] || { echo "$f: frame 10 scaling not reported"; exit 1; }
       else [ "$unscaled" -eq 0 ] || { echo "$f: unscaled positions reported outside frame 10"; exit 1; }; fi
     done
-    # Every leg's own (fractional) ground speed is in a DO_CHANGE_SPEED row (p1 = 1) before its NAV_WAYPOINT.
+    # Every leg's own (fractional) ground speed is in a DO_CHANGE_SPEED row (p1 = 1) before its NAV_WAYPOINT: every
+    # waypoint but the first, the drone's slot over its take-off spot; the start is a NAV_DELAY (93) to 12:00:00.
     for f in "$dir"/*.waypoints; do
       speeds=$(grep -cP "^\d+\t0\t3\t178\t1\.00000000\t\d+\.\d{8}\t" "$f" || true)
       waypoints=$(grep -cP "^\d+\t0\t\d+\t16\t" "$f" || true)
-      [ "$speeds" -eq "$waypoints" ] && [ "$speeds" -gt 0 ] || { echo "$f: $speeds DO_CHANGE_SPEED rows for $waypoints waypoints"; exit 1; }
+      [ "$speeds" -eq $((waypoints - 1)) ] && [ "$speeds" -gt 0 ] || { echo "$f: $speeds DO_CHANGE_SPEED rows for $waypoints waypoints"; exit 1; }
+      grep -qP "^3\t0\t3\t93\t-1\.00000000\t12\.00000000\t0\.00000000\t0\.00000000\t" "$f" || { echo "$f: no start NAV_DELAY to 12:00:00 in row 3"; exit 1; }
     done
     n=$((n + 1))
   done

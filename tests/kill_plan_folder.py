@@ -50,7 +50,7 @@ def snapshot(folder):
 
 
 def plan(cli, mission, out, seed):
-    return subprocess.Popen([cli, "plan", mission, "--out", out, "--seed", str(seed), "--quiet"],
+    return subprocess.Popen([cli, "plan", mission, "--out", out, "--seed", str(seed), "--quiet", "--start-utc", "12:00:00"],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 

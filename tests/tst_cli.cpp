@@ -81,7 +81,7 @@ class TestCli : public QObject {
 private slots:
     void plansTheSampleMission() {
         QTemporaryDir out;
-        const Run r = cli({"plan", sourcePath("maps/orchard.mission.json"), "--out", out.path(), "--seed", "3"});
+        const Run r = cli({"plan", "--start-utc", "12:00:00", sourcePath("maps/orchard.mission.json"), "--out", out.path(), "--seed", "3"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         for (const char* f : {"UAV1.waypoints", "UAV2.waypoints", "UAV3.waypoints", "report.json", "convergence.csv"})
             QVERIFY2(QFileInfo::exists(out.filePath(f)), f);
@@ -101,8 +101,8 @@ private slots:
 
     void sameSeedSameFiles() {
         QTemporaryDir a, b;
-        QCOMPARE(cli({"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", a.path(), "--seed", "9", "--quiet"}).exitCode, 0);
-        QCOMPARE(cli({"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", b.path(), "--seed", "9", "--quiet", "--threads", "1"}).exitCode, 0);
+        QCOMPARE(cli({"plan", "--start-utc", "12:00:00", sourcePath("tests/fixtures/small.mission.json"), "--out", a.path(), "--seed", "9", "--quiet"}).exitCode, 0);
+        QCOMPARE(cli({"plan", "--start-utc", "12:00:00", sourcePath("tests/fixtures/small.mission.json"), "--out", b.path(), "--seed", "9", "--quiet", "--threads", "1"}).exitCode, 0);
         QFile fa(a.filePath("UAV2.waypoints")), fb(b.filePath("UAV2.waypoints"));
         QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
         QCOMPARE(fa.readAll(), fb.readAll());
@@ -111,7 +111,7 @@ private slots:
     void planesTheSharedSceneAsItIs() {
         REQUIRE_SHARED();
         QTemporaryDir out;
-        const Run r = cli({"plan", sharedPath("scenes/orchard.json"), "--out", out.path(), "--quiet", "--iterations", "30"});
+        const Run r = cli({"plan", "--start-utc", "12:00:00", sharedPath("scenes/orchard.json"), "--out", out.path(), "--quiet", "--iterations", "30"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY(QFileInfo::exists(out.filePath("UAV1.waypoints")));
     }
@@ -123,7 +123,7 @@ private slots:
         QVERIFY(stale.open(QIODevice::WriteOnly));
         stale.write("QGC WPL 110\n");
         stale.close();
-        const Run r = cli({"plan", sourcePath("tests/fixtures/wall.mission.json"), "--out", out.path(), "--quiet"});
+        const Run r = cli({"plan", "--start-utc", "12:00:00", sourcePath("tests/fixtures/wall.mission.json"), "--out", out.path(), "--quiet"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("No safe path"), qPrintable(r.err));
         QVERIFY(r.err.contains("NO waypoint files"));
@@ -138,7 +138,7 @@ private slots:
         QVERIFY(stale.open(QIODevice::WriteOnly));
         stale.write("{}");
         stale.close();
-        const Run r = cli({"plan", sourcePath("tests/fixtures/low-wall.mission.json"), "--out", out.path(), "--quiet"});
+        const Run r = cli({"plan", "--start-utc", "12:00:00", sourcePath("tests/fixtures/low-wall.mission.json"), "--out", out.path(), "--quiet"});
         QCOMPARE(r.exitCode, 3);
         QVERIFY2(r.err.contains("Collision-free but NOT ready to fly"), qPrintable(r.err));
         QVERIFY2(r.err.contains("above the altitude band"), qPrintable(r.err));
@@ -161,7 +161,7 @@ private slots:
         QVERIFY(band);
 
         // Asked for explicitly, the files are written, and the status still says the plan is not ready.
-        const Run forced = cli({"plan", sourcePath("tests/fixtures/low-wall.mission.json"), "--out", out.path(), "--quiet", "--allow-out-of-band"});
+        const Run forced = cli({"plan", "--start-utc", "12:00:00", sourcePath("tests/fixtures/low-wall.mission.json"), "--out", out.path(), "--quiet", "--allow-out-of-band"});
         QCOMPARE(forced.exitCode, 3);
         QVERIFY(forced.err.contains("NOT ready to fly"));
         for (const char* f : {"UAV1.waypoints", "UAV2.waypoints", "UAV3.waypoints", "plan.kml"}) QVERIFY2(QFileInfo::exists(out.filePath(f)), f);
@@ -169,7 +169,7 @@ private slots:
 
     void theOverrideDoesNotWriteAnUnsafePlan() {
         QTemporaryDir out;
-        const Run r = cli({"plan", sourcePath("tests/fixtures/wall.mission.json"), "--out", out.path(), "--quiet", "--allow-out-of-band"});
+        const Run r = cli({"plan", "--start-utc", "12:00:00", sourcePath("tests/fixtures/wall.mission.json"), "--out", out.path(), "--quiet", "--allow-out-of-band"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(QDir(out.path()).entryList({"*.waypoints"}).isEmpty());
     }
@@ -180,7 +180,7 @@ private slots:
         QVERIFY(files.size() >= 15);
         for (const QString& f : files) {
             QTemporaryDir out;
-            const Run r = cli({"plan", bad.filePath(f), "--out", out.path(), "--quiet"});
+            const Run r = cli({"plan", "--start-utc", "12:00:00", bad.filePath(f), "--out", out.path(), "--quiet"});
             QVERIFY2(r.exitCode == 65, qPrintable(f + ": exit " + QString::number(r.exitCode) + " " + r.err));
             QVERIFY2(r.err.contains(f) && r.err.contains("error"), qPrintable(f + ": " + r.err));
             QVERIFY(QDir(out.path()).entryList({"*.waypoints"}).isEmpty());
@@ -230,7 +230,7 @@ private slots:
         QTemporaryDir out;
         const QString mission = sourcePath("maps/orchard.mission.json");
         for (const char* frame : {"relative", "absolute", "terrain"}) {
-            const Run plan = cli({"plan", mission, "--out", out.filePath(frame), "--altitude-frame", frame, "--speed", "1.5", "--quiet"});
+            const Run plan = cli({"plan", "--start-utc", "12:00:00", mission, "--out", out.filePath(frame), "--altitude-frame", frame, "--speed", "1.5", "--quiet"});
             QVERIFY2(plan.exitCode == 0, qPrintable(plan.err));
             for (const char* drone : {"UAV1", "UAV2", "UAV3"})
                 for (const char* ext : {".waypoints", ".plan"}) {
@@ -286,7 +286,7 @@ private slots:
     void absoluteFrameNeedsTheSiteElevation() {
         QTemporaryDir out;
         const QString small = sourcePath("tests/fixtures/small.mission.json");
-        const Run refused = cli({"plan", small, "--out", out.filePath("no"), "--altitude-frame", "absolute", "--quiet"});
+        const Run refused = cli({"plan", "--start-utc", "12:00:00", small, "--out", out.filePath("no"), "--altitude-frame", "absolute", "--quiet"});
         QCOMPARE(refused.exitCode, 65);
         QVERIFY2(refused.err.contains("site_elevation_amsl_m") && refused.err.contains("Fix:"), qPrintable(refused.err));
         QVERIFY(!QFileInfo::exists(out.filePath("no/UAV1.waypoints")));
@@ -299,7 +299,7 @@ private slots:
         QVERIFY(w.open(QIODevice::WriteOnly));
         w.write(QJsonDocument(m).toJson());
         w.close();
-        const Run ok = cli({"plan", stated, "--out", out.filePath("yes"), "--altitude-frame", "absolute"});
+        const Run ok = cli({"plan", "--start-utc", "12:00:00", stated, "--out", out.filePath("yes"), "--altitude-frame", "absolute"});
         QVERIFY2(ok.exitCode == 0, qPrintable(ok.err));
         QVERIFY2(ok.err.contains("absolute altitudes from the mission's site elevation"), qPrintable(ok.err));
         // Row 0 (home) is the drone's own take-off ground above sea level: about 20 m on this gentle slope.
@@ -339,7 +339,7 @@ private slots:
             {sourcePath("tests/fixtures/small.mission.json"), fp::cli::kExitOk, "(clear, in band)"},
         };
         for (const Case& c : cases) {
-            const Run r = cli({"plan", c.mission, "--out", dir.filePath("out")});
+            const Run r = cli({"plan", "--start-utc", "12:00:00", c.mission, "--out", dir.filePath("out")});
             QVERIFY2(r.exitCode == c.exit, qPrintable(c.mission + ": exit " + QString::number(r.exitCode) + "\n" + r.err));
             QStringList progress;
             for (const QString& line : r.err.split('\n'))
@@ -379,9 +379,9 @@ private slots:
         }
         QVERIFY2(QDir(dir.path()).isEmpty(), qPrintable(QDir(dir.path()).entryList().join(", ")));
         // A flag given a value, and options before the command, are refused too.
-        QCOMPARE(cli({"plan", small, "--out", dir.filePath("plan"), "--quiet=yes"}).exitCode, fp::cli::kExitUsage);
+        QCOMPARE(cli({"plan", "--start-utc", "12:00:00", small, "--out", dir.filePath("plan"), "--quiet=yes"}).exitCode, fp::cli::kExitUsage);
         QCOMPARE(cli({"--quiet", "plan", small, "--out", dir.filePath("plan")}).exitCode, fp::cli::kExitUsage);
-        QCOMPARE(cli({"plan", "--help"}).exitCode, fp::cli::kExitOk);
+        QCOMPARE(cli({"plan", "--start-utc", "12:00:00", "--help"}).exitCode, fp::cli::kExitOk);
     }
 
     // What each command takes is one list: the options the command says it takes when it refuses one, its
@@ -454,7 +454,7 @@ private slots:
         QTemporaryDir dir;
         const QString small = sourcePath("tests/fixtures/small.mission.json");
         const rlim_t oneGiB = rlim_t(1) << 30;
-        const Run plan = cliWithAddressSpace({"plan", small, "--out", dir.filePath("plan"), "--quiet", "--threads", "1024"}, oneGiB);
+        const Run plan = cliWithAddressSpace({"plan", "--start-utc", "12:00:00", small, "--out", dir.filePath("plan"), "--quiet", "--threads", "1024"}, oneGiB);
         QVERIFY2(plan.exitCode == fp::cli::kExitThreads, qPrintable(QString::number(plan.exitCode) + ": " + plan.err));
         QVERIFY2(plan.err.contains("cannot start thread") && plan.err.contains("--threads"), qPrintable(plan.err));
         QVERIFY(QDir(dir.filePath("plan")).entryList({"*.waypoints"}).isEmpty());
@@ -462,18 +462,18 @@ private slots:
                                                  "--iterations", "2", "--algorithms", "gepso", "--threads", "1024"}, oneGiB);
         QVERIFY2(compare.exitCode == fp::cli::kExitThreads, qPrintable(QString::number(compare.exitCode) + ": " + compare.err));
         // The limit is what refused them: the same plan on two threads is made under it.
-        QCOMPARE(cliWithAddressSpace({"plan", small, "--out", dir.filePath("plan"), "--quiet", "--threads", "2"}, oneGiB).exitCode,
+        QCOMPARE(cliWithAddressSpace({"plan", "--start-utc", "12:00:00", small, "--out", dir.filePath("plan"), "--quiet", "--threads", "2"}, oneGiB).exitCode,
                  fp::cli::kExitOk);
     }
 
     void badCommandLines() {
         QCOMPARE(cli({}).exitCode, 64);
         QCOMPARE(cli({"fly"}).exitCode, 64);
-        QCOMPARE(cli({"plan", sourcePath("maps/orchard.mission.json")}).exitCode, 64);  // no --out
-        const Run r = cli({"plan", sourcePath("maps/orchard.mission.json"), "--out", "/tmp/x", "--particles", "many"});
+        QCOMPARE(cli({"plan", "--start-utc", "12:00:00", sourcePath("maps/orchard.mission.json")}).exitCode, 64);  // no --out
+        const Run r = cli({"plan", "--start-utc", "12:00:00", sourcePath("maps/orchard.mission.json"), "--out", "/tmp/x", "--particles", "many"});
         QCOMPARE(r.exitCode, 64);
         QVERIFY(r.err.contains("--particles"));
-        QCOMPARE(cli({"plan", sourcePath("maps/orchard.mission.json"), "--out", "/tmp/x", "--bogus"}).exitCode, 64);
+        QCOMPARE(cli({"plan", "--start-utc", "12:00:00", sourcePath("maps/orchard.mission.json"), "--out", "/tmp/x", "--bogus"}).exitCode, 64);
         QCOMPARE(cli({"validate", "/nonexistent.json"}).exitCode, 65);
     }
 };

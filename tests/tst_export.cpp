@@ -61,23 +61,28 @@ private slots:
                 for (int c : {4, 5, 6, 7, 10}) QVERIFY(std::regex_match(f[size_t(c)], number));
                 QCOMPARE(std::stoi(f[0]), int(i - 1));
             }
-            // Home, take-off, 3 free waypoints and the point above landing, land.
-            QCOMPARE(rows.size(), size_t(1 + 1 + 1 + 3 + 1 + 1));
+            // Home, take-off, the slot (the take-off spot at its height), 3 free waypoints and the point above
+            // landing, land.
+            QCOMPARE(rows.size(), size_t(1 + 1 + 1 + 1 + 3 + 1 + 1));
             const auto home = fields(rows[1]);
             QCOMPARE(home[1], std::string("1"));
             QCOMPARE(home[2], std::string("0"));  // home is absolute (AMSL)
             QCOMPARE(std::stoi(fields(rows[2])[3]), int(mav::NavTakeoff));
             QCOMPARE(std::stoi(fields(rows[3])[3]), int(mav::NavWaypoint));
+            QCOMPARE(fields(rows[3])[8], home[8]);  // the slot is over home
+            QCOMPARE(fields(rows[3])[9], home[9]);
+            QCOMPARE(fields(rows[3])[10], fields(rows[2])[10]);  // at the take-off's height
+            QCOMPARE(std::stoi(fields(rows[4])[3]), int(mav::NavWaypoint));
             QCOMPARE(std::stoi(fields(rows.back())[3]), int(mav::NavLand));
             const int expectFrame = frame == AltitudeFrame::RelativeToHome ? 3 : frame == AltitudeFrame::Absolute ? 0 : 10;
-            QCOMPARE(std::stoi(fields(rows[3])[2]), expectFrame);
+            QCOMPARE(std::stoi(fields(rows[4])[2]), expectFrame);
         }
     }
 
     void positionsAreTheDronesOwn() {
         const auto rows = lines(waypointsText(*ws_, path_, 0));
-        // Row for free waypoint 1 (file row 3) is drone 0's position there, to 8 decimals (about 1 mm).
-        const auto f = fields(rows[3]);
+        // Row for free waypoint 1 (file row 4, after the slot) is drone 0's position there, to 8 decimals (about 1 mm).
+        const auto f = fields(rows[4]);
         const GeoPoint g = ws_->frame.toGeo(path_.drones[0][1].head<2>());
         QVERIFY(std::abs(std::stod(f[8]) - g.latDeg) < 1e-8);
         QVERIFY(std::abs(std::stod(f[9]) - g.lonDeg) < 1e-8);
@@ -96,9 +101,37 @@ private slots:
         WaypointsOptions opt;
         opt.cruiseSpeedMps = 3.5;
         const auto rows = lines(waypointsText(*ws_, path_, 2, opt));
-        const auto f = fields(rows[3]);
+        const auto f = fields(rows[4]);  // after home, take-off and the slot
         QCOMPARE(std::stoi(f[3]), int(mav::DoChangeSpeed));
         QCOMPARE(std::stod(f[5]), 3.5);
+    }
+
+    // The synchronised start: after the slot a NAV_DELAY (93) with param1 -1 and the UTC hour, minute and second,
+    // before any DO_CHANGE_SPEED (ArduCopter 4.2-4.4 lose one given straight after a TAKEOFF: issue 21080).
+    void theStartIsANavDelayToItsTimeOfDay() {
+        WaypointsOptions opt;
+        opt.startSecondOfDay = 9 * 3600 + 5 * 60 + 7;
+        opt.cruiseSpeedMps = 2.0;
+        const auto rows = lines(waypointsText(*ws_, path_, 0, opt));
+        const auto slot = fields(rows[3]);
+        const auto delay = fields(rows[4]);
+        QCOMPARE(std::stoi(slot[3]), int(mav::NavWaypoint));
+        QCOMPARE(std::stoi(delay[3]), int(mav::NavDelay));
+        QCOMPARE(std::stod(delay[4]), -1.0);
+        QCOMPARE(std::stod(delay[5]), 9.0);
+        QCOMPARE(std::stod(delay[6]), 5.0);
+        QCOMPARE(std::stod(delay[7]), 7.0);
+        QCOMPARE(std::stoi(fields(rows[5])[3]), int(mav::DoChangeSpeed));
+        // A stop: after its waypoint a NAV_DELAY to its second of the minute only (hour and minute -1).
+        opt.stops = {{2, 70}};
+        const auto withStop = lines(waypointsText(*ws_, path_, 0, opt));
+        QCOMPARE(withStop.size(), rows.size() + 1);
+        const auto stop = fields(withStop[8]);  // the second free waypoint's row is 7 (home, take-off, slot, delay, speed, wp1, wp2)
+        QCOMPARE(std::stoi(fields(withStop[7])[3]), int(mav::NavWaypoint));
+        QCOMPARE(std::stoi(stop[3]), int(mav::NavDelay));
+        QCOMPARE(std::stod(stop[5]), -1.0);
+        QCOMPARE(std::stod(stop[6]), -1.0);
+        QCOMPARE(std::stod(stop[7]), double((7 + 70) % 60));
     }
 
     void fileNamesFromDroneNames() {

@@ -260,8 +260,9 @@ private slots:
         QVERIFY2(s.cruiseFactor > 1.0 && s.cruiseFactor < 1.3, qPrintable(QString::number(s.cruiseFactor)));
     }
 
-    // Where the formation turns, its drones' legs differ: the turning leg is flown from a stop to a stop, each drone
-    // at its own speed so that all take the same time, and they leave each stop together at a whole second.
+    // Where the formation turns, its drones' legs differ: each drone gets its own speeds, fitted with the flight model
+    // so they pass each waypoint together; where that is not enough the turning leg is flown from a stop to a stop,
+    // all taking the same time, and they leave each stop together at a whole second.
     void aTurningLegIsFlownFromStopToStop() {
         Workspace ws = flatWorkspace();
         ws.landingM = {40, 40};
@@ -276,17 +277,26 @@ private slots:
         for (size_t j = 0; j < s.legTurns.size(); ++j) {
             if (!s.legTurns[j]) continue;
             turns = true;
-            // Both ends are stops (or the path's ends).
-            for (size_t k : {j, j + 1}) {
-                if (k == 0 || k + 1 == path.centroid.size()) continue;
-                bool stop = false;
-                for (const auto& st : s.stops) stop = stop || st.pathPoint == int(k);
-                QVERIFY2(stop, qPrintable(QString("leg %1 turns; waypoint %2 is no stop").arg(j + 1).arg(k)));
+            auto isStop = [&](size_t k) {
+                if (k == 0 || k + 1 == path.centroid.size()) return true;
+                for (const auto& st : s.stops)
+                    if (st.pathPoint == int(k)) return true;
+                return false;
+            };
+            if (isStop(j) && isStop(j + 1)) {
+                // Flown from rest to rest: each drone's own speed so that all take the same time.
+                const double t0 = restToRest(path.drones[0][j + 1] - path.drones[0][j], s.droneLegSpeedsMps[0][j]);
+                for (size_t i = 1; i < path.drones.size(); ++i)
+                    QVERIFY(std::abs(restToRest(path.drones[i][j + 1] - path.drones[i][j], s.droneLegSpeedsMps[i][j]) - t0) < 1e-4);
+            } else {
+                // Flown through: each drone's speeds fitted so that they pass its end together.
+                double lo = 1e300, hi = -1e300;
+                for (const auto& f : s.flights) {
+                    lo = std::min(lo, f.waypointReachedS[j + 1]);
+                    hi = std::max(hi, f.waypointReachedS[j + 1]);
+                }
+                QVERIFY2(hi - lo < kArrivalSpreadToleranceS, qPrintable(QString("leg %1: %2 s").arg(j + 1).arg(hi - lo)));
             }
-            // Each drone's rest-to-rest time on it is the same.
-            const double t0 = restToRest(path.drones[0][j + 1] - path.drones[0][j], s.droneLegSpeedsMps[0][j]);
-            for (size_t i = 1; i < path.drones.size(); ++i)
-                QVERIFY(std::abs(restToRest(path.drones[i][j + 1] - path.drones[i][j], s.droneLegSpeedsMps[i][j]) - t0) < 1e-4);
         }
         QVERIFY(turns);
         // They leave every stop at its second together.
@@ -454,7 +464,9 @@ private slots:
         QVERIFY(c.metrics.maxArrivalSpreadS < 0.25);
         for (const auto& f : c.findings) QVERIFY2(f.severity == FindingSeverity::Note, f.message.c_str());
         // Without a start time the same flight is not ready: three drones cannot be switched on together by hand.
-        const FlightCheck unsynced = checkFlight(ws, path);
+        FlightCheckOptions byHand;
+        byHand.requireStartTime = true;
+        const FlightCheck unsynced = checkFlight(ws, path, byHand);
         bool noStart = false;
         for (const auto& f : unsynced.findings) noStart = noStart || (f.kind == "no_start_time" && f.severity == FindingSeverity::Requirement);
         QVERIFY(noStart);

@@ -64,9 +64,33 @@ private slots:
         computeHeadings(ws, {V3(0, 0, 5), V3(0, 10, 5), V3(10, 10, 5), V3(20, 20, 5)}, h);
         QCOMPARE(h.size(), size_t(4));
         QCOMPARE(h[0], 0.0);                         // take-off heading
-        QVERIFY(std::abs(h[1] - M_PI / 4) < 1e-12);  // north then east: north-east
-        QVERIFY(std::abs(h[2] - (M_PI / 2 + M_PI / 4) / 2) < 1e-12);  // east then north-east
+        QVERIFY(std::abs(h[1] - M_PI / 4) < 1e-12);  // north then east: north-east (45 degrees from the take-off's)
+        // East then north-east: the bisector, 67.5 degrees, is within kHeadingHoldRad (30) of the 45 before: held.
+        QVERIFY(std::abs(h[2] - M_PI / 4) < 1e-12);
         QCOMPARE(h[3], M_PI / 2);                    // landing heading
+    }
+
+    // A path that wiggles by less than kHeadingHoldRad keeps the formation's heading: its drones' legs are then the
+    // same vectors, which ArduCopter flies the same (no stop is needed to keep them together); a turn beyond it is
+    // followed.
+    void smallWigglesHoldTheHeading() {
+        Workspace ws = triangleWorkspace(true);
+        ws.flight.maxHeadingChangeDeg = 180;
+        ws.landingHeadingRad = 0.0;
+        std::vector<double> h;
+        computeHeadings(ws, {V3(0, 0, 5), V3(2, 10, 5), V3(-1, 20, 5), V3(3, 30, 5), V3(0, 40, 5)}, h);
+        for (double x : h) QCOMPARE(x, 0.0);
+        FormationPath p;
+        p.centroid = {V3(0, 0, 5), V3(2, 10, 5), V3(-1, 20, 5), V3(3, 30, 5), V3(0, 40, 5)};
+        buildFormationPath(ws, p);
+        for (size_t j = 0; j + 1 < p.centroid.size(); ++j)
+            for (size_t i = 1; i < p.drones.size(); ++i)
+                QVERIFY((p.drones[i][j + 1] - p.drones[i][j] - (p.drones[0][j + 1] - p.drones[0][j])).norm() < 1e-12);
+        // A corner of 90 degrees is followed (the bisector at the corner, beyond the hold).
+        ws.landingHeadingRad = M_PI / 2;
+        computeHeadings(ws, {V3(0, 0, 5), V3(0, 20, 5), V3(20, 20, 5), V3(40, 20, 5)}, h);
+        QVERIFY(std::abs(h[1] - M_PI / 4) < 1e-12);
+        QVERIFY(std::abs(h[2] - M_PI / 2) < 1e-12);
     }
 
     void stackedWaypointsKeepThePreviousHeading() {

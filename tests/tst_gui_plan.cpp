@@ -213,10 +213,10 @@ private slots:
         QTemporaryDir app, cli;
         QVERIFY(w.exportPlanTo(app.path(), false, noonStart()));
         QProcess p;
-        p.start(QStringLiteral(FP_CLI), {"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", cli.path(), "--quiet"});
+        p.start(QStringLiteral(FP_CLI), {"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", cli.path(), "--quiet", "--start-utc", "12:00:00"});
         QVERIFY(p.waitForFinished(120000));
         QCOMPARE(p.exitCode(), 0);
-        for (const char* f : {"UAV1.waypoints", "UAV2.waypoints", "UAV3.waypoints", "UAV1.plan", "plan.kml"}) {
+        for (const char* f : {"UAV1.waypoints", "UAV2.waypoints", "UAV3.waypoints", "UAV1.plan", "plan.kml", "vehicle.param"}) {
             QVERIFY2(!readAll(app.filePath(f)).isEmpty(), f);
             QVERIFY2(readAll(app.filePath(f)) == readAll(cli.filePath(f)), f);
         }
@@ -236,8 +236,11 @@ private slots:
             put(out + "/MANIFEST.txt", "# an earlier plan\nUAV9.waypoints\t12\n");
             put(out + "/notes.txt", "the operator's own file\n");
             QVERIFY2(w.exportPlanTo(out, false, noonStart()), qPrintable(w.lastError()));
+            // The same files as the command line's plan (plan/PlanFolder.h): report.json, so that `simulate` reads an
+            // export's folder too, and vehicle.param, the parameters the plan assumes.
             const QStringList expected = {"MANIFEST.txt", "UAV1.plan", "UAV1.waypoints", "UAV2.plan", "UAV2.waypoints",
-                                          "UAV3.plan", "UAV3.waypoints", "notes.txt", "plan.kml"};
+                                          "UAV3.plan", "UAV3.waypoints", "convergence.csv", "notes.txt", "plan.kml",
+                                          "report.json", "vehicle.param"};
             QCOMPARE(QDir(out).entryList(QDir::Files | QDir::Hidden, QDir::Name), expected);
             QCOMPARE(QDir(parent.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot), QStringList{"export"});
             QVERIFY2(w.statusBar()->currentMessage().contains("removed UAV9.waypoints"), qPrintable(w.statusBar()->currentMessage()));
@@ -266,8 +269,10 @@ private slots:
         const auto& flights = w.planner()->lastResult()->schedule.flights;
         const auto markers = preview->mapMarkerPositions();
         QCOMPARE(markers.size(), flights.size());
+        // The preview's time counts from the first drone's switch-on (the flights' clock is the time of day).
+        const double clock0 = w.planner()->lastResult()->flight.firstSwitchOnS;
         for (size_t i = 0; i < flights.size(); ++i) {
-            const auto p = flights[i].positionAt(mid);
+            const auto p = flights[i].positionAt(clock0 + mid);
             const QPointF expected = w.map()->sceneFromGeo(w.planner()->lastResult()->workspace->frame.toGeo(p.head<2>()));
             QVERIFY(QLineF(markers[i], expected).length() < 1e-6);
         }
@@ -281,14 +286,25 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(preview->timeS() > 0, 5000);
         preview->playButton()->click();
         QVERIFY(!preview->playing());
+        // 1x, 4x and 16x: a tick of the play timer moves the flight on by that many times its interval.
+        QCOMPARE(preview->speedBox()->count(), 3);
+        for (double rate : {1.0, 4.0, 16.0}) {
+            preview->speedBox()->setCurrentIndex(preview->speedBox()->findData(rate));
+            QCOMPARE(preview->playbackRate(), rate);
+            preview->setTimeS(1.0);
+            preview->playOneTick();
+            QVERIFY2(std::abs(preview->timeS() - (1.0 + rate * FlightPreview::kTickS)) < 1e-9, qPrintable(QString::number(preview->timeS())));
+        }
         // The export dialog previews exactly what it writes, in the chosen frame and with the speed.
         ExportDialog dialog(w.planner()->lastResult());
         dialog.frameBox()->setCurrentIndex(1);
         dialog.speedBox()->setChecked(true);
         QVERIFY(dialog.previewText().contains("\t178\t"));           // DO_CHANGE_SPEED
-        // One before every NAV_WAYPOINT (the leg's own speed), and the flight's time and the model's verdict shown.
-        QCOMPARE(dialog.previewText().count("\t178\t"), dialog.previewText().count("\t16\t") - 1);
-        QVERIFY2(dialog.flightText().startsWith("Flight time "), qPrintable(dialog.flightText()));
+        // One before every NAV_WAYPOINT (the leg's own speed) but home's row and the slot over the take-off spot, the
+        // start's NAV_DELAY after the slot, and the flight's time and the model's verdict shown.
+        QCOMPARE(dialog.previewText().count("\t178\t"), dialog.previewText().count("\t16\t") - 2);
+        QVERIFY(dialog.previewText().contains("\t93\t-1.00000000\t"));
+        QVERIFY2(dialog.flightText().startsWith("Flight "), qPrintable(dialog.flightText()));
         QVERIFY(dialog.flightText().contains("formation within"));
         dialog.setFolder(app.path() + "/abs");
         // The small mission states no height above sea level: the absolute frame is refused, and says why.
@@ -357,7 +373,8 @@ private slots:
         QVERIFY(QDir(dir.path()).entryList({"*.waypoints"}).isEmpty());
         ExportDialog dialog(w.planner()->lastResult());
         dialog.setFolder(dir.path());
-        QVERIFY2(dialog.warningText().contains("collision-free but NOT ready to fly"), qPrintable(dialog.warningText()));
+        QVERIFY2(dialog.warningText().startsWith("Collision-free but NOT ready to fly: "), qPrintable(dialog.warningText()));
+        QCOMPARE(dialog.warningText().count("NOT ready to fly"), 1);  // said once (issue 32: it was doubled)
         QVERIFY(dialog.warningText().contains("above the altitude band"));
         QVERIFY(!dialog.exportButton()->isEnabled());
         dialog.overrideBox()->setChecked(true);

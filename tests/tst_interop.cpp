@@ -202,8 +202,8 @@ private slots:
                 // The flown points come back to 1 cm, whatever the frame.
                 const ImportedPath p = missionItemsToPath(*ws_, back.items);
                 const auto& d = path_.drones[drone];
-                QCOMPARE(p.points.size(), d.size() + 1);  // take-off over home, the path, land
-                for (size_t j = 1; j < d.size(); ++j) QVERIFY2((p.points[j] - d[j]).norm() < 0.01, qPrintable(QString::number((p.points[j] - d[j]).norm())));
+                QCOMPARE(p.points.size(), d.size() + 2);  // take-off over home, the slot, the path, land
+                for (size_t j = 1; j < d.size(); ++j) QVERIFY2((p.points[j + 1] - d[j]).norm() < 0.01, qPrintable(QString::number((p.points[j + 1] - d[j]).norm())));
             }
         }
     }

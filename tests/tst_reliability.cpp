@@ -361,7 +361,7 @@ private slots:
             f["drones"] = d;
             m["formation"] = f;
         });
-        const Run r = cli({"plan", mission, "--out", dir.filePath("out"), "--quiet"});
+        const Run r = cli({"plan", "--start-utc", "12:00:00", mission, "--out", dir.filePath("out"), "--quiet"});
         QCOMPARE(r.exitCode, 65);
         QVERIFY2(r.err.contains("\"UAV 1\" and \"UAV_1\" would both be written to UAV_1.waypoints"), qPrintable(r.err));
         QVERIFY(!QFileInfo::exists(dir.filePath("out/UAV_1.waypoints")));
@@ -379,13 +379,13 @@ private slots:
         QTemporaryDir dir;
         const QString mission = smallMission(dir.path());
         const QString out = dir.filePath("out");
-        QCOMPARE(cli({"plan", mission, "--out", out, "--quiet"}).exitCode, 0);
+        QCOMPARE(cli({"plan", "--start-utc", "12:00:00", mission, "--out", out, "--quiet"}).exitCode, 0);
         const QStringList before = entries(out);
         QVERIFY(before.contains("UAV1.waypoints"));
         // An unsafe plan (a wall across the box) into the same folder, now read-only.
         const QString wall = sourcePath("tests/fixtures/wall.mission.json");
         QVERIFY(::chmod(out.toUtf8().constData(), 0555) == 0);
-        const Run r = cli({"plan", wall, "--out", out, "--quiet", "--iterations", "5", "--particles", "10"});
+        const Run r = cli({"plan", "--start-utc", "12:00:00", wall, "--out", out, "--quiet", "--iterations", "5", "--particles", "10"});
         ::chmod(out.toUtf8().constData(), 0755);
         QCOMPARE(r.exitCode, 74);
         QVERIFY2(r.err.contains("read-only"), qPrintable(r.err));
@@ -397,7 +397,7 @@ private slots:
     void aPlanWithRenamedDronesLeavesNoFileOfTheEarlierPlan() {
         QTemporaryDir dir;
         const QString out = dir.filePath("out");
-        QCOMPARE(cli({"plan", smallMission(dir.path()), "--out", out, "--quiet"}).exitCode, 0);
+        QCOMPARE(cli({"plan", "--start-utc", "12:00:00", smallMission(dir.path()), "--out", out, "--quiet"}).exitCode, 0);
         const QString renamed = smallMission(dir.path(), [](QJsonObject& m) {
             QJsonObject f = m["formation"].toObject();
             QJsonArray d = f["drones"].toArray();
@@ -407,7 +407,7 @@ private slots:
             f["drones"] = d;
             m["formation"] = f;
         });
-        const Run r = cli({"plan", renamed, "--out", out, "--quiet"});
+        const Run r = cli({"plan", "--start-utc", "12:00:00", renamed, "--out", out, "--quiet"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const QStringList now = entries(out);
         QVERIFY2(now.contains("Tail.waypoints") && !now.contains("UAV3.waypoints") && !now.contains("UAV3.plan"), qPrintable(now.join(' ')));

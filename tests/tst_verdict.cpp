@@ -92,8 +92,9 @@ private slots:
 
     void aLegIntoAnObstacleIsUnsafeAndNamesDroneLegAndDepth() {
         auto ws = handWorkspace();
-        // The centroid passes 1 m north of the tree's centre at 4.5 m: every drone's leg 2 is inside its cylinder.
-        const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {45, 11, 4.5}, {70, 30, 4.5}}));
+        // The centroid passes 3 m north of the tree's centre at 4.5 m, the formation facing east (it holds the take-off
+        // heading here): UAV3, 2 m to the centroid's right (south), passes 1 m from the centre, inside its cylinder.
+        const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 13, 4.5}, {70, 30, 4.5}}));
         QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
         const Finding* f = first(v, "collision");
         QVERIFY(f);

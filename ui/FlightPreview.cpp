@@ -32,7 +32,7 @@ namespace fp {
 namespace {
 constexpr double kSliderStepS = 0.05;   // the slider's resolution, the flight check's sampling
 constexpr double kPlotStepS = 0.1;      // the plot's
-constexpr int kTimerMs = 50;            // real time while playing
+constexpr int kTimerMs = int(FlightPreview::kTickS * 1000);  // real time while playing
 // The 3D view's axes (ui/SceneBuilder.cpp): x east, y up, z south.
 QVector3D to3d(const Eigen::Vector3d& p) { return QVector3D(float(p.x()), float(p.z()), float(-p.y())); }
 } // namespace
@@ -90,13 +90,7 @@ FlightPreview::FlightPreview(QWidget* parent) : QWidget(parent) {
     layout->addWidget(view, 1);
     timer_ = new QTimer(this);
     timer_->setInterval(kTimerMs);
-    connect(timer_, &QTimer::timeout, this, [this] {
-        if (timeS_ >= durationS_) {
-            setPlaying(false);
-            return;
-        }
-        setTimeS(std::min(durationS_, timeS_ + playbackRate() * kTimerMs / 1000.0));
-    });
+    connect(timer_, &QTimer::timeout, this, &FlightPreview::playOneTick);
     connect(play_, &QToolButton::toggled, this, [this](bool on) { setPlaying(on); });
     connect(slider_, &QSlider::valueChanged, this, [this](int v) {
         if (std::abs(v * kSliderStepS - timeS_) > 0.5 * kSliderStepS) setTimeS(v * kSliderStepS);
@@ -227,6 +221,14 @@ void FlightPreview::setPlaying(bool on) {
 bool FlightPreview::playing() const { return timer_->isActive(); }
 
 double FlightPreview::playbackRate() const { return speed_->currentData().toDouble(); }
+
+void FlightPreview::playOneTick() {
+    if (timeS_ >= durationS_) {
+        setPlaying(false);
+        return;
+    }
+    setTimeS(std::min(durationS_, timeS_ + playbackRate() * kTickS));
+}
 
 void FlightPreview::drawMarkers() {
     if (!plan_ || !plan_->workspace || plan_->schedule.flights.empty()) return;

@@ -52,6 +52,8 @@ public:
     QSlider* slider() const { return slider_; }
     QComboBox* speedBox() const { return speed_; }
     double playbackRate() const;  // 1, 4 or 16 times real time
+    static constexpr double kTickS = 0.05;  // the play timer's interval, real time
+    void playOneTick();                     // what each tick of the play timer does: on by playbackRate() x kTickS
     QToolButton* playButton() const { return play_; }
     QPushButton* worstButton() const { return worst_; }
     QString readout() const;

@@ -13,8 +13,8 @@ void PlanWorker::plan(const PlanRequest& request) {
     opt.onIteration = [this](const IterationReport& r) { emit iteration(r); };
     opt.onBestPath = [this](const BestPathReport& b) { emit bestPath(std::make_shared<const BestPathReport>(b)); };
     if (!request.startCentroid.empty()) opt.startCentroid = request.startCentroid;
-    // The app judges the plan for the start time its export dialog will give (every export has one).
-    opt.flight.requireStartTime = false;
+    // The app judges the plan for the start time its export dialog will give (every export has one):
+    // opt.flight.requireStartTime stays false.
     auto result = std::make_shared<PlanResult>(planMission(request.mission, opt));
     emit finished(result);
 }

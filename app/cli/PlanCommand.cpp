@@ -75,6 +75,7 @@ int runPlan(const Args& a) {
         if (mission->flight.vehicle.wpnavSpeedMps < *cruiseSpeed) mission->flight.vehicle.wpnavSpeedMps = *cruiseSpeed;
     }
     opt.flight.frame = wopt.frame;
+    opt.flight.requireStartTime = true;  // files a person can start by hand
     if (a.has("start-utc")) {
         int second = 0;
         if (!fp::parseUtcTimeOfDay(*a.get("start-utc"), second))

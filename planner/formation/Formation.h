@@ -42,7 +42,7 @@ bool limitHeadingChange(std::vector<double>& headingRad, const std::vector<doubl
 // The scale at which the formation's heading follows the path's direction, in the formation's radii (4: twice its width).
 inline constexpr double kHeadingSpanRadii = 4.0;
 // The formation keeps its heading at a waypoint where the path's direction there is within this of it.
-inline constexpr double kHeadingHoldRad = 20.0 * M_PI / 180.0;
+inline constexpr double kHeadingHoldRad = 30.0 * M_PI / 180.0;
 
 // A leg of length L turns the formation by at most this x L / (its largest offset from the centroid, plan view).
 inline constexpr double kHeadingTurnPerLegFraction = 0.75;

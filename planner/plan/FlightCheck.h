@@ -21,9 +21,10 @@ struct FlightCheckOptions {
     std::optional<double> cruiseSpeedMps;   // the export's cruise speed, else the mission's
     std::optional<int> startSecondOfDay;    // the export's start time (UTC second of the day)
     AltitudeFrame frame = AltitudeFrame::RelativeToHome;
-    // A plan without a start time cannot be flown by hand as a formation: the CLI requires one (--start-utc);
-    // the app judges the plan for the start time its export dialog will give.
-    bool requireStartTime = true;
+    // A plan without a start time cannot be flown by hand as a formation: the command line requires one for its
+    // files (--start-utc); the app judges the plan for the start time its export dialog will give; studies and
+    // benchmarks judge the flight, which is the same at any start time.
+    bool requireStartTime = false;
 };
 
 struct FlightCheck {

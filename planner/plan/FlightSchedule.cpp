@@ -379,8 +379,14 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
             for (int k = stretch.first; k < stretch.second; ++k)
                 if (r.legTurns[size_t(k)] && (turning < 0 || std::abs(k - leg) < std::abs(turning - leg))) turning = k;
             if (turning >= 0) {
+                // First slower, flown through (a stop costs about as much as flying a leg at three quarters of the
+                // speed), then from a stop to a stop, then slower still.
+                if (r.legSpeedMps[size_t(turning)] > kTurnThroughSpeedMps + 1e-9) {
+                    changed = slow(turning, turning + 1);
+                    fits.erase(stretch);
+                }
                 for (int k : {turning, turning + 1})
-                    if (k > 0 && k + 1 < int(np) && stopAt.insert(k).second) {
+                    if (!changed && k > 0 && k + 1 < int(np) && stopAt.insert(k).second) {
                         reasonAt[size_t(k)] = "the formation turns on leg " + std::to_string(turning + 1);
                         changed = true;
                     }

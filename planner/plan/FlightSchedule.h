@@ -63,6 +63,7 @@ inline constexpr double kSwitchOnSkewS = 1.5;         // the flight the verdict 
 inline constexpr double kSwitchOnMarginS = 5.0;       // and the last this long before the start beyond its take-off
 inline constexpr int kMaxStopRounds = 24;             // flights of the schedule that may each add a stop or slow a stretch
 inline constexpr double kLeastStretchSpeedMps = 0.5;  // a stretch is slowed to no less than this
+inline constexpr double kTurnThroughSpeedMps = 1.2;   // a turning leg flown through is slowed to this before it gets stops
 inline constexpr double kStopFormationErrorM = 0.25;  // flown through, a corner that strays more than this becomes a stop
 inline constexpr double kStopArrivalSpreadS = 0.2;    // and one the drones pass further apart in time than this
 inline constexpr double kCruiseFactorLimit = 1.6;     // the cruise at most this times the centroid's length at cruise speed
