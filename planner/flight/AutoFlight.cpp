@@ -51,7 +51,9 @@ public:
            const std::function<double(double, double)>& groundHeight)
         : m_(m), params_(p), start_(s), groundHeight_(groundHeight), nav_(p) {
         tr_.startS = s.switchOnS;
-        tr_.dtS = s.dtS > 0 ? s.dtS : 0.0025;
+        stepS_ = s.dtS > 0 ? s.dtS : 0.0025;
+        stride_ = std::max(1L, std::lround(s.recordStepS / stepS_));
+        tr_.dtS = stepS_ * double(stride_);
         tr_.groundM = ground;
         tr_.commandStartS.assign(m.size(), FlownTrack::nan());
         tr_.commandDoneS.assign(m.size(), FlownTrack::nan());
@@ -72,7 +74,7 @@ public:
     }
 
     FlownTrack run() {
-        const double dt = tr_.dtS;
+        const double dt = stepS_;
         const long steps = long(std::ceil(start_.maxDurationS / dt));
         record();
         if (!start_.hoverAtM && !startsWithTakeoff()) {
@@ -80,13 +82,15 @@ public:
                                 "the drone stays where it is");
             return std::move(tr_);
         }
-        for (long k = 1; k <= steps && !over_; ++k) {
+        long k = 1;
+        for (; k <= steps && !over_; ++k) {
             now_ = tr_.startS + double(k) * dt;
             updateMission();
             if (over_) break;
             runController(dt);
-            record();
+            if (k % stride_ == 0) record();
         }
+        if (k % stride_ != 0) record();  // the end (at rest), on the next sample's time
         if (!over_) tr_.notes.push_back("the flight had not ended after " + formatText("%.0f", start_.maxDurationS) + " s of simulation");
         return std::move(tr_);
     }
@@ -391,7 +395,8 @@ private:
     FlownTrack tr_;
     Mode mode_ = Mode::Ground;
     Eigen::Vector3d pos_{0, 0, 0}, vel_{0, 0, 0};
-    double now_ = 0.0;
+    double now_ = 0.0, stepS_ = 0.0025;
+    long stride_ = 1;
     int nav_idx_ = -1, pendingDo_ = -1;
     bool navLoaded_ = false, navActive_ = false, over_ = false;
     double speedOverrideMps_ = 0.0;

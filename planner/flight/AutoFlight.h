@@ -14,6 +14,8 @@ struct AutoStart {
     double switchOnS = 0.0;   // when the operator switches it to AUTO (armed, on its take-off spot), shared clock
     bool gpsTime = true;      // the autopilot knows the time of day (AP_RTC from GPS): without it NAV_DELAY to a time does not wait
     double dtS = 0.0025;      // the main loop's period (400 Hz); larger steps are for searches, never for a verdict
+    double recordStepS = 0.01;  // the track keeps a sample this often (linear between them is within 0.1 mm of the
+                                // 400 Hz target: a·dt²/8 at the accelerations flown); events keep the loop's times
     double maxDurationS = 4.0 * 3600.0;  // a bound on what is simulated (a file that never ends)
     // Airborne already: hovering here with the waypoint controller running, as after a NAV_DELAY (the schedule flies
     // a stretch of a mission between two stops this way). The mission then need not start with a TAKEOFF.

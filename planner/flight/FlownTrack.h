@@ -14,7 +14,7 @@ namespace fp {
 struct FlownTrack {
     std::string name;
     double startS = 0.0;                        // switched to AUTO (the mission starts)
-    double dtS = 0.0025;                        // ArduCopter's 400 Hz loop
+    double dtS = 0.01;                          // the samples' step (the model runs at ArduCopter's 400 Hz loop)
     Eigen::Vector3d groundM{0, 0, 0};           // where it stood
     std::vector<Eigen::Vector3d> positionsM;    // sample k at startS + k dtS
     std::vector<Eigen::Vector3d> velocitiesMps;
