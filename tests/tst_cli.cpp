@@ -309,6 +309,104 @@ private slots:
         QVERIFY2(std::abs(home.value(10).toDouble() - 20.0) < 0.5, home.value(10).constData());
     }
 
+    // Without a start time the drones cannot be switched on together by hand: not ready (3), no mission written.
+    void aPlanWithoutAStartTimeIsNotReady() {
+        QTemporaryDir out;
+        const Run r = cli({"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", out.path(), "--quiet"});
+        QCOMPARE(r.exitCode, fp::cli::kExitNotReady);
+        QVERIFY2(r.err.contains("--start-utc"), qPrintable(r.err));
+        QVERIFY(QDir(out.path()).entryList({"*.waypoints"}).isEmpty());
+        const QJsonObject report = readJson(out.filePath("report.json"));
+        bool found = false;
+        for (const auto f : report["verdict"].toObject()["findings"].toArray()) found = found || f.toObject()["kind"] == "no_start_time";
+        QVERIFY(found);
+        QVERIFY(report["schedule"].toObject()["start_utc"].isNull());
+        QCOMPARE(cli({"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", out.path(), "--start-utc", "25:00:00"}).exitCode, fp::cli::kExitUsage);
+    }
+
+    // With one, each file waits for it at its slot (row 3: NAV_DELAY, -1, hour, minute, second); the plan's
+    // parameters are written as vehicle.param; report.json says when to switch the drones on.
+    void aPlanAtAStartTimeWaitsForIt() {
+        QTemporaryDir out;
+        const Run r = cli({"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", out.path(), "--quiet", "--start-utc", "23:59:58"});
+        QCOMPARE(r.exitCode, 0);
+        const QStringList rows = readText(out.filePath("UAV2.waypoints")).split('\n');
+        QVERIFY2(rows[4].startsWith("3\t0\t3\t93\t-1.00000000\t23.00000000\t59.00000000\t58.00000000\t"), qPrintable(rows[4]));
+        QVERIFY(readText(out.filePath("vehicle.param")).contains("\nWPNAV_JERK,1\n"));
+        const QJsonObject schedule = readJson(out.filePath("report.json"))["schedule"].toObject();
+        QCOMPARE(schedule["start_utc"].toString(), QString("23:59:58"));
+        QVERIFY(schedule["switch_on_before_start_s"].toDouble() > schedule["takeoff_s"].toDouble());
+        QVERIFY(schedule["cruise_factor"].toDouble() <= 1.6);
+    }
+
+    // The drones' own parameters shape the plan: a 4.5 list's WPNAV_JERK 2 is in vehicle.param, marked as the
+    // vehicle's; a 4.3 list lacks WPNAV_ACCEL_C, which the verdict names (not ready); a bad file is refused (65).
+    void theVehiclesParametersShapeThePlan() {
+        QTemporaryDir out;
+        const QString small = sourcePath("tests/fixtures/small.mission.json");
+        const Run r = cli({"plan", small, "--out", out.filePath("45"), "--quiet", "--start-utc", "12:00:00", "--vehicle-params",
+                           sourcePath("tests/fixtures/params/copter45.param")});
+        QCOMPARE(r.exitCode, 0);
+        const QString param = readText(out.filePath("45/vehicle.param"));
+        QVERIFY(param.contains("\nWPNAV_JERK,2\n"));
+        QVERIFY(param.contains("# WPNAV_JERK: waypoint horizontal jerk, m/s/s/s (from the vehicle's file)"));
+        const Run old = cli({"plan", small, "--out", out.filePath("43"), "--quiet", "--start-utc", "12:00:00", "--vehicle-params",
+                             sourcePath("tests/fixtures/params/qgc-copter43.params")});
+        QCOMPARE(old.exitCode, fp::cli::kExitNotReady);
+        QVERIFY2(old.err.contains("lacks") && old.err.contains("WPNAV_ACCEL_C"), qPrintable(old.err));
+        const Run bad = cli({"plan", small, "--out", out.filePath("bad"), "--quiet", "--start-utc", "12:00:00", "--vehicle-params",
+                             sourcePath("tests/fixtures/params/bad_value.param")});
+        QCOMPARE(bad.exitCode, fp::cli::kExitBadInput);
+        QVERIFY2(bad.err.contains("bad_value.param") && bad.err.contains("WPNAV_JERK"), qPrintable(bad.err));
+    }
+
+    // simulate flies the files with the drones switched on by hand --start-skew apart: with the start's NAV_DELAY
+    // the formation leaves together whatever the skew the lead allows, and the largest is said; a drone switched on
+    // after the start waits at its slot for the next day's (the flight does not end, exit 2).
+    void simulateFliesTheFilesSwitchedOnOneByOne() {
+        QTemporaryDir out;
+        QCOMPARE(cli({"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", out.path(), "--quiet", "--start-utc", "12:00:00"}).exitCode, 0);
+        QString said;
+        const Run ok = cli({"simulate", out.path(), "--start-skew", "1.5"}, &said);
+        QVERIFY2(ok.exitCode == 0, qPrintable(ok.err));
+        const QJsonObject sim = readJson(out.filePath("simulation.json"));
+        QVERIFY(sim["ok"].toBool());
+        QCOMPARE(sim["start_utc"].toString(), QString("12:00:00"));
+        QVERIFY2(sim["largest_skew_s"].toDouble() > 20, qPrintable(QString::number(sim["largest_skew_s"].toDouble())));
+        QVERIFY(sim["flight"].toObject()["max_formation_error_m"].toDouble() < 0.3);
+        QVERIFY2(said.contains("largest skew the files tolerate"), qPrintable(said));
+        const Run late = cli({"simulate", out.path(), "--start-skew", "8", "--lead", "12"});
+        QCOMPARE(late.exitCode, fp::cli::kExitUnsafe);
+        QVERIFY2(late.err.contains("does not end in a landing"), qPrintable(late.err));
+    }
+
+    // Files that are not this mission's are refused: too few for the formation, or 111 km north of its box.
+    void simulateRefusesFilesOfAnotherMission() {
+        QTemporaryDir out;
+        const QString small = sourcePath("tests/fixtures/small.mission.json");
+        QCOMPARE(cli({"plan", small, "--out", out.path(), "--quiet", "--start-utc", "12:00:00"}).exitCode, 0);
+        const Run one = cli({"simulate", out.filePath("UAV1.waypoints"), "--mission", small});
+        QCOMPARE(one.exitCode, fp::cli::kExitBadInput);
+        QVERIFY2(one.err.contains("1 files for a formation of 3"), qPrintable(one.err));
+        // The same files moved a degree of latitude north.
+        for (const char* name : {"UAV1", "UAV2", "UAV3"}) {
+            QStringList rows = readText(out.filePath(QString(name) + ".waypoints")).split('\n');
+            for (QString& row : rows) {
+                QStringList f = row.split('\t');
+                if (f.size() == 12 && f[8].toDouble() != 0) f[8] = QString::number(f[8].toDouble() + 1.0, 'f', 8);
+                row = f.join('\t');
+            }
+            QFile moved(out.filePath(QString("moved/") + name + ".waypoints"));
+            QDir().mkpath(out.filePath("moved"));
+            QVERIFY(moved.open(QIODevice::WriteOnly));
+            moved.write(rows.join('\n').toUtf8());
+        }
+        const Run north = cli({"simulate", out.filePath("moved/UAV1.waypoints"), out.filePath("moved/UAV2.waypoints"),
+                               out.filePath("moved/UAV3.waypoints"), "--mission", small});
+        QCOMPARE(north.exitCode, fp::cli::kExitBadInput);
+        QVERIFY2(north.err.contains("not this mission's files"), qPrintable(north.err));
+    }
+
     void generateWritesAValidMission() {
         QTemporaryDir out;
         QCOMPARE(cli({"generate", "dense-orchard", "--seed", "3", "--out", out.filePath("d.json")}).exitCode, 0);

@@ -99,8 +99,10 @@ ParamFileRead readParamFile(const std::string& path) {
     return readParamFileText(text, path);
 }
 
-bool applyParamFile(const ParamFileRead& file, const std::string& path, VehicleParams& params, Diagnostics& d) {
+bool applyParamFile(const ParamFileRead& file, const std::string& path, VehicleParams& out, Diagnostics& d) {
+    // All or nothing: a file with one bad line changes none of the parameters.
     bool ok = file.ok;
+    VehicleParams params = out;
     for (const VehicleParamInfo& info : vehicleParamTable()) {
         const auto it = file.values.find(info.name);
         if (it == file.values.end()) continue;
@@ -116,6 +118,7 @@ bool applyParamFile(const ParamFileRead& file, const std::string& path, VehicleP
         params.*info.member = si;
         if (std::find(params.fromFile.begin(), params.fromFile.end(), info.name) == params.fromFile.end()) params.fromFile.push_back(info.name);
     }
+    if (ok) out = params;
     return ok;
 }
 

@@ -29,6 +29,13 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
     c.metrics = measureFlight(ws, c.schedule.flights, mo);
     const FlightMetrics& f = c.metrics;
     const double start = c.schedule.startS;
+    // Where on the path a moment falls: "on leg 5 (waypoint 4 to 5)", or nothing before the start or after the end.
+    const size_t points = path.centroid.size();
+    auto onLeg = [&](double tS) -> std::string {
+        if (tS < f.cruiseStartS || tS > f.cruiseEndS) return "";
+        const int j = legFlownAt(c.schedule.flights, points, tS);
+        return " on leg " + std::to_string(j + 1) + " (waypoint " + std::to_string(j) + " to " + std::to_string(j + 1) + ")";
+    };
 
     if (!c.schedule.ok)
         c.findings.push_back({FindingSeverity::Requirement, "schedule", "", -1, 0.0,
@@ -36,13 +43,13 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
     if (f.hasObstacles && f.leastClearanceM < 0)
         c.findings.push_back({FindingSeverity::Safety, "flown_collision", f.clearanceDrone, -1, -f.leastClearanceM,
                               "flown as ArduCopter flies the files, " + f.clearanceDrone + " passes " + formatText("%.2f", -f.leastClearanceM) +
-                                  " m inside obstacle " + std::to_string(f.clearanceObstacle + 1) + "'s safety cylinder at " +
-                                  clockText(f.leastClearanceAtS, start)});
+                                  " m inside obstacle " + std::to_string(f.clearanceObstacle + 1) + "'s safety cylinder" + onLeg(f.leastClearanceAtS) +
+                                  " at " + clockText(f.leastClearanceAtS, start)});
     if (f.worstSeparationDeficitM > 0) {
         const double touchingM = f.separationRequiredM - ws.flight.separationMarginM;
         const bool overlap = f.minSeparationM < touchingM;
-        std::string s = "flown, " + f.separationPair + " pass " + formatText("%.2f", f.minSeparationM) + " m apart, centre to centre, at " +
-                        clockText(f.minSeparationAtS, start);
+        std::string s = "flown, " + f.separationPair + " pass " + formatText("%.2f", f.minSeparationM) + " m apart, centre to centre," +
+                        onLeg(f.minSeparationAtS) + " at " + clockText(f.minSeparationAtS, start);
         s += overlap ? ": their safe radii (" + formatText("%.2f", touchingM) + " m together) overlap"
                      : ": closer than their safe radii plus the margin, " + formatText("%.2f", f.separationRequiredM) + " m";
         c.findings.push_back({overlap ? FindingSeverity::Safety : FindingSeverity::Requirement, "drones_too_close", f.separationPair, -1,
@@ -50,8 +57,8 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
     }
     if (f.maxFormationErrorM > kFlightFormationToleranceM)
         c.findings.push_back({FindingSeverity::Requirement, "formation_in_flight", f.formationErrorPair, -1, f.maxFormationErrorM,
-                              "flown, the formation is out by " + formatText("%.2f", f.maxFormationErrorM) + " m (" + f.formationErrorPair + ", at " +
-                                  clockText(f.maxFormationErrorAtS, start) + "; tolerance " + formatText("%.2f", kFlightFormationToleranceM) +
+                              "flown, the formation is out by " + formatText("%.2f", f.maxFormationErrorM) + " m (" + f.formationErrorPair +
+                                  onLeg(f.maxFormationErrorAtS) + ", at " + clockText(f.maxFormationErrorAtS, start) + "; tolerance " + formatText("%.2f", kFlightFormationToleranceM) +
                                   " m): a lower cruise speed turns the formation more gently"});
     if (f.maxArrivalSpreadS > kArrivalSpreadToleranceS)
         c.findings.push_back({FindingSeverity::Requirement, "arrivals", "", -1, 0.0,
@@ -62,12 +69,12 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
         if (f.minHeightM < band.minM - kBandToleranceM)
             c.findings.push_back({f.minHeightM <= 0 ? FindingSeverity::Safety : FindingSeverity::Requirement, "altitude_band_flown", f.minHeightDrone, -1,
                                   band.minM - f.minHeightM,
-                                  "flown, " + f.minHeightDrone + " is " + formatText("%.2f", f.minHeightM) + " m above the ground at " +
-                                      clockText(f.minHeightAtS, start) + ", under the band's " + formatText("%.2f", band.minM) + " m"});
+                                  "flown, " + f.minHeightDrone + " is " + formatText("%.2f", f.minHeightM) + " m above the ground" + onLeg(f.minHeightAtS) +
+                                      " at " + clockText(f.minHeightAtS, start) + ", under the band's " + formatText("%.2f", band.minM) + " m"});
         if (f.maxHeightM > band.maxM + kBandToleranceM)
             c.findings.push_back({FindingSeverity::Requirement, "altitude_band_flown", f.maxHeightDrone, -1, f.maxHeightM - band.maxM,
-                                  "flown, " + f.maxHeightDrone + " is " + formatText("%.2f", f.maxHeightM) + " m above the ground at " +
-                                      clockText(f.maxHeightAtS, start) + ", over the band's " + formatText("%.2f", band.maxM) + " m"});
+                                  "flown, " + f.maxHeightDrone + " is " + formatText("%.2f", f.maxHeightM) + " m above the ground" + onLeg(f.maxHeightAtS) +
+                                      " at " + clockText(f.maxHeightAtS, start) + ", over the band's " + formatText("%.2f", band.maxM) + " m"});
     }
     if (opt.requireStartTime && !c.schedule.startGiven)
         c.findings.push_back({FindingSeverity::Requirement, "no_start_time", "", -1, 0.0,

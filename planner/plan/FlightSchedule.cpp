@@ -172,14 +172,6 @@ std::pair<int, int> stretchAt(const std::vector<FlownTrack>& flights, const std:
     return {ends[e], ends[e + 1]};
 }
 
-// The leg (index: from point k to k + 1) being flown at time tS: the drones have all reached point k, not all k + 1.
-int legAt(const std::vector<FlownTrack>& flights, size_t points, double tS) {
-    for (size_t w = 1; w < points; ++w)
-        for (const auto& f : flights)
-            if (w >= f.waypointReachedS.size() || std::isnan(f.waypointReachedS[w]) || f.waypointReachedS[w] > tS) return int(w) - 1;
-    return int(points) - 2;
-}
-
 // When the first drone reached path point w.
 double earliestReached(const std::vector<FlownTrack>& flights, size_t w) {
     double t = 1e300;
@@ -198,6 +190,13 @@ std::vector<MissionItem> rowsFor(const Workspace& ws, const FormationPath& path,
 // Index of the mission command of a path point's NAV_WAYPOINT in drone rows: rows are home, TAKEOFF, the slot,
 // [the start's NAV_DELAY], then per point a DO_CHANGE_SPEED, its NAV_WAYPOINT and perhaps a stop.
 } // namespace
+
+int legFlownAt(const std::vector<FlownTrack>& flights, size_t points, double tS) {
+    for (size_t w = 1; w < points; ++w)
+        for (const auto& f : flights)
+            if (w >= f.waypointReachedS.size() || std::isnan(f.waypointReachedS[w]) || f.waypointReachedS[w] > tS) return int(w) - 1;
+    return int(points) - 2;
+}
 
 std::vector<MissionItem> scheduledMissionItems(const Workspace& ws, const FormationPath& path, const FlightSchedule& s, size_t drone) {
     if (drone < s.items.size()) return s.items[drone];
@@ -374,7 +373,7 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
             }
         } else {
             // The leg flown at that moment, and the turning leg of its stretch nearest to it.
-            const int leg = legAt(flights, np, worstAtS);
+            const int leg = legFlownAt(flights, np, worstAtS);
             int turning = -1;
             for (int k = stretch.first; k < stretch.second; ++k)
                 if (r.legTurns[size_t(k)] && (turning < 0 || std::abs(k - leg) < std::abs(turning - leg))) turning = k;

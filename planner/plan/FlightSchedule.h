@@ -72,6 +72,10 @@ inline constexpr double kFitStepS = 0.005;            // the model's step while 
 
 FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, const FlightScheduleOptions& options = {});
 
+// The leg of the path (index j: from point j to j + 1) being flown at time tS of the flights' clock: every drone
+// has reached point j, not all point j + 1.
+int legFlownAt(const std::vector<FlownTrack>& flights, size_t pathPoints, double tS);
+
 // The same rows for one drone, as exported (the items of schedule.items), for a reader that has only the plan.
 std::vector<MissionItem> scheduledMissionItems(const Workspace& ws, const FormationPath& path, const FlightSchedule& schedule, size_t drone);
 
