@@ -260,6 +260,49 @@ private slots:
         QVERIFY2(s.cruiseFactor > 1.0 && s.cruiseFactor < 1.3, qPrintable(QString::number(s.cruiseFactor)));
     }
 
+    // A corner whose blended track, flown at the cruise, cuts into a tree's safety cylinder that the polyline clears:
+    // flown slower, the blend is tighter, and that is cheaper than a stop. The schedule slows the corner's legs, keeps
+    // no stop, and the flown track clears the cylinder.
+    void aCornerThatCutsIntoATreeIsFlownSlowerRatherThanStopped() {
+        Workspace ws = flatWorkspace();
+        ws.turnWithHeading = false;
+        ws.drones = {ws.drones[0]};
+        ws.drones[0].offsetM = {0, 0, 0};
+        ws.landingM = {40, 30};
+        const std::vector<V3> corner = {V3(10, 10, 4.5), V3(10, 30, 4.5), V3(40, 30, 4.5)};
+        // The tree sits inside the corner on its bisector, a from both legs; its radius puts the cylinder's surface
+        // between the tracks flown at the cruise and at kTurnThroughSpeedMps.
+        const V3 ground(10, 10, 0);
+        auto closestTo = [&](const Eigen::Vector2d& c, double speedMps) {
+            const FlownTrack t = fly(startAndFly(ground, {speed(speedMps), waypoint(corner[1]), waypoint(corner[2]), land(corner[2])}), ground);
+            double least = 1e300;
+            for (const auto& p : t.positionsM)
+                if (p.z() > 4.0) least = std::min(least, (p.head<2>() - c).norm());
+            return least;
+        };
+        const double a = 1.0;
+        const Eigen::Vector2d centre(10 + a, 30 - a);
+        const double fast = closestTo(centre, 2.0), slow = closestTo(centre, kTurnThroughSpeedMps);
+        QVERIFY2(fast < slow - 0.1, qPrintable(QString("%1 %2").arg(fast).arg(slow)));
+        Obstacle tree;
+        tree.centerM = centre;
+        tree.radiusM = 0.5 * (fast + slow) - ws.drones[0].safeRadiusM;
+        tree.heightM = tree.topM = 10.0;
+        ws.obstacles = {tree};
+        QVERIFY(a - tree.radiusM - ws.drones[0].safeRadiusM > 0.05);  // the polyline clears it
+
+        const FormationPath path = pathThrough(ws, corner);
+        FlightScheduleOptions o;
+        o.startSecondOfDay = 12 * 3600;
+        const FlightSchedule s = scheduleFlight(ws, path, o);
+        QVERIFY(s.ok);
+        QVERIFY2(s.stops.empty(), qPrintable(QString::number(s.stops.size())));
+        QVERIFY(s.legSpeedMps[0] < s.cruiseSpeedMps - 0.1 || s.legSpeedMps[1] < s.cruiseSpeedMps - 0.1);
+        const FlightMetrics m = measureFlight(ws, s.flights);
+        QVERIFY(m.hasObstacles);
+        QVERIFY2(m.leastClearanceM >= 0.0, qPrintable(QString::number(m.leastClearanceM)));
+    }
+
     // Where the formation turns, its drones' legs differ: each drone gets its own speeds, fitted with the flight model
     // so they pass each waypoint together; where that is not enough the turning leg is flown from a stop to a stop,
     // all taking the same time, and they leave each stop together at a whole second.

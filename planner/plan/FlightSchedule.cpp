@@ -247,6 +247,9 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
             r.problems.push_back("leg " + std::to_string(j + 1) + " is flown at " + formatText("%.2f", r.legSpeedMps[j]) + " m/s for " + r.legLimitedBy[j]);
     }
 
+    const std::vector<double> referenceLegSpeedMps = r.legSpeedMps;
+    const std::vector<std::string> referenceLimitedBy = r.legLimitedBy;
+
     // Stops: none to begin with; the flight model then shows where the drones must stop (below).
     std::set<int> stopAt;
     std::vector<std::string> reasonAt(np);
@@ -254,28 +257,35 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
     r.exportOptions.frame = opt.frame;
     r.droneLegSpeedsMps.assign(nd, std::vector<double>(legs, 0.0));
     std::vector<FlownTrack> flights;
-    // A stretch's fit depends only on its ends: kept across rounds, so a new stop refits only the stretch it splits.
+    // A stretch's fit depends only on its ends and its legs' speeds: kept across rounds, so a new stop refits only
+    // the stretch it splits, and a trial undone costs nothing.
     struct StretchFit {
         std::vector<std::vector<double>> speeds;  // [drone][leg of the stretch]
         double slowestS = 0.0;
     };
-    std::map<std::pair<int, int>, StretchFit> fits;
+    std::map<std::pair<std::pair<int, int>, std::vector<double>>, StretchFit> fits;
     const double fitStepS = std::max(opt.dtS, kFitStepS);
-    for (int round = 0; round <= kMaxStopRounds; ++round) {
+    bool takeoffMeasured = false;
+    std::vector<int> ends;
+
+    // Flies the schedule of these stops and leg speeds: fits each stretch, sets the stops' seconds and the rows,
+    // and flies every drone as switched on by hand. Leaves the rows and flights in r and flights.
+    auto flySchedule = [&]() {
         // Each stretch between two stops (or the path's ends) is flown from rest to rest: its speeds are fitted with
         // the flight model so that every drone passes each of its waypoints when the centroid, flown the same way at
         // its speeds, passes them (the drones leave the stretch's first point together).
-        std::vector<int> ends = {0};
+        ends = {0};
         for (int k : stopAt) ends.push_back(k);
         ends.push_back(int(np) - 1);
         std::vector<double> stretchS;  // per stretch: the slowest drone's time over it
         for (size_t e = 0; e + 1 < ends.size(); ++e) {
             const int a = ends[e], b = ends[e + 1];
-            auto cached = fits.find({a, b});
+            std::vector<double> referenceSpeeds;
+            for (int k = a + 1; k <= b; ++k) referenceSpeeds.push_back(r.legSpeedMps[size_t(k - 1)]);
+            const auto key = std::make_pair(std::make_pair(a, b), referenceSpeeds);
+            auto cached = fits.find(key);
             if (cached == fits.end()) {
                 StretchFit fit;
-                std::vector<double> referenceSpeeds;
-                for (int k = a + 1; k <= b; ++k) referenceSpeeds.push_back(r.legSpeedMps[size_t(k - 1)]);
                 const StretchFlight reference = flyStretch(ws, path.centroid, a, b, referenceSpeeds, fitStepS);
                 fit.slowestS = reference.totalS;
                 bool turns = false;
@@ -283,7 +293,7 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
                 for (size_t i = 0; i < nd; ++i)
                     fit.speeds.push_back(turns ? fitStretch(ws, path.drones[i], a, b, referenceSpeeds, reference.reachedS, path.centroid, fitStepS, &fit.slowestS)
                                                : referenceSpeeds);
-                cached = fits.emplace(std::make_pair(a, b), std::move(fit)).first;
+                cached = fits.emplace(key, std::move(fit)).first;
             }
             for (size_t i = 0; i < nd; ++i)
                 for (int k = a + 1; k <= b; ++k) r.droneLegSpeedsMps[i][size_t(k - 1)] = cached->second.speeds[i][size_t(k - a - 1)];
@@ -307,7 +317,7 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
         r.items.assign(nd, {});
         flights.clear();
         for (size_t i = 0; i < nd; ++i) r.items[i] = rowsFor(ws, path, r, i);
-        if (round == 0) {
+        if (!takeoffMeasured) {
             // The take-off's time: a drone switched on long before the start, until it waits at its slot.
             double takeoffNeed = 0.0;
             for (size_t i = 0; i < nd; ++i) {
@@ -315,6 +325,7 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
                 if (early.commandDoneS.size() > 1 && !std::isnan(early.commandDoneS[1])) takeoffNeed = std::max(takeoffNeed, early.commandDoneS[1] - early.startS);
             }
             r.takeoffNeedS = takeoffNeed;
+            takeoffMeasured = true;
         }
         const double lastOn = r.startS - std::ceil(r.takeoffNeedS + kSwitchOnMarginS);
         r.switchOnS.assign(nd, 0.0);
@@ -322,18 +333,35 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
             r.switchOnS[i] = lastOn - double(nd - 1 - i) * kSwitchOnSkewS;
             flights.push_back(flyItems(ws, r.items[i], name(i), r.switchOnS[i], opt.dtS));
         }
-        // Where the flown track cuts a blended corner into an obstacle's safety cylinder, or the formation strays
-        // by more than its tolerance, the drones stop at the waypoint nearest that moment, and all is flown again.
         MeasureOptions mo;
         mo.separationMarginM = ws.flight.separationMarginM;
-        const FlightMetrics fm = measureFlight(ws, flights, mo);
+        return measureFlight(ws, flights, mo);
+    };
+    auto cutInto = [](const FlightMetrics& fm) { return fm.hasObstacles && fm.leastClearanceM < 0; };
+    auto straysIn = [](const FlightMetrics& fm) { return fm.maxFormationErrorM > kStopFormationErrorM || fm.maxArrivalSpreadS > kStopArrivalSpreadS; };
+    auto cruiseOf = [](const std::vector<FlownTrack>& fl) {
+        double first = 1e300, last = -1e300;
+        for (const auto& f : fl) {
+            if (!std::isnan(f.firstLegS)) first = std::min(first, f.firstLegS);
+            if (!std::isnan(f.lastWaypointS)) last = std::max(last, f.lastWaypointS);
+        }
+        return last > first ? last - first : 1e300;
+    };
+
+    static const std::string kCornerClearance = "the rounded corner's clearance";
+    bool holds = false;
+    for (int round = 0; round <= kMaxStopRounds; ++round) {
+        // Where the flown track cuts a blended corner into an obstacle's safety cylinder, or the formation strays
+        // by more than its tolerance, the drones stop at the waypoint nearest that moment, and all is flown again.
+        const FlightMetrics fm = flySchedule();
+        const bool cut = cutInto(fm);
+        const bool strays = straysIn(fm);
+        holds = !cut && !strays;
+        if (holds || round == kMaxStopRounds) break;
         // Remedies, one a round: a corner whose rounded track cuts into an obstacle's safety cylinder becomes a stop;
         // where the formation strays (its legs differ only where it turns), the turning leg nearest the moment is
         // flown from a stop to a stop, and if it is already, it is flown slower (the drones' jerk-limited
         // accelerations differ less at a lower speed); a stretch that strays without turning is flown slower.
-        const bool cut = fm.hasObstacles && fm.leastClearanceM < 0;
-        const bool strays = fm.maxFormationErrorM > kStopFormationErrorM || fm.maxArrivalSpreadS > kStopArrivalSpreadS;
-        if ((!cut && !strays) || round == kMaxStopRounds) break;
         auto nearestBlendedPoint = [&](double tS) {
             int best = -1;
             double bestGap = 1e300;
@@ -364,8 +392,17 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
         const std::pair<int, int> stretch = stretchAt(flights, ends, worstAtS);
         bool changed = false;
         if (cut) {
+            // First the corner's legs slower (a slower corner's blend is tighter: it starts later and swings out
+            // less), then a stop there.
             const int w = nearestBlendedPoint(worstAtS);
-            if (w >= 0) {
+            if (w >= 0 && std::max(r.legSpeedMps[size_t(w - 1)], r.legSpeedMps[size_t(w)]) > kTurnThroughSpeedMps + 1e-9) {
+                for (int k : {w - 1, w})
+                    if (r.legSpeedMps[size_t(k)] > kTurnThroughSpeedMps + 1e-9) {
+                        r.legSpeedMps[size_t(k)] = std::max(kTurnThroughSpeedMps, r.legSpeedMps[size_t(k)] * 0.75);
+                        r.legLimitedBy[size_t(k)] = kCornerClearance;
+                    }
+                changed = true;
+            } else if (w >= 0) {
                 stopAt.insert(w);
                 reasonAt[size_t(w)] = "the rounded corner would bring " + fm.clearanceDrone + " into obstacle " + std::to_string(fm.clearanceObstacle + 1) +
                                       "'s safety cylinder";
@@ -380,26 +417,54 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
             if (turning >= 0) {
                 // First slower, flown through (a stop costs about as much as flying a leg at three quarters of the
                 // speed), then from a stop to a stop, then slower still.
-                if (r.legSpeedMps[size_t(turning)] > kTurnThroughSpeedMps + 1e-9) {
-                    changed = slow(turning, turning + 1);
-                    fits.erase(stretch);
-                }
+                if (r.legSpeedMps[size_t(turning)] > kTurnThroughSpeedMps + 1e-9) changed = slow(turning, turning + 1);
                 for (int k : {turning, turning + 1})
                     if (!changed && k > 0 && k + 1 < int(np) && stopAt.insert(k).second) {
                         reasonAt[size_t(k)] = "the formation turns on leg " + std::to_string(turning + 1);
                         changed = true;
                     }
-                if (!changed) {
-                    changed = slow(turning, turning + 1);
-                    fits.erase(stretch);
-                }
+                if (!changed) changed = slow(turning, turning + 1);
             }
         }
-        if (!changed) {
-            changed = slow(stretch.first, stretch.second);
-            fits.erase(stretch);
-        }
+        if (!changed) changed = slow(stretch.first, stretch.second);
         if (!changed) break;
+    }
+
+    // The remedies are greedy, one a round, each for the worst moment then: a later one may make an earlier one
+    // needless. Undo each (a stop, then each slowed leg back up a step at a time) where the schedule still holds
+    // and the cruise is shorter; the schedule kept is flown last.
+    if (holds && (!stopAt.empty() || std::any_of(r.legLimitedBy.begin(), r.legLimitedBy.end(), [&](const std::string& s) { return s == "the formation's shape in flight" || s == kCornerClearance; }))) {
+        double bestCruiseS = cruiseOf(flights);
+        int trials = 0;
+        auto tryUndo = [&](auto&& change, auto&& revert) {
+            if (trials++ >= kMaxUndoTrials) return false;
+            change();
+            const FlightMetrics fm = flySchedule();
+            const double cruiseS = cruiseOf(flights);
+            if (!cutInto(fm) && !straysIn(fm) && cruiseS < bestCruiseS - 0.05) {
+                bestCruiseS = cruiseS;
+                return true;
+            }
+            revert();
+            return false;
+        };
+        const std::vector<int> stops(stopAt.rbegin(), stopAt.rend());
+        for (int k : stops) {
+            const std::string reason = reasonAt[size_t(k)];
+            tryUndo([&] { stopAt.erase(k); }, [&] { stopAt.insert(k); reasonAt[size_t(k)] = reason; });
+        }
+        for (size_t j = 0; j < legs; ++j) {
+            while ((r.legLimitedBy[j] == "the formation's shape in flight" || r.legLimitedBy[j] == kCornerClearance) &&
+                   r.legSpeedMps[j] < referenceLegSpeedMps[j] - 1e-9) {
+                const double before = r.legSpeedMps[j];
+                const std::string limitedBy = r.legLimitedBy[j];
+                if (!tryUndo([&] { r.legSpeedMps[j] = std::min(referenceLegSpeedMps[j], before / 0.75);
+                                   if (r.legSpeedMps[j] >= referenceLegSpeedMps[j] - 1e-9) r.legLimitedBy[j] = referenceLimitedBy[j]; },
+                             [&] { r.legSpeedMps[j] = before; r.legLimitedBy[j] = limitedBy; }))
+                    break;
+            }
+        }
+        if (trials > 0) flySchedule();  // the kept schedule's rows and flights (a refused trial left its own; the fits are cached)
     }
     r.flights = std::move(flights);
     for (size_t s = 0; s < r.stops.size(); ++s)

@@ -62,6 +62,7 @@ inline constexpr double kSyncMarginS = 0.5;           // a stop's whole second i
 inline constexpr double kSwitchOnSkewS = 1.5;         // the flight the verdict judges: drones switched on this far apart
 inline constexpr double kSwitchOnMarginS = 5.0;       // and the last this long before the start beyond its take-off
 inline constexpr int kMaxStopRounds = 24;             // flights of the schedule that may each add a stop or slow a stretch
+inline constexpr int kMaxUndoTrials = 16;             // schedules flown to undo remedies a later one made needless
 inline constexpr double kLeastStretchSpeedMps = 0.5;  // a stretch is slowed to no less than this
 inline constexpr double kTurnThroughSpeedMps = 1.2;   // a turning leg flown through is slowed to this before it gets stops
 inline constexpr double kStopFormationErrorM = 0.25;  // flown through, a corner that strays more than this becomes a stop
