@@ -5,7 +5,8 @@
 # verdict, the flown figures against every limit of the verdict, the cruise against the centroid's path at the cruise
 # speed (limit 1.6 x), the flight time and the largest switch-on skew the files tolerate.
 # Scenes: the sample (seeds 1-5), generated dense and hill orchards and a farm (seeds 1-3, plan seed 1), a
-# 2,000-tree block, and a line-abreast mission drawn over ../shared/maps/OSBS_029.tif (seeds 1-3).
+# 2,000-tree block, the two missions of maps/ drawn over the NEON tile, and a line-abreast mission that
+# tools/make-osbs-mission.py draws over ../shared/maps/OSBS_029.tif (plan seeds 1-3 each).
 # Usage: bash tools/flight-study.sh [CLI] [OUT_DIR]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -60,6 +61,9 @@ if [ -x "$bench" ]; then
     "$bench" --write-block 2000 "$out/block-2000.json" >/dev/null 2>&1
     row block-2000 "$out/block-2000.json" 1
 fi
+# The two missions drawn over the tile by hand in earlier sessions (maps/), plan seeds 1-3.
+for s in 1 2 3; do row osbs-029 "$here/maps/osbs-029.mission.json" "$s"; done
+for s in 1 2 3; do row osbs-029-triangle "$here/maps/osbs-029-triangle.mission.json" "$s"; done
 if [ -f "$shared/maps/OSBS_029.tif" ]; then
     python3 "$here/tools/make-osbs-mission.py" "$shared/maps/OSBS_029.tif" "$out/osbs.mission.json"
     for s in 1 2 3; do row osbs "$out/osbs.mission.json" "$s"; done
