@@ -7,6 +7,7 @@
 
 #include "mission/MissionJson.h"
 #include "optim/Random.h"
+#include "plan/FlightSchedule.h"
 #include "plan/Planner.h"
 #include "plan/StartPoints.h"
 
@@ -76,6 +77,25 @@ void plan(benchmark::State& state, const Mission& m) {
     }
 }
 
+// The flight schedule alone for a planned path (planned once, outside the timing): the stretches fitted with the
+// flight model, the verdict's flights of the three drones, the remedies; what issue 29 added to every plan.
+void schedule(benchmark::State& state, const Mission& m) {
+    PlanOptions opt;
+    opt.threads = 2;
+    const PlanResult planned = planMission(m, opt);
+    FlightScheduleOptions o;
+    o.startSecondOfDay = 12 * 3600;
+    for (auto _ : state) {
+        const FlightSchedule s = scheduleFlight(*planned.workspace, planned.path, o);
+        benchmark::DoNotOptimize(s.cruiseS);
+        state.counters["cruise_factor"] = s.cruiseFactor;
+        state.counters["stops"] = double(s.stops.size());
+        double flownS = 0;
+        for (const auto& f : s.flights) flownS += f.endS() - f.startS;
+        state.counters["drone_s_flown"] = flownS;
+    }
+}
+
 bool save(const Mission& m, const char* path) {
     std::string err;
     if (saveMissionFile(m, path, &err)) return true;
@@ -127,6 +147,9 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("route/farm-600", route, farmMission)->Unit(benchmark::kMillisecond);
     for (const Mission& b : blocks)
         benchmark::RegisterBenchmark(("route/" + b.name).c_str(), route, b)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("schedule/orchard-36", schedule, orchardMission)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("schedule/farm-600", schedule, farmMission)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("schedule/orchard-block-2000", schedule, blocks[0])->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("plan/orchard-36", plan, orchardMission)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("plan/farm-600", plan, farmMission)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
     for (const Mission& b : blocks)
