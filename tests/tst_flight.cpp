@@ -9,6 +9,7 @@
 #include "flight/FlightMetrics.h"
 #include "flight/SCurve.h"
 #include "formation/Formation.h"
+#include "io/TextFormat.h"
 #include "plan/FlightCheck.h"
 #include "plan/FlightSchedule.h"
 #include "plan/Planner.h"
@@ -416,6 +417,34 @@ private slots:
         Verdict v;
         for (const auto& f : c.findings) v.add(f);
         QCOMPARE(v.level, VerdictLevel::Unsafe);
+    }
+
+    // A formation whose shape cannot hold as flown, however the schedule slows or stops it: the triangle turns a
+    // quarter on one 20 m leg, and each drone flies a straight chord while a rigid triangle would rotate, so its
+    // widest pair (4 m) comes 4 (1 - cos 45 deg) = 1.17 m closer half way. The verdict says so, not ready (a
+    // requirement, the pair still 2.8 m apart), naming the pair, the leg and the figure.
+    void aFormationOutOfShapeInFlightIsNotReadyNamingThePairTheLegAndTheFigure() {
+        Workspace ws = flatWorkspace();
+        ws.flight.maxHeadingChangeDeg = 90;
+        ws.landingHeadingRad = M_PI / 2;
+        ws.landingM = {10, 30};
+        const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 30, 4.5)});
+        FlightCheckOptions o;
+        o.startSecondOfDay = 12 * 3600;
+        const FlightCheck c = checkFlight(ws, path, o);
+        const Finding* shape = nullptr;
+        for (const auto& f : c.findings)
+            if (f.kind == "formation_in_flight") shape = &f;
+        QVERIFY(shape);
+        QVERIFY(shape->severity == FindingSeverity::Requirement);
+        QCOMPARE(shape->leg, 1);
+        QVERIFY2(shape->amountM > 1.0 && shape->amountM < 1.3, qPrintable(QString::number(shape->amountM)));
+        QVERIFY(shape->drone.find('-') != std::string::npos);  // a pair: "UAV1-UAV3"
+        QVERIFY2(shape->message.find("on leg 1 (waypoint 0 to 1)") != std::string::npos, shape->message.c_str());
+        QVERIFY2(shape->message.find(formatText("%.2f", shape->amountM) + " m") != std::string::npos, shape->message.c_str());
+        Verdict v;
+        for (const auto& f : c.findings) v.add(f);
+        QCOMPARE(v.level, VerdictLevel::NotReady);
     }
 
     void theCostSeesDronesThatCrossOnALeg() {

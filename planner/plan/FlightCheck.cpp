@@ -31,17 +31,20 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
     const double start = c.schedule.startS;
     // Where on the path a moment falls: "on leg 5 (waypoint 4 to 5)", or nothing before the start or after the end.
     const size_t points = path.centroid.size();
+    // The leg is numbered as the audit numbers a drone's legs (leg j + 1 from path point j; 0 the climb-out), -1
+    // for a moment outside the cruise.
+    auto legAt = [&](double tS) { return tS < f.cruiseStartS || tS > f.cruiseEndS ? -1 : legFlownAt(c.schedule.flights, points, tS) + 1; };
     auto onLeg = [&](double tS) -> std::string {
-        if (tS < f.cruiseStartS || tS > f.cruiseEndS) return "";
-        const int j = legFlownAt(c.schedule.flights, points, tS);
-        return " on leg " + std::to_string(j + 1) + " (waypoint " + std::to_string(j) + " to " + std::to_string(j + 1) + ")";
+        const int leg = legAt(tS);
+        if (leg < 0) return "";
+        return " on leg " + std::to_string(leg) + " (waypoint " + std::to_string(leg - 1) + " to " + std::to_string(leg) + ")";
     };
 
     if (!c.schedule.ok)
         c.findings.push_back({FindingSeverity::Requirement, "schedule", "", -1, 0.0,
                               c.schedule.problems.empty() ? std::string("the flight cannot be scheduled") : c.schedule.problems.back()});
     if (f.hasObstacles && f.leastClearanceM < 0)
-        c.findings.push_back({FindingSeverity::Safety, "flown_collision", f.clearanceDrone, -1, -f.leastClearanceM,
+        c.findings.push_back({FindingSeverity::Safety, "flown_collision", f.clearanceDrone, legAt(f.leastClearanceAtS), -f.leastClearanceM,
                               "flown as ArduCopter flies the files, " + f.clearanceDrone + " passes " + formatText("%.2f", -f.leastClearanceM) +
                                   " m inside obstacle " + std::to_string(f.clearanceObstacle + 1) + "'s safety cylinder" + onLeg(f.leastClearanceAtS) +
                                   " at " + clockText(f.leastClearanceAtS, start)});
@@ -52,27 +55,28 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
                         onLeg(f.minSeparationAtS) + " at " + clockText(f.minSeparationAtS, start);
         s += overlap ? ": their safe radii (" + formatText("%.2f", touchingM) + " m together) overlap"
                      : ": closer than their safe radii plus the margin, " + formatText("%.2f", f.separationRequiredM) + " m";
-        c.findings.push_back({overlap ? FindingSeverity::Safety : FindingSeverity::Requirement, "drones_too_close", f.separationPair, -1,
+        c.findings.push_back({overlap ? FindingSeverity::Safety : FindingSeverity::Requirement, "drones_too_close", f.separationPair, legAt(f.minSeparationAtS),
                               f.separationRequiredM - f.minSeparationM, s});
     }
     if (f.maxFormationErrorM > kFlightFormationToleranceM)
-        c.findings.push_back({FindingSeverity::Requirement, "formation_in_flight", f.formationErrorPair, -1, f.maxFormationErrorM,
+        c.findings.push_back({FindingSeverity::Requirement, "formation_in_flight", f.formationErrorPair, legAt(f.maxFormationErrorAtS), f.maxFormationErrorM,
                               "flown, the formation is out by " + formatText("%.2f", f.maxFormationErrorM) + " m (" + f.formationErrorPair +
                                   onLeg(f.maxFormationErrorAtS) + ", at " + clockText(f.maxFormationErrorAtS, start) + "; tolerance " + formatText("%.2f", kFlightFormationToleranceM) +
                                   " m): a lower cruise speed turns the formation more gently"});
     if (f.maxArrivalSpreadS > kArrivalSpreadToleranceS)
-        c.findings.push_back({FindingSeverity::Requirement, "arrivals", "", -1, 0.0,
-                              "flown, the drones pass waypoint " + std::to_string(f.worstArrivalWaypoint - 1) + " " +
+        c.findings.push_back({FindingSeverity::Requirement, "arrivals", "", f.worstArrivalWaypoint - 1, 0.0,
+                              "flown, the drones pass waypoint " + std::to_string(f.worstArrivalWaypoint - 1) + " (the end of leg " +
+                                  std::to_string(f.worstArrivalWaypoint - 1) + ") " +
                                   formatText("%.2f", f.maxArrivalSpreadS) + " s apart (tolerance " + formatText("%.2f", kArrivalSpreadToleranceS) + " s)"});
     const BandM band = ws.altitudeBandM;
     if (f.cruiseEndS > f.cruiseStartS) {
         if (f.minHeightM < band.minM - kBandToleranceM)
-            c.findings.push_back({f.minHeightM <= 0 ? FindingSeverity::Safety : FindingSeverity::Requirement, "altitude_band_flown", f.minHeightDrone, -1,
+            c.findings.push_back({f.minHeightM <= 0 ? FindingSeverity::Safety : FindingSeverity::Requirement, "altitude_band_flown", f.minHeightDrone, legAt(f.minHeightAtS),
                                   band.minM - f.minHeightM,
                                   "flown, " + f.minHeightDrone + " is " + formatText("%.2f", f.minHeightM) + " m above the ground" + onLeg(f.minHeightAtS) +
                                       " at " + clockText(f.minHeightAtS, start) + ", under the band's " + formatText("%.2f", band.minM) + " m"});
         if (f.maxHeightM > band.maxM + kBandToleranceM)
-            c.findings.push_back({FindingSeverity::Requirement, "altitude_band_flown", f.maxHeightDrone, -1, f.maxHeightM - band.maxM,
+            c.findings.push_back({FindingSeverity::Requirement, "altitude_band_flown", f.maxHeightDrone, legAt(f.maxHeightAtS), f.maxHeightM - band.maxM,
                                   "flown, " + f.maxHeightDrone + " is " + formatText("%.2f", f.maxHeightM) + " m above the ground" + onLeg(f.maxHeightAtS) +
                                       " at " + clockText(f.maxHeightAtS, start) + ", over the band's " + formatText("%.2f", band.maxM) + " m"});
     }
