@@ -27,6 +27,7 @@ add_library(fp_ui STATIC
   ComparisonDialog.cpp
   AlgorithmText.cpp
   FetchImageryDialog.cpp
+  VehicleParamsDialog.cpp
   TileFetchWorker.cpp
   AutomationProbe.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc

@@ -186,6 +186,7 @@ void MainWindow::buildDocks() {
     scroll->setWidgetResizable(true);
     dock(tr("Mission settings"), scroll, Qt::RightDockWidgetArea, "SettingsDock");
     connect(settings_, &SettingsPanel::demRequested, this, &MainWindow::chooseDem);
+    connect(settings_, &SettingsPanel::vehicleParamsRequested, this, &MainWindow::openVehicleParamsDialog);
     places_ = new PlacesPanel(doc_);
     QDockWidget* placesDock = dock(tr("Places"), places_, Qt::RightDockWidgetArea, "PlacesDock");
     tabifyDockWidget(placesDock, findChild<QDockWidget*>("SettingsDock"));

@@ -4,6 +4,7 @@
 #include "plan/FlightCheck.h"
 
 #include <QMainWindow>
+#include <QPointer>
 
 #include <Eigen/Core>
 #include <vector>
@@ -31,6 +32,7 @@ class ThreeDView;
 class FlightPreview;
 class PlacesPanel;
 class FetchImageryDialog;
+class VehicleParamsDialog;
 struct BestPathReport;
 struct PlanResult;
 
@@ -90,6 +92,9 @@ public:
     // Mission > Fetch imagery: the tile-fetching dialog (window-modal, deleted on close); on success its GeoTIFF
     // becomes the imagery through setImageryFile.
     FetchImageryDialog* openFetchImageryDialog();
+    // Mission > Vehicle parameters (and Mission settings' button): the ArduCopter parameters the plan assumes, an
+    // operator's .param file loaded, the defaults. Not modal, one at a time: asked for again, it is raised.
+    VehicleParamsDialog* openVehicleParamsDialog();
     // Help > User guide: docs/user-guide.md, shown in the app.
     static QString userGuidePath();
     void showUserGuide();
@@ -162,6 +167,7 @@ private:
     QTimer* autosaveTimer_;
     bool quiet_ = false;
     QString lastError_;
+    QPointer<VehicleParamsDialog> vehicleParams_;
 };
 
 } // namespace fp

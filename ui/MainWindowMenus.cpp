@@ -14,6 +14,7 @@
 #include "ExportDialog.h"
 #include "ThreeDView.h"
 #include "ComparisonDialog.h"
+#include "VehicleParamsDialog.h"
 #include "TextCellDelegate.h"
 #include "ProblemText.h"
 
@@ -228,6 +229,9 @@ void MainWindow::buildActions() {
     fetch->setObjectName("fetchImagery");
     fetch->setToolTip(tr("Fetch a base map from your tile server for the workspace box (the command line's fetch-tiles)"));
     add(planMenu, tr("Set &DEM..."), QKeySequence(), [this] { chooseDem(); });
+    QAction* vehicle = add(planMenu, tr("&Vehicle parameters..."), QKeySequence(), [this] { openVehicleParamsDialog(); });
+    vehicle->setObjectName("vehicleParams");
+    vehicle->setToolTip(tr("The ArduCopter parameters the plan assumes; load the drones' own from a saved .param file"));
     planMenu->addSeparator();
     QAction* compare = planMenu->addAction(tr("Compare &optimisers..."));
     connect(compare, &QAction::triggered, this, [this] {
@@ -252,6 +256,17 @@ void MainWindow::buildActions() {
                            tr("Formation Planner: paths for a formation of drones inspecting an orchard (GEPSO and its peers), "
                               "exported as one Mission Planner file per drone. The user guide is under Help."));
     });
+}
+
+VehicleParamsDialog* MainWindow::openVehicleParamsDialog() {
+    if (!vehicleParams_) {
+        vehicleParams_ = new VehicleParamsDialog(doc_, this);
+        vehicleParams_->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    vehicleParams_->show();
+    vehicleParams_->raise();
+    vehicleParams_->activateWindow();
+    return vehicleParams_;
 }
 
 void MainWindow::buildViewMenu() {

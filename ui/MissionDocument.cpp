@@ -1,5 +1,6 @@
 #include "MissionDocument.h"
 
+#include "interop/ParamFile.h"
 #include "mission/MissionJson.h"
 #include "mission/Validation.h"
 #include "mission/Workspace.h"
@@ -167,6 +168,40 @@ void MissionDocument::setDrones(const std::vector<DroneSpec>& drones) {
     Mission m = mission_;
     m.drones = drones;
     apply(m, tr("Change formation"));
+}
+
+bool MissionDocument::loadVehicleParams(const QString& path, Diagnostics* diagnostics, bool* changed, ParamFileRead* file) {
+    if (changed) *changed = false;
+    Diagnostics local;
+    Diagnostics& d = diagnostics ? *diagnostics : local;
+    const std::string name = path.toStdString();
+    ParamFileRead read = readParamFile(name);
+    d.items.insert(d.items.end(), read.diagnostics.items.begin(), read.diagnostics.items.end());
+    if (!read.ok) return false;
+    // An earlier file's values do not outlive it: a parameter this file lacks is ArduCopter's default again, not
+    // the last vehicle's (the table would otherwise call it "from the vehicle's file").
+    VehicleParams params = mission_.flight.vehicle;
+    const VehicleParams defaults;
+    for (const std::string& given : params.fromFile)
+        if (const VehicleParamInfo* info = findVehicleParam(given)) params.*info->member = defaults.*info->member;
+    params.fromFile.clear();
+    if (!applyParamFile(read, name, params, d)) return false;
+    if (file) *file = read;
+    Mission m = mission_;
+    m.flight.vehicle = params;
+    // The same values again: nothing to undo (the saved mission would be the same text).
+    if (missionToJsonText(m) == missionToJsonText(mission_)) return true;
+    apply(m, tr("Load vehicle parameters from %1").arg(QFileInfo(path).fileName()));
+    if (changed) *changed = true;
+    return true;
+}
+
+bool MissionDocument::resetVehicleParams() {
+    Mission m = mission_;
+    m.flight.vehicle = VehicleParams{};
+    if (missionToJsonText(m) == missionToJsonText(mission_)) return false;
+    apply(m, tr("Vehicle parameters: ArduCopter's defaults"));
+    return true;
 }
 
 } // namespace fp

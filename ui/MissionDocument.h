@@ -12,6 +12,7 @@
 namespace fp {
 
 struct Workspace;
+struct ParamFileRead;
 
 // The mission being edited: the one model every view binds to (QGroundControl's controller pattern). Every
 // edit goes through here as an undoable command; views listen to changed() and never edit the Mission directly.
@@ -48,6 +49,16 @@ public:
     void setTakeoff(const GeoPoint& p, int mergeId = -1);
     void setLanding(const GeoPoint& p, int mergeId = -1);
     void setDrones(const std::vector<DroneSpec>& drones);
+    // Mission > Vehicle parameters: an operator's saved .param file (interop/ParamFile.h) as the drones' values,
+    // one undoable step. The file replaces any earlier file's values (those go back to ArduCopter's defaults
+    // first), and overlays the mission's own as the command line's --vehicle-params does. A file that cannot be
+    // read, or gives a value outside ArduCopter's range, leaves the mission as it was. diagnostics gets the
+    // reader's errors and warnings, each naming the file and line; changed is false when the file gave the
+    // values the mission already had (no step is recorded then); file gets what the file held (every parameter
+    // in it, the flight model's or not).
+    bool loadVehicleParams(const QString& path, Diagnostics* diagnostics, bool* changed = nullptr, ParamFileRead* file = nullptr);
+    // Every vehicle parameter back to ArduCopter's default, one undoable step (none if they already are).
+    bool resetVehicleParams();
 
     // Called by the undo commands: replace the mission without recording a step.
     void restore(const Mission& m);

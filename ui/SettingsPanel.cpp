@@ -2,6 +2,7 @@
 
 #include "AlgorithmText.h"
 #include "MissionDocument.h"
+#include "VehicleParamsDialog.h"
 
 #include "mission/MissionJson.h"
 #include "optim/Gepso.h"
@@ -12,6 +13,7 @@
 #include <QFileInfo>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QVBoxLayout>
 #include <QInputDialog>
 #include <QPushButton>
 #include <map>
@@ -89,6 +91,18 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
     terrainButtons->addWidget(flat);
     terrainButtons->addWidget(dem);
     form->addRow(tr("Terrain source"), terrainButtons);
+    // The autopilot's parameters the flight model flies the files with (issue 29): their own window, as a table.
+    vehicle_ = new QLabel;
+    vehicle_->setObjectName("vehicleParamsSource");
+    vehicle_->setWordWrap(true);
+    auto* vehicleButton = new QPushButton(tr("Vehicle parameters..."));
+    vehicleButton->setObjectName("vehicleParamsButton");
+    vehicleButton->setToolTip(tr("The ArduCopter parameters the plan assumes (Mission > Vehicle parameters); load the drones' own from a .param file"));
+    auto* vehicleRow = new QVBoxLayout;
+    vehicleRow->addWidget(vehicle_);
+    vehicleRow->addWidget(vehicleButton);
+    form->addRow(tr("Vehicle"), vehicleRow);
+    connect(vehicleButton, &QPushButton::clicked, this, &SettingsPanel::vehicleParamsRequested);
     connect(flat, &QPushButton::clicked, this, [this] {
         bool ok = false;
         const double h = QInputDialog::getDouble(this, tr("Flat terrain"), tr("Ground elevation (m):"), 0.0, -500, 9000, 2, &ok);
@@ -160,6 +174,20 @@ void SettingsPanel::refresh() {
     QString t = tr(kinds[int(m.terrain.kind)]);
     if (m.terrain.kind == TerrainSpec::Kind::Dem) t += ": " + QString::fromStdString(m.terrain.demFile).section('/', -1);
     terrain_->setText(t + " (" + QString::fromStdString(m.terrain.verticalDatum) + ")");
+    {
+        int fromFile = 0, changed = 0;
+        for (const VehicleParamInfo& info : vehicleParamTable()) {
+            const VehicleParamSource s = vehicleParamSource(m.flight.vehicle, info);
+            fromFile += s == VehicleParamSource::VehicleFile;
+            changed += s == VehicleParamSource::Mission;
+        }
+        const int defaults = int(vehicleParamTable().size()) - fromFile - changed;
+        QStringList parts;
+        if (fromFile) parts << tr("%1 from the vehicle's file").arg(fromFile);
+        if (changed) parts << tr("%1 set in the mission file").arg(changed);
+        if (defaults && !parts.isEmpty()) parts << (defaults == 1 ? tr("1 ArduCopter's default") : tr("%1 ArduCopter's defaults").arg(defaults));
+        vehicle_->setText(parts.isEmpty() ? tr("ArduCopter's defaults") : parts.join(", "));
+    }
     const nlohmann::json params = nlohmann::json::parse(m.optimizer.paramsJson, nullptr, false);
     for (QDoubleSpinBox* box : gepsoFields_) {
         const std::string key = box->objectName().toStdString();

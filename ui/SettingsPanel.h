@@ -21,6 +21,7 @@ public:
 
 signals:
     void demRequested();
+    void vehicleParamsRequested();  // the Vehicle parameters... button: the window opens Mission > Vehicle parameters
 
 private:
     void refresh();
@@ -31,6 +32,7 @@ private:
     QSpinBox *waypoints_, *particles_, *iterations_, *seed_;
     QComboBox* algorithm_;
     QLabel* terrain_;
+    QLabel* vehicle_;  // where the plan's ArduCopter parameters come from, in a few words
     QList<QDoubleSpinBox*> gepsoFields_;
     bool refreshing_ = false;
 };
