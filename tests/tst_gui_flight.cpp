@@ -1,7 +1,10 @@
 // The app's side of issue 29 (points 5 and 7): the vehicle's parameters taken from an operator's .param file
 // (Mission > Vehicle parameters: one undoable edit, the plan made again for them, the same files as the command
-// line's --vehicle-params; a bad file named by file and line, the mission untouched). Offscreen; every run is
-// bounded by its iterations and every wait by an event (the spies' timeouts are only a safety net).
+// line's --vehicle-params; a bad file named by file and line, the mission untouched), the export's start time (a
+// start too soon warned about, also once the clock has caught up with it; every file's start NAV_DELAY carrying
+// it; the flight text that of the export as rescheduled, not of the plan), the export dialog's notes never drawn
+// over its row preview. Offscreen; every run is bounded by
+// its iterations and every wait by an event (the spies' timeouts are only a safety net).
 #include "TestPaths.h"
 #include "GuiTestWindow.h"
 
@@ -278,6 +281,140 @@ private slots:
         QCOMPARE(v.fromFile, std::vector<std::string>{"ATC_INPUT_TC"});
         QCOMPARE(cell(d->table(), "WPNAV_SPEED", VehicleParamsDialog::Source), QString("ArduCopter's default"));
         QCOMPARE(cell(d->table(), "ATC_INPUT_TC", VehicleParamsDialog::Source), QString("vehicle's file"));
+    }
+
+    void aStartTooSoonIsWarnedAboutAsTheClockRuns() {
+        PlanController c;
+        QSignalSpy done(&c, &PlanController::finished);
+        c.start(loadMissionFile(sourcePath("tests/fixtures/small.mission.json").toStdString()).mission);
+        QVERIFY(done.wait(60000));
+        // The dialog's clock, set by the test: 10:00:00 UTC.
+        QDateTime now(QDate(2024, 5, 1), QTime(10, 0, 0), Qt::UTC);
+        ExportDialog dialog(c.lastResult(), nullptr, [&] { return now; });
+        dialog.resize(900, 700);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        // A few minutes ahead on a whole minute, and no warning.
+        QCOMPARE(dialog.startEdit()->time(), QTime(10, 5, 0));
+        QVERIFY(!dialog.startTooSoon());
+        QVERIFY2(!dialog.startText().contains("too soon"), qPrintable(dialog.startText()));
+        QVERIFY(!dialog.startNote()->styleSheet().contains("#c02020"));
+        const int needS = int(std::ceil(dialog.exported()->schedule.takeoffNeedS + kSwitchOnMarginS));
+        QVERIFY2(dialog.startText().contains(QString("at least %1 s before the start").arg(needS)), qPrintable(dialog.startText()));
+        // 30 s ahead: warned, in red, shown, with the earliest time it would not warn about.
+        dialog.startEdit()->setTime(QTime(10, 0, 30));
+        QVERIFY(dialog.startTooSoon());
+        QVERIFY2(dialog.startText().startsWith("The start is 30 s from now: too soon."), qPrintable(dialog.startText()));
+        const QString earliest = QTime(10, 0, 0).addSecs(needS + ExportDialog::kHandSwitchOnS).toString("HH:mm:ss");
+        QVERIFY2(dialog.startText().contains("choose " + earliest + " or later"), qPrintable(dialog.startText()));
+        QVERIFY(dialog.startNote()->isVisible());
+        QVERIFY(dialog.startNote()->styleSheet().contains("#c02020"));
+        // Exactly the lead it asks for: no warning; a second less: warned.
+        dialog.startEdit()->setTime(QTime::fromString(earliest, "HH:mm:ss"));
+        QVERIFY2(!dialog.startTooSoon(), qPrintable(dialog.startText()));
+        dialog.startEdit()->setTime(QTime::fromString(earliest, "HH:mm:ss").addSecs(-1));
+        QVERIFY(dialog.startTooSoon());
+        // The dialog's default start, left open until the clock has caught up with it: its own clock's next tick
+        // warns, with nothing touched.
+        dialog.startEdit()->setTime(QTime(10, 5, 0));
+        QVERIFY(!dialog.startTooSoon());
+        now = now.addSecs(4 * 60 + 30);
+        QVERIFY(!dialog.startTooSoon());  // not until the dialog reads its clock
+        QVERIFY(dialog.startClock()->isActive());
+        QSignalSpy tick(dialog.startClock(), &QTimer::timeout);
+        dialog.startClock()->start(0);
+        QVERIFY(tick.wait(5000));
+        QVERIFY2(dialog.startTooSoon() && dialog.startText().startsWith("The start is 30 s from now"), qPrintable(dialog.startText()));
+        // Passed: tomorrow's, and said so.
+        now = now.addSecs(60);
+        dialog.updateStartNote();
+        QVERIFY2(dialog.startText().startsWith("The start is 24.0 h from now (a time already past today is tomorrow's)."), qPrintable(dialog.startText()));
+    }
+
+    void theExportCarriesTheChosenStartAndSaysItsOwnFlight() {
+        MainWindow w;
+        QVERIFY(showWindow(w, sourcePath("tests/fixtures/small.mission.json")));
+        QVERIFY(planIn(w));
+        QTemporaryDir out;
+        QString flightText, planText;
+        QStringList previewRow;
+        std::shared_ptr<const PlanResult> exported;
+        bool sawDialog = false;
+        // File > Export as the operator does it: the dialog (modal) given a start, another cruise speed and the
+        // folder, then Export.
+        QTimer::singleShot(0, this, [&] {
+            auto* d = w.findChild<ExportDialog*>();
+            if (!d) return;
+            sawDialog = true;
+            const FlightCheck base{w.currentPlan()->schedule, w.currentPlan()->flight, {}};
+            planText = QString::fromStdString(flightSummary(base));
+            d->startEdit()->setTime(QTime(13, 47, 9));
+            d->speedBox()->setChecked(true);
+            d->findChild<QDoubleSpinBox*>()->setValue(1.0);
+            d->setFolder(out.path());
+            flightText = d->flightText();
+            exported = d->exported();
+            previewRow = row3(d->previewText());
+            // No check in here may return before the dialog is closed: the modal loop would wait for ever.
+            if (d->overrideBox()->isVisible()) d->overrideBox()->setChecked(true);
+            if (d->exportButton()->isEnabled()) d->exportButton()->click();
+            else d->reject();
+        });
+        w.exportAction()->trigger();
+        QVERIFY(sawDialog);
+        // The row preview carried the start, as the files do.
+        QCOMPARE(previewRow.mid(0, 8), (QStringList{"3", "0", "3", "93", "-1.00000000", "13.00000000", "47.00000000", "9.00000000"}));
+        // Every drone's file: the start's NAV_DELAY (93) waits for 13:47:09 UTC (param1 -1: a time of day).
+        for (const char* f : {"UAV1.waypoints", "UAV2.waypoints", "UAV3.waypoints"}) {
+            const QStringList r = row3(QString::fromUtf8(readAll(out.filePath(f))));
+            QVERIFY2(r.size() >= 8, f);
+            QCOMPARE(r[3], QString("93"));
+            QCOMPARE(r[4].toDouble(), -1.0);
+            QCOMPARE(r[5].toDouble(), 13.0);
+            QCOMPARE(r[6].toDouble(), 47.0);
+            QCOMPARE(r[7].toDouble(), 9.0);
+        }
+        // The flight text is the exported files' flight: the report written with them gives the same flight time,
+        // at the speed chosen; and it is not the plan's own (2 m/s) flight.
+        const QJsonObject report = QJsonDocument::fromJson(readAll(out.filePath("report.json"))).object();
+        QCOMPARE(report["schedule"].toObject()["start_utc"].toString(), QString("13:47:09"));
+        const double flownS = report["flight"].toObject()["mission_time_s"].toDouble();
+        QVERIFY(flownS > 0);
+        QVERIFY2(flightText.startsWith(QString("Flight %1 s (").arg(flownS, 0, 'f', 1)), qPrintable(flightText + " / " + QString::number(flownS)));
+        QVERIFY2(flightText.contains("at 1.0 m/s"), qPrintable(flightText));
+        QVERIFY(exported && std::abs(exported->flight.missionTimeS - w.currentPlan()->flight.missionTimeS) > 1.0);
+        QVERIFY2(flightText != planText, qPrintable(planText));
+    }
+
+    void theExportNotesAreNeverDrawnOverTheRowPreview() {
+        // A plan that is not ready to fly has the most text under the preview (the flight's breaks and the
+        // verdict); at 1280x800 they were drawn over the rows.
+        MainWindow w;
+        QVERIFY(showWindow(w, sourcePath("tests/fixtures/small.mission.json")));
+        QTemporaryDir dir;
+        QVERIFY(w.openVehicleParamsDialog()->loadFile(write(dir.filePath("speed.param"), "WPNAV_SPEED,600\n")));
+        w.openVehicleParamsDialog()->close();
+        QVERIFY(planIn(w));
+        QCOMPARE(int(w.currentPlan()->status), int(PlanStatus::NotReady));
+        ExportDialog dialog(w.currentPlan(), &w);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        for (int width : {dialog.width(), 700, 900, 1200}) {
+            dialog.resize(width, 400);  // shorter than it needs: it keeps the height its notes need
+            QCoreApplication::processEvents();
+            auto* preview = dialog.findChild<QPlainTextEdit*>("exportPreview");
+            auto* flight = dialog.findChild<QLabel*>("exportFlight");
+            auto* warning = dialog.findChild<QLabel*>("exportWarning");
+            QVERIFY(preview && flight && warning && warning->isVisible());
+            const QString at = QString("at %1 x %2").arg(dialog.width()).arg(dialog.height());
+            QVERIFY2(flight->geometry().top() >= preview->geometry().bottom(), qPrintable(at));
+            QVERIFY2(warning->geometry().top() >= flight->geometry().bottom(), qPrintable(at));
+            QVERIFY2(dialog.overrideBox()->geometry().top() >= warning->geometry().bottom(), qPrintable(at));
+            QVERIFY2(dialog.exportButton()->mapTo(&dialog, QPoint(0, 0)).y() >= dialog.overrideBox()->geometry().bottom(), qPrintable(at));
+            for (QLabel* l : {flight, warning, dialog.startNote()})
+                QVERIFY2(l->height() >= l->heightForWidth(l->width()), qPrintable(at + ": " + l->objectName()));
+            QVERIFY2(preview->height() >= 140, qPrintable(at));
+        }
     }
 
 };

@@ -17,13 +17,15 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTimeEdit>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <cmath>
 
 namespace fp {
 
-ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* parent) : QDialog(parent), plan_(std::move(plan)) {
+ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* parent, Clock utcNow)
+    : QDialog(parent), plan_(std::move(plan)), now_(utcNow ? std::move(utcNow) : Clock([] { return QDateTime::currentDateTimeUtc(); })) {
     setWindowTitle(tr("Export the drones' missions"));
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
@@ -50,13 +52,20 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     start_->setDisplayFormat("HH:mm:ss");
     start_->setTimeSpec(Qt::UTC);
     // A few minutes ahead, on a whole minute: time to carry the controllers out and switch the drones on.
-    const QTime now = QDateTime::currentDateTimeUtc().time();
+    const QTime now = now_().toUTC().time();
     start_->setTime(QTime(now.hour(), now.minute()).addSecs(5 * 60));
     start_->setToolTip(tr("The UTC time of day the formation leaves its take-off spots together. Each drone waits for it at its own "
                           "spot after its take-off (a NAV_DELAY), so switch them to AUTO one after another beforehand, each once it "
                           "has GPS time. A time already past today means tomorrow."));
     startNote_ = new QLabel;
+    startNote_->setObjectName("exportStartNote");
     startNote_->setWordWrap(true);
+    startNote_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    startClock_ = new QTimer(this);
+    startClock_->setObjectName("exportStartClock");
+    startClock_->setInterval(1000);
+    connect(startClock_, &QTimer::timeout, this, &ExportDialog::updateStartNote);
+    startClock_->start();
     folder_ = new QLineEdit;
     folder_->setObjectName("exportFolder");
     folder_->setToolTip(tr("The folder the files go into: one .waypoints and one .plan per drone, plan.kml and MANIFEST.txt; "
@@ -74,25 +83,30 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     form->addRow(tr("Altitude frame"), frame_);
     form->addRow(tr("Cruise speed"), speedRow);
     form->addRow(tr("Start (UTC)"), start_);
-    form->addRow(QString(), startNote_);
+    form->addRow(startNote_);  // the whole row: QFormLayout gave a note in the field column more height than its lines
     form->addRow(tr("Export to folder"), folderRow);
     form->addRow(tr("Show the file of"), drone_);
     layout->addLayout(form);
     frameNote_ = new QLabel;
+    frameNote_->setObjectName("exportFrameNote");
     frameNote_->setWordWrap(true);
     layout->addWidget(frameNote_);
     preview_ = new QPlainTextEdit;
     preview_->setReadOnly(true);
     preview_->setLineWrapMode(QPlainTextEdit::NoWrap);
     preview_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-    preview_->setMinimumSize(760, 260);
+    preview_->setObjectName("exportPreview");
+    // It scrolls: it gives up height to the notes under it on a short screen rather than be overlapped by them.
+    preview_->setMinimumSize(760, 140);
     preview_->setToolTip(tr("The chosen drone's .waypoints file exactly as it will be written (QGC WPL 110: index, current, frame, "
                             "command, four parameters, latitude, longitude, altitude, autocontinue)"));
     layout->addWidget(preview_, 1);
     flight_ = new QLabel;
+    flight_->setObjectName("exportFlight");
     flight_->setWordWrap(true);
     layout->addWidget(flight_);
     warning_ = new QLabel;
+    warning_->setObjectName("exportWarning");
     warning_->setWordWrap(true);
     warning_->setStyleSheet("color: #c02020");
     override_ = new QCheckBox(tr("Export this unsafe plan anyway (for inspection, not for flight)"));
@@ -158,21 +172,8 @@ void ExportDialog::refresh() {
         const int drone = drone_->currentIndex();
         if (drone >= 0 && size_t(drone) < e->schedule.items.size())
             preview_->setPlainText(QString::fromStdString(formatWaypoints(e->schedule.items[size_t(drone)])));
-        // When to switch the drones on, and whether the chosen time leaves enough for it.
-        const int needS = int(std::ceil(e->schedule.takeoffNeedS + kSwitchOnMarginS));
-        const QTime now = QDateTime::currentDateTimeUtc().time();
-        int leftS = now.secsTo(start_->time());
-        if (leftS < 0) leftS += 86400;
-        QString note = tr("Switch each drone to AUTO, once it has GPS time, at least %1 s before the start (its take-off takes %2 s). "
-                          "A drone switched on later waits for the next day's start: land it.")
-                           .arg(needS)
-                           .arg(e->schedule.takeoffNeedS, 0, 'f', 1);
-        const bool tooSoon = leftS < needS + 60;
-        if (tooSoon) note = tr("The start is %1 s from now: too soon to switch three drones on and let them climb. ").arg(leftS) + note;
-        else if (leftS > 12 * 3600) note = tr("The start is %1 h from now (a time already past today is tomorrow's). ").arg(leftS / 3600.0, 0, 'f', 1) + note;
-        startNote_->setText(note);
-        startNote_->setStyleSheet(tooSoon ? "color: #c02020" : "");
     }
+    updateStartNote();
     const bool safe = exported_ && exported_->status == PlanStatus::ReadyToFly;
     warning_->setVisible(have && !safe);
     override_->setVisible(have && !safe);
@@ -208,6 +209,66 @@ void ExportDialog::refresh() {
     frameNote_->setStyleSheet(frameRefused ? "color: #c02020" : "");
     frameNote_->setVisible(!note.isEmpty());
     ok_->setEnabled(have && !frameRefused && !folder_->text().isEmpty() && (safe || override_->isChecked()));
+    keepTextsClear();
+}
+
+void ExportDialog::keepTextsClear() {
+    if (fitting_ || !layout()) return;
+    fitting_ = true;
+    layout()->activate();
+    const int need = layout()->hasHeightForWidth() ? layout()->totalHeightForWidth(width()) : layout()->totalMinimumSize().height();
+    setMinimumHeight(need);
+    if (height() < need) resize(width(), need);
+    fitting_ = false;
+}
+
+void ExportDialog::showEvent(QShowEvent* e) {
+    QDialog::showEvent(e);
+    keepTextsClear();
+}
+
+void ExportDialog::resizeEvent(QResizeEvent* e) {
+    QDialog::resizeEvent(e);
+    keepTextsClear();  // a narrower dialog wraps the notes into more lines
+}
+
+void ExportDialog::updateStartNote() {
+    startTooSoon_ = false;
+    if (!exported_) {
+        startNote_->clear();
+        startNote_->setStyleSheet("");
+        return;
+    }
+    // When to switch the drones on, and whether the chosen time leaves enough for it. The schedule's figure is the
+    // last drone's: switched to AUTO that long before the start, it is waiting at its slot in time.
+    const FlightSchedule& s = exported_->schedule;
+    const int needS = int(std::ceil(s.takeoffNeedS + kSwitchOnMarginS));
+    const int leadS = needS + kHandSwitchOnS;
+    const QDateTime now = now_().toUTC();
+    int leftS = now.time().secsTo(start_->time());
+    if (leftS < 0) leftS += 86400;  // a time already past today is tomorrow's, as the autopilot reads it
+    const int drones = int(s.items.size());
+    QString note = tr("Switch each drone to AUTO, once it has GPS time, at least %1 s before the start (its take-off takes %2 s). "
+                      "A drone switched on later waits for the next day's start: land it.")
+                       .arg(needS)
+                       .arg(s.takeoffNeedS, 0, 'f', 1);
+    startTooSoon_ = leftS < leadS;
+    if (startTooSoon_)
+        note = tr("The start is %1 s from now: too soon. Switching %2 drones to AUTO one after another takes about a minute, and the last "
+                  "needs %3 s before the start: choose %4 or later. ")
+                   .arg(leftS)
+                   .arg(drones)
+                   .arg(needS)
+                   .arg(now.time().addSecs(leadS).toString("HH:mm:ss")) +
+               note;
+    else if (leftS > 12 * 3600)
+        note = tr("The start is %1 h from now (a time already past today is tomorrow's). ").arg(leftS / 3600.0, 0, 'f', 1) + note;
+    // Each second: only what changed (a new style sheet restyles the label), and the height for its lines.
+    const QString style = startTooSoon_ ? "color: #c02020; font-weight: bold" : "";
+    if (startNote_->text() == note && startNote_->styleSheet() == style) return;
+    startNote_->setText(note);
+    startNote_->setStyleSheet(style);
+    keepTextsClear();
 }
 
 } // namespace fp

@@ -2,8 +2,10 @@
 
 #include "plan/FlightCheck.h"
 
+#include <QDateTime>
 #include <QDialog>
 
+#include <functional>
 #include <memory>
 
 class QCheckBox;
@@ -14,6 +16,7 @@ class QPlainTextEdit;
 class QTimeEdit;
 class QPushButton;
 class QLabel;
+class QTimer;
 
 namespace fp {
 
@@ -26,12 +29,24 @@ struct PlanResult;
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
-    ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* parent = nullptr);
+    // utcNow: the clock the dialog reads for its default start and for how far off the start is (the system's
+    // UTC time unless a test gives its own).
+    using Clock = std::function<QDateTime()>;
+    ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* parent = nullptr, Clock utcNow = {});
     FlightCheckOptions options() const;
     // The plan as these options export it (its schedule, flight and verdict made again for them).
     std::shared_ptr<const PlanResult> exported() const { return exported_; }
     QTimeEdit* startEdit() const { return start_; }
     QString startText() const;  // when to switch the drones on, and any warning about the chosen time
+    QLabel* startNote() const { return startNote_; }
+    bool startTooSoon() const { return startTooSoon_; }
+    // The note again for the clock's time now: the open dialog does it every second (startClock()), so a start
+    // that was far enough off when the dialog opened is warned about once it is not.
+    void updateStartNote();
+    QTimer* startClock() const { return startClock_; }
+    // The least time between now and the start that the dialog does not warn about: the take-off and margin of
+    // the schedule, and a minute for a person to switch the drones to AUTO one after another.
+    static constexpr int kHandSwitchOnS = 60;
     QString folder() const;
     void setFolder(const QString& dir);
     bool overrideUnsafe() const;
@@ -44,8 +59,17 @@ public:
     QString warningText() const;  // why the plan needs the override (empty for a plan ready to fly)
     QString frameNoteText() const;  // what the chosen altitude frame means for the ground stations (may be empty)
 
+protected:
+    void showEvent(QShowEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
+
 private:
     void refresh();
+    // The least height at which the wrapped notes (start, frame, flight, verdict) have their lines: they need more
+    // the narrower the dialog and the longer their text, which changes with the options. A dialog left at its
+    // first size hint drew the flight figures and the verdict over the row preview at 1280x800.
+    void keepTextsClear();
+    bool fitting_ = false;
     std::shared_ptr<const PlanResult> plan_;
     std::shared_ptr<const PlanResult> exported_;
     QComboBox *frame_, *drone_;
@@ -53,6 +77,9 @@ private:
     QDoubleSpinBox* speed_;
     QTimeEdit* start_;
     QLabel* startNote_;
+    QTimer* startClock_;
+    Clock now_;
+    bool startTooSoon_ = false;
     QLineEdit* folder_;
     QPlainTextEdit* preview_;
     QCheckBox* override_;
