@@ -3,7 +3,7 @@
 // line's --vehicle-params; a bad file named by file and line, the mission untouched), the export's start time (a
 // start too soon warned about, also once the clock has caught up with it; every file's start NAV_DELAY carrying
 // it; the flight text that of the export as rescheduled, not of the plan), the export dialog's notes never drawn
-// over its row preview. Offscreen; every run is bounded by
+// over its row preview, and the flown track's worst moment marked on the map. Offscreen; every run is bounded by
 // its iterations and every wait by an event (the spies' timeouts are only a safety net).
 #include "TestPaths.h"
 #include "GuiTestWindow.h"
@@ -417,6 +417,102 @@ private slots:
         }
     }
 
+    void theWorstMomentIsTheNearestLimitInMetres() {
+        // Three drones standing still; each case makes one measure the nearest its limit.
+        const std::vector<FlownTrack> flights = {still("A", {0, 0, 5}), still("B", {2, 0, 5}), still("C", {0, 4, 5})};
+        FlightMetrics f;
+        f.separationPair = "A-B";
+        f.minSeparationM = 2.0;
+        f.separationRequiredM = 1.2;  // 0.8 m to spare
+        f.minSeparationAtS = 3.0;
+        f.formationErrorPair = "A-C";
+        f.maxFormationErrorM = 0.05;  // 0.25 m of the 0.3 m tolerance left
+        f.maxFormationErrorAtS = 4.0;
+        f.hasObstacles = true;
+        f.leastClearanceM = 0.4;
+        f.leastClearanceAtS = 5.0;
+        f.clearanceDrone = "C";
+        f.clearanceObstacle = 6;
+        f.clearanceWhereM = {0, 4};
+        WorstMoment w = worstMoment(f, flights);
+        QCOMPARE(int(w.kind), int(WorstMoment::Kind::Formation));
+        QCOMPARE(w.clockS, 4.0);
+        QVERIFY(std::abs(w.headroomM - 0.25) < 1e-12);
+        QCOMPARE(w.whereM, Eigen::Vector2d(0, 2));  // the pair's midpoint
+        QCOMPARE(w.drones, (std::vector<size_t>{0, 2}));
+        // By ratios the separation (1.2 / 2.0 = 0.6 of its limit) would have been worse than the formation (0.05 /
+        // 0.3 = 0.17), though the formation has 0.25 m left and the pair 0.8 m: metres compare like with like.
+        f.leastClearanceM = 0.1;
+        w = worstMoment(f, flights);
+        QCOMPARE(int(w.kind), int(WorstMoment::Kind::Clearance));
+        QCOMPARE(w.obstacle, 6);
+        QCOMPARE(w.whereM, Eigen::Vector2d(0, 4));
+        QCOMPARE(w.drones, std::vector<size_t>{2});
+        QCOMPARE(w.clockS, 5.0);
+        f.minSeparationM = 1.1;  // too close: broken, the worst
+        w = worstMoment(f, flights);
+        QCOMPARE(int(w.kind), int(WorstMoment::Kind::Separation));
+        QVERIFY(w.headroomM < 0);
+        QCOMPARE(w.whereM, Eigen::Vector2d(1, 0));
+        QCOMPARE(w.clockS, 3.0);
+        // A pair named with a dash in a drone's name is still found whole.
+        std::vector<FlownTrack> dashed = {still("UAV-1", {0, 0, 5}), still("UAV-2", {2, 0, 5})};
+        FlightMetrics g;
+        g.separationPair = "UAV-1-UAV-2";
+        g.minSeparationM = 2.0;
+        g.separationRequiredM = 1.2;
+        QCOMPARE(int(worstMoment(g, dashed).kind), int(WorstMoment::Kind::Separation));
+        QCOMPARE(int(worstMoment(FlightMetrics{}, {}).kind), int(WorstMoment::Kind::None));
+    }
+
+    void theWorstMomentIsMarkedOnTheMap() {
+        MainWindow w;
+        QVERIFY(showWindow(w, sourcePath("tests/fixtures/small.mission.json")));
+        QVERIFY(planIn(w));
+        FlightPreview* preview = w.flightPreview();
+        const PlanResult& plan = *w.currentPlan();
+        const WorstMoment& worst = preview->worstDetail();
+        QVERIFY(worst.kind != WorstMoment::Kind::None);
+        QGraphicsItem* mark = preview->worstMarker();
+        QVERIFY(mark);
+        QCOMPARE(mark->scene(), w.map()->scene());
+        QVERIFY(mark->isVisible());
+        // Where: the map's place of the worst moment's point, which is where the drones are at that moment.
+        const Workspace& ws = *plan.workspace;
+        QVERIFY(QLineF(mark->pos(), w.map()->sceneFromGeo(ws.frame.toGeo(worst.whereM))).length() < 1e-6);
+        const auto& flights = plan.schedule.flights;
+        Eigen::Vector2d expected(0, 0);
+        for (size_t i : worst.drones) expected += flights[i].positionAt(worst.clockS).head<2>() / double(worst.drones.size());
+        QVERIFY((expected - worst.whereM).norm() < 1e-9);
+        // When: the Worst moment button goes there, and the drones' discs are then at the mark.
+        preview->worstButton()->click();
+        QVERIFY(std::abs(preview->timeS() - (worst.clockS - plan.flight.firstSwitchOnS)) < 1e-9);
+        QPointF discs(0, 0);
+        const auto at = preview->mapMarkerPositions();
+        for (size_t i : worst.drones) discs += at[i] / double(worst.drones.size());
+        QVERIFY(QLineF(discs, mark->pos()).length() < 1e-6);
+        // What: its tooltip, in the app's names, with the figures of the core's measure.
+        const QString tip = mark->toolTip();
+        QCOMPARE(tip, preview->worstText());
+        QVERIFY2(tip.startsWith(QString("Worst moment, at %1 s (").arg(preview->worstMomentS(), 0, 'f', 1)), qPrintable(tip));
+        for (size_t i : worst.drones) QVERIFY2(tip.contains(QString::fromStdString(flights[i].name)), qPrintable(tip));
+        if (worst.kind == WorstMoment::Kind::Clearance) {
+            // The clearance is the drone's distance beyond the obstacle's safety cylinder at that point.
+            const Obstacle& o = ws.obstacles[size_t(worst.obstacle)];
+            const double side = (worst.whereM - o.centerM).norm() - o.radiusM - ws.drones[worst.drones[0]].safeRadiusM;
+            if (side >= 0) QVERIFY2(std::abs(side - plan.flight.leastClearanceM) < 1e-9, qPrintable(QString::number(side)));
+            const QString name = QString::fromStdString(w.document()->mission().obstacles[size_t(worst.obstacle)].name);
+            QVERIFY2(tip.contains(name + "'s safety cylinder"), qPrintable(tip));
+            QVERIFY2(tip.contains(QString::number(plan.flight.leastClearanceM, 'f', 2) + " m"), qPrintable(tip));
+        }
+        QVERIFY(preview->worstButton()->toolTip().contains(tip));
+        // Gone with the plan: an edit of the mission takes it off the map.
+        ObstacleSpec o = w.document()->mission().obstacles[0];
+        o.radiusM += 0.1;
+        w.document()->setObstacle(0, o, "edit");
+        QVERIFY(!preview->worstMarker());
+        for (QGraphicsItem* item : w.map()->scene()->items()) QVERIFY(!item->toolTip().startsWith("Worst moment"));
+    }
 };
 
 QTEST_MAIN(TestGuiFlight)

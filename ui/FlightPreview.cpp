@@ -9,6 +9,8 @@
 #include <QChartView>
 #include <QComboBox>
 #include <QGraphicsEllipseItem>
+#include <QGraphicsPolygonItem>
+#include <QGraphicsSimpleTextItem>
 #include <QGraphicsScene>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -35,7 +37,60 @@ constexpr double kPlotStepS = 0.1;      // the plot's
 constexpr int kTimerMs = int(FlightPreview::kTickS * 1000);  // real time while playing
 // The 3D view's axes (ui/SceneBuilder.cpp): x east, y up, z south.
 QVector3D to3d(const Eigen::Vector3d& p) { return QVector3D(float(p.x()), float(p.z()), float(-p.y())); }
+
+// The flights' indices of a pair named as the metrics name it ("UAV1-UAV2"), matched whole rather than split at
+// the dash (a drone's name may hold one).
+bool pairIndices(const std::vector<FlownTrack>& flights, const std::string& pair, size_t& a, size_t& b) {
+    for (a = 0; a < flights.size(); ++a)
+        for (b = a + 1; b < flights.size(); ++b)
+            if (flights[a].name + "-" + flights[b].name == pair) return true;
+    return false;
+}
 } // namespace
+
+WorstMoment worstMoment(const FlightMetrics& f, const std::vector<FlownTrack>& flights) {
+    WorstMoment w;
+    auto consider = [&](const WorstMoment& c) {
+        if (w.kind == WorstMoment::Kind::None || c.headroomM < w.headroomM) w = c;
+    };
+    size_t a = 0, b = 0;
+    if (pairIndices(flights, f.separationPair, a, b)) {
+        WorstMoment c;
+        c.kind = WorstMoment::Kind::Separation;
+        c.clockS = f.minSeparationAtS;
+        c.valueM = f.minSeparationM;
+        c.limitM = f.separationRequiredM;
+        c.headroomM = c.valueM - c.limitM;  // the distance beyond what they must keep
+        c.drones = {a, b};
+        c.whereM = 0.5 * (flights[a].positionAt(c.clockS) + flights[b].positionAt(c.clockS)).head<2>();
+        consider(c);
+    }
+    if (pairIndices(flights, f.formationErrorPair, a, b)) {
+        WorstMoment c;
+        c.kind = WorstMoment::Kind::Formation;
+        c.clockS = f.maxFormationErrorAtS;
+        c.valueM = f.maxFormationErrorM;
+        c.limitM = kFlightFormationToleranceM;
+        c.headroomM = c.limitM - c.valueM;  // the tolerance left
+        c.drones = {a, b};
+        c.whereM = 0.5 * (flights[a].positionAt(c.clockS) + flights[b].positionAt(c.clockS)).head<2>();
+        consider(c);
+    }
+    if (f.hasObstacles && f.clearanceObstacle >= 0) {
+        WorstMoment c;
+        c.kind = WorstMoment::Kind::Clearance;
+        c.clockS = f.leastClearanceAtS;
+        c.valueM = f.leastClearanceM;
+        c.limitM = 0.0;
+        c.headroomM = c.valueM;  // the cylinder's surface is the limit
+        for (size_t i = 0; i < flights.size(); ++i)
+            if (flights[i].name == f.clearanceDrone) c.drones = {i};
+        c.obstacle = f.clearanceObstacle;
+        c.whereM = f.clearanceWhereM;
+        consider(c);
+    }
+    return w;
+}
 
 FlightPreview::FlightPreview(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
@@ -57,6 +112,7 @@ FlightPreview::FlightPreview(QWidget* parent) : QWidget(parent) {
                           "the formation's largest error, or a drone closest to an obstacle's safety cylinder"));
     label_ = new QLabel(tr("No plan"));
     label_->setMinimumWidth(320);
+    label_->setWordWrap(true);  // the bottom dock is narrow at 1280x800: the figures wrap rather than being cut
     row->addWidget(play_);
     row->addWidget(slider_, 1);
     row->addWidget(speed_);
@@ -108,10 +164,12 @@ void FlightPreview::attach(MapView* map, ThreeDView* view3d) {
     drawMarkers();
 }
 
-void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan) {
+void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan, const QStringList& obstacleNames) {
     setPlaying(false);
     clearMarkers();
     plan_ = std::move(plan);
+    obstacleNames_ = obstacleNames;
+    worstDetail_ = WorstMoment{};
     const bool have = plan_ && plan_->workspace && !plan_->schedule.flights.empty();
     durationS_ = have ? plan_->flight.missionTimeS : 0.0;
     error_->clear();
@@ -132,13 +190,8 @@ void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan) {
         }
         error_->replace(e);
         separation_->replace(s);
-        const FlightMetrics& f = plan_->flight;
-        const double separationUse = f.separationRequiredM / std::max(1e-9, f.minSeparationM);
-        const double errorUse = f.maxFormationErrorM / kFlightFormationToleranceM;
-        const double clearanceUse = f.hasObstacles ? 1.0 - f.leastClearanceM : 0.0;  // 1 at the cylinder's surface
-        worstS_ = (separationUse >= errorUse && separationUse >= clearanceUse ? f.minSeparationAtS
-                   : errorUse >= clearanceUse                                ? f.maxFormationErrorAtS
-                                                                            : f.leastClearanceAtS) - clockStartS_;
+        worstDetail_ = fp::worstMoment(plan_->flight, plan_->schedule.flights);
+        if (worstDetail_.kind != WorstMoment::Kind::None) worstS_ = worstDetail_.clockS - clockStartS_;
         if (s.isEmpty()) s << QPointF(0, 1.0);
         auto axes = chart_->axes();
         for (QAbstractAxis* a : axes) {
@@ -153,6 +206,10 @@ void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan) {
     slider_->setEnabled(have);
     play_->setEnabled(have);
     worst_->setEnabled(have);
+    worstText_ = have ? describeWorst() : QString();
+    worst_->setToolTip(tr("Go to the moment the flown tracks come nearest a limit: two drones closest to what they must keep apart, "
+                          "the formation's largest error, or a drone closest to an obstacle's safety cylinder (marked on the map)") +
+                       (worstText_.isEmpty() ? QString() : "\n" + worstText_));
     drawMarkers();
     timeS_ = -1;
     setTimeS(0.0);
@@ -230,9 +287,76 @@ void FlightPreview::playOneTick() {
     setTimeS(std::min(durationS_, timeS_ + playbackRate() * kTickS));
 }
 
+QString FlightPreview::describeWorst() const {
+    const WorstMoment& w = worstDetail_;
+    if (!plan_ || w.kind == WorstMoment::Kind::None) return {};
+    const auto& flights = plan_->schedule.flights;
+    auto name = [&](size_t i) { return i < flights.size() ? QString::fromStdString(flights[i].name) : QString("?"); };
+    // The preview's time (from the first switch-on, as the slider) and the schedule's (from the start time the
+    // drones wait for), so the moment can be found both here and in the files' own terms.
+    const QString when = tr("%1 s (%2 s after the start)").arg(w.clockS - clockStartS_, 0, 'f', 1).arg(w.clockS - plan_->schedule.startS, 0, 'f', 1);
+    const bool broken = w.headroomM < 0;
+    switch (w.kind) {
+    case WorstMoment::Kind::Separation:
+        return tr("Worst moment, at %1: %2 and %3 pass %4 m apart, centre to centre; they must keep %5 m (their safe radii and the margin)%6.")
+            .arg(when, name(w.drones[0]), name(w.drones[1]))
+            .arg(w.valueM, 0, 'f', 2)
+            .arg(w.limitM, 0, 'f', 2)
+            .arg(broken ? tr(": TOO CLOSE by %1 m").arg(-w.headroomM, 0, 'f', 2) : tr(", %1 m to spare").arg(w.headroomM, 0, 'f', 2));
+    case WorstMoment::Kind::Formation:
+        return tr("Worst moment, at %1: the formation is out by %2 m between %3 and %4 (tolerance %5 m)%6.")
+            .arg(when)
+            .arg(w.valueM, 0, 'f', 2)
+            .arg(name(w.drones[0]), name(w.drones[1]))
+            .arg(w.limitM, 0, 'f', 2)
+            .arg(broken ? tr(": BROKEN by %1 m").arg(-w.headroomM, 0, 'f', 2) : tr(", %1 m to spare").arg(w.headroomM, 0, 'f', 2));
+    case WorstMoment::Kind::Clearance: {
+        const int k = w.obstacle;
+        const QString obstacle = k >= 0 && k < obstacleNames_.size() && !obstacleNames_[k].isEmpty() ? obstacleNames_[k]
+                                                                                                    : tr("obstacle %1").arg(k + 1);
+        const QString drone = w.drones.empty() ? QString::fromStdString(plan_->flight.clearanceDrone) : name(w.drones[0]);
+        return broken ? tr("Worst moment, at %1: %2 flies %3 m INSIDE %4's safety cylinder.").arg(when, drone).arg(-w.valueM, 0, 'f', 2).arg(obstacle)
+                      : tr("Worst moment, at %1: %2 passes %3 m from %4's safety cylinder (the least clearance of the flight).")
+                            .arg(when, drone)
+                            .arg(w.valueM, 0, 'f', 2)
+                            .arg(obstacle);
+    }
+    case WorstMoment::Kind::None: break;
+    }
+    return {};
+}
+
 void FlightPreview::drawMarkers() {
     if (!plan_ || !plan_->workspace || plan_->schedule.flights.empty()) return;
     const size_t n = plan_->schedule.flights.size();
+    if (map_ && map_->scene() && worstDetail_.kind != WorstMoment::Kind::None) {
+        // A hollow diamond the same size at every zoom, framing the drone's disc that sits in it at that moment
+        // (over the discs, so hovering it says what it is, without hiding them), with a "!" badge at its corner:
+        // red where the limit is broken, amber where it holds; a dark outline keeps it seen on any imagery.
+        const bool broken = worstDetail_.headroomM < 0;
+        const QColor colour = broken ? QColor("#e02020") : QColor("#ffb000");
+        const QPolygonF diamond({{0, -14}, {14, 0}, {0, 14}, {-14, 0}});
+        auto* m = map_->scene()->addPolygon(diamond, QPen(QColor("#202020"), 5), Qt::NoBrush);
+        m->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+        m->setZValue(51);
+        m->setPos(map_->sceneFromGeo(plan_->workspace->frame.toGeo(worstDetail_.whereM)));
+        m->setToolTip(worstText_);
+        auto* ring = new QGraphicsPolygonItem(diamond, m);
+        ring->setPen(QPen(colour, 3));
+        ring->setToolTip(worstText_);
+        auto* badge = new QGraphicsEllipseItem(7, -19, 12, 12, m);
+        badge->setPen(QPen(QColor("#202020"), 1));
+        badge->setBrush(colour);
+        badge->setToolTip(worstText_);
+        auto* mark = new QGraphicsSimpleTextItem("!", badge);
+        QFont f = mark->font();
+        f.setBold(true);
+        f.setPixelSize(10);
+        mark->setFont(f);
+        mark->setPos(13 - mark->boundingRect().width() / 2, -13 - mark->boundingRect().height() / 2);
+        mark->setToolTip(worstText_);
+        worstMarker_ = m;
+    }
     if (map_ && map_->scene()) {
         for (size_t i = 0; i < n; ++i) {
             // A disc of the drone's colour, the same size at every zoom.
@@ -263,6 +387,8 @@ void FlightPreview::drawMarkers() {
 void FlightPreview::clearMarkers() {
     for (auto* m : mapMarkers_) delete m;
     mapMarkers_.clear();
+    delete worstMarker_;
+    worstMarker_ = nullptr;
     delete markers3d_.data();
     transforms3d_.clear();
 }
