@@ -15,6 +15,7 @@
   clickthrough_probe.py PROBE isolated-waypoint    -> J of the free waypoint farthest from the others
   clickthrough_probe.py PROBE get KEY              -> a top-level value (plan, title, file)
   clickthrough_probe.py PROBE place takeoff|landing -> "lat lon"
+  clickthrough_probe.py PROBE worst                -> "x y" of the flight preview's worst-moment mark (exit 1 if none)
 The box's corners are taken as the local frame: over a 40 m box a linear map of latitude and longitude is
 exact to well under a millimetre.
 """
@@ -60,6 +61,11 @@ def main(argv):
                 print(c["x"] + c["w"] // 2, c["y"] + c["h"] // 2)
                 return 0
         return 1
+    elif cmd == "worst":
+        w = p.get("worst") or {}
+        if "x" not in w:
+            return 1
+        print(round(w["x"]), round(w["y"]))
     elif cmd == "dialog-edit":
         for c in p["dialog"]:
             if c["class"] == "QLineEdit":

@@ -1,5 +1,6 @@
 #include "AutomationProbe.h"
 
+#include "FlightPreview.h"
 #include "MainWindow.h"
 #include "MapView.h"
 #include "MissionDocument.h"
@@ -10,11 +11,15 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>
+#include <QGraphicsItem>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLineEdit>
 #include <QSaveFile>
+#include <QAction>
+#include <QMenuBar>
+#include <QTabBar>
 #include <QKeyEvent>
 #include <QWidget>
 
@@ -37,6 +42,20 @@ QJsonObject probe(MainWindow* w) {
         // A button without a name (the toolbar's, the map's zoom buttons) by what it says: "button:Obstacle".
         if (auto* b = qobject_cast<QAbstractButton*>(c); b && name.isEmpty() && !b->text().isEmpty())
             name = "button:" + QString(b->text()).remove('&');
+        // A dock's tab (the tabified panels' QTabBar) by its title: "tab:Flight".
+        if (auto* bar = qobject_cast<QTabBar*>(c))
+            for (int i = 0; i < bar->count(); ++i) {
+                const QRect r = bar->tabRect(i);
+                const QPoint tl = bar->mapToGlobal(r.topLeft());
+                widgets["tab:" + QString(bar->tabText(i)).remove('&')] = QJsonObject{{"x", tl.x()}, {"y", tl.y()}, {"w", r.width()}, {"h", r.height()}};
+            }
+        // The menu bar's menus by their titles: "menu:Mission" (a menu's mnemonic does not reach it from xdotool).
+        if (auto* bar = qobject_cast<QMenuBar*>(c))
+            for (QAction* a : bar->actions()) {
+                const QRect r = bar->actionGeometry(a);
+                const QPoint tl = bar->mapToGlobal(r.topLeft());
+                widgets["menu:" + QString(a->text()).remove('&')] = QJsonObject{{"x", tl.x()}, {"y", tl.y()}, {"w", r.width()}, {"h", r.height()}};
+            }
         if (name.isEmpty()) continue;
         QJsonObject j = rectJson(c);
         if (auto* e = qobject_cast<QLineEdit*>(c)) j["text"] = e->text();
@@ -91,7 +110,11 @@ QJsonObject probe(MainWindow* w) {
         j["lon"] = g.lonDeg;
         return j;
     };
-    return QJsonObject{{"widgets", widgets}, {"dialog", dialog}, {"box", box}, {"obstacles", obstacles}, {"waypoints", waypoints},
+    // The flight preview's mark of the worst moment, to point at it (its tooltip says what it is).
+    QJsonObject worst;
+    if (QGraphicsItem* mark = w->flightPreview()->worstMarker())
+        worst = pointJson(QPointF(map->viewport()->mapToGlobal(map->mapFromScene(mark->pos()))));
+    return QJsonObject{{"worst", worst}, {"widgets", widgets}, {"dialog", dialog}, {"box", box}, {"obstacles", obstacles}, {"waypoints", waypoints},
                        {"takeoff", place(m.takeoff)}, {"landing", place(m.landing)}, {"file", w->document()->filePath()},
                        {"title", w->windowTitle()}, {"plan", w->currentPlan() ? QString::fromStdString(w->currentPlan()->message) : QString()}};
 }

@@ -118,7 +118,7 @@ VehicleParamsDialog::VehicleParamsDialog(MissionDocument* doc, QWidget* parent) 
     // The table is the mission's, whatever changed it: a load here, Undo in the window, Open.
     connect(doc_, &MissionDocument::changed, this, &VehicleParamsDialog::refresh);
     refresh();
-    resize(860, 560);
+    resize(860, 640);  // all 19 rows and the message under them at 1280x800
 }
 
 QString VehicleParamsDialog::message() const { return message_->text(); }

@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# Screenshots of the app's flight side (issue 29) at 1280x800 on a private Xvfb with matchbox, for looking at:
+# the sample orchard planned, the flight preview at the worst moment with its mark on the map (the mark's tooltip
+# shown), Mission > Vehicle parameters before and after an operator's .param file is loaded, the export dialog with
+# its default start and with a start too soon.
+#
+# Usage: tools/flight-screenshots.sh [BUILD_DIR] OUT_DIR
+# Waits are for windows (xdotool search --sync) or for the app's probe (ui/AutomationProbe.h), bounded.
+set -euo pipefail
+src=$(cd "$(dirname "$0")/.." && pwd)
+build=$(cd "${1:-$src/build}" && pwd)
+shots=${2:?give the folder for the screenshots}
+mkdir -p "$shots"
+shots=$(cd "$shots" && pwd)
+app="$build/app/formation-planner"
+probe_py="$src/tools/clickthrough_probe.py"
+for tool in Xvfb xdotool xprop import matchbox-window-manager python3; do
+  command -v "$tool" >/dev/null || { echo "flight-screenshots: $tool is missing (tools/deps.sh installs it)" >&2; exit 77; }
+done
+. "$src/tools/lib/xsession.sh"
+step=start
+fail() { echo "flight-screenshots: FAILED at '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
+xsession_begin
+export HOME="$work/home" XDG_CONFIG_HOME="$work/config" XDG_DATA_HOME="$work/data" XDG_CACHE_HOME="$work/cache"
+mkdir -p "$HOME" "$XDG_CONFIG_HOME" "$XDG_DATA_HOME" "$XDG_CACHE_HOME"
+xsession_wm -use_cursor yes
+probe="$work/probe.json"
+export FP_AUTOMATION_PROBE="$probe"
+P() { python3 "$probe_py" "$probe" "$@"; }
+refresh() {
+  rm -f "$probe"
+  xdotool key --clearmodifiers ctrl+alt+shift+F12
+  for _ in $(seq 400); do [ -s "$probe" ] && return 0; sleep 0.025; done
+  fail "the app did not answer the probe"
+}
+until_probe() {
+  for _ in $(seq "${polls:-600}"); do
+    refresh
+    if eval "$@"; then return 0; fi
+    sleep 0.1
+  done
+  fail "waited in vain for: $*"
+}
+shot() { refresh; import -window root -depth 8 "PNG8:$shots/$1.png"; echo "flight-screenshots: $shots/$1.png"; }
+click_at() { xdotool mousemove --sync "$1" "$2" click 1; }
+widget() { refresh; local x y; read -r x y < <(P widget "$1") || fail "no '$1' shown"; click_at "$x" "$y"; }
+
+# An operator's saved parameter list (Mission Planner's NAME,VALUE), the drones' own speed and time constant.
+cat > "$work/drone.param" <<'EOF'
+#NOTE: 2024-05-01 Frame: QUAD
+SYSID_THISMAV,1
+WPNAV_SPEED,500
+WPNAV_SPEED_UP,250
+WPNAV_SPEED_DN,150
+WPNAV_ACCEL,250
+WPNAV_ACCEL_Z,100
+WPNAV_ACCEL_C,0
+WPNAV_JERK,1
+WPNAV_RADIUS,200
+ATC_INPUT_TC,0.1
+ATC_ACCEL_R_MAX,110000
+ATC_ACCEL_P_MAX,110000
+ATC_RATE_R_MAX,0
+ATC_RATE_P_MAX,0
+LAND_SPEED,50
+LAND_SPEED_HIGH,0
+LAND_ALT_LOW,1000
+PSC_JERK_Z,5
+MOT_SPOOL_TIME,0.5
+EOF
+
+step="start the app on the sample"
+"$app" "$src/maps/orchard.mission.json" >>"$work/app.log" 2>&1 &
+pids+=($!)
+timeout 60 xdotool search --sync --onlyvisible --name "Formation Planner" >/dev/null || fail "no main window"
+win=$(xdotool search --onlyvisible --name "Formation Planner" | head -1)
+xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
+until_probe '[ -n "$(P get file)" ]'
+
+step="plan"
+xdotool key --clearmodifiers ctrl+p
+polls=6000 until_probe '[ -n "$(P get plan)" ] && [ "$(P count waypoints)" -gt 2 ]'
+echo "flight-screenshots: planned: $(P get plan)"
+
+step="the flight preview at the worst moment"
+widget "tab:Flight"
+widget "button:Worst moment"
+read -r wx wy < <(P worst) || fail "no worst-moment mark on the map"
+xdotool mousemove --sync "$wx" "$wy"
+sleep 1.5  # the tooltip's own delay (Qt's 700 ms); a screenshot, not a check
+shot 1-flight-worst-moment
+
+step="Mission > Vehicle parameters"
+xdotool mousemove --sync 5 5
+# The menu clicked open, then its item by its mnemonic.
+widget "menu:Mission"
+xdotool key v
+timeout 30 xdotool search --sync --onlyvisible --name "Vehicle parameters" >/dev/null || fail "no Vehicle parameters window"
+shot 2-vehicle-params-defaults
+widget vehicleParamsLoad
+timeout 30 xdotool search --sync --onlyvisible --name "Load the vehicle's parameters" >/dev/null || fail "no file dialog"
+xdotool key --clearmodifiers ctrl+a
+xdotool type --delay 5 "$work/drone.param"
+xdotool key Return
+until_probe 'P enabled vehicleParamsDefaults'
+shot 3-vehicle-params-loaded
+xdotool key --clearmodifiers Escape
+step="plan again for the vehicle's values"
+xdotool windowactivate --sync "$win" 2>/dev/null || true
+xdotool key --clearmodifiers ctrl+p
+polls=6000 until_probe '[ -n "$(P get plan)" ] && [ "$(P count waypoints)" -gt 2 ]'
+echo "flight-screenshots: planned for the vehicle's values: $(P get plan)"
+shot 4-planned-vehicle-params
+
+step="the export dialog"
+xdotool key --clearmodifiers ctrl+e
+timeout 30 xdotool search --sync --onlyvisible --name "Export the drones' missions" >/dev/null || fail "no export dialog"
+shot 5-export-default-start
+widget exportStart
+# A start 30 s from now, typed over the sections from the hours: digits replace a selected section only, and an
+# arrow key selects the section it steps (Up then Down leaves the hours as they were, selected).
+soon=$(date -u -d '+30 seconds' +%H%M%S)
+xdotool key --clearmodifiers Home Up Down
+xdotool type --delay 50 "$soon"
+shot 6-export-start-too-soon
+xdotool key Escape
