@@ -186,6 +186,7 @@ void MainWindow::buildDocks() {
     scroll->setWidgetResizable(true);
     dock(tr("Mission settings"), scroll, Qt::RightDockWidgetArea, "SettingsDock");
     connect(settings_, &SettingsPanel::demRequested, this, &MainWindow::chooseDem);
+    connect(settings_, &SettingsPanel::vehicleParamsRequested, this, &MainWindow::openVehicleParamsDialog);
     places_ = new PlacesPanel(doc_);
     QDockWidget* placesDock = dock(tr("Places"), places_, Qt::RightDockWidgetArea, "PlacesDock");
     tabifyDockWidget(placesDock, findChild<QDockWidget*>("SettingsDock"));
@@ -364,7 +365,9 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     map_->setPlan(r);
     profiles_->setPlan(r);
     threeD_->show(doc_->mission(), r->workspace, r);
-    flight_->setPlan(r);
+    QStringList obstacleNames;  // the worst moment names an obstacle as the table does
+    for (const ObstacleSpec& o : doc_->mission().obstacles) obstacleNames << QString::fromStdString(o.name);
+    flight_->setPlan(r, obstacleNames);
     export_->setEnabled(true);
     export_->setToolTip(r->status == PlanStatus::ReadyToFly ? tr("Export one mission file per drone")
                         : r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly: export needs an explicit override")
