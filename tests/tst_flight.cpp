@@ -542,6 +542,16 @@ private slots:
         bool noStart = false;
         for (const auto& f : unsynced.findings) noStart = noStart || (f.kind == "no_start_time" && f.severity == FindingSeverity::Requirement);
         QVERIFY(noStart);
+        // A vehicle's file that lacks parameters is the verdict's to say (a requirement), not something the flight
+        // breaks: the flight's summary still says it holds.
+        Workspace partial = ws;
+        partial.flight.vehicle.fromFile = {"WPNAV_SPEED"};
+        const FlightCheck p = checkFlight(partial, path, o);
+        bool lacks = false;
+        for (const auto& f : p.findings) lacks = lacks || (f.kind == "vehicle_params" && f.severity == FindingSeverity::Requirement);
+        QVERIFY(lacks);
+        const std::string summary = flightSummary(p);
+        QVERIFY2(summary.size() > 6 && summary.compare(summary.size() - 6, 6, "holds.") == 0, summary.c_str());
     }
 };
 

@@ -130,6 +130,36 @@ private slots:
         QVERIFY2(old.ok, old.errorString().c_str());
         QCOMPARE(old.mission.flight.vehicle.wpnavSpeedMps, 6.0);
         QCOMPARE(old.mission.flight.vehicle.wpnavRadiusM, 1.0);
+        QVERIFY(old.mission.flight.vehicle.fromFile.empty());
+    }
+
+    // Values the mission gives are the mission's: not a vehicle's file that lacks the rest. Saved and read again,
+    // an older mission's SI keys (written back as vehicle_params) stay so, and a loaded file stays a file, its
+    // name and the names it gave kept, so the verdict is the same after a save and a reopen.
+    void aSaveAndReopenKeepsWhereTheValuesCameFrom() {
+        QFile sample(sourcePath("maps/orchard.mission.json"));
+        QVERIFY(sample.open(QIODevice::ReadOnly));
+        nlohmann::json j = nlohmann::json::parse(sample.readAll().toStdString());
+        j["flight"] = {{"max_speed_mps", 8}};
+        const MissionLoad old = loadMissionText(j.dump(), "old.json", sourcePath("maps").toStdString());
+        QVERIFY2(old.ok, old.errorString().c_str());
+        const std::string saved = missionToJsonText(old.mission);
+        QVERIFY2(saved.find("\"WPNAV_SPEED\": 800") != std::string::npos, saved.c_str());
+        QVERIFY(saved.find("vehicle_params_file") == std::string::npos);
+        const MissionLoad reopened = loadMissionText(saved, "old.json", sourcePath("maps").toStdString());
+        QVERIFY2(reopened.ok, reopened.errorString().c_str());
+        QCOMPARE(reopened.mission.flight.vehicle.wpnavSpeedMps, 8.0);
+        QVERIFY(reopened.mission.flight.vehicle.fromFile.empty());
+
+        Mission m = old.mission;
+        Diagnostics d;
+        QVERIFY(applyParamFile(readParamFile(fixture("copter45.param")), fixture("copter45.param"), m.flight.vehicle, d));
+        QCOMPARE(m.flight.vehicle.fromFileName, std::string("copter45.param"));
+        const MissionLoad again = loadMissionText(missionToJsonText(m), "m.json", sourcePath("maps").toStdString());
+        QVERIFY2(again.ok, again.errorString().c_str());
+        QCOMPARE(again.mission.flight.vehicle.fromFileName, std::string("copter45.param"));
+        auto sorted = [](std::vector<std::string> v) { std::sort(v.begin(), v.end()); return v; };
+        QCOMPARE(sorted(again.mission.flight.vehicle.fromFile), sorted(m.flight.vehicle.fromFile));
     }
 };
 

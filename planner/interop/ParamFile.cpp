@@ -118,7 +118,10 @@ bool applyParamFile(const ParamFileRead& file, const std::string& path, VehicleP
         params.*info.member = si;
         if (std::find(params.fromFile.begin(), params.fromFile.end(), info.name) == params.fromFile.end()) params.fromFile.push_back(info.name);
     }
-    if (ok) out = params;
+    if (ok) {
+        params.fromFileName = path.substr(path.find_last_of("/\\") == std::string::npos ? 0 : path.find_last_of("/\\") + 1);
+        out = params;
+    }
     return ok;
 }
 

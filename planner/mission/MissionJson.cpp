@@ -157,6 +157,9 @@ void readFlight(JsonFields& f, const json& root, Mission& m) {
     v.landSpeedMps = f.number(*o, p, "land_speed_mps", v.landSpeedMps, false, mps);
     v.wpnavRadiusM = f.number(*o, p, "waypoint_radius_m", v.wpnavRadiusM, false, "give metres > 0.");
     // ArduPilot's own names and units, as a Mission Planner .param file has them (WPNAV_SPEED in cm/s, ...).
+    // vehicle_params_file: the values came from an operator's .param file (so a parameter it lacks is named in the
+    // verdict); without it they are the mission's own, the rest ArduCopter's defaults.
+    const std::string paramsFile = f.string(*o, p, "vehicle_params_file", "", false);
     if (const json* params = f.object(*o, p, "vehicle_params", false)) {
         const std::string pp = p + "/vehicle_params";
         std::vector<const char*> known;
@@ -166,12 +169,13 @@ void readFlight(JsonFields& f, const json& root, Mission& m) {
             const double fileValue = f.number(*params, pp, info.name, v.*info.member / info.fileToSi, false,
                                               std::string("give the parameter's value as ArduPilot stores it (") + info.meaning + ").");
             v.*info.member = fileValue * info.fileToSi;
-            v.fromFile.push_back(info.name);
+            if (!paramsFile.empty()) v.fromFile.push_back(info.name);
         }
         f.warnUnknown(*params, pp, known);
+        if (!v.fromFile.empty()) v.fromFileName = paramsFile;
     }
     f.warnUnknown(*o, p, {"cruise_speed_mps", "max_speed_mps", "climb_speed_mps", "descent_speed_mps", "accel_mps2", "accel_z_mps2",
-                          "land_speed_mps", "waypoint_radius_m", "max_heading_change_deg", "separation_margin_m", "vehicle_params"});
+                          "land_speed_mps", "waypoint_radius_m", "max_heading_change_deg", "separation_margin_m", "vehicle_params", "vehicle_params_file"});
 }
 
 void readReference(JsonFields& f, const json& root, Mission& m) {
@@ -417,6 +421,7 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
         if (given || fs.vehicle.*info.member != defaults.*info.member) vehicle[info.name] = fs.vehicle.*info.member / info.fileToSi;
     }
     if (!vehicle.empty()) flight["vehicle_params"] = vehicle;
+    if (!fs.vehicle.fromFile.empty()) flight["vehicle_params_file"] = fs.vehicle.fromFileName.empty() ? std::string("the vehicle's file") : fs.vehicle.fromFileName;
     root["flight"] = flight;
     root["waypoints"] = m.waypoints;
     root["seed_route"] = m.seedRoute;

@@ -30,6 +30,7 @@ struct VehicleParams {
     double motSpoolTimeS = 0.5;         // MOT_SPOOL_TIME (s): motors spinning up before a take-off
     double takeoffSlewTimeS = 2.0;      // TKOFF_SLEW_TIME (s): the longest the throttle takes to lift off
     std::vector<std::string> fromFile;  // the names an operator's .param file gave (the rest are the defaults)
+    std::string fromFileName;           // that file's name (kept in the mission as flight.vehicle_params_file)
 };
 
 // One parameter as ArduPilot names it and a Mission Planner .param file stores it.

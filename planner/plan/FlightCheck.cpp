@@ -125,9 +125,12 @@ std::string flightSummary(const FlightCheck& c) {
                     " m/s). Flown as ArduCopter flies the files: formation within " + formatText("%.2f", f.maxFormationErrorM) + " m, drones at least " +
                     formatText("%.2f", f.minSeparationM) + " m apart, waypoints passed within " + formatText("%.2f", f.maxArrivalSpreadS) + " s" +
                     (f.hasObstacles ? ", least clearance " + formatText("%.2f", f.leastClearanceM) + " m" : std::string()) + ": ";
+    // Only what the flight breaks: a missing start time or parameter is the verdict's to say, not the flight's.
+    static const char* const flown[] = {"flown_collision", "drones_too_close", "formation_in_flight", "arrivals", "altitude_band_flown", "schedule"};
     std::string broken;
     for (const auto& x : c.findings)
-        if (x.severity != FindingSeverity::Note) broken += (broken.empty() ? "" : "; ") + x.message;
+        if (x.severity != FindingSeverity::Note && std::find(std::begin(flown), std::end(flown), x.kind) != std::end(flown))
+            broken += (broken.empty() ? "" : "; ") + x.message;
     return s + (broken.empty() ? std::string("holds.") : "BREAKS: " + broken + ".");
 }
 

@@ -53,7 +53,8 @@ PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result
                                       paramFileText(ws.flight.vehicle, "The ArduCopter parameters the plan \"" + mission.name +
                                                                            "\" was made for: load them into each drone (Mission Planner: Config > "
                                                                            "Full Parameter List > Load from file) or plan with the drones' own "
-                                                                           "(--vehicle-params).\nStart " +
+                                                                           "(the app's Mission > Vehicle parameters, the command line's "
+                                                                           "--vehicle-params).\nStart " +
                                                                            (result.schedule.startGiven ? utcTimeOfDay(result.schedule.startS) + " UTC" : std::string("not given")) + "."));
     } else {
         out.change.remove.push_back("plan.kml");
