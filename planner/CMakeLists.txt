@@ -73,6 +73,7 @@ add_library(fp_planner STATIC
   interop/Kml.cpp
   interop/MissionImport.cpp
   interop/AutoFromMission.cpp
+  interop/FrameHeight.cpp
   interop/ParamFile.cpp
 )
 target_include_directories(fp_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GEOGRAPHICLIB_INCLUDE_DIR})

@@ -20,27 +20,8 @@ done
 . "$src/tools/lib/xsession.sh"
 step=start
 fail() { echo "flight-screenshots: FAILED at '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
-xsession_begin
-export HOME="$work/home" XDG_CONFIG_HOME="$work/config" XDG_DATA_HOME="$work/data" XDG_CACHE_HOME="$work/cache"
-mkdir -p "$HOME" "$XDG_CONFIG_HOME" "$XDG_DATA_HOME" "$XDG_CACHE_HOME"
-xsession_wm -use_cursor yes
-probe="$work/probe.json"
-export FP_AUTOMATION_PROBE="$probe"
-P() { python3 "$probe_py" "$probe" "$@"; }
-refresh() {
-  rm -f "$probe"
-  xdotool key --clearmodifiers ctrl+alt+shift+F12
-  for _ in $(seq 400); do [ -s "$probe" ] && return 0; sleep 0.025; done
-  fail "the app did not answer the probe"
-}
-until_probe() {
-  for _ in $(seq "${polls:-600}"); do
-    refresh
-    if eval "$@"; then return 0; fi
-    sleep 0.1
-  done
-  fail "waited in vain for: $*"
-}
+. "$src/tools/lib/probe.sh"
+probe_session_begin
 shot() { refresh; import -window root -depth 8 "PNG8:$shots/$1.png"; echo "flight-screenshots: $shots/$1.png"; }
 click_at() { xdotool mousemove --sync "$1" "$2" click 1; }
 widget() { refresh; local x y; read -r x y < <(P widget "$1") || fail "no '$1' shown"; click_at "$x" "$y"; }

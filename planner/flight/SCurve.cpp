@@ -142,30 +142,22 @@ void SCurve::addConstantJerk(int& index, double durationS, double jerk) {
 
 // The jerk ramps are half a cosine period: rising j(t) = (J/2)(1 - cos(pi t / tj)), falling (J/2)(1 + cos(pi t / tj)).
 // Over a whole ramp of either kind the acceleration gains J tj / 2; the speed and distance gains follow by integration.
-void SCurve::addRisingJerk(int& index, double rampS, double peakJerk) {
-    const Segment p = seg_[size_t(index - 1)];
-    if (!isPositive(rampS)) {
-        addSegment(index, p.endTimeS, Jerk::Constant, 0.0, p.endAccel, p.endSpeed, p.endPosM);
-        return;
-    }
-    const double t = rampS, alpha = peakJerk / 2.0, beta = M_PI / t;
-    const double a = p.endAccel + alpha * t;
-    const double v = p.endSpeed + p.endAccel * t + alpha * (t * t / 2.0 - 2.0 / (beta * beta));
-    const double x = p.endPosM + p.endSpeed * t + p.endAccel * t * t / 2.0 + alpha * (t * t * t / 6.0 - t / (beta * beta));
-    addSegment(index, p.endTimeS + t, Jerk::Rising, peakJerk, a, v, x);
-}
+void SCurve::addRisingJerk(int& index, double rampS, double peakJerk) { addJerkRamp(index, rampS, peakJerk, Jerk::Rising); }
 
-void SCurve::addFallingJerk(int& index, double rampS, double peakJerk) {
+void SCurve::addFallingJerk(int& index, double rampS, double peakJerk) { addJerkRamp(index, rampS, peakJerk, Jerk::Falling); }
+
+// The two ramps differ only in the sign of the cosine's share of the speed and distance gains.
+void SCurve::addJerkRamp(int& index, double rampS, double peakJerk, Jerk kind) {
     const Segment p = seg_[size_t(index - 1)];
     if (!isPositive(rampS)) {
         addSegment(index, p.endTimeS, Jerk::Constant, 0.0, p.endAccel, p.endSpeed, p.endPosM);
         return;
     }
-    const double t = rampS, alpha = peakJerk / 2.0, beta = M_PI / t;
+    const double t = rampS, alpha = peakJerk / 2.0, beta = M_PI / t, sign = kind == Jerk::Rising ? -1.0 : 1.0;
     const double a = p.endAccel + alpha * t;
-    const double v = p.endSpeed + p.endAccel * t + alpha * (t * t / 2.0 + 2.0 / (beta * beta));
-    const double x = p.endPosM + p.endSpeed * t + p.endAccel * t * t / 2.0 + alpha * (t * t * t / 6.0 + t / (beta * beta));
-    addSegment(index, p.endTimeS + t, Jerk::Falling, peakJerk, a, v, x);
+    const double v = p.endSpeed + p.endAccel * t + alpha * (t * t / 2.0 + sign * 2.0 / (beta * beta));
+    const double x = p.endPosM + p.endSpeed * t + p.endAccel * t * t / 2.0 + alpha * (t * t * t / 6.0 + sign * t / (beta * beta));
+    addSegment(index, p.endTimeS + t, kind, peakJerk, a, v, x);
 }
 
 void SCurve::addJerkBlock(int& index, double rampS, double peakJerk, double constantS) {

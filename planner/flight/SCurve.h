@@ -84,6 +84,7 @@ private:
     void addConstantJerk(int& index, double durationS, double jerk);
     void addRisingJerk(int& index, double rampS, double peakJerk);
     void addFallingJerk(int& index, double rampS, double peakJerk);
+    void addJerkRamp(int& index, double rampS, double peakJerk, Jerk kind);
     void addJerkBlock(int& index, double rampS, double peakJerk, double constantS);
     void addSegments(double lengthM);
     void fillFlat(int first, int last, int from);

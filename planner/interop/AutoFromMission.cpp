@@ -1,5 +1,6 @@
 #include "interop/AutoFromMission.h"
 
+#include "interop/FrameHeight.h"
 #include "io/TextFormat.h"
 
 #include <cmath>
@@ -83,18 +84,12 @@ AutoFromMission autoFromMissionItems(const Workspace& ws, const std::vector<Miss
             }
             en = ws.frame.toLocal({it.latDeg, it.lonDeg});
         }
-        double z = 0;
-        switch (it.frame) {
-        case mav::GlobalAbsolute:
-        case mav::GlobalInt: z = it.altM - ws.datumAmslM; break;
-        case mav::GlobalTerrainAlt:
-        case mav::GlobalTerrainAltInt: z = ws.terrain->heightM(en.x(), en.y()) + it.altM; break;
-        case mav::GlobalRelativeAlt:
-        case mav::GlobalRelativeAltInt: z = homeGround + it.altM; break;
-        default:
+        const std::optional<double> height = localHeightInFrameM(ws, it.frame, en, it.altM, homeGround);
+        if (!height) {
             r.error = where(it) + commandName(it.command) + " in frame " + frameName(it.frame) + ", which has no geographic height";
             return r;
         }
+        double z = *height;
         if (c.kind == AutoCommand::Kind::Land) z = ws.terrain->heightM(en.x(), en.y());  // it lands on the ground there
         if (c.kind == AutoCommand::Kind::Takeoff && !c.hasAltitude)
             r.notes.push_back(where(it) + "TAKEOFF with altitude 0: ArduCopter climbs only a little; the model does not climb");

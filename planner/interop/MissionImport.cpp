@@ -1,5 +1,7 @@
 #include "interop/MissionImport.h"
 
+#include "interop/FrameHeight.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -37,18 +39,12 @@ ImportedPath missionItemsToPath(const Workspace& ws, const std::vector<MissionIt
             out.notes.push_back(commandName(it.command) + where + ": at 0, 0 with no home to stand for it");
             continue;
         }
-        double z = 0;
-        switch (it.frame) {
-        case mav::GlobalAbsolute:
-        case mav::GlobalInt: z = it.altM - ws.datumAmslM; break;
-        case mav::GlobalTerrainAlt:
-        case mav::GlobalTerrainAltInt: z = ws.terrain->heightM(en.x(), en.y()) + it.altM; break;
-        case mav::GlobalRelativeAlt:
-        case mav::GlobalRelativeAltInt: z = homeGround + it.altM; break;
-        default:
+        const std::optional<double> height = localHeightInFrameM(ws, it.frame, en, it.altM, homeGround);
+        if (!height) {
             out.notes.push_back(commandName(it.command) + where + ": frame " + frameName(it.frame) + " has no geographic height");
             continue;
         }
+        const double z = *height;
         if (it.command == mav::NavLand || it.command == mav::NavVtolLand) {
             // Over the spot at the arrival height, then down (ArduCopter's NAV_LAND); from home if nothing before.
             out.points.push_back({en.x(), en.y(), out.points.empty() ? std::max(z, homeGround) : out.points.back().z()});
