@@ -15,6 +15,13 @@
 #include <QtTest>
 #include <QTemporaryDir>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+
 using namespace fp;
 
 namespace {
@@ -50,6 +57,17 @@ void extentOf(const GeoRaster& r, const LocalFrame& f, Eigen::Vector2d& lo, Eige
 }
 
 const double utmGt[6] = {294900.0, 0.1, 0, 1353100.0, 0, -0.1};
+
+// fuzz_raster's second out-of-memory input: 442 bytes declaring 4,104 x 520 pixels of 65,535 Byte bands stored
+// pixel-interleaved in strips of 8 rows, so each strip holds every band: 4104 x 8 x 65535 = 2,151,645,120 bytes
+// decoded, which GDAL allocated for the first pixel the open's corner probe read.
+const char* const kManyBandsFile = "tests/fixtures/reproducers/raster-65535-bands-in-each-strip.tif";
+
+// GDAL reports an allocation it could not make as CPLE_OutOfMemory (and carries on): counted here.
+int gdalOutOfMemoryErrors = 0;
+void countOutOfMemory(CPLErr, CPLErrorNum num, const char*) {
+    if (num == CPLE_OutOfMemory) ++gdalOutOfMemoryErrors;
+}
 } // namespace
 
 class TestRasterBudget : public QObject {
@@ -89,6 +107,108 @@ private slots:
             const double afterWarp = cacheBytes() - before;
             // UInt32 pixels: 4 bytes each; the budget plus one row of blocks for the edges.
             QVERIFY2(afterWarp <= kDecodeBudgetPx * 4 * 1.1, qPrintable(QString("the map's warp decoded %1 MB").arg(afterWarp / 1e6)));
+        }
+    }
+
+    void aFileHoldingEveryBandInEachStripIsRefusedByItsBlocksDecodedSize() {
+        // The 65,535 bands' strips are 32,832 pixels (under the pixel limit) but 2,152 MB decoded: refused by
+        // that figure, naming the file and what would make it readable, before any pixel is read.
+        const std::string path = sourcePath(kManyBandsFile).toStdString();
+        Diagnostics d;
+        QVERIFY(!GeoRaster::open(path, d));
+        const std::string text = d.toString();
+        QVERIFY2(text.find(path) != std::string::npos, text.c_str());
+        QVERIFY2(text.find("blocks of 4104 x 8 pixels") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("65535 bands") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("2152 MB") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("INTERLEAVE=BAND") != std::string::npos, text.c_str());
+    }
+
+    void theManyBandFileIsRefusedWithinAnAddressSpaceLimit() {
+#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
+        QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes); fuzz_raster's "
+              "-rss_limit_mb=2048 stands for it there, with this file among its seeds");
+#endif
+        // In a child process allowed 512 MB more address space than it maps now: the open must be refused by the
+        // block check without GDAL ever asking for memory it cannot have (it asked for 2.15 GB, and under this
+        // limit said so with CPLE_OutOfMemory). The child's exit status says which: 0 refused by the check,
+        // 3 the limit did not bite, 4 GDAL ran out of memory, 5 opened, 6 refused for another reason.
+        const std::string path = sourcePath(kManyBandsFile).toStdString();
+        std::fflush(nullptr);
+        const pid_t child = ::fork();
+        if (child == 0) {
+            long pages = 0;
+            if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+                if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+                std::fclose(f);
+            }
+            rlimit lim{};
+            lim.rlim_cur = lim.rlim_max = rlim_t(pages) * rlim_t(::sysconf(_SC_PAGESIZE)) + (rlim_t(512) << 20);
+            ::setrlimit(RLIMIT_AS, &lim);
+            {
+                void* volatile probe = std::malloc(size_t(1) << 30);  // 1 GB: must fail under the limit
+                if (probe) ::_exit(3);
+            }
+            CPLSetErrorHandler(countOutOfMemory);
+            Diagnostics d;
+            const bool opened = GeoRaster::open(path, d) != nullptr;
+            if (gdalOutOfMemoryErrors > 0) ::_exit(4);
+            if (opened) ::_exit(5);
+            ::_exit(d.toString().find("2152 MB") != std::string::npos ? 0 : 6);
+        }
+        int status = 0;
+        QCOMPARE(::waitpid(child, &status, 0), child);
+        QVERIFY2(WIFEXITED(status), "the child was killed by a signal");
+        QVERIFY2(WEXITSTATUS(status) != 3, "1 GB was allocated under a 512 MB limit: the test's limit did not take effect");
+        QVERIFY2(WEXITSTATUS(status) != 4, "GDAL asked for more memory than the limit allows: the open is not bounded");
+        QCOMPARE(WEXITSTATUS(status), 0);
+    }
+
+    void aReadOfSomeOfManyInterleavedBandsIsChargedForEveryBandDecoded() {
+        // 8,192 x 8,192 pixels of 64 Byte bands, pixel-interleaved in 256-pixel tiles: each tile holds 4.2 MB, every
+        // band, and reading one pixel of band 1 decodes (and caches) all 64. Written for real (DEFLATE, one empty
+        // tile compressed and repeated: 4 MB on disk), since GDAL decodes no band of a tile never written.
+        const char* opts[] = {"SPARSE_OK", "FALSE", "TILED", "YES", "COMPRESS", "DEFLATE", nullptr};
+        writeSparse(at("64-bands.tif"), 8192, 8192, 64, GDT_Byte, utmGt, opts);
+        const double before = cacheBytes();
+        {
+            Diagnostics d;
+            auto r = GeoRaster::open(at("64-bands.tif"), d);
+            QVERIFY2(r, d.toString().c_str());
+            QCOMPARE(r->bandCount(), 64);
+            // The app's read of the whole image at 16 x 16: 4 bands read (RGBA), so 4 x 16 million samples.
+            // Charged per band read, it sampled 8 x 16 tiles: 128 x 4.2 MB, filling the 256 MB cache.
+            RgbaImage img;
+            std::string err;
+            QVERIFY2(r->readRgba(0, 0, r->width(), r->height(), 16, 16, img, &err), err.c_str());
+            QCOMPARE(img.width, 16);
+            const double afterRead = cacheBytes() - before;
+            QVERIFY2(afterRead <= kDecodeBudgetPx * 4, qPrintable(QString("the 16 x 16 read decoded %1 MB").arg(afterRead / 1e6)));
+            // The map view's first picture reads 3 of the 64 bands: within 3 x 16 million samples, and a row of
+            // blocks for the edges.
+            const LocalFrame f = frameAtCentre(*r);
+            Eigen::Vector2d lo, hi;
+            extentOf(*r, f, lo, hi);
+            QVERIFY2(r->warpToLocal(f, lo, hi, (hi.x() - lo.x()) / 1024.0, img, &err), err.c_str());
+            const double afterWarp = cacheBytes() - before - afterRead;
+            QVERIFY2(afterWarp <= kDecodeBudgetPx * 3 * 1.1, qPrintable(QString("the map's warp decoded %1 MB").arg(afterWarp / 1e6)));
+        }
+        // Zoomed in to 200 m at 1 m a pixel: a window of 4 million source pixels, under the budget for one band
+        // but 64 bands' samples decoded with the 3 the warp reads. Warped from a bounded copy, as a bigger window
+        // is; warped straight from the file, it decoded 64 tiles of 4.2 MB. (Opened again: closing the dataset
+        // emptied the cache of what the reads above decoded.)
+        const double beforeZoom = cacheBytes();
+        {
+            Diagnostics d;
+            auto r = GeoRaster::open(at("64-bands.tif"), d);
+            QVERIFY2(r, d.toString().c_str());
+            const double opened = cacheBytes() - beforeZoom;
+            RgbaImage img;
+            std::string err;
+            QVERIFY2(r->warpToLocal(frameAtCentre(*r), {-100, -100}, {100, 100}, 1.0, img, &err), err.c_str());
+            QCOMPARE(img.width, 200);
+            const double zoomed = cacheBytes() - beforeZoom - opened;
+            QVERIFY2(zoomed <= kDecodeBudgetPx * 3 * 1.1, qPrintable(QString("the zoomed-in warp decoded %1 MB").arg(zoomed / 1e6)));
         }
     }
 
@@ -161,6 +281,31 @@ private slots:
         QVERIFY2(text.find("blocks of 4096 x 4096 pixels") != std::string::npos, text.c_str());
         QVERIFY2(text.find("TILED=YES") != std::string::npos, text.c_str());
         QVERIFY2(text.find(at("bigtiles.tif")) != std::string::npos, text.c_str());
+    }
+
+    void anOverviewWithBlocksBiggerThanTheBudgetIsRefusedAtOpen() {
+        // Base tiles of 256 pixels, an overview in tiles of 4,096 x 4,096: GDAL reads that overview, not the base,
+        // for any picture zoomed out, so its blocks are bounded as the base's are. Its pixels are never computed
+        // (resampling NONE): only its structure matters.
+        const char* opts[] = {"TILED", "YES", nullptr};
+        writeSparse(at("big-overview-tiles.tif"), 10000, 10000, 1, GDT_Byte, utmGt, opts);
+        {
+            CPLSetConfigOption("GDAL_TIFF_OVR_BLOCKSIZE", "4096");
+            GDALDataset* ds = static_cast<GDALDataset*>(GDALOpen(at("big-overview-tiles.tif").c_str(), GA_Update));
+            const int level = 2;
+            QCOMPARE(int(ds->BuildOverviews("NONE", 1, &level, 0, nullptr, nullptr, nullptr)), int(CE_None));
+            CPLSetConfigOption("GDAL_TIFF_OVR_BLOCKSIZE", nullptr);
+            int bw = 0, bh = 0;
+            ds->GetRasterBand(1)->GetOverview(0)->GetBlockSize(&bw, &bh);
+            QCOMPARE(bw, 4096);
+            GDALClose(ds);
+        }
+        Diagnostics d;
+        QVERIFY(!GeoRaster::open(at("big-overview-tiles.tif"), d));
+        const std::string text = d.toString();
+        QVERIFY2(text.find("blocks of 4096 x 4096 pixels") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("in its overview 1") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("gdaladdo -clean") != std::string::npos, text.c_str());
     }
 
     void aDemFinerThanTheGridIsReadWholeInBandsOfRows() {

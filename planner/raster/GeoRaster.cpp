@@ -62,16 +62,12 @@ std::unique_ptr<GeoRaster> GeoRaster::open(const std::string& path, Diagnostics&
         d.error(path, "", "has no raster bands.", "use an image or elevation raster.");
         return nullptr;
     }
-    // Any read decodes whole blocks: one bigger than the budget would cost that much for a single pixel.
-    for (int b = 1; b <= r->bands_; ++b) {
-        int blockW = 0, blockH = 0;
-        r->ds_->GetRasterBand(b)->GetBlockSize(&blockW, &blockH);
-        if (double(blockW) * double(blockH) > kMaxBlockPx) {
-            d.error(path, "", formatText("is stored in blocks of %d x %d pixels, too big to read a part of it (the limit is %.0f million pixels a block).",
-                                         blockW, blockH, kMaxBlockPx / 1e6),
-                    "retile it: gdal_translate -co TILED=YES in.tif out.tif.");
-            return nullptr;
-        }
+    // Any read decodes whole blocks, every band a block holds, GDAL allocating all of it at once: one bigger than
+    // the bounds would cost that much for a single pixel. Checked on the header alone, before any read.
+    std::string why, fix;
+    if (!blocksWithinBounds(*r->ds_, &why, &fix)) {
+        d.error(path, "", why, fix);
+        return nullptr;
     }
     const bool hasGt = r->ds_->GetGeoTransform(r->gt_) == CE_None;
     const OGRSpatialReference* srs = r->ds_->GetSpatialRef();
@@ -123,17 +119,16 @@ std::unique_ptr<GeoRaster> GeoRaster::open(const std::string& path, Diagnostics&
     // Not for a tile service description: its corners are tiles nobody asked for.
     const std::string driver = r->ds_->GetDriver() ? r->ds_->GetDriver()->GetDescription() : "";
     if (driver == "WMS" || driver == "WMTS") return r;
+    // Through the bounded read like every other: the corners' blocks decode every band they hold.
     std::uint8_t probe[64];
     CPLErrorReset();
     const int cornerW = std::min(r->width_, 8), cornerH = std::min(r->height_, 8);
     const int lastX = r->width_ - cornerW, lastY = r->height_ - cornerH;
     for (int pass = 0; pass < 2; ++pass) {
         const int x = pass ? lastX : 0, y = pass ? lastY : 0;
-        if (r->ds_->GetRasterBand(1)->RasterIO(GF_Read, x, y, cornerW, cornerH, probe, std::min(cornerW, 8), std::min(cornerH, 8),
-                                                GDT_Byte, 0, 0, nullptr) != CE_None) {
-            d.error(path, "", "cannot be decoded (" + (lastGdalError().empty() ? std::string("read error") : lastGdalError()) +
-                                  "): the file is truncated or corrupt.",
-                    "download or export it again.");
+        std::string readError;
+        if (!readWindowBounded(*r->ds_, {1}, x, y, cornerW, cornerH, cornerW, cornerH, GDT_Byte, probe, false, nullptr, &readError)) {
+            d.error(path, "", "cannot be decoded (" + readError + "): the file is truncated or corrupt.", "download or export it again.");
             return nullptr;
         }
     }
@@ -172,19 +167,25 @@ bool GeoRaster::readRgba(int x0, int y0, int w, int h, int outW, int outH, RgbaI
     GDALRasterBand* first = ds_->GetRasterBand(1);
     const bool palette = bands_ == 1 && first->GetColorInterpretation() == GCI_PaletteIndex && first->GetColorTable();
     const bool grey = bands_ < 3 && !palette;
-    std::vector<std::uint8_t> buf(size_t(outW) * size_t(outH));
     CPLErrorReset();
     const int channels = (palette || grey) ? 1 : std::min(bands_, 4);
+    // The channels in one read: in a pixel-interleaved file each block holds them all, and the budget counts a
+    // block once for the bands read together (read apart, each would be charged for every band's samples).
+    std::vector<int> bandList;
+    for (int c = 1; c <= channels; ++c) bandList.push_back(c);
+    const size_t plane = size_t(outW) * size_t(outH);
+    std::vector<std::uint8_t> planes(plane * size_t(channels));
+    std::string why;
+    if (!readWindowBounded(*ds_, bandList, x0, y0, w, h, outW, outH, GDT_Byte, planes.data(), !palette, nullptr, &why)) {
+        if (error) *error = path_ + ": " + why;
+        return false;
+    }
     for (int c = 0; c < channels; ++c) {
         GDALRasterBand* band = ds_->GetRasterBand(c + 1);
-        std::string why;
-        if (!readWindowBounded(*ds_, {c + 1}, x0, y0, w, h, outW, outH, GDT_Byte, buf.data(), !palette, nullptr, &why)) {
-            if (error) *error = path_ + ": " + why;
-            return false;
-        }
+        const std::uint8_t* buf = planes.data() + size_t(c) * plane;
         int hasNodata = 0;
         const double nodata = band->GetNoDataValue(&hasNodata);
-        for (size_t i = 0; i < buf.size(); ++i) {
+        for (size_t i = 0; i < plane; ++i) {
             std::uint8_t* px = &out.pixels[i * 4];
             if (palette) {
                 const GDALColorEntry* e = first->GetColorTable()->GetColorEntry(buf[i]);
@@ -241,7 +242,9 @@ bool GeoRaster::warpToLocal(const LocalFrame& frame, const Eigen::Vector2d& lo, 
     }
     std::string why;
     GDALDataset* reduced = nullptr;
-    if (double(sw) * double(sh) > kDecodeBudgetPx && !(reduced = reducedCopy(sx, sy, sw, sh, w, h, srcBands, &why))) {
+    // The warper reads srcBands of the window; a pixel-interleaved block decodes every band it holds.
+    const double perPixel = std::max(1.0, double(bandsPerBlock(*ds_)) / srcBands);
+    if (double(sw) * double(sh) * perPixel > kDecodeBudgetPx && !(reduced = reducedCopy(sx, sy, sw, sh, w, h, srcBands, &why))) {
         if (error) *error = path_ + ": " + why;
         return false;
     }
