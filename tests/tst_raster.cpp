@@ -17,6 +17,7 @@
 
 #include <QtTest>
 #include <QTemporaryDir>
+#include <QDirIterator>
 #include <fstream>
 
 using namespace fp;
@@ -349,6 +350,41 @@ private slots:
         req.sw = ne;
         req.ne = sw;
         QVERIFY(fetchTiles(req).error.find("south < north") != std::string::npos);
+    }
+
+    void fetchTilesRefusesATileWhoseBlocksWouldTakeGigabytes() {
+        // A server's bytes are as untrusted as a file: here every tile is fuzz_raster's 442-byte TIFF whose strips
+        // each hold 65,535 bands (2.15 GB decoded, which GDAL allocated to read one pixel). Refused by that figure
+        // before any pixel is read, and the tile is not kept in the cache.
+        const int z = 19;
+        const GeoPoint sw{12.2331, 109.1145}, ne{12.2335, 109.1152};
+        TileRequest req;
+        req.urlTemplate = "file://" + dir_.path().toStdString() + "/bomb/{z}/{x}/{y}.png";
+        req.sw = sw;
+        req.ne = ne;
+        req.zoom = z;
+        req.cacheDir = at("cache-bomb");
+        req.outPath = at("bomb.tif");
+        const TileEstimate e = estimateTiles(req);
+        QVERIFY2(e.error.empty(), e.error.c_str());
+        const int x0 = int(std::floor((sw.lonDeg + 180.0) / 360.0 * double(1 << z)));
+        const double r = ne.latDeg * M_PI / 180.0;
+        const int y0 = int(std::floor((1.0 - std::log(std::tan(r) + 1.0 / std::cos(r)) / M_PI) / 2.0 * double(1 << z)));
+        const QString bomb = sourcePath("tests/fixtures/reproducers/raster-65535-bands-in-each-strip.tif");
+        for (int x = x0; x < x0 + e.widthPx / 256; ++x)
+            for (int y = y0; y < y0 + e.heightPx / 256; ++y) {
+                QDir().mkpath(dir_.filePath(QString("bomb/%1/%2").arg(z).arg(x)));
+                QVERIFY(QFile::copy(bomb, dir_.filePath(QString("bomb/%1/%2/%3.png").arg(z).arg(x).arg(y))));
+            }
+        const TileResult res = fetchTiles(req);
+        QVERIFY(!res.ok);
+        QVERIFY2(res.error.find("the tile is stored in blocks of 4104 x 8 pixels with all 65535 bands") != std::string::npos, res.error.c_str());
+        QVERIFY2(res.error.find("2152 MB") != std::string::npos, res.error.c_str());
+        QVERIFY2(res.error.find("/bomb/19/") != std::string::npos, res.error.c_str());  // the tile's URL
+        QCOMPARE(res.tiles, 0);
+        QVERIFY(!QFileInfo::exists(QString::fromStdString(req.outPath)));
+        QDirIterator cached(QString::fromStdString(req.cacheDir), {"*.tile"}, QDir::Files, QDirIterator::Subdirectories);
+        QVERIFY2(!cached.hasNext(), qPrintable(cached.hasNext() ? cached.next() : QString()));
     }
 
     void fetchTilesCanBeCancelledAndEstimated() {

@@ -1,6 +1,7 @@
 #include "raster/TileFetcher.h"
 
 #include "io/AtomicFile.h"
+#include "raster/BoundedRead.h"
 #include "raster/GeoRaster.h"
 
 #include <cpl_http.h>
@@ -182,22 +183,37 @@ TileResult fetchTiles(const TileRequest& req, const std::function<bool(int, int)
             const std::string vsi = "/vsimem/fp_tile_" + std::to_string(tx) + "_" + std::to_string(ty);
             VSILFILE* mf = VSIFileFromMemBuffer(vsi.c_str(), reinterpret_cast<GByte*>(bytes.data()), vsi_l_offset(bytes.size()), FALSE);
             VSIFCloseL(mf);
+            // A server's bytes are read as the operator's files are (GeoRaster::open): any format GDAL knows, so the
+            // blocks are checked before any pixel is read, and the read is bounded.
+            CPLErrorReset();
             GDALDataset* t = static_cast<GDALDataset*>(GDALOpen(vsi.c_str(), GA_ReadOnly));
             bool decoded = false;
+            std::string why;
             if (t) {
                 const int bands = t->GetRasterCount();
-                decoded = true;
-                for (int c = 0; c < 3 && decoded; ++c)
-                    decoded = t->GetRasterBand(std::min(c + 1, bands))->RasterIO(
-                                  GF_Read, 0, 0, t->GetRasterXSize(), t->GetRasterYSize(),
-                                  rgb.data() + (size_t(ty - y0) * tile * size_t(w) + size_t(tx - x0) * tile) * 3 + c, tile, tile,
-                                  GDT_Byte, 3, 3 * w, nullptr) == CE_None;
+                if (bands < 1) why = "not an image (no raster bands)";
+                else if (!blocksWithinBounds(*t, &why, nullptr)) why = "the tile " + why;
+                else {
+                    std::vector<int> bandList;
+                    for (int c = 0; c < 3; ++c) bandList.push_back(std::min(c + 1, bands));  // grey: band 1 thrice
+                    std::vector<std::uint8_t> planes(size_t(tile) * size_t(tile) * 3);
+                    decoded = readWindowBounded(*t, bandList, 0, 0, t->GetRasterXSize(), t->GetRasterYSize(), tile, tile, GDT_Byte,
+                                                planes.data(), false, nullptr, &why);
+                    for (int c = 0; c < 3 && decoded; ++c)
+                        for (int y = 0; y < tile; ++y)
+                            for (int x = 0; x < tile; ++x)
+                                rgb[((size_t(ty - y0) * tile + size_t(y)) * size_t(w) + size_t(tx - x0) * tile + size_t(x)) * 3 + size_t(c)] =
+                                    planes[(size_t(c) * tile + size_t(y)) * tile + size_t(x)];
+                    if (!decoded) why = "not an image (" + why + ")";
+                }
                 GDALClose(t);
+            } else {
+                why = "not an image (" + std::string(CPLGetLastErrorMsg()) + ")";
             }
             VSIUnlink(vsi.c_str());
             if (!decoded) {
                 std::filesystem::remove(cached, ec);
-                r.error = substitute(req.urlTemplate, z, tx, ty) + ": not an image (" + std::string(CPLGetLastErrorMsg()) + ")";
+                r.error = substitute(req.urlTemplate, z, tx, ty) + ": " + why;
                 return r;
             }
             ++r.tiles;
