@@ -19,8 +19,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 
 using namespace fp;
 
@@ -67,6 +69,54 @@ const char* const kManyBandsFile = "tests/fixtures/reproducers/raster-65535-band
 int gdalOutOfMemoryErrors = 0;
 void countOutOfMemory(CPLErr, CPLErrorNum num, const char*) {
     if (num == CPLE_OutOfMemory) ++gdalOutOfMemoryErrors;
+}
+
+// Runs body in a child process allowed 512 MB more address space than it maps now, with GDAL's out-of-memory
+// reports counted, and returns how it ended: body's exit status; 3 when 1 GB could still be allocated (the
+// limit did not bite); 4 when GDAL reported running out of memory; -1 when it was killed by a signal (GDAL's
+// CPLMalloc and CPLCalloc abort when they cannot allocate).
+constexpr int kLimitDidNotBite = 3, kGdalOutOfMemory = 4, kKilled = -1;
+int underAddressSpaceLimit(const std::function<int()>& body) {
+    std::fflush(nullptr);
+    const pid_t child = ::fork();
+    if (child == 0) {
+        long pages = 0;
+        if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+            if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+            std::fclose(f);
+        }
+        rlimit lim{};
+        lim.rlim_cur = lim.rlim_max = rlim_t(pages) * rlim_t(::sysconf(_SC_PAGESIZE)) + (rlim_t(512) << 20);
+        ::setrlimit(RLIMIT_AS, &lim);
+        {
+            void* volatile probe = std::malloc(size_t(1) << 30);
+            if (probe) ::_exit(kLimitDidNotBite);
+        }
+        CPLSetErrorHandler(countOutOfMemory);
+        const int status = body();
+        ::_exit(gdalOutOfMemoryErrors > 0 ? kGdalOutOfMemory : status);
+    }
+    int status = 0;
+    if (::waitpid(child, &status, 0) != child) return kKilled;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : kKilled;
+}
+
+// fuzz_raster's steps for one input: open, a 16 x 16 read of the whole image, the whole extent warped at 32
+// pixels a side. 0 when they ran (whether or not each succeeded: a refusal is an answer), 5 when it did not open.
+int fuzzRastersSteps(const std::string& path, std::string* diagnostics = nullptr) {
+    Diagnostics d;
+    auto r = GeoRaster::open(path, d);
+    if (diagnostics) *diagnostics = d.toString();
+    if (!r) return 5;
+    RgbaImage img;
+    std::string err;
+    r->readRgba(0, 0, r->width(), r->height(), 16, 16, img, &err);
+    const LocalFrame f = frameAtCentre(*r);
+    Eigen::Vector2d lo, hi;
+    extentOf(*r, f, lo, hi);
+    const double side = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+    if (std::isfinite(side) && side > 0) r->warpToLocal(f, lo, hi, side / 32.0, img, &err);
+    return 0;
 }
 } // namespace
 
@@ -129,39 +179,35 @@ private slots:
         QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes); fuzz_raster's "
               "-rss_limit_mb=2048 stands for it there, with this file among its seeds");
 #endif
-        // In a child process allowed 512 MB more address space than it maps now: the open must be refused by the
-        // block check without GDAL ever asking for memory it cannot have (it asked for 2.15 GB, and under this
-        // limit said so with CPLE_OutOfMemory). The child's exit status says which: 0 refused by the check,
-        // 3 the limit did not bite, 4 GDAL ran out of memory, 5 opened, 6 refused for another reason.
+        // The open must be refused by the block check without GDAL ever asking for memory it cannot have: it asked
+        // for 2.15 GB, and under the limit said so with CPLE_OutOfMemory.
         const std::string path = sourcePath(kManyBandsFile).toStdString();
-        std::fflush(nullptr);
-        const pid_t child = ::fork();
-        if (child == 0) {
-            long pages = 0;
-            if (FILE* f = std::fopen("/proc/self/statm", "r")) {
-                if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
-                std::fclose(f);
-            }
-            rlimit lim{};
-            lim.rlim_cur = lim.rlim_max = rlim_t(pages) * rlim_t(::sysconf(_SC_PAGESIZE)) + (rlim_t(512) << 20);
-            ::setrlimit(RLIMIT_AS, &lim);
-            {
-                void* volatile probe = std::malloc(size_t(1) << 30);  // 1 GB: must fail under the limit
-                if (probe) ::_exit(3);
-            }
-            CPLSetErrorHandler(countOutOfMemory);
-            Diagnostics d;
-            const bool opened = GeoRaster::open(path, d) != nullptr;
-            if (gdalOutOfMemoryErrors > 0) ::_exit(4);
-            if (opened) ::_exit(5);
-            ::_exit(d.toString().find("2152 MB") != std::string::npos ? 0 : 6);
-        }
-        int status = 0;
-        QCOMPARE(::waitpid(child, &status, 0), child);
-        QVERIFY2(WIFEXITED(status), "the child was killed by a signal");
-        QVERIFY2(WEXITSTATUS(status) != 3, "1 GB was allocated under a 512 MB limit: the test's limit did not take effect");
-        QVERIFY2(WEXITSTATUS(status) != 4, "GDAL asked for more memory than the limit allows: the open is not bounded");
-        QCOMPARE(WEXITSTATUS(status), 0);
+        const int status = underAddressSpaceLimit([&] {
+            std::string text;
+            if (fuzzRastersSteps(path, &text) == 0) return 5;  // opened
+            return text.find("2152 MB") != std::string::npos ? 0 : 6;
+        });
+        QVERIFY2(status != kLimitDidNotBite, "1 GB was allocated under a 512 MB limit: the test's limit did not take effect");
+        QVERIFY2(status != kGdalOutOfMemory, "GDAL asked for more memory than the limit allows: the open is not bounded");
+        QCOMPARE(status, 0);
+    }
+
+    void aGeoreferenceOfPixels9e161MetresTallIsWarpedInBoundedMemory() {
+#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
+        QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes); fuzz_raster's "
+              "-rss_limit_mb=2048 stands for it there, with this file among its seeds");
+#endif
+        // fuzz_raster's next out-of-memory input (496 bytes): 16,392 x 65,528 UInt32 pixels 0.003 m wide and 9e161 m
+        // tall. It opens (a georeference is not checked against the Earth's size: issue 15's fixture has 34 km
+        // pixels), and the map view's warp asked GDAL for a resampling kernel of 1.9 GB (CPLCalloc, which aborts
+        // when it cannot allocate): killed by a signal under the limit. Every step must now end, in bounded memory.
+        const std::string path = sourcePath("tests/fixtures/reproducers/raster-pixels-9e161-m-tall.tif").toStdString();
+        const int status = underAddressSpaceLimit([&] { return fuzzRastersSteps(path); });
+        QVERIFY2(status != kLimitDidNotBite, "1 GB was allocated under a 512 MB limit: the test's limit did not take effect");
+        QVERIFY2(status != kKilled, "killed by a signal: GDAL could not allocate what the warp asked for");
+        QVERIFY2(status != kGdalOutOfMemory, "GDAL asked for more memory than the limit allows");
+        QVERIFY2(status != 5, "the file no longer opens: the test no longer reaches the warp");
+        QCOMPARE(status, 0);
     }
 
     void aReadOfSomeOfManyInterleavedBandsIsChargedForEveryBandDecoded() {

@@ -267,6 +267,20 @@ bool GeoRaster::warpToLocal(const LocalFrame& frame, const Eigen::Vector2d& lo, 
         wo->panDstBands[b] = b + 1;
     }
     wo->nDstAlphaBand = 4;
+    // The resampling kernel's scales (destination pixels per source pixel), ours. GDAL takes them as the window's
+    // ratios, as here, but where its y scale passes 100 times its x scale it re-derives the x scale from its
+    // transformer at points across the destination, whatever XSCALE says; a georeference no map has (fuzz_raster:
+    // pixels 0.003 m wide and 9e161 m tall) gave 8e-9 there, a kernel 119 million source pixels wide and 1.9 GB
+    // of weights for a 3 x 32 picture. Held within 50 times each other, GDAL keeps them, and a kernel's radius,
+    // 1 / scale source pixels, is at most the window's side and at most sqrt(50 x its pixels), which the budget
+    // bounds (28,000 at 16 million). An ordinary map's two ratios are near each other: it is drawn as before.
+    const double srcW = reduced ? reduced->GetRasterXSize() : sw, srcH = reduced ? reduced->GetRasterYSize() : sh;
+    constexpr double kMaxScaleRatio = 50;
+    double scaleX = double(w) / srcW, scaleY = double(h) / srcH;
+    scaleX = std::max(scaleX, scaleY / kMaxScaleRatio);
+    scaleY = std::max(scaleY, scaleX / kMaxScaleRatio);
+    wo->papszWarpOptions = CSLSetNameValue(wo->papszWarpOptions, "XSCALE", formatText("%.17g", scaleX).c_str());
+    wo->papszWarpOptions = CSLSetNameValue(wo->papszWarpOptions, "YSCALE", formatText("%.17g", scaleY).c_str());
     char* dstWkt = nullptr;
     crs.exportToWkt(&dstWkt);
     wo->pTransformerArg = GDALCreateGenImgProjTransformer(src, wkt_.c_str(), dst, dstWkt, FALSE, 0.0, 1);
