@@ -74,7 +74,14 @@ void countOutOfMemory(CPLErr, CPLErrorNum num, const char*) {
 // Runs body in a child process allowed 512 MB more address space than it maps now, with GDAL's out-of-memory
 // reports counted, and returns how it ended: body's exit status; 3 when 1 GB could still be allocated (the
 // limit did not bite); 4 when GDAL reported running out of memory; -1 when it was killed by a signal (GDAL's
-// CPLMalloc and CPLCalloc abort when they cannot allocate).
+// CPLMalloc and CPLCalloc abort when they cannot allocate). Under AddressSanitizer, which reserves terabytes of
+// address space, no limit can be set: there the child runs unlimited, so only the outcome is checked, and
+// fuzz_raster's -rss_limit_mb=2048 (these files are among its seeds) bounds the memory in that build.
+#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
+constexpr bool kAddressSpaceCanBeLimited = false;
+#else
+constexpr bool kAddressSpaceCanBeLimited = true;
+#endif
 constexpr int kLimitDidNotBite = 3, kGdalOutOfMemory = 4, kKilled = -1;
 int underAddressSpaceLimit(const std::function<int()>& body) {
     std::fflush(nullptr);
@@ -87,8 +94,8 @@ int underAddressSpaceLimit(const std::function<int()>& body) {
         }
         rlimit lim{};
         lim.rlim_cur = lim.rlim_max = rlim_t(pages) * rlim_t(::sysconf(_SC_PAGESIZE)) + (rlim_t(512) << 20);
-        ::setrlimit(RLIMIT_AS, &lim);
-        {
+        if (kAddressSpaceCanBeLimited) {
+            ::setrlimit(RLIMIT_AS, &lim);
             void* volatile probe = std::malloc(size_t(1) << 30);
             if (probe) ::_exit(kLimitDidNotBite);
         }
@@ -175,10 +182,6 @@ private slots:
     }
 
     void theManyBandFileIsRefusedWithinAnAddressSpaceLimit() {
-#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
-        QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes); fuzz_raster's "
-              "-rss_limit_mb=2048 stands for it there, with this file among its seeds");
-#endif
         // The open must be refused by the block check without GDAL ever asking for memory it cannot have: it asked
         // for 2.15 GB, and under the limit said so with CPLE_OutOfMemory.
         const std::string path = sourcePath(kManyBandsFile).toStdString();
@@ -193,10 +196,6 @@ private slots:
     }
 
     void aGeoreferenceOfPixels9e161MetresTallIsWarpedInBoundedMemory() {
-#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
-        QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes); fuzz_raster's "
-              "-rss_limit_mb=2048 stands for it there, with this file among its seeds");
-#endif
         // fuzz_raster's next out-of-memory input (496 bytes): 16,392 x 65,528 UInt32 pixels 0.003 m wide and 9e161 m
         // tall. It opens (a georeference is not checked against the Earth's size: issue 15's fixture has 34 km
         // pixels), and the map view's warp asked GDAL for a resampling kernel of 1.9 GB (CPLCalloc, which aborts
