@@ -252,6 +252,13 @@ private slots:
         QCOMPARE(int(r.status), int(PlanStatus::Cancelled));
         QVERIFY(r.route.cancelled);
         QVERIFY(r.optimizer.iterations <= 1);
+        // Cancel means now: the best path so far is not flown (that can take tens of seconds on a raw path) and
+        // the verdict says so rather than calling it ready.
+        QVERIFY(r.schedule.flights.empty());
+        bool said = false;
+        for (const auto& f : r.verdict.findings) said = said || (f.kind == "flight_not_checked" && f.severity == FindingSeverity::Requirement);
+        QVERIFY2(said, r.message.c_str());
+        QVERIFY(r.verdict.level != VerdictLevel::ReadyToFly);
     }
 };
 

@@ -18,27 +18,6 @@ namespace fp {
 
 namespace {
 
-// How long a drone takes over a leg flown from rest to rest at a commanded horizontal speed (one S-curve leg).
-double restToRestS(const Eigen::Vector3d& legM, double speedXyMps, const VehicleParams& p) {
-    SCurve s;
-    s.calculateTrack(Eigen::Vector3d::Zero(), legM, speedXyMps, p.wpnavSpeedUpMps, p.wpnavSpeedDnMps, p.wpnavAccelMps2, p.wpnavAccelZMps2,
-                     scurveSnapMps4(p), scurveJerkMps3(p));
-    return s.timeEnd();
-}
-
-// The commanded speed at which a rest-to-rest leg takes durationS (bisection: the time falls as the speed rises,
-// until the leg is too short to reach the speed). The fastest the drone may fly when even that is too slow.
-double speedForDuration(const Eigen::Vector3d& legM, double durationS, const VehicleParams& p) {
-    double lo = kLeastChangeSpeedMps, hi = p.wpnavSpeedMps;
-    if (restToRestS(legM, hi, p) >= durationS) return hi;
-    if (restToRestS(legM, lo, p) <= durationS) return lo;
-    for (int k = 0; k < 60 && hi - lo > 1e-7; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (restToRestS(legM, mid, p) > durationS ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
-}
-
 FlownTrack flyItems(const Workspace& ws, const std::vector<MissionItem>& items, const std::string& name, double switchOnS, double dtS,
                     double maxDurationS = 4.0 * 3600.0) {
     const AutoFromMission m = autoFromMissionItems(ws, items, name);

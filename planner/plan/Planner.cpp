@@ -40,14 +40,25 @@ const char* headline(PlanStatus s) {
 namespace {
 
 // The verdict on r's path and what the operator is told (status and message); shared by a planned path and one
-// edited by hand.
-void judgeAndDescribe(PlanResult& r, const RouteResult* route) {
+// edited by hand. fly: schedule and fly the path with the flight model; a cancelled plan is not flown, since the
+// operator who pressed Cancel is waiting, and on a half-optimised path the schedule's fit can take tens of seconds.
+void judgeAndDescribe(PlanResult& r, const RouteResult* route, bool fly) {
     r.verdict = judgePlan(*r.workspace, r.audit, r.cost, route);
     // The formation as it is flown (the schedule, drone-to-drone separation, the heading rate) is part of the verdict.
-    FlightCheck flight = checkFlight(*r.workspace, r.path, r.flightOptions);
-    for (auto& f : flight.findings) r.verdict.add(std::move(f));
-    r.schedule = std::move(flight.schedule);
-    r.flight = std::move(flight.metrics);
+    if (fly) {
+        FlightCheck flight = checkFlight(*r.workspace, r.path, r.flightOptions);
+        for (auto& f : flight.findings) r.verdict.add(std::move(f));
+        r.schedule = std::move(flight.schedule);
+        r.flight = std::move(flight.metrics);
+    } else {
+        r.schedule = {};
+        r.flight = {};
+        Finding f;
+        f.severity = FindingSeverity::Requirement;
+        f.kind = "flight_not_checked";
+        f.message = "the path was not flown as ArduCopter flies it (the plan was cancelled first): Plan again, or open Export, which flies it";
+        r.verdict.add(std::move(f));
+    }
     std::ostringstream msg;
     msg << std::fixed << std::setprecision(2);
     // Notes (the route search's failure among them) are said at every level: they explain an odd path.
@@ -85,7 +96,8 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route) {
         msg.str("");
         msg << "Cancelled after " << r.optimizer.iterations << " iterations; the best path so far is "
             << (r.verdict.level == VerdictLevel::ReadyToFly ? "ready to fly"
-                : r.verdict.level == VerdictLevel::NotReady ? "collision-free but not ready to fly"
+                : r.verdict.level == VerdictLevel::NotReady ? (fly ? "collision-free but not ready to fly"
+                                                                   : "collision-free, not yet flown as ArduCopter flies it (Plan again, or open Export, which flies it)")
                                                              : "NOT safe")
             << "." << routeNote;
     }
@@ -104,7 +116,7 @@ PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vec
     r.audit = auditPlan(*r.workspace, r.path);
     r.optimizer.cancelled = false;
     r.waypoints = int(centroid.size()) - 2;
-    judgeAndDescribe(r, nullptr);
+    judgeAndDescribe(r, nullptr, true);
     r.message = "Edited by hand. " + r.message;
     return r;
 }
@@ -114,7 +126,7 @@ PlanResult rescheduleFlight(const PlanResult& base, const FlightCheckOptions& op
     if (!r.workspace || r.status == PlanStatus::Invalid) return r;
     r.flightOptions = options;
     const bool cancelled = r.optimizer.cancelled;
-    judgeAndDescribe(r, r.route.found || r.route.reason.empty() ? nullptr : &r.route);
+    judgeAndDescribe(r, r.route.found || r.route.reason.empty() ? nullptr : &r.route, true);
     r.optimizer.cancelled = cancelled;
     return r;
 }
@@ -228,7 +240,7 @@ PlanResult planMission(const Mission& missionIn, const PlanOptions& opt) {
     r.waypoints = int(r.path.centroid.size()) - 2;  // fewer where stacked waypoints were merged
     r.audit = auditPlan(*r.workspace, r.path);
 
-    judgeAndDescribe(r, m.seedRoute ? &r.route : nullptr);
+    judgeAndDescribe(r, m.seedRoute ? &r.route : nullptr, !r.optimizer.cancelled);
     r.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return r;
 }
