@@ -304,6 +304,42 @@ private slots:
         QVERIFY2(m.leastClearanceM >= 0.0, qPrintable(QString::number(m.leastClearanceM)));
     }
 
+    // A path that enters a tree's safety cylinder as drawn cannot be made safe by stopping or slowing: the schedule
+    // flies it once as written (its remedies would spend rounds and seconds for nothing) and the flight still names it.
+    void aPathUnsafeAsDrawnIsFlownOnceWithoutRemedies() {
+        Workspace ws = flatWorkspace();
+        ws.turnWithHeading = false;
+        ws.drones = {ws.drones[0]};
+        ws.drones[0].offsetM = {0, 0, 0};
+        ws.landingM = {40, 30};
+        const std::vector<V3> corner = {V3(10, 10, 4.5), V3(10, 30, 4.5), V3(40, 30, 4.5)};
+        Obstacle tree;
+        tree.centerM = {10.3, 20};  // the first leg passes 0.3 m from its centre
+        tree.radiusM = 1.0;
+        tree.heightM = tree.topM = 10.0;
+        ws.obstacles = {tree};
+        const FormationPath path = pathThrough(ws, corner);
+        FlightScheduleOptions o;
+        o.startSecondOfDay = 12 * 3600;
+        const FlightSchedule with = scheduleFlight(ws, path, o);
+        o.remedies = false;
+        const FlightSchedule without = scheduleFlight(ws, path, o);
+        QVERIFY(without.stops.empty());
+        for (size_t j = 0; j < without.legSpeedMps.size(); ++j) QCOMPARE(without.legLimitedBy[j], std::string());
+        bool said = false;
+        for (const auto& p : without.problems) said = said || p.find("unsafe as drawn") != std::string::npos;
+        QVERIFY(said);
+        QVERIFY(without.metrics.hasObstacles && without.metrics.leastClearanceM < -0.5);
+        // With remedies the schedule tries (slows the corner or stops) and still cannot clear the tree.
+        QVERIFY(!with.stops.empty() || with.legSpeedMps[0] < with.cruiseSpeedMps - 0.1 || with.legSpeedMps[1] < with.cruiseSpeedMps - 0.1);
+        QVERIFY(with.metrics.leastClearanceM < -0.5);
+        // The plan's check passes the audit's word on: its verdict names the flown collision either way.
+        const FlightCheck c = checkFlight(ws, path, {}, false);
+        bool named = false;
+        for (const auto& f : c.findings) named = named || (f.kind == "flown_collision" && f.severity == FindingSeverity::Safety);
+        QVERIFY(named);
+    }
+
     // Where the formation turns, its drones' legs differ: each drone gets its own speeds, fitted with the flight model
     // so they pass each waypoint together; where that is not enough the turning leg is flown from a stop to a stop,
     // all taking the same time, and they leave each stop together at a whole second.

@@ -17,16 +17,15 @@ std::string clockText(double tS, double startS) {
 
 } // namespace
 
-FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const FlightCheckOptions& opt) {
+FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const FlightCheckOptions& opt, bool pathSafeAsDrawn) {
     FlightCheck c;
     FlightScheduleOptions so;
+    so.remedies = pathSafeAsDrawn;
     so.cruiseSpeedMps = opt.cruiseSpeedMps;
     so.startSecondOfDay = opt.startSecondOfDay;
     so.frame = opt.frame;
     c.schedule = scheduleFlight(ws, path, so);
-    MeasureOptions mo;
-    mo.separationMarginM = ws.flight.separationMarginM;
-    c.metrics = measureFlight(ws, c.schedule.flights, mo);
+    c.metrics = c.schedule.metrics;
     const FlightMetrics& f = c.metrics;
     const double start = c.schedule.startS;
     // Where on the path a moment falls: "on leg 5 (waypoint 4 to 5)", or nothing before the start or after the end.

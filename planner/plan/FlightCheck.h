@@ -33,7 +33,8 @@ struct FlightCheck {
     std::vector<Finding> findings;  // for the verdict
 };
 
-FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const FlightCheckOptions& options = {});
+// pathSafeAsDrawn: the audit found the polylines clear (FlightScheduleOptions::remedies).
+FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const FlightCheckOptions& options = {}, bool pathSafeAsDrawn = true);
 
 // One sentence for an operator: flight time and what the flown formation shows, and whether it holds.
 std::string flightSummary(const FlightCheck& check);

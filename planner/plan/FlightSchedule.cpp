@@ -98,8 +98,11 @@ std::vector<double> fitStretch(const Workspace& ws, const std::vector<Eigen::Vec
     Eigen::VectorXd res;
     double total = residuals(x, res);
     double cost = res.squaredNorm(), lambda = 1e-2;
-    for (int iter = 0; iter < 12 && res.cwiseAbs().maxCoeff() > 1.5 * dtS; ++iter) {
-        const Eigen::Index n = Eigen::Index(m);
+    const Eigen::Index n = Eigen::Index(m);
+    // The Jacobian by finite differences costs a flight per speed; after an accepted step it is carried on by
+    // Broyden's rank-one update (no flight) and made again only when a step from it fails. On the sample this
+    // flies the stretch about a third as often; on a long stretch of a poor path (an unsafe plan's) ten times less.
+    auto differences = [&]() {
         Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n, n);
         for (size_t q = 0; q < m; ++q) {
             std::vector<double> y = x;
@@ -108,6 +111,17 @@ std::vector<double> fitStretch(const Workspace& ws, const std::vector<Eigen::Vec
             Eigen::VectorXd r2;
             residuals(y, r2);
             jac.col(Eigen::Index(q)) = (r2 - res) / h;
+        }
+        return jac;
+    };
+    Eigen::MatrixXd jac;
+    bool fresh = false;
+    int stalled = 0;
+    for (int iter = 0; iter < 12 && res.cwiseAbs().maxCoeff() > 1.5 * dtS && stalled < 2; ++iter) {
+        const double costBefore = cost;
+        if (!fresh && jac.size() == 0) {
+            jac = differences();
+            fresh = true;
         }
         const Eigen::MatrixXd jtj = jac.transpose() * jac;
         const Eigen::VectorXd g = jac.transpose() * res;
@@ -121,6 +135,10 @@ std::vector<double> fitStretch(const Workspace& ws, const std::vector<Eigen::Vec
             Eigen::VectorXd r2;
             const double t2 = residuals(y, r2);
             if (r2.squaredNorm() < cost) {
+                Eigen::VectorXd dx(n);
+                for (size_t q = 0; q < m; ++q) dx[Eigen::Index(q)] = y[q] - x[q];
+                if (dx.squaredNorm() > 1e-12) jac += ((r2 - res) - jac * dx) * dx.transpose() / dx.squaredNorm();
+                fresh = false;
                 x = y;
                 res = r2;
                 cost = r2.squaredNorm();
@@ -131,7 +149,15 @@ std::vector<double> fitStretch(const Workspace& ws, const std::vector<Eigen::Vec
                 lambda *= 10.0;
             }
         }
-        if (!improved) break;
+        // Two iterations in a row that take off less than a tenth: the speeds' limits hold the passages where they
+        // are (on a poor path the fit would otherwise spend all its iterations on the last few hundredths).
+        stalled = cost > 0.9 * costBefore ? stalled + 1 : 0;
+        if (!improved) {
+            if (fresh) break;
+            jac = differences();  // the updated Jacobian led nowhere: measure it again before giving up
+            fresh = true;
+            lambda = 1e-2;
+        }
     }
     if (slowest) *slowest = std::max(*slowest, total);
     return x;
@@ -314,7 +340,8 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
         }
         MeasureOptions mo;
         mo.separationMarginM = ws.flight.separationMarginM;
-        return measureFlight(ws, flights, mo);
+        r.metrics = measureFlight(ws, flights, mo);
+        return r.metrics;
     };
     auto cutInto = [](const FlightMetrics& fm) { return fm.hasObstacles && fm.leastClearanceM < 0; };
     auto straysIn = [](const FlightMetrics& fm) { return fm.maxFormationErrorM > kStopFormationErrorM || fm.maxArrivalSpreadS > kStopArrivalSpreadS; };
@@ -337,6 +364,10 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
         const bool strays = straysIn(fm);
         holds = !cut && !strays;
         if (holds || round == kMaxStopRounds) break;
+        if (!opt.remedies) {
+            r.problems.push_back("the path is unsafe as drawn, so it is flown once as written, without stops or slowed legs");
+            break;
+        }
         // Remedies, one a round: a corner whose rounded track cuts into an obstacle's safety cylinder becomes a stop;
         // where the formation strays (its legs differ only where it turns), the turning leg nearest the moment is
         // flown from a stop to a stop, and if it is already, it is flown slower (the drones' jerk-limited

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "export/WaypointsWriter.h"
+#include "flight/FlightMetrics.h"
 #include "flight/FlownTrack.h"
 #include "formation/Formation.h"
 #include "interop/MissionItem.h"
@@ -31,6 +32,9 @@ struct FlightScheduleOptions {
                                               // placeholder (it is the same flight at any start time)
     AltitudeFrame frame = AltitudeFrame::RelativeToHome;
     double dtS = 0.0025;                      // the model's step (ArduCopter's 400 Hz loop)
+    // Stops and slowed legs where the flown track needs them. Off for a path unsafe as drawn (its polyline enters a
+    // safety cylinder or the ground): no schedule makes that safe, and its remedies would only spend rounds (seconds).
+    bool remedies = true;
 };
 
 struct FlightSchedule {
@@ -47,6 +51,7 @@ struct FlightSchedule {
     WaypointsOptions exportOptions;             // the frame, start and stops; the leg speeds per drone above
     std::vector<std::vector<MissionItem>> items;  // [drone]: the rows the files hold
     std::vector<FlownTrack> flights;            // the model's flight of those rows
+    FlightMetrics metrics;                      // measured on those flights (separation margin the mission's)
     std::vector<double> switchOnS;              // when each drone was switched to AUTO in that flight (shared clock)
     double startS = 0.0;                        // the start time on the shared clock
     double takeoffNeedS = 0.0;                  // switched on to waiting at its slot: the longest of the drones

@@ -46,7 +46,7 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route, bool fly) {
     r.verdict = judgePlan(*r.workspace, r.audit, r.cost, route);
     // The formation as it is flown (the schedule, drone-to-drone separation, the heading rate) is part of the verdict.
     if (fly) {
-        FlightCheck flight = checkFlight(*r.workspace, r.path, r.flightOptions);
+        FlightCheck flight = checkFlight(*r.workspace, r.path, r.flightOptions, r.audit.safe);
         for (auto& f : flight.findings) r.verdict.add(std::move(f));
         r.schedule = std::move(flight.schedule);
         r.flight = std::move(flight.metrics);
