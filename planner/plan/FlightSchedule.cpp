@@ -325,9 +325,15 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
         if (!takeoffMeasured) {
             // The take-off's time: a drone switched on long before the start, until it waits at its slot.
             double takeoffNeed = 0.0;
+            // The first minute is flown (a take-off is done in seconds), the whole wait only for one that is not.
             for (size_t i = 0; i < nd; ++i) {
-                const FlownTrack early = flyItems(ws, r.items[i], name(i), r.startS - 600.0, 0.01, 600.0);
-                if (early.commandDoneS.size() > 1 && !std::isnan(early.commandDoneS[1])) takeoffNeed = std::max(takeoffNeed, early.commandDoneS[1] - early.startS);
+                for (const double flownS : {60.0, 600.0}) {
+                    const FlownTrack early = flyItems(ws, r.items[i], name(i), r.startS - 600.0, 0.01, flownS);
+                    if (early.commandDoneS.size() > 1 && !std::isnan(early.commandDoneS[1])) {
+                        takeoffNeed = std::max(takeoffNeed, early.commandDoneS[1] - early.startS);
+                        break;
+                    }
+                }
             }
             r.takeoffNeedS = takeoffNeed;
             takeoffMeasured = true;
