@@ -127,6 +127,30 @@ private slots:
         QVERIFY2(text.size() < 2000, ("the message must stay short, not paste the value: " + text.substr(0, 300)).c_str());
     }
 
+    // Issue 31, point 13: docs/mission-format.md and the check agree on the seed's range, 0 .. 2^53 - 1 (as --seed),
+    // and a whole number past it is not rounded into it (2^53 + 1 reads as 2^53 in a double).
+    void theSeedRangeIsTheDocumentedOne() {
+        QFile doc(sourcePath("docs/mission-format.md"));
+        QVERIFY(doc.open(QIODevice::ReadOnly));
+        QVERIFY(QString::fromUtf8(doc.readAll()).contains("| `seed` | whole number 0 .. 2^53 - 1 (9,007,199,254,740,991) |"));
+        QFile f(sourcePath("tests/fixtures/small.mission.json"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(f.readAll());
+        QVERIFY(text.contains("\"seed\": 1,"));
+        auto withSeed = [&](const char* seed) { return loadMissionText(QString(text).replace("\"seed\": 1,", QString("\"seed\": %1,").arg(seed)).toStdString(), "s.json"); };
+        const MissionLoad top = withSeed("9007199254740991");
+        QVERIFY2(top.ok, top.errorString().c_str());
+        QCOMPARE(top.mission.seed, std::uint64_t(9007199254740991ULL));
+        QCOMPARE(withSeed("0").mission.seed, std::uint64_t(0));
+        QCOMPARE(withSeed("1e3").mission.seed, std::uint64_t(1000));
+        for (const char* bad : {"9007199254740992", "9007199254740993", "18446744073709551615", "-1", "1.5", "1e16"}) {
+            const MissionLoad l = withSeed(bad);
+            QVERIFY2(!l.ok && l.errorString().find("/seed: error: the seed") != std::string::npos &&
+                         l.errorString().find("0 to 9007199254740991") != std::string::npos,
+                     (std::string(bad) + ": " + l.errorString()).c_str());
+        }
+    }
+
     void missingFileIsAnError() {
         const MissionLoad l = loadMissionFile("/nonexistent/mission.json");
         QVERIFY(!l.ok);

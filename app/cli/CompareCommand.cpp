@@ -23,7 +23,7 @@ int runCompare(const Args& a) {
     if (a.has("particles")) { auto v = integer("particles", 4, 100000); if (!v) return usage(err); spec.particles = int(*v); }
     if (a.has("iterations")) { auto v = integer("iterations", 1, 1000000); if (!v) return usage(err); spec.iterations = int(*v); }
     if (a.has("evaluations")) { auto v = integer("evaluations", 1, 1000000000); if (!v) return usage(err); spec.evaluations = long(*v); }
-    if (a.has("seed")) { auto v = integer("seed", 0, 9007199254740991LL); if (!v) return usage(err); spec.baseSeed = std::uint64_t(*v); }
+    if (a.has("seed")) { auto v = integer("seed", 0, static_cast<long long>(kMaxSeed)); if (!v) return usage(err); spec.baseSeed = std::uint64_t(*v); }
     if (a.has("threads")) { auto v = integer("threads", 0, 1024); if (!v) return usage(err); spec.threads = int(*v); }
     if (a.has("no-route-seed")) spec.seedRoute = false;
     if (a.has("algorithms")) {

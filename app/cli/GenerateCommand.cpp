@@ -13,7 +13,7 @@ int runGenerate(const Args& a) {
     std::string err;
     std::uint64_t seed = 1;
     if (a.has("seed")) {
-        auto v = parseInteger("seed", *a.get("seed"), 0, 9007199254740991LL, &err);
+        auto v = parseInteger("seed", *a.get("seed"), 0, static_cast<long long>(kMaxSeed), &err);
         if (!v) return usage(err);
         seed = std::uint64_t(*v);
     }

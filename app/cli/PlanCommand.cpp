@@ -42,7 +42,7 @@ int runPlan(const Args& a) {
         if (!a.has(name)) return std::nullopt;
         return parseInteger(name, *a.get(name), lo, hi, &err);
     };
-    if (a.has("seed") && !(opt.seed = integer("seed", 0, 9007199254740991LL))) return usage(err);
+    if (a.has("seed") && !(opt.seed = integer("seed", 0, static_cast<long long>(kMaxSeed)))) return usage(err);
     if (a.has("particles")) { auto v = integer("particles", 2, 100000); if (!v) return usage(err); opt.particles = int(*v); }
     if (a.has("iterations")) { auto v = integer("iterations", 1, 1000000); if (!v) return usage(err); opt.iterations = int(*v); }
     if (a.has("waypoints")) { auto v = integer("waypoints", 1, 200); if (!v) return usage(err); opt.waypoints = int(*v); }

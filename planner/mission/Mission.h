@@ -13,6 +13,9 @@
 
 namespace fp {
 
+// The largest seed a mission or --seed takes: 2^53 - 1, the largest whole number a JSON reader keeps exact.
+inline constexpr std::uint64_t kMaxSeed = (std::uint64_t(1) << 53) - 1;
+
 // Everything a plan needs (the paper's "Init_file"), in the operator's units: WGS 84 degrees and metres.
 // docs/mission-format.md documents the file form; Validation.h checks the semantics.
 
@@ -109,7 +112,7 @@ struct Mission {
     FlightSpec flight;                 // speeds, autopilot limits, heading rate, separation (docs/planner.md)
     int waypoints = 10;                // free waypoints n of Eq. 7
     bool seedRoute = true;             // start part of the swarm on a collision-free route (docs/planner.md)
-    std::uint64_t seed = 1;
+    std::uint64_t seed = 1;            // 0 .. kMaxSeed
     std::optional<ReferenceLengths> reference;
     std::string imageryFile;           // the map tile shown under the mission (resolved like the DEM)
 

@@ -307,11 +307,23 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
         }
         m.waypoints = f.integer(root, "", "waypoints", m.waypoints, false, "give the number of free waypoints, e.g. 10.");
         m.seedRoute = f.boolean(root, "", "seed_route", m.seedRoute);
-        const double seed = f.number(root, "", "seed", 1.0, false, "give a whole number >= 0.");
-        if (seed < 0 || seed != std::floor(seed) || seed > 9.007e15)
-            f.error("/seed", "the seed must be a whole number >= 0.", "write e.g. 1.");
-        else
-            m.seed = static_cast<std::uint64_t>(seed);
+        // 0 .. 2^53 - 1, as the CLI's --seed: the largest whole number every JSON reader holds exactly (a double).
+        // An integer is compared as one, so 2^53 + 1 is not rounded to 2^53 and taken.
+        const auto seedIt = root.is_object() ? root.find("seed") : root.end();
+        if (seedIt == root.end() || !seedIt->is_number()) {
+            f.number(root, "", "seed", 1.0, false, "give a whole number from 0 to " + std::to_string(kMaxSeed) + ".");  // names a wrong type
+        } else {
+            const json& v = *seedIt;
+            const double asDouble = v.get<double>();
+            const bool inRange = v.is_number_unsigned() ? v.get<std::uint64_t>() <= kMaxSeed
+                                 : v.is_number_integer() ? false  // negative
+                                                         : asDouble >= 0 && asDouble == std::floor(asDouble) && asDouble <= double(kMaxSeed);
+            if (!inRange)
+                f.error("/seed", "the seed " + shortQuote(v.dump()) + " is not a whole number from 0 to " + std::to_string(kMaxSeed) + " (2^53 - 1).",
+                        "write e.g. 1.");
+            else
+                m.seed = v.is_number_unsigned() ? v.get<std::uint64_t>() : static_cast<std::uint64_t>(asDouble);
+        }
         f.warnUnknown(root, "", {"format", "name", "description", "workspace", "takeoff", "landing", "takeoff_heading_deg",
                                  "landing_heading_deg", "site_elevation_amsl_m", "obstacles", "formation", "altitude_above_terrain_m",
                                  "inspection_distance_m", "terrain", "cost_weights", "optimizer", "flight", "waypoints", "seed_route",
