@@ -35,6 +35,7 @@ constexpr double kMaxDanger = 1000.0;
 constexpr double kMaxWeight = 1e6;
 constexpr double kMaxPenalty = 1e9;
 constexpr double kMinGroundM = -500.0, kMaxGroundM = 9000.0;  // the Dead Sea shore to above Everest
+constexpr double kMinReferenceM = 0.01, kMaxReferenceM = 1e6;  // a reference path's length in a box 10 km a side
 constexpr int kMaxParticles = 100000, kMaxIterations = 1000000, kMaxThreads = 1024;  // the CLI's flags' limits
 
 // The file name a drone's waypoints get, folded to lower case: two drones whose files differ only in case
@@ -190,6 +191,11 @@ struct Checker {
             else range(v, 0, std::string(k) == "unsafe_penalty" ? kMaxPenalty : std::string(k) == "safety_margin_m" ? kMaxSafeRadiusM : kMaxWeight,
                        std::string("/cost_weights/") + k, std::string(k) == "safety_margin_m" ? "m" : "");
         terrainRanges();
+        if (m.reference)
+            // 0 is "not given" (a scene may give one of the three); the report divides by formation_disc_m.
+            for (auto [v, k] : {std::pair{m.reference->straightM, "straight_m"}, {m.reference->uavDiscM, "uav_disc_m"},
+                                {m.reference->formationDiscM, "formation_disc_m"}})
+                if (v != 0.0) range(v, kMinReferenceM, kMaxReferenceM, std::string("/reference/") + k, "m");
 
         for (size_t i = 0; i < m.obstacles.size(); ++i) {
             const auto& o = m.obstacles[i];
