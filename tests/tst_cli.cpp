@@ -187,6 +187,42 @@ private slots:
         }
     }
 
+    // Issue 31, point 5: nothing the planner accepts may give a file its own readers refuse. A 9.4 km box on the
+    // steepest plane whose ground stays within -500 .. 9000 m (the fixture bad/ground_beyond_everest.json went to
+    // 198 km, and its files to 195 km altitudes), planned in the relative and absolute frames: inspect reads every
+    // file it wrote.
+    void whatThePlannerAcceptsItsReadersRead() {
+        QTemporaryDir dir;
+        QFile f(sourcePath("tests/fixtures/bad/ground_beyond_everest.json"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QJsonObject m = QJsonDocument::fromJson(f.readAll()).object();
+        QJsonObject t = m["terrain"].toObject();
+        t["base_m"] = -500.0;  // the lowest ground, at the south-west corner, where the formation takes off
+        t["slope_east"] = 0.5;
+        t["slope_north"] = 0.5;  // 9.5 km up over the box's 9.4 km each way
+        t["hill_m"] = 0.0;
+        m["terrain"] = t;
+        m["site_elevation_amsl_m"] = 8999.0;  // so absolute altitudes are the highest a valid mission gives
+        const QString path = dir.filePath("steep.mission.json");
+        QFile w(path);
+        QVERIFY(w.open(QIODevice::WriteOnly));
+        w.write(QJsonDocument(m).toJson());
+        w.close();
+        const Run valid = cli({"validate", path});
+        QVERIFY2(valid.exitCode == 0, qPrintable(valid.err));
+        for (const char* frame : {"relative", "absolute"}) {
+            const QString out = dir.filePath(frame);
+            const Run plan = cli({"plan", path, "--out", out, "--quiet", "--start-utc", "12:00:00", "--allow-out-of-band", "--altitude-frame", frame});
+            QVERIFY2(plan.exitCode == 0 || plan.exitCode == 3, qPrintable(plan.err));
+            const QStringList files = QDir(out).entryList({"*.waypoints", "*.plan"});
+            QCOMPARE(files.size(), 6);
+            for (const QString& file : files) {
+                const Run read = cli({"inspect", QDir(out).filePath(file)});
+                QVERIFY2(read.exitCode == 0 && !read.err.contains("error"), qPrintable(file + ": " + read.err));
+            }
+        }
+    }
+
     void compareWritesTheStudy() {
         QTemporaryDir out;
         const Run r = cli({"compare", sourcePath("tests/fixtures/small.mission.json"), "--out", out.path(), "--runs", "3",

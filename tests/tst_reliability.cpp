@@ -13,6 +13,7 @@
 #include "optim/Random.h"
 #include "optim/ThreadPool.h"
 #include "plan/SafetyAudit.h"
+#include "terrain/DemTerrain.h"
 #include "terrain/GridTerrain.h"
 
 #include <QtTest>
@@ -345,6 +346,23 @@ private slots:
         QCOMPARE(bad.exitCode, 65);
         QVERIFY2(bad.err.contains("both named"), qPrintable(bad.err));
         QVERIFY(!QFileInfo::exists(dir.filePath("no.json")));
+    }
+
+    // Issue 31, point 11: a box whose rectangle in the local frame is inverted (a box 340 degrees of longitude wide
+    // comes out so) gave a negative column count, whose product with the rows passed "<= 16e6" into std::vector.
+    void aDemOverAnInvertedBoxIsRefusedNotAllocated() {
+        const LocalFrame frame({12.233106, 109.114506});
+        for (const auto& hi : {Eigen::Vector2d(-100, 200), Eigen::Vector2d(200, -100), Eigen::Vector2d(-100, -200)}) {
+            Diagnostics d;
+            std::shared_ptr<GridTerrain> t;
+            try {
+                t = loadDemTerrain(sourcePath("maps/orchard-dem.tif").toStdString(), frame, {0, 0}, hi, "m.json", d);
+            } catch (const std::exception& e) {
+                QFAIL(e.what());
+            }
+            QVERIFY(!t);
+            QVERIFY2(d.toString().find("no DEM is sampled over that") != std::string::npos, d.toString().c_str());
+        }
     }
 
     void collidingDroneNamesAreRefusedBeforePlanning() {

@@ -34,7 +34,6 @@ constexpr double kMaxObstacleHeightM = 1000.0; // the tallest structures are 830
 constexpr double kMaxDanger = 1000.0;
 constexpr double kMaxWeight = 1e6;
 constexpr double kMaxPenalty = 1e9;
-constexpr double kMinGroundM = -500.0, kMaxGroundM = 9000.0;  // the Dead Sea shore to above Everest
 constexpr double kMinReferenceM = 0.01, kMaxReferenceM = 1e6;  // a reference path's length in a box 10 km a side
 constexpr int kMaxParticles = 100000, kMaxIterations = 1000000, kMaxThreads = 1024;  // the CLI's flags' limits
 
@@ -137,6 +136,7 @@ struct Checker {
             err("/workspace", "the workspace box is not set.", "give its south-west and north-east corners (sw, ne).");
         else if (!boxOk)
             err("/workspace", "the box is empty or inverted: sw must be south-west of ne.", "swap the corners or correct them.");
+        bool boxSizeOk = false;  // the box's size is fatal to everything built in its local frame (the terrain first)
         if (boxOk && std::abs(m.workspaceSw.latDeg) <= 90 && std::abs(m.workspaceNe.latDeg) <= 90) {
             // Metres on the sphere: enough to tell a field from a continent.
             const double mPerDeg = 111320.0, pi = 3.14159265358979;
@@ -151,6 +151,8 @@ struct Checker {
             else if (northM < 1.0 || eastM < 1.0)
                 err("/workspace", "the box is " + fmt(eastM) + " m east-west by " + fmt(northM) + " m north-south: too small to fly in.",
                     "make each side at least a few metres.");
+            else
+                boxSizeOk = true;
         }
         range(m.maxHeightM, 0, kMaxHeightM, "/workspace/max_height_m", "m", true);
         for (auto [v, k] : {std::pair{m.takeoffHeadingDeg, "/takeoff_heading_deg"}, {m.landingHeadingDeg, "/landing_heading_deg"}})
@@ -207,7 +209,7 @@ struct Checker {
             else range(o.heightM, 0, kMaxObstacleHeightM, p + "/height_m", "m", true);
             if (o.danger <= 0) err(p + "/danger", "danger level must be > 0, got " + fmt(o.danger) + ".", "use 1 for an ordinary obstacle, more for worse.");
             else range(o.danger, 0, kMaxDanger, p + "/danger", "", true);
-            if (boxOk && !inBox(o.center)) d.warning(file, p, "\"" + shortQuote(o.name) + "\" is outside the workspace box; it still counts.", "");
+            if (boxOk && boxSizeOk && !inBox(o.center)) d.warning(file, p, "\"" + shortQuote(o.name) + "\" is outside the workspace box; it still counts.", "");
         }
 
         if (m.drones.empty()) {
@@ -240,8 +242,9 @@ struct Checker {
                         "move their offsets at least " + fmt(need) + " m apart.");
             }
         // Where the formation stands at take-off and landing needs only the box and the places to be readable;
-        // it is checked whatever else is wrong, so every problem shows at once (not one stage after another).
-        if (boxOk && placesOk()) geometry();
+        // it is checked whatever else is wrong, so every problem shows at once (not one stage after another). A box
+        // of the wrong size is fatal to it: its local frame (and a DEM resampled into it) means nothing.
+        if (boxOk && boxSizeOk && placesOk()) geometry();
     }
 
     void terrainRanges() {

@@ -10,11 +10,49 @@
 
 namespace fp {
 
+namespace {
+
+// Where a slope+hill leaves the heights ground has (each of its numbers can be in range and the ground not: a
+// 10 m/m slope over a 10 km box rises 100 km, and a plan over it wrote 195 km altitudes our readers refuse): the
+// corners, the hill's top and a 200 x 200 lattice over the box. Empty when it stays within them.
+std::string slopeHillOutOfRange(const SlopeHillTerrain& t, const LocalFrame& frame, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+    const SlopeHillParams& p = t.params();
+    std::vector<Eigen::Vector2d> at = {lo, hi, {lo.x(), hi.y()}, {hi.x(), lo.y()},
+                                       {std::clamp(p.hillEastM, lo.x(), hi.x()), std::clamp(p.hillNorthM, lo.y(), hi.y())}};
+    constexpr int kLattice = 200;
+    for (int j = 0; j <= kLattice; ++j)
+        for (int i = 0; i <= kLattice; ++i) at.push_back(lo + (hi - lo).cwiseProduct(Eigen::Vector2d(i, j) / kLattice));
+    double worst = 0.0;
+    const Eigen::Vector2d* where = nullptr;
+    for (const auto& q : at) {
+        const double h = t.heightAt(q.x(), q.y());
+        if (!(h >= kMinGroundM && h <= kMaxGroundM) && (!where || std::abs(h) > std::abs(worst))) {
+            worst = h;
+            where = &q;
+        }
+    }
+    if (!where) return {};
+    const GeoPoint g = frame.toGeo(*where);
+    return formatText("the ground reaches %.0f m at %.6f, %.6f (%.0f m east, %.0f m north of the box's south-west corner), outside "
+                      "%.0f .. %.0f m, the heights ground has on Earth",
+                      worst, g.latDeg, g.lonDeg, where->x(), where->y(), kMinGroundM, kMaxGroundM);
+}
+
+} // namespace
+
 std::shared_ptr<const Terrain> buildTerrain(const TerrainSpec& spec, const std::string& file, const LocalFrame& frame,
                                             const Eigen::Vector2d& boxMinM, const Eigen::Vector2d& boxMaxM, Diagnostics& diags) {
     switch (spec.kind) {
     case TerrainSpec::Kind::Flat: return std::make_shared<FlatTerrain>(spec.flatElevationM);
-    case TerrainSpec::Kind::SlopeHill: return std::make_shared<SlopeHillTerrain>(spec.slopeHill);
+    case TerrainSpec::Kind::SlopeHill: {
+        auto t = std::make_shared<SlopeHillTerrain>(spec.slopeHill);
+        if (const std::string why = slopeHillOutOfRange(*t, frame, boxMinM, boxMaxM); !why.empty()) {
+            diags.error(file, "/terrain", why + ".", "lower slope_east / slope_north, base_m or hill_m, or draw a smaller box, so the ground stays within " +
+                                                         formatText("%.0f .. %.0f m", kMinGroundM, kMaxGroundM) + " over it.");
+            return nullptr;
+        }
+        return t;
+    }
     case TerrainSpec::Kind::Grid:
         if (spec.grid.cols < 1 || spec.grid.rows < 1 || spec.grid.spacingM <= 0 ||
             spec.grid.heightsM.size() != size_t(spec.grid.cols) * size_t(spec.grid.rows)) {

@@ -14,6 +14,9 @@ namespace fp {
 
 namespace {
 
+constexpr double kMaxDemSamples = 16e6;  // docs/mission-format.md: "a DEM over the box"
+constexpr double kMaxDemSpanM = 20000.0; // twice validation's 10 km: a box that reaches here was never validated
+
 // A mission's DEM is resampled once per (file, modification time, frame, box), not at every validation and plan.
 struct CacheKey {
     std::string path;
@@ -86,10 +89,20 @@ std::shared_ptr<GridTerrain> resample(const std::string& path, const LocalFrame&
     g.originEastM = lo.x() - margin;
     g.originNorthM = lo.y() - margin;
     g.spacingM = spacing;
-    // Counted in doubles first: a box thousands of kilometres wide would overflow an int.
-    const double cols = std::ceil((hi.x() - lo.x() + 2 * margin) / spacing) + 1, rows = std::ceil((hi.y() - lo.y() + 2 * margin) / spacing) + 1;
-    if (!(cols * rows <= 16e6)) {
-        d.error(path, "", "the workspace needs more than 16 million DEM samples.", "use a coarser DEM or a smaller box.");
+    // Counted in doubles, each side checked before the product: a box thousands of kilometres wide overflows an
+    // int, and one whose local rectangle is inverted (a continent-wide box on the tangent plane) has a negative
+    // side, whose product with another negative side passed a "<= 16e6" check once.
+    const double spanEastM = hi.x() - lo.x(), spanNorthM = hi.y() - lo.y();
+    if (!(spanEastM > 0 && spanNorthM > 0 && spanEastM <= kMaxDemSpanM && spanNorthM <= kMaxDemSpanM)) {
+        d.error(path, "", formatText("the workspace box is %.0f m east by %.0f m north in its local frame: no DEM is sampled over that.", spanEastM,
+                                     spanNorthM),
+                "draw the box around the area to fly (at most 10 km a side; docs/mission-format.md).");
+        return nullptr;
+    }
+    const double cols = std::ceil((spanEastM + 2 * margin) / spacing) + 1, rows = std::ceil((spanNorthM + 2 * margin) / spacing) + 1;
+    if (!(cols >= 1 && rows >= 1 && cols * rows <= kMaxDemSamples)) {
+        d.error(path, "", formatText("the workspace needs %.0f x %.0f DEM samples at %.2f m, more than 16 million.", cols, rows, spacing),
+                "use a coarser DEM or a smaller box.");
         return nullptr;
     }
     g.cols = int(cols);
@@ -117,6 +130,19 @@ std::shared_ptr<GridTerrain> resample(const std::string& path, const LocalFrame&
         d.error(path, missionFile.empty() ? "" : "", buf, "fill them (gdal_fillnodata.py) or use a DEM that covers the whole box.");
         return nullptr;
     }
+    // Heights a DEM should not hold (feet or centimetres taken for metres, an unset nodata of -3.4e38): each would
+    // be flown over, and written into the files as an altitude our own readers refuse.
+    for (int r = 0; r < g.rows; ++r)
+        for (int c = 0; c < g.cols; ++c) {
+            const double v = g.heightsM[size_t(r) * size_t(g.cols) + size_t(c)];
+            if (std::isfinite(v) && !(v >= kMinGroundM && v <= kMaxGroundM)) {
+                const GeoPoint where = frame.toGeo({g.originEastM + c * spacing, g.originNorthM + r * spacing});
+                d.error(path, "", formatText("holds a height of %.6g m near %.6f, %.6f, outside %.0f .. %.0f m, the heights ground has on Earth.", v,
+                                             where.latDeg, where.lonDeg, kMinGroundM, kMaxGroundM),
+                        "check the DEM's unit (metres) and its nodata value (gdalinfo shows both).");
+                return nullptr;
+            }
+        }
     // Margin holes: the nearest height inside, by clamping into the box's index range.
     const int c0 = int(std::ceil((lo.x() - g.originEastM) / spacing)), c1 = int(std::floor((hi.x() - g.originEastM) / spacing));
     const int r0 = int(std::ceil((lo.y() - g.originNorthM) / spacing)), r1 = int(std::floor((hi.y() - g.originNorthM) / spacing));

@@ -7,6 +7,10 @@
 
 namespace fp {
 
+// The heights ground has on Earth, metres: the Dead Sea shore to above Everest. Every terrain a mission gives is
+// held within them over its box (docs/mission-format.md), so no altitude written from it leaves a reader's range.
+inline constexpr double kMinGroundM = -500.0, kMaxGroundM = 9000.0;
+
 // Ground height T(e, n) in metres above the mission's vertical datum, at east/north metres in the local frame.
 // Implementations are immutable after construction, so one instance is shared by every evaluation thread.
 class Terrain {
