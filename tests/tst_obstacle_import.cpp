@@ -1,10 +1,16 @@
+#include "TestPaths.h"
+
 #include "geo/LocalFrame.h"
 #include "mission/ObstacleImport.h"
 
 #include <GeographicLib/UTMUPS.hpp>
 #include <QtTest>
 #include <QTemporaryDir>
+#include <arpa/inet.h>
 #include <fstream>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 using namespace fp;
 
@@ -19,6 +25,13 @@ class TestObstacleImport : public QObject {
     static bool warnedAtLine(const Diagnostics& d, int line, const std::string& text) {
         for (const auto& i : d.items)
             if (!i.isError() && i.line == line && i.message.find(text) != std::string::npos) return true;
+        return false;
+    }
+
+    static std::string fixture(const char* name) { return sourcePath(QString("tests/fixtures/import/") + name).toStdString(); }
+    static bool errorSays(const ObstacleImport& r, const std::string& text) {
+        for (const auto& i : r.diagnostics.items)
+            if (i.isError() && i.toString().find(text) != std::string::npos) return true;
         return false;
     }
 
@@ -110,6 +123,95 @@ private slots:
         const ObstacleImport missing = importObstacles(dir_.filePath("nothing.geojson").toStdString());
         QVERIFY(!missing.ok);
         QVERIFY(missing.diagnostics.toString().find("nothing.geojson") != std::string::npos);
+    }
+
+    // --- issue 31, point 4: files the importer must refuse as a whole (tests/fixtures/import/README.md) ---
+
+    // x,y (local metres) and lon,lat in one CSV: GDAL took x, y as the position and put the mast at latitude 22.
+    void bothXyAndLonLatColumnsAreAnErrorNamingThem() {
+        const std::string p = fixture("xy-and-lonlat.csv");
+        const ObstacleImport r = importObstacles(p);
+        QVERIFY2(!r.ok && r.obstacles.empty(), r.diagnostics.toString().c_str());
+        QVERIFY2(errorSays(r, p + ":1: error: its header row is ambiguous: columns \"x\" and \"lon\""), r.diagnostics.toString().c_str());
+        // One pair, either pair, still imports.
+        QVERIFY(importObstacles(write("lonlat.csv", "name,lon,lat,radius_m,height_m\nmast,109.1150,12.2334,0.5,30\n")).ok);
+        QVERIFY(importObstacles(write("xy.csv", "name,x,y,radius_m,height_m\nmast,109.1150,12.2334,0.5,30\n")).ok);
+    }
+
+    // A GeoJSON "crs" of type link is an HTTP URL GDAL fetches while it opens the file. Nothing may be fetched: a
+    // listening socket on 127.0.0.1 stands in for the server and must see no connection.
+    void aCrsLinkIsNeverFetched() {
+        const int server = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+        QVERIFY(server >= 0);
+        sockaddr_in addr{};
+        addr.sin_family = AF_INET;
+        addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        QVERIFY(::bind(server, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 && ::listen(server, 4) == 0);
+        socklen_t len = sizeof addr;
+        ::getsockname(server, reinterpret_cast<sockaddr*>(&addr), &len);
+        std::ifstream in(fixture("crs-link.geojson"));
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string from = "127.0.0.1:9/", to = "127.0.0.1:" + std::to_string(ntohs(addr.sin_port)) + "/";
+        QVERIFY(text.find(from) != std::string::npos);
+        text.replace(text.find(from), from.size(), to);
+        const ObstacleImport r = importObstacles(write("link.geojson", text));
+        const int client = ::accept(server, nullptr, nullptr);  // non-blocking: -1 when nothing connected
+        if (client >= 0) ::close(client);
+        ::close(server);
+        QVERIFY2(client < 0, "the importer connected to the crs link's server");
+        QVERIFY2(!r.ok && errorSays(r, "its CRS is given as a link (http://" + to), r.diagnostics.toString().c_str());
+        QVERIFY(!importObstacles(fixture("crs-link.geojson")).ok);
+        // A CRS typed for a CSV is never fetched or read from a file either.
+        const std::string csv = write("utm.csv", "x,y,radius_m,height_m\n500000,1350000,1,5\n");
+        const std::string wktFile = write("utm49.wkt", "PROJCS[\"WGS 84 / UTM zone 49N\",GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,"
+                                                       "298.257223563]],PRIMEM[\"Greenwich\",0],UNIT[\"degree\",0.0174532925199433]],"
+                                                       "PROJECTION[\"Transverse_Mercator\"],PARAMETER[\"latitude_of_origin\",0],"
+                                                       "PARAMETER[\"central_meridian\",111],PARAMETER[\"scale_factor\",0.9996],"
+                                                       "PARAMETER[\"false_easting\",500000],PARAMETER[\"false_northing\",0],UNIT[\"metre\",1]]");
+        QVERIFY(importObstacles(csv, "EPSG:32649").ok);
+        for (const std::string crs : {"http://127.0.0.1:" + std::to_string(ntohs(addr.sin_port)) + "/crs", wktFile})
+            QVERIFY2(!importObstacles(csv, crs).ok, crs.c_str());
+    }
+
+    // GDAL's GeoJSON driver replaces a CRS it does not know by WGS 84 and goes on.
+    void anUnknownCrsNameIsAnError() {
+        const std::string p = fixture("unknown-crs.geojson");
+        const ObstacleImport r = importObstacles(p);
+        QVERIFY2(!r.ok && r.obstacles.empty(), r.diagnostics.toString().c_str());
+        QVERIFY2(errorSays(r, "a CRS it does not know"), r.diagnostics.toString().c_str());
+    }
+
+    void controlCharactersAndNonUtf8InNamesAreRefused() {
+        const ObstacleImport bell = importObstacles(fixture("control-character-name.csv"));
+        QVERIFY2(!bell.ok && errorSays(bell, ":2: error: row 1: its name \"mast\\u0007\\u001B[2J\" cannot be kept: it holds the control character U+0007"),
+                 bell.diagnostics.toString().c_str());
+        // The message itself holds no control character: an escape sequence would act on the operator's terminal.
+        for (char c : bell.diagnostics.toString()) QVERIFY(c == '\n' || static_cast<unsigned char>(c) >= 0x20);
+        const ObstacleImport latin1 = importObstacles(fixture("not-utf8-name.csv"));  // the CLI's save once threw on it (exit 70)
+        QVERIFY2(!latin1.ok && errorSays(latin1, "\"mast \\xFF\\xFE\" cannot be kept: byte 6 is not UTF-8 text"), latin1.diagnostics.toString().c_str());
+        const ObstacleImport kind = importObstacles(write("kind.geojson", R"({"type":"FeatureCollection","features":[
+ {"type":"Feature","properties":{"name":"t1","kind":"tree\u001b","radius_m":1.2,"height_m":6},"geometry":{"type":"Point","coordinates":[109.1146,12.2332]}}]})"));
+        QVERIFY2(!kind.ok && errorSays(kind, "/features/0: error: feature 1: its kind"), kind.diagnostics.toString().c_str());
+        // Text beyond ASCII is kept.
+        const ObstacleImport utf8 = importObstacles(write("utf8.csv", "name,lon,lat,radius_m,height_m\nc\xC3\xA2y xo\xC3\xA0i,109.1150,12.2334,0.5,3\n"));
+        QVERIFY2(utf8.ok && utf8.obstacles.at(0).name == "c\xC3\xA2y xo\xC3\xA0i", utf8.diagnostics.toString().c_str());
+    }
+
+    // Given the workspace box, an obstacle that cannot touch it is an error naming the row; one whose disc reaches
+    // into the box from outside is kept.
+    void anObstacleOutsideTheBoxIsAnError() {
+        const ImportBox box{{12.233106, 109.114506}, {12.233563, 109.11522}};
+        const std::string far = fixture("outside-the-box.csv");
+        const ObstacleImport r = importObstacles(far, "EPSG:4326", box);
+        QVERIFY2(!r.ok && r.obstacles.empty(), r.diagnostics.toString().c_str());
+        QVERIFY2(errorSays(r, far + ":2: error: row 1 (\"mast\") at 22.000000, 14.000000 is 9877 km outside the workspace box"),
+                 r.diagnostics.toString().c_str());
+        QVERIFY(importObstacles(far).ok);  // without a box (a new mission), nothing to compare with
+        // 1 m east of the box's east edge with a 2 m radius: it reaches in.
+        const std::string edge = write("edge.csv", "name,lon,lat,radius_m,height_m\nhedge,109.115229,12.2334,2,3\nbeyond,109.115300,12.2334,2,3\n");
+        const ObstacleImport e = importObstacles(edge, "EPSG:4326", box);
+        QVERIFY(!e.ok);
+        QVERIFY2(errorSays(e, ":3: error: row 2 (\"beyond\")") && !errorSays(e, "hedge"), e.diagnostics.toString().c_str());
     }
 
     // Only CSV and GeoJSON are read: a KML of points (which GDAL's KML driver would open) is refused by name, not

@@ -22,6 +22,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <cmath>
@@ -346,6 +347,31 @@ private slots:
         QCOMPARE(bad.exitCode, 65);
         QVERIFY2(bad.err.contains("both named"), qPrintable(bad.err));
         QVERIFY(!QFileInfo::exists(dir.filePath("no.json")));
+    }
+
+    // Issue 31, points 4 and 14, on the command line: an obstacle 9,877 km from the box is an error, not a note;
+    // a problem with an imported obstacle names the input's line (CSV) or feature (GeoJSON) and column, not the
+    // new mission's /obstacles/N, in lines of sane length (1e308 once printed as 309 digits, twice a line).
+    void importErrorsNameTheInputAndStayShort_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("outside the box") << "outside-the-box.csv" << "outside-the-box.csv:2: error: row 1 (\"mast\") at 22.000000, 14.000000 is 9877 km outside";
+        QTest::newRow("csv radius") << "huge-radius.csv" << "huge-radius.csv:2: error: row 1, radius_m: 1e+308 m is outside";
+        QTest::newRow("geojson radius") << "huge-radius.geojson" << "huge-radius.geojson: /features/1/properties/radius_m: error: 1e+308 m";
+        QTest::newRow("not utf-8") << "not-utf8-name.csv" << "not-utf8-name.csv:2: error: row 1: its name";
+    }
+    void importErrorsNameTheInputAndStayShort() {
+        QFETCH(QString, file);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        const QString out = dir.filePath("new.json");
+        const Run r = cli({"import-obstacles", sourcePath("tests/fixtures/import/" + file), "--mission", sourcePath("tests/fixtures/small.mission.json"), "--out", out});
+        QCOMPARE(r.exitCode, 65);
+        QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+        QVERIFY2(!r.err.contains("/obstacles/"), qPrintable(r.err));
+        for (const QString& line : r.err.split('\n')) QVERIFY2(line.size() < 400, qPrintable(line.left(200)));
+        QVERIFY2(!r.err.contains(QRegularExpression("[0-9]{20}")), qPrintable(r.err.left(400)));
+        QVERIFY(!QFileInfo::exists(out));
     }
 
     // Issue 31, point 11: a box whose rectangle in the local frame is inverted (a box 340 degrees of longitude wide

@@ -128,7 +128,12 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Fli
 }
 
 QString MainWindow::importObstaclesFrom(const QString& path, const QString& crs) {
-    const ObstacleImport r = importObstacles(path.toStdString(), crs.toStdString());
+    // Obstacles that cannot touch the box are refused (their coordinates or CRS are not this mission's); a mission
+    // still without a box takes them as they are.
+    const Mission& now = doc_->mission();
+    std::optional<ImportBox> box;
+    if (!isUnsetPlace(now.workspaceSw) || !isUnsetPlace(now.workspaceNe)) box = ImportBox{now.workspaceSw, now.workspaceNe};
+    const ObstacleImport r = importObstacles(path.toStdString(), crs.toStdString(), box);
     const QString report = QString::fromStdString(r.diagnostics.toString()).trimmed();
     if (!r.ok) {
         showError(tr("Cannot import %1").arg(QFileInfo(path).fileName()), report);

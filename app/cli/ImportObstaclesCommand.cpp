@@ -16,15 +16,19 @@ int runImportObstacles(const Args& a) {
     const std::string file = a.positional[0];
     auto mission = load(*a.get("mission"));
     if (!mission) return kExitBadInput;
-    const ObstacleImport imported = importObstacles(file, a.has("crs") ? *a.get("crs") : "EPSG:4326");
+    const ObstacleImport imported = importObstacles(file, a.has("crs") ? *a.get("crs") : "EPSG:4326", ImportBox{mission->workspaceSw, mission->workspaceNe});
     std::cerr << imported.diagnostics.toString();
-    if (!imported.ok) return kExitBadInput;
+    if (!imported.ok) {
+        std::cerr << *a.get("out") << ": not written: " << file << " cannot be imported.\n";
+        return kExitBadInput;
+    }
     const size_t before = mission->obstacles.size();
     mission->obstacles.insert(mission->obstacles.end(), imported.obstacles.begin(), imported.obstacles.end());
     // The mission with its new obstacles must still be one that plans: an obstacle on the take-off is refused here,
-    // as the app would show it, rather than written into a file that will not validate.
+    // as the app would show it, rather than written into a file that will not validate. A problem with an imported
+    // obstacle names the input's row or feature, where the operator can correct it.
     Diagnostics check;
-    validateMission(*mission, *a.get("out"), check);
+    validateWithImported(*mission, *a.get("out"), before, file, imported, check);
     if (check.hasErrors()) {
         std::cerr << check.toString() << *a.get("out") << ": not written: the mission with the imported obstacles is not valid.\n";
         return kExitBadInput;

@@ -1,6 +1,7 @@
 #include "mission/Validation.h"
 
 #include "mission/DroneFileName.h"
+#include "io/TextFormat.h"
 #include "mission/Workspace.h"
 #include "optim/Optimizer.h"
 
@@ -15,12 +16,10 @@ namespace fp {
 
 namespace {
 
+// Fixed decimals for the figures a mission has; past a billion, six significant digits: 1e308 in fixed notation
+// is 309 digits, and two of them once made a 778-character message.
 std::string fmt(double v, int prec = 2) {
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(prec);
-    s << v;
-    return s.str();
+    return std::abs(v) < 1e9 ? formatText("%.*f", prec, v) : formatText("%.6g", v);
 }
 
 // What a multi-copter formation can fly, and what the planner's numbers stay finite over; docs/mission-format.md
@@ -278,6 +277,8 @@ struct Checker {
         }
     }
 
+    static bool usableRadius(double r) { return r > 0 && r <= kMaxObstacleRadiusM; }
+
     // Checks that need the local frame: where the centroid and each drone stand at take-off and landing.
     void geometry() {
         Diagnostics scratch;
@@ -292,6 +293,7 @@ struct Checker {
             if (!inBox(isTakeoff ? m.takeoff : m.landing)) continue;  // said already; its drones' spots would repeat it
             for (size_t k = 0; k < ws->obstacles.size(); ++k) {
                 const Obstacle& o = ws->obstacles[k];
+                if (!usableRadius(o.radiusM)) continue;  // its radius was refused already: nothing more to say from it
                 const double dist = (s.centroid - o.centerM).norm();
                 if (dist < o.radiusM)
                     err(s.field, std::string(isTakeoff ? "take-off" : "landing") + " is inside obstacle \"" + m.obstacles[k].name +
@@ -320,6 +322,7 @@ struct Checker {
                 }
                 for (size_t k = 0; k < ws->obstacles.size(); ++k) {
                     const Obstacle& o = ws->obstacles[k];
+                    if (!usableRadius(o.radiusM)) continue;
                     const double clearance = (spot - o.centerM).norm() - o.radiusM - dr.safeRadiusM;
                     if (clearance < 0)
                         err(s.field, dr.name + "'s " + (isTakeoff ? "take-off" : "landing") + " spot is inside obstacle \"" +
