@@ -168,6 +168,46 @@ private slots:
         QCOMPARE(entries(dir), QStringList({"A.txt", "MANIFEST.txt", "maps"}));
     }
 
+    // Issue 31, point 6: a full disk in the file-by-file fallback (a folder holding a subfolder) replaced A.txt,
+    // then failed on B.txt and said "1 of 2 files were already replaced": a mixed plan. Now nothing is replaced.
+    void aFullDiskInTheFileByFileFallbackReplacesNothing() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        QVERIFY(QDir().mkpath(dir + "/maps"));
+        QVERIFY(commitFolder(dir.toStdString(), {{{"A.txt", "a1"}, {"B.txt", "b1"}, {"C.txt", "c1"}}, {}}).ok);
+        const QString manifestBefore = readText(dir + "/MANIFEST.txt");
+        for (const size_t bigBytes : {size_t(5000), size_t(800)}) {  // B.txt too big; then the manifest over the limit
+            const pid_t child = ::fork();
+            if (child == 0) {
+                ::signal(SIGXFSZ, SIG_IGN);
+                rlimit lim{};
+                lim.rlim_cur = lim.rlim_max = 1000;
+                ::setrlimit(RLIMIT_FSIZE, &lim);
+                const std::string manifestFiller(bigBytes == 800 ? 1 : 0, 'x');
+                FolderChange c{{{"A.txt", "a2"}, {"B.txt", std::string(bigBytes, 'b')}, {"C.txt", "c2"}}, {}};
+                // The second case: every file fits, the manifest (their names padded to ~1.1 KB) does not.
+                if (bigBytes == 800)
+                    for (int i = 0; i < 40; ++i) c.write.push_back({formatText("padding-name-%02d-xxxxxxxxxxxxxxxx.txt", i), manifestFiller});
+                const FolderCommit r = commitFolder(dir.toStdString(), c);
+                ::_exit(r.ok ? 3 : r.whole ? 5 : r.error.find("nothing was changed") != std::string::npos ? 0 : 4);
+            }
+            int status = 0;
+            QCOMPARE(::waitpid(child, &status, 0), child);
+            QVERIFY(WIFEXITED(status));
+            QCOMPARE(WEXITSTATUS(status), 0);
+            QCOMPARE(entries(dir), QStringList({"A.txt", "B.txt", "C.txt", "MANIFEST.txt", "maps"}));
+            QCOMPARE(readText(dir + "/A.txt"), QString("a1"));
+            QCOMPARE(readText(dir + "/B.txt"), QString("b1"));
+            QCOMPARE(readText(dir + "/MANIFEST.txt"), manifestBefore);
+        }
+        // A kill's leftovers in the folder are deleted by the next change, which then goes through whole.
+        writeText(dir + "/.A.txt.fp-new-abc123", "half");
+        const FolderCommit c = commitFolder(dir.toStdString(), {{{"A.txt", "a3"}}, {}});
+        QVERIFY2(c.ok && !c.whole, c.error.c_str());
+        QCOMPARE(entries(dir), QStringList({"A.txt", "MANIFEST.txt", "maps"}));  // B, C: the earlier manifest's
+        QCOMPARE(readText(dir + "/A.txt"), QString("a3"));
+    }
+
     void badNamesChangeNothing() {
         QTemporaryDir parent;
         const QString dir = parent.filePath("out");

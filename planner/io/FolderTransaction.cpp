@@ -1,6 +1,5 @@
 #include "io/FolderTransaction.h"
 
-#include "io/AtomicFile.h"
 #include "io/TextFormat.h"
 
 #include <algorithm>
@@ -68,6 +67,30 @@ int exchange(const fs::path& a, const fs::path& b) {
 #endif
 }
 
+// The fallback's own files in the folder: ".<name>.fp-new-XXXXXX" (a new file, flushed, not yet renamed in) and
+// ".<name>.fp-old-XXXXXX" (a hard link to the file it replaced, until the change is whole).
+bool isFallbackTemporary(const std::string& n) {
+    if (n.size() < 1 + 8 + 6 || n[0] != '.') return false;
+    const std::string tag = n.substr(n.size() - 14, 8);
+    return tag == ".fp-new-" || tag == ".fp-old-";
+}
+
+// A free name for a hard link beside `target` (link() does not take a template as mkstemp does).
+bool linkBeside(const fs::path& target, const std::string& tag, fs::path* out) {
+    static const char kChars[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        std::string suffix;
+        for (int i = 0; i < 6; ++i) suffix += kChars[std::rand() % 62];
+        const fs::path p = target.parent_path() / ("." + target.filename().string() + tag + suffix);
+        if (::link(target.c_str(), p.c_str()) == 0) {
+            *out = p;
+            return true;
+        }
+        if (errno != EEXIST) return false;
+    }
+    return false;
+}
+
 bool validName(const std::string& n) {
     return !n.empty() && n != "." && n != ".." && n.find('/') == std::string::npos && n.find('\0') == std::string::npos &&
            n != kFolderManifest;
@@ -119,6 +142,10 @@ FolderCommit commitFolder(const std::string& dirIn, const FolderChange& change) 
         if (n.size() == stagePrefix.size() + 6 && n.rfind(stagePrefix, 0) == 0 && e.is_directory(ec) && !e.is_symlink(ec))
             fs::remove_all(e.path(), ec);
     }
+    // And the file-by-file fallback's temporaries a kill left in the folder itself.
+    if (exists && fs::is_directory(dir, ec))
+        for (const auto& e : fs::directory_iterator(dir, ec))
+            if (isFallbackTemporary(e.path().filename().string()) && e.is_regular_file(ec) && !e.is_symlink(ec)) fs::remove(e.path(), ec);
     struct stat st {};
     mode_t mode = 0755;
     if (exists) {
@@ -211,23 +238,66 @@ FolderCommit commitFolder(const std::string& dirIn, const FolderChange& change) 
         }
     }
 
-    // File by file: each write atomic, the manifest after them, the removals last.
+    // File by file, still one plan: every new file (the manifest too) is written and flushed beside its target
+    // first, so a full disk fails before anything is replaced; then each is renamed over its target, the file it
+    // replaces kept as a hard link until all are in, so a failed rename puts every replaced file back. Once 1 of 9
+    // files was replaced when the disk filled, and the folder held a mix (a new UAV1, the old report saying
+    // "ready"). A kill during the renames can still leave a mix (the window is renames only, no writes).
     fs::create_directories(dir, ec);
-    for (const auto& [name, contents] : change.write) {
-        std::string err;
-        if (!writeFileAtomically((dir / name).string(), contents, &err)) {
-            r.error = err + (r.written.empty() ? "; nothing was changed" : "; " + std::to_string(r.written.size()) + " of " +
-                                                                              std::to_string(change.write.size()) +
-                                                                              " files were already replaced");
-            return r;
+    struct Step {
+        fs::path target, fresh, old;  // old: empty when there was no file to replace (or no link could be made)
+        bool existed = false, done = false;
+    };
+    std::vector<Step> steps;
+    auto undo = [&](const std::string& why) {
+        std::string restoreProblem;
+        for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+            if (it->done) {
+                if (!it->old.empty()) {
+                    if (::rename(it->old.c_str(), it->target.c_str()) != 0) restoreProblem = sysError(it->target.string() + ": cannot be put back");
+                    it->old.clear();
+                } else if (!it->existed) {
+                    ::unlink(it->target.c_str());
+                } else {
+                    restoreProblem = it->target.string() + ": cannot be put back (no link to the earlier file could be made)";
+                }
+            }
+            if (!it->fresh.empty() && !it->done) ::unlink(it->fresh.c_str());
+            if (!it->old.empty()) ::unlink(it->old.c_str());
         }
-        r.written.push_back(name);
-    }
-    std::string err;
-    if (!writeFileAtomically((dir / kFolderManifest).string(), manifestText(change), &err)) {
-        r.error = err;
+        r.written.clear();
+        r.error = why + (restoreProblem.empty() ? "; nothing was changed in " + dir.string()
+                                                : "; the earlier files could not all be put back (" + restoreProblem + ")");
         return r;
+    };
+    std::vector<std::pair<std::string, std::string>> files = change.write;
+    files.emplace_back(kFolderManifest, manifestText(change));  // after the plan's files, as before
+    for (const auto& [name, contents] : files) {
+        Step st;
+        st.target = dir / name;
+        std::string tmpl = (dir / ("." + name + ".fp-new-XXXXXX")).string();
+        const int fd = ::mkstemp(tmpl.data());
+        if (fd < 0) return undo(sysError(dir.string() + ": cannot create a temporary file"));
+        ::close(fd);
+        ::unlink(tmpl.c_str());  // writeSynced creates it exclusively, with the usual mode
+        st.fresh = tmpl;
+        steps.push_back(st);
+        std::string err;
+        if (!writeSynced(steps.back().fresh, contents, &err)) return undo(err);
     }
+    for (auto& st : steps) {
+        st.existed = fs::exists(fs::symlink_status(st.target, ec));
+        // link() does not follow a symbolic link: a link the folder held is kept as itself.
+        if (st.existed && !linkBeside(st.target, ".fp-old-", &st.old)) st.old.clear();
+        if (::rename(st.fresh.c_str(), st.target.c_str()) != 0) return undo(sysError(st.target.string() + ": cannot put the new file in place"));
+        st.done = true;
+        st.fresh.clear();
+    }
+    for (auto& st : steps) {
+        if (!st.old.empty()) ::unlink(st.old.c_str());
+        if (st.target.filename() != kFolderManifest) r.written.push_back(st.target.filename().string());
+    }
+    syncPath(dir, O_RDONLY | O_DIRECTORY);
     for (const auto& n : removed)
         if (::unlink((dir / n).c_str()) == 0) r.removed.push_back(n);
         else if (errno != ENOENT) r.error = sysError((dir / n).string() + ": cannot remove");
