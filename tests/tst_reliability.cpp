@@ -9,10 +9,12 @@
 #include "io/TextFormat.h"
 #include "mission/MissionJson.h"
 #include "mission/ObstacleImport.h"
+#include "mission/Validation.h"
 #include "mission/Workspace.h"
 #include "optim/Random.h"
 #include "optim/ThreadPool.h"
 #include "plan/SafetyAudit.h"
+#include "raster/SampleMap.h"
 #include "terrain/DemTerrain.h"
 #include "terrain/GridTerrain.h"
 
@@ -429,6 +431,71 @@ private slots:
             QVERIFY(!t);
             QVERIFY2(d.toString().find("no DEM is sampled over that") != std::string::npos, d.toString().c_str());
         }
+    }
+
+    // Issue 31, point 7: make-sample-map wrote straight onto its targets (GDAL CreateCopy): on a full disk the
+    // earlier image was gone (a short file left). Now both are written beside the targets and renamed in whole.
+    void aFullDiskLeavesTheEarlierSampleMapWhole() {
+        QTemporaryDir dir;
+        const MissionLoad l = loadMissionFile(sourcePath("tests/fixtures/small.mission.json").toStdString());
+        QVERIFY(l.ok);
+        const std::string image = dir.filePath("ortho.tif").toStdString(), dem = dir.filePath("dem.tif").toStdString();
+        std::string err;
+        QVERIFY2(writeSampleMap(l.mission, image, dem, SampleMapOptions{}, &err), err.c_str());
+        auto bytes = [](const std::string& p) {
+            QFile f(QString::fromStdString(p));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        const QByteArray imageBefore = bytes(image), demBefore = bytes(dem);
+        QVERIFY(imageBefore.size() > 60000 && demBefore.size() > 20000);
+        // A 40 KB limit: the image (about 140 KB) fails. 100 KB with a coarser map: the image fits, the DEM does not,
+        // and neither target may be replaced.
+        for (const rlim_t limitBytes : {rlim_t(40000), rlim_t(100000)}) {
+            const pid_t child = ::fork();
+            if (child == 0) {
+                ::signal(SIGXFSZ, SIG_IGN);
+                rlimit lim{};
+                lim.rlim_cur = lim.rlim_max = limitBytes;
+                ::setrlimit(RLIMIT_FSIZE, &lim);
+                SampleMapOptions opt;
+                opt.seed = 8;  // another map, so a replaced file would show
+                if (limitBytes == 100000) {
+                    opt.imageResolutionM = 0.3;  // about 20 KB
+                    opt.demResolutionM = 0.1;    // about 1 MB
+                }
+                std::string why;
+                const bool ok = writeSampleMap(l.mission, image, dem, opt, &why);
+                ::_exit(ok ? 3 : why.find("as it was") != std::string::npos || why.find("as they were") != std::string::npos ? 0 : 4);
+            }
+            int status = 0;
+            QCOMPARE(::waitpid(child, &status, 0), child);
+            QVERIFY(WIFEXITED(status));
+            QCOMPARE(WEXITSTATUS(status), 0);
+            QVERIFY2(bytes(image) == imageBefore, "the earlier image was replaced or cut");
+            QVERIFY2(bytes(dem) == demBefore, "the earlier DEM was replaced or cut");
+            QCOMPARE(entries(dir.path()), QStringList({"dem.tif", "ortho.tif"}));
+        }
+    }
+
+    // Issue 31, point 7: a valid 10 km box asked for 100,000^2 x 3 bytes (bad_alloc). The resolution is coarsened
+    // to the pixel budget (here a small one, so the test stays fast: the default 16 million took 28 s).
+    void aSampleMapOfALargeBoxStaysWithinItsBudget() {
+        QTemporaryDir dir;
+        MissionLoad l = loadMissionFile(sourcePath("tests/fixtures/small.mission.json").toStdString());
+        QVERIFY(l.ok);
+        l.mission.workspaceNe = {l.mission.workspaceSw.latDeg + 0.0898, l.mission.workspaceSw.lonDeg + 0.0919};  // 10 km a side
+        Diagnostics d;
+        validateMission(l.mission, "m.json", d);
+        QVERIFY2(!d.hasErrors(), d.toString().c_str());
+        SampleMapOptions opt;
+        opt.maxImagePixels = 250000;
+        opt.maxDemSamples = 40000;
+        SampleMapWritten w;
+        std::string err;
+        QVERIFY2(writeSampleMap(l.mission, dir.filePath("i.tif").toStdString(), dir.filePath("d.tif").toStdString(), opt, &err, &w), err.c_str());
+        QVERIFY(double(w.imageWidth) * w.imageHeight <= opt.maxImagePixels && w.imageWidth > 400);
+        QVERIFY(double(w.demWidth) * w.demHeight <= opt.maxDemSamples && w.demWidth > 150);
+        QVERIFY(w.imageResolutionM > 19 && w.imageResolutionM < 22);  // 10 km + margins over 500 px
     }
 
     void collidingDroneNamesAreRefusedBeforePlanning() {

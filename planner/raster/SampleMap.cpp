@@ -8,8 +8,14 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
 #include <memory>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace fp {
 
@@ -62,10 +68,73 @@ int utmEpsg(const GeoPoint& g) {
     return (g.latDeg >= 0 ? 32600 : 32700) + zone;
 }
 
+// The finest resolution, from `wanted` up, at which a span of spanX x spanY metres needs at most maxCells cells;
+// 0 when the span is not a size (not finite, not positive).
+double fitResolution(double wanted, double spanX, double spanY, double maxCells) {
+    if (!(spanX > 0 && spanY > 0 && std::isfinite(spanX) && std::isfinite(spanY) && wanted > 0)) return 0.0;
+    auto cells = [&](double r) { return std::ceil(spanX / r) * std::ceil(spanY / r); };
+    double r = std::max(wanted, std::sqrt(spanX * spanY / maxCells));
+    while (cells(r) > maxCells) r *= 1.01;
+    return r;
+}
+
+// A temporary file beside `target` for GDAL to write, renamed over the target only once whole and flushed.
+class Temporary {
+public:
+    explicit Temporary(const std::string& target) : target_(target) {
+        const std::filesystem::path t(target);
+        const std::filesystem::path dir = t.parent_path().empty() ? std::filesystem::path(".") : t.parent_path();
+        std::string tmpl = (dir / ("." + t.filename().string() + ".XXXXXX")).string();
+        const int fd = ::mkstemp(tmpl.data());
+        if (fd < 0) {
+            error_ = target + ": cannot create a temporary file in " + dir.string() + " (" + std::strerror(errno) + ")";
+            return;
+        }
+        ::fchmod(fd, 0644);
+        ::close(fd);
+        path_ = tmpl;
+    }
+    ~Temporary() {
+        if (!path_.empty()) ::unlink(path_.c_str());
+    }
+    Temporary(const Temporary&) = delete;
+    Temporary& operator=(const Temporary&) = delete;
+    const std::string& path() const { return path_; }
+    const std::string& error() const { return error_; }
+    // Flushes the temporary to disk (GDAL does not) so a crash after the rename cannot leave a short file.
+    bool flush(std::string* error) {
+        const int fd = ::open(path_.c_str(), O_RDONLY);
+        if (fd < 0 || ::fsync(fd) != 0) {
+            if (error) *error = target_ + ": cannot flush to disk (" + std::strerror(errno) + "); the earlier file is as it was";
+            if (fd >= 0) ::close(fd);
+            return false;
+        }
+        ::close(fd);
+        return true;
+    }
+    bool rename(std::string* error) {
+        if (::rename(path_.c_str(), target_.c_str()) != 0) {
+            if (error) *error = target_ + ": cannot replace the file (" + std::strerror(errno) + ")";
+            return false;
+        }
+        path_.clear();
+        return true;
+    }
+
+private:
+    std::string target_, path_, error_;
+};
+
+bool closeReportsNoError(GDALDataset* ds) {
+    CPLErrorReset();
+    GDALClose(ds);
+    return CPLGetLastErrorType() < CE_Failure;
+}
+
 } // namespace
 
 bool writeSampleMap(const Mission& m, const std::string& imagePath, const std::string& demPath, const SampleMapOptions& opt,
-                    std::string* error) {
+                    std::string* error, SampleMapWritten* written) {
     ensureGdalRegistered();
     Diagnostics d;
     auto ws = buildWorkspace(m, d);
@@ -101,14 +170,54 @@ bool writeSampleMap(const Mission& m, const std::string& imagePath, const std::s
     CPLFree(wkt);
     GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
     GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
+    // Coarser than asked when the box needs it: a 10 km box at 0.1 m asked for 100,000^2 x 3 bytes (bad_alloc).
+    const double res = fitResolution(opt.imageResolutionM, maxX - minX, maxY - minY, opt.maxImagePixels);
+    const double dres = fitResolution(opt.demResolutionM, maxX - minX, maxY - minY, opt.maxDemSamples);
+    if (res == 0.0 || dres == 0.0) {
+        if (error) *error = imagePath + ": not written: the box's UTM rectangle is not a size (" + std::to_string(maxX - minX) + " x " +
+                            std::to_string(maxY - minY) + " m).";
+        return false;
+    }
+    Temporary imageTmp(imagePath), demTmp(demPath);
+    for (const Temporary* t : {&imageTmp, &demTmp})
+        if (!t->error().empty()) {
+            if (error) *error = t->error();
+            return false;
+        }
 
     // --- Image.
-    const double res = opt.imageResolutionM;
     const int w = int(std::ceil((maxX - minX) / res)), h = int(std::ceil((maxY - minY) / res));
     std::vector<std::uint8_t> rgb(size_t(w) * size_t(h) * 3);
     Noise noise(opt.seed), leaves(opt.seed + 1);
     const Eigen::Vector2d shadowDir = Eigen::Vector2d(1, 1).normalized();  // sun in the south-west, low afternoon
     const double shadowPerMetre = 0.45;                                     // shadow length per metre of height
+    // Which obstacles can touch a pixel, by cells of the local frame: a crown reaches at most 1.02 radii from its
+    // centre and a shadow sweeps that disc along shadowDir, so an obstacle is listed in every cell its swept box
+    // meets, in mission order (a later crown is drawn over an earlier one, as before). Without it the image cost
+    // pixels x obstacles: a 600-tree farm took over 11 minutes.
+    Eigen::Vector2d gridLo(1e300, 1e300), gridHi(-1e300, -1e300);
+    for (double x : {minX, maxX})
+        for (double y : {minY, maxY}) {
+            const Eigen::Vector2d p = localOf(x, y);
+            gridLo = gridLo.cwiseMin(p);
+            gridHi = gridHi.cwiseMax(p);
+        }
+    gridLo -= Eigen::Vector2d(1, 1);  // the UTM rectangle's edges bow slightly in the local frame
+    gridHi += Eigen::Vector2d(1, 1);
+    const double cellM = std::max(4.0, std::max(gridHi.x() - gridLo.x(), gridHi.y() - gridLo.y()) / 512.0);
+    const int gridCols = int(std::ceil((gridHi.x() - gridLo.x()) / cellM)) + 1, gridRows = int(std::ceil((gridHi.y() - gridLo.y()) / cellM)) + 1;
+    std::vector<std::vector<int>> cells(size_t(gridCols) * size_t(gridRows));
+    auto cellIndex = [&](double v, double lo, int n) { return std::clamp(int(std::floor((v - lo) / cellM)), 0, n - 1); };
+    for (size_t k = 0; k < ws->obstacles.size(); ++k) {
+        const auto& o = ws->obstacles[k];
+        const Eigen::Vector2d tip = o.centerM + shadowDir * (o.heightM * shadowPerMetre);
+        const double reach = 1.05 * o.radiusM + 0.01;
+        const Eigen::Vector2d lo = o.centerM.cwiseMin(tip) - Eigen::Vector2d(reach, reach), hi = o.centerM.cwiseMax(tip) + Eigen::Vector2d(reach, reach);
+        if (hi.x() < gridLo.x() || hi.y() < gridLo.y() || lo.x() > gridHi.x() || lo.y() > gridHi.y()) continue;  // off the map
+        for (int cy = cellIndex(lo.y(), gridLo.y(), gridRows); cy <= cellIndex(hi.y(), gridLo.y(), gridRows); ++cy)
+            for (int cx = cellIndex(lo.x(), gridLo.x(), gridCols); cx <= cellIndex(hi.x(), gridLo.x(), gridCols); ++cx)
+                cells[size_t(cy) * size_t(gridCols) + size_t(cx)].push_back(int(k));
+    }
     const Rgb soil{118, 96, 70}, grass{92, 118, 58}, dryGrass{140, 134, 86};
     for (int row = 0; row < h; ++row)
         for (int col = 0; col < w; ++col) {
@@ -123,7 +232,8 @@ bool writeSampleMap(const Mission& m, const std::string& imagePath, const std::s
             double shade = 1.0;
             const Rgb* top = nullptr;
             Rgb topColour{0, 0, 0};
-            for (const auto& o : ws->obstacles) {
+            for (const int k : cells[size_t(cellIndex(p.y(), gridLo.y(), gridRows)) * size_t(gridCols) + size_t(cellIndex(p.x(), gridLo.x(), gridCols))]) {
+                const auto& o = ws->obstacles[size_t(k)];
                 const Eigen::Vector2d rel = p - o.centerM;
                 const double along = rel.dot(shadowDir), across = rel.dot(Eigen::Vector2d(-shadowDir.y(), shadowDir.x()));
                 const double reach = o.heightM * shadowPerMetre;
@@ -187,18 +297,21 @@ bool writeSampleMap(const Mission& m, const std::string& imagePath, const std::s
     co = CSLSetNameValue(co, "PHOTOMETRIC", "YCBCR");
     co = CSLSetNameValue(co, "TILED", "YES");
     co = CSLSetNameValue(co, "COPY_SRC_OVERVIEWS", "YES");
-    GDALDataset* outImg = ok ? gtiff->CreateCopy(imagePath.c_str(), img, FALSE, co, nullptr, nullptr) : nullptr;
+    GDALDataset* outImg = ok ? gtiff->CreateCopy(imageTmp.path().c_str(), img, FALSE, co, nullptr, nullptr) : nullptr;
     CSLDestroy(co);
     ok = outImg != nullptr;
-    if (outImg) GDALClose(outImg);
+    // GDALClose writes what is still buffered: a full disk shows there, as an error it reports (GDAL 3.6's
+    // GDALClose returns nothing).
+    if (outImg) ok = closeReportsNoError(outImg) && ok;
     GDALClose(img);
+    std::vector<std::uint8_t>().swap(rgb);
     if (!ok) {
-        if (error) *error = imagePath + ": cannot be written (" + std::string(CPLGetLastErrorMsg()) + ")";
+        if (error) *error = imagePath + ": cannot be written (" + std::string(CPLGetLastErrorMsg()) + "); the earlier file is as it was";
         return false;
     }
+    if (!imageTmp.flush(error)) return false;
 
     // --- DEM.
-    const double dres = opt.demResolutionM;
     const int dw = int(std::ceil((maxX - minX) / dres)), dh = int(std::ceil((maxY - minY) / dres));
     std::vector<float> heights(size_t(dw) * size_t(dh));
     for (int row = 0; row < dh; ++row)
@@ -209,10 +322,10 @@ bool writeSampleMap(const Mission& m, const std::string& imagePath, const std::s
     char** dco = nullptr;
     dco = CSLSetNameValue(dco, "COMPRESS", "DEFLATE");
     dco = CSLSetNameValue(dco, "PREDICTOR", "3");
-    GDALDataset* dem = gtiff->Create(demPath.c_str(), dw, dh, 1, GDT_Float32, dco);
+    GDALDataset* dem = gtiff->Create(demTmp.path().c_str(), dw, dh, 1, GDT_Float32, dco);
     CSLDestroy(dco);
     if (!dem) {
-        if (error) *error = demPath + ": cannot be written (" + std::string(CPLGetLastErrorMsg()) + ")";
+        if (error) *error = demPath + ": cannot be written (" + std::string(CPLGetLastErrorMsg()) + "); the earlier files are as they were";
         return false;
     }
     double dgt[6] = {minX, dres, 0, maxY, 0, -dres};
@@ -221,9 +334,15 @@ bool writeSampleMap(const Mission& m, const std::string& imagePath, const std::s
     dem->GetRasterBand(1)->SetNoDataValue(-9999);
     dem->SetMetadataItem("VERTICAL_DATUM", "heights above the mission's terrain datum (AMSL)");
     ok = dem->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, dw, dh, heights.data(), dw, dh, GDT_Float32, 0, 0, nullptr) == CE_None;
-    GDALClose(dem);
-    if (!ok && error) *error = demPath + ": cannot be written";
-    return ok;
+    ok = closeReportsNoError(dem) && ok;
+    if (!ok) {
+        if (error) *error = demPath + ": cannot be written (" + std::string(CPLGetLastErrorMsg()) + "); the earlier files are as they were";
+        return false;
+    }
+    // Both whole and flushed: only now is either target replaced.
+    if (!demTmp.flush(error) || !imageTmp.rename(error) || !demTmp.rename(error)) return false;
+    if (written) *written = {w, h, dw, dh, res, dres};
+    return true;
 }
 
 } // namespace fp
