@@ -443,6 +443,20 @@ private slots:
         QVERIFY2(north.err.contains("not this mission's files"), qPrintable(north.err));
     }
 
+    // Issue 31, point 8: simulation.json ("ok": true) stayed in the folder after a later plan (an unsafe one removed
+    // the waypoints it flew). A new plan into the folder takes the earlier simulation with it, and says so.
+    void aNewPlanRemovesTheEarlierSimulation() {
+        QTemporaryDir out;
+        const QString small = sourcePath("tests/fixtures/small.mission.json");
+        QCOMPARE(cli({"plan", small, "--out", out.path(), "--quiet", "--start-utc", "12:00:00"}).exitCode, 0);
+        QCOMPARE(cli({"simulate", out.path()}).exitCode, 0);
+        QVERIFY(QFileInfo::exists(out.filePath("simulation.json")) && QFileInfo::exists(out.filePath("simulation.csv")));
+        const Run again = cli({"plan", small, "--out", out.path(), "--quiet", "--start-utc", "12:00:00", "--seed", "2"});
+        QCOMPARE(again.exitCode, 0);
+        QVERIFY(!QFileInfo::exists(out.filePath("simulation.json")) && !QFileInfo::exists(out.filePath("simulation.csv")));
+        QVERIFY2(again.err.contains("simulation.json: removed, it was from an earlier plan"), qPrintable(again.err));
+    }
+
     void generateWritesAValidMission() {
         QTemporaryDir out;
         QCOMPARE(cli({"generate", "dense-orchard", "--seed", "3", "--out", out.filePath("d.json")}).exitCode, 0);

@@ -60,6 +60,10 @@ PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result
         out.change.remove.push_back("plan.kml");
         out.change.remove.push_back("vehicle.param");
     }
+    // `simulate`'s outputs describe the files it flew: a new plan in the folder makes them another plan's (once an
+    // unsafe plan removed the waypoints and simulation.json still said "ok": true beside its report).
+    out.change.remove.push_back("simulation.json");
+    out.change.remove.push_back("simulation.csv");
     out.change.write.emplace_back("report.json", planReportJson(mission, result, out.missionFiles));
     out.change.write.emplace_back("convergence.csv", convergenceCsv(result));
     out.ok = true;

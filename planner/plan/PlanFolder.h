@@ -13,6 +13,7 @@ namespace fp {
 // exactly what the flight model flew), plan.kml, vehicle.param (the parameters the plan assumes, for Mission
 // Planner's "Load from file"), report.json and convergence.csv. The missions only when writeMissions; otherwise
 // any earlier ones are removed, since files beside a report that withholds them could be flown by mistake.
+// An earlier `simulate`'s simulation.json and simulation.csv are always removed: they flew the earlier files.
 struct PlanFolderFiles {
     bool ok = false;
     std::string error;                    // a figure that is not a number: nothing may be written
