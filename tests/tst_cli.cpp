@@ -441,6 +441,26 @@ private slots:
                                out.filePath("moved/UAV3.waypoints"), "--mission", small});
         QCOMPARE(north.exitCode, fp::cli::kExitBadInput);
         QVERIFY2(north.err.contains("not this mission's files"), qPrintable(north.err));
+        // Issue 31, point 9: one waypoint moved to latitude 80 (a valid latitude) was flown, a leg of 7,500 km at
+        // 400 Hz: 7.5 GB and 99 s, then bad_alloc. It is refused by its row, before anything is flown.
+        QStringList rows = readText(out.filePath("UAV1.waypoints")).split('\n');
+        int moved = -1;
+        for (QString& row : rows) {
+            QStringList f = row.split('\t');
+            if (f.size() == 12 && f[3] == "16" && f[8].toDouble() != 0 && f[0].toInt() > 2 && moved < 0) {
+                f[8] = "80.00000000";
+                moved = f[0].toInt();
+                row = f.join('\t');
+            }
+        }
+        QVERIFY(moved > 0);
+        QFile far(out.filePath("UAV1.waypoints"));
+        QVERIFY(far.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        far.write(rows.join('\n').toUtf8());
+        far.close();
+        const Run lat80 = cli({"simulate", out.path()});
+        QCOMPARE(lat80.exitCode, fp::cli::kExitBadInput);
+        QVERIFY2(lat80.err.contains(QString("UAV1.waypoints: row %1 is ").arg(moved)) && lat80.err.contains("not this mission's files"), qPrintable(lat80.err));
     }
 
     // Issue 31, point 8: simulation.json ("ok": true) stayed in the folder after a later plan (an unsafe one removed
