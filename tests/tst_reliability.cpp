@@ -19,6 +19,8 @@
 #include "terrain/GridTerrain.h"
 
 #include <QtTest>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -496,6 +498,34 @@ private slots:
         QVERIFY(double(w.imageWidth) * w.imageHeight <= opt.maxImagePixels && w.imageWidth > 400);
         QVERIFY(double(w.demWidth) * w.demHeight <= opt.maxDemSamples && w.demWidth > 150);
         QVERIFY(w.imageResolutionM > 19 && w.imageResolutionM < 22);  // 10 km + margins over 500 px
+    }
+
+    // Issue 31, point 5, for a DEM: a height no ground has (feet or centimetres read as metres, an unset nodata of
+    // -3.4e38) was flown over and written into the files as an altitude our own readers refuse.
+    void aDemHeightOffTheEarthIsRefusedByWhere() {
+        QTemporaryDir dir;
+        const LocalFrame frame({12.233106, 109.114506});
+        for (const float bad : {20000.0f, -3.4e38f}) {
+            const std::string path = dir.filePath(QString("dem%1.tif").arg(bad > 0 ? "high" : "nodata")).toStdString();
+            GDALAllRegister();
+            const int w = 160, h = 120;  // 1e-5 degrees a pixel (about 1.1 m), around the small mission's 78 x 51 m box
+            GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(path.c_str(), w, h, 1, GDT_Float32, nullptr);
+            QVERIFY(ds);
+            double gt[6] = {109.1142, 1e-5, 0, 12.2339, 0, -1e-5};
+            ds->SetGeoTransform(gt);
+            OGRSpatialReference wgs;
+            wgs.importFromEPSG(4326);
+            ds->SetSpatialRef(&wgs);
+            std::vector<float> heights(size_t(w) * h, 100.0f);
+            heights[size_t(60) * w + 80] = bad;  // inside the box
+            QVERIFY(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, w, h, heights.data(), w, h, GDT_Float32, 0, 0, nullptr) == CE_None);
+            GDALClose(ds);
+            Diagnostics d;
+            const auto t = loadDemTerrain(path, frame, {0, 0}, {77.5, 50.5}, "m.json", d);
+            QVERIFY2(!t, d.toString().c_str());
+            QVERIFY2(d.toString().find("outside -500 .. 9000 m") != std::string::npos && d.toString().find("near 12.23") != std::string::npos,
+                     d.toString().c_str());
+        }
     }
 
     void collidingDroneNamesAreRefusedBeforePlanning() {

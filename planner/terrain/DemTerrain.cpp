@@ -137,7 +137,7 @@ std::shared_ptr<GridTerrain> resample(const std::string& path, const LocalFrame&
             const double v = g.heightsM[size_t(r) * size_t(g.cols) + size_t(c)];
             if (std::isfinite(v) && !(v >= kMinGroundM && v <= kMaxGroundM)) {
                 const GeoPoint where = frame.toGeo({g.originEastM + c * spacing, g.originNorthM + r * spacing});
-                d.error(path, "", formatText("holds a height of %.6g m near %.6f, %.6f, outside %.0f .. %.0f m, the heights ground has on Earth.", v,
+                d.error(path, "", formatText("holds a height of %.6g m (resampled to the box) near %.6f, %.6f, outside %.0f .. %.0f m, the heights ground has on Earth.", v,
                                              where.latDeg, where.lonDeg, kMinGroundM, kMaxGroundM),
                         "check the DEM's unit (metres) and its nodata value (gdalinfo shows both).");
                 return nullptr;
