@@ -238,12 +238,32 @@ FolderCommit commitFolder(const std::string& dirIn, const FolderChange& change) 
         }
     }
 
-    // File by file, still one plan: every new file (the manifest too) is written and flushed beside its target
-    // first, so a full disk fails before anything is replaced; then each is renamed over its target, the file it
-    // replaces kept as a hard link until all are in, so a failed rename puts every replaced file back. Once 1 of 9
-    // files was replaced when the disk filled, and the folder held a mix (a new UAV1, the old report saying
-    // "ready"). A kill during the renames can still leave a mix (the window is renames only, no writes).
+    // File by file, still one plan: every new file (the manifest too) is written and flushed first, so a full disk
+    // fails before anything is replaced; then each is renamed over its target, the file it replaces kept as a hard
+    // link until all are in, so a failed rename puts every replaced file back. Once 1 of 9 files was replaced when
+    // the disk filled, and the folder held a mix (a new UAV1, the old report saying "ready"). A kill during the
+    // renames can still leave a mix (the window is renames only, no writes).
+    // The new files and the links wait in a staging folder beside the folder (new/ and old/), where a kill leaves
+    // them outside the folder and the next change deletes them; on another file system than the parent's (the
+    // folder is a mount point) they wait in the folder itself, as ".<name>.fp-new-XXXXXX" / ".fp-old-XXXXXX".
     fs::create_directories(dir, ec);
+    fs::path holding;
+    struct stat dirSt {}, parentSt {};
+    if (::stat(dir.c_str(), &dirSt) == 0 && ::stat(parent.c_str(), &parentSt) == 0 && dirSt.st_dev == parentSt.st_dev) {
+        std::string tmpl = (parent / (stagePrefix + "XXXXXX")).string();
+        const bool made = ::mkdtemp(tmpl.data()) != nullptr;
+        if (made && ::mkdir((fs::path(tmpl) / "new").c_str(), 0700) == 0 && ::mkdir((fs::path(tmpl) / "old").c_str(), 0700) == 0)
+            holding = tmpl;
+        else if (made)
+            fs::remove_all(tmpl, ec);  // in the folder itself, then
+    }
+    struct RemoveHolding {
+        const fs::path& p;
+        ~RemoveHolding() {
+            std::error_code e;
+            if (!p.empty()) fs::remove_all(p, e);
+        }
+    } removeHolding{holding};
     struct Step {
         fs::path target, fresh, old;  // old: empty when there was no file to replace (or no link could be made)
         bool existed = false, done = false;
@@ -262,7 +282,7 @@ FolderCommit commitFolder(const std::string& dirIn, const FolderChange& change) 
                     restoreProblem = it->target.string() + ": cannot be put back (no link to the earlier file could be made)";
                 }
             }
-            if (!it->fresh.empty() && !it->done) ::unlink(it->fresh.c_str());
+            if (!it->fresh.empty() && !it->done) ::unlink(it->fresh.c_str());  // in the holding folder, or beside
             if (!it->old.empty()) ::unlink(it->old.c_str());
         }
         r.written.clear();
@@ -275,12 +295,16 @@ FolderCommit commitFolder(const std::string& dirIn, const FolderChange& change) 
     for (const auto& [name, contents] : files) {
         Step st;
         st.target = dir / name;
-        std::string tmpl = (dir / ("." + name + ".fp-new-XXXXXX")).string();
-        const int fd = ::mkstemp(tmpl.data());
-        if (fd < 0) return undo(sysError(dir.string() + ": cannot create a temporary file"));
-        ::close(fd);
-        ::unlink(tmpl.c_str());  // writeSynced creates it exclusively, with the usual mode
-        st.fresh = tmpl;
+        if (!holding.empty()) {
+            st.fresh = holding / "new" / name;
+        } else {
+            std::string tmpl = (dir / ("." + name + ".fp-new-XXXXXX")).string();
+            const int fd = ::mkstemp(tmpl.data());
+            if (fd < 0) return undo(sysError(dir.string() + ": cannot create a temporary file"));
+            ::close(fd);
+            ::unlink(tmpl.c_str());  // writeSynced creates it exclusively, with the usual mode
+            st.fresh = tmpl;
+        }
         steps.push_back(st);
         std::string err;
         if (!writeSynced(steps.back().fresh, contents, &err)) return undo(err);
@@ -288,7 +312,14 @@ FolderCommit commitFolder(const std::string& dirIn, const FolderChange& change) 
     for (auto& st : steps) {
         st.existed = fs::exists(fs::symlink_status(st.target, ec));
         // link() does not follow a symbolic link: a link the folder held is kept as itself.
-        if (st.existed && !linkBeside(st.target, ".fp-old-", &st.old)) st.old.clear();
+        if (st.existed) {
+            if (!holding.empty()) {
+                st.old = holding / "old" / st.target.filename();
+                if (::link(st.target.c_str(), st.old.c_str()) != 0) st.old.clear();
+            } else if (!linkBeside(st.target, ".fp-old-", &st.old)) {
+                st.old.clear();
+            }
+        }
         if (::rename(st.fresh.c_str(), st.target.c_str()) != 0) return undo(sysError(st.target.string() + ": cannot put the new file in place"));
         st.done = true;
         st.fresh.clear();

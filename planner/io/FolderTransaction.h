@@ -20,11 +20,12 @@ namespace fp {
 // whose drones were renamed leaves no file of the earlier plan behind.
 //
 // When the folder cannot be swapped whole (it holds a subfolder, a socket or a FIFO, which cannot be linked; it
-// is the current directory or a mount point), every new file is first written and flushed beside its target
-// (".<name>.fp-new-XXXXXX"), so a full disk fails with nothing replaced; then each is renamed over its target,
-// the file it replaces kept as a hard link (".<name>.fp-old-XXXXXX") until all are in, so a failed rename puts
-// the earlier files back. FolderCommit::whole says this path was taken: a kill during the renames can still
-// leave a mix. Temporaries a kill left are deleted by the next change to the folder.
+// is the current directory or a mount point), every new file is first written and flushed in a staging folder
+// beside it (the same sibling; in the folder itself as ".<name>.fp-new-XXXXXX" when the parent is another file
+// system), so a full disk fails with nothing replaced; then each is renamed over its target, the file it replaces
+// kept as a hard link there until all are in, so a failed rename puts the earlier files back. FolderCommit::whole
+// says this path was taken: a kill during the renames can still leave a mix. What a kill left is deleted by the
+// next change to the folder.
 struct FolderChange {
     std::vector<std::pair<std::string, std::string>> write;  // file name (no '/') and its contents
     std::vector<std::string> remove;                         // names to take away if present
