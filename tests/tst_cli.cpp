@@ -187,6 +187,42 @@ private slots:
         }
     }
 
+    // Issue 31, point 5: nothing the planner accepts may give a file its own readers refuse. A 9.4 km box on the
+    // steepest plane whose ground stays within -500 .. 9000 m (the fixture bad/ground_beyond_everest.json went to
+    // 198 km, and its files to 195 km altitudes), planned in the relative and absolute frames: inspect reads every
+    // file it wrote.
+    void whatThePlannerAcceptsItsReadersRead() {
+        QTemporaryDir dir;
+        QFile f(sourcePath("tests/fixtures/bad/ground_beyond_everest.json"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QJsonObject m = QJsonDocument::fromJson(f.readAll()).object();
+        QJsonObject t = m["terrain"].toObject();
+        t["base_m"] = -500.0;  // the lowest ground, at the south-west corner, where the formation takes off
+        t["slope_east"] = 0.5;
+        t["slope_north"] = 0.5;  // 9.5 km up over the box's 9.4 km each way
+        t["hill_m"] = 0.0;
+        m["terrain"] = t;
+        m["site_elevation_amsl_m"] = 8999.0;  // so absolute altitudes are the highest a valid mission gives
+        const QString path = dir.filePath("steep.mission.json");
+        QFile w(path);
+        QVERIFY(w.open(QIODevice::WriteOnly));
+        w.write(QJsonDocument(m).toJson());
+        w.close();
+        const Run valid = cli({"validate", path});
+        QVERIFY2(valid.exitCode == 0, qPrintable(valid.err));
+        for (const char* frame : {"relative", "absolute"}) {
+            const QString out = dir.filePath(frame);
+            const Run plan = cli({"plan", path, "--out", out, "--quiet", "--start-utc", "12:00:00", "--allow-out-of-band", "--altitude-frame", frame});
+            QVERIFY2(plan.exitCode == 0 || plan.exitCode == 3, qPrintable(plan.err));
+            const QStringList files = QDir(out).entryList({"*.waypoints", "*.plan"});
+            QCOMPARE(files.size(), 6);
+            for (const QString& file : files) {
+                const Run read = cli({"inspect", QDir(out).filePath(file)});
+                QVERIFY2(read.exitCode == 0 && !read.err.contains("error"), qPrintable(file + ": " + read.err));
+            }
+        }
+    }
+
     void compareWritesTheStudy() {
         QTemporaryDir out;
         const Run r = cli({"compare", sourcePath("tests/fixtures/small.mission.json"), "--out", out.path(), "--runs", "3",
@@ -405,6 +441,40 @@ private slots:
                                out.filePath("moved/UAV3.waypoints"), "--mission", small});
         QCOMPARE(north.exitCode, fp::cli::kExitBadInput);
         QVERIFY2(north.err.contains("not this mission's files"), qPrintable(north.err));
+        // Issue 31, point 9: one waypoint moved to latitude 80 (a valid latitude) was flown, a leg of 7,500 km at
+        // 400 Hz: 7.5 GB and 99 s, then bad_alloc. It is refused by its row, before anything is flown.
+        QStringList rows = readText(out.filePath("UAV1.waypoints")).split('\n');
+        int moved = -1;
+        for (QString& row : rows) {
+            QStringList f = row.split('\t');
+            if (f.size() == 12 && f[3] == "16" && f[8].toDouble() != 0 && f[0].toInt() > 2 && moved < 0) {
+                f[8] = "80.00000000";
+                moved = f[0].toInt();
+                row = f.join('\t');
+            }
+        }
+        QVERIFY(moved > 0);
+        QFile far(out.filePath("UAV1.waypoints"));
+        QVERIFY(far.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        far.write(rows.join('\n').toUtf8());
+        far.close();
+        const Run lat80 = cli({"simulate", out.path()});
+        QCOMPARE(lat80.exitCode, fp::cli::kExitBadInput);
+        QVERIFY2(lat80.err.contains(QString("UAV1.waypoints: row %1 is ").arg(moved)) && lat80.err.contains("not this mission's files"), qPrintable(lat80.err));
+    }
+
+    // Issue 31, point 8: simulation.json ("ok": true) stayed in the folder after a later plan (an unsafe one removed
+    // the waypoints it flew). A new plan into the folder takes the earlier simulation with it, and says so.
+    void aNewPlanRemovesTheEarlierSimulation() {
+        QTemporaryDir out;
+        const QString small = sourcePath("tests/fixtures/small.mission.json");
+        QCOMPARE(cli({"plan", small, "--out", out.path(), "--quiet", "--start-utc", "12:00:00"}).exitCode, 0);
+        QCOMPARE(cli({"simulate", out.path()}).exitCode, 0);
+        QVERIFY(QFileInfo::exists(out.filePath("simulation.json")) && QFileInfo::exists(out.filePath("simulation.csv")));
+        const Run again = cli({"plan", small, "--out", out.path(), "--quiet", "--start-utc", "12:00:00", "--seed", "2"});
+        QCOMPARE(again.exitCode, 0);
+        QVERIFY(!QFileInfo::exists(out.filePath("simulation.json")) && !QFileInfo::exists(out.filePath("simulation.csv")));
+        QVERIFY2(again.err.contains("simulation.json: removed, it was from an earlier plan"), qPrintable(again.err));
     }
 
     void generateWritesAValidMission() {

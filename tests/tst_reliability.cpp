@@ -9,18 +9,24 @@
 #include "io/TextFormat.h"
 #include "mission/MissionJson.h"
 #include "mission/ObstacleImport.h"
+#include "mission/Validation.h"
 #include "mission/Workspace.h"
 #include "optim/Random.h"
 #include "optim/ThreadPool.h"
 #include "plan/SafetyAudit.h"
+#include "raster/SampleMap.h"
+#include "terrain/DemTerrain.h"
 #include "terrain/GridTerrain.h"
 
 #include <QtTest>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <cmath>
@@ -164,6 +170,46 @@ private slots:
         QVERIFY(!c.whole);
         QVERIFY2(c.notWholeReason.find("maps") != std::string::npos, c.notWholeReason.c_str());
         QCOMPARE(entries(dir), QStringList({"A.txt", "MANIFEST.txt", "maps"}));
+    }
+
+    // Issue 31, point 6: a full disk in the file-by-file fallback (a folder holding a subfolder) replaced A.txt,
+    // then failed on B.txt and said "1 of 2 files were already replaced": a mixed plan. Now nothing is replaced.
+    void aFullDiskInTheFileByFileFallbackReplacesNothing() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        QVERIFY(QDir().mkpath(dir + "/maps"));
+        QVERIFY(commitFolder(dir.toStdString(), {{{"A.txt", "a1"}, {"B.txt", "b1"}, {"C.txt", "c1"}}, {}}).ok);
+        const QString manifestBefore = readText(dir + "/MANIFEST.txt");
+        for (const size_t bigBytes : {size_t(5000), size_t(800)}) {  // B.txt too big; then the manifest over the limit
+            const pid_t child = ::fork();
+            if (child == 0) {
+                ::signal(SIGXFSZ, SIG_IGN);
+                rlimit lim{};
+                lim.rlim_cur = lim.rlim_max = 1000;
+                ::setrlimit(RLIMIT_FSIZE, &lim);
+                const std::string manifestFiller(bigBytes == 800 ? 1 : 0, 'x');
+                FolderChange c{{{"A.txt", "a2"}, {"B.txt", std::string(bigBytes, 'b')}, {"C.txt", "c2"}}, {}};
+                // The second case: every file fits, the manifest (their names padded to ~1.1 KB) does not.
+                if (bigBytes == 800)
+                    for (int i = 0; i < 40; ++i) c.write.push_back({formatText("padding-name-%02d-xxxxxxxxxxxxxxxx.txt", i), manifestFiller});
+                const FolderCommit r = commitFolder(dir.toStdString(), c);
+                ::_exit(r.ok ? 3 : r.whole ? 5 : r.error.find("nothing was changed") != std::string::npos ? 0 : 4);
+            }
+            int status = 0;
+            QCOMPARE(::waitpid(child, &status, 0), child);
+            QVERIFY(WIFEXITED(status));
+            QCOMPARE(WEXITSTATUS(status), 0);
+            QCOMPARE(entries(dir), QStringList({"A.txt", "B.txt", "C.txt", "MANIFEST.txt", "maps"}));
+            QCOMPARE(readText(dir + "/A.txt"), QString("a1"));
+            QCOMPARE(readText(dir + "/B.txt"), QString("b1"));
+            QCOMPARE(readText(dir + "/MANIFEST.txt"), manifestBefore);
+        }
+        // A kill's leftovers in the folder are deleted by the next change, which then goes through whole.
+        writeText(dir + "/.A.txt.fp-new-abc123", "half");
+        const FolderCommit c = commitFolder(dir.toStdString(), {{{"A.txt", "a3"}}, {}});
+        QVERIFY2(c.ok && !c.whole, c.error.c_str());
+        QCOMPARE(entries(dir), QStringList({"A.txt", "MANIFEST.txt", "maps"}));  // B, C: the earlier manifest's
+        QCOMPARE(readText(dir + "/A.txt"), QString("a3"));
     }
 
     void badNamesChangeNothing() {
@@ -345,6 +391,141 @@ private slots:
         QCOMPARE(bad.exitCode, 65);
         QVERIFY2(bad.err.contains("both named"), qPrintable(bad.err));
         QVERIFY(!QFileInfo::exists(dir.filePath("no.json")));
+    }
+
+    // Issue 31, points 4 and 14, on the command line: an obstacle 9,877 km from the box is an error, not a note;
+    // a problem with an imported obstacle names the input's line (CSV) or feature (GeoJSON) and column, not the
+    // new mission's /obstacles/N, in lines of sane length (1e308 once printed as 309 digits, twice a line).
+    void importErrorsNameTheInputAndStayShort_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("outside the box") << "outside-the-box.csv" << "outside-the-box.csv:2: error: row 1 (\"mast\") at 22.000000, 14.000000 is 9877 km outside";
+        QTest::newRow("csv radius") << "huge-radius.csv" << "huge-radius.csv:2: error: row 1, radius_m: 1e+308 m is outside";
+        QTest::newRow("geojson radius") << "huge-radius.geojson" << "huge-radius.geojson: /features/1/properties/radius_m: error: 1e+308 m";
+        QTest::newRow("not utf-8") << "not-utf8-name.csv" << "not-utf8-name.csv:2: error: row 1: its name";
+    }
+    void importErrorsNameTheInputAndStayShort() {
+        QFETCH(QString, file);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        const QString out = dir.filePath("new.json");
+        const Run r = cli({"import-obstacles", sourcePath("tests/fixtures/import/" + file), "--mission", sourcePath("tests/fixtures/small.mission.json"), "--out", out});
+        QCOMPARE(r.exitCode, 65);
+        QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+        QVERIFY2(!r.err.contains("/obstacles/"), qPrintable(r.err));
+        for (const QString& line : r.err.split('\n')) QVERIFY2(line.size() < 400, qPrintable(line.left(200)));
+        QVERIFY2(!r.err.contains(QRegularExpression("[0-9]{20}")), qPrintable(r.err.left(400)));
+        QVERIFY(!QFileInfo::exists(out));
+    }
+
+    // Issue 31, point 11: a box whose rectangle in the local frame is inverted (a box 340 degrees of longitude wide
+    // comes out so) gave a negative column count, whose product with the rows passed "<= 16e6" into std::vector.
+    void aDemOverAnInvertedBoxIsRefusedNotAllocated() {
+        const LocalFrame frame({12.233106, 109.114506});
+        for (const auto& hi : {Eigen::Vector2d(-100, 200), Eigen::Vector2d(200, -100), Eigen::Vector2d(-100, -200)}) {
+            Diagnostics d;
+            std::shared_ptr<GridTerrain> t;
+            try {
+                t = loadDemTerrain(sourcePath("maps/orchard-dem.tif").toStdString(), frame, {0, 0}, hi, "m.json", d);
+            } catch (const std::exception& e) {
+                QFAIL(e.what());
+            }
+            QVERIFY(!t);
+            QVERIFY2(d.toString().find("no DEM is sampled over that") != std::string::npos, d.toString().c_str());
+        }
+    }
+
+    // Issue 31, point 7: make-sample-map wrote straight onto its targets (GDAL CreateCopy): on a full disk the
+    // earlier image was gone (a short file left). Now both are written beside the targets and renamed in whole.
+    void aFullDiskLeavesTheEarlierSampleMapWhole() {
+        QTemporaryDir dir;
+        const MissionLoad l = loadMissionFile(sourcePath("tests/fixtures/small.mission.json").toStdString());
+        QVERIFY(l.ok);
+        const std::string image = dir.filePath("ortho.tif").toStdString(), dem = dir.filePath("dem.tif").toStdString();
+        std::string err;
+        QVERIFY2(writeSampleMap(l.mission, image, dem, SampleMapOptions{}, &err), err.c_str());
+        auto bytes = [](const std::string& p) {
+            QFile f(QString::fromStdString(p));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        const QByteArray imageBefore = bytes(image), demBefore = bytes(dem);
+        QVERIFY(imageBefore.size() > 60000 && demBefore.size() > 20000);
+        // A 40 KB limit: the image (about 140 KB) fails. 100 KB with a coarser map: the image fits, the DEM does not,
+        // and neither target may be replaced.
+        for (const rlim_t limitBytes : {rlim_t(40000), rlim_t(100000)}) {
+            const pid_t child = ::fork();
+            if (child == 0) {
+                ::signal(SIGXFSZ, SIG_IGN);
+                rlimit lim{};
+                lim.rlim_cur = lim.rlim_max = limitBytes;
+                ::setrlimit(RLIMIT_FSIZE, &lim);
+                SampleMapOptions opt;
+                opt.seed = 8;  // another map, so a replaced file would show
+                if (limitBytes == 100000) {
+                    opt.imageResolutionM = 0.3;  // about 20 KB
+                    opt.demResolutionM = 0.1;    // about 1 MB
+                }
+                std::string why;
+                const bool ok = writeSampleMap(l.mission, image, dem, opt, &why);
+                ::_exit(ok ? 3 : why.find("as it was") != std::string::npos || why.find("as they were") != std::string::npos ? 0 : 4);
+            }
+            int status = 0;
+            QCOMPARE(::waitpid(child, &status, 0), child);
+            QVERIFY(WIFEXITED(status));
+            QCOMPARE(WEXITSTATUS(status), 0);
+            QVERIFY2(bytes(image) == imageBefore, "the earlier image was replaced or cut");
+            QVERIFY2(bytes(dem) == demBefore, "the earlier DEM was replaced or cut");
+            QCOMPARE(entries(dir.path()), QStringList({"dem.tif", "ortho.tif"}));
+        }
+    }
+
+    // Issue 31, point 7: a valid 10 km box asked for 100,000^2 x 3 bytes (bad_alloc). The resolution is coarsened
+    // to the pixel budget (here a small one, so the test stays fast: the default 16 million took 28 s).
+    void aSampleMapOfALargeBoxStaysWithinItsBudget() {
+        QTemporaryDir dir;
+        MissionLoad l = loadMissionFile(sourcePath("tests/fixtures/small.mission.json").toStdString());
+        QVERIFY(l.ok);
+        l.mission.workspaceNe = {l.mission.workspaceSw.latDeg + 0.0898, l.mission.workspaceSw.lonDeg + 0.0919};  // 10 km a side
+        Diagnostics d;
+        validateMission(l.mission, "m.json", d);
+        QVERIFY2(!d.hasErrors(), d.toString().c_str());
+        SampleMapOptions opt;
+        opt.maxImagePixels = 250000;
+        opt.maxDemSamples = 40000;
+        SampleMapWritten w;
+        std::string err;
+        QVERIFY2(writeSampleMap(l.mission, dir.filePath("i.tif").toStdString(), dir.filePath("d.tif").toStdString(), opt, &err, &w), err.c_str());
+        QVERIFY(double(w.imageWidth) * w.imageHeight <= opt.maxImagePixels && w.imageWidth > 400);
+        QVERIFY(double(w.demWidth) * w.demHeight <= opt.maxDemSamples && w.demWidth > 150);
+        QVERIFY(w.imageResolutionM > 19 && w.imageResolutionM < 22);  // 10 km + margins over 500 px
+    }
+
+    // Issue 31, point 5, for a DEM: a height no ground has (feet or centimetres read as metres, an unset nodata of
+    // -3.4e38) was flown over and written into the files as an altitude our own readers refuse.
+    void aDemHeightOffTheEarthIsRefusedByWhere() {
+        QTemporaryDir dir;
+        const LocalFrame frame({12.233106, 109.114506});
+        for (const float bad : {20000.0f, -3.4e38f}) {
+            const std::string path = dir.filePath(QString("dem%1.tif").arg(bad > 0 ? "high" : "nodata")).toStdString();
+            GDALAllRegister();
+            const int w = 160, h = 120;  // 1e-5 degrees a pixel (about 1.1 m), around the small mission's 78 x 51 m box
+            GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(path.c_str(), w, h, 1, GDT_Float32, nullptr);
+            QVERIFY(ds);
+            double gt[6] = {109.1142, 1e-5, 0, 12.2339, 0, -1e-5};
+            ds->SetGeoTransform(gt);
+            OGRSpatialReference wgs;
+            wgs.importFromEPSG(4326);
+            ds->SetSpatialRef(&wgs);
+            std::vector<float> heights(size_t(w) * h, 100.0f);
+            heights[size_t(60) * w + 80] = bad;  // inside the box
+            QVERIFY(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, w, h, heights.data(), w, h, GDT_Float32, 0, 0, nullptr) == CE_None);
+            GDALClose(ds);
+            Diagnostics d;
+            const auto t = loadDemTerrain(path, frame, {0, 0}, {77.5, 50.5}, "m.json", d);
+            QVERIFY2(!t, d.toString().c_str());
+            QVERIFY2(d.toString().find("outside -500 .. 9000 m") != std::string::npos && d.toString().find("near 12.23") != std::string::npos,
+                     d.toString().c_str());
+        }
     }
 
     void collidingDroneNamesAreRefusedBeforePlanning() {

@@ -1,6 +1,7 @@
 #include "mission/Validation.h"
 
 #include "mission/DroneFileName.h"
+#include "io/TextFormat.h"
 #include "mission/Workspace.h"
 #include "optim/Optimizer.h"
 
@@ -15,12 +16,10 @@ namespace fp {
 
 namespace {
 
+// Fixed decimals for the figures a mission has; past a billion, six significant digits: 1e308 in fixed notation
+// is 309 digits, and two of them once made a 778-character message.
 std::string fmt(double v, int prec = 2) {
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(prec);
-    s << v;
-    return s.str();
+    return std::abs(v) < 1e9 ? formatText("%.*f", prec, v) : formatText("%.6g", v);
 }
 
 // What a multi-copter formation can fly, and what the planner's numbers stay finite over; docs/mission-format.md
@@ -34,7 +33,7 @@ constexpr double kMaxObstacleHeightM = 1000.0; // the tallest structures are 830
 constexpr double kMaxDanger = 1000.0;
 constexpr double kMaxWeight = 1e6;
 constexpr double kMaxPenalty = 1e9;
-constexpr double kMinGroundM = -500.0, kMaxGroundM = 9000.0;  // the Dead Sea shore to above Everest
+constexpr double kMinReferenceM = 0.01, kMaxReferenceM = 1e6;  // a reference path's length in a box 10 km a side
 constexpr int kMaxParticles = 100000, kMaxIterations = 1000000, kMaxThreads = 1024;  // the CLI's flags' limits
 
 // The file name a drone's waypoints get, folded to lower case: two drones whose files differ only in case
@@ -136,6 +135,7 @@ struct Checker {
             err("/workspace", "the workspace box is not set.", "give its south-west and north-east corners (sw, ne).");
         else if (!boxOk)
             err("/workspace", "the box is empty or inverted: sw must be south-west of ne.", "swap the corners or correct them.");
+        bool boxSizeOk = false;  // the box's size is fatal to everything built in its local frame (the terrain first)
         if (boxOk && std::abs(m.workspaceSw.latDeg) <= 90 && std::abs(m.workspaceNe.latDeg) <= 90) {
             // Metres on the sphere: enough to tell a field from a continent.
             const double mPerDeg = 111320.0, pi = 3.14159265358979;
@@ -150,6 +150,8 @@ struct Checker {
             else if (northM < 1.0 || eastM < 1.0)
                 err("/workspace", "the box is " + fmt(eastM) + " m east-west by " + fmt(northM) + " m north-south: too small to fly in.",
                     "make each side at least a few metres.");
+            else
+                boxSizeOk = true;
         }
         range(m.maxHeightM, 0, kMaxHeightM, "/workspace/max_height_m", "m", true);
         for (auto [v, k] : {std::pair{m.takeoffHeadingDeg, "/takeoff_heading_deg"}, {m.landingHeadingDeg, "/landing_heading_deg"}})
@@ -190,6 +192,11 @@ struct Checker {
             else range(v, 0, std::string(k) == "unsafe_penalty" ? kMaxPenalty : std::string(k) == "safety_margin_m" ? kMaxSafeRadiusM : kMaxWeight,
                        std::string("/cost_weights/") + k, std::string(k) == "safety_margin_m" ? "m" : "");
         terrainRanges();
+        if (m.reference)
+            // 0 is "not given" (a scene may give one of the three); the report divides by formation_disc_m.
+            for (auto [v, k] : {std::pair{m.reference->straightM, "straight_m"}, {m.reference->uavDiscM, "uav_disc_m"},
+                                {m.reference->formationDiscM, "formation_disc_m"}})
+                if (v != 0.0) range(v, kMinReferenceM, kMaxReferenceM, std::string("/reference/") + k, "m");
 
         for (size_t i = 0; i < m.obstacles.size(); ++i) {
             const auto& o = m.obstacles[i];
@@ -201,7 +208,7 @@ struct Checker {
             else range(o.heightM, 0, kMaxObstacleHeightM, p + "/height_m", "m", true);
             if (o.danger <= 0) err(p + "/danger", "danger level must be > 0, got " + fmt(o.danger) + ".", "use 1 for an ordinary obstacle, more for worse.");
             else range(o.danger, 0, kMaxDanger, p + "/danger", "", true);
-            if (boxOk && !inBox(o.center)) d.warning(file, p, "\"" + shortQuote(o.name) + "\" is outside the workspace box; it still counts.", "");
+            if (boxOk && boxSizeOk && !inBox(o.center)) d.warning(file, p, "\"" + shortQuote(o.name) + "\" is outside the workspace box; it still counts.", "");
         }
 
         if (m.drones.empty()) {
@@ -234,8 +241,9 @@ struct Checker {
                         "move their offsets at least " + fmt(need) + " m apart.");
             }
         // Where the formation stands at take-off and landing needs only the box and the places to be readable;
-        // it is checked whatever else is wrong, so every problem shows at once (not one stage after another).
-        if (boxOk && placesOk()) geometry();
+        // it is checked whatever else is wrong, so every problem shows at once (not one stage after another). A box
+        // of the wrong size is fatal to it: its local frame (and a DEM resampled into it) means nothing.
+        if (boxOk && boxSizeOk && placesOk()) geometry();
     }
 
     void terrainRanges() {
@@ -269,6 +277,8 @@ struct Checker {
         }
     }
 
+    static bool usableRadius(double r) { return r > 0 && r <= kMaxObstacleRadiusM; }
+
     // Checks that need the local frame: where the centroid and each drone stand at take-off and landing.
     void geometry() {
         Diagnostics scratch;
@@ -283,6 +293,7 @@ struct Checker {
             if (!inBox(isTakeoff ? m.takeoff : m.landing)) continue;  // said already; its drones' spots would repeat it
             for (size_t k = 0; k < ws->obstacles.size(); ++k) {
                 const Obstacle& o = ws->obstacles[k];
+                if (!usableRadius(o.radiusM)) continue;  // its radius was refused already: nothing more to say from it
                 const double dist = (s.centroid - o.centerM).norm();
                 if (dist < o.radiusM)
                     err(s.field, std::string(isTakeoff ? "take-off" : "landing") + " is inside obstacle \"" + m.obstacles[k].name +
@@ -311,6 +322,7 @@ struct Checker {
                 }
                 for (size_t k = 0; k < ws->obstacles.size(); ++k) {
                     const Obstacle& o = ws->obstacles[k];
+                    if (!usableRadius(o.radiusM)) continue;
                     const double clearance = (spot - o.centerM).norm() - o.radiusM - dr.safeRadiusM;
                     if (clearance < 0)
                         err(s.field, dr.name + "'s " + (isTakeoff ? "take-off" : "landing") + " spot is inside obstacle \"" +
