@@ -72,7 +72,12 @@ if(Python3_FOUND)
   add_test(NAME skips_are_reported COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_skips.py
            ${CMAKE_CURRENT_SOURCE_DIR}/qtest.sh $<TARGET_FILE:tst_interop> ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CTEST_COMMAND})
   set_tests_properties(skips_are_reported PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  # Loops of whole CLI processes (kills, full disks, every export through the readers' rules) test the files'
+  # transactions, not memory: they run once, in Release; tools/sanitize.sh leaves out what is labelled release_only
+  # and says so. Their inputs' parsers are fuzzed and tested in-process under the sanitizers.
+  set_tests_properties(kill_plan_folder full_disk_plan_folder PROPERTIES LABELS release_only)
 endif()
+set_tests_properties(mission_file_readers PROPERTIES LABELS release_only)
 
 if(NOT FP_BUILD_GUI)
   return()

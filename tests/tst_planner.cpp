@@ -1,3 +1,4 @@
+#include "Sanitizers.h"
 #include "TestPaths.h"
 
 #include "cost/RangeTerm.h"
@@ -152,6 +153,7 @@ private slots:
     // said "unsafe penalty 1000.00" beside "collision-free". The recorded best never rises under the cost it is
     // ranked by, the report says which cost that is, and the final terms agree with the verdict.
     void theRecordedBestNeverGetsWorseUnderItsOwnCost() {
+        SKIP_UNDER_SANITIZERS("plans poor paths, about a minute under ASan");
         Mission m = loadOrFail("maps/orchard.mission.json");
         ObstacleSpec wall;
         wall.name = "big";
@@ -346,6 +348,7 @@ private slots:
     }
 
     void withoutTheRouteSeedTheSwarmStillPlans() {
+        SKIP_UNDER_SANITIZERS("plans poor paths, about a minute under ASan");
         // Literal start (Eq. 20 only): the result may be poor, but it is scored and audited honestly.
         Mission m = loadOrFail("tests/fixtures/small.mission.json");
         PlanOptions opt;
@@ -385,6 +388,7 @@ private slots:
     }
 
     void planningFromAnEditedPathStartsThere() {
+        SKIP_UNDER_SANITIZERS("plans poor paths, about a minute under ASan");
         Mission m = loadOrFail("tests/fixtures/small.mission.json");
         const PlanResult base = planMission(m);
         // One iteration from random starts (no route) against one iteration with the planned path as a start.

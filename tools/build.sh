@@ -6,5 +6,8 @@ launcher=()
 if command -v ccache > /dev/null; then
   launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@" > /dev/null
+# FP_BUILD_BENCH=OFF (set by .ci/run) leaves the benchmarks out: CI runs the tests, not the measurements.
+bench=()
+[ -n "${FP_BUILD_BENCH:-}" ] && bench=(-DFP_BUILD_BENCH="$FP_BUILD_BENCH")
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "${bench[@]}" "$@" > /dev/null
 cmake --build build -j "$(nproc)"
