@@ -129,3 +129,6 @@ fp_add_gui_test(tst_gui_plan CLI XVFB threeDViewRendersTerrainAndPaths LOCALES a
 # Issue 29 in the app: the vehicle's .param file, the export's start time, the worst moment on the map; the
 # export dialog's layout again on a real X server, the parameter table in the comma-decimal locales.
 fp_add_gui_test(tst_gui_flight CLI XVFB theExportNotesAreNeverDrawnOverTheRowPreview LOCALES aParamFileIsOneUndoableEditAndThePlanIsMadeForIt)
+# Issue 32's defects in the app (one numbering, the export dialog, messages in the app's words, the altitude
+# datum, the 3D scene after edits, undoable plan edits, the smaller ones); the export dialog's layout on Xvfb.
+fp_add_gui_test(tst_gui_issue32 CLI XVFB theThreeDSceneKeepsItsObstaclesAfterEdits)

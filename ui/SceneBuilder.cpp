@@ -11,7 +11,6 @@
 #include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QPerVertexColorMaterial>
-#include <Qt3DExtras/QPhongAlphaMaterial>
 #include <Qt3DExtras/QPhongMaterial>
 #include <Qt3DExtras/QTextureMaterial>
 #include <Qt3DRender/QGeometryRenderer>
@@ -148,10 +147,11 @@ QEntity* cylinders(QEntity* root, const std::vector<const Obstacle*>& obstacles,
     auto* r = new Qt3DRender::QGeometryRenderer(e);
     r->setGeometry(g);
     e->addComponent(r);
-    auto* m = new Qt3DExtras::QPhongAlphaMaterial(e);
+    // Opaque: a see-through material writes no depth, so the terrain covered the cylinders (stubs, or none)
+    // whenever the renderer drew it after them, an order that changes as the scene is rebuilt or redrawn.
+    auto* m = new Qt3DExtras::QPhongMaterial(e);
     m->setDiffuse(colour);
     m->setAmbient(colour.darker(250));
-    m->setAlpha(0.75f);
     e->addComponent(m);
     return e;
 }

@@ -1,0 +1,151 @@
+// Issue 32's defects in the app, each on the real widgets, offscreen (the 3D view's entity tree, not its pixels:
+// a Qt3DWindow cannot be made offscreen); the export dialog's layout again on a real X server.
+#include "TestPaths.h"
+#include "GuiTestWindow.h"
+
+#include "MainWindow.h"
+#include "MapView.h"
+#include "MissionDocument.h"
+#include "PlacesPanel.h"
+#include "SceneBuilder.h"
+#include "ThreeDView.h"
+
+#include "mission/MissionJson.h"
+#include "mission/Workspace.h"
+
+#include <Qt3DCore/QAttribute>
+#include <Qt3DCore/QBuffer>
+#include <Qt3DCore/QEntity>
+#include <Qt3DCore/QGeometry>
+#include <Qt3DRender/QEffect>
+#include <Qt3DRender/QGeometryRenderer>
+#include <Qt3DRender/QMaterial>
+#include <Qt3DRender/QNoDepthMask>
+#include <Qt3DRender/QRenderPass>
+#include <Qt3DRender/QTechnique>
+
+#include <QAction>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace fp;
+
+namespace {
+
+QString sample() { return sourcePath("maps/orchard.mission.json"); }
+
+// The vertex positions of an entity's mesh, read back from its buffer as the renderer reads them.
+std::vector<QVector3D> positions(const Qt3DCore::QEntity* e) {
+    std::vector<QVector3D> out;
+    auto* r = e ? e->findChild<Qt3DRender::QGeometryRenderer*>() : nullptr;
+    if (!r || !r->geometry()) return out;
+    for (auto* a : r->geometry()->attributes()) {
+        if (a->name() != Qt3DCore::QAttribute::defaultPositionAttributeName()) continue;
+        const QByteArray data = a->buffer()->data();
+        const float* f = reinterpret_cast<const float*>(data.constData());
+        for (uint i = 0; i < a->count() && 3 * (i + 1) * sizeof(float) <= size_t(data.size()); ++i) out.emplace_back(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
+    }
+    return out;
+}
+
+// What the 3D view holds for the mission, as the renderer will draw it: every entity it would draw named, and for
+// the obstacles' meshes each cylinder's foot and top. Empty when something is amiss, with why in problem.
+struct SceneCheck {
+    QStringList entities;       // the names of the enabled entities under the scene's root, depth first
+    // Entities drawn without writing depth: what is drawn after them in the same place covers them, so how they
+    // look depends on the order the renderer takes the entities in, which changes when entities are rebuilt.
+    QStringList withoutDepth;
+    int cylinders = 0;          // obstacles drawn, over both meshes
+    double worstHeightErrorM = 0.0;  // the largest |drawn height - obstacle height| over the cylinders
+    bool box = false;
+};
+
+bool writesNoDepth(const Qt3DCore::QEntity* e) {
+    for (auto* m : e->componentsOfType<Qt3DRender::QMaterial>())
+        if (m->effect())
+            for (auto* t : m->effect()->techniques())
+                for (auto* pass : t->renderPasses())
+                    for (auto* state : pass->renderStates())
+                        if (qobject_cast<Qt3DRender::QNoDepthMask*>(state) && state->isEnabled()) return true;  // a switched-off state is not applied
+    return false;
+}
+
+void collect(const Qt3DCore::QEntity* e, SceneCheck& c) {
+    for (QObject* o : e->children())
+        if (auto* child = qobject_cast<Qt3DCore::QEntity*>(o); child && child->isEnabled()) {
+            if (!child->objectName().isEmpty()) c.entities << child->objectName();
+            if (writesNoDepth(child)) c.withoutDepth << child->objectName();
+            collect(child, c);
+        }
+}
+
+SceneCheck checkScene(ThreeDView* view, const Workspace& ws) {
+    SceneCheck c;
+    collect(view->sceneRoot(), c);
+    std::vector<const Obstacle*> inspected, other;
+    for (const Obstacle& o : ws.obstacles) (o.inspect ? inspected : other).push_back(&o);
+    for (const auto& [name, list] : {std::pair{QString("obstacles inspected"), inspected}, std::pair{QString("obstacles other"), other}}) {
+        const auto meshes = view->sceneRoot()->findChildren<Qt3DCore::QEntity*>(name);
+        std::vector<QVector3D> v;
+        for (auto* m : meshes)
+            if (m->isEnabled()) v = positions(m);
+        for (size_t k = 0; k < list.size() && (k + 1) * kCylinderVertices <= v.size(); ++k) {
+            double lo = 1e9, hi = -1e9;
+            for (int i = 0; i < kCylinderVertices; ++i) {
+                lo = std::min(lo, double(v[k * kCylinderVertices + size_t(i)].y()));
+                hi = std::max(hi, double(v[k * kCylinderVertices + size_t(i)].y()));
+            }
+            c.worstHeightErrorM = std::max(c.worstHeightErrorM, std::abs((hi - lo) - list[k]->heightM));
+            ++c.cylinders;
+        }
+    }
+    c.box = c.entities.contains("box");
+    return c;
+}
+
+} // namespace
+
+class TestGuiIssue32 : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("FormationPlannerTest");
+        QCoreApplication::setApplicationName("tst_gui_issue32");
+        QStandardPaths::setTestModeEnabled(true);
+    }
+
+    // Defect 5: after retyping the landing the cylinders were drawn as stubs, back after Ctrl+Z; on the real tile
+    // they vanished after a resize. The cylinders were see-through without writing depth, so the terrain covered
+    // them whenever the renderer drew it after them, an order that changes as entities are rebuilt or a frame is
+    // redrawn. The scene after each edit holds one mission (the terrain, every obstacle at its height, the box),
+    // and every entity of it writes depth: it looks the same in any order.
+    void theThreeDSceneKeepsItsObstaclesAfterEdits() {
+        MainWindow w;
+        QVERIFY(showWindow(w, sample()));
+        MissionDocument* doc = w.document();
+        const int n = int(doc->mission().obstacles.size());
+        auto expectWhole = [&](const char* when) {
+            const SceneCheck c = checkScene(w.threeD(), *doc->workspace());
+            QVERIFY2(c.entities.count("mission") == 1, qPrintable(QString("%1: %2").arg(when, c.entities.join(", "))));
+            QVERIFY2(c.entities.count("terrain") == 1, qPrintable(QString("%1: %2").arg(when, c.entities.join(", "))));
+            QVERIFY2(c.box, qPrintable(QString("%1: no box in %2").arg(when, c.entities.join(", "))));
+            QVERIFY2(c.cylinders == n, qPrintable(QString("%1: %2 of %3 obstacles").arg(when).arg(c.cylinders).arg(n)));
+            QVERIFY2(c.worstHeightErrorM < 1e-3, qPrintable(QString("%1: a cylinder %2 m off its height").arg(when).arg(c.worstHeightErrorM)));
+            QVERIFY2(c.withoutDepth.isEmpty(), qPrintable(QString("%1: drawn without depth, so covered by what is drawn after: %2").arg(when, c.withoutDepth.join(", "))));
+        };
+        expectWhole("opened");
+        QLineEdit* landing = w.places()->field(PlacesPanel::Place::Landing);
+        const GeoPoint l = doc->mission().landing;
+        typeInto(landing, QString("%1, %2").arg(l.latDeg + 5e-7, 0, 'f', 8).arg(l.lonDeg, 0, 'f', 8));
+        QVERIFY(doc->undoStack()->canUndo());
+        expectWhole("the landing retyped");
+        doc->undoStack()->undo();
+        expectWhole("undone");
+        doc->undoStack()->redo();
+        expectWhole("redone");
+    }
+};
+
+QTEST_MAIN(TestGuiIssue32)
+#include "tst_gui_issue32.moc"
