@@ -125,6 +125,31 @@ struct Checker {
                g.lonDeg <= m.workspaceNe.lonDeg;
     }
 
+    // An obstacle wholly outside the box is a mistake in its position (a dropped digit moves it thousands of
+    // kilometres), not an obstacle of this mission: Plan waits until it is corrected or deleted. One that reaches
+    // into the box from outside (a tree on its edge) still counts, with a warning.
+    void outsideTheBox(const ObstacleSpec& o, const std::string& p) {
+        const double mPerDeg = 111320.0, pi = 3.14159265358979;
+        const double beyondNorthDeg = o.center.latDeg > m.workspaceNe.latDeg   ? o.center.latDeg - m.workspaceNe.latDeg
+                                      : o.center.latDeg < m.workspaceSw.latDeg ? o.center.latDeg - m.workspaceSw.latDeg
+                                                                               : 0.0;
+        const double beyondEastDeg = o.center.lonDeg > m.workspaceNe.lonDeg   ? o.center.lonDeg - m.workspaceNe.lonDeg
+                                     : o.center.lonDeg < m.workspaceSw.lonDeg ? o.center.lonDeg - m.workspaceSw.lonDeg
+                                                                              : 0.0;
+        const double northM = beyondNorthDeg * mPerDeg, eastM = beyondEastDeg * mPerDeg * std::cos(o.center.latDeg * pi / 180.0);
+        const double gapM = std::hypot(northM, eastM) - o.radiusM;
+        const std::string name = "\"" + shortQuote(o.name) + "\"";
+        if (gapM <= 0) {
+            d.warning(file, p, name + "'s centre is outside the workspace box, but it reaches into it; it counts.", "");
+            return;
+        }
+        std::string way = std::abs(northM) > 0.4 * std::abs(eastM) ? (northM > 0 ? "north" : "south") : "";
+        if (std::abs(eastM) > 0.4 * std::abs(northM)) way += std::string(way.empty() ? "" : "-") + (eastM > 0 ? "east" : "west");
+        const std::string distance = gapM >= 1000.0 ? fmt(gapM / 1000.0, 1) + " km" : fmt(gapM, 1) + " m";
+        err(p, name + " is " + distance + " " + way + " of the workspace box, wholly outside it: is its position mistyped?",
+            "correct its latitude and longitude, or delete it.");
+    }
+
     void run() {
         latLon(m.workspaceSw, "/workspace/sw");
         latLon(m.workspaceNe, "/workspace/ne");
@@ -201,7 +226,7 @@ struct Checker {
             else range(o.heightM, 0, kMaxObstacleHeightM, p + "/height_m", "m", true);
             if (o.danger <= 0) err(p + "/danger", "danger level must be > 0, got " + fmt(o.danger) + ".", "use 1 for an ordinary obstacle, more for worse.");
             else range(o.danger, 0, kMaxDanger, p + "/danger", "", true);
-            if (boxOk && !inBox(o.center)) d.warning(file, p, "\"" + shortQuote(o.name) + "\" is outside the workspace box; it still counts.", "");
+            if (boxOk && onEarth(o.center) && !inBox(o.center)) outsideTheBox(o, p);
         }
 
         if (m.drones.empty()) {
