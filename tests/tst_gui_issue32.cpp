@@ -7,11 +7,13 @@
 #include "MapView.h"
 #include "MissionDocument.h"
 #include "PlacesPanel.h"
+#include "PlanController.h"
 #include "SceneBuilder.h"
 #include "ThreeDView.h"
 
 #include "mission/MissionJson.h"
 #include "mission/Workspace.h"
+#include "plan/Planner.h"
 
 #include <Qt3DCore/QAttribute>
 #include <Qt3DCore/QBuffer>
@@ -25,7 +27,9 @@
 #include <Qt3DRender/QTechnique>
 
 #include <QAction>
+#include <QGraphicsItem>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -34,6 +38,25 @@ using namespace fp;
 namespace {
 
 QString sample() { return sourcePath("maps/orchard.mission.json"); }
+QString small() { return sourcePath("tests/fixtures/small.mission.json"); }
+
+// The mission planned in the window (the fixtures' budgets are small; the spy's bound is only a safety net).
+bool planIn(MainWindow& w) {
+    QSignalSpy done(w.planner(), &PlanController::finished);
+    w.planAction()->trigger();
+    return done.wait(120000) && w.currentPlan();
+}
+
+// A view position on the map of a point of the plan's local frame.
+QPoint viewOf(MapView* map, const Workspace& ws, const Eigen::Vector2d& en) { return map->mapFromScene(map->sceneFromGeo(ws.frame.toGeo(en))); }
+
+// The tooltips of the map's items that say something about a safety cylinder (the red legs').
+QStringList cylinderTips(MapView* map) {
+    QStringList tips;
+    for (QGraphicsItem* i : map->scene()->items())
+        if (i->toolTip().contains("safety cylinder")) tips << i->toolTip();
+    return tips;
+}
 
 // The vertex positions of an entity's mesh, read back from its buffer as the renderer reads them.
 std::vector<QVector3D> positions(const Qt3DCore::QEntity* e) {
@@ -113,6 +136,38 @@ private slots:
         QCoreApplication::setOrganizationName("FormationPlannerTest");
         QCoreApplication::setApplicationName("tst_gui_issue32");
         QStandardPaths::setTestModeEnabled(true);
+    }
+
+    // Defect 1: the verdict numbered obstacles from 0 ("obstacle 3") where the table and the map say "pole 35" or
+    // "tree 2". A waypoint dragged onto tree 2: the results, the status bar and the red legs' tooltips name every
+    // obstacle they blame by the mission's name for it, never by a number.
+    void theMapTheTableAndTheVerdictNameOneObstacle() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        QVERIFY(planIn(w));
+        const auto planned = w.currentPlan();
+        const Workspace& ws = *planned->workspace;
+        QCOMPARE(QString::fromStdString(w.document()->mission().obstacles[1].name), QString("tree 2"));
+        QStringList names;
+        for (const ObstacleSpec& o : w.document()->mission().obstacles) names << QString::fromStdString(o.name);
+        auto namesOne = [&](const QString& text) {
+            for (const QString& n : names)
+                if (text.contains(n + "'s safety cylinder")) return true;
+            return false;
+        };
+        MapView* map = w.map();
+        map->fitMission();
+        map->setTool(MapView::Tool::Select);
+        const size_t j = planned->path.centroid.size() / 2;
+        drag(map->viewport(), viewOf(map, ws, planned->path.centroid[j].head<2>()), viewOf(map, ws, ws.obstacles[1].centerM));
+        QCOMPARE(int(w.currentPlan()->status), int(PlanStatus::Unsafe));
+        const QRegularExpression index("obstacle [0-9]");
+        QVERIFY2(namesOne(w.resultsText()) && !w.resultsText().contains(index), qPrintable(w.resultsText()));
+        const QString status = w.statusBar()->currentMessage();
+        QVERIFY2(namesOne(status) && !status.contains(index), qPrintable(status));
+        const QStringList tips = cylinderTips(map);
+        QVERIFY(!tips.isEmpty());
+        for (const QString& t : tips) QVERIFY2(namesOne(t) && !t.contains(index), qPrintable(t));
     }
 
     // Defect 5: after retyping the landing the cylinders were drawn as stubs, back after Ctrl+Z; on the real tile

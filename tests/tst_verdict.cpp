@@ -1,7 +1,10 @@
 // The plan's verdict, level by level, on hand-built paths over a hand-built workspace (flat ground, one tree).
+#include "TestMissions.h"
 #include "TestPaths.h"
 
+#include "interop/Kml.h"
 #include "mission/MissionJson.h"
+#include "mission/Validation.h"
 #include "plan/Planner.h"
 #include "plan/Untangle.h"
 #include "plan/Verdict.h"
@@ -44,6 +47,31 @@ FormationPath path(const Workspace& ws, std::vector<Eigen::Vector3d> free) {
 Verdict judge(const Workspace& ws, const FormationPath& p, const RouteResult* route = nullptr) {
     CostBreakdown cost;  // collision-free as far as the cost is concerned: the audit decides here
     return judgePlan(ws, auditPlan(ws, p), cost, route);
+}
+
+// A mission over flat ground, 100 m x 60 m, with its obstacles named as an operator names them, one left unnamed:
+// "tree 1" (row 1), unnamed (row 2), "pine B" (row 3) on the straight line from take-off to landing.
+Mission namedObstaclesMission() {
+    Mission m;
+    m.name = "named obstacles";
+    m.workspaceSw = {12.0, 109.0};
+    const LocalFrame f(m.workspaceSw);
+    m.workspaceNe = f.toGeo(Eigen::Vector2d(100, 60));
+    m.takeoff = f.toGeo(Eigen::Vector2d(10, 30));
+    m.landing = f.toGeo(Eigen::Vector2d(90, 30));
+    m.drones = paperTriangle(0.5);
+    auto add = [&](const char* name, Eigen::Vector2d at) {
+        ObstacleSpec o;
+        o.name = name;
+        o.center = f.toGeo(at);
+        o.radiusM = 2.0;
+        o.heightM = 10.0;
+        m.obstacles.push_back(o);
+    };
+    add("tree 1", {30, 55});
+    add("", {40, 5});
+    add("pine B", {50, 30});
+    return m;
 }
 
 const Finding* first(const Verdict& v, const std::string& kind) {
@@ -102,7 +130,57 @@ private slots:
         QVERIFY(!f->drone.empty());
         QVERIFY(f->leg >= 1);
         QVERIFY(f->amountM > 1.0);
-        QVERIFY2(QString::fromStdString(f->message).contains("enters obstacle 0"), f->message.c_str());
+        // The hand-built workspace's tree has no name: it is named by its 1-based row, as the table's row header.
+        QVERIFY2(QString::fromStdString(f->message).contains("enters obstacle 1's safety cylinder"), f->message.c_str());
+    }
+
+    // Issue 32, defect 1: the verdict said "obstacle 17" (0-based) where the table and the map said "tree 18". Every
+    // message of the core names an obstacle by its own name, else by its 1-based row: the audit's, the verdict's,
+    // the flown track's, and the KML's placemarks.
+    void obstaclesAreNamedAsTheTableNamesThem() {
+        const Mission m = namedObstaclesMission();
+        const auto ws = workspaceOf(m);
+        const FormationPath through = path(*ws, {{30, 30, 4.5}, {50, 30, 4.5}, {70, 30, 4.5}});
+        const AuditResult a = auditPlan(*ws, through);
+        const Verdict v = judgePlan(*ws, a, CostBreakdown{}, nullptr);
+        const Finding* f = first(v, "collision");
+        QVERIFY(f);
+        QVERIFY2(QString::fromStdString(f->message).contains("enters pine B's safety cylinder"), f->message.c_str());
+        QVERIFY2(QString::fromStdString(a.closestObstacle).contains("pine B"), a.closestObstacle.c_str());
+        for (const std::string& s : a.problems) QVERIFY2(QString::fromStdString(s).contains("pine B"), s.c_str());
+        const FlightCheck flown = checkFlight(*ws, through);
+        bool flownCollision = false;
+        for (const Finding& x : flown.findings)
+            if (x.kind == "flown_collision") {
+                flownCollision = true;
+                QVERIFY2(QString::fromStdString(x.message).contains("inside pine B's safety cylinder"), x.message.c_str());
+            }
+        QVERIFY(flownCollision);
+        for (const Finding& x : v.findings)
+            QVERIFY2(!QString::fromStdString(x.message).contains(QRegularExpression("obstacle [0-9]")), x.message.c_str());
+        // The unnamed obstacle, row 2: "obstacle 2", never its index 1.
+        const FormationPath unnamed = path(*ws, {{25, 20, 4.5}, {40, 6, 4.5}, {60, 15, 4.5}});
+        const Verdict u = judgePlan(*ws, auditPlan(*ws, unnamed), CostBreakdown{}, nullptr);
+        const Finding* g = first(u, "collision");
+        QVERIFY(g);
+        QVERIFY2(QString::fromStdString(g->message).contains("enters obstacle 2's safety cylinder"), g->message.c_str());
+        // Google Earth lists the placemarks by the same names.
+        const std::string kml = kmlText(*ws, through, m.name);
+        QVERIFY(kml.find("<name>tree 1</name>") != std::string::npos);
+        QVERIFY(kml.find("<name>obstacle 2</name>") != std::string::npos);
+        QVERIFY(kml.find("<name>pine B</name>") != std::string::npos);
+        // The mission's checks: a landing on the unnamed obstacle names its row, not an empty name.
+        Mission onIt = m;
+        onIt.landing = onIt.obstacles[1].center;
+        Diagnostics d;
+        validateMission(onIt, "named.mission.json", d);
+        bool said = false;
+        for (const Diagnostic& x : d.items)
+            if (x.field == "/landing" && x.message.find("inside obstacle") != std::string::npos) {
+                said = true;
+                QVERIFY2(x.message.find("inside obstacle 2 (") != std::string::npos, x.message.c_str());
+            }
+        QVERIFY2(said, d.toString().c_str());
     }
 
     void touchingTheGroundIsUnsafe() {

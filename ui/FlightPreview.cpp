@@ -164,11 +164,10 @@ void FlightPreview::attach(MapView* map, ThreeDView* view3d) {
     drawMarkers();
 }
 
-void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan, const QStringList& obstacleNames) {
+void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan) {
     setPlaying(false);
     clearMarkers();
     plan_ = std::move(plan);
-    obstacleNames_ = obstacleNames;
     worstDetail_ = WorstMoment{};
     const bool have = plan_ && plan_->workspace && !plan_->schedule.flights.empty();
     durationS_ = have ? plan_->flight.missionTimeS : 0.0;
@@ -311,9 +310,8 @@ QString FlightPreview::describeWorst() const {
             .arg(w.limitM, 0, 'f', 2)
             .arg(broken ? tr(": BROKEN by %1 m").arg(-w.headroomM, 0, 'f', 2) : tr(", %1 m to spare").arg(w.headroomM, 0, 'f', 2));
     case WorstMoment::Kind::Clearance: {
-        const int k = w.obstacle;
-        const QString obstacle = k >= 0 && k < obstacleNames_.size() && !obstacleNames_[k].isEmpty() ? obstacleNames_[k]
-                                                                                                    : tr("obstacle %1").arg(k + 1);
+        // Named as every message names it (the flight's metrics carry the workspace's name for it).
+        const QString obstacle = QString::fromStdString(obstacleName(*plan_->workspace, size_t(std::max(0, w.obstacle))));
         const QString drone = w.drones.empty() ? QString::fromStdString(plan_->flight.clearanceDrone) : name(w.drones[0]);
         return broken ? tr("Worst moment, at %1: %2 flies %3 m INSIDE %4's safety cylinder.").arg(when, drone).arg(-w.valueM, 0, 'f', 2).arg(obstacle)
                       : tr("Worst moment, at %1: %2 passes %3 m from %4's safety cylinder (the least clearance of the flight).")

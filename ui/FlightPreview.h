@@ -57,9 +57,7 @@ public:
     ~FlightPreview() override;
     // Where to draw the drones (either may be null).
     void attach(MapView* map, ThreeDView* view3d);
-    // obstacleNames: the mission's names for the workspace's obstacles, in order, for the worst moment's words
-    // (an obstacle without one is called by its 1-based row, as the table numbers it).
-    void setPlan(std::shared_ptr<const PlanResult> plan, const QStringList& obstacleNames = {});
+    void setPlan(std::shared_ptr<const PlanResult> plan);
 
     double timeS() const { return timeS_; }
     double durationS() const { return durationS_; }
@@ -112,7 +110,6 @@ private:
     QGraphicsItem* worstMarker_ = nullptr;
     WorstMoment worstDetail_;
     QString worstText_;
-    QStringList obstacleNames_;
     QString describeWorst() const;
     QPointer<Qt3DCore::QEntity> markers3d_;  // under the 3D view's root, which may go with its window
     std::vector<Qt3DCore::QTransform*> transforms3d_;

@@ -365,9 +365,7 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     map_->setPlan(r);
     profiles_->setPlan(r);
     threeD_->show(doc_->mission(), r->workspace, r);
-    QStringList obstacleNames;  // the worst moment names an obstacle as the table does
-    for (const ObstacleSpec& o : doc_->mission().obstacles) obstacleNames << QString::fromStdString(o.name);
-    flight_->setPlan(r, obstacleNames);
+    flight_->setPlan(r);
     export_->setEnabled(true);
     export_->setToolTip(r->status == PlanStatus::ReadyToFly ? tr("Export one mission file per drone")
                         : r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly: export needs an explicit override")

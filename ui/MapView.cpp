@@ -171,7 +171,7 @@ void MapView::rebuild() {
         auto* body = scene()->addEllipse(c.x() - r, c.y() - r, 2 * r, 2 * r, pen, QBrush(f));
         body->setZValue(2);
         body->setToolTip(QString("%1: radius %2 m, height %3 m, danger %4%5")
-                             .arg(QString::fromStdString(o.name)).arg(o.radiusM).arg(o.heightM).arg(o.danger)
+                             .arg(QString::fromStdString(obstacleName(o, k))).arg(o.radiusM).arg(o.heightM).arg(o.danger)
                              .arg(o.inspect ? ", inspected" : ""));
         keep(body);
         QPen ring(QColor(255, 80, 60), 0, Qt::DashLine);

@@ -115,8 +115,9 @@ QMenu* MapView::contextMenuAt(const QPoint& viewPos) {
     menu->addAction(tr("Set landing here"), this, [this, g] { doc_->setLanding(g); });
     if (hit >= 0) {
         menu->addSeparator();
-        const QString name = QString::fromStdString(doc_->mission().obstacles[size_t(hit)].name);
-        menu->addAction(tr("Delete obstacle \"%1\"").arg(name), this, [this, hit] {
+        const std::string name = doc_->mission().obstacles[size_t(hit)].name;
+        const QString which = name.empty() ? QString::number(hit + 1) : "\"" + QString::fromStdString(name) + "\"";  // its row without a name
+        menu->addAction(tr("Delete obstacle %1").arg(which), this, [this, hit] {
             selected_.clear();
             doc_->removeObstacles({hit});
             emit selectionChanged({});

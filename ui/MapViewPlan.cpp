@@ -104,7 +104,7 @@ void MapView::drawPlan() {
             QString why;
             for (size_t k = 0; k < ws.obstacles.size(); ++k)
                 if (legPenetrates(p[j], p[j + 1], ws.obstacles[k], safeR))
-                    why += tr("enters the safety cylinder of obstacle %1; ").arg(k + 1);
+                    why += tr("enters %1's safety cylinder; ").arg(QString::fromStdString(obstacleName(ws, k)));
             for (int s = 0; s <= 8; ++s) {
                 const Eigen::Vector3d q = p[j] + (s / 8.0) * (p[j + 1] - p[j]);
                 const double h = q.z() - ws.terrain->heightM(q.x(), q.y());

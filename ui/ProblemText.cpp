@@ -67,10 +67,11 @@ ProblemText problemText(const Diagnostic& d, const Mission& m) {
     static const QRegularExpression drone("^/(?:formation/drones|formation_offsets_m)/(\\d+)(?:/(\\w+))?");
     if (const auto o = obstacle.match(f); o.hasMatch()) {
         const size_t k = size_t(o.captured(1).toInt());
-        const QString name = k < m.obstacles.size() ? QString::fromStdString(m.obstacles[k].name) : QString::number(k + 1);
+        const bool named = k < m.obstacles.size() && !m.obstacles[k].name.empty();
         static const QMap<QString, const char*> columns = {{"radius_m", "Radius m"}, {"height_m", "Height m"}, {"danger", "Danger"},
                                                            {"center", "Latitude, Longitude"}, {"inspect", "Inspect"}};
-        t.place = tr("obstacle \"%1\"").arg(name);
+        // Its name, else its row (obstacleName), as everything else names it.
+        t.place = named ? tr("obstacle \"%1\"").arg(QString::fromStdString(m.obstacles[k].name)) : tr("obstacle %1").arg(k + 1);
         if (columns.contains(o.captured(2))) t.place += ", " + tr(columns.value(o.captured(2)));
         t.place += tr(" (Obstacles)");
     } else if (const auto dr = drone.match(f); dr.hasMatch()) {

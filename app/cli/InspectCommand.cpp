@@ -107,7 +107,7 @@ int runInspect(const Args& a) {
                 const double c = (spot - ws->obstacles[k].centerM).norm() - ws->obstacles[k].radiusM - single.drones.front().safeRadiusM;
                 if (c < 0) {
                     audit.safe = false;
-                    audit.problems.push_back("the landing descends inside obstacle " + std::to_string(k) + "'s safety cylinder");
+                    audit.problems.push_back("the landing descends inside " + obstacleName(*ws, k) + "'s safety cylinder");
                 }
             }
         for (const auto& pr : audit.problems) std::cerr << path << ": " << single.drones.front().name << ": " << pr << "\n";

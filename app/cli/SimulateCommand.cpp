@@ -79,8 +79,8 @@ std::vector<std::string> brokenLimits(const Workspace& ws, const FlightMetrics& 
     std::vector<std::string> broken;
     auto at = [&](double t) { return utcTimeOfDay(t) + " UTC (" + formatText("%+.1f", t - startS) + " s)"; };
     if (fm.hasObstacles && fm.leastClearanceM < 0)
-        broken.push_back(fm.clearanceDrone + " passes " + formatText("%.2f", -fm.leastClearanceM) + " m inside obstacle " +
-                         std::to_string(fm.clearanceObstacle + 1) + "'s safety cylinder at " + at(fm.leastClearanceAtS));
+        broken.push_back(fm.clearanceDrone + " passes " + formatText("%.2f", -fm.leastClearanceM) + " m inside " +
+                         obstacleName(ws, size_t(fm.clearanceObstacle)) + "'s safety cylinder at " + at(fm.leastClearanceAtS));
     if (fm.worstSeparationDeficitM > 0)
         broken.push_back(fm.separationPair + " come " + formatText("%.2f", fm.minSeparationM) + " m apart at " + at(fm.minSeparationAtS) +
                          " (least allowed " + formatText("%.2f", fm.separationRequiredM) + " m: their safe radii plus " +

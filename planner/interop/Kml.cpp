@@ -66,7 +66,7 @@ std::string kmlText(const Workspace& ws, const FormationPath& path, const std::s
     k << "<Folder><name>Obstacles</name>\n";
     for (size_t o = 0; o < ws.obstacles.size(); ++o) {
         const Obstacle& ob = ws.obstacles[o];
-        k << "<Placemark><name>obstacle " << o << "</name><styleUrl>#obstacle</styleUrl><Polygon><extrude>1</extrude>"
+        k << "<Placemark><name>" << escape(obstacleName(ws, o)) << "</name><styleUrl>#obstacle</styleUrl><Polygon><extrude>1</extrude>"
           << "<altitudeMode>relativeToGround</altitudeMode><outerBoundaryIs><LinearRing><coordinates>\n";
         for (int a = 0; a <= 36; ++a) {
             const double t = 2 * M_PI * a / 36;

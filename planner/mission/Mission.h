@@ -118,6 +118,10 @@ struct Mission {
     bool fromScene = false;   // loaded from the benchmark scene format
 };
 
+// How an obstacle is named wherever the operator reads about it: its own name, else "obstacle N" by its 1-based
+// row (row: its index in the mission + 1), as the Obstacles table numbers its rows.
+std::string obstacleName(const ObstacleSpec& obstacle, size_t index);
+
 // The paper's triangle: head 2 m forward, two drones 2 m aside and 1 m back.
 std::vector<DroneSpec> paperTriangle(double safeRadiusM = 0.5);
 

@@ -13,6 +13,10 @@ namespace fp {
 
 using nlohmann::json;
 
+std::string obstacleName(const ObstacleSpec& o, size_t index) {
+    return o.name.empty() ? "obstacle " + std::to_string(index + 1) : o.name;
+}
+
 std::vector<DroneSpec> paperTriangle(double safeRadiusM) {
     return {{"UAV1", {0, 2, 0}, safeRadiusM}, {"UAV2", {-2, -1, 0}, safeRadiusM}, {"UAV3", {2, -1, 0}, safeRadiusM}};
 }

@@ -125,10 +125,17 @@ struct Checker {
                g.lonDeg <= m.workspaceNe.lonDeg;
     }
 
+    // An obstacle as the messages quote it: "its name", else obstacle N by its 1-based row (obstacleName), as the
+    // table numbers it; withWord: obstacle "its name".
+    static std::string quoted(const ObstacleSpec& o, size_t k, bool withWord = false) {
+        return o.name.empty() ? obstacleName(o, k) : (withWord ? "obstacle \"" : "\"") + shortQuote(o.name) + "\"";
+    }
+
     // An obstacle wholly outside the box is a mistake in its position (a dropped digit moves it thousands of
     // kilometres), not an obstacle of this mission: Plan waits until it is corrected or deleted. One that reaches
     // into the box from outside (a tree on its edge) still counts, with a warning.
-    void outsideTheBox(const ObstacleSpec& o, const std::string& p) {
+
+    void outsideTheBox(const ObstacleSpec& o, size_t k, const std::string& p) {
         const double mPerDeg = 111320.0, pi = 3.14159265358979;
         const double beyondNorthDeg = o.center.latDeg > m.workspaceNe.latDeg   ? o.center.latDeg - m.workspaceNe.latDeg
                                       : o.center.latDeg < m.workspaceSw.latDeg ? o.center.latDeg - m.workspaceSw.latDeg
@@ -138,7 +145,7 @@ struct Checker {
                                                                               : 0.0;
         const double northM = beyondNorthDeg * mPerDeg, eastM = beyondEastDeg * mPerDeg * std::cos(o.center.latDeg * pi / 180.0);
         const double gapM = std::hypot(northM, eastM) - o.radiusM;
-        const std::string name = "\"" + shortQuote(o.name) + "\"";
+        const std::string name = quoted(o, k);
         if (gapM <= 0) {
             d.warning(file, p, name + "'s centre is outside the workspace box, but it reaches into it; it counts.", "");
             return;
@@ -226,7 +233,7 @@ struct Checker {
             else range(o.heightM, 0, kMaxObstacleHeightM, p + "/height_m", "m", true);
             if (o.danger <= 0) err(p + "/danger", "danger level must be > 0, got " + fmt(o.danger) + ".", "use 1 for an ordinary obstacle, more for worse.");
             else range(o.danger, 0, kMaxDanger, p + "/danger", "", true);
-            if (boxOk && onEarth(o.center) && !inBox(o.center)) outsideTheBox(o, p);
+            if (boxOk && onEarth(o.center) && !inBox(o.center)) outsideTheBox(o, i, p);
         }
 
         if (m.drones.empty()) {
@@ -310,8 +317,8 @@ struct Checker {
                 const Obstacle& o = ws->obstacles[k];
                 const double dist = (s.centroid - o.centerM).norm();
                 if (dist < o.radiusM)
-                    err(s.field, std::string(isTakeoff ? "take-off" : "landing") + " is inside obstacle \"" + m.obstacles[k].name +
-                                     "\" (" + fmt(dist) + " m from its centre, radius " + fmt(o.radiusM) + " m).",
+                    err(s.field, std::string(isTakeoff ? "take-off" : "landing") + " is inside " + quoted(m.obstacles[k], k, true) +
+                                     " (" + fmt(dist) + " m from its centre, radius " + fmt(o.radiusM) + " m).",
                         "move it at least " + fmt(o.radiusM + ws->formationRadiusM + ws->largestSafeRadiusM) + " m from the obstacle's centre.");
             }
             for (size_t i = 0; i < ws->drones.size(); ++i) {
@@ -338,8 +345,8 @@ struct Checker {
                     const Obstacle& o = ws->obstacles[k];
                     const double clearance = (spot - o.centerM).norm() - o.radiusM - dr.safeRadiusM;
                     if (clearance < 0)
-                        err(s.field, dr.name + "'s " + (isTakeoff ? "take-off" : "landing") + " spot is inside obstacle \"" +
-                                         m.obstacles[k].name + "\" (short of its safe radius by " + fmt(-clearance) + " m).",
+                        err(s.field, dr.name + "'s " + (isTakeoff ? "take-off" : "landing") + " spot is inside " +
+                                         quoted(m.obstacles[k], k, true) + " (short of its safe radius by " + fmt(-clearance) + " m).",
                             "move the " + std::string(isTakeoff ? "take-off" : "landing") + " so every drone stands clear.");
                 }
             }

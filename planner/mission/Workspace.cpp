@@ -67,6 +67,11 @@ void measureCurvature(Workspace& ws) {
 
 } // namespace
 
+std::string obstacleName(const Workspace& ws, size_t k) {
+    if (k < ws.obstacles.size() && !ws.obstacles[k].name.empty()) return ws.obstacles[k].name;
+    return "obstacle " + std::to_string(k + 1);
+}
+
 std::shared_ptr<const Workspace> buildWorkspace(const Mission& m, Diagnostics& diags) {
     auto ws = std::make_shared<Workspace>();
     ws->frame = LocalFrame(m.workspaceSw);
@@ -99,6 +104,7 @@ std::shared_ptr<const Workspace> buildWorkspace(const Mission& m, Diagnostics& d
     ws->maxHeightM = m.maxHeightM;
     for (const auto& o : m.obstacles) {
         Obstacle ob;
+        ob.name = obstacleName(o, ws->obstacles.size());
         ob.centerM = ws->frame.toLocal(o.center);
         ob.radiusM = o.radiusM;
         ob.heightM = o.heightM;

@@ -13,6 +13,9 @@ namespace fp {
 
 // A vertical cylinder in the local frame. topM is absolute (terrain datum): ground at the centre plus height.
 struct Obstacle {
+    // As every message, the map and the table name it: the mission's name, else "obstacle N" by its 1-based row
+    // (buildWorkspace gives it; obstacleName covers a workspace built by hand).
+    std::string name;
     Eigen::Vector2d centerM;
     double radiusM = 0.0;
     double heightM = 0.0;
@@ -56,6 +59,9 @@ struct Workspace {
 
     double cruiseHeightAboveGroundM() const { return 0.5 * (altitudeBandM.minM + altitudeBandM.maxM); }
 };
+
+// Obstacle k's name as messages give it (Obstacle::name).
+std::string obstacleName(const Workspace& ws, size_t k);
 
 // Builds the terrain and the local frame. Fails (diagnostics) only where the terrain cannot be made.
 std::shared_ptr<const Workspace> buildWorkspace(const Mission& mission, Diagnostics& diags);

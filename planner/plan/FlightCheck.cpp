@@ -46,7 +46,7 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
     if (f.hasObstacles && f.leastClearanceM < 0)
         c.findings.push_back({FindingSeverity::Safety, "flown_collision", f.clearanceDrone, legAt(f.leastClearanceAtS), -f.leastClearanceM,
                               "flown as ArduCopter flies the files, " + f.clearanceDrone + " passes " + formatText("%.2f", -f.leastClearanceM) +
-                                  " m inside obstacle " + std::to_string(f.clearanceObstacle + 1) + "'s safety cylinder" + onLeg(f.leastClearanceAtS) +
+                                  " m inside " + obstacleName(ws, size_t(f.clearanceObstacle)) + "'s safety cylinder" + onLeg(f.leastClearanceAtS) +
                                   " at " + clockText(f.leastClearanceAtS, start)});
     if (f.worstSeparationDeficitM > 0) {
         const double touchingM = f.separationRequiredM - ws.flight.separationMarginM;

@@ -404,7 +404,7 @@ FlightSchedule scheduleFlight(const Workspace& ws, const FormationPath& path, co
                 changed = true;
             } else if (w >= 0) {
                 stopAt.insert(w);
-                reasonAt[size_t(w)] = "the rounded corner would bring " + fm.clearanceDrone + " into obstacle " + std::to_string(fm.clearanceObstacle + 1) +
+                reasonAt[size_t(w)] = "the rounded corner would bring " + fm.clearanceDrone + " into " + obstacleName(ws, size_t(fm.clearanceObstacle)) +
                                       "'s safety cylinder";
                 changed = true;
             }

@@ -53,13 +53,13 @@ AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double spa
                 }
                 if (clearance < r.minClearanceM) {
                     r.minClearanceM = clearance;
-                    r.closestObstacle = ws.drones[i].name + " / obstacle " + std::to_string(k);
+                    r.closestObstacle = ws.drones[i].name + " / " + obstacleName(ws, k);
                 }
                 if (clearance < 0) {
                     r.safe = false;
                     r.penetrations.push_back({i, int(j), k, -clearance});
                     s.str("");
-                    s << ws.drones[i].name << " leg " << j << " enters obstacle " << k << "'s safety cylinder by " << -clearance << " m";
+                    s << ws.drones[i].name << " leg " << j << " enters " << obstacleName(ws, k) << "'s safety cylinder by " << -clearance << " m";
                     r.problems.push_back(s.str());
                 }
             }

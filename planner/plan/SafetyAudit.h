@@ -36,7 +36,7 @@ struct AuditResult {
     int nonFiniteLegs = 0;          // legs with a NaN or infinite end (from a ground-station file): not safe
     bool touchesGround = false;
     double minClearanceM = 1e9;     // least distance beyond the safe radius to an obstacle a leg flies beside (or over)
-    std::string closestObstacle;    // "drone / obstacle index"; empty when there is no obstacle (minClearanceM then means nothing)
+    std::string closestObstacle;    // "drone / obstacle's name" (obstacleName); empty when there is no obstacle (minClearanceM then means nothing)
     bool hasClearance() const { return !closestObstacle.empty(); }
     double minHeightAboveTerrainM = 1e9;
     double maxHeightAboveTerrainM = -1e9;

@@ -73,8 +73,8 @@ Verdict judgePlan(const Workspace& ws, const AuditResult& a, const CostBreakdown
     std::stable_sort(pen.begin(), pen.end(), [](const auto& x, const auto& y) { return x.depthM > y.depthM; });
     for (const auto& p : pen)
         v.add({FindingSeverity::Safety, "collision", drone(p.drone), p.leg, p.depthM,
-               drone(p.drone) + " leg " + std::to_string(p.leg) + " enters obstacle " + std::to_string(p.obstacle) +
-                   "'s safety cylinder by " + metres(p.depthM)});
+               drone(p.drone) + " leg " + std::to_string(p.leg) + " enters " + obstacleName(ws, p.obstacle) + "'s safety cylinder by " +
+                   metres(p.depthM)});
     for (const auto& e : a.bandExcursions)
         if (e.minHeightM <= 0)
             v.add({FindingSeverity::Safety, "ground_contact", drone(e.drone), e.leg, -e.minHeightM,
