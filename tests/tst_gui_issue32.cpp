@@ -4,6 +4,7 @@
 #include "GuiTestWindow.h"
 
 #include "MainWindow.h"
+#include "ExportDialog.h"
 #include "MapView.h"
 #include "MissionDocument.h"
 #include "PlacesPanel.h"
@@ -31,6 +32,7 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <QtTest>
 
 using namespace fp;
@@ -168,6 +170,59 @@ private slots:
         const QStringList tips = cylinderTips(map);
         QVERIFY(!tips.isEmpty());
         for (const QString& t : tips) QVERIFY2(namesOne(t) && !t.contains(index), qPrintable(t));
+    }
+
+    // Defect 6: a waypoint drag could not be undone (Undo was disabled), a later mission edit threw the edited
+    // plan away for good, and the edit's verdict blamed the optimiser ("No safe path found ... check that a
+    // corridor exists"). Now the drag is an undo step, a mission edit sets the plan aside until Undo brings the
+    // mission back, and the verdict speaks of the edit.
+    void planEditsAreUndoStepsAndSurviveAMissionEditsUndo() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        QVERIFY(planIn(w));
+        const auto planned = w.currentPlan();
+        const Workspace& ws = *planned->workspace;
+        QUndoStack* undo = w.document()->undoStack();
+        const int before = undo->index();
+        MapView* map = w.map();
+        map->fitMission();
+        map->setTool(MapView::Tool::Select);
+        const size_t j = planned->path.centroid.size() / 2;
+        drag(map->viewport(), viewOf(map, ws, planned->path.centroid[j].head<2>()), viewOf(map, ws, ws.obstacles[1].centerM));
+        const auto edited = w.currentPlan();
+        QVERIFY(edited && edited != planned);
+        QCOMPARE(int(edited->status), int(PlanStatus::Unsafe));
+        QVERIFY2(w.resultsText().contains("Edited by hand. The edited path is NOT safe") && !w.resultsText().contains("No safe path found") &&
+                     !w.resultsText().contains("corridor"),
+                 qPrintable(w.resultsText()));
+        QVERIFY(undo->canUndo());
+        QCOMPARE(undo->index(), before + 1);
+        undo->undo();
+        QCOMPARE(w.currentPlan(), planned);
+        QCOMPARE(w.map()->violatingLegs(), 0);
+        undo->redo();
+        QCOMPARE(w.currentPlan(), edited);
+        QVERIFY(w.resultsText().contains("The edited path is NOT safe"));
+        // A mission edit after it: the plan is set aside, and Undo of the edit brings the edited plan back.
+        Mission m = w.document()->mission();
+        m.obstacles[0].heightM += 1.0;
+        w.document()->apply(m, "taller tree 1");
+        QVERIFY(!w.currentPlan());
+        QVERIFY(!w.exportAction()->isEnabled());
+        QVERIFY2(w.resultsText().contains("Undo"), qPrintable(w.resultsText()));
+        undo->undo();
+        QCOMPARE(w.currentPlan(), edited);
+        QVERIFY(w.exportAction()->isEnabled());
+        undo->undo();
+        QCOMPARE(w.currentPlan(), planned);
+        undo->redo();
+        undo->redo();
+        QVERIFY(!w.currentPlan());  // the taller tree again: no plan is for it
+        // The export dialog's verdict of the edited plan speaks of the edit as well.
+        undo->undo();
+        ExportDialog dialog(w.currentPlan());
+        QVERIFY2(dialog.warningText().contains("The edited path is NOT safe") && !dialog.warningText().contains("corridor"),
+                 qPrintable(dialog.warningText()));
     }
 
     // Defect 5: after retyping the landing the cylinders were drawn as stubs, back after Ctrl+Z; on the real tile

@@ -51,6 +51,8 @@
 #include <QTableView>
 #include <QScreen>
 #include <QTimer>
+#include <QUndoCommand>
+#include <QUndoStack>
 #include <QToolBar>
 #include <QToolButton>
 #include <QAbstractSpinBox>
@@ -271,16 +273,70 @@ void MainWindow::buildDocks() {
         // The results describe a plan for the mission as it was: say so rather than show a verdict that no
         // longer holds.
         if (planFromHere_) planFromHere_->setEnabled(false);
-        if (!planner_->isRunning() && currentPlan_)
-            results_->setText(tr("<b>NO CURRENT PLAN</b><br>The mission changed after the last plan was made; the figures no longer apply. Plan again (Ctrl+P)."));
+        if (currentPlan_) {
+            // Set aside, not thrown away: Undo back to the mission it is for brings it back, hand edits and all.
+            setAside_ = {currentPlan_, currentPlanMission_, planUndoIndex_};
+            if (!planner_->isRunning()) {
+                results_->setText(tr("<b>NO CURRENT PLAN</b><br>The mission changed after the last plan was made; the figures no longer apply. "
+                                     "Plan again (Ctrl+P), or Undo (Ctrl+Z) the change to have the plan back."));
+                statusBar()->showMessage(tr("The mission changed: the plan is set aside. Undo (Ctrl+Z) brings it back."), 8000);
+            }
+        }
         currentPlan_.reset();
+    });
+    // The undo step the shown plan goes with; back at the step a plan was set aside at (an Undo, or a Redo after
+    // one), with the mission as it was then, that plan again. (The stack's index moves after the edit's changed().)
+    connect(doc_->undoStack(), &QUndoStack::indexChanged, this, [this](int index) {
+        if (currentPlan_) {
+            planUndoIndex_ = index;
+            return;
+        }
+        if (setAside_.plan && !planner_->isRunning() && index == setAside_.undoIndex && missionToJsonText(doc_->mission()) == setAside_.mission) {
+            const auto back = setAside_.plan;
+            currentPlanMission_ = setAside_.mission;
+            planUndoIndex_ = index;
+            showPlan(back);
+            statusBar()->showMessage(tr("The plan for this mission is back: %1").arg(QString::fromStdString(back->message)), 15000);
+        }
     });
 }
 
-void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid) {
+// A plan edit as an undo step: the plan before and after it. It acts only while the plan it leaves is the one
+// shown (a later run or a mission edit has replaced it otherwise, and there is nothing of it to undo).
+class PlanEditCommand : public QUndoCommand {
+public:
+    PlanEditCommand(MainWindow* w, std::shared_ptr<const PlanResult> before, std::shared_ptr<const PlanResult> after, const QString& text,
+                    int gesture)
+        : QUndoCommand(text), w_(w), before_(std::move(before)), after_(std::move(after)), gesture_(gesture) {}
+    void undo() override { swap(after_, before_); }
+    void redo() override { swap(before_, after_); }
+    // The moves of one drag are one step (the map's gesture ids are the mission edits' too: those are another
+    // kind of command and never merge with this).
+    int id() const override { return gesture_ < 0 ? -1 : kPlanEditIdBase + gesture_ % kPlanEditIdBase; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* o = dynamic_cast<const PlanEditCommand*>(other);
+        if (!o || o->id() != id() || id() < 0 || o->before_ != after_) return false;
+        after_ = o->after_;
+        return true;
+    }
+    static constexpr int kPlanEditIdBase = 1 << 29;
+
+private:
+    void swap(const std::shared_ptr<const PlanResult>& from, const std::shared_ptr<const PlanResult>& to) {
+        if (w_->currentPlan_ != from || w_->planner_->isRunning()) return;
+        w_->showPlan(to);
+    }
+    MainWindow* w_;
+    std::shared_ptr<const PlanResult> before_, after_;
+    int gesture_;
+};
+
+void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture) {
     if (!currentPlan_ || planner_->isRunning()) return;
     // Re-judged at once (cost, audit, verdict) and shown everywhere the plan is: what is exported is this path.
-    showPlan(std::make_shared<const PlanResult>(reviewEditedPath(*currentPlan_, centroid)));
+    // One undo step (Edit > Undo "Move waypoint", one for the whole drag), which shows the plan as it was.
+    auto edited = std::make_shared<const PlanResult>(reviewEditedPath(*currentPlan_, centroid));
+    doc_->undoStack()->push(new PlanEditCommand(this, currentPlan_, edited, gesture >= 0 ? tr("Move waypoint") : tr("Edit the planned path"), gesture));
 }
 
 void MainWindow::planFromHereNow() {
@@ -330,6 +386,9 @@ void MainWindow::planFinished() {
         results_->setText(tr("The mission changed while planning; plan again."));
         return;
     }
+    currentPlanMission_ = plannedMission_;
+    planUndoIndex_ = doc_->undoStack()->index();
+    setAside_ = {};
     showPlan(r);
 }
 

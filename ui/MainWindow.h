@@ -68,7 +68,8 @@ public:
     // The plan shown and exported: the last run's, or that path as the operator edited it on the map.
     std::shared_ptr<const PlanResult> currentPlan() const { return currentPlan_; }
     // A centroid path edited by hand (take-off .. landing, local frame): re-judged and shown at once.
-    void editPlan(const std::vector<Eigen::Vector3d>& centroid);
+    // Each edit is an undo step; the moves of one drag (the same gesture >= 0) merge into one.
+    void editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture = -1);
     // Mission > Plan from here: plan again starting from the edited path.
     void planFromHereNow();
     QAction* planFromHereAction() const { return planFromHere_; }
@@ -133,6 +134,7 @@ private:
     void startPlan(const std::vector<Eigen::Vector3d>& startCentroid = {});
     void planFinished();
     void showPlan(std::shared_ptr<const PlanResult> plan);
+    friend class PlanEditCommand;
 
     MissionDocument* doc_;
     MapView* map_;
@@ -162,6 +164,15 @@ private:
     bool previewsWanted_ = false;
     void showPendingPreview();
     std::string plannedMission_;  // the mission text the last plan was made for
+    std::string currentPlanMission_;  // the mission text currentPlan_ is for
+    int planUndoIndex_ = -1;          // and the undo step it goes with
+    // The plan a mission edit set aside (with the mission text it is for and the undo step it was current at):
+    // an Undo back to that mission brings it back, hand edits and all.
+    struct SetAside {
+        std::shared_ptr<const PlanResult> plan;
+        std::string mission;
+        int undoIndex = -1;
+    } setAside_;
     QMenu* recentMenu_ = nullptr;
     QLabel *statusGeo_, *statusLocal_, *statusTerrain_;
     QTimer* autosaveTimer_;

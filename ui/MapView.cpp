@@ -442,7 +442,7 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
         if (!plan_ || !plan_->workspace || dragWaypoint_ < 1 || dragWaypoint_ + 1 >= int(plan_->path.centroid.size())) return;
         std::vector<Eigen::Vector3d> c = plan_->path.centroid;
         c[size_t(dragWaypoint_)].head<2>() = plan_->workspace->frame.toLocal(geoFromScene(s));
-        emit centroidEdited(c);  // the window sets the re-judged plan back here
+        emit centroidEdited(c, gesture_);  // the window sets the re-judged plan back here
         return;
     }
     case Drag::Takeoff: doc_->setTakeoff(geoFromScene(s), gesture_); return;

@@ -83,7 +83,8 @@ signals:
     void selectionChanged(const QList<int>& obstacles);
     // The operator edited the plan's centroid path (dragged, inserted or deleted a waypoint): the whole new
     // path, take-off and landing included, in the plan's local frame. The window re-judges it.
-    void centroidEdited(const std::vector<Eigen::Vector3d>& centroid);
+    // gesture: the drag's id, the same for every move of one drag (one undo step), -1 for a one-off edit.
+    void centroidEdited(const std::vector<Eigen::Vector3d>& centroid, int gesture = -1);
     void cursorMoved(const fp::GeoPoint& position, const QPointF& localM, double terrainM, bool terrainKnown);
 
 protected:

@@ -24,8 +24,9 @@ public:
     void redo() override { doc_->restore(after_); }
     int id() const override { return mergeId_; }
     bool mergeWith(const QUndoCommand* other) override {
-        if (other->id() != id() || id() < 0) return false;
-        after_ = static_cast<const EditCommand*>(other)->after_;
+        const auto* o = dynamic_cast<const EditCommand*>(other);
+        if (!o || other->id() != id() || id() < 0) return false;
+        after_ = o->after_;
         return true;
     }
 

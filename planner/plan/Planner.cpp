@@ -76,8 +76,12 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route) {
         break;
     case VerdictLevel::Unsafe:
         r.status = PlanStatus::Unsafe;
-        msg << "No safe path found: in the best path found, " << r.verdict.describe(FindingSeverity::Safety, 1) << "." << routeNote
-            << " Check that a corridor wide enough for the formation exists between take-off and landing, or lower obstacles, move take-off/landing, or narrow the formation.";
+        if (r.editedByHand)  // the operator's path, not the optimiser's: say what the edit did, not that no path exists
+            msg << "The edited path is NOT safe: " << r.verdict.describe(FindingSeverity::Safety, 1) << "." << routeNote
+                << " Move the waypoint clear, undo the edit, or plan again.";
+        else
+            msg << "No safe path found: in the best path found, " << r.verdict.describe(FindingSeverity::Safety, 1) << "." << routeNote
+                << " Check that a corridor wide enough for the formation exists between take-off and landing, or lower obstacles, move take-off/landing, or narrow the formation.";
         break;
     }
     if (r.optimizer.cancelled) {
@@ -104,6 +108,7 @@ PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vec
     r.audit = auditPlan(*r.workspace, r.path);
     r.optimizer.cancelled = false;
     r.waypoints = int(centroid.size()) - 2;
+    r.editedByHand = true;
     judgeAndDescribe(r, nullptr);
     r.message = "Edited by hand. " + r.message;
     return r;
@@ -114,7 +119,8 @@ PlanResult rescheduleFlight(const PlanResult& base, const FlightCheckOptions& op
     if (!r.workspace || r.status == PlanStatus::Invalid) return r;
     r.flightOptions = options;
     const bool cancelled = r.optimizer.cancelled;
-    judgeAndDescribe(r, r.route.found || r.route.reason.empty() ? nullptr : &r.route);
+    judgeAndDescribe(r, r.editedByHand || r.route.found || r.route.reason.empty() ? nullptr : &r.route);
+    if (r.editedByHand) r.message = "Edited by hand. " + r.message;  // as reviewEditedPath says it
     r.optimizer.cancelled = cancelled;
     return r;
 }

@@ -56,6 +56,7 @@ const char* headline(PlanStatus s);  // "Ready to fly", "Collision-free but NOT 
 struct PlanResult {
     PlanStatus status = PlanStatus::Invalid;
     std::string message;                 // one plain sentence for the operator
+    bool editedByHand = false;           // the path is the operator's edit of a planned one (reviewEditedPath)
     bool threadsRefused = false;         // Invalid because the system would not start the threads asked for
     std::shared_ptr<const Workspace> workspace;
     FormationPath path;                  // what is flown and exported
