@@ -12,6 +12,7 @@
 #include "SceneBuilder.h"
 #include "ThreeDView.h"
 
+#include "export/WaypointsWriter.h"
 #include "mission/MissionJson.h"
 #include "mission/Workspace.h"
 #include "plan/Planner.h"
@@ -29,6 +30,9 @@
 
 #include <QAction>
 #include <QGraphicsItem>
+#include <QLabel>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -223,6 +227,47 @@ private slots:
         ExportDialog dialog(w.currentPlan());
         QVERIFY2(dialog.warningText().contains("The edited path is NOT safe") && !dialog.warningText().contains("corridor"),
                  qPrintable(dialog.warningText()));
+    }
+
+    // Defect 4: Mission settings said "(amsl)" of a DEM that states no datum and of flat ground, and the absolute
+    // frame was refused for want of a datum no panel could set. The label says what is known; Site elevation sets it.
+    void theDatumIsSaidAsItIsAndCanBeSet() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        auto* label = w.findChild<QLabel*>("terrainLabel");
+        auto* site = w.findChild<QDoubleSpinBox*>("siteElevation");
+        QVERIFY(label && site);
+        QVERIFY2(!label->text().contains("amsl") && label->text().contains("no sea-level datum"), qPrintable(label->text()));
+        QVERIFY(site->isEnabled());
+        QCOMPARE(site->text(), QString("not stated"));
+        // A DEM that states no datum, and flat ground: no datum either. (The DEM copied: GDAL leaves an .aux.xml.)
+        QTemporaryDir dir;
+        const QString dem = dir.filePath("dem.tif");
+        QVERIFY(QFile::copy(sourcePath("maps/orchard-dem.tif"), dem));
+        QVERIFY(w.setDemFile(dem));
+        QVERIFY2(!label->text().contains("amsl") && label->text().contains("no sea-level datum"), qPrintable(label->text()));
+        w.document()->undoStack()->undo();
+        Mission flat = w.document()->mission();
+        flat.terrain.kind = TerrainSpec::Kind::Flat;
+        w.document()->apply(flat, "flat");
+        QVERIFY2(!label->text().contains("amsl") && label->text().contains("no sea-level datum"), qPrintable(label->text()));
+        w.document()->undoStack()->undo();
+        // The site elevation, typed: one undo step, the label and the export's absolute frame follow.
+        const int steps = w.document()->undoStack()->index();
+        site->setValue(12.0);
+        emit site->editingFinished();
+        QCOMPARE(w.document()->undoStack()->index(), steps + 1);
+        QVERIFY(w.document()->mission().siteElevationAmslM && *w.document()->mission().siteElevationAmslM == 12.0);
+        QVERIFY2(label->text().contains("site elevation"), qPrintable(label->text()));
+        QVERIFY(planIn(w));
+        ExportDialog dialog(w.currentPlan());
+        dialog.frameBox()->setCurrentIndex(int(AltitudeFrame::Absolute));
+        QVERIFY2(dialog.frameNoteText().startsWith("Absolute altitudes from the mission's site elevation, 12.000 m above sea level at take-off"),
+                 qPrintable(dialog.frameNoteText()));
+        // Back to "not stated" with the spin box's lowest value.
+        site->setValue(site->minimum());
+        emit site->editingFinished();
+        QVERIFY(!w.document()->mission().siteElevationAmslM);
     }
 
     // Defect 5: after retyping the landing the cylinders were drawn as stubs, back after Ctrl+Z; on the real tile

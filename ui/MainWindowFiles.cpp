@@ -259,7 +259,13 @@ bool MainWindow::setDemFile(const QString& path) {
     Mission m = doc_->mission();
     m.terrain.kind = TerrainSpec::Kind::Dem;
     m.terrain.demFile = dem;
-    m.terrain.verticalDatum = path.contains(".hgt", Qt::CaseInsensitive) ? "egm96" : "amsl";
+    // An SRTM tile's heights are above the EGM96 geoid (as a mission file reads one); another file states no datum
+    // here (the site elevation in Mission settings gives sea level), whatever the last terrain stated.
+    const bool srtm = path.contains(".hgt", Qt::CaseInsensitive);
+    m.terrain.verticalDatum = srtm ? "egm96" : "amsl";
+    m.terrain.datumStated = srtm;
+    m.terrain.datumAmslM = 0.0;
+    if (srtm) m.siteElevationAmslM.reset();  // the tile states it: the two may not both be given
     doc_->apply(m, tr("DEM terrain"));
     return true;
 }

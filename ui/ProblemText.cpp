@@ -42,6 +42,8 @@ QString settingName(const QString& f) {
         {"/formation_offsets_m", "Formation"},
         {"/formation", "Formation"},
         {"/workspace", "Workspace box (tool B)"},
+        {"/site_elevation_amsl_m", "Site elevation (Mission settings)"},
+        {"/flight/vehicle_params", "Vehicle parameters (Mission > Vehicle parameters)"},
         {"/takeoff", "Take-off (tool T)"},
         {"/landing", "Landing (tool L)"},
     };

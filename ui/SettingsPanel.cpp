@@ -27,6 +27,7 @@
 namespace fp {
 
 namespace {
+constexpr double kSiteElevationUnset = -500.0;  // the spin box's minimum: no site elevation in the mission
 QDoubleSpinBox* number(double lo, double hi, double step, const QString& tip) {
     auto* s = new QDoubleSpinBox;
     s->setRange(lo, hi);
@@ -66,6 +67,10 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
                               "docs/planner.md), cmaes the strongest on these missions (docs/results.md); each item says what it is"));
     terrain_ = new QLabel;
     terrain_->setWordWrap(true);
+    terrain_->setObjectName("terrainLabel");
+    siteElevation_ = number(kSiteElevationUnset, 9000, 1, QString());
+    siteElevation_->setObjectName("siteElevation");
+    siteElevation_->setSpecialValueText(tr("not stated"));
     altMin_->setObjectName("altitudeBandMin");
     altMax_->setObjectName("altitudeBandMax");
     form->addRow(tr("Altitude band min m"), altMin_);
@@ -74,6 +79,7 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
     form->addRow(tr("Inspection band max m"), inspMax_);
     form->addRow(tr("Box height m"), maxHeight_);
     form->addRow(tr("Terrain"), terrain_);
+    form->addRow(tr("Site elevation m"), siteElevation_);
     form->addRow(tr("Cost of length"), pRange_);
     form->addRow(tr("Cost of obstacles"), pSafe_);
     form->addRow(tr("Cost of altitude"), pAlt_);
@@ -110,6 +116,10 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
         Mission m = doc_->mission();
         m.terrain.kind = TerrainSpec::Kind::Flat;
         m.terrain.flatElevationM = h;
+        // An earlier terrain's datum is not this ground's (the site elevation, the operator's, stays).
+        m.terrain.datumStated = false;
+        m.terrain.datumAmslM = 0.0;
+        m.terrain.verticalDatum = "amsl";
         doc_->apply(m, tr("Flat terrain"));
     });
     // The window checks the file is a DEM before the mission takes it (Mission > Set DEM does the same).
@@ -145,7 +155,7 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
         connect(box, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
     }
     form->addRow(gepso);
-    for (QDoubleSpinBox* s : {altMin_, altMax_, inspMin_, inspMax_, maxHeight_, pRange_, pSafe_, pAlt_, pMission_})
+    for (QDoubleSpinBox* s : {altMin_, altMax_, inspMin_, inspMax_, maxHeight_, pRange_, pSafe_, pAlt_, pMission_, siteElevation_})
         connect(s, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
     for (QSpinBox* s : {waypoints_, particles_, iterations_, seed_}) connect(s, &QSpinBox::editingFinished, this, &SettingsPanel::commit);
     connect(algorithm_, &QComboBox::currentTextChanged, this, [this] { if (!refreshing_) commit(); });
@@ -173,7 +183,27 @@ void SettingsPanel::refresh() {
     const char* kinds[] = {"flat", "slope + hill formula", "height grid", "DEM"};
     QString t = tr(kinds[int(m.terrain.kind)]);
     if (m.terrain.kind == TerrainSpec::Kind::Dem) t += ": " + QString::fromStdString(m.terrain.demFile).section('/', -1);
-    terrain_->setText(t + " (" + QString::fromStdString(m.terrain.verticalDatum) + ")");
+    // The datum only where the mission states one: an untagged DEM or a flat ground's heights are above
+    // something unknown, which the relative frames need not know and the absolute frame must.
+    const QString datum = QString::fromStdString(m.terrain.verticalDatum);
+    if (m.terrain.datumStated)
+        t += m.terrain.kind == TerrainSpec::Kind::Dem ? tr(" (heights above sea level: %1)").arg(datum == "egm96" ? tr("EGM96 geoid") : datum == "ellipsoid" ? tr("WGS 84 ellipsoid") : tr("mean sea level"))
+                                                       : tr(" (datum %1 m above sea level)").arg(m.terrain.datumAmslM);
+    else if (m.siteElevationAmslM)
+        t += tr(" (sea level from the site elevation)");
+    else
+        t += tr(" (no sea-level datum)");
+    terrain_->setText(t);
+    terrain_->setToolTip(m.terrain.datumStated || m.siteElevationAmslM
+                             ? tr("Heights above sea level are known: the export's absolute frame (0) can be used")
+                             : tr("The terrain's heights are not tied to sea level: export relative to home or above terrain, or give the "
+                                  "Site elevation for absolute altitudes"));
+    siteElevation_->setValue(m.siteElevationAmslM ? *m.siteElevationAmslM : kSiteElevationUnset);
+    siteElevation_->setEnabled(!m.terrain.datumStated);
+    siteElevation_->setToolTip(m.terrain.datumStated
+                                   ? tr("The terrain states its own datum, so the site elevation is not needed (and may not be given as well)")
+                                   : tr("The ground's height above mean sea level at take-off, metres: absolute altitudes (export frame 0) need it "
+                                        "on a terrain that does not state its datum. Lowest value: not stated"));
     {
         int fromFile = 0, changed = 0;
         for (const VehicleParamInfo& info : vehicleParamTable()) {
@@ -211,6 +241,10 @@ void SettingsPanel::commit() {
     m.optimizer.iterations = iterations_->value();
     m.seed = std::uint64_t(seed_->value());
     m.optimizer.algorithm = algorithm_->currentText().toStdString();
+    if (siteElevation_->isEnabled()) {
+        if (siteElevation_->value() <= kSiteElevationUnset) m.siteElevationAmslM.reset();
+        else m.siteElevationAmslM = siteElevation_->value();
+    }
     // Only values that differ from Table 1 are written, so a mission keeps the defaults it did not change.
     nlohmann::json params = nlohmann::json::parse(m.optimizer.paramsJson, nullptr, false);
     if (!params.is_object()) params = nlohmann::json::object();

@@ -32,6 +32,9 @@ private:
     QSpinBox *waypoints_, *particles_, *iterations_, *seed_;
     QComboBox* algorithm_;
     QLabel* terrain_;
+    // The ground's height above sea level at take-off (site_elevation_amsl_m), for absolute altitudes on a terrain
+    // that does not state its datum; its minimum means "not stated". Disabled where the terrain states it.
+    QDoubleSpinBox* siteElevation_;
     QLabel* vehicle_;  // where the plan's ArduCopter parameters come from, in a few words
     QList<QDoubleSpinBox*> gepsoFields_;
     bool refreshing_ = false;
