@@ -9,6 +9,7 @@
 #include "MissionDocument.h"
 #include "PlacesPanel.h"
 #include "PlanController.h"
+#include "ProblemText.h"
 #include "SceneBuilder.h"
 #include "ThreeDView.h"
 
@@ -55,6 +56,9 @@ bool planIn(MainWindow& w) {
 
 // A view position on the map of a point of the plan's local frame.
 QPoint viewOf(MapView* map, const Workspace& ws, const Eigen::Vector2d& en) { return map->mapFromScene(map->sceneFromGeo(ws.frame.toGeo(en))); }
+
+// Undo of the last step (the tests' drag).
+void undo_(MainWindow& w) { w.document()->undoStack()->undo(); }
 
 // The tooltips of the map's items that say something about a safety cylinder (the red legs').
 QStringList cylinderTips(MapView* map) {
@@ -229,6 +233,53 @@ private slots:
                  qPrintable(dialog.warningText()));
     }
 
+    // Defect 3: messages named fields the app does not have ("set takeoff_heading_deg", "add site_elevation_amsl_m",
+    // "report.json lists them all" before anything was exported). Every message the app shows names a control it has.
+    void messagesNameTheAppsControls() {
+        const QRegularExpression fileName("\\b[a-z]+(?:_[a-z0-9]+)+\\b|--[a-z]|report\\.json");
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        // The take-off at the box's west edge: UAV2's spot is outside the box.
+        Mission m = w.document()->mission();
+        const LocalFrame f(m.workspaceSw);
+        const Eigen::Vector2d t = f.toLocal(m.takeoff);
+        m.takeoff = f.toGeo(Eigen::Vector2d(0.5, t.y()));
+        w.document()->apply(m, "take-off at the edge");
+        bool outside = false;
+        for (const Diagnostic& d : w.document()->problems().items) {
+            const QString line = problemText(d, w.document()->mission()).line();
+            outside = outside || line.contains("outside the workspace box");
+            QVERIFY2(!line.contains(fileName), qPrintable(line));
+        }
+        QVERIFY(outside);
+        w.document()->undoStack()->undo();
+        // A plan with many findings: the results list them all, in the app's words.
+        QVERIFY(planIn(w));
+        const auto planned = w.currentPlan();
+        const Workspace& ws = *planned->workspace;
+        MapView* map = w.map();
+        map->fitMission();
+        map->setTool(MapView::Tool::Select);
+        const size_t j = planned->path.centroid.size() / 2;
+        drag(map->viewport(), viewOf(map, ws, planned->path.centroid[j].head<2>()), viewOf(map, ws, ws.obstacles[1].centerM));
+        int shown = 0;
+        for (const Finding& x : w.currentPlan()->verdict.findings)
+            if (x.severity != FindingSeverity::Note) {
+                ++shown;
+                QVERIFY2(w.resultsText().contains(QString::fromStdString(x.message).toHtmlEscaped()), x.message.c_str());
+            }
+        QVERIFY(shown > 2);
+        QVERIFY2(!w.resultsText().contains(fileName), qPrintable(w.resultsText()));
+        QVERIFY2(!w.statusBar()->currentMessage().contains(fileName), qPrintable(w.statusBar()->currentMessage()));
+        // The export's absolute frame on a terrain without a datum: refused, naming the app's Site elevation.
+        undo_(w);
+        ExportDialog dialog(w.currentPlan());
+        dialog.frameBox()->setCurrentIndex(int(AltitudeFrame::Absolute));
+        QVERIFY2(dialog.frameNoteText().contains("Site elevation in Mission settings") && !dialog.frameNoteText().contains(fileName),
+                 qPrintable(dialog.frameNoteText()));
+        for (const QString& text : {dialog.flightText(), dialog.warningText()}) QVERIFY2(!text.contains(fileName), qPrintable(text));
+    }
+
     // Defect 4: Mission settings said "(amsl)" of a DEM that states no datum and of flat ground, and the absolute
     // frame was refused for want of a datum no panel could set. The label says what is known; Site elevation sets it.
     void theDatumIsSaidAsItIsAndCanBeSet() {
@@ -262,7 +313,7 @@ private slots:
         QVERIFY(planIn(w));
         ExportDialog dialog(w.currentPlan());
         dialog.frameBox()->setCurrentIndex(int(AltitudeFrame::Absolute));
-        QVERIFY2(dialog.frameNoteText().startsWith("Absolute altitudes from the mission's site elevation, 12.000 m above sea level at take-off"),
+        QVERIFY2(dialog.frameNoteText().startsWith("Absolute altitudes from the mission's site elevation, 12.000 m above sea level at take-off (Site elevation, Mission settings)"),
                  qPrintable(dialog.frameNoteText()));
         // Back to "not stated" with the spin box's lowest value.
         site->setValue(site->minimum());

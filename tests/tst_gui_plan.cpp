@@ -309,7 +309,7 @@ private slots:
         dialog.setFolder(app.path() + "/abs");
         // The small mission states no height above sea level: the absolute frame is refused, and says why.
         QVERIFY(!dialog.exportButton()->isEnabled());
-        QVERIFY2(dialog.frameNoteText().contains("site_elevation_amsl_m"), qPrintable(dialog.frameNoteText()));
+        QVERIFY2(dialog.frameNoteText().contains("Site elevation in Mission settings"), qPrintable(dialog.frameNoteText()));  // the app's control (issue 32)
         QDir().mkpath(dialog.folder());
         w.setQuiet(true);
         QVERIFY(!w.exportPlanTo(dialog.folder(), false, dialog.options()));

@@ -1,4 +1,5 @@
 #include "ExportDialog.h"
+#include "ProblemText.h"
 
 #include "interop/WaypointsFile.h"
 #include "plan/Planner.h"
@@ -168,7 +169,7 @@ void ExportDialog::refresh() {
         FlightCheck check{e->schedule, e->flight, {}};
         for (const auto& f : e->verdict.findings)
             if (f.severity != FindingSeverity::Note) check.findings.push_back(f);
-        flight_->setText(QString::fromStdString(flightSummary(check)));
+        flight_->setText(appTerms(flightSummary(check)));
         const int drone = drone_->currentIndex();
         if (drone >= 0 && size_t(drone) < e->schedule.items.size())
             preview_->setPlainText(QString::fromStdString(formatWaypoints(e->schedule.items[size_t(drone)])));
@@ -179,7 +180,7 @@ void ExportDialog::refresh() {
     override_->setVisible(have && !safe);
     if (have && !safe) {
         // The same override as for an unsafe plan, saying which of the verdict's levels it overrides and why.
-        const QString why = QString::fromStdString(exported_->message);
+        const QString why = appTerms(exported_->message);
         if (exported_->status == PlanStatus::NotReady) {
             warning_->setText(why);
             override_->setText(tr("Export it anyway: I have read why it is not ready to fly"));
@@ -202,8 +203,8 @@ void ExportDialog::refresh() {
     } else if (have && options().frame == AltitudeFrame::Absolute) {
         const std::string problem = absoluteFrameProblem(*plan_->workspace);
         frameRefused = !problem.empty();
-        note = frameRefused ? tr("Absolute altitudes refused: %1").arg(QString::fromStdString(problem))
-                            : tr("Absolute altitudes from %1.").arg(QString::fromStdString(plan_->workspace->absoluteAltitudeBasis));
+        note = frameRefused ? tr("Absolute altitudes refused: %1").arg(appTerms(problem))
+                            : tr("Absolute altitudes from %1.").arg(appTerms(plan_->workspace->absoluteAltitudeBasis));
     }
     frameNote_->setText(note);
     frameNote_->setStyleSheet(frameRefused ? "color: #c02020" : "");

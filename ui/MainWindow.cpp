@@ -31,6 +31,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
@@ -296,7 +297,7 @@ void MainWindow::buildDocks() {
             currentPlanMission_ = setAside_.mission;
             planUndoIndex_ = index;
             showPlan(back);
-            statusBar()->showMessage(tr("The plan for this mission is back: %1").arg(QString::fromStdString(back->message)), 15000);
+            statusBar()->showMessage(tr("The plan for this mission is back: %1").arg(appTerms(back->message)), 15000);
         }
     });
 }
@@ -392,6 +393,20 @@ void MainWindow::planFinished() {
     showPlan(r);
 }
 
+namespace {
+// Every safety and requirement finding after the first, for the "and N more (Results lists them all)" of the
+// verdict's sentence: one a line, at most 20 (the rest counted).
+QString findingsList(const Verdict& v) {
+    QStringList lines;
+    int n = 0;
+    for (const Finding& f : v.findings)
+        if (f.severity != FindingSeverity::Note && n++ < 20) lines << QString::fromUtf8("\u2022 ") + appTerms(f.message);
+    if (n <= 1) return QString();
+    if (n > 20) lines << QCoreApplication::translate("MainWindow", "and %1 more (the export's report.json lists them all)").arg(n - 20);
+    return "\n\n" + QCoreApplication::translate("MainWindow", "The verdict's findings:") + "\n" + lines.join("\n");
+}
+} // namespace
+
 void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     const AuditResult& a = r->audit;
     const CostBreakdown& c = r->cost;
@@ -406,15 +421,15 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     results_->setText(tr("<b><font color=\"%16\">%1</font></b><br>%2<br><br>Cost %3: range %4, safe %5, altitude %6, mission %7%17<br>"
                          "Centroid path %8 m (horizontal %9 m)<br>Least clearance %10 m beyond the safe radius<br>Height above terrain %11 .. %12 m%13<br>"
                          "%14 evaluations in %15 s")
-                          .arg(QString(headline(r->status)).toUpper(), QString::fromStdString(r->message).toHtmlEscaped())
+                          .arg(QString(headline(r->status)).toUpper(), (appTerms(r->message) + findingsList(r->verdict)).toHtmlEscaped().replace("\n", "<br>"))
                           .arg(c.total, 0, 'f', 3).arg(c.range, 0, 'f', 2).arg(c.safe, 0, 'f', 2).arg(c.alt, 0, 'f', 2).arg(c.mission, 0, 'f', 2)
                           .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
                           .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
                           .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2).arg(QString(colour))
                           .arg(penalty));
     // The status bar says what the drawing is: a cancelled run shows its best path so far, not a finished plan.
-    statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(QString::fromStdString(r->message))
-                                                               : QString::fromStdString(r->message),
+    statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(appTerms(r->message))
+                                                               : appTerms(r->message),
                              15000);
     if (r->status == PlanStatus::Invalid) return;
     currentPlan_ = r;

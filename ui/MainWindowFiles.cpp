@@ -91,11 +91,11 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Fli
     if (r.status != PlanStatus::ReadyToFly && !overrideUnsafe) {
         showError(tr("Export"), (r.status == PlanStatus::NotReady ? tr("The plan is not ready to fly (%1); it is exported only with an explicit override.")
                                                                    : tr("The plan is not safe (%1); it is exported only with an explicit override."))
-                                    .arg(QString::fromStdString(r.message)));
+                                    .arg(appTerms(r.message)));
         return false;
     }
     if (options.frame == AltitudeFrame::Absolute && !absoluteFrameProblem(*r.workspace).empty()) {
-        showError(tr("Export"), QString::fromStdString(absoluteFrameProblem(*r.workspace)));
+        showError(tr("Export"), appTerms(absoluteFrameProblem(*r.workspace)));
         return false;
     }
     // Composed in memory, the same files as the CLI's plan, then put in the folder as one change

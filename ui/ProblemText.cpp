@@ -54,6 +54,34 @@ QString settingName(const QString& f) {
 
 } // namespace
 
+QString appTerms(const QString& text) {
+    // Literal phrases of the planner's messages (planner/plan, planner/mission, planner/export), each with what
+    // the app says instead; tst_gui_issue32 checks none of the mission file's names is left.
+    static const QList<QPair<QString, QString>> phrases = {
+        {" (report.json lists them all)", " (Results lists them all)"},
+        {" Let each drone's height follow its own ground (formation.heights_follow_terrain), widen the band or raise the waypoint count.",
+         " Widen the altitude band or raise Waypoints (Mission settings)."},
+        {"Fix: add \"site_elevation_amsl_m\": the ground's height above sea level at take-off, or for a DEM its \"vertical_datum\" "
+         "(amsl, egm96 or ellipsoid); or export relative to home (frame 3, the default).",
+         "Fix: give the Site elevation in Mission settings (the ground's height above sea level at take-off), or export relative to "
+         "home (frame 3, the default)."},
+        {" (site_elevation_amsl_m)", " (Site elevation, Mission settings)"},
+        {" (terrain.datum_amsl_m)", ""},
+        {" plus terrain.datum_amsl_m = ", " plus the terrain's datum, "},
+        {" (terrain.datum_amsl_m, terrain.vertical_datum or an SRTM tile)", " (an SRTM tile, or the mission file's terrain)"},
+        {"(--start-utc HH:MM:SS, or the export's start time)", "(the export's Start time)"},
+        {"(optimizer.threads or --threads; 0 uses one per core)", "(the mission file's optimizer.threads; 0 uses one per core)"},
+    };
+    QString s = text;
+    for (const auto& [core, app] : phrases) s.replace(core, app);
+    // The take-off's or landing's heading is not set in the app: the remedy it has is to move the spot.
+    static const QRegularExpression heading(", or set (?:takeoff|landing)_heading_deg so every drone stands inside the box\\.");
+    s.replace(heading, " (drag it on the map, or type it in Places).");
+    return s;
+}
+
+QString appTerms(const std::string& text) { return appTerms(QString::fromStdString(text)); }
+
 QString ProblemText::line() const {
     QString s = place.isEmpty() ? message : place + ": " + message;
     if (!fix.isEmpty()) s += "\n" + tr("Fix: ") + fix;
@@ -63,8 +91,8 @@ QString ProblemText::line() const {
 ProblemText problemText(const Diagnostic& d, const Mission& m) {
     ProblemText t;
     const QString f = QString::fromStdString(d.field);
-    t.message = QString::fromStdString(d.message);
-    t.fix = QString::fromStdString(d.fix);
+    t.message = appTerms(d.message);
+    t.fix = appTerms(d.fix);
     static const QRegularExpression obstacle("^/obstacles/(\\d+)(?:/(\\w+))?");
     static const QRegularExpression drone("^/(?:formation/drones|formation_offsets_m)/(\\d+)(?:/(\\w+))?");
     if (const auto o = obstacle.match(f); o.hasMatch()) {

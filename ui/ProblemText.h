@@ -19,4 +19,10 @@ struct ProblemText {
 
 ProblemText problemText(const Diagnostic& d, const Mission& m);
 
+// A message of the planner's (verdict, flight check, export refusal) in the app's terms: where it names a mission
+// file's field or a command-line option, the control the app has for it instead ("Site elevation (Mission
+// settings)", "the export's Start time"), or the remedy the app offers where it has none.
+QString appTerms(const std::string& coreText);
+QString appTerms(const QString& coreText);
+
 } // namespace fp
