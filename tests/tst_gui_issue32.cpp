@@ -4,6 +4,7 @@
 #include "GuiTestWindow.h"
 
 #include "MainWindow.h"
+#include "ConvergenceChart.h"
 #include "ExportDialog.h"
 #include "MapView.h"
 #include "MissionDocument.h"
@@ -30,6 +31,8 @@
 #include <Qt3DRender/QTechnique>
 
 #include <QAction>
+#include <QApplication>
+#include <QMouseEvent>
 #include <QGraphicsItem>
 #include <QLabel>
 #include <QComboBox>
@@ -319,6 +322,107 @@ private slots:
         site->setValue(site->minimum());
         emit site->editingFinished();
         QVERIFY(!w.document()->mission().siteElevationAmslM);
+    }
+
+    // Defect 8, the chart: the legend said "gepso seed 1" of every run and kept the runs of the mission before an
+    // Open; the best cost's axis went below 0 when the best fell close to it.
+    void theChartTellsRunsApartStaysAtOrAboveZeroAndStartsAfreshOnOpen() {
+        ConvergenceChart chart;
+        auto report = [](int it, double cost) {
+            IterationReport r;
+            r.iteration = it;
+            r.evaluations = it * 10;
+            r.best.feasible = true;
+            r.best.collisionFree = true;
+            r.best.total = cost;
+            r.meanFitness = 10 * cost;
+            return r;
+        };
+        for (double last : {40.0, 55.0}) {
+            chart.beginRun("gepso seed 1", 20);
+            for (int it = 1; it <= 20; ++it) chart.addReport(report(it, it == 20 ? last : 1000.0 - 45.0 * it));
+            chart.flush();
+        }
+        QVERIFY2(chart.yAxisMin() >= 0.0, qPrintable(QString::number(chart.yAxisMin())));
+        const QStringList legend = chart.legendEntries();
+        QCOMPARE(legend.size(), 2);
+        QVERIFY2(legend[0] != legend[1] && legend[0].contains("best 40.00") && legend[1].contains("best 55.00"), qPrintable(legend.join(" | ")));
+        // In the window: Open another mission, and the runs of this one go.
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        QVERIFY(planIn(w));
+        QCOMPARE(w.chart()->runCount(), 1);
+        QVERIFY(w.openFile(sample()));
+        QCOMPARE(w.chart()->runCount(), 0);
+    }
+
+    // Defect 8: the status bar kept the last mission's cursor coordinates after New and Open.
+    void theStatusBarForgetsTheLastMissionsCoordinates() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        w.map()->fitMission();
+        QMouseEvent move(QEvent::MouseMove, QPointF(w.map()->viewport()->rect().center()), QPointF(w.map()->viewport()->mapToGlobal(w.map()->viewport()->rect().center())),
+                         Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(w.map()->viewport(), &move);
+        auto coordinates = [&] {
+            QStringList texts;
+            for (QLabel* l : w.statusBar()->findChildren<QLabel*>())
+                if (l->text().contains(QRegularExpression("^-?[0-9]+\\.[0-9]{7}, ")) || l->text().startsWith("E ")) texts << l->text();
+            return texts;
+        };
+        QVERIFY2(!coordinates().isEmpty(), "the cursor's coordinates are shown");
+        w.document()->newMission();
+        QVERIFY2(coordinates().isEmpty(), qPrintable(coordinates().join(" | ")));
+        QApplication::sendEvent(w.map()->viewport(), &move);
+        QVERIFY(w.openFile(sample()));
+        QVERIFY2(coordinates().isEmpty(), qPrintable(coordinates().join(" | ")));
+    }
+
+    // Defect 8: a new obstacle copied the file's last row (the sample's is a shed: danger 1.5, not inspected,
+    // radius 3.4848) rather than the last one placed; with none placed yet, an ordinary tree.
+    void aNewObstacleIsLikeTheLastOnePlaced() {
+        MainWindow w;
+        QVERIFY(showWindow(w, sample()));
+        MapView* map = w.map();
+        map->fitMission();
+        const Mission& before = w.document()->mission();
+        const ObstacleSpec fileLast = before.obstacles.back();
+        const GeoPoint c{0.5 * (before.workspaceSw.latDeg + before.workspaceNe.latDeg), 0.5 * (before.workspaceSw.lonDeg + before.workspaceNe.lonDeg)};
+        const ObstacleSpec first = map->newObstacleAt(c);
+        QVERIFY2(first.kind == "tree" && first.inspect && first.danger == 1.0 && first.radiusM == 1.5, first.kind.c_str());
+        QVERIFY(first.radiusM != fileLast.radiusM);
+        // One placed with the tool, and dragged to 2.5 m: the next is like it.
+        map->setTool(MapView::Tool::Obstacle);
+        const QPoint at = map->mapFromScene(map->sceneFromGeo(c));
+        const GeoPoint east{c.latDeg, c.lonDeg + 2.5 / (111320.0 * std::cos(c.latDeg * M_PI / 180.0))};  // 2.5 m east
+        drag(map->viewport(), at, map->mapFromScene(map->sceneFromGeo(east)));
+        const ObstacleSpec placed = w.document()->mission().obstacles.back();
+        QVERIFY(std::abs(placed.radiusM - 2.5) < 0.3);
+        const ObstacleSpec next = map->newObstacleAt(c);
+        QCOMPARE(next.radiusM, placed.radiusM);
+        QCOMPARE(next.kind, placed.kind);
+        // Another mission: nothing placed in it yet.
+        QVERIFY(w.openFile(small()));
+        QCOMPARE(map->newObstacleAt(c).radiusM, 1.5);
+    }
+
+    // Defect 8: the recovery prompt did not say which file the unsaved work was on.
+    void theRecoveryPromptNamesTheFile() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("orchard-copy.mission.json");
+        QVERIFY(QFile::copy(sample(), file));
+        {
+            MainWindow w;
+            QVERIFY(showWindow(w, file));
+            Mission m = w.document()->mission();
+            m.waypoints += 1;
+            w.document()->apply(m, "one more waypoint");
+            w.autosaveNow();
+        }
+        MainWindow again;
+        const QString q = again.recoveryQuestion();
+        QVERIFY2(q.contains("orchard-copy.mission.json") && q.contains(QDir::toNativeSeparators(dir.path())), qPrintable(q));
+        QFile::remove(MainWindow::autosavePath());
     }
 
     // Defect 5: after retyping the landing the cylinders were drawn as stubs, back after Ctrl+Z; on the real tile

@@ -296,26 +296,29 @@ private slots:
         QVERIFY(del && del->text().contains(QString::fromStdString(name)));
         del->trigger();
         QCOMPARE(doc->mission().obstacles.size(), n - 1);
-        // Add one here: like the last obstacle.
+        // Add one here: none placed yet in this mission, so an ordinary tree (issue 32: not the file's last row).
         menu.reset(map->contextMenuAt(at));
         actionNamed(menu.get(), "Add obstacle here")->trigger();
         QCOMPARE(doc->mission().obstacles.size(), n);
-        QCOMPARE(doc->mission().obstacles.back().heightM, doc->mission().obstacles[n - 2].heightM);
+        QCOMPARE(doc->mission().obstacles.back().heightM, 6.0);
     }
 
     void aNewObstacleIsLikeTheLastOne() {
         MainWindow w;
         QVERIFY(showWindow(w, small()));
         MissionDocument* doc = w.document();
+        MapView* map = w.map();
+        map->fitMission();
+        map->setTool(MapView::Tool::Obstacle);
+        const GeoPoint sw = doc->mission().workspaceSw;
+        // One placed, then typed in as a tall pole-like obstacle (issue 32: the last one placed, not the file's last row).
+        click(map->viewport(), map->mapFromScene(map->sceneFromGeo(LocalFrame(sw).toGeo(Eigen::Vector2d(4, 30)))));
         Mission m = doc->mission();
         m.obstacles.back().heightM = 9.5;
         m.obstacles.back().radiusM = 2.25;
         m.obstacles.back().inspect = false;
         doc->apply(m, "a tall pole-like last obstacle");
-        MapView* map = w.map();
-        map->fitMission();
-        map->setTool(MapView::Tool::Obstacle);
-        const QPoint at = map->mapFromScene(map->sceneFromGeo(LocalFrame(m.workspaceSw).toGeo(Eigen::Vector2d(4, 45))));
+        const QPoint at = map->mapFromScene(map->sceneFromGeo(LocalFrame(sw).toGeo(Eigen::Vector2d(4, 45))));
         click(map->viewport(), at);
         const ObstacleSpec& o = doc->mission().obstacles.back();
         QCOMPARE(doc->mission().obstacles.size(), m.obstacles.size() + 1);

@@ -123,9 +123,18 @@ void ConvergenceChart::updateLegend() {
     // named by the run (only the current run shows its mean, named by its axis).
     QLegend* legend = chart_->legend();
     legend->setVisible(runs_.size() >= 2);
+    // Runs of the same optimiser and seed read alike ("gepso seed 1" each time the mission was edited and planned
+    // again): each is told by where it ended.
     for (const Run& r : runs_) {
+        QString label = r.label;
+        if (!r.reports.empty()) {
+            const CostBreakdown& b = r.reports.back().best;
+            label += b.rankedBy() == RankedBy::Cost           ? tr(": best %1").arg(b.rankedValue(), 0, 'f', 2)
+                     : b.rankedBy() == RankedBy::BandViolation ? tr(": best %1 m outside the band").arg(b.rankedValue(), 0, 'f', 2)
+                                                               : tr(": best %1 m in collision").arg(b.rankedValue(), 0, 'f', 2);
+        }
         for (QLegendMarker* m : legend->markers(r.mean)) m->setVisible(false);
-        for (QLegendMarker* m : legend->markers(r.best)) m->setLabel(r.label);
+        for (QLegendMarker* m : legend->markers(r.best)) m->setLabel(label);
     }
 }
 
@@ -188,8 +197,10 @@ void ConvergenceChart::flush() {
     // mean axis's title).
     const double pad = std::max({1e-6, (yMax - yMin) * 0.08, 1e-3 * std::max(std::abs(yMin), std::abs(yMax))});
     x_->setRange(0, xMax);
-    y_->setRange(yMin - pad, yMax + pad);
+    // A cost is not negative: the axis stops at 0 rather than pad below a best near it.
+    y_->setRange(yMin >= 0 ? std::max(0.0, yMin - pad) : yMin - pad, yMax + pad);
     y_->applyNiceNumbers();
+    if (yMin >= 0 && y_->min() < 0) y_->setMin(0);
     // Decimals enough to tell the ticks apart as the best's range narrows.
     const double span = y_->max() - y_->min();
     y_->setLabelFormat(QString("%.%1f").arg(std::clamp(int(std::ceil(-std::log10(span / 4))), 0, 6)));
@@ -204,6 +215,7 @@ void ConvergenceChart::flush() {
                    tr("range %1, safe %2, altitude %3, mission %4").arg(last.best.range, 0, 'f', 2).arg(last.best.safe, 0, 'f', 2)
                        .arg(last.best.alt, 0, 'f', 2).arg(last.best.mission, 0, 'f', 2)};
     showTerms();
+    updateLegend();
 }
 
 void ConvergenceChart::showTerms() {

@@ -250,6 +250,12 @@ void MainWindow::buildDocks() {
     connect(planner_, &PlanController::iteration, chart_, &ConvergenceChart::addReport);
     connect(planner_, &PlanController::finished, this, &MainWindow::planFinished);
     connect(map_, &MapView::centroidEdited, this, &MainWindow::editPlan);
+    // Another mission: the last one's runs off the chart, its cursor coordinates off the status bar, its plan gone.
+    connect(doc_, &MissionDocument::replaced, this, [this] {
+        chart_->clearRuns();
+        for (QLabel* l : {statusGeo_, statusLocal_, statusTerrain_}) l->clear();
+        setAside_ = {};
+    });
     previewTimer_ = new QTimer(this);
     previewTimer_->setObjectName("previewTimer");  // a test fires it at once rather than wait for it
     previewTimer_->setSingleShot(true);

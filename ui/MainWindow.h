@@ -81,6 +81,7 @@ public:
     static QString autosavePath();
     // Offers the autosave back if one is newer than the last save; used at start-up.
     void offerAutosave();
+    QString recoveryQuestion() const;  // what offerAutosave asks: which file, which mission, when
     // Restores the autosave without asking: under the file's own name when it had one, modified, undoable.
     bool restoreAutosave();
     // Takes the file as the mission's terrain if it is a DEM (one band of heights); says why not otherwise.

@@ -225,11 +225,21 @@ void MainWindow::autosave() {
 void MainWindow::offerAutosave() {
     const QFileInfo a(autosavePath());
     if (!a.exists()) return;
-    const auto answer = QMessageBox::question(this, tr("Recover unsaved work"),
-                                              tr("Formation Planner did not close cleanly. Restore the mission autosaved at %1?")
-                                                  .arg(a.lastModified().toString(Qt::TextDate)));
+    const auto answer = QMessageBox::question(this, tr("Recover unsaved work"), recoveryQuestion());
     if (answer == QMessageBox::Yes) restoreAutosave();
     else QFile::remove(a.filePath());
+}
+
+QString MainWindow::recoveryQuestion() const {
+    const QFileInfo a(autosavePath());
+    // Which file the work was on (the autosave keeps its name), and the mission's own name.
+    const QString origin = QSettings().value("autosave/origin").toString();
+    const MissionLoad l = loadMissionFile(autosavePath().toStdString());
+    const QString name = l.parsed && !l.mission.name.empty() ? tr(" (mission \"%1\")").arg(QString::fromStdString(l.mission.name)) : QString();
+    const QString file = origin.isEmpty() ? tr("an untitled mission%1").arg(name)
+                                          : tr("%1%2 in %3").arg(QFileInfo(origin).fileName(), name, QDir::toNativeSeparators(QFileInfo(origin).absolutePath()));
+    return tr("Formation Planner did not close cleanly. Restore the unsaved changes to %1, autosaved at %2?")
+        .arg(file, a.lastModified().toString(Qt::TextDate));
 }
 
 bool MainWindow::restoreAutosave() {

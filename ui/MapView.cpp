@@ -49,6 +49,17 @@ MapView::MapView(MissionDocument* doc, QWidget* parent) : QGraphicsView(parent),
         preview_.reset();
         rebuild();
     });
+    connect(doc_, &MissionDocument::replaced, this, [this] {
+        lastPlaced_.reset();
+        lastPlacedIndex_ = -1;
+    });
+    // The obstacle last placed, as the operator then typed it in (its height, kind, ...), while it is where it was put.
+    connect(doc_, &MissionDocument::changed, this, [this] {
+        const auto& obs = doc_->mission().obstacles;
+        if (!lastPlaced_ || lastPlacedIndex_ < 0 || size_t(lastPlacedIndex_) >= obs.size()) return;
+        const ObstacleSpec& o = obs[size_t(lastPlacedIndex_)];
+        if (o.center.latDeg == lastPlaced_->center.latDeg && o.center.lonDeg == lastPlaced_->center.lonDeg) lastPlaced_ = o;
+    });
     connect(doc_, &MissionDocument::fileChanged, this, [this] {
         // Already drawn in this mission's own frame with its own tile (just re-placed by rebuild, or saved):
         // nothing to redo (a large tile's warp takes seconds).
@@ -323,6 +334,8 @@ void MapView::mousePressEvent(QMouseEvent* e) {
     case Tool::Obstacle: {
         const ObstacleSpec o = newObstacleAt(geoFromScene(pressScenePos_));
         const int i = doc_->addObstacle(o, gesture_);
+        lastPlaced_ = o;
+        lastPlacedIndex_ = i;
         // Dragging on from the click sets the radius (the edge follows the cursor).
         dragObstacle_ = i;
         drag_ = Drag::ResizeObstacle;
@@ -436,6 +449,7 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
         const QPointF c = sceneFromGeo(o.center);
         o.radiusM = std::max(0.1, std::hypot(s.x() - c.x(), s.y() - c.y()));
         doc_->setObstacle(dragObstacle_, o, tr("Resize obstacle"), gesture_);
+        if (lastPlaced_) lastPlaced_->radiusM = o.radiusM;  // the one just placed, as it was drawn
         return;
     }
     case Drag::Waypoint: {

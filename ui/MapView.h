@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "geo/LocalFrame.h"
 #include "mission/Mission.h"
 
@@ -52,6 +54,8 @@ public:
     // the obstacle under it, copy the position. The caller owns the menu.
     QMenu* contextMenuAt(const QPoint& viewPos);
     // A new obstacle at g: like the last one placed (radius, height, kind, danger, inspected), else a 1.5 m tree.
+    // Like the last obstacle placed on the map in this mission (its size, kind, danger, inspected or not), else an
+    // ordinary tree: not the file's last row, which may be a shed.
     ObstacleSpec newObstacleAt(const GeoPoint& g) const;
     // The ruler (tool R): click, click; distance and bearing of the last measurement ("" before one).
     QString rulerText() const { return rulerText_; }
@@ -99,6 +103,8 @@ protected:
     void resizeEvent(QResizeEvent* e) override;
 
 private:
+    std::optional<ObstacleSpec> lastPlaced_;  // newObstacleAt's model; none after Open or New
+    int lastPlacedIndex_ = -1;                // its row, while it stays where it was placed (its values typed in follow)
     enum class Drag { None, Pan, Box, BoxCorner, MoveObstacle, ResizeObstacle, Takeoff, Landing, RubberBand, Waypoint };
     void rebuild();
     void loadImagery();

@@ -56,10 +56,9 @@ void MapView::zoomOut() { zoomAbout(viewport()->rect().center(), 1 / 1.5); }
 
 ObstacleSpec MapView::newObstacleAt(const GeoPoint& g) const {
     ObstacleSpec o;
-    const auto& obs = doc_->mission().obstacles;
-    if (!obs.empty()) {
+    if (lastPlaced_) {
         // The next tree in a row is most likely like the last one: its size, kind and whether it is inspected.
-        const ObstacleSpec& last = obs.back();
+        const ObstacleSpec& last = *lastPlaced_;
         o.radiusM = last.radiusM > 0 ? last.radiusM : 1.5;
         o.heightM = last.heightM > 0 ? last.heightM : 6.0;
         o.kind = last.kind.empty() ? "tree" : last.kind;
@@ -108,7 +107,10 @@ QMenu* MapView::contextMenuAt(const QPoint& viewPos) {
         if (!menu->isEmpty()) menu->addSeparator();
     }
     menu->addAction(tr("Add obstacle here"), this, [this, g] {
-        const int i = doc_->addObstacle(newObstacleAt(g));
+        const ObstacleSpec o = newObstacleAt(g);
+        lastPlaced_ = o;
+        const int i = doc_->addObstacle(o);
+        lastPlacedIndex_ = i;
         setSelectedObstacles({i});
     });
     menu->addAction(tr("Set take-off here"), this, [this, g] { doc_->setTakeoff(g); });

@@ -92,6 +92,7 @@ bool MissionDocument::load(const QString& path, QString* error) {
     mission_ = l.mission;
     undo_.clear();
     revalidate();
+    emit replaced();
     emit changed();
     emit fileChanged();
     return true;
@@ -114,6 +115,7 @@ void MissionDocument::newMission() {
     mission_ = blankMission();
     undo_.clear();
     revalidate();
+    emit replaced();
     emit changed();
     emit fileChanged();
 }

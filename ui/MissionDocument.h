@@ -66,6 +66,9 @@ public:
 signals:
     void changed();
     void fileChanged();
+    // Another mission altogether (Open, New, a recovered autosave's file): before changed(). What belonged to the
+    // last one (its runs on the chart, the cursor's coordinates, the obstacle last placed) goes.
+    void replaced();
 
 private:
     void revalidate();
