@@ -425,6 +425,46 @@ private slots:
         QFile::remove(MainWindow::autosavePath());
     }
 
+    // Defect 8: a new, empty mission listed only the box among its problems; it lacks the take-off and landing too.
+    void aNewMissionListsAllItLacks() {
+        MainWindow w;
+        QVERIFY(showWindow(w));
+        w.document()->newMission();
+        QStringList lines;
+        for (const Diagnostic& d : w.document()->problems().items)
+            if (d.isError()) lines << problemText(d, w.document()->mission()).line();
+        const QString all = lines.join("\n");
+        QVERIFY2(all.contains("no workspace box yet") && all.contains("no take-off yet") && all.contains("no landing yet"), qPrintable(all));
+    }
+
+    // Defect 8: Go to centred the map and left no mark of where the typed position is.
+    void goToLeavesAMark() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        const Mission& m = w.document()->mission();
+        const GeoPoint g = LocalFrame(m.workspaceSw).toGeo(Eigen::Vector2d(20, 15));
+        auto marks = [&] {
+            QList<QGraphicsItem*> found;
+            for (QGraphicsItem* i : w.map()->scene()->items())
+                if (i->data(0).toString() == "goto") found << i;
+            return found;
+        };
+        QVERIFY(marks().isEmpty());
+        typeInto(w.places()->goToField(), QString("%1, %2").arg(g.latDeg, 0, 'f', 8).arg(g.lonDeg, 0, 'f', 8));
+        QTest::keyClick(w.places()->goToField(), Qt::Key_Return);
+        QCOMPARE(marks().size(), 1);
+        const QPointF at = marks().front()->pos(), want = w.map()->sceneFromGeo(g);
+        QVERIFY2(std::hypot(at.x() - want.x(), at.y() - want.y()) < 0.05, qPrintable(QString("%1,%2 vs %3,%4").arg(at.x()).arg(at.y()).arg(want.x()).arg(want.y())));  // typed to 8 decimals
+        QVERIFY(marks().front()->toolTip().startsWith("Go to: "));
+        // It stays through edits, and goes with the mission.
+        Mission edited = m;
+        edited.waypoints += 1;
+        w.document()->apply(edited, "one more waypoint");
+        QCOMPARE(marks().size(), 1);
+        w.document()->newMission();
+        QVERIFY(marks().isEmpty());
+    }
+
     // Defect 5: after retyping the landing the cylinders were drawn as stubs, back after Ctrl+Z; on the real tile
     // they vanished after a resize. The cylinders were see-through without writing depth, so the terrain covered
     // them whenever the renderer drew it after them, an order that changes as entities are rebuilt or a frame is

@@ -194,7 +194,7 @@ void MainWindow::buildDocks() {
     QDockWidget* placesDock = dock(tr("Places"), places_, Qt::RightDockWidgetArea, "PlacesDock");
     tabifyDockWidget(placesDock, findChild<QDockWidget*>("SettingsDock"));
     placesDock->raise();
-    connect(places_, &PlacesPanel::goToRequested, this, [this](const GeoPoint& g) { map_->centreOn(g); });
+    connect(places_, &PlacesPanel::goToRequested, this, [this](const GeoPoint& g) { map_->goTo(g); });
     problems_ = new ProblemsPanel(doc_);
     QDockWidget* problemsDock = dock(tr("Problems"), problems_, Qt::BottomDockWidgetArea, "ProblemsDock");
     connect(problems_, &ProblemsPanel::obstacleActivated, this, [this](int i) { map_->setSelectedObstacles({i}); });

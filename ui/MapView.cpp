@@ -12,12 +12,14 @@
 #include "raster/GeoRaster.h"
 
 #include <QGraphicsEllipseItem>
+#include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>
 #include <QKeyEvent>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPainterPath>
 #include <QScrollBar>
 #include <QTimer>
 #include <QWheelEvent>
@@ -52,6 +54,7 @@ MapView::MapView(MissionDocument* doc, QWidget* parent) : QGraphicsView(parent),
     connect(doc_, &MissionDocument::replaced, this, [this] {
         lastPlaced_.reset();
         lastPlacedIndex_ = -1;
+        goToMark_.reset();
     });
     // The obstacle last placed, as the operator then typed it in (its height, kind, ...), while it is where it was put.
     connect(doc_, &MissionDocument::changed, this, [this] {
@@ -149,6 +152,24 @@ void MapView::rebuild() {
         return false;
     };
     auto keep = [&](QGraphicsItem* i) { items_.push_back(i); return i; };
+    if (goToMark_) {
+        // A cross-hair the same size at any zoom, over everything but the plan's handles.
+        QPainterPath cross;
+        cross.addEllipse(QPointF(0, 0), 9, 9);
+        for (const QLineF& l : {QLineF(-15, 0, -4, 0), QLineF(4, 0, 15, 0), QLineF(0, -15, 0, -4), QLineF(0, 4, 0, 15)}) {
+            cross.moveTo(l.p1());
+            cross.lineTo(l.p2());
+        }
+        QPen pen(QColor(255, 0, 200), 2);
+        pen.setCosmetic(true);
+        auto* mark = scene()->addPath(cross, pen);
+        mark->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+        mark->setPos(sceneFromGeo(*goToMark_));
+        mark->setZValue(20);
+        mark->setData(0, "goto");
+        mark->setToolTip(tr("Go to: %1, %2").arg(goToMark_->latDeg, 0, 'f', 7).arg(goToMark_->lonDeg, 0, 'f', 7));
+        keep(mark);
+    }
     if (boxSet) {
         const QPointF sw = sceneFromGeo(m.workspaceSw), ne = sceneFromGeo(m.workspaceNe);
         QPen boxPen(problemAt("/workspace") ? kMapProblem : kMapBox, 2);
@@ -243,6 +264,12 @@ void MapView::fitMission() {
     if (r.isEmpty()) r = QRectF(-50, -50, 100, 100);
     fitInView(r.adjusted(-r.width() * 0.08, -r.height() * 0.08, r.width() * 0.08, r.height() * 0.08), Qt::KeepAspectRatio);
     if (raster_) detailTimer_->start();
+}
+
+void MapView::goTo(const GeoPoint& g) {
+    goToMark_ = g;
+    rebuild();
+    centreOn(g);
 }
 
 void MapView::centreOn(const GeoPoint& g) {

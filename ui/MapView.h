@@ -46,6 +46,9 @@ public:
     void deleteSelection();
     void fitMission();
     void centreOn(const GeoPoint& g);  // keeps the zoom
+    // Go to: centred there and marked with a cross-hair (its tooltip the position) until the next Go to or
+    // another mission; the item carries data(0) "goto".
+    void goTo(const GeoPoint& g);
     // Zooms by factor keeping the scene point under viewPos where it is (the wheel; the zoom buttons use the centre).
     void zoomAbout(const QPoint& viewPos, double factor);
     void zoomIn();   // about the centre, the map's + button
@@ -103,6 +106,7 @@ protected:
     void resizeEvent(QResizeEvent* e) override;
 
 private:
+    std::optional<GeoPoint> goToMark_;
     std::optional<ObstacleSpec> lastPlaced_;  // newObstacleAt's model; none after Open or New
     int lastPlacedIndex_ = -1;                // its row, while it stays where it was placed (its values typed in follow)
     enum class Drag { None, Pan, Box, BoxCorner, MoveObstacle, ResizeObstacle, Takeoff, Landing, RubberBand, Waypoint };

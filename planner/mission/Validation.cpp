@@ -193,6 +193,9 @@ struct Checker {
             err("/takeoff", "take-off is outside the workspace box.", "move it inside the box or enlarge the box.");
         if (boxOk && !inBox(m.landing))
             err("/landing", "landing is outside the workspace box.", "move it inside the box or enlarge the box.");
+        // Without a box, a place not given yet is still said (a new mission lists all it lacks, not only the box).
+        if (!boxOk && isUnsetPlace(m.takeoff)) err("/takeoff", "the take-off is not set.", "give its [lat, lon].");
+        if (!boxOk && isUnsetPlace(m.landing)) err("/landing", "the landing is not set.", "give its [lat, lon].");
         band(m.altitudeBandM, "altitude_above_terrain_m", true);
         band(m.inspectionBandM, "inspection_distance_m", false);
         for (auto [b, k] : {std::pair{&m.altitudeBandM, "/altitude_above_terrain_m"}, {&m.inspectionBandM, "/inspection_distance_m"}}) {
