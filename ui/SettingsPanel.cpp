@@ -187,7 +187,7 @@ void SettingsPanel::refresh() {
     // something unknown, which the relative frames need not know and the absolute frame must.
     const QString datum = QString::fromStdString(m.terrain.verticalDatum);
     if (m.terrain.datumStated)
-        t += m.terrain.kind == TerrainSpec::Kind::Dem ? tr(" (heights above sea level: %1)").arg(datum == "egm96" ? tr("EGM96 geoid") : datum == "ellipsoid" ? tr("WGS 84 ellipsoid") : tr("mean sea level"))
+        t += m.terrain.kind == TerrainSpec::Kind::Dem ? (datum == "egm96" ? tr(" (heights above the EGM96 geoid)") : datum == "ellipsoid" ? tr(" (heights above the WGS 84 ellipsoid)") : tr(" (heights above mean sea level)"))
                                                        : tr(" (datum %1 m above sea level)").arg(m.terrain.datumAmslM);
     else if (m.siteElevationAmslM)
         t += tr(" (sea level from the site elevation)");
