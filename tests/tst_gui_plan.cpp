@@ -348,7 +348,7 @@ private slots:
         QVERIFY(w.map()->violatingLegs() > 0);
         QTemporaryDir dir;
         QVERIFY(!w.exportPlanTo(dir.path(), false, noonStart()));
-        QVERIFY(w.lastError().contains("not safe"));
+        QVERIFY2(w.lastError().startsWith("No safe path found") && w.lastError().contains("explicit override"), qPrintable(w.lastError()));
         QVERIFY(QDir(dir.path()).entryList({"*.waypoints"}).isEmpty());
         QVERIFY(w.exportPlanTo(dir.path(), true, noonStart()));
         ExportDialog dialog(w.planner()->lastResult());
@@ -369,7 +369,8 @@ private slots:
         QVERIFY2(w.statusBar()->currentMessage().contains("above the altitude band"), qPrintable(w.statusBar()->currentMessage()));
         QTemporaryDir dir;
         QVERIFY(!w.exportPlanTo(dir.path(), false, noonStart()));
-        QVERIFY2(w.lastError().contains("not ready to fly"), qPrintable(w.lastError()));
+        QVERIFY2(w.lastError().startsWith("Collision-free but NOT ready to fly: "), qPrintable(w.lastError()));
+        QCOMPARE(w.lastError().count("ready to fly", Qt::CaseInsensitive), 1);  // said once (issue 32: it was said twice)
         QVERIFY(QDir(dir.path()).entryList({"*.waypoints"}).isEmpty());
         ExportDialog dialog(w.planner()->lastResult());
         dialog.setFolder(dir.path());

@@ -89,9 +89,9 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Fli
     // The plan as these options fly it: the schedule, its flight and the verdict made again for them.
     const PlanResult r = rescheduleFlight(*currentPlan_, options);
     if (r.status != PlanStatus::ReadyToFly && !overrideUnsafe) {
-        showError(tr("Export"), (r.status == PlanStatus::NotReady ? tr("The plan is not ready to fly (%1); it is exported only with an explicit override.")
-                                                                   : tr("The plan is not safe (%1); it is exported only with an explicit override."))
-                                    .arg(appTerms(r.message)));
+        // The verdict's sentence says what the plan is ("Collision-free but NOT ready to fly: ...", "No safe path
+        // found: ..."): said once, not wrapped in another sentence saying it again (issue 32).
+        showError(tr("Export"), tr("%1 It is exported only with an explicit override (the export's \"... anyway\" box ticked).").arg(appTerms(r.message)));
         return false;
     }
     if (options.frame == AltitudeFrame::Absolute && !absoluteFrameProblem(*r.workspace).empty()) {
