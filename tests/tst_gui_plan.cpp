@@ -309,7 +309,7 @@ private slots:
         dialog.setFolder(app.path() + "/abs");
         // The small mission states no height above sea level: the absolute frame is refused, and says why.
         QVERIFY(!dialog.exportButton()->isEnabled());
-        QVERIFY2(dialog.frameNoteText().contains("site_elevation_amsl_m"), qPrintable(dialog.frameNoteText()));
+        QVERIFY2(dialog.frameNoteText().contains("Site elevation in Mission settings"), qPrintable(dialog.frameNoteText()));  // the app's control (issue 32)
         QDir().mkpath(dialog.folder());
         w.setQuiet(true);
         QVERIFY(!w.exportPlanTo(dialog.folder(), false, dialog.options()));
@@ -348,7 +348,7 @@ private slots:
         QVERIFY(w.map()->violatingLegs() > 0);
         QTemporaryDir dir;
         QVERIFY(!w.exportPlanTo(dir.path(), false, noonStart()));
-        QVERIFY(w.lastError().contains("not safe"));
+        QVERIFY2(w.lastError().startsWith("No safe path found") && w.lastError().contains("explicit override"), qPrintable(w.lastError()));
         QVERIFY(QDir(dir.path()).entryList({"*.waypoints"}).isEmpty());
         QVERIFY(w.exportPlanTo(dir.path(), true, noonStart()));
         ExportDialog dialog(w.planner()->lastResult());
@@ -369,7 +369,8 @@ private slots:
         QVERIFY2(w.statusBar()->currentMessage().contains("above the altitude band"), qPrintable(w.statusBar()->currentMessage()));
         QTemporaryDir dir;
         QVERIFY(!w.exportPlanTo(dir.path(), false, noonStart()));
-        QVERIFY2(w.lastError().contains("not ready to fly"), qPrintable(w.lastError()));
+        QVERIFY2(w.lastError().startsWith("Collision-free but NOT ready to fly: "), qPrintable(w.lastError()));
+        QCOMPARE(w.lastError().count("ready to fly", Qt::CaseInsensitive), 1);  // said once (issue 32: it was said twice)
         QVERIFY(QDir(dir.path()).entryList({"*.waypoints"}).isEmpty());
         ExportDialog dialog(w.planner()->lastResult());
         dialog.setFolder(dir.path());

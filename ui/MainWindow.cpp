@@ -31,6 +31,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
@@ -51,6 +52,8 @@
 #include <QTableView>
 #include <QScreen>
 #include <QTimer>
+#include <QUndoCommand>
+#include <QUndoStack>
 #include <QToolBar>
 #include <QToolButton>
 #include <QAbstractSpinBox>
@@ -191,7 +194,7 @@ void MainWindow::buildDocks() {
     QDockWidget* placesDock = dock(tr("Places"), places_, Qt::RightDockWidgetArea, "PlacesDock");
     tabifyDockWidget(placesDock, findChild<QDockWidget*>("SettingsDock"));
     placesDock->raise();
-    connect(places_, &PlacesPanel::goToRequested, this, [this](const GeoPoint& g) { map_->centreOn(g); });
+    connect(places_, &PlacesPanel::goToRequested, this, [this](const GeoPoint& g) { map_->goTo(g); });
     problems_ = new ProblemsPanel(doc_);
     QDockWidget* problemsDock = dock(tr("Problems"), problems_, Qt::BottomDockWidgetArea, "ProblemsDock");
     connect(problems_, &ProblemsPanel::obstacleActivated, this, [this](int i) { map_->setSelectedObstacles({i}); });
@@ -247,6 +250,12 @@ void MainWindow::buildDocks() {
     connect(planner_, &PlanController::iteration, chart_, &ConvergenceChart::addReport);
     connect(planner_, &PlanController::finished, this, &MainWindow::planFinished);
     connect(map_, &MapView::centroidEdited, this, &MainWindow::editPlan);
+    // Another mission: the last one's runs off the chart, its cursor coordinates off the status bar, its plan gone.
+    connect(doc_, &MissionDocument::replaced, this, [this] {
+        chart_->clearRuns();
+        for (QLabel* l : {statusGeo_, statusLocal_, statusTerrain_}) l->clear();
+        setAside_ = {};
+    });
     previewTimer_ = new QTimer(this);
     previewTimer_->setObjectName("previewTimer");  // a test fires it at once rather than wait for it
     previewTimer_->setSingleShot(true);
@@ -271,16 +280,70 @@ void MainWindow::buildDocks() {
         // The results describe a plan for the mission as it was: say so rather than show a verdict that no
         // longer holds.
         if (planFromHere_) planFromHere_->setEnabled(false);
-        if (!planner_->isRunning() && currentPlan_)
-            results_->setText(tr("<b>NO CURRENT PLAN</b><br>The mission changed after the last plan was made; the figures no longer apply. Plan again (Ctrl+P)."));
+        if (currentPlan_) {
+            // Set aside, not thrown away: Undo back to the mission it is for brings it back, hand edits and all.
+            setAside_ = {currentPlan_, currentPlanMission_, planUndoIndex_};
+            if (!planner_->isRunning()) {
+                results_->setText(tr("<b>NO CURRENT PLAN</b><br>The mission changed after the last plan was made; the figures no longer apply. "
+                                     "Plan again (Ctrl+P), or Undo (Ctrl+Z) the change to have the plan back."));
+                statusBar()->showMessage(tr("The mission changed: the plan is set aside. Undo (Ctrl+Z) brings it back."), 8000);
+            }
+        }
         currentPlan_.reset();
+    });
+    // The undo step the shown plan goes with; back at the step a plan was set aside at (an Undo, or a Redo after
+    // one), with the mission as it was then, that plan again. (The stack's index moves after the edit's changed().)
+    connect(doc_->undoStack(), &QUndoStack::indexChanged, this, [this](int index) {
+        if (currentPlan_) {
+            planUndoIndex_ = index;
+            return;
+        }
+        if (setAside_.plan && !planner_->isRunning() && index == setAside_.undoIndex && missionToJsonText(doc_->mission()) == setAside_.mission) {
+            const auto back = setAside_.plan;
+            currentPlanMission_ = setAside_.mission;
+            planUndoIndex_ = index;
+            showPlan(back);
+            statusBar()->showMessage(tr("The plan for this mission is back: %1").arg(appTerms(back->message)), 15000);
+        }
     });
 }
 
-void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid) {
+// A plan edit as an undo step: the plan before and after it. It acts only while the plan it leaves is the one
+// shown (a later run or a mission edit has replaced it otherwise, and there is nothing of it to undo).
+class PlanEditCommand : public QUndoCommand {
+public:
+    PlanEditCommand(MainWindow* w, std::shared_ptr<const PlanResult> before, std::shared_ptr<const PlanResult> after, const QString& text,
+                    int gesture)
+        : QUndoCommand(text), w_(w), before_(std::move(before)), after_(std::move(after)), gesture_(gesture) {}
+    void undo() override { swap(after_, before_); }
+    void redo() override { swap(before_, after_); }
+    // The moves of one drag are one step (the map's gesture ids are the mission edits' too: those are another
+    // kind of command and never merge with this).
+    int id() const override { return gesture_ < 0 ? -1 : kPlanEditIdBase + gesture_ % kPlanEditIdBase; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* o = dynamic_cast<const PlanEditCommand*>(other);
+        if (!o || o->id() != id() || id() < 0 || o->before_ != after_) return false;
+        after_ = o->after_;
+        return true;
+    }
+    static constexpr int kPlanEditIdBase = 1 << 29;
+
+private:
+    void swap(const std::shared_ptr<const PlanResult>& from, const std::shared_ptr<const PlanResult>& to) {
+        if (w_->currentPlan_ != from || w_->planner_->isRunning()) return;
+        w_->showPlan(to);
+    }
+    MainWindow* w_;
+    std::shared_ptr<const PlanResult> before_, after_;
+    int gesture_;
+};
+
+void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture) {
     if (!currentPlan_ || planner_->isRunning()) return;
     // Re-judged at once (cost, audit, verdict) and shown everywhere the plan is: what is exported is this path.
-    showPlan(std::make_shared<const PlanResult>(reviewEditedPath(*currentPlan_, centroid)));
+    // One undo step (Edit > Undo "Move waypoint", one for the whole drag), which shows the plan as it was.
+    auto edited = std::make_shared<const PlanResult>(reviewEditedPath(*currentPlan_, centroid));
+    doc_->undoStack()->push(new PlanEditCommand(this, currentPlan_, edited, gesture >= 0 ? tr("Move waypoint") : tr("Edit the planned path"), gesture));
 }
 
 void MainWindow::planFromHereNow() {
@@ -330,8 +393,25 @@ void MainWindow::planFinished() {
         results_->setText(tr("The mission changed while planning; plan again."));
         return;
     }
+    currentPlanMission_ = plannedMission_;
+    planUndoIndex_ = doc_->undoStack()->index();
+    setAside_ = {};
     showPlan(r);
 }
+
+namespace {
+// Every safety and requirement finding after the first, for the "and N more (Results lists them all)" of the
+// verdict's sentence: one a line, at most 20 (the rest counted).
+QString findingsList(const Verdict& v) {
+    QStringList lines;
+    int n = 0;
+    for (const Finding& f : v.findings)
+        if (f.severity != FindingSeverity::Note && n++ < 20) lines << QString::fromUtf8("\u2022 ") + appTerms(f.message);
+    if (n <= 1) return QString();
+    if (n > 20) lines << QCoreApplication::translate("MainWindow", "and %1 more (the export's report.json lists them all)").arg(n - 20);
+    return "\n\n" + QCoreApplication::translate("MainWindow", "The verdict's findings:") + "\n" + lines.join("\n");
+}
+} // namespace
 
 void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     const AuditResult& a = r->audit;
@@ -347,15 +427,15 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     results_->setText(tr("<b><font color=\"%16\">%1</font></b><br>%2<br><br>Cost %3: range %4, safe %5, altitude %6, mission %7%17<br>"
                          "Centroid path %8 m (horizontal %9 m)<br>Least clearance %10 m beyond the safe radius<br>Height above terrain %11 .. %12 m%13<br>"
                          "%14 evaluations in %15 s")
-                          .arg(QString(headline(r->status)).toUpper(), QString::fromStdString(r->message).toHtmlEscaped())
+                          .arg(QString(headline(r->status)).toUpper(), (appTerms(r->message) + findingsList(r->verdict)).toHtmlEscaped().replace("\n", "<br>"))
                           .arg(c.total, 0, 'f', 3).arg(c.range, 0, 'f', 2).arg(c.safe, 0, 'f', 2).arg(c.alt, 0, 'f', 2).arg(c.mission, 0, 'f', 2)
                           .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
                           .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
                           .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2).arg(QString(colour))
                           .arg(penalty));
     // The status bar says what the drawing is: a cancelled run shows its best path so far, not a finished plan.
-    statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(QString::fromStdString(r->message))
-                                                               : QString::fromStdString(r->message),
+    statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(appTerms(r->message))
+                                                               : appTerms(r->message),
                              15000);
     if (r->status == PlanStatus::Invalid) return;
     currentPlan_ = r;
@@ -365,9 +445,7 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     map_->setPlan(r);
     profiles_->setPlan(r);
     threeD_->show(doc_->mission(), r->workspace, r);
-    QStringList obstacleNames;  // the worst moment names an obstacle as the table does
-    for (const ObstacleSpec& o : doc_->mission().obstacles) obstacleNames << QString::fromStdString(o.name);
-    flight_->setPlan(r, obstacleNames);
+    flight_->setPlan(r);
     export_->setEnabled(true);
     export_->setToolTip(r->status == PlanStatus::ReadyToFly ? tr("Export one mission file per drone")
                         : r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly: export needs an explicit override")

@@ -89,13 +89,13 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Fli
     // The plan as these options fly it: the schedule, its flight and the verdict made again for them.
     const PlanResult r = rescheduleFlight(*currentPlan_, options);
     if (r.status != PlanStatus::ReadyToFly && !overrideUnsafe) {
-        showError(tr("Export"), (r.status == PlanStatus::NotReady ? tr("The plan is not ready to fly (%1); it is exported only with an explicit override.")
-                                                                   : tr("The plan is not safe (%1); it is exported only with an explicit override."))
-                                    .arg(QString::fromStdString(r.message)));
+        // The verdict's sentence says what the plan is ("Collision-free but NOT ready to fly: ...", "No safe path
+        // found: ..."): said once, not wrapped in another sentence saying it again (issue 32).
+        showError(tr("Export"), tr("%1 It is exported only with an explicit override (the export's \"... anyway\" box ticked).").arg(appTerms(r.message)));
         return false;
     }
     if (options.frame == AltitudeFrame::Absolute && !absoluteFrameProblem(*r.workspace).empty()) {
-        showError(tr("Export"), QString::fromStdString(absoluteFrameProblem(*r.workspace)));
+        showError(tr("Export"), appTerms(absoluteFrameProblem(*r.workspace)));
         return false;
     }
     // Composed in memory, the same files as the CLI's plan, then put in the folder as one change
@@ -230,11 +230,21 @@ void MainWindow::autosave() {
 void MainWindow::offerAutosave() {
     const QFileInfo a(autosavePath());
     if (!a.exists()) return;
-    const auto answer = QMessageBox::question(this, tr("Recover unsaved work"),
-                                              tr("Formation Planner did not close cleanly. Restore the mission autosaved at %1?")
-                                                  .arg(a.lastModified().toString(Qt::TextDate)));
+    const auto answer = QMessageBox::question(this, tr("Recover unsaved work"), recoveryQuestion());
     if (answer == QMessageBox::Yes) restoreAutosave();
     else QFile::remove(a.filePath());
+}
+
+QString MainWindow::recoveryQuestion() const {
+    const QFileInfo a(autosavePath());
+    // Which file the work was on (the autosave keeps its name), and the mission's own name.
+    const QString origin = QSettings().value("autosave/origin").toString();
+    const MissionLoad l = loadMissionFile(autosavePath().toStdString());
+    const QString name = l.parsed && !l.mission.name.empty() ? tr(" (mission \"%1\")").arg(QString::fromStdString(l.mission.name)) : QString();
+    const QString file = origin.isEmpty() ? tr("an untitled mission%1").arg(name)
+                                          : tr("%1%2 in %3").arg(QFileInfo(origin).fileName(), name, QDir::toNativeSeparators(QFileInfo(origin).absolutePath()));
+    return tr("Formation Planner did not close cleanly. Restore the unsaved changes to %1, autosaved at %2?")
+        .arg(file, a.lastModified().toString(Qt::TextDate));
 }
 
 bool MainWindow::restoreAutosave() {
@@ -264,7 +274,13 @@ bool MainWindow::setDemFile(const QString& path) {
     Mission m = doc_->mission();
     m.terrain.kind = TerrainSpec::Kind::Dem;
     m.terrain.demFile = dem;
-    m.terrain.verticalDatum = path.contains(".hgt", Qt::CaseInsensitive) ? "egm96" : "amsl";
+    // An SRTM tile's heights are above the EGM96 geoid (as a mission file reads one); another file states no datum
+    // here (the site elevation in Mission settings gives sea level), whatever the last terrain stated.
+    const bool srtm = path.contains(".hgt", Qt::CaseInsensitive);
+    m.terrain.verticalDatum = srtm ? "egm96" : "amsl";
+    m.terrain.datumStated = srtm;
+    m.terrain.datumAmslM = 0.0;
+    if (srtm) m.siteElevationAmslM.reset();  // the tile states it: the two may not both be given
     doc_->apply(m, tr("DEM terrain"));
     return true;
 }

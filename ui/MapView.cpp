@@ -12,12 +12,14 @@
 #include "raster/GeoRaster.h"
 
 #include <QGraphicsEllipseItem>
+#include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>
 #include <QKeyEvent>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPainterPath>
 #include <QScrollBar>
 #include <QTimer>
 #include <QWheelEvent>
@@ -48,6 +50,18 @@ MapView::MapView(MissionDocument* doc, QWidget* parent) : QGraphicsView(parent),
         plan_.reset();
         preview_.reset();
         rebuild();
+    });
+    connect(doc_, &MissionDocument::replaced, this, [this] {
+        lastPlaced_.reset();
+        lastPlacedIndex_ = -1;
+        goToMark_.reset();
+    });
+    // The obstacle last placed, as the operator then typed it in (its height, kind, ...), while it is where it was put.
+    connect(doc_, &MissionDocument::changed, this, [this] {
+        const auto& obs = doc_->mission().obstacles;
+        if (!lastPlaced_ || lastPlacedIndex_ < 0 || size_t(lastPlacedIndex_) >= obs.size()) return;
+        const ObstacleSpec& o = obs[size_t(lastPlacedIndex_)];
+        if (o.center.latDeg == lastPlaced_->center.latDeg && o.center.lonDeg == lastPlaced_->center.lonDeg) lastPlaced_ = o;
     });
     connect(doc_, &MissionDocument::fileChanged, this, [this] {
         // Already drawn in this mission's own frame with its own tile (just re-placed by rebuild, or saved):
@@ -138,6 +152,24 @@ void MapView::rebuild() {
         return false;
     };
     auto keep = [&](QGraphicsItem* i) { items_.push_back(i); return i; };
+    if (goToMark_) {
+        // A cross-hair the same size at any zoom, over everything but the plan's handles.
+        QPainterPath cross;
+        cross.addEllipse(QPointF(0, 0), 9, 9);
+        for (const QLineF& l : {QLineF(-15, 0, -4, 0), QLineF(4, 0, 15, 0), QLineF(0, -15, 0, -4), QLineF(0, 4, 0, 15)}) {
+            cross.moveTo(l.p1());
+            cross.lineTo(l.p2());
+        }
+        QPen pen(QColor(255, 0, 200), 2);
+        pen.setCosmetic(true);
+        auto* mark = scene()->addPath(cross, pen);
+        mark->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+        mark->setPos(sceneFromGeo(*goToMark_));
+        mark->setZValue(20);
+        mark->setData(0, "goto");
+        mark->setToolTip(tr("Go to: %1, %2").arg(goToMark_->latDeg, 0, 'f', 7).arg(goToMark_->lonDeg, 0, 'f', 7));
+        keep(mark);
+    }
     if (boxSet) {
         const QPointF sw = sceneFromGeo(m.workspaceSw), ne = sceneFromGeo(m.workspaceNe);
         QPen boxPen(problemAt("/workspace") ? kMapProblem : kMapBox, 2);
@@ -171,7 +203,7 @@ void MapView::rebuild() {
         auto* body = scene()->addEllipse(c.x() - r, c.y() - r, 2 * r, 2 * r, pen, QBrush(f));
         body->setZValue(2);
         body->setToolTip(QString("%1: radius %2 m, height %3 m, danger %4%5")
-                             .arg(QString::fromStdString(o.name)).arg(o.radiusM).arg(o.heightM).arg(o.danger)
+                             .arg(QString::fromStdString(obstacleName(o, k))).arg(o.radiusM).arg(o.heightM).arg(o.danger)
                              .arg(o.inspect ? ", inspected" : ""));
         keep(body);
         QPen ring(QColor(255, 80, 60), 0, Qt::DashLine);
@@ -232,6 +264,12 @@ void MapView::fitMission() {
     if (r.isEmpty()) r = QRectF(-50, -50, 100, 100);
     fitInView(r.adjusted(-r.width() * 0.08, -r.height() * 0.08, r.width() * 0.08, r.height() * 0.08), Qt::KeepAspectRatio);
     if (raster_) detailTimer_->start();
+}
+
+void MapView::goTo(const GeoPoint& g) {
+    goToMark_ = g;
+    rebuild();
+    centreOn(g);
 }
 
 void MapView::centreOn(const GeoPoint& g) {
@@ -323,6 +361,8 @@ void MapView::mousePressEvent(QMouseEvent* e) {
     case Tool::Obstacle: {
         const ObstacleSpec o = newObstacleAt(geoFromScene(pressScenePos_));
         const int i = doc_->addObstacle(o, gesture_);
+        lastPlaced_ = o;
+        lastPlacedIndex_ = i;
         // Dragging on from the click sets the radius (the edge follows the cursor).
         dragObstacle_ = i;
         drag_ = Drag::ResizeObstacle;
@@ -436,13 +476,14 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
         const QPointF c = sceneFromGeo(o.center);
         o.radiusM = std::max(0.1, std::hypot(s.x() - c.x(), s.y() - c.y()));
         doc_->setObstacle(dragObstacle_, o, tr("Resize obstacle"), gesture_);
+        if (lastPlaced_) lastPlaced_->radiusM = o.radiusM;  // the one just placed, as it was drawn
         return;
     }
     case Drag::Waypoint: {
         if (!plan_ || !plan_->workspace || dragWaypoint_ < 1 || dragWaypoint_ + 1 >= int(plan_->path.centroid.size())) return;
         std::vector<Eigen::Vector3d> c = plan_->path.centroid;
         c[size_t(dragWaypoint_)].head<2>() = plan_->workspace->frame.toLocal(geoFromScene(s));
-        emit centroidEdited(c);  // the window sets the re-judged plan back here
+        emit centroidEdited(c, gesture_);  // the window sets the re-judged plan back here
         return;
     }
     case Drag::Takeoff: doc_->setTakeoff(geoFromScene(s), gesture_); return;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "geo/LocalFrame.h"
 #include "mission/Mission.h"
 
@@ -44,6 +46,9 @@ public:
     void deleteSelection();
     void fitMission();
     void centreOn(const GeoPoint& g);  // keeps the zoom
+    // Go to: centred there and marked with a cross-hair (its tooltip the position) until the next Go to or
+    // another mission; the item carries data(0) "goto".
+    void goTo(const GeoPoint& g);
     // Zooms by factor keeping the scene point under viewPos where it is (the wheel; the zoom buttons use the centre).
     void zoomAbout(const QPoint& viewPos, double factor);
     void zoomIn();   // about the centre, the map's + button
@@ -52,6 +57,8 @@ public:
     // the obstacle under it, copy the position. The caller owns the menu.
     QMenu* contextMenuAt(const QPoint& viewPos);
     // A new obstacle at g: like the last one placed (radius, height, kind, danger, inspected), else a 1.5 m tree.
+    // Like the last obstacle placed on the map in this mission (its size, kind, danger, inspected or not), else an
+    // ordinary tree: not the file's last row, which may be a shed.
     ObstacleSpec newObstacleAt(const GeoPoint& g) const;
     // The ruler (tool R): click, click; distance and bearing of the last measurement ("" before one).
     QString rulerText() const { return rulerText_; }
@@ -83,7 +90,8 @@ signals:
     void selectionChanged(const QList<int>& obstacles);
     // The operator edited the plan's centroid path (dragged, inserted or deleted a waypoint): the whole new
     // path, take-off and landing included, in the plan's local frame. The window re-judges it.
-    void centroidEdited(const std::vector<Eigen::Vector3d>& centroid);
+    // gesture: the drag's id, the same for every move of one drag (one undo step), -1 for a one-off edit.
+    void centroidEdited(const std::vector<Eigen::Vector3d>& centroid, int gesture = -1);
     void cursorMoved(const fp::GeoPoint& position, const QPointF& localM, double terrainM, bool terrainKnown);
 
 protected:
@@ -98,6 +106,9 @@ protected:
     void resizeEvent(QResizeEvent* e) override;
 
 private:
+    std::optional<GeoPoint> goToMark_;
+    std::optional<ObstacleSpec> lastPlaced_;  // newObstacleAt's model; none after Open or New
+    int lastPlacedIndex_ = -1;                // its row, while it stays where it was placed (its values typed in follow)
     enum class Drag { None, Pan, Box, BoxCorner, MoveObstacle, ResizeObstacle, Takeoff, Landing, RubberBand, Waypoint };
     void rebuild();
     void loadImagery();

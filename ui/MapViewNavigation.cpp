@@ -56,10 +56,9 @@ void MapView::zoomOut() { zoomAbout(viewport()->rect().center(), 1 / 1.5); }
 
 ObstacleSpec MapView::newObstacleAt(const GeoPoint& g) const {
     ObstacleSpec o;
-    const auto& obs = doc_->mission().obstacles;
-    if (!obs.empty()) {
+    if (lastPlaced_) {
         // The next tree in a row is most likely like the last one: its size, kind and whether it is inspected.
-        const ObstacleSpec& last = obs.back();
+        const ObstacleSpec& last = *lastPlaced_;
         o.radiusM = last.radiusM > 0 ? last.radiusM : 1.5;
         o.heightM = last.heightM > 0 ? last.heightM : 6.0;
         o.kind = last.kind.empty() ? "tree" : last.kind;
@@ -108,15 +107,19 @@ QMenu* MapView::contextMenuAt(const QPoint& viewPos) {
         if (!menu->isEmpty()) menu->addSeparator();
     }
     menu->addAction(tr("Add obstacle here"), this, [this, g] {
-        const int i = doc_->addObstacle(newObstacleAt(g));
+        const ObstacleSpec o = newObstacleAt(g);
+        lastPlaced_ = o;
+        const int i = doc_->addObstacle(o);
+        lastPlacedIndex_ = i;
         setSelectedObstacles({i});
     });
     menu->addAction(tr("Set take-off here"), this, [this, g] { doc_->setTakeoff(g); });
     menu->addAction(tr("Set landing here"), this, [this, g] { doc_->setLanding(g); });
     if (hit >= 0) {
         menu->addSeparator();
-        const QString name = QString::fromStdString(doc_->mission().obstacles[size_t(hit)].name);
-        menu->addAction(tr("Delete obstacle \"%1\"").arg(name), this, [this, hit] {
+        const std::string name = doc_->mission().obstacles[size_t(hit)].name;
+        const QString which = name.empty() ? QString::number(hit + 1) : "\"" + QString::fromStdString(name) + "\"";  // its row without a name
+        menu->addAction(tr("Delete obstacle %1").arg(which), this, [this, hit] {
             selected_.clear();
             doc_->removeObstacles({hit});
             emit selectionChanged({});

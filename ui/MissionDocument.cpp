@@ -24,8 +24,9 @@ public:
     void redo() override { doc_->restore(after_); }
     int id() const override { return mergeId_; }
     bool mergeWith(const QUndoCommand* other) override {
-        if (other->id() != id() || id() < 0) return false;
-        after_ = static_cast<const EditCommand*>(other)->after_;
+        const auto* o = dynamic_cast<const EditCommand*>(other);
+        if (!o || other->id() != id() || id() < 0) return false;
+        after_ = o->after_;
         return true;
     }
 
@@ -91,6 +92,7 @@ bool MissionDocument::load(const QString& path, QString* error) {
     mission_ = l.mission;
     undo_.clear();
     revalidate();
+    emit replaced();
     emit changed();
     emit fileChanged();
     return true;
@@ -113,6 +115,7 @@ void MissionDocument::newMission() {
     mission_ = blankMission();
     undo_.clear();
     revalidate();
+    emit replaced();
     emit changed();
     emit fileChanged();
 }

@@ -124,6 +124,38 @@ struct Checker {
                g.lonDeg <= m.workspaceNe.lonDeg;
     }
 
+    // An obstacle as the messages quote it: "its name", else obstacle N by its 1-based row (obstacleName), as the
+    // table numbers it; withWord: obstacle "its name".
+    static std::string quoted(const ObstacleSpec& o, size_t k, bool withWord = false) {
+        return o.name.empty() ? obstacleName(o, k) : (withWord ? "obstacle \"" : "\"") + shortQuote(o.name) + "\"";
+    }
+
+    // An obstacle wholly outside the box is a mistake in its position (a dropped digit moves it thousands of
+    // kilometres), not an obstacle of this mission: Plan waits until it is corrected or deleted. One that reaches
+    // into the box from outside (a tree on its edge) still counts, with a warning.
+
+    void outsideTheBox(const ObstacleSpec& o, size_t k, const std::string& p) {
+        const double mPerDeg = 111320.0, pi = 3.14159265358979;
+        const double beyondNorthDeg = o.center.latDeg > m.workspaceNe.latDeg   ? o.center.latDeg - m.workspaceNe.latDeg
+                                      : o.center.latDeg < m.workspaceSw.latDeg ? o.center.latDeg - m.workspaceSw.latDeg
+                                                                               : 0.0;
+        const double beyondEastDeg = o.center.lonDeg > m.workspaceNe.lonDeg   ? o.center.lonDeg - m.workspaceNe.lonDeg
+                                     : o.center.lonDeg < m.workspaceSw.lonDeg ? o.center.lonDeg - m.workspaceSw.lonDeg
+                                                                              : 0.0;
+        const double northM = beyondNorthDeg * mPerDeg, eastM = beyondEastDeg * mPerDeg * std::cos(o.center.latDeg * pi / 180.0);
+        const double gapM = std::hypot(northM, eastM) - o.radiusM;
+        const std::string name = quoted(o, k);
+        if (gapM <= 0) {
+            d.warning(file, p, name + "'s centre is outside the workspace box, but it reaches into it; it counts.", "");
+            return;
+        }
+        std::string way = std::abs(northM) > 0.4 * std::abs(eastM) ? (northM > 0 ? "north" : "south") : "";
+        if (std::abs(eastM) > 0.4 * std::abs(northM)) way += std::string(way.empty() ? "" : "-") + (eastM > 0 ? "east" : "west");
+        const std::string distance = gapM >= 1000.0 ? fmt(gapM / 1000.0, 1) + " km" : fmt(gapM, 1) + " m";
+        err(p, name + " is " + distance + " " + way + " of the workspace box, wholly outside it: is its position mistyped?",
+            "correct its latitude and longitude, or delete it.");
+    }
+
     void run() {
         latLon(m.workspaceSw, "/workspace/sw");
         latLon(m.workspaceNe, "/workspace/ne");
@@ -163,6 +195,9 @@ struct Checker {
             err("/takeoff", "take-off is outside the workspace box.", "move it inside the box or enlarge the box.");
         if (boxOk && !inBox(m.landing))
             err("/landing", "landing is outside the workspace box.", "move it inside the box or enlarge the box.");
+        // Without a box, a place not given yet is still said (a new mission lists all it lacks, not only the box).
+        if (!boxOk && isUnsetPlace(m.takeoff)) err("/takeoff", "the take-off is not set.", "give its [lat, lon].");
+        if (!boxOk && isUnsetPlace(m.landing)) err("/landing", "the landing is not set.", "give its [lat, lon].");
         band(m.altitudeBandM, "altitude_above_terrain_m", true);
         band(m.inspectionBandM, "inspection_distance_m", false);
         for (auto [b, k] : {std::pair{&m.altitudeBandM, "/altitude_above_terrain_m"}, {&m.inspectionBandM, "/inspection_distance_m"}}) {
@@ -208,7 +243,7 @@ struct Checker {
             else range(o.heightM, 0, kMaxObstacleHeightM, p + "/height_m", "m", true);
             if (o.danger <= 0) err(p + "/danger", "danger level must be > 0, got " + fmt(o.danger) + ".", "use 1 for an ordinary obstacle, more for worse.");
             else range(o.danger, 0, kMaxDanger, p + "/danger", "", true);
-            if (boxOk && boxSizeOk && !inBox(o.center)) d.warning(file, p, "\"" + shortQuote(o.name) + "\" is outside the workspace box; it still counts.", "");
+            if (boxOk && boxSizeOk && onEarth(o.center) && !inBox(o.center)) outsideTheBox(o, i, p);
         }
 
         if (m.drones.empty()) {
@@ -296,8 +331,8 @@ struct Checker {
                 if (!usableRadius(o.radiusM)) continue;  // its radius was refused already: nothing more to say from it
                 const double dist = (s.centroid - o.centerM).norm();
                 if (dist < o.radiusM)
-                    err(s.field, std::string(isTakeoff ? "take-off" : "landing") + " is inside obstacle \"" + m.obstacles[k].name +
-                                     "\" (" + fmt(dist) + " m from its centre, radius " + fmt(o.radiusM) + " m).",
+                    err(s.field, std::string(isTakeoff ? "take-off" : "landing") + " is inside " + quoted(m.obstacles[k], k, true) +
+                                     " (" + fmt(dist) + " m from its centre, radius " + fmt(o.radiusM) + " m).",
                         "move it at least " + fmt(o.radiusM + ws->formationRadiusM + ws->largestSafeRadiusM) + " m from the obstacle's centre.");
             }
             for (size_t i = 0; i < ws->drones.size(); ++i) {
@@ -325,8 +360,8 @@ struct Checker {
                     if (!usableRadius(o.radiusM)) continue;
                     const double clearance = (spot - o.centerM).norm() - o.radiusM - dr.safeRadiusM;
                     if (clearance < 0)
-                        err(s.field, dr.name + "'s " + (isTakeoff ? "take-off" : "landing") + " spot is inside obstacle \"" +
-                                         m.obstacles[k].name + "\" (short of its safe radius by " + fmt(-clearance) + " m).",
+                        err(s.field, dr.name + "'s " + (isTakeoff ? "take-off" : "landing") + " spot is inside " +
+                                         quoted(m.obstacles[k], k, true) + " (short of its safe radius by " + fmt(-clearance) + " m).",
                             "move the " + std::string(isTakeoff ? "take-off" : "landing") + " so every drone stands clear.");
                 }
             }
