@@ -6,7 +6,7 @@
 #include "study/SceneGenerator.h"
 
 #include "mission/MissionJson.h"
-#include "optim/Random.h"
+#include "base/Random.h"
 #include "plan/FlightSchedule.h"
 #include "plan/Planner.h"
 #include "plan/StartPoints.h"

@@ -7,16 +7,16 @@ add_library(fp_planner STATIC
   terrain/DemTerrain.cpp
   raster/BoundedRead.cpp
   raster/GeoRaster.cpp
-  raster/SampleMap.cpp
+  study/SampleMap.cpp
   raster/TileFetcher.cpp
-  mission/Diagnostic.cpp
+  base/Diagnostic.cpp
   mission/MissionJson.cpp
   mission/JsonFields.cpp
   mission/Validation.cpp
   mission/DroneFileName.cpp
   mission/Workspace.cpp
   mission/VehicleParams.cpp
-  mission/ObstacleImport.cpp
+  interop/ObstacleImport.cpp
   geometry/SegmentCircle.cpp
   geometry/ObstacleIndex.cpp
   geometry/NearestSurfaceGrid.cpp

@@ -76,6 +76,8 @@ if(Python3_FOUND)
   # transactions, not memory: they run once, in Release; tools/sanitize.sh leaves out what is labelled release_only
   # and says so. Their inputs' parsers are fuzzed and tested in-process under the sanitizers.
   set_tests_properties(kill_plan_folder full_disk_plan_folder PROPERTIES LABELS release_only)
+  # The planner's folders include only those below them (docs/architecture.md's layers), and nothing of Qt.
+  add_test(NAME planner_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_layers.py ${CMAKE_SOURCE_DIR})
 endif()
 set_tests_properties(mission_file_readers PROPERTIES LABELS release_only)
 

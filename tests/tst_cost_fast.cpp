@@ -11,7 +11,7 @@
 #include "cost/SafetyTerm.h"
 #include "cost/VectorWidth.h"
 #include "mission/MissionJson.h"
-#include "optim/Random.h"
+#include "base/Random.h"
 #include "plan/PathCodec.h"
 #include "geometry/NearestSurfaceGrid.h"
 #include "study/SceneGenerator.h"

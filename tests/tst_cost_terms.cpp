@@ -1,6 +1,6 @@
 // Hand-computed checks of each branch of Eqs. 7-14 as NOTES.md reads them.
 #include "cost/AltitudeTerm.h"
-#include "cost/CostBreakdown.h"
+#include "base/CostBreakdown.h"
 #include "cost/InspectionTerm.h"
 #include "cost/PathCost.h"
 #include "cost/RangeTerm.h"

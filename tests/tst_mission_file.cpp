@@ -1,6 +1,6 @@
 #include "TestPaths.h"
 
-#include "mission/Diagnostic.h"
+#include "base/Diagnostic.h"
 #include "mission/MissionJson.h"
 
 #include <QtTest>

@@ -1,7 +1,7 @@
 #include "TestPaths.h"
 
 #include "geo/LocalFrame.h"
-#include "mission/ObstacleImport.h"
+#include "interop/ObstacleImport.h"
 
 #include <GeographicLib/UTMUPS.hpp>
 #include <QtTest>

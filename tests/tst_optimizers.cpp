@@ -3,7 +3,7 @@
 #include "BenchmarkFunctions.h"
 
 #include "optim/Optimizer.h"
-#include "optim/Random.h"
+#include "base/Random.h"
 #include "optim/ThreadPool.h"
 
 #include <QtTest>

@@ -5,7 +5,7 @@
 
 #include "mission/MissionJson.h"
 #include "optim/Optimizer.h"
-#include "optim/Random.h"
+#include "base/Random.h"
 #include "optim/RunTracker.h"
 #include "optim/ThreadPool.h"
 #include "plan/PathCodec.h"

@@ -18,14 +18,14 @@
 #include "TextCellDelegate.h"
 #include "ProblemText.h"
 
-#include "export/AtomicFile.h"
+#include "io/AtomicFile.h"
 #include "export/WaypointsWriter.h"
 #include "interop/Kml.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
 
 #include "mission/MissionJson.h"
-#include "mission/ObstacleImport.h"
+#include "interop/ObstacleImport.h"
 #include "terrain/DemTerrain.h"
 
 #include <QActionGroup>

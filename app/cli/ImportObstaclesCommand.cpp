@@ -3,7 +3,7 @@
 #include "Commands.h"
 
 #include "mission/MissionJson.h"
-#include "mission/ObstacleImport.h"
+#include "interop/ObstacleImport.h"
 #include "mission/Validation.h"
 
 #include <iostream>

@@ -2,7 +2,7 @@
 #include "Commands.h"
 
 #include "io/TextFormat.h"
-#include "raster/SampleMap.h"
+#include "study/SampleMap.h"
 
 #include <iostream>
 

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "cost/AltitudeTerm.h"
-#include "cost/CostBreakdown.h"
+#include "base/CostBreakdown.h"
 #include "cost/InspectionTerm.h"
 #include "cost/SafetyTerm.h"
 #include "cost/SeparationTerm.h"

@@ -2,7 +2,7 @@
 
 #include "formation/Formation.h"
 #include "interop/MissionItem.h"
-#include "mission/Diagnostic.h"
+#include "base/Diagnostic.h"
 
 #include <string>
 #include <vector>

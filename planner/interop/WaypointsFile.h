@@ -1,7 +1,7 @@
 #pragma once
 
 #include "interop/MissionItem.h"
-#include "mission/Diagnostic.h"
+#include "base/Diagnostic.h"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "geo/GeoPoint.h"
-#include "mission/Diagnostic.h"
+#include "base/Diagnostic.h"
 
 #include <nlohmann/json.hpp>
 #include <initializer_list>

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "geo/LocalFrame.h"
-#include "mission/Diagnostic.h"
+#include "base/Diagnostic.h"
 #include "mission/Mission.h"
 #include "terrain/Terrain.h"
 

@@ -4,7 +4,7 @@
 #include "optim/ParamsJson.h"
 
 #include <nlohmann/json.hpp>
-#include "optim/Random.h"
+#include "base/Random.h"
 #include "optim/RunTracker.h"
 
 #include <algorithm>

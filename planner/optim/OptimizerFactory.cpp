@@ -6,7 +6,7 @@
 #include "optim/Tlbo.h"
 #include "optim/Optimizer.h"
 #include "optim/ThreadPool.h"
-#include "mission/Diagnostic.h"
+#include "base/Diagnostic.h"
 
 namespace fp {
 

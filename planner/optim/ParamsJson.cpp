@@ -1,6 +1,6 @@
 #include "optim/ParamsJson.h"
 
-#include "mission/Diagnostic.h"
+#include "base/Diagnostic.h"
 
 #include <nlohmann/json.hpp>
 #include <cmath>

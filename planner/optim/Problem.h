@@ -1,6 +1,6 @@
 #pragma once
 
-#include "cost/CostBreakdown.h"
+#include "base/CostBreakdown.h"
 
 #include <cstddef>
 #include <vector>

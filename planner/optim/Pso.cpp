@@ -2,7 +2,7 @@
 
 #include "io/TextFormat.h"
 #include "optim/ParamsJson.h"
-#include "optim/Random.h"
+#include "base/Random.h"
 #include "optim/RunTracker.h"
 
 #include <algorithm>

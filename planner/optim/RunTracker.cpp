@@ -1,6 +1,6 @@
 #include "optim/RunTracker.h"
 
-#include "optim/Random.h"
+#include "base/Random.h"
 
 #include <algorithm>
 

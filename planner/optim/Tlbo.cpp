@@ -1,6 +1,6 @@
 #include "optim/Tlbo.h"
 
-#include "optim/Random.h"
+#include "base/Random.h"
 #include "optim/RunTracker.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "plan/StartPoints.h"
 
-#include "optim/Random.h"
+#include "base/Random.h"
 
 namespace fp {
 

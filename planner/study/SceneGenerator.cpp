@@ -1,7 +1,7 @@
 #include "study/SceneGenerator.h"
 
 #include "geo/LocalFrame.h"
-#include "optim/Random.h"
+#include "base/Random.h"
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 // via GDAL's in-memory files.
 #include "FuzzSupport.h"
 
-#include "mission/ObstacleImport.h"
+#include "interop/ObstacleImport.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "mission/Diagnostic.h"
+#include "base/Diagnostic.h"
 
 #include <sstream>
 

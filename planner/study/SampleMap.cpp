@@ -1,7 +1,7 @@
-#include "raster/SampleMap.h"
+#include "study/SampleMap.h"
 
 #include "mission/Workspace.h"
-#include "optim/Random.h"
+#include "base/Random.h"
 #include "raster/GeoRaster.h"
 
 #include <cpl_string.h>

@@ -1,4 +1,4 @@
-#include "mission/ObstacleImport.h"
+#include "interop/ObstacleImport.h"
 
 #include "io/TextFormat.h"
 #include "mission/Validation.h"
