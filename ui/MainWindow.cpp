@@ -25,7 +25,7 @@
 #include "interop/WaypointsFile.h"
 
 #include "mission/MissionJson.h"
-#include "mission/ObstacleImport.h"
+#include "interop/ObstacleImport.h"
 #include "terrain/DemTerrain.h"
 
 #include <QActionGroup>

@@ -27,7 +27,7 @@
 #include "plan/PlanFolder.h"
 
 #include "mission/MissionJson.h"
-#include "mission/ObstacleImport.h"
+#include "interop/ObstacleImport.h"
 #include "terrain/DemTerrain.h"
 
 #include "raster/GeoRaster.h"

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "mission/Diagnostic.h"
+#include "base/Diagnostic.h"
 #include "mission/Mission.h"
 
 #include <QString>
