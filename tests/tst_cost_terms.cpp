@@ -1,4 +1,4 @@
-// Hand-computed checks of each branch of Eqs. 7-14 as NOTES.md reads them.
+// Hand-computed checks of each branch of Eqs. 7-14 as ../shared/paper/NOTES.md reads them.
 #include "cost/AltitudeTerm.h"
 #include "base/CostBreakdown.h"
 #include "cost/InspectionTerm.h"

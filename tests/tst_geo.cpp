@@ -36,7 +36,7 @@ private slots:
     }
 
     void boxSizeMatchesThePaper() {
-        // The paper's box is about 77.7 m east by 50.6 m north (NOTES.md).
+        // The paper's box is about 77.7 m east by 50.6 m north (../shared/paper/NOTES.md).
         LocalFrame f({12.233106, 109.114506});
         const Eigen::Vector2d ne = f.toLocal({12.233563, 109.115220});
         QVERIFY(std::abs(ne.x() - 77.7) < 0.2);

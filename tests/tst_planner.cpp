@@ -93,8 +93,8 @@ private slots:
         QVERIFY(r.waypoints + 1 >= int(std::ceil(r.route.lengthM / legM)));
     }
 
-    // The scenes drawn over the NEON tile: a line-abreast formation 6 m wide among five pines, and (drawn in
-    // session 5, after the planner's constants were chosen) the paper's triangle among eight.
+    // The scenes drawn over the NEON tile: a line-abreast formation 6 m wide among five pines, and (drawn after
+    // the planner's constants were chosen, so not tuned to them) the paper's triangle among eight.
     void osbsSceneIsReadyAndNearTheFormationsShortestPath_data() { osbsScenes(); }
     void osbsSceneIsReadyAndNearTheFormationsShortestPath() {
         QFETCH(QString, file);

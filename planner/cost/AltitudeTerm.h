@@ -16,7 +16,7 @@
 namespace fp {
 
 // Eq. 11 for one height h above terrain: 0 inside [min, max], linear outside; at or under the ground a large
-// finite penalty plus the depth (NOTES.md), so that two crashing paths still compare.
+// finite penalty plus the depth (../shared/paper/NOTES.md), so that two crashing paths still compare.
 inline constexpr double kGroundContactPenaltyM = 100.0;
 double altitudeDeviationM(double heightAboveTerrainM, const BandM& band);
 

@@ -60,7 +60,7 @@ struct TerrainSpec {
 };
 
 // Weights of Eq. 6. The paper leaves p_safe, p_alt and p_mission open; these defaults make any violation
-// cost more than any detour the workspace allows (NOTES.md).
+// cost more than any detour the workspace allows (../shared/paper/NOTES.md).
 struct CostWeights {
     double range = 1.0;
     double safe = 100.0;

@@ -8,7 +8,7 @@
 namespace fp {
 
 // Generalized PSO (the paper's Section 3.2, Eqs. 15-21 and Table 1). Where the paper is garbled or silent the
-// readings of NOTES.md are options; docs/planner.md says which is the default and why.
+// readings of ../shared/paper/NOTES.md are options; docs/planner.md says which is the default and why.
 struct GepsoParams {
     enum class RandomFactors { Unit, UpToRmax };            // r_i ~ U(0, 1), or U(0, r_i max) with Table 1's r's
     enum class InertiaRule { Constant, PaperLiteral, Adaptive };  // Eq. 19: off, as printed, or repaired

@@ -9,7 +9,7 @@
 
 namespace fp {
 
-// A coarse collision-free 2D route for the formation's centroid, to start the swarm from (NOTES.md: literal
+// A coarse collision-free 2D route for the formation's centroid, to start the swarm from (../shared/paper/NOTES.md: literal
 // GEPSO at 100 x 100 rarely finds a safe corridor through an orchard on its own). Any-angle A* (Theta*) on a
 // grid, with exact line-of-sight tests against each obstacle grown by the formation's radius, the safe radius
 // and a margin; obstacles low enough to overfly at cruise height do not block. Kept clear that way, every

@@ -4,7 +4,7 @@
 
 namespace fp {
 
-// Stacked waypoints: a centroid leg shorter than kStackedLegM (NOTES.md saw converged plans stack free waypoints on
+// Stacked waypoints: a centroid leg shorter than kStackedLegM (../shared/paper/NOTES.md saw converged plans stack free waypoints on
 // each other, legs under 5 cm). An autopilot's acceptance radius will not fly such a leg, and its direction is
 // noise that once spun the formation round (issue 30). Both passes re-score the path (what is scored is what is
 // flown) and leave cost as the path's.
