@@ -4,20 +4,28 @@
 #include "raster/BoundedRead.h"
 #include "raster/GeoRaster.h"
 
+#include "io/TextFormat.h"
+#include "raster/GdalError.h"
+
 #include <cpl_http.h>
 #include <cpl_string.h>
 #include <cpl_vsi.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <curl/curl.h>  // only curl's error codes, which CPLHTTPResult::nStatus holds
+
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <sstream>
+#include <memory>
 
 namespace fp {
 
@@ -46,52 +54,176 @@ std::string substitute(std::string s, int z, int x, int y) {
     return s;
 }
 
-// GDAL's curl message said plainly: "HTTP error code : 404" is a tile the server does not have; no connection at
-// all is said as such.
-std::string plainFetchError(const std::string& gdal) {
-    const size_t http = gdal.find("HTTP error code");
-    if (http != std::string::npos) {
-        const size_t colon = gdal.find(':', http);
-        const int code = colon == std::string::npos ? -1 : std::atoi(gdal.c_str() + colon + 1);
-        if (code == 404) return "the server has no such tile (HTTP 404): check the URL template and the zoom";
-        if (code == 401 || code == 403) return "the server refused the tile (HTTP " + std::to_string(code) + "): a key or a login may be needed";
-        return "the server answered HTTP " + std::to_string(code);
-    }
-    for (const char* offline : {"resolve host", "Couldn't connect", "Could not connect", "timed out", "Connection refused", "Network is unreachable"})
-        if (gdal.find(offline) != std::string::npos)
-            return "no answer from the server (no network, or a wrong host name?): " + gdal;
-    return "cannot be fetched (" + (gdal.empty() ? std::string("no reason given") : gdal) + ")";
+// How a byte count is said: "8 MiB" when it is whole mebibytes, else the bytes.
+std::string sizeText(long long bytes) {
+    return bytes % (1LL << 20) == 0 ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
 }
 
-bool readAll(const std::string& url, std::string& bytes, std::string& error) {
-    if (url.rfind("file://", 0) == 0) {
-        std::ifstream in(url.substr(7), std::ios::binary);
-        if (!in) {
-            error = url + ": no such tile";
-            return false;
-        }
-        std::ostringstream ss;
-        ss << in.rdbuf();
-        bytes = ss.str();
-        return true;
+// The format a tile's first bytes announce, of the four fetch-tiles reads; empty when none.
+std::string imageFormat(const std::string& b) {
+    auto starts = [&](const char* magic, size_t n, size_t at = 0) { return b.size() >= at + n && b.compare(at, n, magic, n) == 0; };
+    if (starts("\x89PNG\r\n\x1a\n", 8)) return "PNG";
+    if (starts("\xff\xd8\xff", 3)) return "JPEG";
+    if (starts("RIFF", 4) && starts("WEBP", 4, 8)) return "WebP";
+    if (starts("II*\0", 4) || starts("MM\0*", 4) || starts("II+\0", 4) || starts("MM\0+", 4)) return "TIFF";
+    return "";
+}
+
+// What an answer begins with, for a message: text quoted (at most 40 characters, others as '.'), else the first
+// 8 bytes in hex. Enough to tell a VRT document, an HTML error page or a GeoPackage ("SQLite format 3") apart.
+std::string describeStart(const std::string& b) {
+    const size_t n = std::min<size_t>(b.size(), 40);
+    size_t printable = 0;
+    for (size_t i = 0; i < n; ++i) printable += (b[i] >= 0x20 && b[i] < 0x7f) || b[i] == '\n' || b[i] == '\r' || b[i] == '\t' || b[i] == 0;
+    if (n > 0 && printable * 10 >= n * 9) {
+        std::string q;
+        for (size_t i = 0; i < n; ++i) q += b[i] >= 0x20 && b[i] < 0x7f ? b[i] : '.';
+        return "\"" + q + (b.size() > n ? "...\"" : "\"");
     }
-    CPLPushErrorHandler(CPLQuietErrorHandler);  // the error is returned, not printed
-    CPLErrorReset();
-    CPLHTTPResult* res = CPLHTTPFetch(url.c_str(), nullptr);
-    const std::string gdalError = res && res->pszErrBuf ? std::string(res->pszErrBuf) : std::string(CPLGetLastErrorMsg());
-    CPLPopErrorHandler();
-    const bool ok = res && res->nStatus == 0 && !(res->pszErrBuf && *res->pszErrBuf);
-    if (ok) bytes.assign(reinterpret_cast<const char*>(res->pabyData), size_t(res->nDataLen));
-    if (res) CPLHTTPDestroyResult(res);
-    if (!ok) {
-        error = url + ": " + plainFetchError(gdalError);
+    std::string hex = "bytes";
+    for (size_t i = 0; i < std::min<size_t>(b.size(), 8); ++i) hex += formatText(" %02x", unsigned(static_cast<unsigned char>(b[i])));
+    return hex;
+}
+
+// GDAL's message, at most 200 characters of it: a message quotes, never pastes (it may hold the server's text).
+std::string clipped(const std::string& gdal) { return gdal.size() <= 200 ? gdal : gdal.substr(0, 200) + "..."; }
+
+// A GDAL configuration option for this thread only, put back as it was when the scope ends: the app fetches on a
+// worker thread while the map view opens the operator's rasters on the GUI thread.
+class ThreadConfig {
+public:
+    ThreadConfig(const char* key, const char* value) : key_(key) {
+        const char* old = CPLGetThreadLocalConfigOption(key, nullptr);
+        hadOld_ = old != nullptr;
+        if (old) old_ = old;
+        CPLSetThreadLocalConfigOption(key, value);
+    }
+    ~ThreadConfig() { CPLSetThreadLocalConfigOption(key_, hadOld_ ? old_.c_str() : nullptr); }
+    ThreadConfig(const ThreadConfig&) = delete;
+    ThreadConfig& operator=(const ThreadConfig&) = delete;
+
+private:
+    const char* key_;
+    std::string old_;
+    bool hadOld_ = false;
+};
+
+// A local tile or a cached one: a plain file of at most maxBytes (checked before reading: an older build cached
+// 1 GiB answers, and a FIFO or /dev/zero would never end).
+bool readFileBounded(const std::filesystem::path& path, long long maxBytes, std::string& bytes, std::string& why) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+        why = "no such tile: " + path.string() + " does not exist (check the URL template and the zoom)";
         return false;
     }
-    if (bytes.empty()) {
-        error = url + ": the server sent nothing";
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        why = path.string() + " is not a plain file";
+        return false;
+    }
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) {
+        why = path.string() + " cannot be read (" + ec.message() + ")";
+        return false;
+    }
+    if ((long long)size > maxBytes) {
+        why = path.string() + " is " + std::to_string((unsigned long long)size) + " bytes, more than the " + sizeText(maxBytes) +
+              " a tile may be";
+        return false;
+    }
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(size_t(size), '\0');
+    if (!in.read(bytes.data(), std::streamsize(size))) {
+        why = path.string() + " cannot be read";
         return false;
     }
     return true;
+}
+
+// One tile over http(s), through GDAL's curl with curl's own bounds: CONNECTTIMEOUT, LOW_SPEED_LIMIT/TIME (a drip
+// or a server that never answers), TIMEOUT (the whole request) and MAX_FILE_SIZE (curl's CURLOPT_MAXFILESIZE
+// refuses a declared Content-Length past it before the body; GDAL's writer stops a body that grows past it, and
+// counts the bytes curl has already gzip-decoded, so a gzip bomb stops there too). No retries. why says in plain
+// words what failed and what to do.
+bool fetchHttp(const std::string& url, const TileLimits& lim, double timeoutS, bool timeoutIsTotal, std::string& bytes, std::string& why) {
+    const long long maxBytes = std::min<long long>(lim.maxTileBytes, std::numeric_limits<int>::max() - 1);
+    // Whole seconds for the options GDAL may read as integers; never 0, which means no limit to curl.
+    auto secs = [](double s) { return std::to_string(std::max(1LL, (long long)std::ceil(s))); };
+    char** opts = nullptr;
+    opts = CSLSetNameValue(opts, "CONNECTTIMEOUT", secs(lim.connectTimeoutS).c_str());
+    opts = CSLSetNameValue(opts, "TIMEOUT", secs(timeoutS).c_str());
+    opts = CSLSetNameValue(opts, "LOW_SPEED_TIME", std::to_string(std::max(1, lim.stallTimeoutS)).c_str());
+    opts = CSLSetNameValue(opts, "LOW_SPEED_LIMIT", std::to_string(std::max(1, lim.stallBytesPerS)).c_str());
+    opts = CSLSetNameValue(opts, "MAX_FILE_SIZE", std::to_string(maxBytes).c_str());
+    opts = CSLSetNameValue(opts, "MAX_RETRY", "0");
+    CPLPushErrorHandler(CPLQuietErrorHandler);  // the error is returned, not printed
+    CPLErrorReset();
+    CPLHTTPResult* res = CPLHTTPFetch(url.c_str(), opts);
+    CSLDestroy(opts);
+    const std::string gdalError = res && res->pszErrBuf ? std::string(res->pszErrBuf) : lastGdalError();
+    CPLPopErrorHandler();
+    if (!res) {
+        why = "cannot be fetched (" + (gdalError.empty() ? std::string("GDAL has no curl") : gdalError) + ")";
+        return false;
+    }
+    const int status = res->nStatus;  // curl_easy_perform's CURLcode
+    const long long got = res->nDataLen;
+    const char* encoding = CSLFetchNameValue(res->papszHeaders, "Content-Encoding");
+    const char* declared = CSLFetchNameValue(res->papszHeaders, "Content-Length");
+    const bool gzip = encoding && std::string(encoding).find("gzip") != std::string::npos;
+    const bool ok = status == CURLE_OK && !(res->pszErrBuf && *res->pszErrBuf);
+    if (ok) bytes.assign(reinterpret_cast<const char*>(res->pabyData), size_t(res->nDataLen));
+    CPLHTTPDestroyResult(res);
+    const std::string notATile = ": check that the URL template names the server's image tiles";
+    if (ok) {
+        if (bytes.empty()) why = "the server sent an empty answer";
+        return !bytes.empty();
+    }
+    auto has = [&](const char* text) { return gdalError.find(text) != std::string::npos; };
+    if (status == CURLE_FILESIZE_EXCEEDED)
+        why = "the server declares a body of " + std::string(declared ? declared : "?") + " bytes (Content-Length), more than the " +
+              sizeText(maxBytes) + " a tile may be" + notATile;
+    else if (status == CURLE_WRITE_ERROR && got > maxBytes)
+        why = std::string(gzip ? "the gzip-compressed answer (Content-Encoding: gzip) inflated to" : "the answer ran to") + " more than " +
+              sizeText(maxBytes) + ", the most a tile may be; stopped there" + notATile;
+    else if (status == CURLE_OPERATION_TIMEDOUT && has("onnection timed out"))
+        why = formatText("no connection within %g s: the server is down or unreachable (check the host in the URL template)", lim.connectTimeoutS);
+    else if (status == CURLE_OPERATION_TIMEDOUT && has("too slow"))
+        why = formatText("the server stalled: under %d bytes a second for %d s (%s), so it was given up; try again later",
+                         lim.stallBytesPerS, lim.stallTimeoutS,
+                         got == 0 ? "no answer at all" : (std::to_string(got) + " bytes had come").c_str());
+    else if (status == CURLE_OPERATION_TIMEDOUT)
+        why = timeoutIsTotal ? formatText("the fetch passed its %g s in all while this tile came (%lld bytes had come); the tiles before it "
+                                          "are cached, so running it again goes on",
+                                          lim.totalTimeoutS, got)
+                             : formatText("the tile took more than %g s (%lld bytes had come): the server is too slow; try again later",
+                                          lim.tileTimeoutS, got);
+    else if (status == CURLE_UNSUPPORTED_PROTOCOL)  // the template's own scheme was checked: this is a redirect
+        why = "the server redirected to a URL that is not http(s), which is never followed (" + gdalError + ")";
+    else if (status == CURLE_GOT_NOTHING)
+        why = "the server closed the connection without an answer";
+    else if (status == CURLE_PARTIAL_FILE)
+        why = "the server closed the connection before the whole tile came (" + gdalError + ")";
+    else {
+        const size_t http = gdalError.find("HTTP error code");
+        if (http != std::string::npos) {
+            const size_t colon = gdalError.find(':', http);
+            const int code = colon == std::string::npos ? -1 : std::atoi(gdalError.c_str() + colon + 1);
+            if (code == 404) why = "the server has no such tile (HTTP 404): check the URL template and the zoom";
+            else if (code == 401 || code == 403) why = "the server refused the tile (HTTP " + std::to_string(code) + "): a key or a login may be needed";
+            else why = "the server answered HTTP " + std::to_string(code);
+        } else if (status == CURLE_COULDNT_RESOLVE_HOST || status == CURLE_COULDNT_CONNECT || has("Network is unreachable")) {
+            why = "no answer from the server (no network, or a wrong host name?): " + gdalError;
+        } else {
+            why = "cannot be fetched (" + (gdalError.empty() ? std::string("no reason given") : gdalError) + ")";
+        }
+    }
+    return false;
+}
+
+// A tile's bytes from where its URL says: a local file (file://) or the server.
+bool readTile(const std::string& url, const TileLimits& lim, double timeoutS, bool timeoutIsTotal, std::string& bytes, std::string& why) {
+    if (url.rfind("file://", 0) == 0) return readFileBounded(url.substr(7), lim.maxTileBytes, bytes, why);
+    return fetchHttp(url, lim, timeoutS, timeoutIsTotal, bytes, why);
 }
 
 } // namespace
@@ -116,6 +248,13 @@ TileEstimate estimateTiles(const TileRequest& req) {
                   (missing.find(" and ") == std::string::npos ? " is" : " are") + " missing in \"" + t + "\"";
         return e;
     }
+    std::string scheme = t.substr(0, t.find("://") == std::string::npos ? 0 : t.find("://") + 3);
+    std::transform(scheme.begin(), scheme.end(), scheme.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (scheme != "http://" && scheme != "https://" && scheme != "file://") {
+        // Anything else would reach curl's other protocols (ftp, gopher, ...) or GDAL's /vsi paths.
+        e.error = "the URL template must start with http://, https:// or file:// (\"" + t + "\")";
+        return e;
+    }
     if (req.zoom < 0 || req.zoom > 23) {
         e.error = "zoom " + std::to_string(req.zoom) + " is outside 0 .. 23";
         return e;
@@ -138,6 +277,53 @@ TileEstimate estimateTiles(const TileRequest& req) {
     return e;
 }
 
+bool decodeTile(const std::string& bytes, const TileLimits& limits, std::vector<std::uint8_t>& planes, std::string* why) {
+    ensureGdalRegistered();
+    auto fail = [&](const std::string& text) {
+        if (why) *why = text;
+        return false;
+    };
+    if (bytes.empty()) return fail("the answer is empty");
+    if ((long long)bytes.size() > limits.maxTileBytes)
+        return fail("the answer is " + std::to_string(bytes.size()) + " bytes, more than the " + sizeText(limits.maxTileBytes) + " a tile may be");
+    // A name of its own per call: the app's worker thread and a test may decode at once.
+    static std::atomic<unsigned long long> serial{0};
+    const std::string vsi = "/vsimem/fp_tile_" + std::to_string(++serial);
+    VSIFCloseL(VSIFileFromMemBuffer(vsi.c_str(), reinterpret_cast<GByte*>(const_cast<char*>(bytes.data())), vsi_l_offset(bytes.size()), FALSE));
+    struct Unlink {
+        const std::string& path;
+        ~Unlink() { VSIUnlink(path.c_str()); }
+    } unlink{vsi};
+    // The server's bytes, not the operator's file: only the four image drivers (a VRT, a GDAL WMS or any format
+    // that names other files would read what the server says: issue 31's /etc/passwd, a /vsicurl/ request), and
+    // no sidecar (.aux.xml, .ovr, world file) is looked for beside it.
+    static const char* const kImageDrivers[] = {"PNG", "JPEG", "WEBP", "GTiff", nullptr};
+    const ThreadConfig noSidecars("GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR");
+    CPLErrorReset();
+    GDALDataset* opened = static_cast<GDALDataset*>(GDALOpenEx(vsi.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, kImageDrivers, nullptr, nullptr));
+    const std::string format = imageFormat(bytes);
+    if (!opened) {
+        if (!format.empty()) return fail("the " + format + " image is damaged (" + clipped(lastGdalError()) + ")");
+        return fail("the answer is not a PNG, JPEG, WebP or TIFF image (it begins " + describeStart(bytes) +
+                    "), the only tiles fetch-tiles reads: check that the URL template names the server's image tiles");
+    }
+    const std::unique_ptr<GDALDataset, void (*)(GDALDataset*)> ds(opened, [](GDALDataset* d) { GDALClose(d); });
+    const int w = ds->GetRasterXSize(), h = ds->GetRasterYSize(), bands = ds->GetRasterCount();
+    if (bands < 1 || w < 1 || h < 1) return fail("the " + format + " image has no raster bands, so no picture");
+    if (double(w) * double(h) > double(limits.maxTilePixels))
+        return fail(formatText("the image declares %d x %d pixels, more than the %lld a tile may have; a map tile is 256 or 512 "
+                               "pixels a side: check that the URL template names the server's tiles",
+                               w, h, limits.maxTilePixels));
+    std::string blocks;
+    if (!blocksWithinBounds(*ds, &blocks, nullptr)) return fail("the tile " + blocks);
+    const std::vector<int> bandList = bands >= 3 ? std::vector<int>{1, 2, 3} : std::vector<int>{1, 1, 1};  // grey (+ alpha): band 1 thrice
+    planes.assign(size_t(3) * kTileSidePx * kTileSidePx, 0);
+    std::string readError;
+    if (!readWindowBounded(*ds, bandList, 0, 0, w, h, kTileSidePx, kTileSidePx, GDT_Byte, planes.data(), false, nullptr, &readError))
+        return fail("the " + format + " image cannot be decoded (" + clipped(readError) + "): it is truncated or damaged");
+    return true;
+}
+
 TileResult fetchTiles(const TileRequest& req, const std::function<bool(int, int)>& progress) {
     ensureGdalRegistered();
     TileResult r;
@@ -146,6 +332,8 @@ TileResult fetchTiles(const TileRequest& req, const std::function<bool(int, int)
         r.error = estimate.error;
         return r;
     }
+    const TileLimits& lim = req.limits;
+    const auto started = std::chrono::steady_clock::now();
     const int z = req.zoom;
     const int x0 = tileX(req.sw.lonDeg, z), x1 = tileX(req.ne.lonDeg, z);
     const int y0 = tileY(req.ne.latDeg, z), y1 = tileY(req.sw.latDeg, z);
@@ -159,63 +347,55 @@ TileResult fetchTiles(const TileRequest& req, const std::function<bool(int, int)
     if (!goOn(0)) return r;
     const std::string cacheRoot = (req.cacheDir.empty() ? defaultTileCacheDir() : req.cacheDir) + "/" +
                                   std::to_string(std::hash<std::string>{}(req.urlTemplate));
-    const int tile = 256;
+    const int tile = kTileSidePx;
     const int w = nx * tile, h = ny * tile;
     std::vector<std::uint8_t> rgb(size_t(w) * size_t(h) * 3, 0);
+    std::vector<std::uint8_t> planes;
     int done = 0;
     for (int ty = y0; ty <= y1; ++ty)
         for (int tx = x0; tx <= x1; ++tx) {
+            const std::string url = substitute(req.urlTemplate, z, tx, ty);
+            const std::string name = formatText("tile %d/%d/%d (", z, tx, ty) + url + "): ";
             const std::filesystem::path cached = std::filesystem::path(cacheRoot) / std::to_string(z) / std::to_string(tx) / (std::to_string(ty) + ".tile");
-            std::string bytes;
+            std::string bytes, why, cacheNote;
             std::error_code ec;
+            bool decoded = false;
             if (std::filesystem::exists(cached, ec)) {
-                std::ifstream in(cached, std::ios::binary);
-                std::ostringstream ss;
-                ss << in.rdbuf();
-                bytes = ss.str();
-                ++r.fromCache;
-            } else {
-                if (!readAll(substitute(req.urlTemplate, z, tx, ty), bytes, r.error)) return r;
+                // A cached tile is checked as a fetched one is: an older build cached before decoding (and 1 GiB
+                // answers), so a bad copy would fail every later run, offline too.
+                if (readFileBounded(cached, lim.maxTileBytes, bytes, why) && decodeTile(bytes, lim, planes, &why)) {
+                    decoded = true;
+                    ++r.fromCache;
+                } else {
+                    std::filesystem::remove(cached, ec);
+                    cacheNote = "its cached copy " + cached.string() + " was bad (" + why + ") and was removed; fetched again, ";
+                }
+            }
+            if (!decoded) {
+                const double elapsedS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+                const double leftS = lim.totalTimeoutS - elapsedS;
+                if (leftS <= 0) {
+                    r.error = name + cacheNote +
+                              formatText("not fetched: the fetch passed its %g s in all after %d of %d tiles; those are cached, so running "
+                                         "it again goes on",
+                                         lim.totalTimeoutS, done, nx * ny);
+                    return r;
+                }
+                if (!readTile(url, lim, std::min(lim.tileTimeoutS, leftS), leftS < lim.tileTimeoutS, bytes, why) ||
+                    !decodeTile(bytes, lim, planes, &why)) {
+                    r.error = name + cacheNote + why;
+                    return r;
+                }
+                // Only a tile that decoded is kept, written whole (a crash leaves the old file or none).
                 std::filesystem::create_directories(cached.parent_path(), ec);
                 std::string werr;
                 writeFileAtomically(cached.string(), bytes, &werr);  // a cache that cannot be written only costs a re-fetch
             }
-            const std::string vsi = "/vsimem/fp_tile_" + std::to_string(tx) + "_" + std::to_string(ty);
-            VSILFILE* mf = VSIFileFromMemBuffer(vsi.c_str(), reinterpret_cast<GByte*>(bytes.data()), vsi_l_offset(bytes.size()), FALSE);
-            VSIFCloseL(mf);
-            // A server's bytes are read as the operator's files are (GeoRaster::open): any format GDAL knows, so the
-            // blocks are checked before any pixel is read, and the read is bounded.
-            CPLErrorReset();
-            GDALDataset* t = static_cast<GDALDataset*>(GDALOpen(vsi.c_str(), GA_ReadOnly));
-            bool decoded = false;
-            std::string why;
-            if (t) {
-                const int bands = t->GetRasterCount();
-                if (bands < 1) why = "not an image (no raster bands)";
-                else if (!blocksWithinBounds(*t, &why, nullptr)) why = "the tile " + why;
-                else {
-                    std::vector<int> bandList;
-                    for (int c = 0; c < 3; ++c) bandList.push_back(std::min(c + 1, bands));  // grey: band 1 thrice
-                    std::vector<std::uint8_t> planes(size_t(tile) * size_t(tile) * 3);
-                    decoded = readWindowBounded(*t, bandList, 0, 0, t->GetRasterXSize(), t->GetRasterYSize(), tile, tile, GDT_Byte,
-                                                planes.data(), false, nullptr, &why);
-                    for (int c = 0; c < 3 && decoded; ++c)
-                        for (int y = 0; y < tile; ++y)
-                            for (int x = 0; x < tile; ++x)
-                                rgb[((size_t(ty - y0) * tile + size_t(y)) * size_t(w) + size_t(tx - x0) * tile + size_t(x)) * 3 + size_t(c)] =
-                                    planes[(size_t(c) * tile + size_t(y)) * tile + size_t(x)];
-                    if (!decoded) why = "not an image (" + why + ")";
-                }
-                GDALClose(t);
-            } else {
-                why = "not an image (" + std::string(CPLGetLastErrorMsg()) + ")";
-            }
-            VSIUnlink(vsi.c_str());
-            if (!decoded) {
-                std::filesystem::remove(cached, ec);
-                r.error = substitute(req.urlTemplate, z, tx, ty) + ": " + why;
-                return r;
-            }
+            for (int c = 0; c < 3; ++c)
+                for (int y = 0; y < tile; ++y)
+                    for (int x = 0; x < tile; ++x)
+                        rgb[((size_t(ty - y0) * tile + size_t(y)) * size_t(w) + size_t(tx - x0) * tile + size_t(x)) * 3 + size_t(c)] =
+                            planes[(size_t(c) * tile + size_t(y)) * tile + size_t(x)];
             ++r.tiles;
             if (!goOn(++done)) return r;
         }
