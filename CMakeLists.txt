@@ -34,6 +34,8 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GDAL 3.0 REQUIRED)
+# fetch-tiles' http(s) requests: libcurl directly, for its protocol lists (http and https only, redirects too).
+find_package(CURL 7.68 REQUIRED)
 find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Svg Test)

@@ -78,4 +78,5 @@ add_library(fp_planner STATIC
 )
 target_include_directories(fp_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(fp_planner PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GEOGRAPHICLIB_LIBRARY} GDAL::GDAL Threads::Threads)
+target_link_libraries(fp_planner PRIVATE CURL::libcurl)
 target_compile_options(fp_planner PRIVATE -Wall -Wextra)

@@ -66,10 +66,10 @@ if(Python3_FOUND)
   add_test(NAME kill_plan_folder COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/kill_plan_folder.py
            $<TARGET_FILE:formation-planner-cli> ${CMAKE_SOURCE_DIR}/tests/fixtures/small.mission.json 40)
   # fetch-tiles against a hostile tile server on 127.0.0.1 (issue 31): VRT, 1 GiB, gzip bomb, drip, no answer, ...
-  # Each run must end within 60 s (the script's bound, issue 31's figure); the 15 cases take about 55 s in all,
-  # 30 of them the trickle that only the tile's 30 s bound stops, so ctest's bound is 15 runs x 60 s.
+  # Each run must end within 60 s (the script's bound, issue 31's figure); the control and 15 cases take about 55 s
+  # in all, 30 of them the trickle that only the tile's 30 s bound stops, so ctest's bound is its 18 runs x 60 s.
   add_test(NAME hostile_tiles COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/hostile_tiles.py $<TARGET_FILE:formation-planner-cli>)
-  set_tests_properties(hostile_tiles PROPERTIES TIMEOUT 900)
+  set_tests_properties(hostile_tiles PROPERTIES TIMEOUT 1080)
   # A skipped suite is reported as skipped, and a missing ../shared fails where FP_REQUIRE_SHARED says it is there.
   add_test(NAME skips_are_reported COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_skips.py
            ${CMAKE_CURRENT_SOURCE_DIR}/qtest.sh $<TARGET_FILE:tst_interop> ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CTEST_COMMAND})

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """A hostile tile server on 127.0.0.1 (a free port the system picks) and `fetch-tiles` run against each of its
 answers (issue 31): every run must end within 60 s with an error naming the tile (z/x/y) and its URL, write
-nothing outside its cache folder (no output, no partial file), read no file outside it, and keep no bad tile in
-the cache.
+nothing outside its cache folder (no output, no partial file), read no file outside it, keep no bad tile in the
+cache, and take at most 192 MB more memory than a good one-tile run (the control run first; peaks from wait4).
 
     hostile_tiles.py CLI [CASE...]
 
@@ -21,6 +21,7 @@ The cases (the server's answer to one tile request):
   drip           a Content-Length of 100,000 and then one byte every 2 s
   no-answer      the request is read, and nothing is ever sent
   redirect-file  302 to file:///etc/passwd
+  redirect-ftp   302 to ftp:// on a listener of this script's (GDAL's curl followed it; a connection is the failure)
   poisoned-cache the VRT left in the cache by an older build (the server then answers 404; then a good tile)
 
 Exit 0 when every case holds, 1 otherwise; each case prints its exit status, its time and the last line of the
@@ -33,6 +34,7 @@ script ends, and the server's threads die with it. The temporary folder is remov
 import http.server
 import os
 import shutil
+import socket
 import socketserver
 import struct
 import subprocess
@@ -117,6 +119,13 @@ class Server:
         self.bomb = None
         self.big_png = None
         self.sent = threading.Event()  # killed-in-decode: the whole body has gone out
+        # redirect-ftp's target: an FTP greeting to whoever connects, and each connection counted.
+        self.ftp = socket.socket()
+        self.ftp.bind(("127.0.0.1", 0))
+        self.ftp.listen(4)
+        self.ftp_port = self.ftp.getsockname()[1]
+        self.ftp_connections = 0
+        threading.Thread(target=self.answer_ftp, daemon=True).start()
         outer = self
 
         class Handler(http.server.BaseHTTPRequestHandler):
@@ -138,6 +147,12 @@ class Server:
                 while sent < total and not outer.stop.is_set():
                     self.wfile.write(chunk[:min(len(chunk), total - sent)])
                     sent += len(chunk)
+
+            def do_HEAD(self):  # GDAL's /vsicurl/ asks HEAD first: recorded, answered 404
+                outer.paths.append(self.path)
+                self.send_response(404)
+                self.send_header("Content-Length", "0")
+                self.end_headers()
 
             def do_GET(self):
                 outer.paths.append(self.path)
@@ -209,9 +224,10 @@ class Server:
                             return
                 elif case == "no-answer":
                     outer.stop.wait(300)
-                elif case == "redirect-file":
+                elif case in ("redirect-file", "redirect-ftp"):
                     self.send_response(302)
-                    self.send_header("Location", "file:///etc/passwd")
+                    self.send_header("Location", "file:///etc/passwd" if case == "redirect-file" else
+                                     "ftp://127.0.0.1:%d/tile.png" % outer.ftp_port)
                     self.send_header("Content-Length", "0")
                     self.end_headers()
                 else:
@@ -225,8 +241,22 @@ class Server:
         self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
         self.thread.start()
 
+    def answer_ftp(self):
+        while not self.stop.is_set():
+            try:
+                conn, _ = self.ftp.accept()
+            except OSError:
+                return
+            self.ftp_connections += 1
+            try:
+                conn.sendall(b"220 hostile_tiles\r\n")
+            except OSError:
+                pass
+            conn.close()
+
     def close(self):
         self.stop.set()
+        self.ftp.close()
         self.httpd.shutdown()
         self.httpd.server_close()
 
@@ -251,55 +281,74 @@ def atime_works(path):
 
 def run(cli, url, base, kill_after=None):
     """fetch-tiles of the one tile into base/out/area.tif with base/cache, from base as the current folder, with
-    HOME, XDG_CACHE_HOME and TMPDIR inside base too, so any file it writes anywhere but the cache is seen."""
+    HOME, XDG_CACHE_HOME and TMPDIR inside base too, so any file it writes anywhere but the cache is seen.
+    Returns (exit status or None when it passed RUN_LIMIT_S, stderr, seconds, peak resident set in MB)."""
     box = "%.6f,%.6f,%.6f,%.6f" % (LAT, LON, LAT + 1e-5, LON + 1e-5)
     env = dict(os.environ, HOME=os.path.join(base, "home"), XDG_CACHE_HOME=os.path.join(base, "home", ".cache"),
                TMPDIR=os.path.join(base, "tmp"))
     start = time.monotonic()
-    p = subprocess.Popen([cli, "fetch-tiles", "--url", url, "--box", box, "--zoom", str(Z),
-                          "--out", os.path.join(base, "out", "area.tif"), "--cache", os.path.join(base, "cache")],
-                         cwd=base, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    if kill_after is not None:
-        # SIGKILL (a crash, the power, Ctrl-C at a bad moment) 1 s after the server sent the whole tile, unless it
-        # ended before: what it leaves in the cache must be nothing or a whole decoded tile, whenever it dies.
-        while p.poll() is None and not kill_after.wait(0.1) and time.monotonic() - start < RUN_LIMIT_S:
-            pass
-        if p.poll() is None and kill_after.is_set():
-            time.sleep(1.0)
-            p.kill()
-    try:
-        _, err = p.communicate(timeout=max(1.0, RUN_LIMIT_S - (time.monotonic() - start)))
-        return p.returncode, err.decode(errors="replace"), time.monotonic() - start
-    except subprocess.TimeoutExpired:
-        p.kill()
-        _, err = p.communicate()
-        return None, err.decode(errors="replace"), time.monotonic() - start
+    with tempfile.TemporaryFile() as errf:
+        p = subprocess.Popen([cli, "fetch-tiles", "--url", url, "--box", box, "--zoom", str(Z),
+                              "--out", os.path.join(base, "out", "area.tif"), "--cache", os.path.join(base, "cache")],
+                             cwd=base, env=env, stdout=subprocess.DEVNULL, stderr=errf)
+        rc, kill_at = None, None
+        # Reaped here with wait4, for the child's own peak memory (ru_maxrss, KiB).
+        while True:
+            pid, status, usage = os.wait4(p.pid, os.WNOHANG)
+            if pid:
+                rc = os.waitstatus_to_exitcode(status)
+                break
+            now = time.monotonic()
+            if now - start > RUN_LIMIT_S:
+                p.kill()
+                _, _, usage = os.wait4(p.pid, 0)
+                break
+            if kill_after is not None and kill_after.is_set():
+                # SIGKILL (a crash, the power, Ctrl-C at a bad moment) 1 s after the server sent the whole tile,
+                # unless it ended before: what it leaves in the cache must be nothing or a whole decoded tile.
+                kill_at = kill_at or now + 1.0
+                if now >= kill_at:
+                    p.kill()
+            time.sleep(0.05)
+        p.returncode = rc if rc is not None else -9  # reaped already: Popen must not wait for it again
+        errf.seek(0)
+        err = errf.read().decode(errors="replace")
+    return rc, err, time.monotonic() - start, usage.ru_maxrss / 1024.0
 
 
 # What each case's error must say besides the tile and the URL (why, in the reader's words).
 WHY = {
-    "vrt-local": "not a PNG, JPEG, WebP or TIFF image",
-    "vrt-remote": "not a PNG, JPEG, WebP or TIFF image",
-    "html": "not a PNG, JPEG, WebP or TIFF image",
-    "zero-bands": "not a PNG, JPEG, WebP or TIFF image",
-    "huge-pixels": "60000 x 60000 pixels",
-    "declared-1gib": "1073741824 bytes",
-    "endless": "more than 8 MiB",
-    "gzip-bomb": "gzip",
-    "killed-in-decode": "40000 x 40000 pixels",
-    "trickle": "more than 30 s",
-    "drip": "stalled",
-    "no-answer": "stalled",
-    "redirect-file": "never followed",
-    "poisoned-cache": "cached",
+    "vrt-local": "the answer is not a PNG, JPEG, WebP or TIFF image (it begins \"<VRTDataset",
+    "vrt-remote": "the answer is not a PNG, JPEG, WebP or TIFF image (it begins \"<VRTDataset",
+    "html": "the answer is not a PNG, JPEG, WebP or TIFF image (it begins \"<html>",
+    "zero-bands": "the answer is not a PNG, JPEG, WebP or TIFF image (it begins \"SQLite format 3",
+    "huge-pixels": "the image declares 60000 x 60000 pixels",
+    "declared-1gib": "the server declares a body of 1073741824 bytes (Content-Length), more than the 8 MiB",
+    "endless": "the answer ran to more than 8 MiB",
+    "gzip-bomb": "the gzip-compressed answer (Content-Encoding: gzip) inflated to more than 8 MiB",
+    "killed-in-decode": "the image declares 40000 x 40000 pixels",
+    "trickle": "the tile took more than 30 s",
+    "drip": "the server stalled: under 1024 bytes a second for 10 s",
+    "no-answer": "the server stalled: under 1024 bytes a second for 10 s (no answer at all)",
+    "redirect-file": "the server redirected to a URL that is not http(s), which is never followed",
+    "redirect-ftp": "the server redirected to a URL that is not http(s), which is never followed",
+    "poisoned-cache": "was bad (the answer is not a PNG, JPEG, WebP or TIFF image (it begins \"<VRTDataset",
+    # (and then "and was removed; fetched again, the server has no such tile (HTTP 404)": checked in main)
 }
+# A run's peak memory above the control run's (a good tile: about 56 MB in the gcc build, more under ASan, which
+# sanitize.sh runs this with): a bounded run holds at most one 8 MiB body (twice, as curl's buffer and the copy) and
+# 2048 x 2048 decoded pixels (12 MB), so 192 MB more is far above what it needs and far below the 2.1 GB the 1 GiB
+# tile took.
+EXTRA_RSS_MB = 192
 
 
-def check_run(case, rc, err, took, base, tile, tile_url, server, start_paths, secret, check_atime):
+def check_run(case, rc, err, took, rss_mb, max_rss_mb, base, tile, tile_url, server, start_paths, secret, check_atime):
     """The problems with one hostile run, as sentences."""
     problems = []
     last = err.strip().splitlines()[-1] if err.strip() else ""
-    print("%-14s exit %-4s %5.1f s  %s" % (case, rc, took, last[:240]))
+    print("%-16s exit %-4s %5.1f s %5.0f MB  %s" % (case, rc, took, rss_mb, last[:240]))
+    if rss_mb > max_rss_mb:
+        problems.append("took %.0f MB of memory, more than %.0f (the control run's and %d)" % (rss_mb, max_rss_mb, EXTRA_RSS_MB))
     if rc is None:
         problems.append("did not end within %d s" % RUN_LIMIT_S)
     elif rc == 0:
@@ -310,7 +359,7 @@ def check_run(case, rc, err, took, base, tile, tile_url, server, start_paths, se
         problems.append("killed by signal %d (a crash)" % -rc)
     if rc != -9 and (tile not in err or tile_url not in err):
         problems.append("the error does not name the tile %s and its URL %s" % (tile, tile_url))
-    if rc != -9 and WHY[case] not in err:
+    if rc != -9 and WHY[case] not in err.replace(tile_url, "URL"):  # the case's name is in its URL
         problems.append("the error does not say why (expected \"%s\")" % WHY[case])
     outside = [f for f in files_under(base) if not f.startswith("cache/")]
     if outside:
@@ -318,6 +367,9 @@ def check_run(case, rc, err, took, base, tile, tile_url, server, start_paths, se
     bad_tiles = [f for f in files_under(os.path.join(base, "cache")) if f.endswith(".tile")]
     if bad_tiles:
         problems.append("bad tiles left in the cache: %s" % bad_tiles)
+    if server.ftp_connections:
+        problems.append("the redirect to ftp:// was followed (%d connections to its target)" % server.ftp_connections)
+        server.ftp_connections = 0
     if any(p.startswith("/leak") for p in server.paths[start_paths:]):
         problems.append("the VRT's /vsicurl/ source was fetched: %s" % server.paths[start_paths:])
     if check_atime and os.stat(secret).st_atime > 946684800 + 1:
@@ -352,6 +404,20 @@ def main():
     tile = "%d/%d/%d" % (Z, x, y)
     failed = []
     try:
+        # The control: a good tile from the same server, fetched, cached and written; its peak memory is the base
+        # the hostile runs are measured against.
+        base = os.path.join(work, "control")
+        for d in ("out", "home", "tmp"):
+            os.makedirs(os.path.join(base, d))
+        server.mode["control"] = "good"
+        rc, err, took, control_rss_mb = run(cli, "http://127.0.0.1:%d/control/{z}/{x}/{y}.png" % server.port, base)
+        cached = [f for f in files_under(os.path.join(base, "cache")) if f.endswith(".tile")]
+        print("%-16s exit %-4s %5.1f s %5.0f MB  %s" % ("control", rc, took, control_rss_mb, (err.strip().splitlines() or [""])[-1]))
+        if rc != 0 or not os.path.isfile(os.path.join(base, "out", "area.tif")) or len(cached) != 1:
+            print("  FAIL control: a good tile did not give area.tif and one cached tile (exit %s, cached %s); left in %s"
+                  % (rc, cached, work))
+            return 1
+        max_rss_mb = control_rss_mb + EXTRA_RSS_MB
         for case in cases:
             base = os.path.join(work, case)
             for d in ("out", "home", "tmp"):
@@ -366,7 +432,7 @@ def main():
                 # a build that cached before decoding left it, and the server stops serving (404): the cached copy
                 # must be refused (not read), removed, and the error say so.
                 server.mode[case] = "good"
-                rc, err, _ = run(cli, url, base)
+                rc, err, _, _ = run(cli, url, base)
                 cached = [f for f in files_under(os.path.join(base, "cache")) if f.endswith(".tile")]
                 if rc != 0 or len(cached) != 1:
                     problems.append("the good run that fills the cache failed (exit %s, cached %s): %s" % (rc, cached, err.strip()))
@@ -377,12 +443,15 @@ def main():
                 server.mode[case] = "gone"
             start_paths = len(server.paths)
             server.sent.clear()
-            rc, err, took = run(cli, url, base, server.sent if case == "killed-in-decode" else None)
-            problems += check_run(case, rc, err, took, base, tile, tile_url, server, start_paths, secret, check_atime)
+            rc, err, took, rss_mb = run(cli, url, base, server.sent if case == "killed-in-decode" else None)
+            problems += check_run(case, rc, err, took, rss_mb, max_rss_mb, base, tile, tile_url, server, start_paths, secret,
+                                  check_atime)
             if case == "poisoned-cache":
+                if "and was removed; fetched again, the server has no such tile (HTTP 404)" not in err:
+                    problems.append("the error does not say the bad copy was removed and the server has no such tile (HTTP 404)")
                 # Served again: fetched afresh and kept.
                 server.mode[case] = "good"
-                rc, err, _ = run(cli, url, base)
+                rc, err, _, _ = run(cli, url, base)
                 if rc != 0 or "(0 from the cache)" not in err:
                     problems.append("after the bad cached tile, a good server's tile was not fetched afresh: exit %s, %s" % (rc, err.strip()))
             for p in problems:

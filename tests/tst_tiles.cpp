@@ -171,7 +171,9 @@ private slots:
         const TileRequest req = request("bytes");
         const std::string path = serve("bytes", tileBytes("PNG", 3));
         std::filesystem::resize_file(path, 64ull << 20);
-        checkRefused(req, fetchTiles(req), "is 67108864 bytes, more than the 8 MiB a tile may be");
+        // (Named by its path: the file's size, before reading; decodeTile's own bound on the bytes read says "the
+        // answer is".)
+        checkRefused(req, fetchTiles(req), path + " is 67108864 bytes, more than the 8 MiB a tile may be");
         // Nor a folder where the tile should be.
         std::filesystem::remove(path);
         std::filesystem::create_directories(path);
@@ -188,11 +190,14 @@ private slots:
         auto cached = filesUnder(QString::fromStdString(req.cacheDir));
         QCOMPARE(cached.size(), size_t(1));
         QCOMPARE(readBytes(cached[0]), good);
-        // An older build cached before decoding: a VRT reading a local file, a 1 GiB answer (sparse here). Each
-        // is decoded again when used, found bad, removed and fetched again; the run goes on from the server.
+        // An older build cached before decoding: a VRT reading a local file, the GeoPackage that opened with 0
+        // bands (it crashed every later run from the cache, offline too), a 1 GiB answer (sparse here). Each is
+        // decoded again when used, found bad, removed and fetched again; the run goes on from the server.
         const std::string secret = at("cache-secret.bin");
         std::ofstream(secret, std::ios::binary) << std::string(4096, 'S');
-        for (const std::string& bad : {vrtReading(secret), std::string("1 GiB")}) {
+        const std::string gpkg = readBytes(sourcePath("tests/fixtures/hostile-tiles/two-raster-tables.gpkg").toStdString());
+        QVERIFY(gpkg.rfind("SQLite format 3", 0) == 0);
+        for (const std::string& bad : {vrtReading(secret), gpkg, std::string("1 GiB")}) {
             std::ofstream(cached[0], std::ios::binary | std::ios::trunc) << (bad == "1 GiB" ? good : bad);
             if (bad == "1 GiB") std::filesystem::resize_file(cached[0], 1ull << 30);
             r = fetchTiles(req);

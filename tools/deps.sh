@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config python3
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-3d-dev qt6-svg-dev libqt6opengl6-dev libgl-dev
-  libeigen3-dev libgdal-dev gdal-bin libgeographiclib-dev nlohmann-json3-dev libbenchmark-dev
+  libeigen3-dev libgdal-dev libcurl4-openssl-dev gdal-bin libgeographiclib-dev nlohmann-json3-dev libbenchmark-dev
   xvfb xauth xdotool imagemagick libgl1-mesa-dri fonts-dejavu-core matchbox-window-manager x11-utils
   clang libclang-rt-14-dev llvm
   locales ccache

@@ -23,7 +23,7 @@ launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DFP_FUZZ=ON -DFP_BUILD_GUI=OFF -DFP_BUILD_BENCH=OFF "${launcher[@]}" > /dev/null
-targets=(fuzz_mission fuzz_waypoints fuzz_qgc_plan fuzz_obstacles_csv fuzz_obstacles_geojson fuzz_raster)
+targets=(fuzz_mission fuzz_waypoints fuzz_qgc_plan fuzz_obstacles_csv fuzz_obstacles_geojson fuzz_raster fuzz_tile)
 cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
 [ "$mode" = build ] && exit 0
 [ $# -gt 0 ] && targets=("$@")
@@ -48,12 +48,20 @@ gdal_translate -q -outsize 6 6 -of PNG -co WORLDFILE=NO maps/orchard-ortho.tif b
 rm -f build-fuzz/corpus/fuzz_raster/*.aux.xml
 # fuzz_raster's own finding, kept as a seed: a Byte band with nodata -9999 (tests/fixtures/reproducers).
 seed fuzz_raster tests/fixtures/reproducers/*.tif
+# A tile as fetch-tiles decodes it: one small tile in each format a tile server sends, and issue 31's hostile
+# answers (a VRT document, a GeoPackage with two raster tables, a PNG declaring 60,000 x 60,000 pixels).
+mkdir -p build-fuzz/corpus/fuzz_tile
+for f in PNG JPEG WEBP GTiff; do
+  gdal_translate -q -outsize 16 16 -of $f maps/orchard-ortho.tif build-fuzz/corpus/fuzz_tile/seed-tile.${f,,}
+done
+rm -f build-fuzz/corpus/fuzz_tile/*.aux.xml build-fuzz/corpus/fuzz_tile/*.wld
+seed fuzz_tile tests/fuzz/seeds/tile/* tests/fixtures/hostile-tiles/* tests/fixtures/reproducers/*.tif
 
 # The paths handed to a target are absolute: fuzz_mission works in a folder of its own (it chdirs to an empty
 # temporary folder, so a mission's relative DEM name cannot reach the repository's files).
 # Input length bound per target: large enough for the biggest seed's structure, small enough to mutate quickly.
 declare -A maxlen=([fuzz_mission]=16384 [fuzz_waypoints]=4096 [fuzz_qgc_plan]=12288 [fuzz_obstacles_csv]=2048
-                   [fuzz_obstacles_geojson]=4096 [fuzz_raster]=16384)
+                   [fuzz_obstacles_geojson]=4096 [fuzz_raster]=16384 [fuzz_tile]=16384)
 # Seconds one input may take before libFuzzer calls it a hang. fuzz_raster's is longer: a raster whose CRS is a
 # dynamic datum (ITRF2014) sends PROJ searching its database for operations, about 4 s under ASan on an idle core
 # and past 20 s on a loaded one; that is PROJ's work, not a hang (docs/reliability.md).

@@ -7,13 +7,12 @@
 #include "io/TextFormat.h"
 #include "raster/GdalError.h"
 
-#include <cpl_http.h>
 #include <cpl_string.h>
 #include <cpl_vsi.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
-#include <curl/curl.h>  // only curl's error codes, which CPLHTTPResult::nStatus holds
+#include <curl/curl.h>
 
 #include <algorithm>
 #include <atomic>
@@ -26,6 +25,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 
 namespace fp {
 
@@ -139,52 +139,110 @@ bool readFileBounded(const std::filesystem::path& path, long long maxBytes, std:
     return true;
 }
 
-// One tile over http(s), through GDAL's curl with curl's own bounds: CONNECTTIMEOUT, LOW_SPEED_LIMIT/TIME (a drip
-// or a server that never answers), TIMEOUT (the whole request) and MAX_FILE_SIZE (curl's CURLOPT_MAXFILESIZE
-// refuses a declared Content-Length past it before the body; GDAL's writer stops a body that grows past it, and
-// counts the bytes curl has already gzip-decoded, so a gzip bomb stops there too). No retries. why says in plain
-// words what failed and what to do.
+// What one http(s) request collects: the body (curl has already gzip-decoded it), bounded as it comes, and for the
+// message the last answer's Content-Length and whether it was gzip-encoded.
+struct HttpBody {
+    std::string bytes;
+    long long maxBytes = 0;
+    bool overflowed = false;
+    bool gzip = false;
+    std::string declaredLength;  // empty: not given
+};
+
+size_t onBody(char* data, size_t size, size_t count, void* user) {
+    auto* body = static_cast<HttpBody*>(user);
+    const size_t n = size * count;
+    if ((long long)(body->bytes.size() + n) > body->maxBytes) {
+        body->overflowed = true;
+        return 0;  // curl stops the transfer: CURLE_WRITE_ERROR
+    }
+    body->bytes.append(data, n);
+    return n;
+}
+
+size_t onHeader(char* data, size_t size, size_t count, void* user) {
+    auto* body = static_cast<HttpBody*>(user);
+    const size_t n = size * count;
+    std::string line(data, n);
+    std::transform(line.begin(), line.end(), line.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (line.rfind("http/", 0) == 0) {  // a new answer (after a redirect): its own headers
+        body->gzip = false;
+        body->declaredLength.clear();
+    } else if (line.rfind("content-encoding:", 0) == 0 && line.find("gzip") != std::string::npos) {
+        body->gzip = true;
+    } else if (line.rfind("content-length:", 0) == 0) {
+        for (char ch : line.substr(15))
+            if (std::isdigit(static_cast<unsigned char>(ch)) && body->declaredLength.size() < 20) body->declaredLength += ch;
+    }
+    return n;
+}
+
+// One tile over http(s), with libcurl directly (GDAL's CPLHTTPFetch follows a redirect to ftp://, and takes no
+// protocol list): http and https only, for the request and every redirect (at most 5); CONNECTTIMEOUT,
+// LOW_SPEED_LIMIT/TIME (a drip, or a server that never answers), TIMEOUT (the whole request); MAXFILESIZE refuses a
+// declared Content-Length past maxTileBytes before the body, and the body callback stops a body that grows past
+// it, counting bytes after gzip decoding (a gzip bomb stops there too). No retries. why says in plain words what
+// failed and what to do.
 bool fetchHttp(const std::string& url, const TileLimits& lim, double timeoutS, bool timeoutIsTotal, std::string& bytes, std::string& why) {
-    const long long maxBytes = std::min<long long>(lim.maxTileBytes, std::numeric_limits<int>::max() - 1);
-    // Whole seconds for the options GDAL may read as integers; never 0, which means no limit to curl.
-    auto secs = [](double s) { return std::to_string(std::max(1LL, (long long)std::ceil(s))); };
-    char** opts = nullptr;
-    opts = CSLSetNameValue(opts, "CONNECTTIMEOUT", secs(lim.connectTimeoutS).c_str());
-    opts = CSLSetNameValue(opts, "TIMEOUT", secs(timeoutS).c_str());
-    opts = CSLSetNameValue(opts, "LOW_SPEED_TIME", std::to_string(std::max(1, lim.stallTimeoutS)).c_str());
-    opts = CSLSetNameValue(opts, "LOW_SPEED_LIMIT", std::to_string(std::max(1, lim.stallBytesPerS)).c_str());
-    opts = CSLSetNameValue(opts, "MAX_FILE_SIZE", std::to_string(maxBytes).c_str());
-    opts = CSLSetNameValue(opts, "MAX_RETRY", "0");
-    CPLPushErrorHandler(CPLQuietErrorHandler);  // the error is returned, not printed
-    CPLErrorReset();
-    CPLHTTPResult* res = CPLHTTPFetch(url.c_str(), opts);
-    CSLDestroy(opts);
-    const std::string gdalError = res && res->pszErrBuf ? std::string(res->pszErrBuf) : lastGdalError();
-    CPLPopErrorHandler();
-    if (!res) {
-        why = "cannot be fetched (" + (gdalError.empty() ? std::string("GDAL has no curl") : gdalError) + ")";
+    static std::once_flag curlReady;
+    std::call_once(curlReady, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+    const std::unique_ptr<CURL, void (*)(CURL*)> curl(curl_easy_init(), curl_easy_cleanup);
+    if (!curl) {
+        why = "cannot be fetched (libcurl could not start a request)";
         return false;
     }
-    const int status = res->nStatus;  // curl_easy_perform's CURLcode
-    const long long got = res->nDataLen;
-    const char* encoding = CSLFetchNameValue(res->papszHeaders, "Content-Encoding");
-    const char* declared = CSLFetchNameValue(res->papszHeaders, "Content-Length");
-    const bool gzip = encoding && std::string(encoding).find("gzip") != std::string::npos;
-    const bool ok = status == CURLE_OK && !(res->pszErrBuf && *res->pszErrBuf);
-    if (ok) bytes.assign(reinterpret_cast<const char*>(res->pabyData), size_t(res->nDataLen));
-    CPLHTTPDestroyResult(res);
+    HttpBody body;
+    body.maxBytes = lim.maxTileBytes;
+    char curlError[CURL_ERROR_SIZE] = "";
+    auto ms = [](double s) { return long(std::clamp(std::ceil(s * 1000.0), 1.0, 1e9)); };  // never 0: no limit to curl
+    CURL* c = curl.get();
+    curl_easy_setopt(c, CURLOPT_URL, url.c_str());
+#if LIBCURL_VERSION_NUM >= 0x075500  // 7.85
+    curl_easy_setopt(c, CURLOPT_PROTOCOLS_STR, "http,https");
+    curl_easy_setopt(c, CURLOPT_REDIR_PROTOCOLS_STR, "http,https");
+#else
+    curl_easy_setopt(c, CURLOPT_PROTOCOLS, long(CURLPROTO_HTTP | CURLPROTO_HTTPS));
+    curl_easy_setopt(c, CURLOPT_REDIR_PROTOCOLS, long(CURLPROTO_HTTP | CURLPROTO_HTTPS));
+#endif
+    curl_easy_setopt(c, CURLOPT_FOLLOWLOCATION, 1L);
+    curl_easy_setopt(c, CURLOPT_MAXREDIRS, 5L);
+    curl_easy_setopt(c, CURLOPT_NOSIGNAL, 1L);  // the app fetches on a worker thread
+    curl_easy_setopt(c, CURLOPT_CONNECTTIMEOUT_MS, ms(lim.connectTimeoutS));
+    curl_easy_setopt(c, CURLOPT_TIMEOUT_MS, ms(timeoutS));
+    curl_easy_setopt(c, CURLOPT_LOW_SPEED_LIMIT, long(std::max(1, lim.stallBytesPerS)));
+    curl_easy_setopt(c, CURLOPT_LOW_SPEED_TIME, long(std::max(1, lim.stallTimeoutS)));
+    curl_easy_setopt(c, CURLOPT_MAXFILESIZE_LARGE, curl_off_t(lim.maxTileBytes));
+    curl_easy_setopt(c, CURLOPT_ACCEPT_ENCODING, "");  // what this curl decodes (gzip, deflate), decoded before counting
+    curl_easy_setopt(c, CURLOPT_USERAGENT, "formation-planner fetch-tiles");  // tile servers' policies ask for a name
+    curl_easy_setopt(c, CURLOPT_WRITEFUNCTION, onBody);
+    curl_easy_setopt(c, CURLOPT_WRITEDATA, &body);
+    curl_easy_setopt(c, CURLOPT_HEADERFUNCTION, onHeader);
+    curl_easy_setopt(c, CURLOPT_HEADERDATA, &body);
+    curl_easy_setopt(c, CURLOPT_ERRORBUFFER, curlError);
+    const CURLcode status = curl_easy_perform(c);
+    long httpCode = 0;
+    curl_easy_getinfo(c, CURLINFO_RESPONSE_CODE, &httpCode);
+    const std::string curlText = *curlError ? std::string(curlError) : std::string(curl_easy_strerror(status));
+    const long long got = (long long)body.bytes.size();
     const std::string notATile = ": check that the URL template names the server's image tiles";
-    if (ok) {
-        if (bytes.empty()) why = "the server sent an empty answer";
-        return !bytes.empty();
+    auto has = [&](const char* text) { return curlText.find(text) != std::string::npos; };
+    if (status == CURLE_OK) {
+        if (httpCode == 404) why = "the server has no such tile (HTTP 404): check the URL template and the zoom";
+        else if (httpCode == 401 || httpCode == 403) why = "the server refused the tile (HTTP " + std::to_string(httpCode) + "): a key or a login may be needed";
+        else if (httpCode >= 300) why = "the server answered HTTP " + std::to_string(httpCode);
+        else if (body.bytes.empty()) why = "the server sent an empty answer";
+        else {
+            bytes = std::move(body.bytes);
+            return true;
+        }
+        return false;
     }
-    auto has = [&](const char* text) { return gdalError.find(text) != std::string::npos; };
     if (status == CURLE_FILESIZE_EXCEEDED)
-        why = "the server declares a body of " + std::string(declared ? declared : "?") + " bytes (Content-Length), more than the " +
-              sizeText(maxBytes) + " a tile may be" + notATile;
-    else if (status == CURLE_WRITE_ERROR && got > maxBytes)
-        why = std::string(gzip ? "the gzip-compressed answer (Content-Encoding: gzip) inflated to" : "the answer ran to") + " more than " +
-              sizeText(maxBytes) + ", the most a tile may be; stopped there" + notATile;
+        why = "the server declares a body of " + (body.declaredLength.empty() ? std::string("?") : body.declaredLength) +
+              " bytes (Content-Length), more than the " + sizeText(lim.maxTileBytes) + " a tile may be" + notATile;
+    else if (status == CURLE_WRITE_ERROR && body.overflowed)
+        why = std::string(body.gzip ? "the gzip-compressed answer (Content-Encoding: gzip) inflated to" : "the answer ran to") + " more than " +
+              sizeText(lim.maxTileBytes) + ", the most a tile may be; stopped there" + notATile;
     else if (status == CURLE_OPERATION_TIMEDOUT && has("onnection timed out"))
         why = formatText("no connection within %g s: the server is down or unreachable (check the host in the URL template)", lim.connectTimeoutS);
     else if (status == CURLE_OPERATION_TIMEDOUT && has("too slow"))
@@ -198,25 +256,17 @@ bool fetchHttp(const std::string& url, const TileLimits& lim, double timeoutS, b
                              : formatText("the tile took more than %g s (%lld bytes had come): the server is too slow; try again later",
                                           lim.tileTimeoutS, got);
     else if (status == CURLE_UNSUPPORTED_PROTOCOL)  // the template's own scheme was checked: this is a redirect
-        why = "the server redirected to a URL that is not http(s), which is never followed (" + gdalError + ")";
+        why = "the server redirected to a URL that is not http(s), which is never followed (" + clipped(curlText) + ")";
+    else if (status == CURLE_TOO_MANY_REDIRECTS)
+        why = "the server redirected more than 5 times (" + clipped(curlText) + ")";
     else if (status == CURLE_GOT_NOTHING)
         why = "the server closed the connection without an answer";
     else if (status == CURLE_PARTIAL_FILE)
-        why = "the server closed the connection before the whole tile came (" + gdalError + ")";
-    else {
-        const size_t http = gdalError.find("HTTP error code");
-        if (http != std::string::npos) {
-            const size_t colon = gdalError.find(':', http);
-            const int code = colon == std::string::npos ? -1 : std::atoi(gdalError.c_str() + colon + 1);
-            if (code == 404) why = "the server has no such tile (HTTP 404): check the URL template and the zoom";
-            else if (code == 401 || code == 403) why = "the server refused the tile (HTTP " + std::to_string(code) + "): a key or a login may be needed";
-            else why = "the server answered HTTP " + std::to_string(code);
-        } else if (status == CURLE_COULDNT_RESOLVE_HOST || status == CURLE_COULDNT_CONNECT || has("Network is unreachable")) {
-            why = "no answer from the server (no network, or a wrong host name?): " + gdalError;
-        } else {
-            why = "cannot be fetched (" + (gdalError.empty() ? std::string("no reason given") : gdalError) + ")";
-        }
-    }
+        why = "the server closed the connection before the whole tile came (" + clipped(curlText) + ")";
+    else if (status == CURLE_COULDNT_RESOLVE_HOST || status == CURLE_COULDNT_CONNECT)
+        why = "no answer from the server (no network, or a wrong host name?): " + clipped(curlText);
+    else
+        why = "cannot be fetched (" + clipped(curlText) + ")";
     return false;
 }
 
@@ -301,13 +351,14 @@ bool decodeTile(const std::string& bytes, const TileLimits& limits, std::vector<
     const ThreadConfig noSidecars("GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR");
     CPLErrorReset();
     GDALDataset* opened = static_cast<GDALDataset*>(GDALOpenEx(vsi.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, kImageDrivers, nullptr, nullptr));
-    const std::string format = imageFormat(bytes);
+    std::string format = imageFormat(bytes);
     if (!opened) {
         if (!format.empty()) return fail("the " + format + " image is damaged (" + clipped(lastGdalError()) + ")");
         return fail("the answer is not a PNG, JPEG, WebP or TIFF image (it begins " + describeStart(bytes) +
                     "), the only tiles fetch-tiles reads: check that the URL template names the server's image tiles");
     }
     const std::unique_ptr<GDALDataset, void (*)(GDALDataset*)> ds(opened, [](GDALDataset* d) { GDALClose(d); });
+    if (format.empty()) format = ds->GetDriver() ? ds->GetDriver()->GetDescription() : "tile";  // a variant the sniff missed
     const int w = ds->GetRasterXSize(), h = ds->GetRasterYSize(), bands = ds->GetRasterCount();
     if (bands < 1 || w < 1 || h < 1) return fail("the " + format + " image has no raster bands, so no picture");
     if (double(w) * double(h) > double(limits.maxTilePixels))

@@ -12,7 +12,8 @@ namespace fp {
 // Builds a GeoTIFF (Web Mercator, EPSG:3857) for a latitude/longitude box from an XYZ tile server URL
 // template ({z}, {x}, {y}; {-y} for TMS numbering), the way the operator's own imagery service serves it.
 // Tiles are cached outside the project tree (default $XDG_CACHE_HOME/formation-planner/tiles, else
-// ~/.cache/formation-planner/tiles) so a second run needs no network. http(s) goes through GDAL's curl;
+// ~/.cache/formation-planner/tiles) so a second run needs no network. http(s) goes through libcurl (http and
+// https only, redirects too);
 // file:// reads local tiles. The user supplies the URL and is responsible for honouring its licence.
 
 // The bounds on each tile, so a hostile or broken server (issue 31) cannot take the memory, the disk or the time:
