@@ -1,4 +1,5 @@
-// Mission > Fetch imagery on the real dialog, offscreen, with file:// tiles written by the test: the imagery is set
+// Mission > Fetch imagery on the real dialog, offscreen, with file:// tiles written by the test (and, for Cancel,
+// served over http from 127.0.0.1 with one tile held back): the imagery is set
 // and shown, the progress reaches the total, Cancel stops early and writes nothing, a bad template, a missing tile
 // and too many tiles are refused with their message and leave the mission as it was, the URL and zoom are
 // remembered.
@@ -25,9 +26,16 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include <sys/stat.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 
 using namespace fp;
 
@@ -47,26 +55,100 @@ QByteArray pngTile(int shade) {
     img.save(&buf, "PNG");
     return bytes;
 }
-// Writes every tile of the box at zoom z under root/{z}/{x}/{y}.png; the tile at (column, row) offset `fifoAt`
-// from the north-west one is a named pipe instead (a tile the server is still sending), when fifoAt.x() >= 0.
-// Returns the count, and the pipe's path in fifo.
-int writeTiles(const QString& root, const GeoPoint& sw, const GeoPoint& ne, int z, QPoint fifoAt = {-1, -1}, QString* fifo = nullptr) {
+// Writes every tile of the box at zoom z under root/{z}/{x}/{y}.png; returns the count, and in *offsetPath the
+// path under root ("/z/x/y.png") of the tile at (column, row) offset `at` from the north-west one.
+int writeTiles(const QString& root, const GeoPoint& sw, const GeoPoint& ne, int z, QPoint at = {-1, -1}, QString* offsetPath = nullptr) {
     int n = 0;
     for (int x = tileX(sw.lonDeg, z); x <= tileX(ne.lonDeg, z); ++x)
         for (int y = tileY(ne.latDeg, z); y <= tileY(sw.latDeg, z); ++y) {
             QDir().mkpath(QString("%1/%2/%3").arg(root).arg(z).arg(x));
             const QString path = QString("%1/%2/%3/%4.png").arg(root).arg(z).arg(x).arg(y);
             ++n;
-            if (x - tileX(sw.lonDeg, z) == fifoAt.x() && y - tileY(ne.latDeg, z) == fifoAt.y()) {
-                if (::mkfifo(path.toLocal8Bit().constData(), 0600) != 0) return -1;
-                if (fifo) *fifo = path;
-                continue;
-            }
+            if (offsetPath && x - tileX(sw.lonDeg, z) == at.x() && y - tileY(ne.latDeg, z) == at.y())
+                *offsetPath = path.mid(root.size());
             QFile f(path);
             if (!f.open(QIODevice::WriteOnly) || f.write(pngTile(100 + n)) <= 0) return -1;
         }
     return n;
 }
+
+// A tile server on 127.0.0.1 (a port the system picks) serving root's files, one request at a time on its own
+// thread; the tile `held` is answered only once release() is called (a tile still on its way, so Cancel comes
+// while the fetch is running). A local file cannot stand in: fetch-tiles reads only plain files (issue 31), and
+// a plain file is read at once.
+class HoldingTileServer {
+public:
+    HoldingTileServer(const QString& root, const QString& held) : root_(root), held_(held) {
+        listener_ = ::socket(AF_INET, SOCK_STREAM, 0);
+        sockaddr_in addr{};
+        addr.sin_family = AF_INET;
+        addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        socklen_t len = sizeof addr;
+        if (listener_ < 0 || ::bind(listener_, reinterpret_cast<sockaddr*>(&addr), len) != 0 || ::listen(listener_, 8) != 0 ||
+            ::getsockname(listener_, reinterpret_cast<sockaddr*>(&addr), &len) != 0)
+            return;
+        port_ = ntohs(addr.sin_port);
+        thread_ = std::thread([this] { serve(); });
+    }
+    ~HoldingTileServer() {
+        release();
+        stopping_ = true;
+        ::shutdown(listener_, SHUT_RDWR);  // wakes accept()
+        if (thread_.joinable()) thread_.join();
+        ::close(listener_);
+    }
+    int port() const { return port_; }
+    int requests() const { return requests_; }
+    bool holding() const { return holding_; }  // the held tile has been asked for and not yet answered
+    void release() {
+        std::lock_guard<std::mutex> lock(m_);
+        released_ = true;
+        cv_.notify_all();
+    }
+
+private:
+    void serve() {
+        while (!stopping_) {
+            const int c = ::accept(listener_, nullptr, nullptr);
+            if (c < 0) return;
+            std::string request;
+            char buf[1024];
+            while (request.find("\r\n\r\n") == std::string::npos) {
+                const ssize_t n = ::recv(c, buf, sizeof buf, 0);
+                if (n <= 0) break;
+                request.append(buf, size_t(n));
+            }
+            ++requests_;
+            const size_t a = request.find(' '), b = a == std::string::npos ? a : request.find(' ', a + 1);
+            const QString path = b == std::string::npos ? QString() : QString::fromStdString(request.substr(a + 1, b - a - 1));
+            if (path == held_) {
+                holding_ = true;
+                std::unique_lock<std::mutex> lock(m_);
+                cv_.wait(lock, [this] { return released_; });
+                holding_ = false;
+            }
+            QFile f(root_ + path);
+            const QByteArray body = !path.contains("..") && f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+            const QByteArray head = (body.isEmpty() ? QByteArray("HTTP/1.1 404 Not Found\r\n") : QByteArray("HTTP/1.1 200 OK\r\n")) +
+                                    "Content-Type: image/png\r\nConnection: close\r\nContent-Length: " + QByteArray::number(body.size()) + "\r\n\r\n";
+            const QByteArray answer = head + body;
+            for (qsizetype sent = 0; sent < answer.size();) {
+                const ssize_t n = ::send(c, answer.constData() + sent, size_t(answer.size() - sent), MSG_NOSIGNAL);
+                if (n <= 0) break;
+                sent += n;
+            }
+            ::close(c);
+        }
+    }
+    QString root_, held_;
+    int listener_ = -1, port_ = 0;
+    std::atomic<int> requests_{0};
+    std::atomic<bool> holding_{false}, stopping_{false};
+    std::mutex m_;
+    std::condition_variable cv_;
+    bool released_ = false;
+    std::thread thread_;
+};
 QAction* fetchAction(MainWindow& w) { return w.findChild<QAction*>("fetchImagery"); }
 } // namespace
 
@@ -183,25 +265,19 @@ private slots:
 
     void cancelStopsEarlyAndWritesNothing() {
         const int z = 20;
-        QString fifo;
+        QString held;
         // The second tile of the first row is still "on its way": the worker waits on it until the test sends it.
-        const int tiles = writeTiles(at("slow"), sw_, ne_, z, QPoint(1, 0), &fifo);
+        const int tiles = writeTiles(at("slow"), sw_, ne_, z, QPoint(1, 0), &held);
         QVERIFY(tiles >= 4);
-        QVERIFY(!fifo.isEmpty());
-        bool fed = false;
-        auto feed = [&] {
-            if (fed) return;
-            fed = true;
-            QFile f(fifo);  // opens once the worker is reading it
-            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Unbuffered));
-            f.write(pngTile(200));
-            f.close();
-        };
+        QVERIFY(!held.isEmpty());
+        HoldingTileServer server(at("slow"), held);
+        QVERIFY(server.port() > 0);
+        auto feed = [&] { server.release(); };
         MainWindow w;
         QVERIFY(showWindow(w, small()));
         QPointer<FetchImageryDialog> d = openDialog(w);
         QVERIFY(d);
-        d->urlField()->setText("file://" + at("slow") + "/{z}/{x}/{y}.png");
+        d->urlField()->setText(QString("http://127.0.0.1:%1/{z}/{x}/{y}.png").arg(server.port()));
         d->zoomField()->setValue(z);
         const QString out = at("cancelled.tif");
         d->outputField()->setText(out);
@@ -214,6 +290,7 @@ private slots:
         QVERIFY(!d->urlField()->isEnabled());
         QVERIFY(d->cancelButton()->isEnabled());
         QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty() && progress.last().at(0).toInt() == 1, 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(server.holding(), 60000);  // the worker is waiting on the held tile
         QVERIFY(d->progressBar()->isVisible());
         QCOMPARE(d->progressBar()->value(), 1);
         QCOMPARE(d->progressBar()->maximum(), tiles);
