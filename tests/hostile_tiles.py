@@ -285,7 +285,7 @@ def run(cli, url, base, kill_after=None):
     Returns (exit status or None when it passed RUN_LIMIT_S, stderr, seconds, peak resident set in MB)."""
     box = "%.6f,%.6f,%.6f,%.6f" % (LAT, LON, LAT + 1e-5, LON + 1e-5)
     env = dict(os.environ, HOME=os.path.join(base, "home"), XDG_CACHE_HOME=os.path.join(base, "home", ".cache"),
-               TMPDIR=os.path.join(base, "tmp"))
+               TMPDIR=os.path.join(base, "tmp"), no_proxy="127.0.0.1", NO_PROXY="127.0.0.1")  # a CI proxy never sees it
     start = time.monotonic()
     with tempfile.TemporaryFile() as errf:
         p = subprocess.Popen([cli, "fetch-tiles", "--url", url, "--box", box, "--zoom", str(Z),

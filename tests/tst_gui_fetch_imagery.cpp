@@ -173,6 +173,7 @@ private slots:
         QSettings().clear();
         QVERIFY(dir_.isValid());
         qputenv("XDG_CACHE_HOME", at("cache").toLocal8Bit());  // the tile cache, private to this run
+        qputenv("no_proxy", "127.0.0.1");  // Cancel's tile server: a proxy in the environment must not take it
         MainWindow w;
         QVERIFY(showWindow(w, small()));
         sw_ = w.document()->mission().workspaceSw;
