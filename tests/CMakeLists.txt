@@ -30,6 +30,7 @@ fp_add_test(tst_locale)
 fp_add_test(tst_terrain)
 fp_add_test(tst_raster)
 fp_add_test(tst_raster_budget)
+fp_add_test(tst_tiles)
 fp_add_test(tst_geometry)
 fp_add_test(tst_cost_terms)
 fp_add_test(tst_formation)
@@ -68,6 +69,11 @@ if(Python3_FOUND)
   # fallback (a folder holding a subfolder): never a mixed folder (issue 31, point 6; 30 runs of about 0.2 s).
   add_test(NAME full_disk_plan_folder COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/full_disk_plan_folder.py
            $<TARGET_FILE:formation-planner-cli> ${CMAKE_SOURCE_DIR}/tests/fixtures/small.mission.json 20)
+  # fetch-tiles against a hostile tile server on 127.0.0.1 (issue 31): VRT, 1 GiB, gzip bomb, drip, no answer, ...
+  # Each run must end within 60 s (the script's bound, issue 31's figure); the control and 15 cases take about 55 s
+  # in all, 30 of them the trickle that only the tile's 30 s bound stops, so ctest's bound is its 18 runs x 60 s.
+  add_test(NAME hostile_tiles COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/hostile_tiles.py $<TARGET_FILE:formation-planner-cli>)
+  set_tests_properties(hostile_tiles PROPERTIES TIMEOUT 1080)
   # A skipped suite is reported as skipped, and a missing ../shared fails where FP_REQUIRE_SHARED says it is there.
   add_test(NAME skips_are_reported COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_skips.py
            ${CMAKE_CURRENT_SOURCE_DIR}/qtest.sh $<TARGET_FILE:tst_interop> ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CTEST_COMMAND})
@@ -75,7 +81,7 @@ if(Python3_FOUND)
   # Loops of whole CLI processes (kills, full disks, every export through the readers' rules) test the files'
   # transactions, not memory: they run once, in Release; tools/sanitize.sh leaves out what is labelled release_only
   # and says so. Their inputs' parsers are fuzzed and tested in-process under the sanitizers.
-  set_tests_properties(kill_plan_folder full_disk_plan_folder PROPERTIES LABELS release_only)
+  set_tests_properties(kill_plan_folder full_disk_plan_folder hostile_tiles PROPERTIES LABELS release_only)
   # The planner's folders include only those below them (docs/architecture.md's layers), and nothing of Qt.
   add_test(NAME planner_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_layers.py ${CMAKE_SOURCE_DIR})
 endif()
