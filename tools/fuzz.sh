@@ -70,15 +70,34 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for t in "${targets[@]}"; do
   [ -n "${maxlen[$t]:-}" ] || { echo "fuzz: no target $t (the targets: ${!maxlen[*]})" >&2; exit 2; }
-  bound=(-max_total_time="$seconds")
+done
+# One target: its run, then its stats or (found something) its log's end; what it printed goes to TARGET.out.
+fuzz_one() {
+  local t=$1 bound=(-max_total_time="$seconds") log=build-fuzz/findings/$1.log
   [ "$mode" = runs ] && bound=(-runs="$runs" -seed="${FP_FUZZ_SEED:-1}")
   echo "== $t ${bound[*]}"
-  log=build-fuzz/findings/$t.log
   if ! build-fuzz/tests/fuzz/$t "${bound[@]}" -max_len="${maxlen[$t]}" -timeout="${timeout[$t]:-20}" -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$root/build-fuzz/findings/$t-" "$root/build-fuzz/corpus/$t" > "$log" 2>&1; then
     tail -n 60 "$log"
-    echo "fuzz: $t found a failing input (build-fuzz/findings/$t-*); log $log" >&2
-    exit 1
+    echo "fuzz: $t found a failing input (build-fuzz/findings/$t-*); log $log"
+    return 1
   fi
   grep -E "^stat::number_of_executed_units|^Done [0-9]+ runs|^#[0-9]+.*DONE" "$log" | tail -2
+}
+# The targets FP_JOBS at a time (default: one per core): each is one process with its own corpus and log, and
+# --runs fixes each one's inputs, so running them side by side changes nothing but the wall time.
+failed=0 running=0
+for t in "${targets[@]}"; do
+  fuzz_one "$t" > "build-fuzz/findings/$t.out" 2>&1 &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || failed=1
+    running=$((running - 1))
+  fi
 done
+while [ "$running" -gt 0 ]; do
+  wait -n || failed=1
+  running=$((running - 1))
+done
+for t in "${targets[@]}"; do cat "build-fuzz/findings/$t.out"; done
+[ "$failed" -eq 0 ] || { echo "fuzz: a target found a failing input (above)" >&2; exit 1; }
