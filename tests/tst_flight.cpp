@@ -35,6 +35,17 @@ Workspace flatWorkspace() {
     return ws;
 }
 
+// One drone flying a right-angle corner: north 20 m, then east 30 m, at 4.5 m.
+Workspace oneDroneCorner(std::vector<V3>& corner) {
+    Workspace ws = flatWorkspace();
+    ws.turnWithHeading = false;
+    ws.drones = {ws.drones[0]};
+    ws.drones[0].offsetM = {0, 0, 0};
+    ws.landingM = {40, 30};
+    corner = {V3(10, 10, 4.5), V3(10, 30, 4.5), V3(40, 30, 4.5)};
+    return ws;
+}
+
 FormationPath pathThrough(const Workspace& ws, std::vector<V3> centroid) {
     FormationPath p;
     p.centroid = std::move(centroid);
@@ -265,12 +276,8 @@ private slots:
     // flown slower, the blend is tighter, and that is cheaper than a stop. The schedule slows the corner's legs, keeps
     // no stop, and the flown track clears the cylinder.
     void aCornerThatCutsIntoATreeIsFlownSlowerRatherThanStopped() {
-        Workspace ws = flatWorkspace();
-        ws.turnWithHeading = false;
-        ws.drones = {ws.drones[0]};
-        ws.drones[0].offsetM = {0, 0, 0};
-        ws.landingM = {40, 30};
-        const std::vector<V3> corner = {V3(10, 10, 4.5), V3(10, 30, 4.5), V3(40, 30, 4.5)};
+        std::vector<V3> corner;
+        Workspace ws = oneDroneCorner(corner);
         // The tree sits inside the corner on its bisector, a from both legs; its radius puts the cylinder's surface
         // between the tracks flown at the cruise and at kTurnThroughSpeedMps.
         const V3 ground(10, 10, 0);
@@ -307,12 +314,8 @@ private slots:
     // A path that enters a tree's safety cylinder as drawn cannot be made safe by stopping or slowing: the schedule
     // flies it once as written (its remedies would spend rounds and seconds for nothing) and the flight still names it.
     void aPathUnsafeAsDrawnIsFlownOnceWithoutRemedies() {
-        Workspace ws = flatWorkspace();
-        ws.turnWithHeading = false;
-        ws.drones = {ws.drones[0]};
-        ws.drones[0].offsetM = {0, 0, 0};
-        ws.landingM = {40, 30};
-        const std::vector<V3> corner = {V3(10, 10, 4.5), V3(10, 30, 4.5), V3(40, 30, 4.5)};
+        std::vector<V3> corner;
+        Workspace ws = oneDroneCorner(corner);
         Obstacle tree;
         tree.centerM = {10.3, 20};  // the first leg passes 0.3 m from its centre
         tree.radiusM = 1.0;
