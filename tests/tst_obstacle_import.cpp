@@ -192,6 +192,11 @@ private slots:
         const ObstacleImport kind = importObstacles(write("kind.geojson", R"({"type":"FeatureCollection","features":[
  {"type":"Feature","properties":{"name":"t1","kind":"tree\u001b","radius_m":1.2,"height_m":6},"geometry":{"type":"Point","coordinates":[109.1146,12.2332]}}]})"));
         QVERIFY2(!kind.ok && errorSays(kind, "/features/0: error: feature 1: its kind"), kind.diagnostics.toString().c_str());
+        // No name column: a name is made from the kind, and a kind that is not UTF-8 is said once, as the kind's
+        // (fuzz_obstacles_csv found the check reaching for the absent name column's definition: a null pointer).
+        const ObstacleImport unnamed = importObstacles(write("unnamed.csv", "lon,lat,radius_m,height_m,kind\n109.1147,12.2333,0.3,9,p\xFFo\n"));
+        QVERIFY2(!unnamed.ok && errorSays(unnamed, ":2: error: row 1: its kind \"p\\xFFo\" cannot be kept"), unnamed.diagnostics.toString().c_str());
+        QVERIFY2(!errorSays(unnamed, "its name"), unnamed.diagnostics.toString().c_str());
         // Text beyond ASCII is kept.
         const ObstacleImport utf8 = importObstacles(write("utf8.csv", "name,lon,lat,radius_m,height_m\nc\xC3\xA2y xo\xC3\xA0i,109.1150,12.2334,0.5,3\n"));
         QVERIFY2(utf8.ok && utf8.obstacles.at(0).name == "c\xC3\xA2y xo\xC3\xA0i", utf8.diagnostics.toString().c_str());

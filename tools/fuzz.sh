@@ -39,7 +39,7 @@ shopt -s nullglob
 seed fuzz_mission tests/fixtures/*.json tests/fixtures/bad/*.json maps/*.mission.json "$shared"/scenes/*.json
 seed fuzz_waypoints tests/fixtures/interop-bad/*.waypoints tests/fixtures/interop-cases/*.waypoints tests/fixtures/interop-cases/*.txt tests/fuzz/seeds/waypoints/* "$shared"/interop/*.waypoints "$shared"/interop/*.txt
 seed fuzz_qgc_plan tests/fixtures/plan-bad/*.plan tests/fixtures/interop-cases/*.plan tests/fuzz/seeds/plan/* "$shared"/interop/*.plan
-seed fuzz_obstacles_csv tests/fuzz/seeds/csv/*
+seed fuzz_obstacles_csv tests/fuzz/seeds/csv/* tests/fixtures/reproducers/*.csv
 seed fuzz_obstacles_geojson tests/fuzz/seeds/geojson/*
 mkdir -p build-fuzz/corpus/fuzz_raster build-fuzz/findings
 # Small rasters: the sample DEM and orthophoto cut down to a few pixels, so mutations reach their structure.

@@ -326,8 +326,9 @@ ObstacleImport importObstacles(const std::string& path, const std::string& csvCr
         o.heightM = height;
         o.kind = kindF >= 0 && f->IsFieldSetAndNotNull(kindF) ? f->GetFieldAsString(kindF) : "tree";
         o.name = nameF >= 0 && f->IsFieldSetAndNotNull(nameF) ? f->GetFieldAsString(nameF) : o.kind + " " + std::to_string(row);
+        // Only a text read from its own column: a name made from the kind (no name column) is the kind's problem.
         for (const auto& [text, column] : {std::pair{&o.name, nameF}, {&o.kind, kindF}})
-            if (const std::string why = textProblem(*text); !why.empty())
+            if (const std::string why = column >= 0 ? textProblem(*text) : std::string(); !why.empty())
                 // Refused, not left out: the obstacle is real, only its text is unusable.
                 d.error(path, where, what + ": its " + defn->GetFieldDefn(column)->GetNameRef() + " \"" + printable(shortQuote(*text)) + "\" cannot be kept: " + why + ".",
                         "remove the character (or save the file as UTF-8).", line);
