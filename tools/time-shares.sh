@@ -3,7 +3,7 @@
 # `perf record -e cpu-clock` (a timer, so it needs no hardware counters, which this project's VMs do not have),
 # alternately, ROUNDS times; every function's share of the samples is divided by the yardstick's share in the
 # same run. A machine that runs slower for a while slows the yardstick with the rest, so these ratios hold still
-# where whole times move 20-35 % between runs (docs/performance.md, sessions 7-10), and a change to one function
+# where whole times move 20-35 % between runs (docs/performance.md), and a change to one function
 # shows as its ratio falling, the others' staying. The yardstick must be code the change did not touch (and whose
 # speed it cannot move, as through shared caches); a few such functions together (a regex with |) that take 5 %
 # or more of the samples hold stiller than one small one. The first row, every sample over the yardstick's, is the
