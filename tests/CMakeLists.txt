@@ -81,7 +81,14 @@ if(Python3_FOUND)
   # Loops of whole CLI processes (kills, full disks, every export through the readers' rules) test the files'
   # transactions, not memory: they run once, in Release; tools/sanitize.sh leaves out what is labelled release_only
   # and says so. Their inputs' parsers are fuzzed and tested in-process under the sanitizers.
-  set_tests_properties(kill_plan_folder full_disk_plan_folder hostile_tiles PROPERTIES LABELS release_only)
+  # docs/results.md's claims: its small-budget table (the sample, 10 runs of 30 particles x 30 iterations, seeds
+  # 1-10, every algorithm) rerun, its rows compared with the page's and the page's claims on it checked
+  # (tools/results.py --check). The page's full-budget claims are checked by tools/results.sh when it writes the page.
+  # Release only: the page's figures are a Release build's, and the sanitizers' clang build need not give them digit
+  # for digit.
+  add_test(NAME results_claims COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/results.py --check
+           --cli $<TARGET_FILE:formation-planner-cli> --threads 2)
+  set_tests_properties(kill_plan_folder full_disk_plan_folder hostile_tiles results_claims PROPERTIES LABELS release_only)
   # The planner's folders include only those below them (docs/architecture.md's layers), and nothing of Qt.
   add_test(NAME planner_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_layers.py ${CMAKE_SOURCE_DIR})
 endif()

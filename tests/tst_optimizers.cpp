@@ -81,6 +81,8 @@ private slots:
             mean += r.best.total / 3;
             randomMean += randomSearchBest(f, r.evaluations, std::uint64_t(seed)) / 3;
         }
+        // docs/results.md's table of standard functions is made from these lines (tools/standard-functions.sh).
+        qInfo("standard-function %s %s mean %.3g random %.3g", qPrintable(algorithm), c.name, mean, randomMean);
         QVERIFY2(mean < limit, qPrintable(QString("mean best %1, limit %2").arg(mean).arg(limit)));
         // The limit tells an optimiser from random search (issue 30: random search nearly met gepso-paper's).
         QVERIFY2(limit <= kRandomSearchMargin * randomMean,

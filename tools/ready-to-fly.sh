@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-studies/ready-to-fly}
-cli=build/app/formation-planner-cli
+cli=${CLI:-build/app/formation-planner-cli}
 mkdir -p "$out"
 row() {  # scene label, mission file, plan seed, output folder
   local status=0
