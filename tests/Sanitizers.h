@@ -2,7 +2,7 @@
 
 #include <QtTest>
 
-// Built with AddressSanitizer (tools/sanitize.sh, the fuzz targets' build)?
+// Built with AddressSanitizer (tools/sanitize.sh, the fuzz targets' build)? The one place the tests ask.
 #if defined(__SANITIZE_ADDRESS__)
 #define FP_UNDER_ASAN 1
 #elif defined(__has_feature)

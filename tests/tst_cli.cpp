@@ -1,3 +1,4 @@
+#include "Sanitizers.h"
 #include "TestPaths.h"
 
 #include "../app/cli/ExitCodes.h"
@@ -616,9 +617,7 @@ private slots:
     // 71 when the system will not start the threads asked for, from plan (the planner reports it) and from
     // compare (the study throws): 1,024 threads' 8 MB stacks in a 1 GB address space.
     void theSystemRefusingThreadsExits71() {
-#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
-        QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes)");
-#endif
+        if (FP_UNDER_ASAN) QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes)");
         QTemporaryDir dir;
         const QString small = sourcePath("tests/fixtures/small.mission.json");
         const rlim_t oneGiB = rlim_t(1) << 30;

@@ -1,6 +1,7 @@
 // Huge rasters, real or only claimed: every read decodes a bounded number of pixels (issue 15's fuzz_raster
 // finding: a 379-byte GeoTIFF declaring 16,392 x 65,528 UInt32 pixels took 2.17 GB and 350 s to open and draw).
 // What a read decoded is measured by what GDAL's block cache gained: each block a read touches is decoded into it.
+#include "Sanitizers.h"
 #include "TestPaths.h"
 
 #include "geo/LocalFrame.h"
@@ -77,11 +78,7 @@ void countOutOfMemory(CPLErr, CPLErrorNum num, const char*) {
 // CPLMalloc and CPLCalloc abort when they cannot allocate). Under AddressSanitizer, which reserves terabytes of
 // address space, no limit can be set: there the child runs unlimited, so only the outcome is checked, and
 // fuzz_raster's -rss_limit_mb=2048 (these files are among its seeds) bounds the memory in that build.
-#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
-constexpr bool kAddressSpaceCanBeLimited = false;
-#else
-constexpr bool kAddressSpaceCanBeLimited = true;
-#endif
+constexpr bool kAddressSpaceCanBeLimited = !FP_UNDER_ASAN;
 constexpr int kLimitDidNotBite = 3, kGdalOutOfMemory = 4, kKilled = -1;
 int underAddressSpaceLimit(const std::function<int()>& body) {
     std::fflush(nullptr);

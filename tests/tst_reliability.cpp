@@ -1,6 +1,7 @@
 // Issue 15's reproducers that are not malformed mission files (those are tests/fixtures/bad): output folders
 // written as one change, a thread pool the system refuses threads, the audit's edge cases, formatting without
 // fixed buffers, the obstacle importer's GDAL crash, and the CLI's answers to each. docs/reliability.md.
+#include "Sanitizers.h"
 #include "TestPaths.h"
 
 #include "export/WaypointsWriter.h"
@@ -225,9 +226,7 @@ private slots:
     // --- threads ---
 
     void aThreadPoolTheSystemRefusesThreadsFailsCleanly() {
-#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
-        QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes)");
-#endif
+        if (FP_UNDER_ASAN) QSKIP("an address-space limit cannot be set under AddressSanitizer (it reserves terabytes)");
         // In a child process with little address space left, so thread stacks (8 MB each) cannot be mapped.
         const pid_t child = ::fork();
         if (child == 0) {
