@@ -119,7 +119,7 @@ std::vector<double> fitStretch(const Workspace& ws, const std::vector<Eigen::Vec
     int stalled = 0;
     for (int iter = 0; iter < 12 && res.cwiseAbs().maxCoeff() > 1.5 * dtS && stalled < 2; ++iter) {
         const double costBefore = cost;
-        if (!fresh && jac.size() == 0) {
+        if (jac.size() == 0) {
             jac = differences();
             fresh = true;
         }
