@@ -1,9 +1,9 @@
 // How responsive the app stays while it plans, and how soon Cancel lands: a measurement, not a test.
 // Run: QT_QPA_PLATFORM=offscreen build/bench/bench_gui [MISSION]
-#include "MainWindow.h"
-#include "MapView.h"
-#include "MissionDocument.h"
-#include "PlanController.h"
+#include "window/MainWindow.h"
+#include "map/MapView.h"
+#include "document/MissionDocument.h"
+#include "planning/PlanController.h"
 
 #include <QAction>
 #include <QApplication>

@@ -6,10 +6,10 @@
 #include "TestPaths.h"
 #include "GuiTestWindow.h"
 
-#include "FetchImageryDialog.h"
-#include "MainWindow.h"
-#include "MapView.h"
-#include "MissionDocument.h"
+#include "dialogs/FetchImageryDialog.h"
+#include "window/MainWindow.h"
+#include "map/MapView.h"
+#include "document/MissionDocument.h"
 
 #include "geo/CoordinateText.h"
 

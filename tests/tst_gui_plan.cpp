@@ -4,24 +4,24 @@
 #include "TestPaths.h"
 #include "GuiTestWindow.h"
 
-#include "ConvergenceChart.h"
-#include "MainWindow.h"
-#include "MapView.h"
-#include "MissionDocument.h"
-#include "PlanController.h"
-#include "ProfileView.h"
-#include "ExportDialog.h"
-#include "FlightPreview.h"
+#include "charts/ConvergenceChart.h"
+#include "window/MainWindow.h"
+#include "map/MapView.h"
+#include "document/MissionDocument.h"
+#include "planning/PlanController.h"
+#include "charts/ProfileView.h"
+#include "dialogs/ExportDialog.h"
+#include "panels/FlightPreview.h"
 #include <QPushButton>
 #include <QSlider>
 #include <QToolButton>
-#include "SceneBuilder.h"
-#include "ComparisonDialog.h"
+#include "view3d/SceneBuilder.h"
+#include "dialogs/ComparisonDialog.h"
 
 #include "study/Study.h"
 #include "study/StudyReport.h"
 #include <QTableWidget>
-#include "ThreeDView.h"
+#include "view3d/ThreeDView.h"
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QAttribute>

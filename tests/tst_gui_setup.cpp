@@ -3,13 +3,13 @@
 #include "TestPaths.h"
 #include "GuiTestWindow.h"
 
-#include "FormationPanel.h"
-#include "MainWindow.h"
+#include "panels/FormationPanel.h"
+#include "window/MainWindow.h"
 #include <QListWidget>
 #include <QDockWidget>
-#include "ProblemsPanel.h"
-#include "MapView.h"
-#include "MissionDocument.h"
+#include "panels/ProblemsPanel.h"
+#include "map/MapView.h"
+#include "document/MissionDocument.h"
 
 #include "geo/LocalFrame.h"
 #include "mission/MissionJson.h"

@@ -14,7 +14,7 @@
 #
 # Where to click: the app, started with FP_AUTOMATION_PROBE=FILE, writes FILE on Ctrl+Alt+Shift+F12 with the
 # screen rectangles of its named widgets and the open dialog's controls, and the screen positions of the box
-# corners, obstacles and waypoints (ui/AutomationProbe.h); tools/clickthrough_probe.py reads it. Every wait is
+# corners, obstacles and waypoints (ui/window/AutomationProbe.h); tools/clickthrough_probe.py reads it. Every wait is
 # for a window (xdotool search --sync) or for the probe to show the step's result, polled a bounded number of
 # times; nothing is timed by a sleep alone.
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reads the app's automation probe (FP_AUTOMATION_PROBE, see ui/AutomationProbe.h) for tools/clickthrough.sh.
+"""Reads the app's automation probe (FP_AUTOMATION_PROBE, see ui/window/AutomationProbe.h) for tools/clickthrough.sh.
 
   clickthrough_probe.py PROBE widget NAME          -> "x y" of the widget's centre (exit 1 if it is not shown)
   clickthrough_probe.py PROBE text NAME            -> the widget's text (line edits, combo boxes)

@@ -5,7 +5,7 @@
 # its default start and with a start too soon.
 #
 # Usage: tools/flight-screenshots.sh [BUILD_DIR] OUT_DIR
-# Waits are for windows (xdotool search --sync) or for the app's probe (ui/AutomationProbe.h), bounded.
+# Waits are for windows (xdotool search --sync) or for the app's probe (ui/window/AutomationProbe.h), bounded.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$src/build}" && pwd)

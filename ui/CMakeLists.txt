@@ -1,35 +1,35 @@
 # The desktop app's widgets and the document they edit. Qt Widgets; the planning core stays Qt-free.
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts Svg 3DCore 3DRender 3DExtras 3DInput OpenGL)
 add_library(fp_ui STATIC
-  MissionDocument.cpp
-  MapView.cpp
-  MapViewPlan.cpp
-  MapViewImagery.cpp
-  MapViewOverlay.cpp
-  MapViewNavigation.cpp
-  PlacesPanel.cpp
-  ObstacleTableModel.cpp
-  TextCellDelegate.cpp
-  FormationPanel.cpp
-  ProblemsPanel.cpp
-  ProblemText.cpp
-  SettingsPanel.cpp
-  MainWindow.cpp
-  MainWindowMenus.cpp
-  MainWindowFiles.cpp
-  PlanController.cpp
-  ConvergenceChart.cpp
-  ProfileView.cpp
-  ExportDialog.cpp
-  FlightPreview.cpp
-  SceneBuilder.cpp
-  ThreeDView.cpp
-  ComparisonDialog.cpp
-  AlgorithmText.cpp
-  FetchImageryDialog.cpp
-  VehicleParamsDialog.cpp
-  TileFetchWorker.cpp
-  AutomationProbe.cpp
+  document/MissionDocument.cpp
+  map/MapView.cpp
+  map/MapViewPlan.cpp
+  map/MapViewImagery.cpp
+  map/MapViewOverlay.cpp
+  map/MapViewNavigation.cpp
+  panels/PlacesPanel.cpp
+  panels/ObstacleTableModel.cpp
+  panels/TextCellDelegate.cpp
+  panels/FormationPanel.cpp
+  panels/ProblemsPanel.cpp
+  text/ProblemText.cpp
+  panels/SettingsPanel.cpp
+  window/MainWindow.cpp
+  window/MainWindowMenus.cpp
+  window/MainWindowFiles.cpp
+  planning/PlanController.cpp
+  charts/ConvergenceChart.cpp
+  charts/ProfileView.cpp
+  dialogs/ExportDialog.cpp
+  panels/FlightPreview.cpp
+  view3d/SceneBuilder.cpp
+  view3d/ThreeDView.cpp
+  dialogs/ComparisonDialog.cpp
+  text/AlgorithmText.cpp
+  dialogs/FetchImageryDialog.cpp
+  dialogs/VehicleParamsDialog.cpp
+  imagery/TileFetchWorker.cpp
+  window/AutomationProbe.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
 target_include_directories(fp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,6 @@
 // formation-planner: the desktop mission planner.
-#include "AutomationProbe.h"
-#include "MainWindow.h"
+#include "window/AutomationProbe.h"
+#include "window/MainWindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -3,7 +3,7 @@
 # (tools/clickthrough_probe.py) and a fail() that names the script's step.
 #
 # probe_session_begin: the X server, a private home (no settings, recent files or autosave of another run change
-# what the app shows) and the window manager; the app started after it answers the probe (ui/AutomationProbe.h).
+# what the app shows) and the window manager; the app started after it answers the probe (ui/window/AutomationProbe.h).
 probe_session_begin() {
   xsession_begin
   export HOME="$work/home" XDG_CONFIG_HOME="$work/config" XDG_DATA_HOME="$work/data" XDG_CACHE_HOME="$work/cache"

@@ -1,0 +1,287 @@
+#include "dialogs/ComparisonDialog.h"
+
+#include "text/AlgorithmText.h"
+
+#include "optim/Optimizer.h"
+#include "study/Study.h"
+#include "study/StudyReport.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QLogValueAxis>
+#include <QProgressBar>
+#include <QRegularExpression>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QThread>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+namespace fp {
+
+ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QDialog(parent), mission_(mission) {
+    setWindowTitle(tr("Compare optimisers on this mission"));
+    auto* layout = new QVBoxLayout(this);
+    // One row per algorithm reading: checked to run, the algorithm, its parameters (key=value, separated by
+    // commas or spaces; empty for the defaults). The paper's four are checked to start with.
+    variants_ = new QTableWidget(0, 3);
+    variants_->setHorizontalHeaderLabels({tr("Run"), tr("Algorithm"), tr("Parameters (key=value, ...)")});
+    variants_->horizontalHeaderItem(0)->setToolTip(tr("Ticked rows take part in the comparison"));
+    variants_->horizontalHeaderItem(1)->setToolTip(tr("The optimiser (docs/planner.md describes each)"));
+    variants_->horizontalHeaderItem(2)->setToolTip(tr("The optimiser's parameters as key=value, separated by commas; empty for its defaults "
+                                                      "(GEPSO's are Table 1's symbols: psi, w1 .. w5, alpha1 .. alpha3, phi1 .. phi4, r1 .. r4)"));
+    variants_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    variants_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
+    variants_->verticalHeader()->setVisible(false);
+    variants_->setMinimumHeight(170);
+    for (const auto& n : optimizerNames()) {
+        const QString name = QString::fromStdString(n);
+        addRow(name, QString(), name == "gepso" || name == "pso" || name == "theta-pso" || name == "tlbo");
+    }
+    layout->addWidget(variants_);
+    auto* rowButtons = new QHBoxLayout;
+    auto* addVariant = new QPushButton(tr("Add a variant"));
+    addVariant->setToolTip(tr("Another row for the selected algorithm, to compare it with other parameters"));
+    auto* removeVariant = new QPushButton(tr("Remove row"));
+    removeVariant->setToolTip(tr("Take the selected row out of the comparison"));
+    rowButtons->addWidget(addVariant);
+    rowButtons->addWidget(removeVariant);
+    rowButtons->addStretch();
+    layout->addLayout(rowButtons);
+    connect(addVariant, &QPushButton::clicked, this, [this] {
+        const int r = std::max(0, variants_->currentRow());
+        auto* box = qobject_cast<QComboBox*>(variants_->cellWidget(r, 1));
+        addRow(box ? box->currentText() : QString("gepso"), QString(), true);
+        variants_->setCurrentCell(variants_->rowCount() - 1, 2);
+        variants_->editItem(variants_->item(variants_->rowCount() - 1, 2));
+    });
+    connect(removeVariant, &QPushButton::clicked, this, [this] {
+        if (variants_->currentRow() >= 0) variants_->removeRow(variants_->currentRow());
+    });
+    error_ = new QLabel;
+    error_->setWordWrap(true);
+    error_->setStyleSheet("color: #b00020");
+    error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(error_);
+    auto* form = new QFormLayout;
+    runs_ = new QSpinBox;
+    runs_->setRange(1, 1000);
+    runs_->setValue(30);
+    runs_->setToolTip(tr("How many times each optimiser is run, with seeds 1, 2, .. (the same seeds and start points for all; the paper runs 30)"));
+    mode_ = new QComboBox;
+    mode_->addItems({tr("equal iterations"), tr("equal evaluations")});
+    mode_->setToolTip(tr("Equal iterations: every optimiser runs as many rounds (the paper's way); equal evaluations: every optimiser "
+                         "may compute the cost as many times (fairer to those that evaluate more a round)"));
+    budget_ = new QSpinBox;
+    budget_->setRange(1, 100000000);
+    budget_->setValue(mission.optimizer.iterations);
+    budget_->setToolTip(tr("How many rounds, or how many cost evaluations, each run may take"));
+    connect(mode_, &QComboBox::currentIndexChanged, this, [this](int m) {
+        budget_->setValue(m == 0 ? mission_.optimizer.iterations : mission_.optimizer.particles * (mission_.optimizer.iterations + 1));
+    });
+    form->addRow(tr("Runs of each (seeds 1 ..)"), runs_);
+    form->addRow(tr("Compare at"), mode_);
+    form->addRow(tr("Rounds or evaluations a run"), budget_);
+    layout->addLayout(form);
+    progress_ = new QProgressBar;
+    layout->addWidget(progress_);
+    chart_ = new QChartView(new QChart);
+    chart_->setMinimumSize(700, 320);
+    chart_->setRenderHint(QPainter::Antialiasing);
+    layout->addWidget(chart_, 1);
+    table_ = new QTableWidget(0, 7);
+    table_->setHorizontalHeaderLabels({tr("Algorithm"), tr("Mean cost"), tr("Spread (std)"), tr("Best cost"), tr("Safe, in band"),
+                                       tr("Settles at round"), tr("p vs first")});
+    const char* resultTips[7] = {
+        "The optimiser and its parameters",
+        "The final cost averaged over the runs (lower is better; Eq. 15's sum of the four terms)",
+        "The standard deviation of the final costs over the runs: how much a run's result depends on its seed",
+        "The lowest final cost of any run",
+        "Runs whose plan is clear of every obstacle and inside the altitude band, of all runs",
+        "The first round after which the mean cost stays within 0.5% of its final value",
+        "Wilcoxon rank-sum p-value of the final costs against the first row's (below 0.05: a real difference)"};
+    for (int c = 0; c < 7; ++c) table_->horizontalHeaderItem(c)->setToolTip(tr(resultTips[c]));
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table_->setMinimumHeight(160);
+    layout->addWidget(table_);
+    auto* buttons = new QHBoxLayout;
+    run_ = new QPushButton(tr("Run"));
+    cancel_ = new QPushButton(tr("Cancel"));
+    cancel_->setEnabled(false);
+    auto* close = new QPushButton(tr("Close"));
+    run_->setToolTip(tr("Run every ticked row on this mission, in parallel over the cores"));
+    cancel_->setToolTip(tr("Stop the comparison after the runs under way"));
+    close->setToolTip(tr("Close the comparison"));
+    progress_->setToolTip(tr("Runs finished of all"));
+    buttons->addStretch();
+    buttons->addWidget(run_);
+    buttons->addWidget(cancel_);
+    buttons->addWidget(close);
+    layout->addLayout(buttons);
+    connect(run_, &QPushButton::clicked, this, &ComparisonDialog::start);
+    connect(cancel_, &QPushButton::clicked, this, [this] { stop_ = true; });
+    connect(close, &QPushButton::clicked, this, &QDialog::reject);
+}
+
+ComparisonDialog::~ComparisonDialog() {
+    stop_ = true;
+    if (thread_) thread_->wait();
+}
+
+void ComparisonDialog::setRuns(int runs) { runs_->setValue(runs); }
+
+void ComparisonDialog::addRow(const QString& algorithm, const QString& parameters, bool checked) {
+    const int r = variants_->rowCount();
+    variants_->insertRow(r);
+    auto* run = new QTableWidgetItem;
+    run->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    run->setCheckState(checked ? Qt::Checked : Qt::Unchecked);
+    variants_->setItem(r, 0, run);
+    auto* box = new QComboBox;
+    for (const auto& n : optimizerNames()) box->addItem(QString::fromStdString(n));
+    box->setCurrentText(algorithm);
+    describeAlgorithms(box);
+    box->setToolTip(tr("The optimiser this row runs: %1").arg(algorithmDescription(algorithm)));
+    connect(box, &QComboBox::currentTextChanged, box, [box](const QString& t) {
+        box->setToolTip(QObject::tr("The optimiser this row runs: %1").arg(algorithmDescription(t)));
+    });
+    variants_->setCellWidget(r, 1, box);
+    auto* params = new QTableWidgetItem(parameters);
+    params->setToolTip(tr("For example inertia=constant, psi=0.8 (GEPSO) or start_sigma=0.01 (CMA-ES); "
+                          "a wrong key is named with the keys the algorithm knows"));
+    variants_->setItem(r, 2, params);
+}
+
+void ComparisonDialog::setAlgorithms(const QStringList& tokens) {
+    variants_->setRowCount(0);
+    for (const QString& t : tokens) {
+        const int plus = t.indexOf('+');
+        addRow(plus < 0 ? t : t.left(plus), plus < 0 ? QString() : t.mid(plus + 1).replace('+', ", "), true);
+    }
+}
+
+QStringList ComparisonDialog::algorithmTokens(QString* error) const {
+    QStringList tokens;
+    for (int r = 0; r < variants_->rowCount(); ++r) {
+        if (variants_->item(r, 0)->checkState() != Qt::Checked) continue;
+        const QString name = qobject_cast<QComboBox*>(variants_->cellWidget(r, 1))->currentText();
+        QString token = name;
+        const QStringList parts = variants_->item(r, 2)->text().split(QRegularExpression("[,;\\s+]+"), Qt::SkipEmptyParts);
+        for (const QString& part : parts) token += "+" + part.trimmed();
+        // The checks the study itself makes, before any run starts: the token's syntax, then the algorithm's own
+        // validation of every parameter (it names the bad key or value).
+        std::string parsedName, json, err;
+        if (!parseAlgorithmToken(token.toStdString(), parsedName, json, &err) ||
+            !makeOptimizer(parsedName, mission_.optimizer.particles, mission_.optimizer.iterations, json, &err)) {
+            if (error) *error = tr("Row %1 (%2): %3").arg(r + 1).arg(name, QString::fromStdString(err));
+            return {};
+        }
+        if (tokens.contains(token)) {
+            if (error) *error = tr("Row %1 repeats %2: give it other parameters or remove it").arg(r + 1).arg(token);
+            return {};
+        }
+        tokens << token;
+    }
+    if (tokens.isEmpty() && error) *error = tr("Check at least one row to run");
+    return tokens;
+}
+
+QString ComparisonDialog::errorText() const { return error_->text(); }
+
+bool ComparisonDialog::start() {
+    if (thread_) return false;
+    QString err;
+    const QStringList tokens = algorithmTokens(&err);
+    error_->setText(err);
+    if (tokens.isEmpty()) return false;
+    StudySpec spec;
+    spec.algorithms.clear();
+    for (const QString& t : tokens) spec.algorithms.push_back(t.toStdString());
+    reference_ = tokens.front();
+    spec.runs = runs_->value();
+    if (mode_->currentIndex() == 0) spec.iterations = budget_->value();
+    else spec.evaluations = budget_->value();
+    stop_ = false;
+    spec.shouldStop = [this] { return stop_.load(); };
+    progress_->setRange(0, int(spec.algorithms.size()) * spec.runs);
+    progress_->setValue(0);
+    spec.onProgress = [this](int done, int) { QMetaObject::invokeMethod(progress_, "setValue", Qt::QueuedConnection, Q_ARG(int, done)); };
+    run_->setEnabled(false);
+    cancel_->setEnabled(true);
+    thread_ = QThread::create([this, spec] { result_ = std::make_shared<StudyResult>(runStudy(mission_, spec)); });
+    connect(thread_, &QThread::finished, this, [this] {
+        thread_->deleteLater();
+        thread_ = nullptr;
+        run_->setEnabled(true);
+        cancel_->setEnabled(false);
+        showResult();
+        emit finished();
+    });
+    thread_->start();
+    return true;
+}
+
+void ComparisonDialog::showResult() {
+    QChart* chart = chart_->chart();
+    chart->removeAllSeries();
+    for (QAbstractAxis* a : chart->axes()) chart->removeAxis(a);
+    table_->setRowCount(0);
+    if (!result_ || !result_->ok) {
+        chart->setTitle(result_ ? QString::fromStdString(result_->error) : tr("No result"));
+        return;
+    }
+    const bool byEvaluations = result_->evaluationBudget > 0;
+    const auto curves = studyCurves(*result_);
+    const auto summary = studySummary(*result_, reference_.toStdString());
+    chart->setTitle(tr("Mean best cost over %1 runs").arg(result_->algorithms.front().runs.size()));
+    auto* x = new QValueAxis;
+    x->setTitleText(byEvaluations ? tr("evaluations") : tr("iteration"));
+    x->setLabelFormat("%d");
+    double lo = 1e300, hi = -1e300, xMax = 1;
+    for (const auto& c : curves)
+        for (const auto& p : byEvaluations ? c.byEvaluations : c.byIteration) {
+            lo = std::min(lo, p.mean);
+            hi = std::max(hi, p.mean);
+            xMax = std::max(xMax, p.x);
+        }
+    // Log-scaled where the curves span more than a factor of 20, as in the study's SVG.
+    QAbstractAxis* y;
+    if (lo > 0 && hi / lo > 20) {
+        auto* ly = new QLogValueAxis;
+        ly->setRange(lo * 0.9, hi * 1.1);
+        y = ly;
+    } else {
+        auto* vy = new QValueAxis;
+        vy->setRange(lo - 0.05 * (hi - lo + 1e-9), hi + 0.05 * (hi - lo + 1e-9));
+        y = vy;
+    }
+    y->setTitleText(tr("best cost"));
+    x->setRange(0, xMax);
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    for (const auto& c : curves) {
+        auto* s = new QLineSeries;
+        s->setName(QString::fromStdString(c.algorithm));
+        for (const auto& p : byEvaluations ? c.byEvaluations : c.byIteration) s->append(p.x, p.mean);
+        chart->addSeries(s);
+        s->attachAxis(x);
+        s->attachAxis(y);
+    }
+    for (const auto& a : summary) {
+        const int r = table_->rowCount();
+        table_->insertRow(r);
+        const QString cells[7] = {QString::fromStdString(a.algorithm), QString::number(a.mean, 'f', 2), QString::number(a.stddev, 'f', 2),
+                                  QString::number(a.best, 'f', 2), QString("%1/%2").arg(a.inBandRuns).arg(a.runs),
+                                  QString::number(a.settleIteration),
+                                  QString::fromStdString(a.algorithm) == reference_ ? QString("-") : QString::number(a.pValueVsReference, 'g', 3)};
+        for (int c = 0; c < 7; ++c) table_->setItem(r, c, new QTableWidgetItem(cells[c]));
+    }
+}
+
+} // namespace fp

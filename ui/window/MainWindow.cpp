@@ -1,0 +1,492 @@
+#include "window/MainWindow.h"
+#include "panels/ObstacleTableView.h"
+
+#include "panels/FormationPanel.h"
+#include "map/MapView.h"
+#include "document/MissionDocument.h"
+#include "panels/ObstacleTableModel.h"
+#include "panels/ProblemsPanel.h"
+#include "panels/PlacesPanel.h"
+#include "panels/SettingsPanel.h"
+#include "charts/ConvergenceChart.h"
+#include "planning/PlanController.h"
+#include "charts/ProfileView.h"
+#include "dialogs/ExportDialog.h"
+#include "panels/FlightPreview.h"
+#include "view3d/ThreeDView.h"
+#include "dialogs/ComparisonDialog.h"
+#include "panels/TextCellDelegate.h"
+#include "text/ProblemText.h"
+
+#include "io/AtomicFile.h"
+#include "export/WaypointsWriter.h"
+#include "interop/Kml.h"
+#include "interop/QgcPlan.h"
+#include "interop/WaypointsFile.h"
+
+#include "mission/MissionJson.h"
+#include "interop/ObstacleImport.h"
+#include "terrain/DemTerrain.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QIcon>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTableView>
+#include <QScreen>
+#include <QTimer>
+#include <QUndoCommand>
+#include <QUndoStack>
+#include <QToolBar>
+#include <QToolButton>
+#include <QAbstractSpinBox>
+#include <QKeyEvent>
+
+// The icons are compiled into the ui library, a static one: referencing their initialiser keeps them linked in.
+static void initIconResources() { Q_INIT_RESOURCE(resources); }
+
+namespace fp {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionDocument(this)) {
+    initIconResources();
+    setObjectName("MainWindow");
+    setWindowIcon(QIcon(":/icons/app.svg"));
+    map_ = new MapView(doc_, this);
+    setCentralWidget(map_);
+    statusGeo_ = new QLabel;
+    statusLocal_ = new QLabel;
+    statusTerrain_ = new QLabel;
+    statusBar()->addPermanentWidget(statusGeo_);
+    statusBar()->addPermanentWidget(statusLocal_);
+    statusBar()->addPermanentWidget(statusTerrain_);
+    connect(map_, &MapView::cursorMoved, this, [this](const GeoPoint& g, const QPointF& local, double terrain, bool known) {
+        statusGeo_->setText(QString("%1, %2").arg(g.latDeg, 0, 'f', 7).arg(g.lonDeg, 0, 'f', 7));
+        statusLocal_->setText(tr("E %1 m, N %2 m").arg(local.x(), 0, 'f', 1).arg(local.y(), 0, 'f', 1));
+        statusTerrain_->setText(known ? tr("ground %1 m").arg(terrain, 0, 'f', 2) : tr("ground: draw the box"));
+    });
+    buildActions();
+    buildDocks();
+    buildViewMenu();
+    defaultState_ = saveState();
+    connect(doc_, &MissionDocument::fileChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &MissionDocument::changed, this, &MainWindow::updatePlanAction);
+    connect(doc_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    autosaveTimer_ = new QTimer(this);
+    autosaveTimer_->setInterval(60 * 1000);
+    connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
+    autosaveTimer_->start();
+    QSettings s;
+    restoreGeometry(s.value("window/geometry").toByteArray());
+    stateRestored_ = restoreState(s.value("window/state").toByteArray());
+    // A first start: 1400 x 900, but never larger than the screen (a window the window manager then shrinks
+    // takes the lost width out of the Obstacles panel).
+    if (!s.contains("window/geometry"))
+        resize(screen() ? QSize(1400, 900).boundedTo(screen()->availableGeometry().size()) : QSize(1400, 900));
+    updateTitle();
+    updatePlanAction();
+    qApp->installEventFilter(this);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::showEvent(QShowEvent* e) {
+    QMainWindow::showEvent(e);
+    if (shownOnce_) return;
+    shownOnce_ = true;
+    // After the window manager has given the window its size (the layout is only sized then).
+    if (!stateRestored_) QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
+}
+
+void MainWindow::sizeObstacleDock() {
+    obstacleFitPending_ = false;
+    auto* d = findChild<QDockWidget*>("ObstaclesDock");
+    if (autoObstacleWidth_ == -2) {  // a fit under way: fit again once it is applied
+        obstacleFitPending_ = true;
+        QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
+        return;
+    }
+    if (autoObstacleWidth_ >= 0 && d && d->width() != autoObstacleWidth_) return;  // the operator's width
+    auto* beside = findChild<QDockWidget*>("ProblemsDock");  // the tabs beside it: problems, chart, profiles, flight
+    if (!d || !beside || d->isFloating() || beside->isFloating() || dockWidgetArea(d) != Qt::BottomDockWidgetArea ||
+        dockWidgetArea(beside) != Qt::BottomDockWidgetArea)
+        return;
+    // resizeDocks shares the room by the sizes' weights: give both, their sum the width they have now.
+    const int both = d->width() + beside->width();
+    const int want = static_cast<ObstacleTableView*>(obstacleTable_)->widthForAllColumns() + (d->width() - d->widget()->width());
+    resizeDocks({d, beside}, {want, both - want}, Qt::Horizontal);
+    // The layout applies the width on its next pass: note it then, as the width the panel was given.
+    autoObstacleWidth_ = -2;
+    QTimer::singleShot(0, this, [this, d] {
+        autoObstacleWidth_ = d->width();
+        defaultState_ = saveState();
+    });
+}
+
+void MainWindow::buildDocks() {
+    auto dock = [&](const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    // The right-hand panels run the window's full height, the bottom ones sit under the map only: stacked above
+    // the bottom panels they needed more height than a 1280x800 screen has, and were drawn over each other.
+    setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    obstacleModel_ = new ObstacleTableModel(doc_, this);
+    obstacleTable_ = new ObstacleTableView;
+    obstacleTable_->setModel(obstacleModel_);
+    obstacleTable_->setItemDelegate(new TextCellDelegate(obstacleTable_));
+    obstacleTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    dock(tr("Obstacles"), obstacleTable_, Qt::BottomDockWidgetArea, "ObstaclesDock");
+    connect(obstacleTable_->horizontalHeader(), &QHeaderView::sectionResized, this, [this] {
+        if (!shownOnce_ || stateRestored_ || obstacleFitPending_) return;
+        obstacleFitPending_ = true;  // one fit for all the columns a model reset resizes
+        QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
+    });
+    // Selection in sync both ways: map to table and table to map.
+    connect(map_, &MapView::selectionChanged, this, [this](const QList<int>& rows) {
+        QItemSelection sel;
+        for (int r : rows) sel.select(obstacleModel_->index(r, 0), obstacleModel_->index(r, ObstacleTableModel::ColumnCount - 1));
+        QSignalBlocker block(obstacleTable_->selectionModel());
+        obstacleTable_->selectionModel()->select(sel, QItemSelectionModel::ClearAndSelect);
+        if (!rows.isEmpty()) obstacleTable_->scrollTo(obstacleModel_->index(rows.first(), 0));
+        obstacleTable_->viewport()->update();
+    });
+    connect(obstacleModel_, &QAbstractItemModel::modelReset, this, [this] {
+        // The model resets on every edit; keep the table showing the map's selection.
+        emit map_->selectionChanged(map_->selectedObstacles());
+    });
+    connect(obstacleTable_->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
+        QList<int> rows;
+        for (const QModelIndex& i : obstacleTable_->selectionModel()->selectedRows()) rows << i.row();
+        map_->setSelectedObstacles(rows);
+    });
+    formation_ = new FormationPanel(doc_);
+    dock(tr("Formation"), formation_, Qt::RightDockWidgetArea, "FormationDock");
+    settings_ = new SettingsPanel(doc_);
+    // Many fields: scroll rather than make the window taller than the screen.
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(settings_);
+    scroll->setWidgetResizable(true);
+    dock(tr("Mission settings"), scroll, Qt::RightDockWidgetArea, "SettingsDock");
+    connect(settings_, &SettingsPanel::demRequested, this, &MainWindow::chooseDem);
+    connect(settings_, &SettingsPanel::vehicleParamsRequested, this, &MainWindow::openVehicleParamsDialog);
+    places_ = new PlacesPanel(doc_);
+    QDockWidget* placesDock = dock(tr("Places"), places_, Qt::RightDockWidgetArea, "PlacesDock");
+    tabifyDockWidget(placesDock, findChild<QDockWidget*>("SettingsDock"));
+    placesDock->raise();
+    connect(places_, &PlacesPanel::goToRequested, this, [this](const GeoPoint& g) { map_->goTo(g); });
+    problems_ = new ProblemsPanel(doc_);
+    QDockWidget* problemsDock = dock(tr("Problems"), problems_, Qt::BottomDockWidgetArea, "ProblemsDock");
+    connect(problems_, &ProblemsPanel::obstacleActivated, this, [this](int i) { map_->setSelectedObstacles({i}); });
+    connect(problems_, &ProblemsPanel::fieldActivated, this, [this](const QString& field) {
+        auto raise = [this](const char* dockName) {
+            if (auto* d = findChild<QDockWidget*>(dockName)) {
+                d->show();
+                d->raise();
+            }
+        };
+        const Mission& m = doc_->mission();
+        if (field.startsWith("/takeoff")) map_->centreOn(m.takeoff);
+        else if (field.startsWith("/landing")) map_->centreOn(m.landing);
+        else if (field.startsWith("/workspace")) map_->fitMission();
+        else if (field.startsWith("/formation") || field.startsWith("/uav_safe_radius")) raise("FormationDock");
+        else if (!field.startsWith("/obstacles")) raise("SettingsDock");
+    });
+    chart_ = new ConvergenceChart;
+    chart_->setMinimumSize(380, 240);
+    QDockWidget* chartDock = dock(tr("Convergence"), chart_, Qt::BottomDockWidgetArea, "ConvergenceDock");
+    // The chart shares the problems' place: a plan needs no problems, and the chart comes forward when planning.
+    tabifyDockWidget(problemsDock, chartDock);
+    problemsDock->raise();
+    connect(plan_, &QAction::triggered, chartDock, &QDockWidget::raise);
+    profiles_ = new ProfileView;
+    profiles_->setMinimumSize(380, 240);
+    tabifyDockWidget(chartDock, dock(tr("Profiles"), profiles_, Qt::BottomDockWidgetArea, "ProfilesDock"));
+    problemsDock->raise();
+    results_ = new QLabel(tr("No plan yet."));
+    results_->setWordWrap(true);
+    results_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    results_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    results_->setContentsMargins(6, 6, 6, 6);
+    // In a scroll area: a long message stays readable in a short dock, and a new text re-lays out the scroll
+    // area's contents only, not the whole window (a main-window layout pass costs up to 15 ms under Xvfb).
+    auto* resultsScroll = new QScrollArea;
+    resultsScroll->setWidget(results_);
+    resultsScroll->setWidgetResizable(true);
+    resultsScroll->setFrameShape(QFrame::NoFrame);
+    dock(tr("Results"), resultsScroll, Qt::RightDockWidgetArea, "ResultsDock");
+    threeD_ = new ThreeDView;
+    threeD_->setMinimumSize(360, 260);
+    QDockWidget* threeDDock = dock(tr("3D view"), threeD_, Qt::RightDockWidgetArea, "ThreeDDock");
+    tabifyDockWidget(findChild<QDockWidget*>("ResultsDock"), threeDDock);
+    flight_ = new FlightPreview;
+    tabifyDockWidget(chartDock, dock(tr("Flight"), flight_, Qt::BottomDockWidgetArea, "FlightDock"));
+    problemsDock->raise();
+    flight_->attach(map_, threeD_);
+    connect(doc_, &MissionDocument::changed, flight_, [this] { flight_->setPlan(nullptr); });
+    // The 3D view follows the mission and the plan.
+    connect(doc_, &MissionDocument::changed, this, [this] { threeD_->show(doc_->mission(), doc_->workspace(), nullptr); });
+    planner_ = new PlanController(this);
+    connect(planner_, &PlanController::iteration, chart_, &ConvergenceChart::addReport);
+    connect(planner_, &PlanController::finished, this, &MainWindow::planFinished);
+    connect(map_, &MapView::centroidEdited, this, &MainWindow::editPlan);
+    // Another mission: the last one's runs off the chart, its cursor coordinates off the status bar, its plan gone.
+    connect(doc_, &MissionDocument::replaced, this, [this] {
+        chart_->clearRuns();
+        for (QLabel* l : {statusGeo_, statusLocal_, statusTerrain_}) l->clear();
+        setAside_ = {};
+    });
+    previewTimer_ = new QTimer(this);
+    previewTimer_->setObjectName("previewTimer");  // a test fires it at once rather than wait for it
+    previewTimer_->setSingleShot(true);
+    previewTimer_->setInterval(250);
+    connect(previewTimer_, &QTimer::timeout, this, &MainWindow::showPendingPreview);
+    connect(planner_, &PlanController::bestPath, this, [this](std::shared_ptr<const BestPathReport> b) {
+        if (!previewsWanted_) return;  // the run was cancelled by an edit: its paths no longer fit the mission
+        pendingPreview_ = std::move(b);
+        if (!previewTimer_->isActive()) previewTimer_->start();
+    });
+    // Editing the mission while it is being planned cancels the run: the result would not be for this mission.
+    connect(doc_, &MissionDocument::changed, this, [this] {
+        if (planner_->isRunning()) {
+            previewsWanted_ = false;
+            previewTimer_->stop();
+            pendingPreview_.reset();
+            planner_->cancel();
+            statusBar()->showMessage(tr("The mission changed: planning cancelled."), 8000);
+        }
+        export_->setEnabled(false);
+        export_->setToolTip(tr("Export needs a plan: plan the mission first"));
+        // The results describe a plan for the mission as it was: say so rather than show a verdict that no
+        // longer holds.
+        if (planFromHere_) planFromHere_->setEnabled(false);
+        if (currentPlan_) {
+            // Set aside, not thrown away: Undo back to the mission it is for brings it back, hand edits and all.
+            setAside_ = {currentPlan_, currentPlanMission_, planUndoIndex_};
+            if (!planner_->isRunning()) {
+                results_->setText(tr("<b>NO CURRENT PLAN</b><br>The mission changed after the last plan was made; the figures no longer apply. "
+                                     "Plan again (Ctrl+P), or Undo (Ctrl+Z) the change to have the plan back."));
+                statusBar()->showMessage(tr("The mission changed: the plan is set aside. Undo (Ctrl+Z) brings it back."), 8000);
+            }
+        }
+        currentPlan_.reset();
+    });
+    // The undo step the shown plan goes with; back at the step a plan was set aside at (an Undo, or a Redo after
+    // one), with the mission as it was then, that plan again. (The stack's index moves after the edit's changed().)
+    connect(doc_->undoStack(), &QUndoStack::indexChanged, this, [this](int index) {
+        if (currentPlan_) {
+            planUndoIndex_ = index;
+            return;
+        }
+        if (setAside_.plan && !planner_->isRunning() && index == setAside_.undoIndex && missionToJsonText(doc_->mission()) == setAside_.mission) {
+            const auto back = setAside_.plan;
+            currentPlanMission_ = setAside_.mission;
+            planUndoIndex_ = index;
+            showPlan(back);
+            statusBar()->showMessage(tr("The plan for this mission is back: %1").arg(appTerms(back->message)), 15000);
+        }
+    });
+}
+
+// A plan edit as an undo step: the plan before and after it. It acts only while the plan it leaves is the one
+// shown (a later run or a mission edit has replaced it otherwise, and there is nothing of it to undo).
+class PlanEditCommand : public QUndoCommand {
+public:
+    PlanEditCommand(MainWindow* w, std::shared_ptr<const PlanResult> before, std::shared_ptr<const PlanResult> after, const QString& text,
+                    int gesture)
+        : QUndoCommand(text), w_(w), before_(std::move(before)), after_(std::move(after)), gesture_(gesture) {}
+    void undo() override { swap(after_, before_); }
+    void redo() override { swap(before_, after_); }
+    // The moves of one drag are one step (the map's gesture ids are the mission edits' too: those are another
+    // kind of command and never merge with this).
+    int id() const override { return gesture_ < 0 ? -1 : kPlanEditIdBase + gesture_ % kPlanEditIdBase; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* o = dynamic_cast<const PlanEditCommand*>(other);
+        if (!o || o->id() != id() || id() < 0 || o->before_ != after_) return false;
+        after_ = o->after_;
+        return true;
+    }
+    static constexpr int kPlanEditIdBase = 1 << 29;
+
+private:
+    void swap(const std::shared_ptr<const PlanResult>& from, const std::shared_ptr<const PlanResult>& to) {
+        if (w_->currentPlan_ != from || w_->planner_->isRunning()) return;
+        w_->showPlan(to);
+    }
+    MainWindow* w_;
+    std::shared_ptr<const PlanResult> before_, after_;
+    int gesture_;
+};
+
+void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture) {
+    if (!currentPlan_ || planner_->isRunning()) return;
+    // Re-judged at once (cost, audit, verdict) and shown everywhere the plan is: what is exported is this path.
+    // One undo step (Edit > Undo "Move waypoint", one for the whole drag), which shows the plan as it was.
+    auto edited = std::make_shared<const PlanResult>(reviewEditedPath(*currentPlan_, centroid));
+    doc_->undoStack()->push(new PlanEditCommand(this, currentPlan_, edited, gesture >= 0 ? tr("Move waypoint") : tr("Edit the planned path"), gesture));
+}
+
+void MainWindow::planFromHereNow() {
+    if (!currentPlan_ || !doc_->isValid() || planner_->isRunning()) return;
+    // The edited path's free waypoints become the mission's count (one undoable step if it changed), and the
+    // swarm starts with one particle on the edited path.
+    const std::vector<Eigen::Vector3d> start = currentPlan_->path.centroid;
+    const int free = int(start.size()) - 2;
+    if (free != doc_->mission().waypoints) {
+        Mission m = doc_->mission();
+        m.waypoints = free;
+        doc_->apply(m, tr("Waypoints from the edited path"));
+    }
+    startPlan(start);
+}
+
+void MainWindow::startPlan(const std::vector<Eigen::Vector3d>& startCentroid) {
+    if (!doc_->isValid() || planner_->isRunning()) return;
+    plannedMission_ = missionToJsonText(doc_->mission());
+    chart_->beginRun(QString("%1 seed %2").arg(QString::fromStdString(doc_->mission().optimizer.algorithm)).arg(doc_->mission().seed),
+                     doc_->mission().optimizer.iterations);
+    plan_->setEnabled(false);
+    cancel_->setEnabled(true);
+    results_->setText(tr("Planning..."));
+    previewsWanted_ = true;
+    planner_->start(doc_->mission(), startCentroid);
+}
+
+QString MainWindow::resultsText() const { return results_->text(); }
+
+void MainWindow::showPendingPreview() {
+    if (!pendingPreview_ || !planner_->isRunning() || !pendingPreview_->workspace) return;
+    map_->setPreview(pendingPreview_);
+    threeD_->showPreview(*pendingPreview_->workspace, pendingPreview_->path);
+    pendingPreview_.reset();
+}
+
+void MainWindow::planFinished() {
+    previewTimer_->stop();
+    pendingPreview_.reset();
+    chart_->flush();
+    cancel_->setEnabled(false);
+    updatePlanAction();
+    auto r = planner_->lastResult();
+    if (!r) return;
+    if (missionToJsonText(doc_->mission()) != plannedMission_) {
+        results_->setText(tr("The mission changed while planning; plan again."));
+        return;
+    }
+    currentPlanMission_ = plannedMission_;
+    planUndoIndex_ = doc_->undoStack()->index();
+    setAside_ = {};
+    showPlan(r);
+}
+
+namespace {
+// Every safety and requirement finding after the first, for the "and N more (Results lists them all)" of the
+// verdict's sentence: one a line, at most 20 (the rest counted).
+QString findingsList(const Verdict& v) {
+    QStringList lines;
+    int n = 0;
+    for (const Finding& f : v.findings)
+        if (f.severity != FindingSeverity::Note && n++ < 20) lines << QString::fromUtf8("\u2022 ") + appTerms(f.message);
+    if (n <= 1) return QString();
+    if (n > 20) lines << QCoreApplication::translate("MainWindow", "and %1 more (the export's report.json lists them all)").arg(n - 20);
+    return "\n\n" + QCoreApplication::translate("MainWindow", "The verdict's findings:") + "\n" + lines.join("\n");
+}
+} // namespace
+
+void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
+    const AuditResult& a = r->audit;
+    const CostBreakdown& c = r->cost;
+    // The verdict's headline in the colour of its level: green ready, amber not ready, red unsafe.
+    const char* colour = r->status == PlanStatus::ReadyToFly ? "#1a7f1a" : r->status == PlanStatus::NotReady ? "#b06000" : "#c02020";
+    // J and its terms; an infeasible path is ranked first by what makes it so (the chart's best), named as the
+    // verdict names it: outside the band is collision-free, not unsafe.
+    const QString penalty = c.rankedBy() == RankedBy::Cost ? QString()
+                            : c.rankedBy() == RankedBy::BandViolation
+                                ? tr("; not feasible: ranked first by its %1 m outside the altitude band (summed over the samples)").arg(c.rankedValue(), 0, 'f', 3)
+                                : tr("; not feasible: ranked first by its %1 m in collision (inside safety cylinders, under the ground, between drones)").arg(c.rankedValue(), 0, 'f', 3);
+    results_->setText(tr("<b><font color=\"%16\">%1</font></b><br>%2<br><br>Cost %3: range %4, safe %5, altitude %6, mission %7%17<br>"
+                         "Centroid path %8 m (horizontal %9 m)<br>Least clearance %10 m beyond the safe radius<br>Height above terrain %11 .. %12 m%13<br>"
+                         "%14 evaluations in %15 s")
+                          .arg(QString(headline(r->status)).toUpper(), (appTerms(r->message) + findingsList(r->verdict)).toHtmlEscaped().replace("\n", "<br>"))
+                          .arg(c.total, 0, 'f', 3).arg(c.range, 0, 'f', 2).arg(c.safe, 0, 'f', 2).arg(c.alt, 0, 'f', 2).arg(c.mission, 0, 'f', 2)
+                          .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
+                          .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
+                          .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2).arg(QString(colour))
+                          .arg(penalty));
+    // The status bar says what the drawing is: a cancelled run shows its best path so far, not a finished plan.
+    statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(appTerms(r->message))
+                                                               : appTerms(r->message),
+                             15000);
+    if (r->status == PlanStatus::Invalid) return;
+    currentPlan_ = r;
+    // Any plan can be refined from, edited or not, whatever its waypoint count (the planner may have raised the
+    // mission's; planFromHereNow takes the plan's count as the mission's).
+    planFromHere_->setEnabled(true);
+    map_->setPlan(r);
+    profiles_->setPlan(r);
+    threeD_->show(doc_->mission(), r->workspace, r);
+    flight_->setPlan(r);
+    export_->setEnabled(true);
+    export_->setToolTip(r->status == PlanStatus::ReadyToFly ? tr("Export one mission file per drone")
+                        : r->status == PlanStatus::NotReady ? tr("The plan is not ready to fly: export needs an explicit override")
+                                                            : tr("The plan is not safe: export needs an explicit override"));
+}
+
+void MainWindow::updateTitle() {
+    const QString name = doc_->filePath().isEmpty() ? tr("untitled") : QFileInfo(doc_->filePath()).fileName();
+    setWindowTitle(QString("%1[*] - Formation Planner").arg(name));
+    setWindowModified(doc_->isModified());
+}
+
+void MainWindow::updatePlanAction() {
+    const bool ok = doc_->isValid() && !(planner_ && planner_->isRunning());
+    plan_->setEnabled(ok);
+    QString reason;
+    for (const auto& d : doc_->problems().items)
+        if (d.isError()) {
+            const ProblemText t = problemText(d, doc_->mission());
+            reason = t.place.isEmpty() ? t.message : t.place + ": " + t.message;
+            break;
+        }
+    plan_->setToolTip(ok ? tr("Plan the formation's path") : tr("Cannot plan: %1").arg(reason));
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    if (!maybeSave()) {
+        e->ignore();
+        return;
+    }
+    QSettings s;
+    s.setValue("window/geometry", saveGeometry());
+    s.setValue("window/state", saveState());
+    QFile::remove(autosavePath());
+    e->accept();
+}
+
+void MainWindow::showError(const QString& title, const QString& text) {
+    lastError_ = text;
+    if (quiet_) return;
+    QMessageBox::warning(this, title, text);
+}
+
+} // namespace fp

@@ -1,0 +1,414 @@
+// The main window's file handling: open, save (atomic, with the extension), recent files, autosave and its
+// restore, the mission's imagery and DEM, obstacle import, and the plan's export.
+#include "window/MainWindow.h"
+
+#include "dialogs/FetchImageryDialog.h"
+
+#include "panels/FormationPanel.h"
+#include "map/MapView.h"
+#include "document/MissionDocument.h"
+#include "panels/ObstacleTableModel.h"
+#include "panels/ProblemsPanel.h"
+#include "panels/SettingsPanel.h"
+#include "charts/ConvergenceChart.h"
+#include "planning/PlanController.h"
+#include "charts/ProfileView.h"
+#include "dialogs/ExportDialog.h"
+#include "view3d/ThreeDView.h"
+#include "dialogs/ComparisonDialog.h"
+#include "panels/TextCellDelegate.h"
+#include "text/ProblemText.h"
+
+#include "export/WaypointsWriter.h"
+#include "interop/Kml.h"
+#include "interop/QgcPlan.h"
+#include "interop/WaypointsFile.h"
+#include "io/FolderTransaction.h"
+#include "plan/PlanFolder.h"
+
+#include "mission/MissionJson.h"
+#include "interop/ObstacleImport.h"
+#include "terrain/DemTerrain.h"
+
+#include "raster/GeoRaster.h"
+
+#include <QActionGroup>
+#include <QDialog>
+#include <QTextBrowser>
+#include <QUrl>
+#include <QVBoxLayout>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QIcon>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTableView>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+#include <QAbstractSpinBox>
+#include <QKeyEvent>
+
+#include <filesystem>
+
+
+
+namespace fp {
+
+namespace {
+std::string joinNames(const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+} // namespace
+
+bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const FlightCheckOptions& options) {
+    if (!currentPlan_ || !currentPlan_->workspace || currentPlan_->status == PlanStatus::Invalid) {
+        showError(tr("Export"), tr("There is no plan to export."));
+        return false;
+    }
+    if (!options.startSecondOfDay) {
+        showError(tr("Export"), tr("Give the start time: the drones wait for it at their take-off spots, so they can be switched on one by one."));
+        return false;
+    }
+    // The plan as these options fly it: the schedule, its flight and the verdict made again for them.
+    const PlanResult r = rescheduleFlight(*currentPlan_, options);
+    if (r.status != PlanStatus::ReadyToFly && !overrideUnsafe) {
+        // The verdict's sentence says what the plan is ("Collision-free but NOT ready to fly: ...", "No safe path
+        // found: ..."): said once, not wrapped in another sentence saying it again (issue 32).
+        showError(tr("Export"), tr("%1 It is exported only with an explicit override (the export's \"... anyway\" box ticked).").arg(appTerms(r.message)));
+        return false;
+    }
+    if (options.frame == AltitudeFrame::Absolute && !absoluteFrameProblem(*r.workspace).empty()) {
+        showError(tr("Export"), appTerms(absoluteFrameProblem(*r.workspace)));
+        return false;
+    }
+    // Composed in memory, the same files as the CLI's plan, then put in the folder as one change
+    // (io/FolderTransaction.h): the folder holds this export's files or the earlier ones, never some of each.
+    const PlanFolderFiles folder = planFolderFiles(doc_->mission(), r, true);
+    if (!folder.ok) {
+        showError(tr("Export"), QString::fromStdString(folder.error));
+        return false;
+    }
+    const FolderChange& change = folder.change;
+    std::error_code ec;
+    std::filesystem::create_directories(dir.toStdString(), ec);
+    const FolderCommit commit = commitFolder(dir.toStdString(), change);
+    if (!commit.ok) {
+        showError(tr("Export"), QString::fromStdString(commit.error));
+        return false;
+    }
+    // The next export offers the same folder for this mission.
+    QSettings s;
+    QVariantMap folders = s.value("exportFolders").toMap();
+    folders[doc_->filePath()] = dir;
+    s.setValue("exportFolders", folders);
+    QString said = tr("Exported %1 drones' missions to %2").arg(r.workspace->drones.size()).arg(dir);
+    if (!commit.removed.empty())
+        said += tr(" (removed %1 from the earlier plan there)").arg(QString::fromStdString(joinNames(commit.removed)));
+    if (!commit.whole)
+        said += tr("; the files were replaced one by one, not as one change, because %1").arg(QString::fromStdString(commit.notWholeReason));
+    statusBar()->showMessage(said, 8000);
+    return true;
+}
+
+QString MainWindow::importObstaclesFrom(const QString& path, const QString& crs) {
+    // Obstacles that cannot touch the box are refused (their coordinates or CRS are not this mission's); a mission
+    // still without a box takes them as they are.
+    const Mission& now = doc_->mission();
+    std::optional<ImportBox> box;
+    if (!isUnsetPlace(now.workspaceSw) || !isUnsetPlace(now.workspaceNe)) box = ImportBox{now.workspaceSw, now.workspaceNe};
+    const ObstacleImport r = importObstacles(path.toStdString(), crs.toStdString(), box);
+    const QString report = QString::fromStdString(r.diagnostics.toString()).trimmed();
+    if (!r.ok) {
+        showError(tr("Cannot import %1").arg(QFileInfo(path).fileName()), report);
+        return report;
+    }
+    Mission m = doc_->mission();
+    m.obstacles.insert(m.obstacles.end(), r.obstacles.begin(), r.obstacles.end());
+    if (!r.obstacles.empty()) doc_->apply(m, tr("Import %1 obstacles").arg(r.obstacles.size()));
+    const QString summary = tr("Imported %1 obstacles from %2.").arg(r.obstacles.size()).arg(QFileInfo(path).fileName());
+    if (!report.isEmpty()) {
+        // Rows that were left out are shown, never dropped silently.
+        lastError_ = report;
+        if (!quiet_) QMessageBox::information(this, tr("Import"), summary + "\n\n" + tr("Left out:") + "\n" + report);
+    } else {
+        statusBar()->showMessage(summary, 8000);
+    }
+    return summary + (report.isEmpty() ? QString() : "\n" + report);
+}
+
+bool MainWindow::openFile(const QString& path) {
+    QString error;
+    if (!doc_->load(path, &error)) {
+        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
+        return false;
+    }
+    addRecent(QFileInfo(path).absoluteFilePath());
+    if (!map_->imageryMessage().isEmpty()) statusBar()->showMessage(map_->imageryMessage(), 15000);
+    return true;
+}
+
+bool MainWindow::saveTo(const QString& path) {
+    QString error;
+    if (!doc_->save(path, &error)) {
+        showError(tr("Cannot save"), error);
+        return false;
+    }
+    QFile::remove(autosavePath());
+    addRecent(QFileInfo(path).absoluteFilePath());
+    return true;
+}
+
+void MainWindow::addRecent(const QString& path) {
+    QSettings s;
+    s.setValue("lastFolder", QFileInfo(path).absolutePath());
+    QStringList recent = s.value("recentFiles").toStringList();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > 8) recent.removeLast();
+    s.setValue("recentFiles", recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    for (const QString& p : QSettings().value("recentFiles").toStringList()) {
+        QAction* a = recentMenu_->addAction(QFileInfo(p).fileName());
+        a->setToolTip(p);
+        connect(a, &QAction::triggered, this, [this, p] { if (maybeSave()) openFile(p); });
+    }
+    recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+bool MainWindow::maybeSave() {
+    if (!doc_->isModified() || quiet_) return true;
+    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"), tr("The mission has unsaved changes. Save them?"),
+                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel) return false;
+    if (answer == QMessageBox::Save) {
+        if (doc_->filePath().isEmpty() || doc_->mission().fromScene) {
+            const QString p = askSavePath(tr("Save mission"));
+            return !p.isEmpty() && saveAs(p);
+        }
+        return saveTo(doc_->filePath());
+    }
+    return true;
+}
+
+QString MainWindow::autosavePath() {
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    QDir().mkpath(dir);
+    return dir + "/autosave.mission.json";
+}
+
+void MainWindow::autosaveNow() { autosave(); }
+
+void MainWindow::autosave() {
+    if (!doc_->isModified()) return;
+    std::string err;
+    // Map paths are written absolute (the autosave lives elsewhere), so a restored mission finds its DEM and tile.
+    QSettings().setValue("autosave/origin", doc_->filePath());
+    if (!saveMissionFile(doc_->mission(), autosavePath().toStdString(), &err)) statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(err)), 10000);
+}
+
+void MainWindow::offerAutosave() {
+    const QFileInfo a(autosavePath());
+    if (!a.exists()) return;
+    const auto answer = QMessageBox::question(this, tr("Recover unsaved work"), recoveryQuestion());
+    if (answer == QMessageBox::Yes) restoreAutosave();
+    else QFile::remove(a.filePath());
+}
+
+QString MainWindow::recoveryQuestion() const {
+    const QFileInfo a(autosavePath());
+    // Which file the work was on (the autosave keeps its name), and the mission's own name.
+    const QString origin = QSettings().value("autosave/origin").toString();
+    const MissionLoad l = loadMissionFile(autosavePath().toStdString());
+    const QString name = l.parsed && !l.mission.name.empty() ? tr(" (mission \"%1\")").arg(QString::fromStdString(l.mission.name)) : QString();
+    const QString file = origin.isEmpty() ? tr("an untitled mission%1").arg(name)
+                                          : tr("%1%2 in %3").arg(QFileInfo(origin).fileName(), name, QDir::toNativeSeparators(QFileInfo(origin).absolutePath()));
+    return tr("Formation Planner did not close cleanly. Restore the unsaved changes to %1, autosaved at %2?")
+        .arg(file, a.lastModified().toString(Qt::TextDate));
+}
+
+bool MainWindow::restoreAutosave() {
+    const MissionLoad l = loadMissionFile(autosavePath().toStdString());
+    if (!l.parsed) {
+        showError(tr("Cannot restore"), QString::fromStdString(l.errorString()));
+        return false;
+    }
+    // Back under the file's own name (Save writes it there), as one undoable step over the file as it was
+    // saved; an untitled mission comes back untitled.
+    const QString origin = QSettings().value("autosave/origin").toString();
+    QString error;
+    if (origin.isEmpty() || !QFileInfo::exists(origin) || !doc_->load(origin, &error)) doc_->newMission();
+    doc_->apply(l.mission, tr("Restore autosave"));
+    return true;
+}
+
+bool MainWindow::setDemFile(const QString& path) {
+    const std::string dem = path.endsWith(".zip", Qt::CaseInsensitive)
+                                ? ("/vsizip/" + path + "/" + QFileInfo(path).completeBaseName()).toStdString()
+                                : path.toStdString();
+    Diagnostics d;
+    if (!checkDemFile(dem, d)) {
+        showError(tr("Not a DEM"), QString::fromStdString(d.toString()).trimmed());
+        return false;
+    }
+    Mission m = doc_->mission();
+    m.terrain.kind = TerrainSpec::Kind::Dem;
+    m.terrain.demFile = dem;
+    // An SRTM tile's heights are above the EGM96 geoid (as a mission file reads one); another file states no datum
+    // here (the site elevation in Mission settings gives sea level), whatever the last terrain stated.
+    const bool srtm = path.contains(".hgt", Qt::CaseInsensitive);
+    m.terrain.verticalDatum = srtm ? "egm96" : "amsl";
+    m.terrain.datumStated = srtm;
+    m.terrain.datumAmslM = 0.0;
+    if (srtm) m.siteElevationAmslM.reset();  // the tile states it: the two may not both be given
+    doc_->apply(m, tr("DEM terrain"));
+    return true;
+}
+
+void MainWindow::chooseDem() {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Set DEM"), fileDialogFolder(),
+                                                   tr("Height rasters (*.tif *.tiff *.hgt *.zip *.img *.asc);;All files (*)"));
+    if (!p.isEmpty()) setDemFile(p);
+}
+
+namespace {
+// The box: the largest latitude/longitude rectangle inside the image (a projected image's edges are not quite
+// parallels and meridians), so there is imagery under all of it.
+void setBoxToImageExtent(const GeoRaster& raster, Mission& m) {
+    const auto c = raster.cornersGeo();  // upper left, upper right, lower right, lower left
+    m.workspaceSw = {std::max(c[2].latDeg, c[3].latDeg), std::max(c[0].lonDeg, c[3].lonDeg)};
+    m.workspaceNe = {std::min(c[0].latDeg, c[1].latDeg), std::min(c[1].lonDeg, c[2].lonDeg)};
+}
+} // namespace
+
+bool MainWindow::newMissionFromImage(const QString& path) {
+    Diagnostics d;
+    const auto raster = GeoRaster::open(path.toStdString(), d);
+    if (!raster) {
+        showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
+        return false;
+    }
+    Mission m = blankMission();
+    m.name = QFileInfo(path).completeBaseName().toStdString();
+    m.imageryFile = QFileInfo(path).absoluteFilePath().toStdString();
+    setBoxToImageExtent(*raster, m);
+    doc_->newMission();
+    doc_->apply(m, tr("New mission from %1").arg(QFileInfo(path).fileName()));
+    map_->fitMission();
+    if (!map_->imageryMessage().isEmpty()) statusBar()->showMessage(map_->imageryMessage(), 15000);
+    return true;
+}
+
+bool MainWindow::setImageryFile(const QString& path) {
+    Diagnostics d;
+    if (!GeoRaster::open(path.toStdString(), d)) {
+        showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
+        return false;
+    }
+    Mission m = doc_->mission();
+    m.imageryFile = QFileInfo(path).absoluteFilePath().toStdString();
+    doc_->apply(m, tr("Set imagery"));
+    if (!map_->imageryMessage().isEmpty()) statusBar()->showMessage(map_->imageryMessage(), 15000);
+    return true;
+}
+
+FetchImageryDialog* MainWindow::openFetchImageryDialog() {
+    auto* dialog = new FetchImageryDialog(doc_->mission(), fileDialogFolder(), [this](const QString& path) {
+        // A mission with no box yet takes the fetched area's, in the same undo step: that area is what the
+        // operator just drew the corners of.
+        if (isUnsetPlace(doc_->mission().workspaceSw) && isUnsetPlace(doc_->mission().workspaceNe)) {
+            Diagnostics d;
+            const auto raster = GeoRaster::open(path.toStdString(), d);
+            if (!raster) {
+                showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
+                return false;
+            }
+            Mission m = doc_->mission();
+            m.imageryFile = QFileInfo(path).absoluteFilePath().toStdString();
+            setBoxToImageExtent(*raster, m);
+            doc_->apply(m, tr("Fetch imagery and set the box"));
+            map_->fitMission();
+            statusBar()->showMessage(tr("Imagery fetched: %1; the workspace box is its extent").arg(QFileInfo(path).fileName()), 15000);
+            return true;
+        }
+        if (!setImageryFile(path)) return false;
+        statusBar()->showMessage(tr("Imagery fetched: %1").arg(QFileInfo(path).fileName()), 15000);
+        return true;
+    }, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowModality(Qt::WindowModal);
+    dialog->show();
+    return dialog;
+}
+
+QString MainWindow::userGuidePath() {
+    // Beside the build (build/app/ in a checkout), else where the sources were.
+    const QString app = QCoreApplication::applicationDirPath();
+    for (const QString& p : {app + "/../../docs/user-guide.md", app + "/../docs/user-guide.md", app + "/../share/formation-planner/docs/user-guide.md"})
+        if (QFileInfo::exists(p)) return QFileInfo(p).canonicalFilePath();
+    return QStringLiteral(FP_DOCS_DIR "/user-guide.md");
+}
+
+void MainWindow::showUserGuide() {
+    auto* dialog = new QDialog(this);
+    dialog->setObjectName("UserGuide");
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(tr("Formation Planner: user guide"));
+    auto* text = new QTextBrowser;
+    text->setObjectName("UserGuideText");
+    text->setOpenExternalLinks(true);
+    const QString path = userGuidePath();
+    text->setSearchPaths({QFileInfo(path).absolutePath()});
+    if (QFileInfo::exists(path)) text->setSource(QUrl::fromLocalFile(path), QTextDocument::MarkdownResource);
+    else text->setPlainText(tr("The user guide (docs/user-guide.md) is not installed beside this program: %1").arg(path));
+    auto* layout = new QVBoxLayout(dialog);
+    layout->addWidget(text);
+    dialog->resize(900, 700);
+    dialog->show();
+}
+
+bool MainWindow::saveAs(const QString& typed) {
+    // The Open dialog lists *.json: a name typed without it would be hidden there.
+    QString path = typed;
+    if (!path.endsWith(".json", Qt::CaseInsensitive)) path += ".mission.json";
+    return saveTo(path);
+}
+
+QString MainWindow::askSavePath(const QString& title) {
+    const QString start = doc_->filePath().isEmpty() ? fileDialogFolder() : doc_->filePath();
+    return QFileDialog::getSaveFileName(this, title, start, tr("Missions (*.json)"));
+}
+
+QString MainWindow::fileDialogFolder() const {
+    if (!doc_->filePath().isEmpty()) return QFileInfo(doc_->filePath()).absolutePath();
+    const QString last = QSettings().value("lastFolder").toString();
+    return !last.isEmpty() && QFileInfo(last).isDir() ? last : QDir::homePath();
+}
+
+QString MainWindow::exportFolder() const {
+    const QString last = QSettings().value("exportFolders").toMap().value(doc_->filePath()).toString();
+    if (!last.isEmpty()) return last;
+    return (doc_->filePath().isEmpty() ? fileDialogFolder() : QFileInfo(doc_->filePath()).absolutePath()) + "/plan-output";
+}
+
+} // namespace fp
