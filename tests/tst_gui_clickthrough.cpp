@@ -43,6 +43,7 @@ void slowDrag(QWidget* w, QPoint from, QPoint to) {
 }
 // The screen as the operator sees it (the 3D view too, which a widget's grab() leaves black).
 void shot(QWidget& w, const char* name) {
+    if (auto* window = qobject_cast<MainWindow*>(&w)) window->map()->waitForImagery();
     QTest::qWait(300);
     if (!qEnvironmentVariableIsSet("FP_SCREENSHOT_DIR")) return;
     w.screen()->grabWindow(w.winId(), 0, 0, w.width(), w.height()).save(qEnvironmentVariable("FP_SCREENSHOT_DIR") + "/guide-" + name + ".png");
@@ -74,6 +75,7 @@ private slots:
         QVERIFY2(w.newMissionFromImage(tile), qPrintable(w.lastError()));
         MissionDocument* doc = w.document();
         MapView* map = w.map();
+        map->waitForImagery();
         QVERIFY(map->hasImagery());
         const GeoPoint sw = doc->mission().workspaceSw;
         const LocalFrame frame(sw);
@@ -163,6 +165,7 @@ private slots:
         again.setQuiet(true);
         QVERIFY(again.openFile(dir.filePath("osbs.mission.json")));
         QCOMPARE(missionToJsonText(again.document()->mission()), missionToJsonText(doc->mission()));
+        again.map()->waitForImagery();
         QVERIFY(again.map()->hasImagery());
         qInfo("verdict: %s", w.currentPlan()->message.c_str());
     }

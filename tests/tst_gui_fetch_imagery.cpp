@@ -186,6 +186,7 @@ private slots:
         QVERIFY(tiles >= 4);
         MainWindow w;
         QVERIFY(showWindow(w, small()));
+        w.map()->waitForImagery();
         QVERIFY(!w.map()->hasImagery());
         QVERIFY(fetchAction(w));
         QVERIFY(fetchAction(w)->toolTip().contains("tile server"));
@@ -216,6 +217,7 @@ private slots:
         QCOMPARE(progress.last().at(1).toInt(), tiles);
         // The mission's imagery, shown on the map at once, one undo step; the dialog closed.
         QCOMPARE(QString::fromStdString(w.document()->mission().imageryFile), QFileInfo(out).absoluteFilePath());
+        w.map()->waitForImagery();
         QVERIFY(w.map()->hasImagery());
         QVERIFY(w.map()->imageryMessage().isEmpty());
         QVERIFY(w.document()->isModified());
@@ -251,6 +253,7 @@ private slots:
         QVERIFY2(ended.at(0).at(0).toBool(), qPrintable(ended.at(0).at(2).toString()));
         // The box is the fetched image's extent (whole tiles: it holds the corners typed), the imagery shown.
         const Mission& m = w.document()->mission();
+        w.map()->waitForImagery();
         QVERIFY(w.map()->hasImagery());
         QVERIFY(!isUnsetPlace(m.workspaceSw) && !isUnsetPlace(m.workspaceNe));
         QVERIFY2(m.workspaceSw.latDeg <= sw_.latDeg + 1e-9 && m.workspaceSw.lonDeg <= sw_.lonDeg + 1e-9 &&

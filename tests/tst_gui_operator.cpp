@@ -190,6 +190,7 @@ private slots:
         QVERIFY(w.map()->startHint().contains("New mission from image"));
         QVERIFY(w.newMissionFromImage(QString::fromStdString(tif)));
         const Mission& m = w.document()->mission();
+        w.map()->waitForImagery();
         QVERIFY(w.map()->hasImagery());
         QVERIFY(m.workspaceSw.latDeg < m.workspaceNe.latDeg && m.workspaceSw.lonDeg < m.workspaceNe.lonDeg);
         // The box is the image's extent (200 m x 120 m; the inner lat/lon rectangle of a UTM image is a little less).
@@ -216,6 +217,7 @@ private slots:
         MainWindow w;
         QVERIFY(showWindow(w));
         QVERIFY2(w.newMissionFromImage(osbs), qPrintable(w.lastError()));
+        w.map()->waitForImagery();
         QVERIFY(w.map()->hasImagery());
         const Mission& m = w.document()->mission();
         QVERIFY(m.workspaceSw.latDeg < m.workspaceNe.latDeg);
@@ -226,8 +228,10 @@ private slots:
         const std::string tif = writeAerial(dir.path());
         MainWindow w;
         QVERIFY(showWindow(w, small()));
+        w.map()->waitForImagery();
         QVERIFY(!w.map()->hasImagery());
         QVERIFY(w.setImageryFile(QString::fromStdString(tif)));
+        w.map()->waitForImagery();
         QVERIFY(w.map()->hasImagery());
         QCOMPARE(QString::fromStdString(w.document()->mission().imageryFile), QFileInfo(QString::fromStdString(tif)).absoluteFilePath());
         w.document()->undoStack()->undo();
@@ -253,6 +257,7 @@ private slots:
         MainWindow w;
         QVERIFY(showWindow(w, small()));
         QVERIFY(w.setImageryFile(QString::fromStdString(tif)));
+        w.map()->waitForImagery();
         QVERIFY(w.map()->hasImagery());
         QVERIFY2(w.statusBar()->currentMessage().contains("no overviews") && w.statusBar()->currentMessage().contains("gdaladdo"),
                  qPrintable(w.statusBar()->currentMessage()));

@@ -10,6 +10,7 @@
 #include "panels/ProblemsPanel.h"
 #include "map/MapView.h"
 #include "document/MissionDocument.h"
+#include "imagery/ImageryLoader.h"
 
 #include "geo/LocalFrame.h"
 #include "mission/MissionJson.h"
@@ -286,21 +287,74 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.openFile(path));
+        // Open returned before the 25-megapixel tile was warped: that is the imagery thread's work, and its
+        // result reaches the map only through the event loop, which has not run since.
+        QVERIFY(w.map()->imageryLoading());
+        QVERIFY(!w.map()->hasImagery());
+        w.map()->waitForImagery();
         QVERIFY(w.map()->hasImagery());
+        QVERIFY(!w.map()->imageryLoading());
         w.map()->resetTransform();
         w.map()->scale(1, 1);  // 1 px a metre: the capped picture suffices
         w.map()->updateDetailNow();
+        w.map()->waitForImagery();
         QCOMPARE(w.map()->detailResolutionM(), 0.0);
         w.map()->scale(100, 100);  // 1 cm a pixel: finer than the tile
         w.map()->centerOn(30, -30);
         w.map()->updateDetailNow();
+        w.map()->waitForImagery();
         QVERIFY2(std::abs(w.map()->detailResolutionM() - 0.02) < 1e-3, qPrintable(QString::number(w.map()->detailResolutionM())));
+    }
+
+    void aLaterTileReplacesOneStillBeingWarped() {
+        // Two tiles asked for one after the other (Open, then Open again before the first arrived): only the
+        // second is drawn, and a tile asked for and then cleared (New) never arrives.
+        QTemporaryDir dir;
+        auto writeTile = [&](const char* name, double eastM) {
+            const std::string tif = dir.filePath(name).toStdString();
+            GDALAllRegister();
+            GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(tif.c_str(), 200, 100, 1, GDT_Byte, nullptr);
+            double gt[6] = {eastM, 0.1, 0, 1353150.0, 0, -0.1};
+            ds->SetGeoTransform(gt);
+            OGRSpatialReference utm;
+            utm.importFromEPSG(32649);
+            ds->SetSpatialRef(&utm);
+            std::vector<GByte> pixels(200 * 100, 128);
+            const bool ok = ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 200, 100, pixels.data(), 200, 100, GDT_Byte, 0, 0, nullptr) == CE_None;
+            GDALClose(ds);
+            return ok ? QString::fromStdString(tif) : QString();
+        };
+        const QString first = writeTile("first.tif", 294880.0), second = writeTile("second.tif", 295880.0);
+        QVERIFY(!first.isEmpty() && !second.isEmpty());
+        const LocalFrame frame(GeoPoint{12.2, 109.1});
+        ImageryLoader loader;
+        QSignalSpy drawn(&loader, &ImageryLoader::overviewReady);
+        loader.load(first, frame);
+        loader.load(second, frame);
+        loader.waitUntilIdle();
+        QCOMPARE(drawn.count(), 1);
+        const QRectF rect = drawn.at(0).at(1).toRectF();
+        // 200 px of 0.1 m, give or take the reprojection into the local frame.
+        QVERIFY2(std::abs(rect.width() - 20.0) < 0.5, qPrintable(QString::number(rect.width())));
+        // The second tile is 1 km east of the first: its rectangle is the one drawn.
+        ImageryLoader alone;
+        QSignalSpy firstOnly(&alone, &ImageryLoader::overviewReady);
+        alone.load(first, frame);
+        alone.waitUntilIdle();
+        QCOMPARE(firstOnly.count(), 1);
+        QVERIFY2(rect.left() - firstOnly.at(0).at(1).toRectF().left() > 900, qPrintable(QString::number(rect.left())));
+        alone.load(second, frame);
+        alone.clear();
+        alone.waitUntilIdle();
+        QCOMPARE(firstOnly.count(), 1);
+        QVERIFY(!alone.busy());
     }
 
     void windowShowsTheTileAndTheItems() {
         // Rendered pixels: the sample's tile under the map, the box's yellow outline, an obstacle's ring.
         MainWindow w;
         QVERIFY(showWindow(w, sourcePath("maps/orchard.mission.json")));
+        w.map()->waitForImagery();
         QVERIFY(w.map()->hasImagery());
         w.map()->fitMission();
         QCoreApplication::processEvents();

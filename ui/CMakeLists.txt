@@ -29,6 +29,7 @@ add_library(fp_ui STATIC
   dialogs/FetchImageryDialog.cpp
   dialogs/VehicleParamsDialog.cpp
   imagery/TileFetchWorker.cpp
+  imagery/ImageryLoader.cpp
   window/AutomationProbe.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )

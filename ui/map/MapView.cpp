@@ -9,6 +9,7 @@
 #include "formation/Formation.h"
 #include "plan/Planner.h"
 #include "mission/Workspace.h"
+#include "imagery/ImageryLoader.h"
 #include "raster/GeoRaster.h"
 
 #include <QGraphicsEllipseItem>
@@ -46,6 +47,14 @@ MapView::MapView(MissionDocument* doc, QWidget* parent) : QGraphicsView(parent),
     detailTimer_->setSingleShot(true);
     detailTimer_->setInterval(120);
     connect(detailTimer_, &QTimer::timeout, this, &MapView::updateDetailNow);
+    imageryLoader_ = new ImageryLoader(this);
+    connect(imageryLoader_, &ImageryLoader::overviewReady, this, &MapView::showOverview);
+    connect(imageryLoader_, &ImageryLoader::detailReady, this, &MapView::showDetail);
+    connect(imageryLoader_, &ImageryLoader::failed, this, [this](const QString& message) {
+        imageryMessage_ = message;
+        fitWhenImageryArrives_ = false;
+        emit imageryChanged();
+    });
     connect(doc_, &MissionDocument::changed, this, [this] {
         plan_.reset();
         preview_.reset();
@@ -106,13 +115,13 @@ void MapView::scrollContentsBy(int dx, int dy) {
         viewport()->update(r);
         viewport()->update(r.translated(dx, dy));
     }
-    if (raster_) detailTimer_->start();
+    if (imagery_) detailTimer_->start();
 }
 
 void MapView::resizeEvent(QResizeEvent* e) {
     QGraphicsView::resizeEvent(e);
     placeZoomButtons();
-    if (raster_) detailTimer_->start();
+    if (imagery_) detailTimer_->start();
 }
 
 void MapView::rebuild() {
@@ -139,10 +148,13 @@ void MapView::rebuild() {
         imagery_ = nullptr;
         delete detail_;
         detail_ = nullptr;
-        raster_.reset();
+        detailRes_ = 0;
+        imageryLoader_->clear();
         imageryPath_.clear();
         imageryMessage_.clear();
     }
+    // Placed by its tile alone: the tile's extent is known once it arrives.
+    if (refit && !boxSet) fitWhenImageryArrives_ = true;
     loadImagery();
     for (QGraphicsItem* i : items_) delete i;
     items_.clear();
@@ -263,7 +275,7 @@ void MapView::fitMission() {
     else if (imagery_) r = imagery_->sceneBoundingRect();
     if (r.isEmpty()) r = QRectF(-50, -50, 100, 100);
     fitInView(r.adjusted(-r.width() * 0.08, -r.height() * 0.08, r.width() * 0.08, r.height() * 0.08), Qt::KeepAspectRatio);
-    if (raster_) detailTimer_->start();
+    if (imagery_) detailTimer_->start();
 }
 
 void MapView::goTo(const GeoPoint& g) {
@@ -274,7 +286,7 @@ void MapView::goTo(const GeoPoint& g) {
 
 void MapView::centreOn(const GeoPoint& g) {
     centerOn(sceneFromGeo(g));
-    if (raster_) detailTimer_->start();
+    if (imagery_) detailTimer_->start();
 }
 
 QList<int> MapView::selectedObstacles() const {
@@ -337,7 +349,7 @@ void MapView::zoomAbout(const QPoint& viewPos, double factor) {
     const QPointF off = QPointF(mapFromScene(anchor)) - QPointF(viewPos);
     horizontalScrollBar()->setValue(horizontalScrollBar()->value() + int(std::lround(off.x())));
     verticalScrollBar()->setValue(verticalScrollBar()->value() + int(std::lround(off.y())));
-    if (raster_) detailTimer_->start();
+    if (imagery_) detailTimer_->start();
 }
 
 void MapView::mousePressEvent(QMouseEvent* e) {

@@ -23,7 +23,7 @@ namespace fp {
 
 struct PlanResult;
 struct BestPathReport;
-class GeoRaster;
+class ImageryLoader;
 class MissionDocument;
 
 // The map: the mission's tile (any raster GDAL reads, resampled into the local frame), the workspace box,
@@ -82,7 +82,12 @@ public:
     bool hasImagery() const { return imagery_ != nullptr; }
     // Metres per pixel of the zoomed-in detail layer, 0 when it is not shown (tests).
     double detailResolutionM() const { return detailRes_; }
+    // Asks for the detail layer of the visible part now (the map asks shortly after a zoom or pan settles).
     void updateDetailNow();
+    // The tile is opened and warped on the imagery thread (ui/imagery/ImageryLoader): this waits until what was
+    // asked has arrived and is drawn (tests, the automation probe). Deterministic: no timeout.
+    void waitForImagery();
+    bool imageryLoading() const;
     // Why the imagery is not drawn, or what to know about how it is (empty when all is well).
     QString imageryMessage() const { return imageryMessage_; }
 
@@ -93,6 +98,8 @@ signals:
     // gesture: the drag's id, the same for every move of one drag (one undo step), -1 for a one-off edit.
     void centroidEdited(const std::vector<Eigen::Vector3d>& centroid, int gesture = -1);
     void cursorMoved(const fp::GeoPoint& position, const QPointF& localM, double terrainM, bool terrainKnown);
+    // The tile arrived and is drawn, or could not be: imageryMessage() says why, or what to know.
+    void imageryChanged();
 
 protected:
     void wheelEvent(QWheelEvent* e) override;
@@ -126,8 +133,11 @@ private:
     QString imageryMessage_;
     QGraphicsPixmapItem* imagery_ = nullptr;
     // Large tiles: one overview-sized picture of the whole tile, plus a detail picture of just the visible part
-    // at screen resolution, redrawn shortly after a zoom or pan settles.
-    std::unique_ptr<GeoRaster> raster_;
+    // at screen resolution, redrawn shortly after a zoom or pan settles; both warped on the imagery thread.
+    ImageryLoader* imageryLoader_ = nullptr;
+    bool fitWhenImageryArrives_ = false;  // a mission placed by its tile alone: fitted once the tile is drawn
+    void showOverview(const QImage& overview, const QRectF& sceneRect, double overviewResM, double nativeResM, const QString& message);
+    void showDetail(const QImage& image, const QRectF& sceneRect, double resolutionM);
     double baseRes_ = 0, nativeRes_ = 0;
     QRectF rasterRect_;
     QGraphicsPixmapItem* detail_ = nullptr;

@@ -34,6 +34,8 @@ QJsonObject pointJson(const QPointF& p) { return QJsonObject{{"x", p.x()}, {"y",
 
 QJsonObject probe(MainWindow* w) {
     MapView* map = w->map();
+    // What a script photographs after asking is what the operator sees once the tile has arrived.
+    map->waitForImagery();
     auto screenOf = [map](const GeoPoint& g) { return QPointF(map->viewport()->mapToGlobal(map->mapFromScene(map->sceneFromGeo(g)))); };
     QJsonObject widgets;
     for (QWidget* c : QApplication::allWidgets()) {

@@ -250,6 +250,10 @@ void MainWindow::buildDocks() {
     connect(planner_, &PlanController::iteration, chart_, &ConvergenceChart::addReport);
     connect(planner_, &PlanController::finished, this, &MainWindow::planFinished);
     connect(map_, &MapView::centroidEdited, this, &MainWindow::editPlan);
+    // The tile arrives from the imagery thread after Open or New: what to know about it then.
+    connect(map_, &MapView::imageryChanged, this, [this] {
+        if (!map_->imageryMessage().isEmpty()) statusBar()->showMessage(map_->imageryMessage(), 15000);
+    });
     // Another mission: the last one's runs off the chart, its cursor coordinates off the status bar, its plan gone.
     connect(doc_, &MissionDocument::replaced, this, [this] {
         chart_->clearRuns();

@@ -160,7 +160,6 @@ bool MainWindow::openFile(const QString& path) {
         return false;
     }
     addRecent(QFileInfo(path).absoluteFilePath());
-    if (!map_->imageryMessage().isEmpty()) statusBar()->showMessage(map_->imageryMessage(), 15000);
     return true;
 }
 
@@ -315,7 +314,6 @@ bool MainWindow::newMissionFromImage(const QString& path) {
     doc_->newMission();
     doc_->apply(m, tr("New mission from %1").arg(QFileInfo(path).fileName()));
     map_->fitMission();
-    if (!map_->imageryMessage().isEmpty()) statusBar()->showMessage(map_->imageryMessage(), 15000);
     return true;
 }
 
@@ -328,7 +326,6 @@ bool MainWindow::setImageryFile(const QString& path) {
     Mission m = doc_->mission();
     m.imageryFile = QFileInfo(path).absoluteFilePath().toStdString();
     doc_->apply(m, tr("Set imagery"));
-    if (!map_->imageryMessage().isEmpty()) statusBar()->showMessage(map_->imageryMessage(), 15000);
     return true;
 }
 
