@@ -20,6 +20,8 @@
 #include <ogr_spatialref.h>
 
 #include <QAction>
+#include <QMenu>
+#include <QSettings>
 #include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -230,6 +232,30 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(w.saveTo(dir.filePath("m.json")));
         QVERIFY(!QFileInfo::exists(MainWindow::autosavePath()));  // a save supersedes it
+    }
+
+    void openRecentListsTheLastEightNewestFirst() {
+        QSettings().remove("recentFiles");
+        MainWindow w;
+        w.setQuiet(true);
+        QTemporaryDir dir;
+        QStringList saved;
+        for (int i = 0; i < 10; ++i) {
+            const QString path = dir.filePath(QString("m%1.mission.json").arg(i));
+            QVERIFY2(w.saveAs(path), qPrintable(w.lastError()));
+            saved.prepend(QFileInfo(path).absoluteFilePath());
+        }
+        QVERIFY(w.openFile(saved.at(5)));  // opened again: to the top, not twice
+        QMenu* menu = w.findChild<QMenu*>("recentMenu");
+        QVERIFY(menu);
+        QStringList shown;
+        for (QAction* a : menu->actions()) shown << a->toolTip();
+        QCOMPARE(shown.size(), 8);
+        QCOMPARE(shown.at(0), saved.at(5));
+        QCOMPARE(shown.at(1), saved.at(0));
+        QCOMPARE(shown.count(saved.at(5)), 1);
+        QVERIFY(!shown.contains(saved.at(9)));  // the oldest went
+        QCOMPARE(w.fileDialogFolder(), QFileInfo(saved.at(5)).absolutePath());
     }
 
     void importObstaclesIsOneUndoableStep() {

@@ -2,6 +2,8 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts Svg 3DCore 3DRender 3DExtras 3DInput OpenGL)
 add_library(fp_ui STATIC
   document/MissionDocument.cpp
+  document/Autosave.cpp
+  document/RecentFiles.cpp
   map/MapView.cpp
   map/MapViewPlan.cpp
   map/MapViewImagery.cpp

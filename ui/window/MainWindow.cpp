@@ -4,6 +4,8 @@
 #include "panels/FormationPanel.h"
 #include "map/MapView.h"
 #include "document/MissionDocument.h"
+#include "document/Autosave.h"
+#include "document/RecentFiles.h"
 #include "panels/ObstacleTableModel.h"
 #include "panels/ProblemsPanel.h"
 #include "panels/PlacesPanel.h"
@@ -64,7 +66,7 @@ static void initIconResources() { Q_INIT_RESOURCE(resources); }
 
 namespace fp {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionDocument(this)) {
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionDocument(this)), recent_(new RecentFiles(this)) {
     initIconResources();
     setObjectName("MainWindow");
     setWindowIcon(QIcon(":/icons/app.svg"));
@@ -88,10 +90,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionD
     connect(doc_, &MissionDocument::fileChanged, this, &MainWindow::updateTitle);
     connect(doc_, &MissionDocument::changed, this, &MainWindow::updatePlanAction);
     connect(doc_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
-    autosaveTimer_ = new QTimer(this);
-    autosaveTimer_->setInterval(60 * 1000);
-    connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
-    autosaveTimer_->start();
+    autosave_ = new Autosave(doc_, this);
+    connect(autosave_, &Autosave::failed, this, [this](const QString& message) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 10000);
+    });
     QSettings s;
     restoreGeometry(s.value("window/geometry").toByteArray());
     stateRestored_ = restoreState(s.value("window/state").toByteArray());
@@ -483,7 +485,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     QSettings s;
     s.setValue("window/geometry", saveGeometry());
     s.setValue("window/state", saveState());
-    QFile::remove(autosavePath());
+    autosave_->discard();
     e->accept();
 }
 

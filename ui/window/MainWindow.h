@@ -31,13 +31,16 @@ class ProfileView;
 class ThreeDView;
 class FlightPreview;
 class PlacesPanel;
+class Autosave;
+class RecentFiles;
 class FetchImageryDialog;
 class VehicleParamsDialog;
 struct BestPathReport;
 struct PlanResult;
 
-// The operator's window: the map in the middle, the mission's parts in dockable panels, file handling with
-// recent files, undo and redo, the edit tools, autosave. Window layout and recent files persist (QSettings).
+// The operator's window: the map in the middle, the mission's parts in dockable panels, the menus and tools, and
+// the wiring between them and the document. Recent files (document/RecentFiles) and the autosave
+// (document/Autosave) are their own classes; the window asks the operator. The layout persists (QSettings).
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -131,13 +134,13 @@ private:
     bool maybeSave();
     QString askSavePath(const QString& title);
     void showError(const QString& title, const QString& text);
-    void autosave();
     void startPlan(const std::vector<Eigen::Vector3d>& startCentroid = {});
     void planFinished();
     void showPlan(std::shared_ptr<const PlanResult> plan);
     friend class PlanEditCommand;
 
     MissionDocument* doc_;
+    RecentFiles* recent_;
     MapView* map_;
     QTableView* obstacleTable_ = nullptr;
     ObstacleTableModel* obstacleModel_ = nullptr;
@@ -176,7 +179,7 @@ private:
     } setAside_;
     QMenu* recentMenu_ = nullptr;
     QLabel *statusGeo_, *statusLocal_, *statusTerrain_;
-    QTimer* autosaveTimer_;
+    Autosave* autosave_ = nullptr;
     bool quiet_ = false;
     QString lastError_;
     QPointer<VehicleParamsDialog> vehicleParams_;

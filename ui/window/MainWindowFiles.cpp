@@ -7,6 +7,8 @@
 #include "panels/FormationPanel.h"
 #include "map/MapView.h"
 #include "document/MissionDocument.h"
+#include "document/Autosave.h"
+#include "document/RecentFiles.h"
 #include "panels/ObstacleTableModel.h"
 #include "panels/ProblemsPanel.h"
 #include "panels/SettingsPanel.h"
@@ -169,25 +171,16 @@ bool MainWindow::saveTo(const QString& path) {
         showError(tr("Cannot save"), error);
         return false;
     }
-    QFile::remove(autosavePath());
+    autosave_->discard();
     addRecent(QFileInfo(path).absoluteFilePath());
     return true;
 }
 
-void MainWindow::addRecent(const QString& path) {
-    QSettings s;
-    s.setValue("lastFolder", QFileInfo(path).absolutePath());
-    QStringList recent = s.value("recentFiles").toStringList();
-    recent.removeAll(path);
-    recent.prepend(path);
-    while (recent.size() > 8) recent.removeLast();
-    s.setValue("recentFiles", recent);
-    rebuildRecentMenu();
-}
+void MainWindow::addRecent(const QString& path) { recent_->add(path); }
 
 void MainWindow::rebuildRecentMenu() {
     recentMenu_->clear();
-    for (const QString& p : QSettings().value("recentFiles").toStringList()) {
+    for (const QString& p : recent_->files()) {
         QAction* a = recentMenu_->addAction(QFileInfo(p).fileName());
         a->setToolTip(p);
         connect(a, &QAction::triggered, this, [this, p] { if (maybeSave()) openFile(p); });
@@ -210,55 +203,27 @@ bool MainWindow::maybeSave() {
     return true;
 }
 
-QString MainWindow::autosavePath() {
-    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-    QDir().mkpath(dir);
-    return dir + "/autosave.mission.json";
-}
+QString MainWindow::autosavePath() { return Autosave::path(); }
 
-void MainWindow::autosaveNow() { autosave(); }
-
-void MainWindow::autosave() {
-    if (!doc_->isModified()) return;
-    std::string err;
-    // Map paths are written absolute (the autosave lives elsewhere), so a restored mission finds its DEM and tile.
-    QSettings().setValue("autosave/origin", doc_->filePath());
-    if (!saveMissionFile(doc_->mission(), autosavePath().toStdString(), &err)) statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(err)), 10000);
+void MainWindow::autosaveNow() {
+    QString error;
+    if (!autosave_->saveNow(&error)) statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 10000);
 }
 
 void MainWindow::offerAutosave() {
-    const QFileInfo a(autosavePath());
-    if (!a.exists()) return;
+    if (!autosave_->exists()) return;
     const auto answer = QMessageBox::question(this, tr("Recover unsaved work"), recoveryQuestion());
     if (answer == QMessageBox::Yes) restoreAutosave();
-    else QFile::remove(a.filePath());
+    else autosave_->discard();
 }
 
-QString MainWindow::recoveryQuestion() const {
-    const QFileInfo a(autosavePath());
-    // Which file the work was on (the autosave keeps its name), and the mission's own name.
-    const QString origin = QSettings().value("autosave/origin").toString();
-    const MissionLoad l = loadMissionFile(autosavePath().toStdString());
-    const QString name = l.parsed && !l.mission.name.empty() ? tr(" (mission \"%1\")").arg(QString::fromStdString(l.mission.name)) : QString();
-    const QString file = origin.isEmpty() ? tr("an untitled mission%1").arg(name)
-                                          : tr("%1%2 in %3").arg(QFileInfo(origin).fileName(), name, QDir::toNativeSeparators(QFileInfo(origin).absolutePath()));
-    return tr("Formation Planner did not close cleanly. Restore the unsaved changes to %1, autosaved at %2?")
-        .arg(file, a.lastModified().toString(Qt::TextDate));
-}
+QString MainWindow::recoveryQuestion() const { return autosave_->recoveryQuestion(); }
 
 bool MainWindow::restoreAutosave() {
-    const MissionLoad l = loadMissionFile(autosavePath().toStdString());
-    if (!l.parsed) {
-        showError(tr("Cannot restore"), QString::fromStdString(l.errorString()));
-        return false;
-    }
-    // Back under the file's own name (Save writes it there), as one undoable step over the file as it was
-    // saved; an untitled mission comes back untitled.
-    const QString origin = QSettings().value("autosave/origin").toString();
     QString error;
-    if (origin.isEmpty() || !QFileInfo::exists(origin) || !doc_->load(origin, &error)) doc_->newMission();
-    doc_->apply(l.mission, tr("Restore autosave"));
-    return true;
+    if (autosave_->restore(&error)) return true;
+    showError(tr("Cannot restore"), error);
+    return false;
 }
 
 bool MainWindow::setDemFile(const QString& path) {
@@ -398,7 +363,7 @@ QString MainWindow::askSavePath(const QString& title) {
 
 QString MainWindow::fileDialogFolder() const {
     if (!doc_->filePath().isEmpty()) return QFileInfo(doc_->filePath()).absolutePath();
-    const QString last = QSettings().value("lastFolder").toString();
+    const QString last = recent_->lastFolder();
     return !last.isEmpty() && QFileInfo(last).isDir() ? last : QDir::homePath();
 }
 

@@ -1,5 +1,6 @@
 // The main window's menus, toolbar and shortcuts (the app's Ctrl shortcuts win over a text field's).
 #include "window/MainWindow.h"
+#include "document/RecentFiles.h"
 
 #include "panels/FormationPanel.h"
 #include "map/MapView.h"
@@ -106,7 +107,9 @@ void MainWindow::buildActions() {
         if (!p.isEmpty()) newMissionFromImage(p);
     });
     recentMenu_ = file->addMenu(tr("Open &Recent"));
+    recentMenu_->setObjectName("recentMenu");
     rebuildRecentMenu();
+    connect(recent_, &RecentFiles::changed, this, &MainWindow::rebuildRecentMenu);
     bar->addAction(add(file, tr("&Save"), QKeySequence::Save, [this] {
         if (doc_->filePath().isEmpty() || doc_->mission().fromScene) {
             const QString p = askSavePath(tr("Save mission"));
