@@ -71,6 +71,7 @@ add_library(fp_planner STATIC
   interop/WaypointsFile.cpp
   interop/QgcPlan.cpp
   interop/Kml.cpp
+  interop/FenceSelection.cpp
   interop/MissionImport.cpp
   interop/AutoFromMission.cpp
   interop/FrameHeight.cpp

@@ -95,6 +95,26 @@ private slots:
         for (const char* term : {"range", "safe", "alt", "mission"}) QVERIFY(rep["cost"].toObject().contains(term));
         QCOMPARE(rep["best_cost_per_iteration"].toArray().size(), 101);
         QVERIFY(r.err.contains("iteration  100"));  // progress goes to stderr
+        // Issue 32 item 12: each .plan's geofence is the box and the 20 circles ArduCopter's 304-byte fence store
+        // holds, nearest the paths; the other 16 trees are said, in report.json and on stderr.
+        const QJsonObject fence = rep["geofence"].toObject();
+        QCOMPARE(fence["store_bytes"].toInt(), 304);
+        QCOMPARE(fence["exclusion_circles"].toInt(), 20);
+        QCOMPARE(fence["items"].toInt(), 24);
+        QVERIFY(fence["bytes"].toInt() <= 304);
+        QCOMPARE(fence["obstacles"].toInt(), 36);
+        QCOMPARE(fence["left_out"].toInt(), 16);
+        QVERIFY(fence["nearest_left_out_m"].toDouble() > 0);
+        QVERIFY(fence["nearest_left_out"].toString().startsWith("tree"));
+        QCOMPARE(fence["kml_obstacles"].toInt(), 36);
+        QVERIFY2(r.err.contains("Geofence: 16 of 36 exclusion circles left out; the nearest is "), qPrintable(r.err));
+        QVERIFY2(r.err.contains("holds the box and the 20 circles nearest the drones' paths"), qPrintable(r.err));
+        QCOMPARE(fence["note"].toString().section('\n', 0, 0), r.err.section("Geofence: ", 1).prepend("Geofence: ").section('\n', 0, 0));
+        for (const char* f : {"UAV1.plan", "UAV2.plan", "UAV3.plan"}) {
+            const QJsonObject geo = readJson(out.filePath(f))["geoFence"].toObject();
+            QCOMPARE(geo["polygons"].toArray().size(), 1);
+            QCOMPARE(geo["circles"].toArray().size(), 20);
+        }
         QFile csv(out.filePath("convergence.csv"));
         QVERIFY(csv.open(QIODevice::ReadOnly));
         QCOMPARE(csv.readAll().count('\n'), 102);
@@ -102,7 +122,15 @@ private slots:
 
     void sameSeedSameFiles() {
         QTemporaryDir a, b;
-        QCOMPARE(cli({"plan", "--start-utc", "12:00:00", sourcePath("tests/fixtures/small.mission.json"), "--out", a.path(), "--seed", "9", "--quiet"}).exitCode, 0);
+        const Run first = cli({"plan", "--start-utc", "12:00:00", sourcePath("tests/fixtures/small.mission.json"), "--out", a.path(), "--seed", "9", "--quiet"});
+        QCOMPARE(first.exitCode, 0);
+        // Its 4 obstacles all fit the geofence: nothing left out, nothing said.
+        const QJsonObject fence = readJson(a.filePath("report.json"))["geofence"].toObject();
+        QCOMPARE(fence["exclusion_circles"].toInt(), 4);
+        QCOMPARE(fence["left_out"].toInt(), 0);
+        QVERIFY(!fence.contains("nearest_left_out_m"));
+        QCOMPARE(fence["note"].toString(), QString());
+        QVERIFY2(!first.err.contains("Geofence"), qPrintable(first.err));
         QCOMPARE(cli({"plan", "--start-utc", "12:00:00", sourcePath("tests/fixtures/small.mission.json"), "--out", b.path(), "--seed", "9", "--quiet", "--threads", "1"}).exitCode, 0);
         QFile fa(a.filePath("UAV2.waypoints")), fb(b.filePath("UAV2.waypoints"));
         QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));

@@ -34,6 +34,9 @@
 #include <QApplication>
 #include <QMouseEvent>
 #include <QGraphicsItem>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -494,6 +497,37 @@ private slots:
         expectWhole("undone");
         doc->undoStack()->redo();
         expectWhole("redone");
+    }
+
+    // Item 12: a .plan's geofence holds what ArduCopter's fence store does (the box and 20 circles); the export
+    // dialog says how many obstacles that leaves out and how far the nearest of them is, as the CLI does, and the
+    // export's report.json says the same. A scene the fence holds whole says nothing.
+    void theExportSaysWhatTheGeofenceLeavesOut() {
+        {
+            MainWindow w;
+            QVERIFY(showWindow(w, small()));
+            QVERIFY(planIn(w));
+            ExportDialog dialog(w.currentPlan());
+            QVERIFY2(dialog.fenceNoteText().isEmpty(), qPrintable(dialog.fenceNoteText()));
+        }
+        MainWindow w;
+        QVERIFY(showWindow(w, sample()));
+        QVERIFY(planIn(w));
+        ExportDialog dialog(w.currentPlan());
+        const QString note = dialog.fenceNoteText();
+        QVERIFY2(note.startsWith("Geofence: 16 of 36 exclusion circles left out; the nearest is ") && note.contains(" m from any drone's path"),
+                 qPrintable(note));
+        QVERIFY2(note.contains("does not reach a left-out one without leaving its path by more than"), qPrintable(note));
+        QTemporaryDir dir;
+        QVERIFY(w.exportPlanTo(dir.path(), dialog.overrideUnsafe(), dialog.options()));
+        QFile report(dir.filePath("report.json"));
+        QVERIFY(report.open(QIODevice::ReadOnly));
+        const QJsonObject fence = QJsonDocument::fromJson(report.readAll()).object()["geofence"].toObject();
+        QCOMPARE(fence["note"].toString(), note);
+        QCOMPARE(fence["exclusion_circles"].toInt(), 20);
+        QFile plan(dir.filePath("UAV1.plan"));
+        QVERIFY(plan.open(QIODevice::ReadOnly));
+        QCOMPARE(QJsonDocument::fromJson(plan.readAll()).object()["geoFence"].toObject()["circles"].toArray().size(), 20);
     }
 };
 

@@ -1,16 +1,20 @@
 #include "HandPath.h"
 
 #include "export/WaypointsWriter.h"
+#include "interop/FenceSelection.h"
 #include "interop/Kml.h"
 #include "interop/MissionImport.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
 #include "mission/MissionJson.h"
 #include "plan/PathCodec.h"
+#include "study/SceneGenerator.h"
 
 #include <QtTest>
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 using namespace fp;
 
@@ -371,6 +375,187 @@ private slots:
             if (it["command"] == 178) speedItem = it["params"][1].get<double>() == 4.5;
         }
         QVERIFY(speedItem);
+    }
+
+    // Issue 32 item 12: ArduCopter's fence store (AC_PolyFence_loader, StorageManager; docs/interop.md): 4 bytes
+    // of header, 2 + 8 a vertex for the polygon, 13 a circle, the end marker; the item count at most storage / 8.
+    void fenceCapacityIsArduCoptersStore() {
+        const FenceCapacity common;  // a board with 8 to 15 KB of storage
+        QCOMPARE(common.storageBytes, 304);
+        QCOMPARE(common.maxItems(), 38);
+        QCOMPARE(fenceBytes(kBoxFenceVertices, 0), 4 + 34 + 1);
+        QCOMPARE(fenceCircleLimit(common, kBoxFenceVertices), size_t(20));
+        QVERIFY(fenceBytes(kBoxFenceVertices, 20) <= 304);
+        QVERIFY(fenceBytes(kBoxFenceVertices, 21) > 304);
+        const FenceCapacity large{560};  // 16 KB or more
+        QCOMPARE(large.maxItems(), 70);
+        QCOMPARE(fenceCircleLimit(large, kBoxFenceVertices), size_t(40));
+        QVERIFY(fenceBytes(kBoxFenceVertices, 40) <= 560 && fenceBytes(kBoxFenceVertices, 41) > 560);
+        // The item count binds where circles are small in bytes beside a big store: 1,000 bytes hold 76 circles
+        // by bytes but 125 - 4 = 121 items; a polygon too big for the store leaves no room at all.
+        QCOMPARE(fenceCircleLimit(FenceCapacity{1000}, kBoxFenceVertices), size_t(73));
+        QCOMPARE(fenceCircleLimit(FenceCapacity{40}, kBoxFenceVertices), size_t(0));
+        QCOMPARE(fenceCircleLimit(FenceCapacity{304}, 40), size_t(0));
+    }
+
+    // More obstacles than the fence holds: exactly the limit kept, the nearest to any path (to the circle's edge),
+    // how many were left out and how far the nearest of those is.
+    void fenceKeepsTheNearestCircles() {
+        Workspace ws = *ws_;
+        ws.obstacles.clear();
+        // Two paths: a straight line along y = 0 and a short one far off along y = 200.
+        const std::vector<std::vector<Eigen::Vector2d>> paths = {{{0, 0}, {50, 0}, {100, 0}}, {{0, 200}, {10, 200}}};
+        // 50 obstacles at known edge distances (0.5, 1.0 .. 25 m), their radii 0.3 .. 1.2 m, in a shuffled order,
+        // on either side of the first path, plus one beside the second path 0.75 m from it.
+        std::vector<double> edge;
+        for (int k = 0; k < 50; ++k) edge.push_back(0.5 * (k + 1));
+        std::vector<int> order(50);
+        std::iota(order.begin(), order.end(), 0);
+        for (int k = 0; k < 50; ++k) std::swap(order[size_t(k)], order[size_t((k * 37 + 11) % 50)]);
+        for (int i : order) {
+            Obstacle o;
+            o.radiusM = 0.3 + 0.3 * (i % 4);
+            const double side = (i % 2) ? 1.0 : -1.0;
+            o.centerM = Eigen::Vector2d(2.0 * i + 1.0, side * (edge[size_t(i)] + o.radiusM));
+            o.name = "at " + std::to_string(edge[size_t(i)]);
+            ws.obstacles.push_back(o);
+        }
+        Obstacle far;
+        far.radiusM = 0.5;
+        far.centerM = Eigen::Vector2d(5, 200 + 0.75 + 0.5);
+        far.name = "beside the second path";
+        ws.obstacles.push_back(far);
+        // One the path crosses: nearest of all (0), and one past the first path's end, 3 m from its end point.
+        Obstacle crossed;
+        crossed.radiusM = 1.0;
+        crossed.centerM = Eigen::Vector2d(60, 0.2);
+        crossed.name = "crossed";
+        ws.obstacles.push_back(crossed);
+        Obstacle beyond;
+        beyond.radiusM = 1.0;
+        beyond.centerM = Eigen::Vector2d(104, 0);
+        beyond.name = "beyond the end";
+        ws.obstacles.push_back(beyond);
+
+        const FenceSelection s = selectFenceCircles(ws, paths, 20);
+        QCOMPARE(s.kept.size(), size_t(20));
+        QCOMPARE(s.keptDistanceM.size(), size_t(20));
+        QCOMPARE(s.obstacles, size_t(53));
+        QCOMPARE(s.leftOut, size_t(33));
+        QVERIFY(std::is_sorted(s.kept.begin(), s.kept.end()));
+        // The nearest 20 edges: the crossed one (0), 0.5 .. 8.5 m from the first path (17 of them), the one
+        // beside the second path (0.75) and the one beyond the end (3 m): 9.0 m is the nearest left out.
+        std::vector<double> expect = {0.0, 0.75, 3.0};
+        for (int k = 0; k < 17; ++k) expect.push_back(edge[size_t(k)]);
+        std::vector<double> got = s.keptDistanceM;
+        std::sort(got.begin(), got.end());
+        std::sort(expect.begin(), expect.end());
+        for (size_t k = 0; k < 20; ++k) QVERIFY2(std::abs(got[k] - expect[k]) < 1e-9, qPrintable(QString("%1: %2 vs %3").arg(k).arg(got[k]).arg(expect[k])));
+        for (const char* name : {"crossed", "beside the second path", "beyond the end"}) {
+            bool kept = false;
+            for (size_t k : s.kept) kept = kept || ws.obstacles[k].name == name;
+            QVERIFY2(kept, name);
+        }
+        QVERIFY(std::abs(s.nearestLeftOutM - 9.0) < 1e-9);
+        QCOMPARE(ws.obstacles[s.nearestLeftOut].name, std::string("at ") + std::to_string(9.0));
+        QCOMPARE(fenceLeftOutNote(s), std::string("33 of 53 exclusion circles left out; the nearest is 9.00 m from any drone's path"));
+        // The .plan holds exactly the box and those circles, at their own centres and radii.
+        PlanExportOptions popt;
+        popt.exclusionCircles = s.kept;
+        const auto items = droneMissionItems(ws, path_, 0);
+        const std::string text = qgcPlanText(ws, items, 0, popt);
+        const PlanRead back = readQgcPlanText(text, "fence.plan");
+        QVERIFY2(back.ok, back.diagnostics.toString().c_str());
+        QCOMPARE(back.fencePolygons, 1);
+        QCOMPARE(back.fenceCircles, 20);
+        const auto plan = nlohmann::json::parse(text);
+        for (size_t i = 0; i < s.kept.size(); ++i) {
+            const auto& c = plan["geoFence"]["circles"][i];
+            const GeoPoint g = ws.frame.toGeo(ws.obstacles[s.kept[i]].centerM);
+            QVERIFY(std::abs(c["circle"]["center"][0].get<double>() - g.latDeg) < 1e-8);
+            QVERIFY(std::abs(c["circle"]["center"][1].get<double>() - g.lonDeg) < 1e-8);
+            QCOMPARE(c["circle"]["radius"].get<double>(), ws.obstacles[s.kept[i]].radiusM);
+            QCOMPARE(c["inclusion"].get<bool>(), false);
+        }
+        // A flown track counts as a path: one that swings out to an obstacle 20 m off keeps it.
+        auto swung = paths;
+        swung.push_back({{80, 0}, {80, -20.0}});
+        const FenceSelection t = selectFenceCircles(ws, swung, 20);
+        QCOMPARE(t.kept.size(), size_t(20));
+        bool near = false;
+        for (size_t k : t.kept) near = near || (std::abs(ws.obstacles[k].centerM.x() - 80) < 3 && ws.obstacles[k].centerM.y() < 0);
+        QVERIFY(near);
+    }
+
+    // A scene the fence holds whole: every obstacle kept in its order, nothing said.
+    void fenceKeepsASmallSceneWhole() {
+        const auto paths = fencePaths(*ws_, path_, {});
+        QCOMPARE(paths.size(), ws_->drones.size());
+        QCOMPARE(paths[0].size(), path_.drones[0].size() + 2);
+        const FenceSelection s = selectFenceCircles(*ws_, paths, fenceCircleLimit(FenceCapacity{}, kBoxFenceVertices));
+        QCOMPARE(s.kept.size(), ws_->obstacles.size());
+        for (size_t k = 0; k < s.kept.size(); ++k) QCOMPARE(s.kept[k], k);
+        QVERIFY(s.all());
+        QCOMPARE(s.leftOut, size_t(0));
+        QVERIFY(std::isnan(s.nearestLeftOutM));
+        QVERIFY(fenceLeftOutNote(s).empty());
+        // The .plan with that selection is the .plan with every obstacle, byte for byte.
+        PlanExportOptions popt;
+        popt.exclusionCircles = s.kept;
+        const auto items = droneMissionItems(*ws_, path_, 1);
+        QCOMPARE(qgcPlanText(*ws_, items, 1, popt), qgcPlanText(*ws_, items, 1));
+        KmlOptions kopt;
+        kopt.drawn = s;
+        kopt.fence = s.kept;
+        QCOMPARE(kmlText(*ws_, path_, "small", kopt), kmlText(*ws_, path_, "small"));
+    }
+
+    // The 20,000-tree block (docs/performance.md): a .plan per drone held to what the store takes, a KML of a
+    // thousand trees. Before, every tree was a circle: 6.4 MB a .plan and a 28 MB KML.
+    void theBlocksExportFitsTheAutopilot() {
+        Diagnostics d;
+        const auto ws = buildWorkspace(makeOrchardBlockMission(20000, 1), d);
+        QVERIFY2(ws, d.toString().c_str());
+        QCOMPARE(ws->obstacles.size(), size_t(20000));
+        // A path from the take-off to the landing through the block (it may cross trees: only the files' sizes are asked).
+        PathProblem problem(ws, 3);
+        std::vector<Eigen::Vector3d> w;
+        for (int k = 1; k <= 3; ++k) {
+            const Eigen::Vector2d p = ws->takeoffM + (ws->landingM - ws->takeoffM) * (k / 4.0);
+            w.emplace_back(p.x(), p.y(), ws->terrain->heightM(p.x(), p.y()) + ws->cruiseHeightAboveGroundM());
+        }
+        FormationPath path;
+        problem.decode(problem.encode(w).data(), path);
+        const auto paths = fencePaths(*ws, path, {});
+        const FenceSelection fence = selectFenceCircles(*ws, paths, fenceCircleLimit(FenceCapacity{}, kBoxFenceVertices));
+        QCOMPARE(fence.kept.size(), size_t(20));
+        QCOMPARE(fence.leftOut, size_t(19980));
+        QVERIFY(std::isfinite(fence.nearestLeftOutM));
+        for (double dk : fence.keptDistanceM) QVERIFY(dk <= fence.nearestLeftOutM);
+        size_t planBytes = 0;
+        for (size_t i = 0; i < ws->drones.size(); ++i) {
+            PlanExportOptions popt;
+            popt.exclusionCircles = fence.kept;
+            const std::string text = qgcPlanText(*ws, droneMissionItems(*ws, path, i), i, popt);
+            const PlanRead back = readQgcPlanText(text, "block.plan");
+            QVERIFY2(back.ok, back.diagnostics.toString().c_str());
+            QCOMPARE(back.fenceCircles, 20);
+            planBytes = std::max(planBytes, text.size());
+        }
+        QVERIFY2(planBytes < 32 * 1024, qPrintable(QString::number(planBytes)));
+        const FenceSelection drawn = selectFenceCircles(*ws, paths, kKmlObstacleLimit);
+        KmlOptions kopt;
+        kopt.drawn = drawn;
+        kopt.fence = fence.kept;
+        const std::string kml = kmlText(*ws, path, "block", kopt);
+        QVERIFY2(kml.size() < 2 * 1024 * 1024, qPrintable(QString::number(kml.size())));
+        int placemarks = 0;
+        for (size_t at = kml.find("<Placemark>"); at != std::string::npos; at = kml.find("<Placemark>", at + 1)) ++placemarks;
+        QCOMPARE(placemarks, int(ws->drones.size() + 2 + kKmlObstacleLimit));
+        QVERIFY(kml.find("Obstacles in the geofence") != std::string::npos);
+        QVERIFY(kml.find("19000 of 20000 obstacles left out") != std::string::npos);
+        // Every circle kept by the fence is drawn: the fence's nearest are among the drawing's nearest.
+        for (size_t k : fence.kept) QVERIFY(std::binary_search(drawn.kept.begin(), drawn.kept.end(), k));
     }
 
     void kmlHasEveryDroneInThreeDimensions() {

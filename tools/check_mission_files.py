@@ -346,12 +346,30 @@ def plan_mavsdk(plan):
     return p
 
 
+# ArduCopter's fence store on a board with 8 to 15 KB of storage (ArduPilot libraries/StorageManager/
+# StorageManager.cpp, the Copter layout: 48 + 256 bytes of StorageFence). QGroundControl uploads every polygon vertex
+# and every circle as one fence item (GeoFenceManager::sendToVehicle) and keeps no count of its own; the vehicle
+# refuses the upload past max_items() = bytes / 8 (MissionItemProtocol::handle_mission_count, MAV_MISSION_NO_SPACE)
+# and the whole fence past its bytes (AC_PolyFence_loader::write_fence, "Fence exceeds storage size"):
+# fence_storage_space_required counts a 4-byte header, per polygon 1 type + 1 count + 8 a vertex, per circle 1 + 12,
+# and write_eos_to_storage adds the end marker. docs/interop.md "The geofence an autopilot can hold".
+FENCE_STORE_BYTES = 304
+
+
 def plan_ours(plan):
     p = []
     mission = plan.get("mission", {})
     for i, item in enumerate(mission.get("items", [])):
         if item.get("type") != "SimpleItem" or len(item.get("params", [])) != 7 or "coordinate" in item:
             p.append(f"ours: item {i} is not a SimpleItem of 7 params")
+    fence = plan.get("geoFence", {})
+    polygons = [len(poly.get("polygon", [])) for poly in fence.get("polygons", [])]
+    circles = len(fence.get("circles", []))
+    need = 4 + sum(2 + 8 * v for v in polygons) + 13 * circles + 1
+    items = sum(polygons) + circles
+    if need > FENCE_STORE_BYTES or items > FENCE_STORE_BYTES // 8:
+        p.append(f"ours: the geofence ({len(polygons)} polygons of {sum(polygons)} vertices, {circles} circles: {items} items, "
+                 f"{need} bytes) does not fit ArduCopter's {FENCE_STORE_BYTES}-byte fence store ({FENCE_STORE_BYTES // 8} items)")
     return p
 
 

@@ -2,6 +2,7 @@
 #include "ProblemText.h"
 
 #include "interop/WaypointsFile.h"
+#include "plan/PlanFolder.h"
 #include "plan/Planner.h"
 
 #include <QCheckBox>
@@ -106,6 +107,13 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     flight_->setObjectName("exportFlight");
     flight_->setWordWrap(true);
     layout->addWidget(flight_);
+    fenceNote_ = new QLabel;
+    fenceNote_->setObjectName("exportFenceNote");
+    fenceNote_->setWordWrap(true);
+    fenceNote_->setStyleSheet("color: #a05000");
+    fenceNote_->setToolTip(tr("Each drone's .plan carries the box as its geofence and, as exclusion circles, the obstacles nearest the "
+                              "drones' paths, as many as the autopilot's fence store holds; plan.kml draws those apart from the rest"));
+    layout->addWidget(fenceNote_);
     warning_ = new QLabel;
     warning_->setObjectName("exportWarning");
     warning_->setWordWrap(true);
@@ -157,6 +165,8 @@ QString ExportDialog::flightText() const { return flight_->text(); }
 QString ExportDialog::previewText() const { return preview_->toPlainText(); }
 QString ExportDialog::frameNoteText() const { return frameNote_->isVisibleTo(const_cast<ExportDialog*>(this)) ? frameNote_->text() : QString(); }
 
+QString ExportDialog::fenceNoteText() const { return fenceNote_->isVisibleTo(const_cast<ExportDialog*>(this)) ? fenceNote_->text() : QString(); }
+
 QString ExportDialog::warningText() const { return warning_->isVisibleTo(const_cast<ExportDialog*>(this)) ? warning_->text() : QString(); }
 
 void ExportDialog::refresh() {
@@ -173,7 +183,10 @@ void ExportDialog::refresh() {
         const int drone = drone_->currentIndex();
         if (drone >= 0 && size_t(drone) < e->schedule.items.size())
             preview_->setPlainText(QString::fromStdString(formatWaypoints(e->schedule.items[size_t(drone)])));
+        // The geofence these files will carry, chosen from the paths as these options fly them.
+        fenceNote_->setText(appTerms(exportFence(*e).note));
     }
+    fenceNote_->setVisible(have && !fenceNote_->text().isEmpty());
     updateStartNote();
     const bool safe = exported_ && exported_->status == PlanStatus::ReadyToFly;
     warning_->setVisible(have && !safe);

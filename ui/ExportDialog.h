@@ -58,6 +58,9 @@ public:
     QString flightText() const;
     QString warningText() const;  // why the plan needs the override (empty for a plan ready to fly)
     QString frameNoteText() const;  // what the chosen altitude frame means for the ground stations (may be empty)
+    // How many obstacles the .plan's geofence leaves out, how near the nearest of them is to the paths and why
+    // that is safe (empty when the fence holds every obstacle): ExportFence::note, as the CLI says it.
+    QString fenceNoteText() const;
 
 protected:
     void showEvent(QShowEvent* e) override;
@@ -86,6 +89,7 @@ private:
     QLabel* warning_;
     QLabel* flight_;  // flight time and the flight model's verdict
     QLabel* frameNote_;
+    QLabel* fenceNote_;
     QPushButton* ok_;
 };
 

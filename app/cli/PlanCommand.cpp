@@ -160,6 +160,8 @@ int runPlan(const Args& a) {
                   << (writeFiles ? "" : notReady ? " and this one is not ready to fly" : " and this one is not safe") << "\n";
     if (writeFiles) {
         for (const auto& f : files) std::cerr << "wrote " << (outDir / f).string() << "\n";
+        // The .plan files' geofence holds what the autopilot can: said when obstacles were left out of it.
+        if (!folder.fence.note.empty()) std::cerr << folder.fence.note << "\n";
         if (notReady) std::cerr << "WARNING: written on --allow-out-of-band; this plan is NOT ready to fly as it is.\n";
         return notReady ? kExitNotReady : kExitOk;
     }

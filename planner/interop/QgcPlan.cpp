@@ -70,9 +70,15 @@ std::string qgcPlanText(const Workspace& ws, const std::vector<MissionItem>& ite
     // The obstacle itself, not grown by the safe radius: a plan keeps only centimetres beyond the grown circle,
     // and GPS noise on a fence that tight would trigger the autopilot's fence action.
     (void)drone;
-    for (const Obstacle& o : ws.obstacles) {
+    auto circle = [&](const Obstacle& o) {
         const GeoPoint g = ws.frame.toGeo(o.centerM);
         circles.push_back({{"circle", {{"center", {deg(g.latDeg), deg(g.lonDeg)}}, {"radius", o.radiusM}}}, {"inclusion", false}, {"version", 1}});
+    };
+    if (opt.exclusionCircles) {
+        for (size_t k : *opt.exclusionCircles)
+            if (k < ws.obstacles.size()) circle(ws.obstacles[k]);
+    } else {
+        for (const Obstacle& o : ws.obstacles) circle(o);
     }
     ordered_json plan;
     plan["fileType"] = "Plan";

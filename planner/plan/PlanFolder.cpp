@@ -7,10 +7,33 @@
 #include "interop/WaypointsFile.h"
 #include "plan/FlightReport.h"
 #include "plan/PlanReport.h"
+#include "io/TextFormat.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fp {
+
+ExportFence exportFence(const PlanResult& result, const FenceCapacity& capacity) {
+    ExportFence f;
+    f.capacity = capacity;
+    if (!result.workspace) return f;
+    const Workspace& ws = *result.workspace;
+    const auto paths = fencePaths(ws, result.path, result.schedule.flights);
+    f.fence = selectFenceCircles(ws, paths, fenceCircleLimit(capacity, kBoxFenceVertices));
+    f.kml = selectFenceCircles(ws, paths, std::max(kKmlObstacleLimit, f.fence.limit));
+    if (!f.fence.all()) {
+        f.note = "Geofence: " + fenceLeftOutNote(f.fence) + ". " + fenceStoreName(capacity) + " holds the box and the " + std::to_string(f.fence.kept.size()) +
+                 " circles nearest the drones' paths";
+        if (std::isfinite(f.fence.nearestLeftOutM) && f.fence.nearestLeftOutM > 0)
+            f.note += formatText(": a drone flying this plan does not reach a left-out one without leaving its path by more than %.2f m",
+                                 f.fence.nearestLeftOutM);
+        else if (std::isfinite(f.fence.nearestLeftOutM))
+            f.note += "; a drone's path enters " + obstacleName(ws, f.fence.nearestLeftOut) + ", which is left out: the plan is not safe as it is";
+        f.note += ".";
+    }
+    return f;
+}
 
 PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result, bool writeMissions) {
     PlanFolderFiles out;
@@ -24,6 +47,7 @@ PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result
         return out;
     }
     const Workspace& ws = *result.workspace;
+    if (writeMissions) out.fence = exportFence(result);
     for (size_t i = 0; i < ws.drones.size(); ++i) {
         const std::string name = waypointsFileName(ws.drones[i].name);
         const std::string planName = waypointsFileName(ws.drones[i].name, ".plan");
@@ -43,12 +67,17 @@ PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result
             }
         PlanExportOptions popt;
         popt.cruiseSpeedMps = result.schedule.cruiseSpeedMps;
+        popt.exclusionCircles = out.fence.fence.kept;
         out.change.write.emplace_back(name, formatWaypoints(items));
         out.change.write.emplace_back(planName, qgcPlanText(ws, items, i, popt));
         out.missionFiles.push_back(name);
     }
     if (writeMissions && !out.missionFiles.empty()) {
-        out.change.write.emplace_back("plan.kml", kmlText(ws, result.path, mission.name));
+        KmlOptions kopt;
+        kopt.drawn = out.fence.kml;
+        kopt.fence = out.fence.fence.kept;
+        kopt.fenceNote = out.fence.note;
+        out.change.write.emplace_back("plan.kml", kmlText(ws, result.path, mission.name, kopt));
         out.change.write.emplace_back("vehicle.param",
                                       paramFileText(ws.flight.vehicle, "The ArduCopter parameters the plan \"" + mission.name +
                                                                            "\" was made for: load them into each drone (Mission Planner: Config > "
@@ -64,7 +93,7 @@ PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result
     // unsafe plan removed the waypoints and simulation.json still said "ok": true beside its report).
     out.change.remove.push_back("simulation.json");
     out.change.remove.push_back("simulation.csv");
-    out.change.write.emplace_back("report.json", planReportJson(mission, result, out.missionFiles));
+    out.change.write.emplace_back("report.json", planReportJson(mission, result, out.missionFiles, writeMissions && !out.missionFiles.empty() ? &out.fence : nullptr));
     out.change.write.emplace_back("convergence.csv", convergenceCsv(result));
     out.ok = true;
     return out;

@@ -1,5 +1,6 @@
 #include "plan/PlanReport.h"
 #include "plan/FlightReport.h"
+#include "plan/PlanFolder.h"
 #include "io/TextFormat.h"
 
 #include <nlohmann/json.hpp>
@@ -19,7 +20,7 @@ nlohmann::ordered_json costJson(const CostBreakdown& c) {
 }
 } // namespace
 
-std::string planReportJson(const Mission& m, const PlanResult& r, const std::vector<std::string>& files) {
+std::string planReportJson(const Mission& m, const PlanResult& r, const std::vector<std::string>& files, const ExportFence* fence) {
     nlohmann::ordered_json j;
     j["mission"] = m.name;
     j["source"] = m.sourcePath;
@@ -86,6 +87,25 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
             drones.push_back(d);
         }
     j["drones"] = drones;
+    if (fence && r.workspace) {
+        // What every drone's .plan holds as its geofence, against ArduCopter's fence store (docs/interop.md).
+        const FenceSelection& f = fence->fence;
+        nlohmann::ordered_json g = {{"store_bytes", fence->capacity.storageBytes},
+                                    {"store_items", fence->capacity.maxItems()},
+                                    {"polygon_vertices", kBoxFenceVertices},
+                                    {"exclusion_circles", f.kept.size()},
+                                    {"bytes", fenceBytes(kBoxFenceVertices, f.kept.size())},
+                                    {"items", kBoxFenceVertices + int(f.kept.size())},
+                                    {"obstacles", f.obstacles},
+                                    {"left_out", f.leftOut}};
+        if (!f.all() && std::isfinite(f.nearestLeftOutM)) {
+            g["nearest_left_out_m"] = round3(f.nearestLeftOutM);
+            g["nearest_left_out"] = obstacleName(*r.workspace, f.nearestLeftOut);
+        }
+        g["kml_obstacles"] = fence->kml.kept.size();
+        g["note"] = fence->note;
+        j["geofence"] = g;
+    }
     if (r.workspace && !r.schedule.flights.empty()) {
         j["schedule"] = flightScheduleJson(r.schedule);
         j["flight"] = flightMetricsJson(r.flight, r.schedule.startS);

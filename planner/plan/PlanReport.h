@@ -6,9 +6,12 @@
 
 namespace fp {
 
+struct ExportFence;
+
 // report.json: the plan's figures (each cost term, safe or not, lengths, clearance, heights, evaluations, wall
-// time, best cost per iteration), and convergence.csv: one row per iteration.
-std::string planReportJson(const Mission& mission, const PlanResult& result, const std::vector<std::string>& files);
+// time, best cost per iteration; the geofence the .plan files hold, when fence is given), and convergence.csv: one
+// row per iteration.
+std::string planReportJson(const Mission& mission, const PlanResult& result, const std::vector<std::string>& files, const ExportFence* fence = nullptr);
 std::string convergenceCsv(const PlanResult& result);
 
 // The first figure of the plan's outputs that is not a finite number ("cost.safe", "iteration 12 mean"), or
