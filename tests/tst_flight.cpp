@@ -448,14 +448,14 @@ private slots:
         ws.landingM = {10, 30};
         const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 30, 4.5)});
         const FlightCheck c = checkFlight(ws, path);
-        QVERIFY(c.metrics.minSeparationM < 1.0);
+        QVERIFY(c.schedule.metrics.minSeparationM < 1.0);
         QVERIFY(!c.findings.empty());
         QCOMPARE(c.findings.front().kind, std::string("drones_too_close"));
         QVERIFY(c.findings.front().severity == FindingSeverity::Safety);
         QVERIFY(c.findings.front().message.find("apart") != std::string::npos);
         Verdict v;
         for (const auto& f : c.findings) v.add(f);
-        QCOMPARE(v.level, VerdictLevel::Unsafe);
+        QCOMPARE(v.level, PlanStatus::Unsafe);
     }
 
     // A formation whose shape cannot hold as flown, however the schedule slows or stops it: the triangle turns a
@@ -483,7 +483,7 @@ private slots:
         QVERIFY2(shape->message.find(formatText("%.2f", shape->amountM) + " m") != std::string::npos, shape->message.c_str());
         Verdict v;
         for (const auto& f : c.findings) v.add(f);
-        QCOMPARE(v.level, VerdictLevel::NotReady);
+        QCOMPARE(v.level, PlanStatus::NotReady);
     }
 
     void theCostSeesDronesThatCrossOnALeg() {
@@ -571,8 +571,8 @@ private slots:
         FlightCheckOptions o;
         o.startSecondOfDay = 12 * 3600;
         const FlightCheck c = checkFlight(ws, path, o);
-        QVERIFY2(c.metrics.maxFormationErrorM < 0.3, qPrintable(QString::number(c.metrics.maxFormationErrorM)));
-        QVERIFY(c.metrics.maxArrivalSpreadS < 0.25);
+        QVERIFY2(c.schedule.metrics.maxFormationErrorM < 0.3, qPrintable(QString::number(c.schedule.metrics.maxFormationErrorM)));
+        QVERIFY(c.schedule.metrics.maxArrivalSpreadS < 0.25);
         for (const auto& f : c.findings) QVERIFY2(f.severity == FindingSeverity::Note, f.message.c_str());
         // Without a start time the same flight is not ready: three drones cannot be switched on together by hand.
         FlightCheckOptions byHand;

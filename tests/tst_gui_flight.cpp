@@ -346,7 +346,7 @@ private slots:
             auto* d = w.findChild<ExportDialog*>();
             if (!d) return;
             sawDialog = true;
-            const FlightCheck base{w.currentPlan()->schedule, w.currentPlan()->flight, {}};
+            const FlightCheck base{w.currentPlan()->schedule, {}};
             planText = QString::fromStdString(flightSummary(base));
             d->startEdit()->setTime(QTime(13, 47, 9));
             d->speedBox()->setChecked(true);
@@ -382,7 +382,7 @@ private slots:
         QVERIFY(flownS > 0);
         QVERIFY2(flightText.startsWith(QString("Flight %1 s (").arg(flownS, 0, 'f', 1)), qPrintable(flightText + " / " + QString::number(flownS)));
         QVERIFY2(flightText.contains("at 1.0 m/s"), qPrintable(flightText));
-        QVERIFY(exported && std::abs(exported->flight.missionTimeS - w.currentPlan()->flight.missionTimeS) > 1.0);
+        QVERIFY(exported && std::abs(exported->schedule.metrics.missionTimeS - w.currentPlan()->schedule.metrics.missionTimeS) > 1.0);
         QVERIFY2(flightText != planText, qPrintable(planText));
     }
 
@@ -486,7 +486,7 @@ private slots:
         QVERIFY((expected - worst.whereM).norm() < 1e-9);
         // When: the Worst moment button goes there, and the drones' discs are then at the mark.
         preview->worstButton()->click();
-        QVERIFY(std::abs(preview->timeS() - (worst.clockS - plan.flight.firstSwitchOnS)) < 1e-9);
+        QVERIFY(std::abs(preview->timeS() - (worst.clockS - plan.schedule.metrics.firstSwitchOnS)) < 1e-9);
         QPointF discs(0, 0);
         const auto at = preview->mapMarkerPositions();
         for (size_t i : worst.drones) discs += at[i] / double(worst.drones.size());
@@ -500,10 +500,10 @@ private slots:
             // The clearance is the drone's distance beyond the obstacle's safety cylinder at that point.
             const Obstacle& o = ws.obstacles[size_t(worst.obstacle)];
             const double side = (worst.whereM - o.centerM).norm() - o.radiusM - ws.drones[worst.drones[0]].safeRadiusM;
-            if (side >= 0) QVERIFY2(std::abs(side - plan.flight.leastClearanceM) < 1e-9, qPrintable(QString::number(side)));
+            if (side >= 0) QVERIFY2(std::abs(side - plan.schedule.metrics.leastClearanceM) < 1e-9, qPrintable(QString::number(side)));
             const QString name = QString::fromStdString(w.document()->mission().obstacles[size_t(worst.obstacle)].name);
             QVERIFY2(tip.contains(name + "'s safety cylinder"), qPrintable(tip));
-            QVERIFY2(tip.contains(QString::number(plan.flight.leastClearanceM, 'f', 2) + " m"), qPrintable(tip));
+            QVERIFY2(tip.contains(QString::number(plan.schedule.metrics.leastClearanceM, 'f', 2) + " m"), qPrintable(tip));
         }
         QVERIFY(preview->worstButton()->toolTip().contains(tip));
         // Gone with the plan: an edit of the mission takes it off the map.

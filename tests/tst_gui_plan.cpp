@@ -260,7 +260,7 @@ private slots:
         // model puts them; the worst moment one click away; play advances time.
         FlightPreview* preview = w.flightPreview();
         QVERIFY(preview->durationS() > 10);
-        QCOMPARE(preview->durationS(), w.planner()->lastResult()->flight.missionTimeS);
+        QCOMPARE(preview->durationS(), w.planner()->lastResult()->schedule.metrics.missionTimeS);
         QVERIFY(preview->plottedPoints() > 100);
         QVERIFY(preview->slider()->isEnabled());
         preview->slider()->setValue(preview->slider()->maximum() / 2);
@@ -270,7 +270,7 @@ private slots:
         const auto markers = preview->mapMarkerPositions();
         QCOMPARE(markers.size(), flights.size());
         // The preview's time counts from the first drone's switch-on (the flights' clock is the time of day).
-        const double clock0 = w.planner()->lastResult()->flight.firstSwitchOnS;
+        const double clock0 = w.planner()->lastResult()->schedule.metrics.firstSwitchOnS;
         for (size_t i = 0; i < flights.size(); ++i) {
             const auto p = flights[i].positionAt(clock0 + mid);
             const QPointF expected = w.map()->sceneFromGeo(w.planner()->lastResult()->workspace->frame.toGeo(p.head<2>()));

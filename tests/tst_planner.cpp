@@ -165,7 +165,7 @@ private slots:
         PlanOptions opt;
         opt.seed = 1;
         const PlanResult r = planMission(m, opt);
-        QCOMPARE(int(r.verdict.level), int(VerdictLevel::NotReady));
+        QCOMPARE(int(r.verdict.level), int(PlanStatus::NotReady));
         const auto& history = r.optimizer.history;
         QCOMPARE(history.size(), size_t(101));
         // The case the issue saw: J plus the penalties rises somewhere while the best improves by the ranking.

@@ -258,7 +258,7 @@ private slots:
         bool said = false;
         for (const auto& f : r.verdict.findings) said = said || (f.kind == "flight_not_checked" && f.severity == FindingSeverity::Requirement);
         QVERIFY2(said, r.message.c_str());
-        QVERIFY(r.verdict.level != VerdictLevel::ReadyToFly);
+        QVERIFY(r.verdict.level != PlanStatus::ReadyToFly);
     }
 };
 

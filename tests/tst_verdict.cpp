@@ -88,7 +88,7 @@ private slots:
     void readyToFlyWhenClearAndInBand() {
         auto ws = handWorkspace();
         const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, 4.4}, {70, 30, 4.6}}));
-        QCOMPARE(int(v.level), int(VerdictLevel::ReadyToFly));
+        QCOMPARE(int(v.level), int(PlanStatus::ReadyToFly));
         QVERIFY(v.findings.empty());
         QCOMPARE(QString(toString(v.level)), QString("ready_to_fly"));
     }
@@ -97,7 +97,7 @@ private slots:
         auto ws = handWorkspace();
         // The second free waypoint is 1.2 m over the band's top: legs 1 and 2 of every drone leave the band.
         const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, 6.2}, {70, 30, 4.5}}));
-        QCOMPARE(int(v.level), int(VerdictLevel::NotReady));
+        QCOMPARE(int(v.level), int(PlanStatus::NotReady));
         const Finding* f = first(v, "altitude_band");
         QVERIFY(f);
         QCOMPARE(int(f->severity), int(FindingSeverity::Requirement));
@@ -114,7 +114,7 @@ private slots:
     void belowTheBandIsNotReadyToo() {
         auto ws = handWorkspace();
         const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, 3.0}, {70, 30, 4.5}}));
-        QCOMPARE(int(v.level), int(VerdictLevel::NotReady));
+        QCOMPARE(int(v.level), int(PlanStatus::NotReady));
         QVERIFY(QString::fromStdString(first(v, "altitude_band")->message).contains("1.00 m below"));
     }
 
@@ -123,7 +123,7 @@ private slots:
         // The centroid passes 3 m north of the tree's centre at 4.5 m, the formation facing east (it holds the take-off
         // heading here): UAV3, 2 m to the centroid's right (south), passes 1 m from the centre, inside its cylinder.
         const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 13, 4.5}, {70, 30, 4.5}}));
-        QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
+        QCOMPARE(int(v.level), int(PlanStatus::Unsafe));
         const Finding* f = first(v, "collision");
         QVERIFY(f);
         QCOMPARE(int(f->severity), int(FindingSeverity::Safety));
@@ -186,7 +186,7 @@ private slots:
     void touchingTheGroundIsUnsafe() {
         auto ws = handWorkspace();
         const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, -0.5}, {70, 30, 4.5}}));
-        QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
+        QCOMPARE(int(v.level), int(PlanStatus::Unsafe));
         QVERIFY(first(v, "ground_contact"));
     }
 
@@ -196,7 +196,7 @@ private slots:
         cost.collisionFree = cost.feasible = false;
         cost.violation = 0.3;
         const Verdict v = judgePlan(*ws, auditPlan(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, 4.5}, {70, 30, 4.5}})), cost, nullptr);
-        QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
+        QCOMPARE(int(v.level), int(PlanStatus::Unsafe));
     }
 
     void aFormationThatDoesNotHoldIsNotReady() {
@@ -204,7 +204,7 @@ private slots:
         FormationPath p = path(*ws, {{30, 30, 4.5}, {50, 30, 4.5}, {70, 30, 4.5}});
         p.drones[1][2].x() += 0.5;  // one drone off its slot at one waypoint
         const Verdict v = judge(*ws, p);
-        QCOMPARE(int(v.level), int(VerdictLevel::NotReady));
+        QCOMPARE(int(v.level), int(PlanStatus::NotReady));
         QVERIFY(first(v, "formation"));
     }
 
@@ -223,7 +223,7 @@ private slots:
         QVERIFY2(std::abs(a.headingTurn.formationDeg - 360.0) < 1e-6, qPrintable(QString::number(a.headingTurn.formationDeg)));
         QVERIFY2(a.headingTurn.pathDeg < 1e-6, qPrintable(QString::number(a.headingTurn.pathDeg)));
         const Verdict v = judge(*ws, p);
-        QCOMPARE(int(v.level), int(VerdictLevel::NotReady));
+        QCOMPARE(int(v.level), int(PlanStatus::NotReady));
         const Finding* f = first(v, "heading_turn");
         QVERIFY(f);
         QCOMPARE(f->severity, FindingSeverity::Requirement);
@@ -239,7 +239,7 @@ private slots:
         route.reason = "no corridor at least 7.20 m wide";
         for (double h : {4.5, 6.2}) {
             const Verdict v = judge(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, h}, {70, 30, 4.5}}), &route);
-            QCOMPARE(int(v.level), int(h == 4.5 ? VerdictLevel::ReadyToFly : VerdictLevel::NotReady));
+            QCOMPARE(int(v.level), int(h == 4.5 ? PlanStatus::ReadyToFly : PlanStatus::NotReady));
             const Finding* f = first(v, "route_search");
             QVERIFY(f);
             QCOMPARE(int(f->severity), int(FindingSeverity::Note));
@@ -252,7 +252,7 @@ private slots:
         v.add({FindingSeverity::Safety, "collision", "UAV1", 2, 0.1, "x"});
         v.add({FindingSeverity::Requirement, "altitude_band", "UAV1", 2, 0.1, "y"});
         v.add({FindingSeverity::Note, "route_search", "", -1, 0, "z"});
-        QCOMPARE(int(v.level), int(VerdictLevel::Unsafe));
+        QCOMPARE(int(v.level), int(PlanStatus::Unsafe));
         QCOMPARE(v.findings.size(), size_t(3));
     }
 

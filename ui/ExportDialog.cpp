@@ -166,7 +166,7 @@ void ExportDialog::refresh() {
         // The flight as it will be flown: the rows these options write, flown with the model, judged again.
         auto e = std::make_shared<PlanResult>(rescheduleFlight(*plan_, options()));
         exported_ = e;
-        FlightCheck check{e->schedule, e->flight, {}};
+        FlightCheck check{e->schedule, {}};
         for (const auto& f : e->verdict.findings)
             if (f.severity != FindingSeverity::Note) check.findings.push_back(f);
         flight_->setText(appTerms(flightSummary(check)));

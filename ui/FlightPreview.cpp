@@ -170,11 +170,11 @@ void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan) {
     plan_ = std::move(plan);
     worstDetail_ = WorstMoment{};
     const bool have = plan_ && plan_->workspace && !plan_->schedule.flights.empty();
-    durationS_ = have ? plan_->flight.missionTimeS : 0.0;
+    durationS_ = have ? plan_->schedule.metrics.missionTimeS : 0.0;
     error_->clear();
     separation_->clear();
     worstS_ = 0.0;
-    clockStartS_ = have ? plan_->flight.firstSwitchOnS : 0.0;
+    clockStartS_ = have ? plan_->schedule.metrics.firstSwitchOnS : 0.0;
     if (have) {
         // Measured as the flight check measures it; the worst moment is the one nearest a limit.
         MeasureOptions mo;
@@ -189,7 +189,7 @@ void FlightPreview::setPlan(std::shared_ptr<const PlanResult> plan) {
         }
         error_->replace(e);
         separation_->replace(s);
-        worstDetail_ = fp::worstMoment(plan_->flight, plan_->schedule.flights);
+        worstDetail_ = fp::worstMoment(plan_->schedule.metrics, plan_->schedule.flights);
         if (worstDetail_.kind != WorstMoment::Kind::None) worstS_ = worstDetail_.clockS - clockStartS_;
         if (s.isEmpty()) s << QPointF(0, 1.0);
         auto axes = chart_->axes();
@@ -312,7 +312,7 @@ QString FlightPreview::describeWorst() const {
     case WorstMoment::Kind::Clearance: {
         // Named as every message names it (the flight's metrics carry the workspace's name for it).
         const QString obstacle = QString::fromStdString(obstacleName(*plan_->workspace, size_t(std::max(0, w.obstacle))));
-        const QString drone = w.drones.empty() ? QString::fromStdString(plan_->flight.clearanceDrone) : name(w.drones[0]);
+        const QString drone = w.drones.empty() ? QString::fromStdString(plan_->schedule.metrics.clearanceDrone) : name(w.drones[0]);
         return broken ? tr("Worst moment, at %1: %2 flies %3 m INSIDE %4's safety cylinder.").arg(when, drone).arg(-w.valueM, 0, 'f', 2).arg(obstacle)
                       : tr("Worst moment, at %1: %2 passes %3 m from %4's safety cylinder (the least clearance of the flight).")
                             .arg(when, drone)

@@ -25,8 +25,7 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
     so.startSecondOfDay = opt.startSecondOfDay;
     so.frame = opt.frame;
     c.schedule = scheduleFlight(ws, path, so);
-    c.metrics = c.schedule.metrics;
-    const FlightMetrics& f = c.metrics;
+    const FlightMetrics& f = c.schedule.metrics;
     const double start = c.schedule.startS;
     // Where on the path a moment falls: "on leg 5 (waypoint 4 to 5)", or nothing before the start or after the end.
     const size_t points = path.centroid.size();
@@ -118,7 +117,7 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
 }
 
 std::string flightSummary(const FlightCheck& c) {
-    const FlightMetrics& f = c.metrics;
+    const FlightMetrics& f = c.schedule.metrics;
     std::string s = "Flight " + formatText("%.1f", f.missionTimeS) + " s (cruise " + formatText("%.1f", c.schedule.cruiseS) + " s, " +
                     formatText("%.2f", c.schedule.cruiseFactor) + " x the path at " + formatText("%.1f", c.schedule.cruiseSpeedMps) +
                     " m/s). Flown as ArduCopter flies the files: formation within " + formatText("%.2f", f.maxFormationErrorM) + " m, drones at least " +

@@ -28,8 +28,7 @@ struct FlightCheckOptions {
 };
 
 struct FlightCheck {
-    FlightSchedule schedule;        // what the files say (speeds, stops, start) and the model's flight of them
-    FlightMetrics metrics;          // measured on that flight
+    FlightSchedule schedule;        // what the files say (speeds, stops, start), the model's flight of them and its metrics
     std::vector<Finding> findings;  // for the verdict
 };
 

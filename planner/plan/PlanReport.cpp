@@ -25,8 +25,8 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
     j["source"] = m.sourcePath;
     j["status"] = toString(r.status);
     // "safe": collision-free by the audit (levels 1 and 2); "ready_to_fly": the first level only.
-    j["safe"] = r.workspace && r.verdict.level != VerdictLevel::Unsafe && r.status != PlanStatus::Invalid;
-    j["ready_to_fly"] = r.workspace && r.verdict.level == VerdictLevel::ReadyToFly && r.status != PlanStatus::Invalid;
+    j["safe"] = r.workspace && r.verdict.level != PlanStatus::Unsafe && r.status != PlanStatus::Invalid;
+    j["ready_to_fly"] = r.workspace && r.verdict.level == PlanStatus::ReadyToFly && r.status != PlanStatus::Invalid;
     j["message"] = r.message;
     nlohmann::ordered_json findings = nlohmann::ordered_json::array();
     for (const auto& f : r.verdict.findings) {
@@ -88,7 +88,7 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
     j["drones"] = drones;
     if (r.workspace && !r.schedule.flights.empty()) {
         j["schedule"] = flightScheduleJson(r.schedule);
-        j["flight"] = flightMetricsJson(r.flight, r.schedule.startS);
+        j["flight"] = flightMetricsJson(r.schedule.metrics, r.schedule.startS);
     }
     return j.dump(1) + "\n";
 }

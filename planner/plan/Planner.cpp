@@ -15,28 +15,6 @@
 
 namespace fp {
 
-const char* toString(PlanStatus s) {
-    switch (s) {
-    case PlanStatus::ReadyToFly: return "ready_to_fly";
-    case PlanStatus::NotReady: return "not_ready";
-    case PlanStatus::Unsafe: return "unsafe";
-    case PlanStatus::Cancelled: return "cancelled";
-    case PlanStatus::Invalid: return "invalid";
-    }
-    return "?";
-}
-
-const char* headline(PlanStatus s) {
-    switch (s) {
-    case PlanStatus::ReadyToFly: return headline(VerdictLevel::ReadyToFly);
-    case PlanStatus::NotReady: return headline(VerdictLevel::NotReady);
-    case PlanStatus::Unsafe: return headline(VerdictLevel::Unsafe);
-    case PlanStatus::Cancelled: return "Cancelled";
-    case PlanStatus::Invalid: return "Invalid mission";
-    }
-    return "?";
-}
-
 namespace {
 
 // The verdict on r's path and what the operator is told (status and message); shared by a planned path and one
@@ -49,10 +27,8 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route, bool fly) {
         FlightCheck flight = checkFlight(*r.workspace, r.path, r.flightOptions, r.audit.safe);
         for (auto& f : flight.findings) r.verdict.add(std::move(f));
         r.schedule = std::move(flight.schedule);
-        r.flight = std::move(flight.metrics);
     } else {
         r.schedule = {};
-        r.flight = {};
         Finding f;
         f.severity = FindingSeverity::Requirement;
         f.kind = "flight_not_checked";
@@ -65,28 +41,26 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route, bool fly) {
     std::string routeNote;
     for (const auto& f : r.verdict.findings)
         if (f.severity == FindingSeverity::Note && (f.kind == "route_search" || f.kind == "slow_cruise")) routeNote += " Note: " + f.message + ".";
+    r.status = r.verdict.level;
     switch (r.verdict.level) {
-    case VerdictLevel::ReadyToFly:
-        r.status = PlanStatus::ReadyToFly;
+    case PlanStatus::ReadyToFly:
         msg << "Ready to fly: centroid path " << r.audit.centroidLengthM << " m, ";
         if (r.audit.hasClearance()) msg << "least clearance " << std::setprecision(3) << r.audit.minClearanceM << " m, ";
         else msg << "no obstacle in the mission, ";
         msg << "heights " << std::setprecision(2) << r.audit.minHeightAboveTerrainM << " .. "
             << r.audit.maxHeightAboveTerrainM << " m above the ground; flown as ArduCopter flies it, formation within "
-            << r.flight.maxFormationErrorM << " m, cruise " << std::setprecision(1) << r.schedule.cruiseS << " s ("
+            << r.schedule.metrics.maxFormationErrorM << " m, cruise " << std::setprecision(1) << r.schedule.cruiseS << " s ("
             << std::setprecision(2) << r.schedule.cruiseFactor << " x). Switch each drone to AUTO at least "
             << std::setprecision(0) << std::ceil(r.schedule.takeoffNeedS + kSwitchOnMarginS) << " s before the start." << routeNote;
         break;
-    case VerdictLevel::NotReady:
-        r.status = PlanStatus::NotReady;
+    case PlanStatus::NotReady:
         msg << "Collision-free but NOT ready to fly: " << r.verdict.describe(FindingSeverity::Requirement) << "." << routeNote;
         if (!r.audit.heightsInBand)
             msg << (r.workspace->heightsFollowTerrain
                         ? " Widen the altitude band, raise the waypoint count, or clear a corridor round the obstacles the path climbs over."
                         : " Let each drone's height follow its own ground (formation.heights_follow_terrain), widen the band or raise the waypoint count.");
         break;
-    case VerdictLevel::Unsafe:
-        r.status = PlanStatus::Unsafe;
+    case PlanStatus::Unsafe:
         if (r.editedByHand)  // the operator's path, not the optimiser's: say what the edit did, not that no path exists
             msg << "The edited path is NOT safe: " << r.verdict.describe(FindingSeverity::Safety, 1) << "." << routeNote
                 << " Move the waypoint clear, undo the edit, or plan again.";
@@ -94,13 +68,16 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route, bool fly) {
             msg << "No safe path found: in the best path found, " << r.verdict.describe(FindingSeverity::Safety, 1) << "." << routeNote
                 << " Check that a corridor wide enough for the formation exists between take-off and landing, or lower obstacles, move take-off/landing, or narrow the formation.";
         break;
+    case PlanStatus::Cancelled:
+    case PlanStatus::Invalid:  // not a verdict's level
+        break;
     }
     if (r.optimizer.cancelled) {
         r.status = PlanStatus::Cancelled;
         msg.str("");
         msg << "Cancelled after " << r.optimizer.iterations << " iterations; the best path so far is "
-            << (r.verdict.level == VerdictLevel::ReadyToFly ? "ready to fly"
-                : r.verdict.level == VerdictLevel::NotReady ? (fly ? "collision-free but not ready to fly"
+            << (r.verdict.level == PlanStatus::ReadyToFly ? "ready to fly"
+                : r.verdict.level == PlanStatus::NotReady ? (fly ? "collision-free but not ready to fly"
                                                                    : "collision-free, not yet flown as ArduCopter flies it (Plan again, or open Export, which flies it)")
                                                              : "NOT safe")
             << "." << routeNote;

@@ -47,13 +47,9 @@ struct PlanOptions {
 };
 
 
-// How a run ended. A finished run's status is its verdict's level (plan/Verdict.h); a cancelled run still has a
-// verdict for its best path so far.
-enum class PlanStatus { ReadyToFly, NotReady, Unsafe, Cancelled, Invalid };
-const char* toString(PlanStatus s);  // "ready_to_fly", "not_ready", "unsafe", "cancelled", "invalid"
-const char* headline(PlanStatus s);  // "Ready to fly", "Collision-free but NOT ready to fly", "UNSAFE", "Cancelled", ...
-
 struct PlanResult {
+    // A finished run's status is its verdict's level; Cancelled (the verdict is of the best path so far) or
+    // Invalid (no verdict) otherwise (plan/Verdict.h).
     PlanStatus status = PlanStatus::Invalid;
     std::string message;                 // one plain sentence for the operator
     bool editedByHand = false;           // the path is the operator's edit of a planned one (reviewEditedPath)
@@ -64,8 +60,9 @@ struct PlanResult {
     AuditResult audit;
     Verdict verdict;                     // of that path: ready to fly, not ready (and why), unsafe (and where)
     FlightCheckOptions flightOptions;    // the export's start, speed and frame the schedule was made for
-    FlightSchedule schedule;             // what the files say (speeds, stops, start) and the model's flight of them
-    FlightMetrics flight;                // measured on that flight (formation, separation, arrivals, clearance, heights)
+    // What the files say (speeds, stops, start), the model's flight of them and what was measured on it
+    // (schedule.metrics: formation, separation, arrivals, clearance, heights).
+    FlightSchedule schedule;
     RouteResult route;
     OptimizerResult optimizer;
     std::string algorithm;

@@ -8,20 +8,24 @@
 
 namespace fp {
 
-const char* toString(VerdictLevel level) {
-    switch (level) {
-    case VerdictLevel::ReadyToFly: return "ready_to_fly";
-    case VerdictLevel::NotReady: return "not_ready";
-    case VerdictLevel::Unsafe: return "unsafe";
+const char* toString(PlanStatus s) {
+    switch (s) {
+    case PlanStatus::ReadyToFly: return "ready_to_fly";
+    case PlanStatus::NotReady: return "not_ready";
+    case PlanStatus::Unsafe: return "unsafe";
+    case PlanStatus::Cancelled: return "cancelled";
+    case PlanStatus::Invalid: return "invalid";
     }
     return "?";
 }
 
-const char* headline(VerdictLevel level) {
-    switch (level) {
-    case VerdictLevel::ReadyToFly: return "Ready to fly";
-    case VerdictLevel::NotReady: return "Collision-free but NOT ready to fly";
-    case VerdictLevel::Unsafe: return "UNSAFE";
+const char* headline(PlanStatus s) {
+    switch (s) {
+    case PlanStatus::ReadyToFly: return "Ready to fly";
+    case PlanStatus::NotReady: return "Collision-free but NOT ready to fly";
+    case PlanStatus::Unsafe: return "UNSAFE";
+    case PlanStatus::Cancelled: return "Cancelled";
+    case PlanStatus::Invalid: return "Invalid mission";
     }
     return "?";
 }
@@ -36,8 +40,8 @@ const char* toString(FindingSeverity s) {
 }
 
 void Verdict::add(Finding f) {
-    if (f.severity == FindingSeverity::Safety) level = VerdictLevel::Unsafe;
-    else if (f.severity == FindingSeverity::Requirement && level == VerdictLevel::ReadyToFly) level = VerdictLevel::NotReady;
+    if (f.severity == FindingSeverity::Safety) level = PlanStatus::Unsafe;
+    else if (f.severity == FindingSeverity::Requirement && level == PlanStatus::ReadyToFly) level = PlanStatus::NotReady;
     findings.push_back(std::move(f));
 }
 

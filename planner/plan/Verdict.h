@@ -9,14 +9,18 @@
 
 namespace fp {
 
-// The plan's verdict, one for the CLI (message and exit status), report.json and the app (docs/planner.md):
+// How a plan stands, one word for the CLI (message and exit status), report.json and the app (docs/planner.md).
+// The first three are the verdict's levels (Verdict::level is one of them):
 // - ReadyToFly: collision-free by the audit, inside the altitude band along every leg, formation kept;
 // - NotReady:   collision-free, but a requirement an operator relies on is broken (outside the band, formation
 //               not kept, ...): files are written only on an explicit override;
 // - Unsafe:     a leg enters an obstacle's safety cylinder or touches the ground: nothing is written.
-enum class VerdictLevel { ReadyToFly = 0, NotReady = 1, Unsafe = 2 };
-const char* toString(VerdictLevel level);   // "ready_to_fly", "not_ready", "unsafe" (report.json)
-const char* headline(VerdictLevel level);   // "Ready to fly", "Collision-free but NOT ready to fly", "UNSAFE"
+// The last two say why a plan's verdict is not the last word (PlanResult::status only):
+// - Cancelled:  the run was stopped; the verdict is of the best path so far;
+// - Invalid:    the mission could not be planned (the message says why); there is no verdict.
+enum class PlanStatus { ReadyToFly = 0, NotReady = 1, Unsafe = 2, Cancelled = 3, Invalid = 4 };
+const char* toString(PlanStatus s);  // "ready_to_fly", "not_ready", "unsafe", "cancelled", "invalid" (report.json)
+const char* headline(PlanStatus s);  // "Ready to fly", "Collision-free but NOT ready to fly", "UNSAFE", "Cancelled", "Invalid mission"
 
 // What one finding weighs: a note does not change the level; a requirement makes the plan NotReady; a safety
 // finding makes it Unsafe.
@@ -35,11 +39,11 @@ struct Finding {
 };
 
 struct Verdict {
-    VerdictLevel level = VerdictLevel::ReadyToFly;
+    PlanStatus level = PlanStatus::ReadyToFly;  // ReadyToFly, NotReady or Unsafe
     std::vector<Finding> findings;  // worst first within each kind, as added
 
     void add(Finding f);            // raises the level to what the finding weighs
-    bool readyToFly() const { return level == VerdictLevel::ReadyToFly; }
+    bool readyToFly() const { return level == PlanStatus::ReadyToFly; }
     // The findings of at least this severity, as sentences joined by "; ".
     std::string describe(FindingSeverity atLeast, size_t maxItems = 3) const;
 };
