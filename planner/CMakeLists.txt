@@ -28,6 +28,7 @@ add_library(fp_planner STATIC
   formation/HeadingTurn.cpp
   flight/FlightMetrics.cpp
   cost/RangeTerm.cpp
+  cost/TurnTerm.cpp
   cost/SafetyPairs.cpp
   cost/SafetyTerm.cpp
   cost/SeparationTerm.cpp

@@ -15,8 +15,8 @@ struct BenchmarkFunction : fp::Problem {
         lo.assign(dim, -b);
         hi.assign(dim, b);
     }
-    fp::CostBreakdown evaluate(const double* x) const override {
-        fp::CostBreakdown c;
+    fp::Fitness evaluate(const double* x) const override {
+        fp::Fitness c;
         for (size_t i = 0; i < dim; ++i) {
             if (kind == Sphere) c.total += x[i] * x[i];
             if (kind == Rastrigin) c.total += x[i] * x[i] - 10 * std::cos(2 * M_PI * x[i]) + 10;

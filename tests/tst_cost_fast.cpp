@@ -66,23 +66,23 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
         }
         FormationPath path;
         problem.decode(x.data(), path);
-        const CostBreakdown fast = problem.cost().evaluate(path), ref = problem.cost().evaluateReference(path);
+        const Fitness fast = problem.cost().evaluate(path), ref = problem.cost().evaluateReference(path);
         // Four lanes (AVX2, where the CPU has it) and two (SSE2) give the same sums bit for bit.
         allowCostAvx2(false);
-        const CostBreakdown narrow = problem.cost().evaluate(path);
+        const Fitness narrow = problem.cost().evaluate(path);
         allowCostAvx2(true);
         QVERIFY(narrow.total == fast.total);
-        QVERIFY(narrow.safe == fast.safe);
-        QVERIFY(narrow.alt == fast.alt);
+        QVERIFY(narrow.terms.value(kSafeTerm) == fast.terms.value(kSafeTerm));
+        QVERIFY(narrow.terms.value(kAltTerm) == fast.terms.value(kAltTerm));
         QVERIFY(narrow.violation == fast.violation);
         QVERIFY(narrow.bandViolationM == fast.bandViolationM);
-        QVERIFY2(std::abs(fast.safe - ref.safe) <= 1e-9 * std::max(1.0, std::abs(ref.safe)), qPrintable(QString("%1 vs %2").arg(fast.safe).arg(ref.safe)));
-        QVERIFY(std::abs(fast.mission - ref.mission) <= 1e-9 * std::max(1.0, std::abs(ref.mission)));
+        QVERIFY2(std::abs(fast.terms.value(kSafeTerm) - ref.terms.value(kSafeTerm)) <= 1e-9 * std::max(1.0, std::abs(ref.terms.value(kSafeTerm))), qPrintable(QString("%1 vs %2").arg(fast.terms.value(kSafeTerm)).arg(ref.terms.value(kSafeTerm))));
+        QVERIFY(std::abs(fast.terms.value(kMissionTerm) - ref.terms.value(kMissionTerm)) <= 1e-9 * std::max(1.0, std::abs(ref.terms.value(kMissionTerm))));
         // The nearest targets from the grid, the reference's deviations in its order (those certainly in the band
         // as the +0 they add): its sum bit for bit.
         const double insp = inspection.evaluate(path.drones), inspRef = inspection.evaluateReference(path.drones);
         QVERIFY2(insp == inspRef, qPrintable(QString("path %1: %2 vs %3").arg(i).arg(insp, 0, 'g', 17).arg(inspRef, 0, 'g', 17)));
-        QVERIFY(std::abs(fast.alt - ref.alt) <= 1e-9 * std::max(1.0, std::abs(ref.alt)));
+        QVERIFY(std::abs(fast.terms.value(kAltTerm) - ref.terms.value(kAltTerm)) <= 1e-9 * std::max(1.0, std::abs(ref.terms.value(kAltTerm))));
         // The altitude samples (on a DEM grid; on the analytic slope+hill, with or without its hill) add the
         // reference's terms in its order: its sums bit for bit.
         const AltitudeResult alt = problem.cost().altitude().evaluate(path.drones),
@@ -105,9 +105,9 @@ void compareOn(const Mission& m, int paths, std::uint64_t seed) {
             QVERIFY(r.violationM == exact.violationM);
             QCOMPARE(r.penetrates, exact.penetrates);
         }
-        withCollisions += ref.safe > 0;
-        withInspection += ref.mission > 0;
-        withAltitude += ref.alt > 0;
+        withCollisions += ref.terms.value(kSafeTerm) > 0;
+        withInspection += ref.terms.value(kMissionTerm) > 0;
+        withAltitude += ref.terms.value(kAltTerm) > 0;
     }
     // The comparison means something only where both terms are at work.
     QVERIFY2(withCollisions > paths / 4, qPrintable(QString::number(withCollisions)));

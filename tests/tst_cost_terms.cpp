@@ -1,10 +1,11 @@
 // Hand-computed checks of each branch of Eqs. 7-14 as ../shared/paper/NOTES.md reads them.
 #include "cost/AltitudeTerm.h"
-#include "base/CostBreakdown.h"
+#include "base/Fitness.h"
 #include "cost/InspectionTerm.h"
 #include "cost/PathCost.h"
 #include "cost/RangeTerm.h"
 #include "cost/SafetyTerm.h"
+#include "cost/TurnTerm.h"
 
 #include <QtTest>
 
@@ -164,16 +165,43 @@ private slots:
         FormationPath p;
         p.centroid = {V3(0, 0, 4.5), V3(5, 0, 6.0), V3(10, 0, 4.5)};
         buildFormationPath(*ws, p);
-        const CostBreakdown c = cost.evaluate(p);
-        QVERIFY(std::abs(c.range - 2.0 * pathLengthM(p.centroid)) < 1e-9);
-        QVERIFY(c.safe > 0);
+        const Fitness c = cost.evaluate(p);
+        QVERIFY(std::abs(c.terms.value(kRangeTerm) - 2.0 * pathLengthM(p.centroid)) < 1e-9);
+        QVERIFY(c.terms.value(kSafeTerm) > 0);
         QVERIFY(!c.feasible);
-        QVERIFY(std::abs(c.total - (c.range + c.safe + c.alt + c.mission)) < 1e-9);
+        QVERIFY(std::abs(c.total - (c.terms.value(kRangeTerm) + c.terms.value(kSafeTerm) + c.terms.value(kAltTerm) + c.terms.value(kMissionTerm))) < 1e-9);
         QVERIFY(c.fitness() > c.total + ws->weights.unsafePenalty - 1e-9);
     }
 
+    // cost_weights.turn: the plan-view heading change at each waypoint, the short way round, summed in degrees.
+    void turnTermOnAHandPath() {
+        // 90 left at (10, 0), 90 right at (10, 10), a vertical step at (20, 10) passed over, then 45 left: 225.
+        const std::vector<V3> path = {V3(0, 0, 4.5), V3(10, 0, 4.5), V3(10, 10, 4.5), V3(20, 10, 4.5), V3(20, 10, 6.0), V3(30, 20, 6.0)};
+        QVERIFY2(std::abs(pathTurnDeg(path) - 225.0) < 1e-9, qPrintable(QString::number(pathTurnDeg(path), 'g', 17)));
+        QCOMPARE(pathTurnDeg({V3(0, 0, 0), V3(5, 0, 1), V3(10, 0, 2)}), 0.0);               // straight, climbing
+        QVERIFY(std::abs(pathTurnDeg({V3(0, 0, 0), V3(5, 0, 0), V3(0, 0, 0)}) - 180.0) < 1e-9);  // doubling back
+        QCOMPARE(pathTurnDeg({V3(0, 0, 0), V3(5, 0, 0)}), 0.0);                             // one leg: no corner
+        QCOMPARE(pathTurnDeg({V3(0, 0, 0), V3(0, 0, 5), V3(0, 0, 9)}), 0.0);                // no heading at all
+
+        // In PathCost: a term named "turn", weighted, last in the total; with weight 0 not there at all.
+        auto ws = flatWorkspace({});
+        FormationPath p;
+        p.centroid = {V3(10, 10, 4.5), V3(40, 10, 4.5), V3(40, 40, 4.5)};  // one corner of 90 degrees
+        buildFormationPath(*ws, p);
+        const Fitness off = PathCost(ws).evaluate(p);
+        QVERIFY(!off.terms.has(kTurnTerm));
+        QCOMPARE(off.terms.size(), 4);
+        ws->weights.turn = 2.0;
+        const Fitness on = PathCost(ws).evaluate(p);
+        QCOMPARE(on.terms.size(), 5);
+        QCOMPARE(std::string(on.terms[4].name), std::string(kTurnTerm));
+        QVERIFY(std::abs(on.terms.value(kTurnTerm) - 2.0 * 90.0) < 1e-9);
+        QCOMPARE(on.total, off.total + on.terms.value(kTurnTerm));
+        for (int i = 0; i < 4; ++i) QCOMPARE(on.terms[i].value, off.terms[i].value);
+    }
+
     void feasibilityFirst() {
-        CostBreakdown safeLong, unsafeShort, unsafeShorter;
+        Fitness safeLong, unsafeShort, unsafeShorter;
         safeLong.total = 500;
         unsafeShort.total = 70;
         unsafeShort.feasible = false;
@@ -188,11 +216,11 @@ private slots:
 
     void aBetterPathNeverReadsWorseUnderTheCostItIsRankedBy() {
         // Issue 30: whatever betterThan prefers, rankedBy moves only from collision towards cost, and under one
-        // rankedBy the value never rises. Random breakdowns as the cost makes them (a collision-free path has no
+        // rankedBy the value never rises. Random fitnesses as the cost makes them (a collision-free path has no
         // violation; feasible is collision-free and in band), with ties on purpose.
         std::mt19937 rng(30);
         auto pick = [&](std::initializer_list<double> values) { return *(values.begin() + std::uniform_int_distribution<int>(0, int(values.size()) - 1)(rng)); };
-        std::vector<CostBreakdown> costs(400);
+        std::vector<Fitness> costs(400);
         for (auto& c : costs) {
             c.collisionFree = pick({0, 1}) > 0.5;
             c.violation = c.collisionFree ? 0.0 : pick({0.0, 0.5, 2.0, 7.0});
@@ -215,9 +243,9 @@ private slots:
         for (const auto& a : costs)
             for (const auto& b : costs) fitnessRises = fitnessRises || (betterThan(a, b) && a.fitness() > b.fitness());
         QVERIFY(fitnessRises);
-        CostBreakdown grazing;  // penetrates without length inside: a collision, ranked after any collision-free path
+        Fitness grazing;  // penetrates without length inside: a collision, ranked after any collision-free path
         grazing.feasible = grazing.collisionFree = false;
-        CostBreakdown over = grazing;
+        Fitness over = grazing;
         over.collisionFree = true;
         over.bandViolationM = 50.0;
         QVERIFY(betterThan(over, grazing) && !betterThan(grazing, over));
@@ -232,7 +260,7 @@ private slots:
         over.centroid = {V3(0, 0, 4.5), V3(10, 0, 7.0), V3(20, 0, 4.5)};       // climbs 2 m over the band
         through.centroid = {V3(40, 50, 4.5), V3(50, 50, 4.6), V3(60, 50, 4.5)}; // through the tree, in band
         for (FormationPath* p : {&inBand, &over, &through}) buildFormationPath(*ws, *p);
-        const CostBreakdown a = PathCost(ws).evaluate(inBand), b = PathCost(ws).evaluate(over), c = PathCost(ws).evaluate(through);
+        const Fitness a = PathCost(ws).evaluate(inBand), b = PathCost(ws).evaluate(over), c = PathCost(ws).evaluate(through);
         QVERIFY(a.feasible && a.collisionFree && a.bandViolationM == 0.0);
         QVERIFY(!b.feasible && b.collisionFree && b.bandViolationM > 0.0);
         QVERIFY(!c.feasible && !c.collisionFree);
@@ -241,7 +269,7 @@ private slots:
         QVERIFY(b.fitness() > b.total + ws->weights.unsafePenalty - 1e-9);
         // The paper's soft reading: only J_alt sees the band.
         ws->weights.altitudeBandIsConstraint = false;
-        const CostBreakdown soft = PathCost(ws).evaluate(over);
+        const Fitness soft = PathCost(ws).evaluate(over);
         QVERIFY(soft.feasible && soft.bandViolationM == 0.0);
         QVERIFY(std::abs(soft.total - b.total) < 1e-12);
     }

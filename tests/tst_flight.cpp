@@ -500,14 +500,14 @@ private slots:
         ws->landingHeadingRad = M_PI;
         ws->landingM = {10, 70};
         const std::vector<V3> centroid = {V3(10, 10, 4.5), V3(10, 40, 4.5), V3(10, 70, 4.5)};
-        const CostBreakdown crossing = PathCost(ws).evaluate(pathThrough(*ws, centroid));
+        const Fitness crossing = PathCost(ws).evaluate(pathThrough(*ws, centroid));
         QVERIFY(!crossing.feasible);
         QVERIFY(crossing.violation > 0.5);
         auto limited = std::make_shared<Workspace>(*ws);
         limited->flight.maxHeadingChangeDeg = 90;  // two steps of 90 degrees: the pair stays 4 cos(45) apart
-        const CostBreakdown turning = PathCost(limited).evaluate(pathThrough(*limited, centroid));
+        const Fitness turning = PathCost(limited).evaluate(pathThrough(*limited, centroid));
         QVERIFY2(turning.feasible, qPrintable(QString("collision-free %1, out of band %2 m, violation %3").arg(turning.collisionFree).arg(turning.bandViolationM).arg(turning.violation)));
-        QVERIFY(turning.safe < 1e-12);
+        QVERIFY(turning.terms.value(kSafeTerm) < 1e-12);
     }
 
     void aShortLegTurnsTheFormationLessThanALongOne() {

@@ -241,7 +241,7 @@ private slots:
             r.iteration = i;
             r.evaluations = i * 10;
             r.best.total = best;
-            r.best.range = best;
+            r.best.terms.add("range", best);
             r.best.feasible = true;
             r.meanFitness = best * 3;
             return r;

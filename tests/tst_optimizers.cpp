@@ -162,8 +162,8 @@ private slots:
         struct Trap : Problem {
             size_t dimension() const override { return 2; }
             void bounds(std::vector<double>& lo, std::vector<double>& hi) const override { lo = {-1, -1}; hi = {1, 1}; }
-            CostBreakdown evaluate(const double* x) const override {
-                CostBreakdown c;
+            Fitness evaluate(const double* x) const override {
+                Fitness c;
                 c.total = x[0] * x[0] + x[1] * x[1];
                 c.feasible = x[0] > 0.5;  // the unconstrained optimum (0, 0) is forbidden
                 c.violation = c.feasible ? 0 : 0.5 - x[0];

@@ -2,6 +2,7 @@
 #include "TestPaths.h"
 
 #include "cost/RangeTerm.h"
+#include "cost/TurnTerm.h"
 #include "formation/HeadingTurn.h"
 #include "geometry/SegmentCircle.h"
 #include "mission/MissionJson.h"
@@ -173,7 +174,7 @@ private slots:
         for (size_t k = 1; k < history.size(); ++k) penalisedRose = penalisedRose || history[k].best.fitness() > history[k - 1].best.fitness();
         QVERIFY(penalisedRose);
         // What betterThan ranks a best under, from its own fields: 2 in collision, 1 out of band, 0 feasible.
-        auto tier = [](const CostBreakdown& c) { return c.feasible ? 0 : !c.collisionFree || c.violation > 0 ? 2 : 1; };
+        auto tier = [](const Fitness& c) { return c.feasible ? 0 : !c.collisionFree || c.violation > 0 ? 2 : 1; };
         const char* tierName[] = {"cost", "band_violation_m", "collision_m"};
         const auto report = nlohmann::json::parse(planReportJson(m, r, {}));
         const auto& curve = report.at("best_cost_per_iteration");
@@ -292,6 +293,40 @@ private slots:
         QCOMPARE(a.cost.total, b.cost.total);
     }
 
+    // cost_weights.turn is optional and off by default: a file that says "turn": 0 plans as one without it, to
+    // the byte (report.json but its wall time, convergence.csv); a weight enters the cost and the report.
+    void theTurnWeightIsOffUnlessGiven() {
+        const Mission m = loadOrFail("tests/fixtures/small.mission.json");
+        nlohmann::json j = nlohmann::json::parse(missionToJsonText(m));
+        QVERIFY(!j["cost_weights"].contains("turn"));
+        j["cost_weights"]["turn"] = 0;
+        const MissionLoad zero = loadMissionText(j.dump(), "zero.json");
+        QVERIFY2(zero.ok, zero.errorString().c_str());
+        j["cost_weights"]["turn"] = 2.0;
+        const MissionLoad weighted = loadMissionText(j.dump(), "turn.json");
+        QVERIFY2(weighted.ok, weighted.errorString().c_str());
+        QCOMPARE(weighted.mission.weights.turn, 2.0);
+        PlanOptions o;
+        o.seed = 5;
+        o.threads = 1;
+        const PlanResult a = planMission(m, o), b = planMission(zero.mission, o), c = planMission(weighted.mission, o);
+        auto report = [&](const PlanResult& r) {
+            nlohmann::json k = nlohmann::json::parse(planReportJson(m, r, {}));
+            k.erase("wall_time_s");
+            return k.dump(1);
+        };
+        QCOMPARE(report(b), report(a));
+        QCOMPARE(convergenceCsv(b), convergenceCsv(a));
+        QVERIFY(!a.cost.terms.has("turn"));
+        QVERIFY(convergenceCsv(a).find("turn") == std::string::npos);
+        // Weighted: the term is in the cost, its column in convergence.csv, and it is what the turn measures.
+        QVERIFY(c.cost.terms.has("turn"));
+        QVERIFY(std::abs(c.cost.terms.value("turn") - 2.0 * pathTurnDeg(c.path.centroid)) < 1e-9 * std::max(1.0, c.cost.terms.value("turn")));
+        QVERIFY(nlohmann::json::parse(planReportJson(weighted.mission, c, {}))["cost"].contains("turn"));
+        QVERIFY(convergenceCsv(c).find(",mission,turn,") != std::string::npos);
+        QVERIFY(c.cost.total != a.cost.total);
+    }
+
     void aWallAcrossTheBoxIsReportedUnsafe() {
         const Mission m = loadOrFail("tests/fixtures/wall.mission.json");
         const PlanResult r = planMission(m);
@@ -328,7 +363,7 @@ private slots:
             QCOMPARE(seen[k].path.centroid.size(), size_t(m.waypoints + 2));
             QCOMPARE(seen[k].path.drones.size(), r.workspace->drones.size());
             // The decoded path is the one the report scores.
-            const CostBreakdown c = problem.cost().evaluate(seen[k].path);
+            const Fitness c = problem.cost().evaluate(seen[k].path);
             QVERIFY2(std::abs(c.fitness() - seen[k].report.best.fitness()) < 1e-9,
                      qPrintable(QString("report %1: %2 vs %3").arg(k).arg(c.fitness()).arg(seen[k].report.best.fitness())));
             if (k > 0) {

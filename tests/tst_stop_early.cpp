@@ -24,9 +24,11 @@ namespace {
 
 // Bit for bit, every field (a NaN equals a NaN with the same bits).
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool sameBreakdown(const CostBreakdown& a, const CostBreakdown& b) {
-    return sameBits(a.range, b.range) && sameBits(a.safe, b.safe) && sameBits(a.alt, b.alt) && sameBits(a.mission, b.mission) &&
-           sameBits(a.total, b.total) && sameBits(a.violation, b.violation) && sameBits(a.bandViolationM, b.bandViolationM) &&
+bool sameFitness(const Fitness& a, const Fitness& b) {
+    if (a.terms.size() != b.terms.size()) return false;
+    for (int i = 0; i < a.terms.size(); ++i)
+        if (std::strcmp(a.terms[i].name, b.terms[i].name) != 0 || !sameBits(a.terms[i].value, b.terms[i].value)) return false;
+    return sameBits(a.total, b.total) && sameBits(a.violation, b.violation) && sameBits(a.bandViolationM, b.bandViolationM) &&
            a.feasible == b.feasible && a.collisionFree == b.collisionFree && sameBits(a.unsafePenalty, b.unsafePenalty) &&
            a.abandoned == b.abandoned;
 }
@@ -37,7 +39,7 @@ public:
     explicit Recording(const Problem& inner) : inner_(inner) {}
     size_t dimension() const override { return inner_.dimension(); }
     void bounds(std::vector<double>& lo, std::vector<double>& hi) const override { inner_.bounds(lo, hi); }
-    CostBreakdown evaluate(const double* x) const override {
+    Fitness evaluate(const double* x) const override {
         points.emplace_back(x, x + dimension());
         return inner_.evaluate(x);
     }
@@ -47,7 +49,7 @@ private:
     const Problem& inner_;
 };
 
-QString describe(const CostBreakdown& c) {
+QString describe(const Fitness& c) {
     return QString("%1, violation %2 m, out of band %3 m, J %4")
         .arg(c.feasible ? "feasible" : "infeasible").arg(c.violation, 0, 'g', 17).arg(c.bandViolationM, 0, 'g', 17).arg(c.total, 0, 'g', 17);
 }
@@ -85,7 +87,7 @@ void everyPairOn(const Mission& m, int count, std::uint64_t seed) {
     const PathProblem problem(ws, m.waypoints);
     QVERIFY(problem.cost().stopsEarly());
     const std::vector<std::vector<double>> points = mixedPoints(problem, count, seed);
-    std::vector<CostBreakdown> full;
+    std::vector<Fitness> full;
     for (const auto& x : points) full.push_back(problem.evaluate(x.data()));
     int feasible = 0;
     for (const auto& c : full) feasible += c.feasible;
@@ -94,8 +96,8 @@ void everyPairOn(const Mission& m, int count, std::uint64_t seed) {
     int abandonedFeasible = 0, abandonedInfeasible = 0, beatFeasible = 0, beatInfeasible = 0;
     for (size_t i = 0; i < points.size(); ++i)
         for (size_t j = 0; j < points.size(); ++j) {
-            const CostBreakdown& bound = full[j];
-            const CostBreakdown r = problem.evaluateAgainst(points[i].data(), bound);
+            const Fitness& bound = full[j];
+            const Fitness r = problem.evaluateAgainst(points[i].data(), bound);
             const bool wins = betterThan(full[i], bound);
             if (r.abandoned) {
                 QVERIFY2(betterThan(bound, full[i]), qPrintable(QString("path %1 abandoned against path %2's cost, which does not beat it: %3 vs %4")
@@ -103,7 +105,7 @@ void everyPairOn(const Mission& m, int count, std::uint64_t seed) {
                 (bound.feasible ? abandonedFeasible : abandonedInfeasible) += 1;
                 continue;
             }
-            QVERIFY2(sameBreakdown(r, full[i]), qPrintable(QString("path %1 against %2: %3 vs %4").arg(i).arg(j)
+            QVERIFY2(sameFitness(r, full[i]), qPrintable(QString("path %1 against %2: %3 vs %4").arg(i).arg(j)
                                                                   .arg(r.total, 0, 'g', 17).arg(full[i].total, 0, 'g', 17)));
             if (wins) (bound.feasible ? beatFeasible : beatInfeasible) += 1;
         }
@@ -118,9 +120,9 @@ public:
     explicit Counting(const Problem& inner) : inner_(inner) {}
     size_t dimension() const override { return inner_.dimension(); }
     void bounds(std::vector<double>& lo, std::vector<double>& hi) const override { inner_.bounds(lo, hi); }
-    CostBreakdown evaluate(const double* x) const override { return inner_.evaluate(x); }
-    CostBreakdown evaluateAgainst(const double* x, const CostBreakdown& bound) const override {
-        const CostBreakdown c = inner_.evaluateAgainst(x, bound);
+    Fitness evaluate(const double* x) const override { return inner_.evaluate(x); }
+    Fitness evaluateAgainst(const double* x, const Fitness& bound) const override {
+        const Fitness c = inner_.evaluateAgainst(x, bound);
         ++against;
         if (c.abandoned) ++abandoned;
         return c;
@@ -138,6 +140,12 @@ class TestStopEarly : public QObject {
 private slots:
     void everyPairOnTheSample() { everyPairOn(sampleMission(), 60, 1); }
     void everyPairOnAnOrchardBlock() { everyPairOn(makeOrchardBlockMission(2000, 3), 40, 3); }
+    // With the optional turn term weighted (the last of the sum), stopping early still loses nothing.
+    void everyPairOnTheSampleWithTurnWeighted() {
+        Mission m = sampleMission();
+        m.weights.turn = 0.5;
+        everyPairOn(m, 60, 2);
+    }
     void everyPairOnTheAnalyticOrchard() {
         REQUIRE_SHARED();
         const MissionLoad l = loadMissionFile(sharedPath("scenes/orchard.json").toStdString());
@@ -153,18 +161,18 @@ private slots:
         const PathProblem problem(std::make_shared<const Workspace>(ws), sampleMission().waypoints);
         QVERIFY(!problem.cost().stopsEarly());
         for (const auto& x : mixedPoints(problem, 8, 4)) {
-            CostBreakdown bound;  // feasible, total 0: every path is hopeless against it
+            Fitness bound;  // feasible, total 0: every path is hopeless against it
             QVERIFY(!problem.evaluateAgainst(x.data(), bound).abandoned);
         }
         // And an abandoned bound (no cost known) is never taken for one.
         const PathProblem fine(workspaceOf(sampleMission()), sampleMission().waypoints);
-        const CostBreakdown unknown = abandonedCost();
-        for (const auto& x : mixedPoints(fine, 8, 5)) QVERIFY(sameBreakdown(fine.evaluateAgainst(x.data(), unknown), fine.evaluate(x.data())));
+        const Fitness unknown = abandonedCost();
+        for (const auto& x : mixedPoints(fine, 8, 5)) QVERIFY(sameFitness(fine.evaluateAgainst(x.data(), unknown), fine.evaluate(x.data())));
     }
 
     void abandonedNeverWins() {
-        const CostBreakdown hopeless = abandonedCost();
-        CostBreakdown worst;
+        const Fitness hopeless = abandonedCost();
+        Fitness worst;
         worst.feasible = false;
         worst.violation = 1e300;
         worst.total = 1e300;
@@ -204,10 +212,10 @@ private slots:
         QCOMPARE(b.evaluations, a.evaluations);
         QCOMPARE(b.history.size(), a.history.size());
         for (size_t t = 0; t < a.history.size(); ++t) {
-            QVERIFY2(sameBreakdown(b.history[t].best, a.history[t].best), qPrintable(QString("iteration %1").arg(t)));
+            QVERIFY2(sameFitness(b.history[t].best, a.history[t].best), qPrintable(QString("iteration %1").arg(t)));
             QVERIFY(std::isfinite(a.history[t].meanFitness));
         }
-        QVERIFY(sameBreakdown(b.best, a.best));
+        QVERIFY(sameFitness(b.best, a.best));
         QVERIFY(b.bestX == a.bestX);
         QVERIFY(a.best.feasible);
         // Every evaluation after the first population went through evaluateAgainst; a fair share stopped early,

@@ -45,7 +45,7 @@ FormationPath path(const Workspace& ws, std::vector<Eigen::Vector3d> free) {
 }
 
 Verdict judge(const Workspace& ws, const FormationPath& p, const RouteResult* route = nullptr) {
-    CostBreakdown cost;  // collision-free as far as the cost is concerned: the audit decides here
+    Fitness cost;  // collision-free as far as the cost is concerned: the audit decides here
     return judgePlan(ws, auditPlan(ws, p), cost, route);
 }
 
@@ -142,7 +142,7 @@ private slots:
         const auto ws = workspaceOf(m);
         const FormationPath through = path(*ws, {{30, 30, 4.5}, {50, 30, 4.5}, {70, 30, 4.5}});
         const AuditResult a = auditPlan(*ws, through);
-        const Verdict v = judgePlan(*ws, a, CostBreakdown{}, nullptr);
+        const Verdict v = judgePlan(*ws, a, Fitness{}, nullptr);
         const Finding* f = first(v, "collision");
         QVERIFY(f);
         QVERIFY2(QString::fromStdString(f->message).contains("enters pine B's safety cylinder"), f->message.c_str());
@@ -160,7 +160,7 @@ private slots:
             QVERIFY2(!QString::fromStdString(x.message).contains(QRegularExpression("obstacle [0-9]")), x.message.c_str());
         // The unnamed obstacle, row 2: "obstacle 2", never its index 1.
         const FormationPath unnamed = path(*ws, {{25, 20, 4.5}, {40, 6, 4.5}, {60, 15, 4.5}});
-        const Verdict u = judgePlan(*ws, auditPlan(*ws, unnamed), CostBreakdown{}, nullptr);
+        const Verdict u = judgePlan(*ws, auditPlan(*ws, unnamed), Fitness{}, nullptr);
         const Finding* g = first(u, "collision");
         QVERIFY(g);
         QVERIFY2(QString::fromStdString(g->message).contains("enters obstacle 2's safety cylinder"), g->message.c_str());
@@ -192,7 +192,7 @@ private slots:
 
     void theCostsOwnCollisionMakesItUnsafeEvenIfTheAuditMissedIt() {
         auto ws = handWorkspace();
-        CostBreakdown cost;
+        Fitness cost;
         cost.collisionFree = cost.feasible = false;
         cost.violation = 0.3;
         const Verdict v = judgePlan(*ws, auditPlan(*ws, path(*ws, {{30, 30, 4.5}, {50, 30, 4.5}, {70, 30, 4.5}})), cost, nullptr);
@@ -264,7 +264,7 @@ private slots:
         FormationPath p;
         p.centroid = {{10, 30, 4.5}, {20, 30, 4.5}, {30, 30, 4.5}, {25, 35, 4.5}, {25, 25, 4.5}, {60, 30, 4.5}, {90, 30, 4.5}};
         QVERIFY(hasSelfCrossing(p.centroid));
-        CostBreakdown cost = problem.evaluatePath(p);
+        Fitness cost = problem.evaluatePath(p);
         const double before = cost.total;
         QVERIFY(untanglePath(problem, p, cost) >= 1);
         QVERIFY(!hasSelfCrossing(p.centroid));

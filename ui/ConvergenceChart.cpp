@@ -128,7 +128,7 @@ void ConvergenceChart::updateLegend() {
     for (const Run& r : runs_) {
         QString label = r.label;
         if (!r.reports.empty()) {
-            const CostBreakdown& b = r.reports.back().best;
+            const Fitness& b = r.reports.back().best;
             label += b.rankedBy() == RankedBy::Cost           ? tr(": best %1").arg(b.rankedValue(), 0, 'f', 2)
                      : b.rankedBy() == RankedBy::BandViolation ? tr(": best %1 m outside the band").arg(b.rankedValue(), 0, 'f', 2)
                                                                : tr(": best %1 m in collision").arg(b.rankedValue(), 0, 'f', 2);
@@ -212,8 +212,7 @@ void ConvergenceChart::flush() {
                    rankedBy == RankedBy::Cost            ? tr("Best %1 (feasible)").arg(last.best.rankedValue(), 0, 'f', 3)
                    : rankedBy == RankedBy::BandViolation ? tr("Best %1 m outside the band (cost %2)").arg(last.best.rankedValue(), 0, 'f', 3).arg(last.best.total, 0, 'f', 2)
                                                          : tr("Best %1 m in collision: UNSAFE (cost %2)").arg(last.best.rankedValue(), 0, 'f', 3).arg(last.best.total, 0, 'f', 2),
-                   tr("range %1, safe %2, altitude %3, mission %4").arg(last.best.range, 0, 'f', 2).arg(last.best.safe, 0, 'f', 2)
-                       .arg(last.best.alt, 0, 'f', 2).arg(last.best.mission, 0, 'f', 2)};
+                   termsText(last.best.terms)};
     showTerms();
     updateLegend();
 }
@@ -228,6 +227,13 @@ void ConvergenceChart::showTerms() {
 }
 
 QString ConvergenceChart::termsShown() const { return terms_->text(); }
+
+QString ConvergenceChart::termsText(const FitnessTerms& terms) {
+    QStringList parts;
+    for (const FitnessTerm& t : terms)
+        parts << QString("%1 %2").arg(std::strcmp(t.name, "alt") == 0 ? tr("altitude") : QString::fromUtf8(t.name)).arg(t.value, 0, 'f', 2);
+    return parts.join(", ");
+}
 
 void ConvergenceChart::resizeEvent(QResizeEvent* e) {
     QWidget::resizeEvent(e);
@@ -263,13 +269,20 @@ bool ConvergenceChart::exportCsv(const QString& path, QString* error) const {
         return false;
     }
     // best is under ranked_by (convergence.csv's columns).
-    f.write("run,iteration,evaluations,ranked_by,best,mean,range,safe,alt,mission,feasible\n");
+    // One column per term, named as the first run's cost names them.
+    FitnessTerms names;
     for (const auto& run : runs_)
-        for (const auto& r : run.reports)
-            f.write(QString("%1,%2,%3,%4,%5,%6,%7,%8,%9,%10,%11\n").arg(run.label).arg(r.iteration).arg(r.evaluations)
-                        .arg(toString(r.best.rankedBy())).arg(r.best.rankedValue(), 0, 'f', 6).arg(r.meanFitness, 0, 'f', 6).arg(r.best.range, 0, 'f', 6)
-                        .arg(r.best.safe, 0, 'f', 6).arg(r.best.alt, 0, 'f', 6).arg(r.best.mission, 0, 'f', 6)
-                        .arg(r.best.feasible ? 1 : 0).toUtf8());
+        if (!run.reports.empty() && names.size() == 0) names = run.reports.front().best.terms;
+    QString header = "run,iteration,evaluations,ranked_by,best,mean";
+    for (const FitnessTerm& t : names) header += QString(",") + t.name;
+    f.write((header + ",feasible\n").toUtf8());
+    for (const auto& run : runs_)
+        for (const auto& r : run.reports) {
+            QString row = QString("%1,%2,%3,%4,%5,%6").arg(run.label).arg(r.iteration).arg(r.evaluations)
+                              .arg(toString(r.best.rankedBy())).arg(r.best.rankedValue(), 0, 'f', 6).arg(r.meanFitness, 0, 'f', 6);
+            for (const FitnessTerm& t : names) row += QString(",%1").arg(r.best.terms.value(t.name), 0, 'f', 6);
+            f.write((row + QString(",%1\n").arg(r.best.feasible ? 1 : 0)).toUtf8());
+        }
     return true;
 }
 

@@ -18,7 +18,7 @@ class QTimer;
 namespace fp {
 
 // Best cost (left axis) and the swarm's mean (right, log axis) per iteration as they arrive, batched on a timer so the GUI redraws ten times a second
-// whatever the optimiser's pace; the axes follow the data; the best's four cost terms and the pace are shown
+// whatever the optimiser's pace; the axes follow the data; the best's cost terms and the pace are shown
 // beside it. Earlier runs stay on the chart, faded, for comparison; the chart exports to PNG, SVG and CSV.
 class ConvergenceChart : public QWidget {
     Q_OBJECT
@@ -37,6 +37,9 @@ public:
     // The text under the chart as shown (kTermsLines lines, each cut to the width) and in full (its tooltip).
     QString termsShown() const;
     static constexpr int kTermsLines = 3;
+    // A cost's terms as the app shows them: "range 12.30, safe 0.00, altitude 1.25, mission 3.10" (the cost's
+    // names, "alt" spelt out), in the cost's order.
+    static QString termsText(const FitnessTerms& terms);
     double xAxisMax() const;
     double yAxisMin() const;
     double yAxisMax() const;

@@ -415,7 +415,7 @@ QString findingsList(const Verdict& v) {
 
 void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
     const AuditResult& a = r->audit;
-    const CostBreakdown& c = r->cost;
+    const Fitness& c = r->cost;
     // The verdict's headline in the colour of its level: green ready, amber not ready, red unsafe.
     const char* colour = r->status == PlanStatus::ReadyToFly ? "#1a7f1a" : r->status == PlanStatus::NotReady ? "#b06000" : "#c02020";
     // J and its terms; an infeasible path is ranked first by what makes it so (the chart's best), named as the
@@ -424,11 +424,11 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
                             : c.rankedBy() == RankedBy::BandViolation
                                 ? tr("; not feasible: ranked first by its %1 m outside the altitude band (summed over the samples)").arg(c.rankedValue(), 0, 'f', 3)
                                 : tr("; not feasible: ranked first by its %1 m in collision (inside safety cylinders, under the ground, between drones)").arg(c.rankedValue(), 0, 'f', 3);
-    results_->setText(tr("<b><font color=\"%16\">%1</font></b><br>%2<br><br>Cost %3: range %4, safe %5, altitude %6, mission %7%17<br>"
-                         "Centroid path %8 m (horizontal %9 m)<br>Least clearance %10 m beyond the safe radius<br>Height above terrain %11 .. %12 m%13<br>"
-                         "%14 evaluations in %15 s")
+    results_->setText(tr("<b><font color=\"%13\">%1</font></b><br>%2<br><br>Cost %3: %4%14<br>"
+                         "Centroid path %5 m (horizontal %6 m)<br>Least clearance %7 m beyond the safe radius<br>Height above terrain %8 .. %9 m%10<br>"
+                         "%11 evaluations in %12 s")
                           .arg(QString(headline(r->status)).toUpper(), (appTerms(r->message) + findingsList(r->verdict)).toHtmlEscaped().replace("\n", "<br>"))
-                          .arg(c.total, 0, 'f', 3).arg(c.range, 0, 'f', 2).arg(c.safe, 0, 'f', 2).arg(c.alt, 0, 'f', 2).arg(c.mission, 0, 'f', 2)
+                          .arg(c.total, 0, 'f', 3).arg(ConvergenceChart::termsText(c.terms))
                           .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
                           .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
                           .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2).arg(QString(colour))

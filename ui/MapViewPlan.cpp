@@ -57,7 +57,7 @@ void MapView::drawPreview() {
     const Workspace& ws = *preview_->workspace;
     const FormationPath& path = preview_->path;
     auto scenePt = [&](const Eigen::Vector3d& p) { return sceneFromGeo(ws.frame.toGeo(p.head<2>())); };
-    const CostBreakdown& b = preview_->report.best;
+    const Fitness& b = preview_->report.best;
     const QString tip = tr("Best so far, iteration %1: %2")
                             .arg(preview_->report.iteration)
                             .arg(b.rankedBy() == RankedBy::Cost            ? tr("cost %1").arg(b.rankedValue(), 0, 'f', 3)

@@ -25,7 +25,7 @@ namespace {
 // band is a constraint, inside it at the cost's samples or not (the soft band is only a term of the cost). Not
 // the verdict, which after the run audits every leg and flies the plan (issue 30: progress said "ready" beside a
 // verdict of NOT ready). One width, so the columns stay put.
-const char* costJudgement(const fp::CostBreakdown& c, bool bandIsConstraint) {
+const char* costJudgement(const fp::Fitness& c, bool bandIsConstraint) {
     if (!c.collisionFree) return "(UNSAFE)            ";
     if (!bandIsConstraint) return "(clear)             ";
     if (c.bandViolationM > 0) return "(clear, out of band)";

@@ -1,6 +1,7 @@
 #include "cost/PathCost.h"
 
 #include "cost/RangeTerm.h"
+#include "cost/TurnTerm.h"
 
 #include <cmath>
 
@@ -11,16 +12,17 @@ PathCost::PathCost(std::shared_ptr<const Workspace> ws)
       inspection_(*ws_), separation_(*ws_) {
     const CostWeights& w = ws_->weights;
     auto weight = [](double v) { return v >= 0 && std::isfinite(v); };
-    stopsEarly_ = weight(w.range) && weight(w.safe) && weight(w.alt) && weight(w.mission);
+    stopsEarly_ = weight(w.range) && weight(w.safe) && weight(w.alt) && weight(w.mission) && weight(w.turn);
+    withTurn_ = w.turn != 0.0;
     for (const Obstacle& o : ws_->obstacles) stopsEarly_ = stopsEarly_ && o.danger >= 0;
 }
 
-CostBreakdown PathCost::evaluate(const FormationPath& path) const {
+Fitness PathCost::evaluate(const FormationPath& path) const {
     thread_local std::vector<int> near;
     return combine(path, safety_.evaluate(path.drones, near), inspection_.evaluate(path.drones), altitude_.evaluate(path.drones));
 }
 
-CostBreakdown PathCost::evaluateReference(const FormationPath& path) const {
+Fitness PathCost::evaluateReference(const FormationPath& path) const {
     std::vector<int> near;
     return combine(path, safety_.evaluateReference(path.drones, near), inspection_.evaluateReference(path.drones),
                    altitude_.evaluateReference(path.drones));
@@ -28,13 +30,15 @@ CostBreakdown PathCost::evaluateReference(const FormationPath& path) const {
 
 double PathCost::rangeCost(const FormationPath& path) const { return ws_->weights.range * pathLengthM(path.centroid); }
 
-CostBreakdown PathCost::evaluateAgainst(FormationPath& path, const CostBreakdown& bound,
-                                        const std::function<void(FormationPath&)>& buildDrones) const {
+double PathCost::turnCost(const FormationPath& path) const { return withTurn_ ? ws_->weights.turn * pathTurnDeg(path.centroid) : 0.0; }
+
+Fitness PathCost::evaluateAgainst(FormationPath& path, const Fitness& bound,
+                                  const std::function<void(FormationPath&)>& buildDrones) const {
     if (!stopsEarly_ || bound.abandoned) {
         if (buildDrones) buildDrones(path);
         return evaluate(path);
     }
-    const CostBreakdown hopeless = abandonedCost();
+    const Fitness hopeless = abandonedCost();
     // The terms cheapest first, near enough (separation costs less than safety but seldom decides). What each test
     // knows is a lower bound on the path's total (the sums as combine takes them: range + safe, then + alt, then
     // + mission) or on its violation ((safety + ground) + separation), or that it is infeasible; against a
@@ -62,23 +66,31 @@ CostBreakdown PathCost::evaluateAgainst(FormationPath& path, const CostBreakdown
     const AltitudeResult a = altitude_.evaluate(path.drones);
     // Everything but the mission term: exact but for the total, which the mission term can only raise (x + 0 is
     // x here), so if the bound beats this it beats the path.
-    if (betterThan(bound, combine(range, apart, s, 0.0, a))) return hopeless;
-    return combine(range, apart, s, inspection_.evaluate(path.drones), a);
+    const double turn = turnCost(path);
+    if (betterThan(bound, combine(range, turn, apart, s, 0.0, a))) return hopeless;
+    return combine(range, turn, apart, s, inspection_.evaluate(path.drones), a);
 }
 
-CostBreakdown PathCost::combine(const FormationPath& path, const SafetyResult& s, double inspection, const AltitudeResult& a) const {
-    return combine(rangeCost(path), separation_.evaluate(path.drones), s, inspection, a);
+Fitness PathCost::combine(const FormationPath& path, const SafetyResult& s, double inspection, const AltitudeResult& a) const {
+    return combine(rangeCost(path), turnCost(path), separation_.evaluate(path.drones), s, inspection, a);
 }
 
-CostBreakdown PathCost::combine(double range, const SeparationResult& apart, const SafetyResult& s, double inspection,
-                                const AltitudeResult& a) const {
+Fitness PathCost::combine(double range, double turn, const SeparationResult& apart, const SafetyResult& s, double inspection,
+                          const AltitudeResult& a) const {
     const CostWeights& w = ws_->weights;
-    CostBreakdown c;
-    c.range = range;
-    c.safe = w.safe * (s.cost + apart.deficitM);
-    c.alt = w.alt * a.cost;
-    c.mission = w.mission * inspection;
-    c.total = c.range + c.safe + c.alt + c.mission;
+    Fitness c;
+    const double safe = w.safe * (s.cost + apart.deficitM);
+    const double alt = w.alt * a.cost;
+    const double mission = w.mission * inspection;
+    c.terms.add(kRangeTerm, range);
+    c.terms.add(kSafeTerm, safe);
+    c.terms.add(kAltTerm, alt);
+    c.terms.add(kMissionTerm, mission);
+    c.total = range + safe + alt + mission;
+    if (withTurn_) {
+        c.terms.add(kTurnTerm, turn);
+        c.total += turn;
+    }
     c.collisionFree = !s.penetrates && !a.touchesGround && !apart.overlaps;
     // The band as a constraint (the default): outside it a plan is infeasible, ranked after every collision-free
     // plan inside it; the soft reading (the paper's) leaves it to J_alt.

@@ -66,6 +66,7 @@ struct CostWeights {
     double safe = 100.0;
     double alt = 10.0;
     double mission = 1.0;
+    double turn = 0.0;              // per degree the centroid's path turns (cost/TurnTerm.h; not the paper's): 0 leaves it out
     double unsafePenalty = 1000.0;  // added to the scalar fitness of an unsafe path, so curves show the jump
     double safetyMarginM = 0.05;    // scored clearance beyond the safe radius, so 8-decimal rounding cannot tip a leg over
     // The altitude band as a constraint in the feasibility-first comparison (a plan outside it loses to any plan

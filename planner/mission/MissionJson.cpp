@@ -301,13 +301,14 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
             m.weights.safe = f.number(*w, p, "safe", m.weights.safe, false, fix);
             m.weights.alt = f.number(*w, p, "alt", m.weights.alt, false, fix);
             m.weights.mission = f.number(*w, p, "mission", m.weights.mission, false, fix);
+            m.weights.turn = f.number(*w, p, "turn", m.weights.turn, false, "give a weight per degree of turn >= 0 (0: off).");
             m.weights.unsafePenalty = f.number(*w, p, "unsafe_penalty", m.weights.unsafePenalty, false, fix);
             m.weights.safetyMarginM = f.number(*w, p, "safety_margin_m", m.weights.safetyMarginM, false, "give metres >= 0.");
             const std::string band = f.string(*w, p, "altitude_band", "constraint", false);
             if (band == "constraint" || band == "soft") m.weights.altitudeBandIsConstraint = band == "constraint";
             else f.error(p + "/altitude_band", "unknown reading \"" + band + "\" of the altitude band.",
                          "use \"constraint\" (a plan outside the band loses to any inside it) or \"soft\" (the paper: a penalty only).");
-            f.warnUnknown(*w, p, {"range", "safe", "alt", "mission", "unsafe_penalty", "safety_margin_m", "altitude_band"});
+            f.warnUnknown(*w, p, {"range", "safe", "alt", "mission", "turn", "unsafe_penalty", "safety_margin_m", "altitude_band"});
         }
         m.waypoints = f.integer(root, "", "waypoints", m.waypoints, false, "give the number of free waypoints, e.g. 10.");
         m.seedRoute = f.boolean(root, "", "seed_route", m.seedRoute);
@@ -421,6 +422,7 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
                             {"mission", m.weights.mission}, {"unsafe_penalty", m.weights.unsafePenalty},
                             {"safety_margin_m", m.weights.safetyMarginM},
                             {"altitude_band", m.weights.altitudeBandIsConstraint ? "constraint" : "soft"}};
+    if (m.weights.turn != 0.0) root["cost_weights"]["turn"] = m.weights.turn;  // off: files stay as they were
     ordered_json opt = {{"algorithm", m.optimizer.algorithm}, {"particles", m.optimizer.particles},
                 {"iterations", m.optimizer.iterations}, {"threads", m.optimizer.threads}};
     ordered_json params = ordered_json::parse(m.optimizer.paramsJson, nullptr, false);

@@ -221,7 +221,7 @@ struct Checker {
         validateFlight(m.flight, [this](const std::string& f, const std::string& msg, const std::string& fix) { err(f, msg, fix); });
         if (m.optimizer.threads < 0) err("/optimizer/threads", "thread count must be >= 0.", "use 0 for all cores.");
         const CostWeights& w = m.weights;
-        for (auto [v, k] : {std::pair{w.range, "range"}, {w.safe, "safe"}, {w.alt, "alt"}, {w.mission, "mission"},
+        for (auto [v, k] : {std::pair{w.range, "range"}, {w.safe, "safe"}, {w.alt, "alt"}, {w.mission, "mission"}, {w.turn, "turn"},
                             {w.unsafePenalty, "unsafe_penalty"}, {w.safetyMarginM, "safety_margin_m"}})
             if (v < 0) err(std::string("/cost_weights/") + k, "must be >= 0, got " + fmt(v) + ".", "use a non-negative value.");
             else range(v, 0, std::string(k) == "unsafe_penalty" ? kMaxPenalty : std::string(k) == "safety_margin_m" ? kMaxSafeRadiusM : kMaxWeight,

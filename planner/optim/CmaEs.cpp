@@ -96,7 +96,7 @@ OptimizerResult CmaEs::run(const Problem& problem, const std::vector<std::vector
     RunTracker run(problem, control);
     std::vector<std::vector<double>> xs(static_cast<size_t>(lambda));
     std::vector<VectorXd> us(static_cast<size_t>(lambda), VectorXd(n));
-    std::vector<CostBreakdown> cost;
+    std::vector<Fitness> cost;
     // Generation 0 is the start point itself, so every optimiser's curve begins where its start was.
     {
         std::vector<std::vector<double>> first{toX(mean)};

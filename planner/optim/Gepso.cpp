@@ -129,10 +129,10 @@ OptimizerResult Gepso::run(const Problem& problem, const std::vector<std::vector
         }
 
     RunTracker run(problem, control);
-    std::vector<CostBreakdown> cost(np);
+    std::vector<Fitness> cost(np);
     run.evaluate(x, cost);
     std::vector<std::vector<double>> pBest = x;
-    std::vector<CostBreakdown> pBestCost = cost;
+    std::vector<Fitness> pBestCost = cost;
     // The global best is updated once per iteration, after the whole swarm has moved (pseudo-code line 22).
     std::vector<double> gBest = run.bestX();
     run.endIteration(0, meanFitness(cost));

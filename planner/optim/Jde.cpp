@@ -47,7 +47,7 @@ OptimizerResult Jde::run(const Problem& problem, const std::vector<std::vector<d
     std::vector<std::vector<double>> x = initialPopulation(lo, hi, startPoints, np, rng), trial = x;
     std::vector<double> F(np, p_.initialF), CR(np, p_.initialCr), trialF(np), trialCr(np);
     RunTracker run(problem, control);
-    std::vector<CostBreakdown> cost, trialCost;
+    std::vector<Fitness> cost, trialCost;
     run.evaluate(x, cost);
     run.endIteration(0, meanFitness(cost));
     for (int t = 1; t <= p_.iterations && run.mayContinue(np); ++t) {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "base/CostBreakdown.h"
+#include "base/Fitness.h"
 #include "optim/Problem.h"
 
 #include <cstdint>
@@ -16,7 +16,7 @@ class ThreadPool;
 struct IterationReport {
     int iteration = 0;           // 1-based
     long evaluations = 0;        // so far
-    CostBreakdown best;          // the best so far (never worse than the previous report's)
+    Fitness best;          // the best so far (never worse than the previous report's)
     double meanFitness = 0.0;    // the population this iteration
 };
 
@@ -39,7 +39,7 @@ struct RunControl {
 
 struct OptimizerResult {
     std::vector<double> bestX;
-    CostBreakdown best;
+    Fitness best;
     int iterations = 0;
     long evaluations = 0;
     bool cancelled = false;
@@ -58,8 +58,8 @@ public:
 
 // Evaluates a batch of points, in parallel where control has a pool; results by index. With bounds (one a point)
 // and control.stopHopelessEvaluations, point i through evaluateAgainst(bounds[i]).
-void evaluateBatch(const Problem& problem, const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out,
-                   const RunControl& control, const std::vector<CostBreakdown>* bounds = nullptr);
+void evaluateBatch(const Problem& problem, const std::vector<std::vector<double>>& points, std::vector<Fitness>& out,
+                   const RunControl& control, const std::vector<Fitness>* bounds = nullptr);
 
 // Builds an optimiser by name ("gepso", ...) from a JSON object of its parameters; on failure returns null and
 // says which parameter is wrong and why.

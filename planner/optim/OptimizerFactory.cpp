@@ -10,8 +10,8 @@
 
 namespace fp {
 
-void evaluateBatch(const Problem& problem, const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out,
-                   const RunControl& control, const std::vector<CostBreakdown>* bounds) {
+void evaluateBatch(const Problem& problem, const std::vector<std::vector<double>>& points, std::vector<Fitness>& out,
+                   const RunControl& control, const std::vector<Fitness>* bounds) {
     out.resize(points.size());
     const bool against = bounds && control.stopHopelessEvaluations;
     auto body = [&](size_t i) { out[i] = against ? problem.evaluateAgainst(points[i].data(), (*bounds)[i]) : problem.evaluate(points[i].data()); };

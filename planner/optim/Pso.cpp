@@ -54,10 +54,10 @@ OptimizerResult Pso::run(const Problem& problem, const std::vector<std::vector<d
     for (auto& vi : v)
         for (size_t k = 0; k < dim; ++k) vi[k] = rng.uniform(-1.0, 1.0) * p_.initialVelocityFraction * (hi[k] - lo[k]);
     RunTracker run(problem, control);
-    std::vector<CostBreakdown> cost;
+    std::vector<Fitness> cost;
     run.evaluate(x, cost);
     std::vector<std::vector<double>> pBest = x;
-    std::vector<CostBreakdown> pBestCost = cost;
+    std::vector<Fitness> pBestCost = cost;
     std::vector<double> gBest = run.bestX();
     run.endIteration(0, meanFitness(cost));
     for (int t = 1; t <= p_.iterations && run.mayContinue(np); ++t) {
@@ -96,8 +96,8 @@ public:
         lower.assign(dimension(), -M_PI / 2);
         upper.assign(dimension(), M_PI / 2);
     }
-    CostBreakdown evaluate(const double* theta) const override { return inner_.evaluate(toX(theta)); }
-    CostBreakdown evaluateAgainst(const double* theta, const CostBreakdown& bound) const override {
+    Fitness evaluate(const double* theta) const override { return inner_.evaluate(toX(theta)); }
+    Fitness evaluateAgainst(const double* theta, const Fitness& bound) const override {
         return inner_.evaluateAgainst(toX(theta), bound);
     }
     // Into per-thread scratch.

@@ -6,8 +6,8 @@
 
 namespace fp {
 
-void RunTracker::evaluate(const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out,
-                          const std::vector<CostBreakdown>* bounds) {
+void RunTracker::evaluate(const std::vector<std::vector<double>>& points, std::vector<Fitness>& out,
+                          const std::vector<Fitness>* bounds) {
     evaluateBatch(problem_, points, out, control_, bounds);
     result_.evaluations += long(points.size());
     for (size_t i = 0; i < points.size(); ++i) consider(points[i], out[i]);
@@ -21,7 +21,7 @@ bool RunTracker::mayContinue(size_t nextBatch) {
     return control_.maxEvaluations <= 0 || result_.evaluations + long(nextBatch) <= control_.maxEvaluations;
 }
 
-void RunTracker::consider(const std::vector<double>& x, const CostBreakdown& c) {
+void RunTracker::consider(const std::vector<double>& x, const Fitness& c) {
     if (!haveBest_ || betterThan(c, result_.best)) {
         result_.best = c;
         result_.bestX = x;
@@ -54,8 +54,8 @@ std::vector<std::vector<double>> initialPopulation(const std::vector<double>& lo
     return x;
 }
 
-void keepPersonalBests(const std::vector<std::vector<double>>& x, const std::vector<CostBreakdown>& cost,
-                       std::vector<std::vector<double>>& best, std::vector<CostBreakdown>& bestCost) {
+void keepPersonalBests(const std::vector<std::vector<double>>& x, const std::vector<Fitness>& cost,
+                       std::vector<std::vector<double>>& best, std::vector<Fitness>& bestCost) {
     for (size_t i = 0; i < x.size(); ++i)
         if (betterThan(cost[i], bestCost[i])) {
             best[i] = x[i];
@@ -63,7 +63,7 @@ void keepPersonalBests(const std::vector<std::vector<double>>& x, const std::vec
         }
 }
 
-double meanFitness(const std::vector<CostBreakdown>& costs) {
+double meanFitness(const std::vector<Fitness>& costs) {
     double sum = 0.0;
     for (const auto& c : costs) sum += c.fitness();
     return costs.empty() ? 0.0 : sum / double(costs.size());

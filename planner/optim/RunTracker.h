@@ -12,17 +12,17 @@ public:
 
     // Evaluates a batch (in parallel where the control has a pool), counts it and keeps the best. bounds: what
     // each point is kept only if it beats (evaluateBatch), each one evaluated before and offered to consider().
-    void evaluate(const std::vector<std::vector<double>>& points, std::vector<CostBreakdown>& out,
-                  const std::vector<CostBreakdown>* bounds = nullptr);
+    void evaluate(const std::vector<std::vector<double>>& points, std::vector<Fitness>& out,
+                  const std::vector<Fitness>* bounds = nullptr);
     // Whether the next batch of n evaluations may start: false once cancelled (result().cancelled is set) or
     // when it would exceed the evaluation budget.
     bool mayContinue(size_t nextBatch);
     // Offers a point already evaluated (for algorithms that keep their own archive).
-    void consider(const std::vector<double>& x, const CostBreakdown& c);
+    void consider(const std::vector<double>& x, const Fitness& c);
     // Ends an iteration: records and reports it.
     void endIteration(int iteration, double meanFitness);
 
-    const CostBreakdown& best() const { return result_.best; }
+    const Fitness& best() const { return result_.best; }
     const std::vector<double>& bestX() const { return result_.bestX; }
     long evaluations() const { return result_.evaluations; }
     OptimizerResult finish();
@@ -42,10 +42,10 @@ std::vector<std::vector<double>> initialPopulation(const std::vector<double>& lo
                                                    const std::vector<std::vector<double>>& startPoints, size_t count, Random& rng);
 
 // NaN when a cost was abandoned (RunControl::stopHopelessEvaluations).
-double meanFitness(const std::vector<CostBreakdown>& costs);
+double meanFitness(const std::vector<Fitness>& costs);
 
 // Swarm bookkeeping shared by the PSO family: each particle keeps its best position so far (feasibility first).
-void keepPersonalBests(const std::vector<std::vector<double>>& x, const std::vector<CostBreakdown>& cost,
-                       std::vector<std::vector<double>>& best, std::vector<CostBreakdown>& bestCost);
+void keepPersonalBests(const std::vector<std::vector<double>>& x, const std::vector<Fitness>& cost,
+                       std::vector<std::vector<double>>& best, std::vector<Fitness>& bestCost);
 
 } // namespace fp

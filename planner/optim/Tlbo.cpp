@@ -26,7 +26,7 @@ OptimizerResult Tlbo::run(const Problem& problem, const std::vector<std::vector<
     Random rng(seed);
     std::vector<std::vector<double>> x = initialPopulation(lo, hi, startPoints, np, rng), trial = x;
     RunTracker run(problem, control);
-    std::vector<CostBreakdown> cost, trialCost;
+    std::vector<Fitness> cost, trialCost;
     run.evaluate(x, cost);
     run.endIteration(0, meanFitness(cost));
     auto accept = [&] {

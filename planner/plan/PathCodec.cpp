@@ -64,13 +64,13 @@ std::vector<double> PathProblem::encode(const std::vector<Eigen::Vector3d>& w) c
     return x;
 }
 
-CostBreakdown PathProblem::evaluate(const double* x) const {
+Fitness PathProblem::evaluate(const double* x) const {
     thread_local FormationPath path;
     decode(x, path);
     return cost_.evaluate(path);
 }
 
-CostBreakdown PathProblem::evaluateAgainst(const double* x, const CostBreakdown& bound) const {
+Fitness PathProblem::evaluateAgainst(const double* x, const Fitness& bound) const {
     thread_local FormationPath path;
     thread_local std::vector<double> ground;
     decodeCentroid(x, path, ground);
@@ -78,7 +78,7 @@ CostBreakdown PathProblem::evaluateAgainst(const double* x, const CostBreakdown&
     return cost_.evaluateAgainst(path, bound, [&](FormationPath& p) { buildFormationPath(*ws_, p, ground.data()); });
 }
 
-CostBreakdown PathProblem::evaluatePath(FormationPath& path) const {
+Fitness PathProblem::evaluatePath(FormationPath& path) const {
     buildFormationPath(*ws_, path);
     return cost_.evaluate(path);
 }

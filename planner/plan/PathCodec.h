@@ -17,9 +17,9 @@ public:
 
     size_t dimension() const override { return size_t(3 * n_); }
     void bounds(std::vector<double>& lower, std::vector<double>& upper) const override;
-    CostBreakdown evaluate(const double* x) const override;
+    Fitness evaluate(const double* x) const override;
     // PathCost::evaluateAgainst, the drones' paths built only once the range term leaves the path a chance.
-    CostBreakdown evaluateAgainst(const double* x, const CostBreakdown& bound) const override;
+    Fitness evaluateAgainst(const double* x, const Fitness& bound) const override;
 
     int freeWaypoints() const { return n_; }
     const Workspace& workspace() const { return *ws_; }
@@ -30,7 +30,7 @@ public:
     void decode(const double* x, FormationPath& out) const;
     // Free centroid waypoints (absolute heights) -> x.
     std::vector<double> encode(const std::vector<Eigen::Vector3d>& freeWaypoints) const;
-    CostBreakdown evaluatePath(FormationPath& path) const;  // builds drone paths from path.centroid, then scores
+    Fitness evaluatePath(FormationPath& path) const;  // builds drone paths from path.centroid, then scores
     Eigen::Vector3d takeoffAtCruise() const;
     Eigen::Vector3d landingAtCruise() const;
 

@@ -11,11 +11,17 @@ namespace fp {
 namespace {
 double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
 
-nlohmann::ordered_json costJson(const CostBreakdown& c) {
-    return {{"total", c.total}, {"range", c.range}, {"safe", c.safe}, {"alt", c.alt}, {"mission", c.mission},
-            {"feasible", c.feasible}, {"collision_free", c.collisionFree}, {"violation", c.violation},
-            {"band_violation_m", c.bandViolationM}, {"ranked_by", toString(c.rankedBy())}, {"ranked_value", c.rankedValue()},
-            {"fitness", c.fitness()}};
+nlohmann::ordered_json costJson(const Fitness& c) {
+    nlohmann::ordered_json j = {{"total", c.total}};
+    for (const FitnessTerm& t : c.terms) j[t.name] = t.value;
+    j["feasible"] = c.feasible;
+    j["collision_free"] = c.collisionFree;
+    j["violation"] = c.violation;
+    j["band_violation_m"] = c.bandViolationM;
+    j["ranked_by"] = toString(c.rankedBy());
+    j["ranked_value"] = c.rankedValue();
+    j["fitness"] = c.fitness();
+    return j;
 }
 } // namespace
 
@@ -94,9 +100,10 @@ std::string planReportJson(const Mission& m, const PlanResult& r, const std::vec
 }
 
 namespace {
-std::string firstNonFiniteCost(const CostBreakdown& c, const std::string& where) {
-    for (auto [v, k] : {std::pair{c.range, "range"}, {c.safe, "safe"}, {c.alt, "alt"}, {c.mission, "mission"}, {c.total, "total"},
-                        {c.violation, "violation"}, {c.bandViolationM, "band_violation_m"}, {c.fitness(), "fitness"}})
+std::string firstNonFiniteCost(const Fitness& c, const std::string& where) {
+    for (const FitnessTerm& t : c.terms)
+        if (!std::isfinite(t.value)) return where + "." + t.name;
+    for (auto [v, k] : {std::pair{c.total, "total"}, {c.violation, "violation"}, {c.bandViolationM, "band_violation_m"}, {c.fitness(), "fitness"}})
         if (!std::isfinite(v)) return where + "." + k;
     return {};
 }
@@ -122,13 +129,16 @@ std::string firstNonFiniteOutput(const PlanResult& r) {
 
 std::string convergenceCsv(const PlanResult& r) {
     // best: the best so far under ranked_by (cost: J; band_violation_m, collision_m: metres), never rising while
-    // ranked_by stays. mean_fitness: the swarm's mean of J plus the penalties (CostBreakdown::fitness).
-    std::string s = "iteration,evaluations,ranked_by,best,best_total,range,safe,alt,mission,feasible,collision_m,band_violation_m,mean_fitness\n";
+    // ranked_by stays. mean_fitness: the swarm's mean of J plus the penalties (Fitness::fitness).
+    // One column per term of the plan's cost, named and ordered as the cost names them.
+    const FitnessTerms& names = r.cost.terms.size() || r.optimizer.history.empty() ? r.cost.terms : r.optimizer.history.front().best.terms;
+    std::string s = "iteration,evaluations,ranked_by,best,best_total";
+    for (const FitnessTerm& t : names) s += std::string(",") + t.name;
+    s += ",feasible,collision_m,band_violation_m,mean_fitness\n";
     for (const auto& it : r.optimizer.history) {
-        s += formatText("%d,%ld,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.6f\n", it.iteration, it.evaluations,
-                        toString(it.best.rankedBy()), it.best.rankedValue(), it.best.total, it.best.range, it.best.safe,
-                        it.best.alt, it.best.mission, it.best.feasible ? 1 : 0, it.best.violation, it.best.bandViolationM,
-                        it.meanFitness);
+        s += formatText("%d,%ld,%s,%.6f,%.6f", it.iteration, it.evaluations, toString(it.best.rankedBy()), it.best.rankedValue(), it.best.total);
+        for (const FitnessTerm& t : names) s += formatText(",%.6f", it.best.terms.value(t.name));
+        s += formatText(",%d,%.6f,%.6f,%.6f\n", it.best.feasible ? 1 : 0, it.best.violation, it.best.bandViolationM, it.meanFitness);
     }
     return s;
 }

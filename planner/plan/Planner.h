@@ -56,7 +56,7 @@ struct PlanResult {
     bool threadsRefused = false;         // Invalid because the system would not start the threads asked for
     std::shared_ptr<const Workspace> workspace;
     FormationPath path;                  // what is flown and exported
-    CostBreakdown cost;                  // of that path
+    Fitness cost;                  // of that path
     AuditResult audit;
     Verdict verdict;                     // of that path: ready to fly, not ready (and why), unsafe (and where)
     FlightCheckOptions flightOptions;    // the export's start, speed and frame the schedule was made for

@@ -24,7 +24,7 @@ void splitLongestLegs(const Workspace& ws, std::vector<Eigen::Vector3d>& c, size
     }
 }
 
-int spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, CostBreakdown& cost) {
+int spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Fitness& cost) {
     int kept = 0;
     for (int pass = 0; pass < problem.freeWaypoints(); ++pass) {
         auto& c = path.centroid;
@@ -39,7 +39,7 @@ int spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Cost
             if ((trial.centroid[j] - trial.centroid[j - 1]).norm() > (trial.centroid[longest] - trial.centroid[longest - 1]).norm())
                 longest = j;
         trial.centroid.insert(trial.centroid.begin() + long(longest), 0.5 * (trial.centroid[longest] + trial.centroid[longest - 1]));
-        const CostBreakdown trialCost = problem.evaluatePath(trial);
+        const Fitness trialCost = problem.evaluatePath(trial);
         if (!trialCost.feasible && cost.feasible) break;
         if (trialCost.total > cost.total + 0.05) break;
         path = std::move(trial);
@@ -49,7 +49,7 @@ int spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Cost
     return kept;
 }
 
-int mergeStackedWaypoints(const PathProblem& problem, FormationPath& path, CostBreakdown& cost, int minFreeWaypoints) {
+int mergeStackedWaypoints(const PathProblem& problem, FormationPath& path, Fitness& cost, int minFreeWaypoints) {
     const Workspace& ws = problem.workspace();
     const size_t leastCount = size_t(std::max(0, minFreeWaypoints)) + 2, passes = path.centroid.size();
     int merged = 0;
@@ -75,12 +75,12 @@ int mergeStackedWaypoints(const PathProblem& problem, FormationPath& path, CostB
         }
         if (options.empty()) break;  // take-off stacked on the landing: nothing free to merge
         FormationPath best;
-        CostBreakdown bestCost;
+        Fitness bestCost;
         for (size_t k = 0; k < options.size(); ++k) {
             FormationPath trial;
             trial.centroid = std::move(options[k]);
             splitLongestLegs(ws, trial.centroid, leastCount);
-            const CostBreakdown trialCost = problem.evaluatePath(trial);
+            const Fitness trialCost = problem.evaluatePath(trial);
             if (k == 0 || betterThan(trialCost, bestCost)) {
                 best = std::move(trial);
                 bestCost = trialCost;

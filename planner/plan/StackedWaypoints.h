@@ -11,7 +11,7 @@ namespace fp {
 
 // Moves each stacked free waypoint to the middle of the longest leg, which keeps the waypoint count (the density
 // the ground needs) and the path's shape; a move is kept only if the path stays as good. Returns the moves kept.
-int spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, CostBreakdown& cost);
+int spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Fitness& cost);
 
 // Merges what is still stacked, whatever it costs (the autopilot would fly it merged anyway): two free waypoints
 // become the better (feasibility first) of either one alone and their midpoint; a free waypoint stacked on the
@@ -19,7 +19,7 @@ int spreadStackedWaypoints(const PathProblem& problem, FormationPath& path, Cost
 // minFreeWaypoints (the density the ground needs, Planner.h bandWaypointsFor): below that the longest leg is split
 // (splitLongestLegs). Not the mission's own count: a new waypoint mid-leg, far from every tree, costs J_mission
 // what the merged one near a tree did not. Returns the merges.
-int mergeStackedWaypoints(const PathProblem& problem, FormationPath& path, CostBreakdown& cost, int minFreeWaypoints = 0);
+int mergeStackedWaypoints(const PathProblem& problem, FormationPath& path, Fitness& cost, int minFreeWaypoints = 0);
 
 // Splits the longest leg (plan view) until the centroid path c has count points; a new point's height above the
 // ground is the mean of its leg's ends' (a midpoint of absolute heights would cut into a hill).

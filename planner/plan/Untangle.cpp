@@ -50,7 +50,7 @@ bool hasSelfCrossing(const std::vector<Eigen::Vector3d>& c) {
 
 bool hasBackAndForth(const std::vector<Eigen::Vector3d>& c, double cosLimit) { return firstDoubleBack(c, cosLimit) != 0; }
 
-int untanglePath(const PathProblem& problem, FormationPath& path, CostBreakdown& cost) {
+int untanglePath(const PathProblem& problem, FormationPath& path, Fitness& cost) {
     const Workspace& ws = problem.workspace();
     const size_t count = path.centroid.size();
     AuditResult audit = auditPlan(ws, path);
@@ -71,7 +71,7 @@ int untanglePath(const PathProblem& problem, FormationPath& path, CostBreakdown&
             break;
         }
         splitLongestLegs(ws, c, count);
-        const CostBreakdown trialCost = problem.evaluatePath(trial);
+        const Fitness trialCost = problem.evaluatePath(trial);
         const bool asGood = !betterThan(cost, trialCost) || (trialCost.feasible && cost.feasible && trialCost.total <= cost.total + 0.05);
         if (!asGood) break;
         if (cost.collisionFree && !trialCost.collisionFree) break;

@@ -9,7 +9,7 @@ namespace fp {
 // gives the freed waypoints to the longest legs, so the count, and the density the ground needs, stay. A change
 // is kept only if the re-scored path is at least as good by feasibility first and the audit finds it no worse
 // (what is scored is what is flown). Returns how many changes were kept.
-int untanglePath(const PathProblem& problem, FormationPath& path, CostBreakdown& cost);
+int untanglePath(const PathProblem& problem, FormationPath& path, Fitness& cost);
 
 // Whether the centroid path's plan view crosses itself, or doubles back at a waypoint (for tests and reports).
 bool hasSelfCrossing(const std::vector<Eigen::Vector3d>& centroid);

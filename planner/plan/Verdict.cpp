@@ -63,7 +63,7 @@ std::string metres(double v) {
 }
 } // namespace
 
-Verdict judgePlan(const Workspace& ws, const AuditResult& a, const CostBreakdown& cost, const RouteResult* route) {
+Verdict judgePlan(const Workspace& ws, const AuditResult& a, const Fitness& cost, const RouteResult* route) {
     Verdict v;
     auto drone = [&](size_t i) { return i < ws.drones.size() ? ws.drones[i].name : "drone " + std::to_string(i + 1); };
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "base/CostBreakdown.h"
+#include "base/Fitness.h"
 #include "plan/RouteSeeder.h"
 #include "plan/SafetyAudit.h"
 
@@ -49,6 +49,6 @@ struct Verdict {
 };
 
 // Judges a plan from the independent audit, the cost's own feasibility and the route search.
-Verdict judgePlan(const Workspace& ws, const AuditResult& audit, const CostBreakdown& cost, const RouteResult* route);
+Verdict judgePlan(const Workspace& ws, const AuditResult& audit, const Fitness& cost, const RouteResult* route);
 
 } // namespace fp

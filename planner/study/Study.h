@@ -31,7 +31,7 @@ struct StudyRun {
     std::uint64_t seed = 0;
     std::vector<double> bestFitness;   // per iteration, 0 .. last
     std::vector<long> evaluations;     // per iteration
-    CostBreakdown final;
+    Fitness final;
     bool safe = false;                 // the optimiser's best is feasible and passes the independent audit
     bool inBand = false;               // ... and its heights stay in the altitude band along every leg
     double centroidLengthM = 0;

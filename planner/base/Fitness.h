@@ -1,11 +1,13 @@
 #pragma once
 
+#include <cassert>
+#include <cstring>
 #include <limits>
 
 namespace fp {
 
 // Which cost a path is ranked under (betterThan): collision first, then the altitude band, then J. The best of a
-// run moves only down this list, and within one entry its value (CostBreakdown::rankedValue) never rises; across
+// run moves only down this list, and within one entry its value (Fitness::rankedValue) never rises; across
 // entries the numbers are in different units and do not compare (issue 30: convergence.csv's best_fitness rose from
 // 5,952 to 379,703 while every step was an improvement under the ranking).
 enum class RankedBy { Cost = 0, BandViolation = 1, Collision = 2 };
@@ -20,18 +22,53 @@ inline const char* toString(RankedBy r) {
     return "?";
 }
 
-// One evaluated path: the four weighted terms of Eq. 6, their sum, and feasibility.
-struct CostBreakdown {
-    double range = 0.0;
-    double safe = 0.0;
-    double alt = 0.0;
-    double mission = 0.0;
-    double total = 0.0;       // J = range + safe + alt + mission
-    double violation = 0.0;   // how far from collision-free (metres inside cylinders, under the ground): 0 when clear
-    double bandViolationM = 0.0;  // summed over the altitude samples: how far outside the band (0: inside everywhere)
-    bool feasible = true;     // what feasibility-first compares: collision-free (and in band, when the band is a constraint)
-    bool collisionFree = true; // no drone's leg enters an obstacle's safety cylinder or touches the ground
-    double unsafePenalty = 0.0;
+// One weighted term of a fitness: its name (a string literal or other static storage: it is a report key and a
+// column name, copied with the fitness) and its value.
+struct FitnessTerm {
+    const char* name = "";
+    double value = 0.0;
+};
+
+// The terms of one evaluation, in the problem's order: a fixed capacity so that an evaluation (millions per plan)
+// allocates nothing. A problem with more terms raises kCapacity.
+struct FitnessTerms {
+    static constexpr int kCapacity = 6;
+    FitnessTerm items[kCapacity];
+    int count = 0;
+
+    void add(const char* name, double value) {
+        assert(count < kCapacity && "FitnessTerms::kCapacity is too small for the problem's terms");
+        items[count++] = {name, value};
+    }
+    const FitnessTerm* begin() const { return items; }
+    const FitnessTerm* end() const { return items + count; }
+    int size() const { return count; }
+    const FitnessTerm& operator[](int i) const { return items[i]; }
+    // The term of this name, or null (a lookup for reports and tests, not for the optimiser's loop).
+    const FitnessTerm* find(const char* name) const {
+        for (int i = 0; i < count; ++i)
+            if (std::strcmp(items[i].name, name) == 0) return &items[i];
+        return nullptr;
+    }
+    bool has(const char* name) const { return find(name) != nullptr; }
+    // Its value; NaN when there is no such term.
+    double value(const char* name) const {
+        const FitnessTerm* t = find(name);
+        return t ? t->value : std::numeric_limits<double>::quiet_NaN();
+    }
+};
+
+// What an optimiser gets from Problem::evaluate, in pagmo's manner: a value to minimise (J, the sum of the named
+// terms) and the constraints' state that feasibility-first ranking needs. The names and what the terms measure
+// are the problem's (for a plan, cost/PathCost.h); nothing here knows them.
+struct Fitness {
+    FitnessTerms terms;       // weighted, summed in this order into total
+    double total = 0.0;       // J
+    double violation = 0.0;   // how far from meeting the hard constraint (for a plan: metres inside cylinders, under the ground): 0 when met
+    double bandViolationM = 0.0;  // how far from meeting the constraint ranked second (for a plan: metres outside the altitude band, summed)
+    bool feasible = true;     // what feasibility-first compares: the hard constraint met (and the band, when it is a constraint)
+    bool collisionFree = true; // the hard constraint met, grazing included (for a plan: no leg enters a safety cylinder or the ground)
+    double unsafePenalty = 0.0;  // added to fitness() when infeasible, so a population's mean shows the jump
     // Evaluated against a bound (Problem::evaluateAgainst) and stopped once the bound was certainly betterThan it:
     // the path is worse than that bound, and nothing else about it is known; the other fields are unset.
     bool abandoned = false;
@@ -63,10 +100,10 @@ struct CostBreakdown {
 
 // What an abandoned evaluation returns: nothing known, and nothing in it that reads as a result (infeasible, not
 // collision-free, NaN sums), should a caller look past the flag.
-inline CostBreakdown abandonedCost() {
+inline Fitness abandonedCost() {
     const double unknown = std::numeric_limits<double>::quiet_NaN();
-    CostBreakdown c;
-    c.range = c.safe = c.alt = c.mission = c.total = c.violation = c.bandViolationM = unknown;
+    Fitness c;
+    c.total = c.violation = c.bandViolationM = unknown;
     c.feasible = c.collisionFree = false;
     c.abandoned = true;
     return c;
@@ -76,7 +113,7 @@ inline CostBreakdown abandonedCost() {
 // infeasible ones a collision-free one wins, then less collision, then (the band a constraint) less band
 // violation; otherwise the lower cost. An abandoned cost lost to its bound, and callers compare it only with
 // that bound or what is at least as good: so it never wins, and anything not abandoned beats it.
-inline bool betterThan(const CostBreakdown& a, const CostBreakdown& b) {
+inline bool betterThan(const Fitness& a, const Fitness& b) {
     if (a.abandoned) return false;
     if (b.abandoned) return true;
     if (a.feasible != b.feasible) return a.feasible;
