@@ -448,14 +448,14 @@ private slots:
         ws.landingM = {10, 30};
         const FormationPath path = pathThrough(ws, {V3(10, 10, 4.5), V3(10, 30, 4.5)});
         const FlightCheck c = checkFlight(ws, path);
-        QVERIFY(c.metrics.minSeparationM < 1.0);
+        QVERIFY(c.schedule.metrics.minSeparationM < 1.0);
         QVERIFY(!c.findings.empty());
         QCOMPARE(c.findings.front().kind, std::string("drones_too_close"));
         QVERIFY(c.findings.front().severity == FindingSeverity::Safety);
         QVERIFY(c.findings.front().message.find("apart") != std::string::npos);
         Verdict v;
         for (const auto& f : c.findings) v.add(f);
-        QCOMPARE(v.level, VerdictLevel::Unsafe);
+        QCOMPARE(v.level, PlanStatus::Unsafe);
     }
 
     // A formation whose shape cannot hold as flown, however the schedule slows or stops it: the triangle turns a
@@ -483,7 +483,7 @@ private slots:
         QVERIFY2(shape->message.find(formatText("%.2f", shape->amountM) + " m") != std::string::npos, shape->message.c_str());
         Verdict v;
         for (const auto& f : c.findings) v.add(f);
-        QCOMPARE(v.level, VerdictLevel::NotReady);
+        QCOMPARE(v.level, PlanStatus::NotReady);
     }
 
     void theCostSeesDronesThatCrossOnALeg() {
@@ -500,14 +500,14 @@ private slots:
         ws->landingHeadingRad = M_PI;
         ws->landingM = {10, 70};
         const std::vector<V3> centroid = {V3(10, 10, 4.5), V3(10, 40, 4.5), V3(10, 70, 4.5)};
-        const CostBreakdown crossing = PathCost(ws).evaluate(pathThrough(*ws, centroid));
+        const Fitness crossing = PathCost(ws).evaluate(pathThrough(*ws, centroid));
         QVERIFY(!crossing.feasible);
         QVERIFY(crossing.violation > 0.5);
         auto limited = std::make_shared<Workspace>(*ws);
         limited->flight.maxHeadingChangeDeg = 90;  // two steps of 90 degrees: the pair stays 4 cos(45) apart
-        const CostBreakdown turning = PathCost(limited).evaluate(pathThrough(*limited, centroid));
+        const Fitness turning = PathCost(limited).evaluate(pathThrough(*limited, centroid));
         QVERIFY2(turning.feasible, qPrintable(QString("collision-free %1, out of band %2 m, violation %3").arg(turning.collisionFree).arg(turning.bandViolationM).arg(turning.violation)));
-        QVERIFY(turning.safe < 1e-12);
+        QVERIFY(turning.terms.value(kSafeTerm) < 1e-12);
     }
 
     void aShortLegTurnsTheFormationLessThanALongOne() {
@@ -571,8 +571,8 @@ private slots:
         FlightCheckOptions o;
         o.startSecondOfDay = 12 * 3600;
         const FlightCheck c = checkFlight(ws, path, o);
-        QVERIFY2(c.metrics.maxFormationErrorM < 0.3, qPrintable(QString::number(c.metrics.maxFormationErrorM)));
-        QVERIFY(c.metrics.maxArrivalSpreadS < 0.25);
+        QVERIFY2(c.schedule.metrics.maxFormationErrorM < 0.3, qPrintable(QString::number(c.schedule.metrics.maxFormationErrorM)));
+        QVERIFY(c.schedule.metrics.maxArrivalSpreadS < 0.25);
         for (const auto& f : c.findings) QVERIFY2(f.severity == FindingSeverity::Note, f.message.c_str());
         // Without a start time the same flight is not ready: three drones cannot be switched on together by hand.
         FlightCheckOptions byHand;
