@@ -66,6 +66,7 @@ add_library(fp_planner STATIC
   io/BoundedFile.cpp
   io/AtomicFile.cpp
   io/FolderTransaction.cpp
+  io/Sha256.cpp
   export/WaypointsWriter.cpp
   interop/MissionItem.cpp
   interop/WaypointsFile.cpp

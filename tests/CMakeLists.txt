@@ -60,7 +60,8 @@ add_test(NAME mission_file_readers COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_
 set_tests_properties(mission_file_readers PROPERTIES SKIP_RETURN_CODE 77)
 
 # kill -9 during a plan's writes into a folder holding an earlier plan: never a mixed folder (docs/reliability.md
-# has the 200-trial figure; CI runs 40).
+# has the 200-trial figure; CI runs 40, half of them in the file-by-file fallback, then the fallback killed at each
+# of its steps in turn, about 13; after each kill a reader rolls a left journal back and the folder is one whole plan).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME kill_plan_folder COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/kill_plan_folder.py

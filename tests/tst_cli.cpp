@@ -9,6 +9,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QCryptographicHash>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -504,6 +505,59 @@ private slots:
         QCOMPARE(again.exitCode, 0);
         QVERIFY(!QFileInfo::exists(out.filePath("simulation.json")) && !QFileInfo::exists(out.filePath("simulation.csv")));
         QVERIFY2(again.err.contains("simulation.json: removed, it was from an earlier plan"), qPrintable(again.err));
+    }
+
+    // Issue 31: a raster a mission names is someone else's file, opened with every GDAL driver: a VRT DEM read
+    // whatever file it named (here the sample's DEM; it could be any file, or a /vsicurl/ host). Only GeoTIFF,
+    // PNG, JPEG, WebP, SRTM .hgt and MBTiles open now; the error names the mission, the field and the fix.
+    void aMissionsVrtDemIsRefused() {
+        const QString mission = sourcePath("tests/fixtures/reproducers/mission-dem-vrt/mission.json");
+        for (const QString& command : {"validate", "plan"}) {
+            QTemporaryDir out;
+            const Run r = cli(command == "plan" ? QStringList{"plan", mission, "--out", out.path(), "--quiet"} : QStringList{"validate", mission});
+            QCOMPARE(r.exitCode, fp::cli::kExitBadInput);
+            for (const char* said : {"dem.vrt", "Virtual Raster", "mission.json, /terrain/file", "gdal_translate -of GTiff"})
+                QVERIFY2(r.err.contains(said), qPrintable(command + ": " + r.err));
+            QVERIFY(!QFileInfo::exists(out.filePath("report.json")) || command == "plan");
+        }
+        // A virtual path in a mission is refused too, before GDAL sees it.
+        QTemporaryDir dir;
+        QFile in(mission);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray text = in.readAll();
+        text.replace("\"dem.vrt\"", "\"/vsicurl/http://127.0.0.1:9/dem.tif\"");
+        QFile m(dir.filePath("m.json"));
+        QVERIFY(m.open(QIODevice::WriteOnly));
+        m.write(text);
+        m.close();
+        const Run v = cli({"validate", dir.filePath("m.json")});
+        QCOMPARE(v.exitCode, fp::cli::kExitBadInput);
+        QVERIFY2(v.err.contains("virtual path") && v.err.contains("/terrain/file"), qPrintable(v.err));
+    }
+
+    // Issue 31, point 8: simulate wrote its outputs beside the plan, outside the folder's transaction and manifest.
+    // They are the folder's files now: listed in MANIFEST.txt with their hashes, beside the plan's files still
+    // listed, so a later plan (an unsafe one here) removes them with the rest.
+    void simulateAddsItsOutputsToThePlanFoldersManifest() {
+        QTemporaryDir out;
+        QCOMPARE(cli({"plan", sourcePath("tests/fixtures/small.mission.json"), "--out", out.path(), "--quiet", "--start-utc", "12:00:00"}).exitCode, 0);
+        const QString before = readText(out.filePath("MANIFEST.txt"));
+        QCOMPARE(cli({"simulate", out.path()}).exitCode, 0);
+        const QString manifest = readText(out.filePath("MANIFEST.txt"));
+        for (const QString& name : {"simulation.json", "simulation.csv"}) {
+            QFile f(out.filePath(name));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QByteArray bytes = f.readAll();
+            const QString line = name + "\t" + QString::number(bytes.size()) + "\t" +
+                                 QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+            QVERIFY2(manifest.contains(line + "\n"), qPrintable(manifest));
+        }
+        for (const QString& line : before.split('\n'))
+            if (!line.isEmpty() && !line.startsWith('#')) QVERIFY2(manifest.contains(line + "\n"), qPrintable(line));
+        const Run unsafe = cli({"plan", sourcePath("tests/fixtures/wall.mission.json"), "--out", out.path(), "--quiet"});
+        QCOMPARE(unsafe.exitCode, fp::cli::kExitUnsafe);
+        QVERIFY(!QFileInfo::exists(out.filePath("simulation.json")) && !QFileInfo::exists(out.filePath("simulation.csv")));
+        QVERIFY(!readText(out.filePath("MANIFEST.txt")).contains("simulation"));
     }
 
     void generateWritesAValidMission() {

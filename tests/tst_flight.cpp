@@ -131,6 +131,51 @@ FlightMetrics twoDrones(const V3& aFrom, const V3& aTo, const V3& bFrom, const V
 class TestFlight : public QObject {
     Q_OBJECT
 private slots:
+    // Issue 31, point 10: simulate was quadratic in rows (a position lookup scanned the whole track every step:
+    // 10,000 rows 51 s). The model's work, counted (FlightWork: its steps, the commands its scans look at, the
+    // samples the lookups read, the measure's steps), grows with the rows: ten times the rows, ten times the work
+    // (under 15 times; a scan per step would be about 100). Counts, not a clock: the same on any machine.
+    void simulatesWorkGrowsLinearlyWithTheRows() {
+        auto work = [](int rows) {
+            Workspace ws = flatWorkspace();
+            ws.drones.resize(2);
+            ws.drones[0].name = "A";
+            ws.drones[1].name = "B";
+            ws.drones[1].offsetM = {0, 3, 0};
+            flightWork() = {};
+            std::vector<FlownTrack> flights;
+            for (int d = 0; d < 2; ++d) {
+                const V3 from(0, 3.0 * d, 0);
+                std::vector<AutoCommand> legs = {speed(5.0)};
+                for (int i = 1; i <= rows; ++i) legs.push_back(waypoint(from + V3(1.0 * i, 0.4 * (i % 2), 4.5)));
+                legs.push_back(land(from + V3(1.0 * rows, 0, 0)));
+                AutoStart s;
+                s.switchOnS = kNoon;
+                s.dtS = 0.01;
+                s.maxDurationS = 1e5;
+                FlownTrack t = flyAuto(startAndFly(from, legs), from, VehicleParams{}, s);
+                [&] { QVERIFY2(t.completed, t.notes.empty() ? "" : t.notes.back().c_str()); }();
+                t.name = ws.drones[size_t(d)].name;
+                flights.push_back(std::move(t));
+            }
+            measureFlight(ws, flights);
+            return flightWork();
+        };
+        const FlightWork small = work(1000), large = work(10000);
+        const double ratio = double(large.total()) / double(small.total());
+        const QByteArray said = QString("1,000 rows: %1 (steps %2, commands %3, samples %4, measure %5); 10,000 rows: %6 (%7, %8, %9, %10); ratio %11")
+                                    .arg(small.total()).arg(small.modelSteps).arg(small.commandsScanned).arg(small.samplesRead).arg(small.metricSteps)
+                                    .arg(large.total()).arg(large.modelSteps).arg(large.commandsScanned).arg(large.samplesRead).arg(large.metricSteps)
+                                    .arg(ratio, 0, 'f', 2).toUtf8();
+        qInfo("%s", said.constData());
+        QVERIFY2(small.modelSteps > 0 && small.samplesRead > 0 && small.metricSteps > 0, said.constData());
+        QVERIFY2(ratio > 5 && ratio < 15, said.constData());
+        // Each part on its own too: none may grow faster than the rows.
+        for (auto [a, b] : {std::pair{small.modelSteps, large.modelSteps}, {small.commandsScanned, large.commandsScanned},
+                            {small.samplesRead, large.samplesRead}, {small.metricSteps, large.metricSteps}})
+            QVERIFY2(double(b) < 15.0 * double(a), said.constData());
+    }
+
     // Switched on at 12:00:00: spool and throttle slew (MOT_SPOOL_TIME 0.5 + TKOFF_SLEW_TIME 2 s) before lift-off,
     // the climb, the slot reached, the wait; the first leg begins the first loop after 12:00:10 and is one S-curve
     // from rest to rest: its time is the leg's own (hand-checked in tst_scurve).

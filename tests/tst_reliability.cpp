@@ -7,6 +7,8 @@
 #include "export/WaypointsWriter.h"
 #include "interop/WaypointsFile.h"
 #include "io/FolderTransaction.h"
+#include "io/Sha256.h"
+#include "geo/LocalFrame.h"
 #include "io/TextFormat.h"
 #include "mission/MissionJson.h"
 #include "interop/ObstacleImport.h"
@@ -22,6 +24,7 @@
 #include <QtTest>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
+#include <QCryptographicHash>
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -66,6 +69,43 @@ void writeText(const QString& path, const QByteArray& text) {
 }
 QStringList entries(const QString& dir) {
     return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot, QDir::Name);
+}
+
+// Stops a forked child at the N-th step of a file-by-file change (FP_TEST_STOP_IN_FOLDER_CHANGE, io/FolderTransaction)
+// and kills it there with SIGKILL. Returns true when it was killed, false when it ran to its end first.
+template <typename F>
+bool killAtStep(int step, F&& body) {
+    const pid_t child = ::fork();
+    if (child == 0) {
+        ::setenv("FP_TEST_STOP_IN_FOLDER_CHANGE", std::to_string(step).c_str(), 1);
+        body();
+        ::_exit(0);
+    }
+    int status = 0;
+    ::waitpid(child, &status, WUNTRACED);
+    if (!WIFSTOPPED(status)) return false;
+    ::kill(child, SIGKILL);
+    ::waitpid(child, &status, 0);
+    return true;
+}
+
+// The folder holds one whole plan: every file MANIFEST.txt lists is there with its size and SHA-256, and nothing
+// else is but the user's own subfolder `own` (no journal, no temporary).
+bool oneWholePlan(const QString& dir, const QString& own, QString* why) {
+    QStringList listed{"MANIFEST.txt", own};
+    for (const QString& line : readText(dir + "/MANIFEST.txt").split('\n')) {
+        if (line.isEmpty() || line.startsWith('#')) continue;
+        const QStringList f = line.split('\t');
+        QFile file(dir + "/" + f.value(0));
+        if (f.size() != 3 || !file.open(QIODevice::ReadOnly)) return (*why = "listed, missing: " + line), false;
+        const QByteArray bytes = file.readAll();
+        if (QString::number(bytes.size()) != f[1] || QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex() != f[2].toLatin1())
+            return (*why = "listed, other contents: " + line), false;
+        listed << f[0];
+    }
+    for (const QString& n : QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot))
+        if (!listed.contains(n)) return (*why = "not listed: " + n), false;
+    return true;
 }
 // The small mission, fast to plan, with a change applied to its JSON.
 QString smallMission(const QString& dir, const std::function<void(QJsonObject&)>& edit = {}) {
@@ -432,6 +472,120 @@ private slots:
             QVERIFY(!t);
             QVERIFY2(d.toString().find("no DEM is sampled over that") != std::string::npos, d.toString().c_str());
         }
+    }
+
+    // Issue 31, point 6: a kill during the file-by-file fallback (a folder holding a subfolder) left a mixed plan
+    // (trial 102 of 200: a new UAV1.waypoints beside the rest of the earlier plan). The fallback is journaled:
+    // killed at each of its steps in turn, the folder is, once a reader has looked at it, one whole plan: the
+    // earlier one wherever the journal was left, else the earlier or the new one. Bounded by its steps.
+    void aKillAtEveryStepOfTheFileByFileFallbackLeavesOneWholePlan() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        QVERIFY(QDir().mkpath(dir + "/maps"));
+        const FolderChange earlier{{{"A.txt", "a1"}, {"B.txt", "b1"}, {"C.txt", "c1"}}, {}};
+        const FolderChange later{{{"A.txt", "a2"}, {"B.txt", "b2"}, {"D.txt", "d2"}}, {}};  // C.txt removed
+        QVERIFY(commitFolder(dir.toStdString(), earlier).ok);
+        const QString earlierManifest = readText(dir + "/MANIFEST.txt");
+        int journaled = 0, mixedBeforeRecovery = 0, step = 1;
+        QString why;
+        for (; step <= 50; ++step) {
+            if (!killAtStep(step, [&] { commitFolder(dir.toStdString(), later); })) break;
+            const bool journal = QFileInfo::exists(dir + "/" + kFolderJournal);
+            mixedBeforeRecovery += (readText(dir + "/A.txt") == "a2") != (readText(dir + "/B.txt") == "b2");
+            const FolderRecovery back = recoverFolder(dir.toStdString());
+            QVERIFY2(back.ok, back.message.c_str());
+            QCOMPARE(back.found, journal);
+            if (journal) {
+                ++journaled;
+                QVERIFY2(back.message.find("the earlier files were put back") != std::string::npos, back.message.c_str());
+                QCOMPARE(readText(dir + "/MANIFEST.txt"), earlierManifest);
+            }
+            QVERIFY2(oneWholePlan(dir, "maps", &why), qPrintable(QString("step %1: %2").arg(step).arg(why)));
+            if (readText(dir + "/MANIFEST.txt") != earlierManifest) QVERIFY(commitFolder(dir.toStdString(), earlier).ok);
+        }
+        QVERIFY2(step > 5 && step <= 50, qPrintable(QString::number(step)));  // it ran to its end before 50 steps
+        QVERIFY(journaled >= 4);
+        QVERIFY(mixedBeforeRecovery >= 1);  // what a reader would have met without the journal
+        QVERIFY2(oneWholePlan(dir, "maps", &why), qPrintable(why));
+        QCOMPARE(readText(dir + "/D.txt"), QString("d2"));  // the last run, unkilled, put the later change in
+        // A change to the folder rolls an interrupted one back first, and says so.
+        QVERIFY(commitFolder(dir.toStdString(), earlier).ok);
+        QVERIFY(killAtStep(3, [&] { commitFolder(dir.toStdString(), later); }));
+        const FolderCommit c = commitFolder(dir.toStdString(), {{{"A.txt", "a3"}}, {}});
+        QVERIFY2(c.ok && c.recovered.find("put back") != std::string::npos, c.recovered.c_str());
+        QVERIFY2(oneWholePlan(dir, "maps", &why), qPrintable(why));
+        QCOMPARE(entries(dir), QStringList({"A.txt", "MANIFEST.txt", "maps"}));
+    }
+
+    // A journal that names a path outside its change is not followed: nothing is moved, and the reader is told.
+    void aForeignJournalIsNotFollowed() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        QVERIFY(commitFolder(dir.toStdString(), {{{"A.txt", "a1"}}, {}}).ok);
+        writeText(parent.filePath("secret.txt"), "mine");
+        writeText(dir + "/" + kFolderJournal, "A.txt\t../secret.txt\n");
+        const FolderRecovery back = recoverFolder(dir.toStdString());
+        QVERIFY(back.found && !back.ok);
+        QCOMPARE(readText(dir + "/A.txt"), QString("a1"));
+        QCOMPARE(readText(parent.filePath("secret.txt")), QString("mine"));
+        QVERIFY(!commitFolder(dir.toStdString(), {{{"A.txt", "a2"}}, {}}).ok);
+    }
+
+    // Issue 31, point 8: files added to a plan (simulate's outputs) join its manifest, the plan's files still
+    // listed, and only while the files they were made from are as they were read; a new plan removes them.
+    void filesAddedToAPlanJoinItsManifest() {
+        QTemporaryDir parent;
+        const QString dir = parent.filePath("out");
+        QVERIFY(commitFolder(dir.toStdString(), {{{"A.txt", "a1"}, {"B.txt", "b1"}}, {}}).ok);
+        FolderChange add{{{"S.json", "s"}}, {}};
+        add.keepListed = true;
+        add.expect = {{"A.txt", sha256Hex("a1")}};
+        const FolderCommit c = commitFolder(dir.toStdString(), add);
+        QVERIFY2(c.ok, c.error.c_str());
+        QCOMPARE(folderManifestFiles(dir.toStdString()), (std::vector<std::string>{"A.txt", "B.txt", "S.json"}));
+        QString why;
+        QVERIFY2(oneWholePlan(dir, "", &why), qPrintable(why));
+        add.write = {{"S.json", "other"}};
+        add.expect = {{"A.txt", sha256Hex("a-changed")}};
+        const FolderCommit stale = commitFolder(dir.toStdString(), add);
+        QVERIFY(!stale.ok && stale.error.find("changed since it was read") != std::string::npos);
+        QCOMPARE(readText(dir + "/S.json"), QString("s"));
+        QVERIFY(commitFolder(dir.toStdString(), {{{"A.txt", "a2"}}, {}}).ok);
+        QCOMPARE(entries(dir), QStringList({"A.txt", "MANIFEST.txt"}));
+        QCOMPARE(sha256Hex(""), std::string("e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"));
+        QCOMPARE(sha256Hex(std::string(1000, 'a')), std::string("41edece42d63e8d9bf515a9ba6932e1c20cbc9f5a5d134645adb5db1b9737ea3"));
+    }
+
+    // Issue 31: make-sample-map renamed the image, then the DEM: a kill between left a new image beside the old DEM.
+    // Now the pair is one journaled change: killed after the image went in, the next reader puts the old pair back.
+    void aKillBetweenTheImageAndTheDemLeavesTheEarlierPair() {
+        QTemporaryDir dir;
+        const MissionLoad l = loadMissionFile(sourcePath("tests/fixtures/small.mission.json").toStdString());
+        QVERIFY(l.ok);
+        const std::string image = dir.filePath("ortho.tif").toStdString(), dem = dir.filePath("dem.tif").toStdString();
+        std::string err;
+        QVERIFY2(writeSampleMap(l.mission, image, dem, SampleMapOptions{}, &err), err.c_str());
+        auto bytes = [](const std::string& p) {
+            QFile f(QString::fromStdString(p));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        const QByteArray imageBefore = bytes(image), demBefore = bytes(dem);
+        SampleMapOptions other;
+        other.marginM = 12.0;  // another extent: both files differ
+        QVERIFY(killAtStep(2, [&] { writeSampleMap(l.mission, image, dem, other, &err); }));  // after the image's rename
+        QVERIFY(QFileInfo::exists(dir.filePath(kFolderJournal)));
+        QVERIFY(bytes(image) != imageBefore && bytes(dem) == demBefore);  // the mix a reader met before
+        Diagnostics d;
+        const auto t = loadDemTerrain(dem, LocalFrame(l.mission.workspaceSw), {0, 0}, {10, 10}, "m.json", d);  // a reader
+        QVERIFY2(t, d.toString().c_str());
+        QVERIFY2(d.toString().find("the earlier files were put back") != std::string::npos, d.toString().c_str());
+        QVERIFY(bytes(image) == imageBefore && bytes(dem) == demBefore);
+        QVERIFY(!QFileInfo::exists(dir.filePath(kFolderJournal)));
+        // Two folders cannot change as one: refused before anything is drawn.
+        QVERIFY(!writeSampleMap(l.mission, image, dir.filePath("sub/dem.tif").toStdString(), other, &err));
+        QVERIFY2(err.find("must be in one folder") != std::string::npos, err.c_str());
+        QVERIFY(writeSampleMap(l.mission, image, dem, other, &err));
+        QVERIFY(bytes(image) != imageBefore && bytes(dem) != demBefore);
     }
 
     // Issue 31, point 7: make-sample-map wrote straight onto its targets (GDAL CreateCopy): on a full disk the

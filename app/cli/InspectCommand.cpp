@@ -7,6 +7,7 @@
 #include "io/TextFormat.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
+#include "io/FolderTransaction.h"
 #include "plan/SafetyAudit.h"
 
 #include <cstdio>
@@ -20,6 +21,10 @@ namespace fp::cli {
 int runInspect(const Args& a) {
     if (a.positional.size() != 1) return usage("inspect takes one .waypoints, .txt or .plan file");
     const std::string path = a.positional[0];
+    // A file of a plan folder a kill left mid-change: the folder's earlier plan is put back first.
+    const FolderRecovery back = recoverFolder(std::filesystem::path(path).parent_path().empty() ? "." : std::filesystem::path(path).parent_path().string());
+    if (back.found) std::cerr << back.message << (back.ok ? ".\n" : "\n");
+    if (!back.ok) return kExitIo;
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         std::cerr << path << ": cannot be opened. Fix: check the path.\n";

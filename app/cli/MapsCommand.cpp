@@ -11,6 +11,8 @@ namespace fp::cli {
 int runMakeSampleMap(const Args& a) {
     if (a.positional.size() != 1 || !a.has("image") || !a.has("dem"))
         return usage("make-sample-map takes a mission, --image OUT.tif and --dem OUT.tif");
+    const std::string pairProblem = sampleMapPairProblem(*a.get("image"), *a.get("dem"));
+    if (!pairProblem.empty()) return usage(pairProblem);
     auto mission = load(a.positional[0]);
     if (!mission) return kExitBadInput;
     // The map is drawn from the mission's own terrain description: a DEM-backed mission would copy itself.

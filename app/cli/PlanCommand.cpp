@@ -148,13 +148,14 @@ int runPlan(const Args& a) {
     const std::vector<std::string>& files = folder.missionFiles;
     const fp::FolderCommit commit = fp::commitFolder(outDir.string(), change);
     std::cerr << result.message << "\n";
+    if (!commit.recovered.empty()) std::cerr << commit.recovered << "\n";
     if (!commit.ok) {
         std::cerr << commit.error << "\n";
         return kExitIo;
     }
     if (!commit.whole)
         std::cerr << outDir.string() << ": the files were replaced one by one, not as one change, because " << commit.notWholeReason
-                  << " (a crash meanwhile could leave a mix; plan into a folder of its own to avoid that)\n";
+                  << " (a journal in the folder rolls a crash meanwhile back to the earlier plan; a folder of its own is swapped in one step)\n";
     for (const auto& f : commit.removed)
         std::cerr << (outDir / f).string() << ": removed, it was from an earlier plan"
                   << (writeFiles ? "" : notReady ? " and this one is not ready to fly" : " and this one is not safe") << "\n";

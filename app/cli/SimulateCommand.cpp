@@ -13,6 +13,8 @@
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
 #include "io/BoundedFile.h"
+#include "io/FolderTransaction.h"
+#include "io/Sha256.h"
 #include "io/TextFormat.h"
 #include "mission/JsonFields.h"
 #include "plan/FlightCheck.h"
@@ -109,8 +111,15 @@ int runSimulate(const Args& a) {
     std::string missionPath = a.get("mission").value_or("");
     fs::path outDir = a.get("out").value_or("");
     std::error_code ec;
+    // A plan folder a kill left mid-change is rolled back to its earlier plan before anything is read.
+    auto recovered = [](const fs::path& folder) {
+        const FolderRecovery back = recoverFolder(folder.empty() ? "." : folder.string());
+        if (back.found) std::cerr << back.message << (back.ok ? ".\n" : "\n");
+        return back.ok;
+    };
     if (a.positional.size() == 1 && fs::is_directory(a.positional[0], ec)) {
         const fs::path dir = a.positional[0];
+        if (!recovered(dir)) return kExitIo;
         const std::string reportPath = (dir / "report.json").string();
         std::string text, why;
         if (!readFileBounded(reportPath, kMaxMissionFileBytes, text, &why)) {
@@ -134,6 +143,8 @@ int runSimulate(const Args& a) {
         if (outDir.empty()) outDir = dir;
     } else {
         files = a.positional;
+        for (const auto& f : files)
+            if (!recovered(fs::path(f).parent_path())) return kExitIo;
         if (missionPath.empty()) return usage("simulate on files needs --mission MISSION (the offsets and safe radii, the terrain)");
         if (outDir.empty()) outDir = fs::path(files.front()).parent_path();
         if (outDir.empty()) outDir = ".";
@@ -182,12 +193,14 @@ int runSimulate(const Args& a) {
     // Each file is one of the mission's drones, by its name (UAV1.waypoints is UAV1); one file per drone.
     std::vector<DroneMission> missions;
     std::vector<bool> taken(ws->drones.size(), false);
+    std::vector<std::pair<fs::path, std::string>> readHashes;  // each file as it was read: simulate's outputs are of these
     for (size_t f = 0; f < files.size(); ++f) {
         std::string text, why;
         if (!readFileBounded(files[f], kMaxMissionFileBytes, text, &why)) {
             std::cerr << files[f] << ": " << why << " Fix: check the path.\n";
             return kExitBadInput;
         }
+        readHashes.emplace_back(files[f], sha256Hex(text));
         const bool isPlan = fs::path(files[f]).extension() == ".plan";
         std::vector<MissionItem> items;
         Diagnostics fd;
@@ -330,8 +343,24 @@ int runSimulate(const Args& a) {
         csv += formatText(",%.4f,%.4f\n", row.formationErrorM, row.leastSeparationM);
     }
     fs::create_directories(outDir, ec);
-    if (!writeOrSay((outDir / "simulation.json").string(), j.dump(1) + "\n") || !writeOrSay((outDir / "simulation.csv").string(), csv))
+    if (fs::exists(outDir / kFolderManifest, ec)) {
+        // A plan folder: the outputs join its files in its manifest, in one change, and only if the files flown are
+        // still those there (a later plan into the folder removes them with the rest: never a simulation.json of
+        // other files).
+        FolderChange change;
+        change.write = {{"simulation.json", j.dump(1) + "\n"}, {"simulation.csv", csv}};
+        change.keepListed = true;
+        for (const auto& [file, hash] : readHashes)
+            if (fs::equivalent(fs::absolute(file, ec).parent_path(), outDir, ec)) change.expect.emplace_back(file.filename().string(), hash);
+        const FolderCommit commit = commitFolder(outDir.string(), change);
+        if (!commit.recovered.empty()) std::cerr << commit.recovered << "\n";
+        if (!commit.ok) {
+            std::cerr << commit.error << "\n";
+            return kExitIo;
+        }
+    } else if (!writeOrSay((outDir / "simulation.json").string(), j.dump(1) + "\n") || !writeOrSay((outDir / "simulation.csv").string(), csv)) {
         return kExitIo;
+    }
 
     for (size_t i = 0; i < flights.size(); ++i)
         std::printf("%-8s switched on %s, flight %6.1f s\n", flights[i].name.c_str(), formatText("%+.1f s", flights[i].startS - (timed ? startS : firstOnS)).c_str(),

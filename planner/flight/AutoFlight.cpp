@@ -85,6 +85,7 @@ public:
         long k = 1;
         for (; k <= steps && !over_; ++k) {
             now_ = tr_.startS + double(k) * dt;
+            ++flightWork().modelSteps;
             updateMission();
             if (over_) break;
             runController(dt);
@@ -134,7 +135,7 @@ private:
         if (!over_ && pendingDo_ >= 0) {
             const int i = pendingDo_;
             pendingDo_ = -1;
-            for (int j = i + 1; j < int(m_.size()) && j < nav_idx_; ++j)
+            for (int j = i + 1; j < int(m_.size()) && j < nav_idx_; ++j, ++flightWork().commandsScanned)
                 if (!isNav(m_[size_t(j)].kind)) {
                     pendingDo_ = j;
                     break;
@@ -149,6 +150,7 @@ private:
         bool doStarted = false;
         int firstLater = -1;
         for (int i = nav_idx_ + 1; i < int(m_.size()); ++i) {
+            ++flightWork().commandsScanned;
             const AutoCommand& c = m_[size_t(i)];
             if (!isNav(c.kind)) {
                 if (!doStarted) {

@@ -72,6 +72,7 @@ FlightMetrics measureFlight(const Workspace& ws, const std::vector<FlownTrack>& 
     double nextSeriesS = r.firstSwitchOnS;
     for (long s = 0; s <= steps; ++s) {
         const double t = std::min(end, r.firstSwitchOnS + double(s) * step);
+        ++flightWork().metricSteps;
         for (size_t i = 0; i < n; ++i) at[i] = flights[i].positionAt(t);
         if (s == 0) before = at;
         FlightSample row;

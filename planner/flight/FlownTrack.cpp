@@ -9,6 +9,7 @@ namespace {
 
 // Linear between the two samples about t (constant time steps: the index is computed, not searched).
 Eigen::Vector3d sampleAt(const std::vector<Eigen::Vector3d>& samples, double startS, double dtS, double tS, const Eigen::Vector3d& before) {
+    flightWork().samplesRead += 2;
     if (samples.empty() || tS <= startS) return samples.empty() || tS < startS ? before : samples.front();
     const double u = (tS - startS) / dtS;
     const size_t last = samples.size() - 1;
@@ -19,6 +20,11 @@ Eigen::Vector3d sampleAt(const std::vector<Eigen::Vector3d>& samples, double sta
 }
 
 } // namespace
+
+FlightWork& flightWork() {
+    thread_local FlightWork work;
+    return work;
+}
 
 Eigen::Vector3d FlownTrack::positionAt(double tS) const { return sampleAt(positionsM, startS, dtS, tS, groundM); }
 

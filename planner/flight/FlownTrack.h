@@ -8,6 +8,16 @@
 
 namespace fp {
 
+// The work simulate's model does, counted (per thread) for the tests of its complexity (tst_flight: 10 times the
+// rows must cost about 10 times the work, never 100): the model's steps, the mission commands its scans look at,
+// the samples a position or velocity lookup reads, and the steps of measureFlight. Counts, not times: the same on
+// any machine. Once DroneTrajectory::positionAt scanned the whole track each step (10,000 rows 51 s).
+struct FlightWork {
+    long long modelSteps = 0, commandsScanned = 0, samplesRead = 0, metricSteps = 0;
+    long long total() const { return modelSteps + commandsScanned + samplesRead + metricSteps; }
+};
+FlightWork& flightWork();
+
 // One drone's flight as the model flew it (flight/AutoFlight.h): its position sampled every dtS from the moment
 // it was switched to AUTO, on a clock all the drones of a formation share (seconds; NAV_DELAY's time of day is
 // this clock modulo 86,400), and when each command of its mission began and ended.

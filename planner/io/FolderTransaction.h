@@ -22,13 +22,23 @@ namespace fp {
 // When the folder cannot be swapped whole (it holds a subfolder, a socket or a FIFO, which cannot be linked; it
 // is the current directory or a mount point), every new file is first written and flushed in a staging folder
 // beside it (the same sibling; in the folder itself as ".<name>.fp-new-XXXXXX" when the parent is another file
-// system), so a full disk fails with nothing replaced; then each is renamed over its target, the file it replaces
-// kept as a hard link there until all are in, so a failed rename puts the earlier files back. FolderCommit::whole
-// says this path was taken: a kill during the renames can still leave a mix. What a kill left is deleted by the
-// next change to the folder.
+// system), so a full disk fails with nothing replaced; every file it replaces or removes is kept as a hard link
+// there; a journal (kFolderJournal) naming each file of the change and where its earlier version waits is
+// written into the folder atomically; then the files are renamed in (or removed), and the journal is removed
+// last. FolderCommit::whole says this path was taken. A kill during it leaves the journal: the next change to the
+// folder, and every reader of a plan folder (recoverFolder), first rolls the interrupted change back, so the
+// folder holds the earlier plan whole again, and says so.
+//
+// FolderChange::keepListed adds files to the folder's set instead (simulate's outputs beside the plan it flew):
+// the files the earlier manifest lists stay, listed as they were, and the new ones are listed after them; a later
+// change without it removes them all.
 struct FolderChange {
     std::vector<std::pair<std::string, std::string>> write;  // file name (no '/') and its contents
     std::vector<std::string> remove;                         // names to take away if present
+    bool keepListed = false;                                 // keep the earlier manifest's files (see above)
+    // Files of the folder the change was made from, with the SHA-256 they had then: if any differs (another
+    // change came between), nothing is written.
+    std::vector<std::pair<std::string, std::string>> expect;
 };
 
 struct FolderCommit {
@@ -38,13 +48,33 @@ struct FolderCommit {
     std::vector<std::string> removed;  // names that were in the folder and are gone
     bool whole = true;                 // swapped as one change (false: file by file, see above)
     std::string notWholeReason;        // why not, when !whole
+    std::string recovered;             // an interrupted earlier change rolled back first: what was done
 };
 
 inline constexpr const char* kFolderManifest = "MANIFEST.txt";
+inline constexpr const char* kFolderJournal = "MANIFEST.txt.journal";
+
+struct FolderRecovery {
+    bool found = false;   // the folder held an interrupted change (its journal)
+    bool ok = true;       // false: it could not be rolled back; the folder may hold a mix (message says what to do)
+    std::string message;  // what was found and done, for the user; empty when nothing was found
+};
+
+// For every reader of a plan folder, before it reads: an interrupted file-by-file change (its journal is there) is
+// rolled back, the earlier files put back whole, and the kill's temporaries deleted. Nothing is done (and nothing
+// said) for a folder without them.
+FolderRecovery recoverFolder(const std::string& dir);
 
 FolderCommit commitFolder(const std::string& dir, const FolderChange& change);
 
-// The file names a folder's manifest lists (empty when it has none).
+// Puts files already written and flushed in `dir` (each: its path, and the name it takes there) over their
+// targets in that folder as one change, with the journal of commitFolder's fallback: after a kill anywhere,
+// recoverFolder (the next reader) finds the earlier files all back, or the new ones all in. No manifest is written.
+// make-sample-map's image and DEM, which a mission names together.
+bool replaceFilesTogether(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files, std::string* error);
+
+// The file names a folder's manifest lists (empty when it has none). Each manifest line is the name, the size in
+// bytes and the SHA-256 (hex), tab-separated.
 std::vector<std::string> folderManifestFiles(const std::string& dir);
 
 } // namespace fp

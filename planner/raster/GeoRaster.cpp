@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <set>
 
 namespace fp {
 
@@ -37,10 +38,47 @@ GeoRaster::~GeoRaster() {
     if (ds_) GDALClose(ds_);
 }
 
-std::unique_ptr<GeoRaster> GeoRaster::open(const std::string& path, Diagnostics& d) {
+namespace {
+
+std::mutex trustedMutex;
+std::set<std::string> trustedPaths;
+
+std::string normalPath(const std::string& path) {
+    std::error_code ec;
+    const auto p = std::filesystem::weakly_canonical(path, ec);
+    return ec ? path : p.string();
+}
+
+} // namespace
+
+const char* const* missionRasterDrivers() {
+    static const char* const kDrivers[] = {"GTiff", "PNG", "JPEG", "WEBP", "SRTMHGT", "MBTiles", nullptr};
+    return kDrivers;
+}
+
+void trustChosenRaster(const std::string& path) {
+    std::lock_guard<std::mutex> lock(trustedMutex);
+    trustedPaths.insert(normalPath(path));
+}
+
+std::unique_ptr<GeoRaster> GeoRaster::open(const std::string& path, Diagnostics& d, RasterOrigin origin) {
     ensureGdalRegistered();
     std::error_code ec;
     const bool virtualPath = path.rfind("/vsi", 0) == 0 || path.rfind("<", 0) == 0;
+    if (origin == RasterOrigin::NamedByMission) {
+        std::lock_guard<std::mutex> lock(trustedMutex);
+        if (trustedPaths.count(normalPath(path))) origin = RasterOrigin::ChosenByUser;
+    }
+    const bool limited = origin == RasterOrigin::NamedByMission;
+    const char* const kFix = "convert it to a GeoTIFF (gdal_translate -of GTiff IN OUT.tif) and name OUT.tif in the mission, or open the file "
+                             "yourself in the app (Mission > Set imagery or Set DEM), where every GDAL format is read";
+    // A zipped DEM on this machine (docs/maps.md's /vsizip/N12E109.hgt.zip/N12E109.hgt) is the one virtual path a
+    // mission may name: the archive is a local file, and what is in it opens with the same drivers.
+    const bool localZip = path.rfind("/vsizip/", 0) == 0 && path.find("/vsi", 1) == std::string::npos && path.find('<') == std::string::npos;
+    if (limited && !localZip && (virtualPath || path.find("/vsi") != std::string::npos)) {
+        d.error(path, "", "is a GDAL virtual path, which a mission's raster may not be: it would read from other files or hosts.", kFix);
+        return nullptr;
+    }
     if (!virtualPath && !std::filesystem::exists(path, ec)) {
         d.error(path, "", "no such file.", "check the path.");
         return nullptr;
@@ -48,7 +86,19 @@ std::unique_ptr<GeoRaster> GeoRaster::open(const std::string& path, Diagnostics&
     CPLErrorReset();
     std::unique_ptr<GeoRaster> r(new GeoRaster);
     r->path_ = path;
-    r->ds_ = static_cast<GDALDataset*>(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+    r->ds_ = static_cast<GDALDataset*>(
+        GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, limited ? missionRasterDrivers() : nullptr, nullptr, nullptr));
+    if (!r->ds_ && limited) {
+        // What it is, told from its first bytes by every driver's identify (which opens nothing else).
+        GDALDriverH other = GDALIdentifyDriverEx(path.c_str(), GDAL_OF_RASTER, nullptr, nullptr);
+        if (other) {
+            d.error(path, "", std::string("is a ") + GDALGetDriverLongName(other) + " (" + GDALGetDriverShortName(other) +
+                                  ") file; a raster a mission names is opened only as GeoTIFF, PNG, JPEG, WebP, SRTM .hgt or MBTiles "
+                                  "(a VRT or a WMS description reads other files and hosts).",
+                    kFix);
+            return nullptr;
+        }
+    }
     if (!r->ds_) {
         const std::string why = lastGdalError();
         d.error(path, "", "is not a raster GDAL can read" + (why.empty() ? std::string(".") : " (" + why + ")."),

@@ -27,6 +27,21 @@ struct RgbaImage {
 // with its exact pixel <-> latitude/longitude mapping. Coordinate order is always latitude, longitude on our
 // side: GDAL 3's authority axis order is switched off on every transformation (OAMS_TRADITIONAL_GIS_ORDER).
 // Thread-compatible: one instance per thread.
+// Who chose the file, which decides the GDAL drivers it is opened with (docs/reliability.md):
+// - ChosenByUser: every driver GDAL has (a VRT, a GDAL WMS description, /vsi paths): the operator picked the
+//   file themselves (the app's Mission > Set imagery / Set DEM, the tests of what GDAL reads).
+// - NamedByMission: a path a mission file names (its DEM, its imagery), a file from someone else: only GeoTIFF,
+//   PNG, JPEG, WebP, SRTM .hgt and MBTiles, no /vsi or XML path (a VRT or WMS names other files and hosts to read)
+//   but a local zip (/vsizip/FILE.zip/MEMBER, a zipped SRTM tile), whose member opens with the same drivers.
+//   A path the operator chose in this session (trustChosenRaster) is opened as ChosenByUser.
+enum class RasterOrigin { ChosenByUser, NamedByMission };
+
+// The drivers a NamedByMission raster is opened with, null-terminated (GDALOpenEx's list).
+const char* const* missionRasterDrivers();
+
+// The operator chose this file in the app (a file dialog): a mission naming it opens it as ChosenByUser.
+void trustChosenRaster(const std::string& path);
+
 class GeoRaster {
 public:
     ~GeoRaster();
@@ -35,7 +50,7 @@ public:
 
     // Opens and checks: readable, georeferenced, its CRS transformable to WGS 84, its first block decodable.
     // On failure null, with a diagnostic naming the file, what is wrong and what would fix it.
-    static std::unique_ptr<GeoRaster> open(const std::string& path, Diagnostics& diags);
+    static std::unique_ptr<GeoRaster> open(const std::string& path, Diagnostics& diags, RasterOrigin origin = RasterOrigin::ChosenByUser);
 
     const std::string& path() const { return path_; }
     int width() const { return width_; }

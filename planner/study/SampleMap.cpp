@@ -2,6 +2,7 @@
 
 #include "mission/Workspace.h"
 #include "base/Random.h"
+#include "io/FolderTransaction.h"
 #include "raster/GeoRaster.h"
 
 #include <cpl_string.h>
@@ -112,14 +113,7 @@ public:
         ::close(fd);
         return true;
     }
-    bool rename(std::string* error) {
-        if (::rename(path_.c_str(), target_.c_str()) != 0) {
-            if (error) *error = target_ + ": cannot replace the file (" + std::strerror(errno) + ")";
-            return false;
-        }
-        path_.clear();
-        return true;
-    }
+    void renamedIn() { path_.clear(); }
 
 private:
     std::string target_, path_, error_;
@@ -133,8 +127,27 @@ bool closeReportsNoError(GDALDataset* ds) {
 
 } // namespace
 
+std::string sampleMapPairProblem(const std::string& imagePath, const std::string& demPath) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path image = fs::absolute(imagePath, ec).lexically_normal(), dem = fs::absolute(demPath, ec).lexically_normal();
+    if (image.filename().empty() || dem.filename().empty() || image == dem)
+        return "the image (" + imagePath + ") and the DEM (" + demPath + ") must be two files";
+    if (image.parent_path() != dem.parent_path())
+        return "the image (" + imagePath + ") and the DEM (" + demPath + ") must be in one folder: the pair is replaced as one change. "
+               "Fix: give both in the same folder";
+    return {};
+}
+
 bool writeSampleMap(const Mission& m, const std::string& imagePath, const std::string& demPath, const SampleMapOptions& opt,
                     std::string* error, SampleMapWritten* written) {
+    // The pair is replaced as one change (a kill between the two renames once left a new image beside the old
+    // DEM): in one folder, journaled (io/FolderTransaction.h).
+    const std::string pairProblem = sampleMapPairProblem(imagePath, demPath);
+    if (!pairProblem.empty()) {
+        if (error) *error = pairProblem;
+        return false;
+    }
     ensureGdalRegistered();
     Diagnostics d;
     auto ws = buildWorkspace(m, d);
@@ -339,8 +352,14 @@ bool writeSampleMap(const Mission& m, const std::string& imagePath, const std::s
         if (error) *error = demPath + ": cannot be written (" + std::string(CPLGetLastErrorMsg()) + "); the earlier files are as they were";
         return false;
     }
-    // Both whole and flushed: only now is either target replaced.
-    if (!demTmp.flush(error) || !imageTmp.rename(error) || !demTmp.rename(error)) return false;
+    // Both whole and flushed: only now is either target replaced, both as one change.
+    if (!demTmp.flush(error)) return false;
+    const std::filesystem::path folder = std::filesystem::path(imagePath).parent_path();
+    if (!replaceFilesTogether(folder.string(), {{imageTmp.path(), std::filesystem::path(imagePath).filename().string()},
+                                                {demTmp.path(), std::filesystem::path(demPath).filename().string()}}, error))
+        return false;
+    imageTmp.renamedIn();
+    demTmp.renamedIn();
     if (written) *written = {w, h, dw, dh, res, dres};
     return true;
 }

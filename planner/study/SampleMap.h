@@ -32,6 +32,9 @@ struct SampleMapWritten {
     double imageResolutionM = 0.0, demResolutionM = 0.0;
 };
 
+// Why the pair cannot be written as one change (empty: it can): the image and the DEM must be two files of one folder.
+std::string sampleMapPairProblem(const std::string& imagePath, const std::string& demPath);
+
 bool writeSampleMap(const Mission& mission, const std::string& imagePath, const std::string& demPath, const SampleMapOptions& options,
                     std::string* error, SampleMapWritten* written = nullptr);
 

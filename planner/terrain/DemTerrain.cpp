@@ -1,4 +1,6 @@
 #include "terrain/DemTerrain.h"
+
+#include "io/FolderTransaction.h"
 #include "io/TextFormat.h"
 
 #include "geo/LocalFrame.h"
@@ -50,6 +52,13 @@ bool checkDemFile(const std::string& path, Diagnostics& d) {
 
 std::shared_ptr<GridTerrain> loadDemTerrain(const std::string& path, const LocalFrame& frame, const Eigen::Vector2d& lo,
                                             const Eigen::Vector2d& hi, const std::string& missionFile, Diagnostics& d) {
+    // A pair make-sample-map was replacing when it was killed is put back first (io/FolderTransaction.h).
+    const FolderRecovery back = recoverFolder(std::filesystem::path(path).parent_path().empty() ? std::string(".") : std::filesystem::path(path).parent_path().string());
+    if (back.found && !back.ok) {
+        d.error(path, "", back.message + ".", "make the map again (formation-planner-cli make-sample-map).");
+        return nullptr;
+    }
+    if (back.found) d.warning(path, "", back.message + ".");
     std::error_code ec;
     const auto modified = std::filesystem::last_write_time(path, ec);
     const CacheKey key{path, ec ? std::filesystem::file_time_type{} : modified, frame.origin().latDeg, frame.origin().lonDeg,
@@ -72,7 +81,8 @@ namespace {
 
 std::shared_ptr<GridTerrain> resample(const std::string& path, const LocalFrame& frame, const Eigen::Vector2d& lo,
                                       const Eigen::Vector2d& hi, const std::string& missionFile, Diagnostics& d) {
-    auto raster = GeoRaster::open(path, d);
+    // The file a mission names: the mission's drivers only (a VRT DEM once read any file the user could).
+    auto raster = GeoRaster::open(path, d, RasterOrigin::NamedByMission);
     if (!raster || !isHeightRaster(*raster, path, d)) return nullptr;
     // The DEM's resolution in metres, measured where the workspace is.
     double px = 0, py = 0;

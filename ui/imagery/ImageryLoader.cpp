@@ -32,7 +32,8 @@ void ImageryWarper::open(int generation, const QString& path, const LocalFrame& 
         return;
     }
     Diagnostics d;
-    auto raster = GeoRaster::open(path.toStdString(), d);
+    // The mission's imagery: the mission's drivers, unless the operator chose the file (RasterOrigin).
+    auto raster = GeoRaster::open(path.toStdString(), d, RasterOrigin::NamedByMission);
     if (!raster) {
         emit failed(generation, QString::fromStdString(d.toString()).trimmed());
         return;

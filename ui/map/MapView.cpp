@@ -139,7 +139,7 @@ void MapView::rebuild() {
         GeoPoint origin = m.workspaceSw;
         if (!(m.workspaceSw.latDeg < m.workspaceNe.latDeg) && !m.imageryFile.empty()) {
             Diagnostics d;
-            if (auto r = GeoRaster::open(m.imageryFile, d)) origin = r->cornersGeo()[3];
+            if (auto r = GeoRaster::open(m.imageryFile, d, RasterOrigin::NamedByMission)) origin = r->cornersGeo()[3];
         }
         viewFrame_ = LocalFrame(origin);
         haveFrame_ = true;

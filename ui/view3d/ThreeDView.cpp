@@ -157,7 +157,7 @@ void ThreeDView::show(const Mission& mission, std::shared_ptr<const Workspace> w
     QImage& tile = tile_;
     if (tile.isNull() && !mission.imageryFile.empty()) {
         Diagnostics d;
-        if (auto r = GeoRaster::open(mission.imageryFile, d)) {
+        if (auto r = GeoRaster::open(mission.imageryFile, d, RasterOrigin::NamedByMission)) {
             RgbaImage img;
             std::string err;
             const double res = std::max((hi - lo).maxCoeff() / 1024.0, 0.05);

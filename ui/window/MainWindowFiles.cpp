@@ -125,6 +125,7 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Fli
         said += tr(" (removed %1 from the earlier plan there)").arg(QString::fromStdString(joinNames(commit.removed)));
     if (!commit.whole)
         said += tr("; the files were replaced one by one, not as one change, because %1").arg(QString::fromStdString(commit.notWholeReason));
+    if (!commit.recovered.empty()) said += "; " + QString::fromStdString(commit.recovered);
     statusBar()->showMessage(said, 8000);
     return true;
 }
@@ -231,6 +232,7 @@ bool MainWindow::setDemFile(const QString& path) {
                                 ? ("/vsizip/" + path + "/" + QFileInfo(path).completeBaseName()).toStdString()
                                 : path.toStdString();
     Diagnostics d;
+    trustChosenRaster(dem);  // the operator's own choice: every GDAL format (RasterOrigin)
     if (!checkDemFile(dem, d)) {
         showError(tr("Not a DEM"), QString::fromStdString(d.toString()).trimmed());
         return false;
@@ -267,6 +269,7 @@ void setBoxToImageExtent(const GeoRaster& raster, Mission& m) {
 
 bool MainWindow::newMissionFromImage(const QString& path) {
     Diagnostics d;
+    trustChosenRaster(path.toStdString());  // the operator's own choice: every GDAL format (RasterOrigin)
     const auto raster = GeoRaster::open(path.toStdString(), d);
     if (!raster) {
         showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
@@ -284,6 +287,7 @@ bool MainWindow::newMissionFromImage(const QString& path) {
 
 bool MainWindow::setImageryFile(const QString& path) {
     Diagnostics d;
+    trustChosenRaster(path.toStdString());  // the operator's own choice: every GDAL format (RasterOrigin)
     if (!GeoRaster::open(path.toStdString(), d)) {
         showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
         return false;
