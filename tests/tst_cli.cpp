@@ -558,6 +558,14 @@ private slots:
         QCOMPARE(unsafe.exitCode, fp::cli::kExitUnsafe);
         QVERIFY(!QFileInfo::exists(out.filePath("simulation.json")) && !QFileInfo::exists(out.filePath("simulation.csv")));
         QVERIFY(!readText(out.filePath("MANIFEST.txt")).contains("simulation"));
+        // A journal that names a path outside its change (another's folder): nothing is moved, nothing is read.
+        QFile journal(out.filePath("MANIFEST.txt.journal"));
+        QVERIFY(journal.open(QIODevice::WriteOnly));
+        journal.write("report.json\t../elsewhere.json\n");
+        journal.close();
+        const Run foreign = cli({"simulate", out.path()});
+        QCOMPARE(foreign.exitCode, fp::cli::kExitBadInput);
+        QVERIFY2(foreign.err.contains("a change of this folder was interrupted") && foreign.err.contains("names no file of a change"), qPrintable(foreign.err));
     }
 
     void generateWritesAValidMission() {

@@ -24,7 +24,7 @@ int runInspect(const Args& a) {
     // A file of a plan folder a kill left mid-change: the folder's earlier plan is put back first.
     const FolderRecovery back = recoverFolder(std::filesystem::path(path).parent_path().empty() ? "." : std::filesystem::path(path).parent_path().string());
     if (back.found) std::cerr << back.message << (back.ok ? ".\n" : "\n");
-    if (!back.ok) return kExitIo;
+    if (!back.ok) return kExitBadInput;  // the folder may hold a mix: not an input to read
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         std::cerr << path << ": cannot be opened. Fix: check the path.\n";

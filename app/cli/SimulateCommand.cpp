@@ -119,7 +119,7 @@ int runSimulate(const Args& a) {
     };
     if (a.positional.size() == 1 && fs::is_directory(a.positional[0], ec)) {
         const fs::path dir = a.positional[0];
-        if (!recovered(dir)) return kExitIo;
+        if (!recovered(dir)) return kExitBadInput;  // the folder may hold a mix: not an input to read
         const std::string reportPath = (dir / "report.json").string();
         std::string text, why;
         if (!readFileBounded(reportPath, kMaxMissionFileBytes, text, &why)) {
@@ -144,7 +144,7 @@ int runSimulate(const Args& a) {
     } else {
         files = a.positional;
         for (const auto& f : files)
-            if (!recovered(fs::path(f).parent_path())) return kExitIo;
+            if (!recovered(fs::path(f).parent_path())) return kExitBadInput;
         if (missionPath.empty()) return usage("simulate on files needs --mission MISSION (the offsets and safe radii, the terrain)");
         if (outDir.empty()) outDir = fs::path(files.front()).parent_path();
         if (outDir.empty()) outDir = ".";
