@@ -50,6 +50,7 @@ add_library(fp_planner STATIC
   plan/RouteSeeder.cpp
   plan/StartPoints.cpp
   plan/SafetyAudit.cpp
+  plan/DroneResults.cpp
   plan/FlightSchedule.cpp
   plan/FlightReport.cpp
   plan/PlanFolder.cpp

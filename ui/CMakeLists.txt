@@ -33,6 +33,7 @@ add_library(fp_ui STATIC
   imagery/TileFetchWorker.cpp
   imagery/ImageryLoader.cpp
   window/AutomationProbe.cpp
+  results/DroneResultsPanel.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
 target_include_directories(fp_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

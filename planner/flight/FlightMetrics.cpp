@@ -65,6 +65,11 @@ FlightMetrics measureFlight(const Workspace& ws, const std::vector<FlownTrack>& 
     std::vector<int> near;
 
     r.minSeparationM = 1e300;
+    r.distanceM.assign(n, 0.0);
+    r.droneLeastSeparationM.assign(n, 1e300);
+    r.droneNearestDrone.assign(n, "");
+    r.droneLeastClearanceM.assign(n, kClearanceSearchM);
+    r.droneClearanceObstacle.assign(n, -1);
     r.minHeightM = 1e300;
     r.maxHeightM = -1e300;
     const long steps = long(std::ceil((end - r.firstSwitchOnS) / step));
@@ -82,6 +87,14 @@ FlightMetrics measureFlight(const Workspace& ws, const std::vector<FlownTrack>& 
             const Eigen::Vector3d d = at[p.a] - at[p.b];
             const double dist = d.norm();
             row.leastSeparationM = std::min(row.leastSeparationM, dist);
+            if (dist < r.droneLeastSeparationM[p.a]) {
+                r.droneLeastSeparationM[p.a] = dist;
+                r.droneNearestDrone[p.a] = flights[p.b].name;
+            }
+            if (dist < r.droneLeastSeparationM[p.b]) {
+                r.droneLeastSeparationM[p.b] = dist;
+                r.droneNearestDrone[p.b] = flights[p.a].name;
+            }
             if (dist < r.minSeparationM) {
                 r.minSeparationM = dist;
                 r.minSeparationAtS = t;
@@ -102,12 +115,17 @@ FlightMetrics measureFlight(const Workspace& ws, const std::vector<FlownTrack>& 
         for (size_t i = 0; i < n; ++i) {
             const FlownTrack& f = flights[i];
             const double safe = i < ws.drones.size() ? ws.drones[i].safeRadiusM : 0.0;
+            r.distanceM[i] += (at[i] - before[i]).norm();
             if (r.hasObstacles && within(t, f.liftoffS, f.touchdownS)) {
                 index.candidatesOnSegment(before[i].head<2>(), at[i].head<2>(), near);
                 for (int k : near) {
                     const Obstacle& o = ws.obstacles[size_t(k)];
                     const double side = (at[i].head<2>() - o.centerM).norm() - o.radiusM - safe;
                     const double c = side >= 0 ? side : at[i].z() - o.topM - safe;  // inside the footprint: over the top?
+                    if (c < r.droneLeastClearanceM[i]) {
+                        r.droneLeastClearanceM[i] = c;
+                        r.droneClearanceObstacle[i] = k;
+                    }
                     if (c < r.leastClearanceM) {
                         r.leastClearanceM = c;
                         r.leastClearanceAtS = t;
@@ -139,6 +157,8 @@ FlightMetrics measureFlight(const Workspace& ws, const std::vector<FlownTrack>& 
         }
     }
     if (r.minHeightM > r.maxHeightM) r.minHeightM = r.maxHeightM = 0.0;
+    for (double& d : r.droneLeastSeparationM)
+        if (d > 1e299) d = 0.0;  // a lone drone
     if (r.allAirborneFromS > r.allAirborneToS) r.allAirborneFromS = r.allAirborneToS = 0.0;
     const size_t wps = flights[0].waypointReachedS.size();
     bool same = true;

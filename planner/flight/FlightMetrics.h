@@ -22,6 +22,11 @@ struct FlightSample {
 struct FlightMetrics {
     std::vector<std::string> drones;
     std::vector<double> flightTimeS;       // per drone, switched on to touchdown
+    std::vector<double> distanceM;         // per drone, the flown track's 3D length
+    std::vector<double> droneLeastSeparationM;  // per drone, the least 3D distance to any other drone over the flight
+    std::vector<std::string> droneNearestDrone; // and which
+    std::vector<double> droneLeastClearanceM;   // per drone, as leastClearanceM (kClearanceSearchM when nothing is near)
+    std::vector<int> droneClearanceObstacle;    // and which obstacle (-1: none within the search)
     double firstSwitchOnS = 0.0;           // the shared clock's reading when the first drone was switched on
     double missionTimeS = 0.0;             // from then until the last touches down
     double cruiseStartS = 0.0, cruiseEndS = 0.0;  // the first leg away from the take-off spots begins; the last waypoint reached (shared clock)

@@ -88,6 +88,22 @@ struct ReferenceLengths {
     double formationDiscM = 0.0;
 };
 
+// A plan kept with the mission ("plan" in the file): the formation centroid's waypoints, take-off and landing
+// included, as the plan shown when the mission was saved had them (edited by hand or as planned). Opening the
+// mission re-audits and re-flies it; the drones' paths follow from it and the formation's offsets.
+struct SavedPlan {
+    std::vector<GeoPoint> centroid;
+    std::vector<double> heightsM;  // per point: metres above the terrain's datum (the planner's heights)
+    bool editedByHand = false;
+    bool operator==(const SavedPlan& o) const {
+        if (editedByHand != o.editedByHand || heightsM != o.heightsM || centroid.size() != o.centroid.size()) return false;
+        for (size_t i = 0; i < centroid.size(); ++i)
+            if (centroid[i].latDeg != o.centroid[i].latDeg || centroid[i].lonDeg != o.centroid[i].lonDeg) return false;
+        return true;
+    }
+    bool operator!=(const SavedPlan& o) const { return !(*this == o); }
+};
+
 struct Mission {
     std::string name;
     std::string description;
@@ -116,6 +132,7 @@ struct Mission {
     std::uint64_t seed = 1;            // 0 .. kMaxSeed
     std::optional<ReferenceLengths> reference;
     std::string imageryFile;           // the map tile shown under the mission (resolved like the DEM)
+    std::optional<SavedPlan> plan;     // the plan saved with it, if any
 
     std::string sourcePath;   // where it was loaded from, for messages
     std::string baseDir;      // its folder: relative map paths were resolved against it

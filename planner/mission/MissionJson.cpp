@@ -5,6 +5,7 @@
 #include "mission/Validation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -152,6 +153,8 @@ void readFlight(JsonFields& f, const json& root, Mission& m) {
     s.cruiseSpeedMps = f.number(*o, p, "cruise_speed_mps", s.cruiseSpeedMps, false, mps);
     s.maxHeadingChangeDeg = f.number(*o, p, "max_heading_change_deg", s.maxHeadingChangeDeg, false, "give degrees, 1 to 180.");
     s.separationMarginM = f.number(*o, p, "separation_margin_m", s.separationMarginM, false, "give metres >= 0.");
+    s.enduranceS = f.optionalNumber(*o, p, "endurance_s", "give the seconds a drone flies on a charge, e.g. 900.");
+    s.batteryReservePct = f.number(*o, p, "battery_reserve_pct", s.batteryReservePct, false, "give the percentage kept in reserve, e.g. 20.");
     // The earlier names of some autopilot parameters, in SI units (still read; written as vehicle_params).
     v.wpnavSpeedMps = f.number(*o, p, "max_speed_mps", v.wpnavSpeedMps, false, mps);
     v.wpnavSpeedUpMps = f.number(*o, p, "climb_speed_mps", v.wpnavSpeedUpMps, false, mps);
@@ -179,7 +182,8 @@ void readFlight(JsonFields& f, const json& root, Mission& m) {
         if (!v.fromFile.empty()) v.fromFileName = paramsFile;
     }
     f.warnUnknown(*o, p, {"cruise_speed_mps", "max_speed_mps", "climb_speed_mps", "descent_speed_mps", "accel_mps2", "accel_z_mps2",
-                          "land_speed_mps", "waypoint_radius_m", "max_heading_change_deg", "separation_margin_m", "vehicle_params", "vehicle_params_file"});
+                          "land_speed_mps", "waypoint_radius_m", "max_heading_change_deg", "separation_margin_m", "vehicle_params", "vehicle_params_file",
+                          "endurance_s", "battery_reserve_pct"});
 }
 
 void readReference(JsonFields& f, const json& root, Mission& m) {
@@ -190,6 +194,39 @@ void readReference(JsonFields& f, const json& root, Mission& m) {
     ref.uavDiscM = f.number(*r, "/reference", "uav_disc_m", 0.0, false, "give metres.");
     ref.formationDiscM = f.number(*r, "/reference", "formation_disc_m", 0.0, false, "give metres.");
     m.reference = ref;
+}
+
+// "plan": {"edited_by_hand": true, "centroid": [[lat, lon, height_m], ...]}: take-off to landing, at least two.
+void readPlan(JsonFields& f, const json& root, Mission& m) {
+    const json* o = f.object(root, "", "plan", false);
+    if (!o) return;
+    const std::string p = "/plan";
+    SavedPlan plan;
+    plan.editedByHand = f.boolean(*o, p, "edited_by_hand", false);
+    const json* c = f.array(*o, p, "centroid", true);
+    f.warnUnknown(*o, p, {"edited_by_hand", "centroid"});
+    if (!c) return;
+    for (size_t i = 0; i < c->size(); ++i) {
+        const json& v = (*c)[i];
+        const std::string at = p + "/centroid/" + std::to_string(i);
+        if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number() ||
+            !std::isfinite(v[0].get<double>()) || !std::isfinite(v[1].get<double>()) || !std::isfinite(v[2].get<double>())) {
+            f.error(at, "expected [latitude, longitude, height_m], three finite numbers.", "write e.g. [12.2331, 109.1145, 4.5], or delete \"plan\" to plan again.");
+            return;
+        }
+        const double lat = v[0].get<double>(), lon = v[1].get<double>();
+        if (!(std::abs(lat) <= 90.0 && std::abs(lon) <= 180.0)) {
+            f.error(at, "the latitude or longitude is out of range.", "give degrees within +-90 and +-180, or delete \"plan\" to plan again.");
+            return;
+        }
+        plan.centroid.push_back({lat, lon});
+        plan.heightsM.push_back(v[2].get<double>());
+    }
+    if (plan.centroid.size() < 2) {
+        f.error(p + "/centroid", "a plan needs at least its take-off and landing points.", "delete \"plan\" to plan again.");
+        return;
+    }
+    m.plan = std::move(plan);
 }
 
 void readImagery(JsonFields& f, const json& root, Mission& m) {
@@ -279,6 +316,7 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
     readFlight(f, root, m);
     readReference(f, root, m);
     readImagery(f, root, m);
+    if (!m.fromScene) readPlan(f, root, m);
     if (m.fromScene) {
         readSceneFormation(f, root, m);
         f.warnUnknown(root, "", {"format", "name", "description", "workspace", "takeoff", "landing", "formation_offsets_m",
@@ -332,7 +370,7 @@ MissionLoad loadMissionText(const std::string& text, const std::string& fileLabe
         f.warnUnknown(root, "", {"format", "name", "description", "workspace", "takeoff", "landing", "takeoff_heading_deg",
                                  "landing_heading_deg", "site_elevation_amsl_m", "obstacles", "formation", "altitude_above_terrain_m",
                                  "inspection_distance_m", "terrain", "cost_weights", "optimizer", "flight", "waypoints", "seed_route",
-                                 "seed", "reference", "imagery"});
+                                 "seed", "reference", "imagery", "plan"});
     }
     auto resolve = [&](std::string& file) {
         if (!file.empty() && !baseDir.empty() && std::filesystem::path(file).is_relative() && file.rfind("/vsi", 0) != 0)
@@ -431,6 +469,8 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
     const FlightSpec& fs = m.flight;
     ordered_json flight = {{"cruise_speed_mps", fs.cruiseSpeedMps}, {"max_heading_change_deg", fs.maxHeadingChangeDeg},
                            {"separation_margin_m", fs.separationMarginM}};
+    if (fs.enduranceS) flight["endurance_s"] = *fs.enduranceS;
+    if (fs.enduranceS || fs.batteryReservePct != FlightSpec{}.batteryReservePct) flight["battery_reserve_pct"] = fs.batteryReservePct;
     // The autopilot parameters that differ from ArduCopter's defaults, or that an operator's file gave.
     ordered_json vehicle = ordered_json::object();
     const VehicleParams defaults;
@@ -452,6 +492,12 @@ std::string missionToJsonText(const Mission& m, const std::string& saveDir) {
     if (m.reference)
         root["reference"] = {{"straight_m", m.reference->straightM}, {"uav_disc_m", m.reference->uavDiscM},
                              {"formation_disc_m", m.reference->formationDiscM}};
+    if (m.plan) {
+        ordered_json points = ordered_json::array();
+        for (size_t i = 0; i < m.plan->centroid.size(); ++i)
+            points.push_back({m.plan->centroid[i].latDeg, m.plan->centroid[i].lonDeg, i < m.plan->heightsM.size() ? m.plan->heightsM[i] : 0.0});
+        root["plan"] = {{"edited_by_hand", m.plan->editedByHand}, {"centroid", points}};
+    }
     return root.dump(1) + "\n";
 }
 

@@ -67,6 +67,9 @@ void validateFlight(const FlightSpec& s, Err err) {
     }
     range(s.maxHeadingChangeDeg, 1.0, 180.0, "max_heading_change_deg", "the heading change per waypoint", "use the default, 25.");
     range(s.separationMarginM, 0.0, 10.0, "separation_margin_m", "the separation margin", "use e.g. 0.2.");
+    // A minute to two hours: the multi-copters this plans for fly 10 to 40 minutes on a charge.
+    if (s.enduranceS) range(*s.enduranceS, 60.0, 7200.0, "endurance_s", "a drone's endurance in seconds", "use e.g. 900 (15 minutes).");
+    range(s.batteryReservePct, 0.0, 80.0, "battery_reserve_pct", "the battery reserve in percent", "use e.g. 20.");
 }
 
 struct Checker {

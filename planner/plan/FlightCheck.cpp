@@ -94,6 +94,17 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
                                   "the vehicle's parameter file lacks " + missing + ", which the plan assumes at ArduCopter's defaults (" +
                                       std::string(kFlightModelFirmware) + "): check the drones' firmware"});
     }
+    // The battery: a drone draws it from switch-on (waiting at its slot for the start too) to touchdown.
+    if (const auto endurance = ws.flight.enduranceS)
+        for (size_t i = 0; i < f.flightTimeS.size() && i < f.drones.size(); ++i) {
+            const double usableS = *endurance * (1.0 - ws.flight.batteryReservePct / 100.0);
+            if (f.flightTimeS[i] > usableS)
+                c.findings.push_back({FindingSeverity::Requirement, "endurance", f.drones[i], -1, 0.0,
+                                      f.drones[i] + " flies " + formatText("%.0f", f.flightTimeS[i]) + " s from switch-on to touchdown, more than its endurance of " +
+                                          formatText("%.0f", *endurance) + " s less the " + formatText("%.0f", ws.flight.batteryReservePct) + " % reserve (" +
+                                          formatText("%.0f", usableS) + " s): it needs " + formatText("%.0f", 100.0 * f.flightTimeS[i] / *endurance) +
+                                          " % of its battery. Shorten the path, or check Endurance and Reserve in the Drone results panel"});
+        }
     for (const auto& t : c.schedule.flights)
         for (const auto& n : t.notes) c.findings.push_back({FindingSeverity::Note, "flight_model", t.name, -1, 0.0, t.name + ": " + n});
     if (c.schedule.cruiseFactor > kCruiseFactorLimit)

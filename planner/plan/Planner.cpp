@@ -103,6 +103,49 @@ PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vec
     return r;
 }
 
+PlanResult reviewSavedPlan(const Mission& m, const FlightCheckOptions& flight, const std::string& why) {
+    PlanResult r;
+    r.flightOptions = flight;
+    r.algorithm = m.optimizer.algorithm;
+    r.seed = m.seed;
+    Diagnostics diags;
+    validateMission(m, m.sourcePath, diags);
+    if (!diags.hasErrors()) r.workspace = buildWorkspace(m, diags);
+    if (!r.workspace || diags.hasErrors()) {
+        r.workspace.reset();
+        r.message = diags.toString();
+        return r;
+    }
+    if (!m.plan || m.plan->centroid.size() < 2 || m.plan->heightsM.size() != m.plan->centroid.size()) {
+        r.message = "the mission has no plan saved with it";
+        return r;
+    }
+    for (size_t i = 0; i < m.plan->centroid.size(); ++i) {
+        const Eigen::Vector2d en = r.workspace->frame.toLocal(m.plan->centroid[i]);
+        r.path.centroid.push_back({en.x(), en.y(), m.plan->heightsM[i]});
+    }
+    const PathProblem problem(r.workspace, int(r.path.centroid.size()) - 2);
+    r.cost = problem.evaluatePath(r.path);
+    r.audit = auditPlan(*r.workspace, r.path);
+    r.waypoints = int(r.path.centroid.size()) - 2;
+    r.editedByHand = m.plan->editedByHand;
+    judgeAndDescribe(r, nullptr, true);
+    r.message = (r.editedByHand ? "Edited by hand. " : "") +
+                (why.empty() ? std::string("Saved with the mission and judged again on opening. ") : why) + r.message;
+    return r;
+}
+
+SavedPlan savedPlanOf(const PlanResult& plan) {
+    SavedPlan s;
+    s.editedByHand = plan.editedByHand;
+    if (!plan.workspace) return s;
+    for (const Eigen::Vector3d& p : plan.path.centroid) {
+        s.centroid.push_back(plan.workspace->frame.toGeo(p.head<2>()));
+        s.heightsM.push_back(p.z());
+    }
+    return s;
+}
+
 PlanResult rescheduleFlight(const PlanResult& base, const FlightCheckOptions& options) {
     PlanResult r = base;
     if (!r.workspace || r.status == PlanStatus::Invalid) return r;

@@ -95,4 +95,13 @@ PlanResult rescheduleFlight(const PlanResult& base, const FlightCheckOptions& op
 // cost, audit and verdict recomputed for centroid (take-off and landing included, heights absolute).
 PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vector3d>& centroid);
 
+// The plan kept with the mission file (Mission::plan) judged afresh for the mission as it is: the drones' paths,
+// cost, audit, schedule, flight and verdict made for that centroid path exactly as for a planned one; a hand edit
+// says so in its message. Invalid, with why, when the mission is not valid or has no plan.
+// why: what the message starts with (opening a file by default).
+PlanResult reviewSavedPlan(const Mission& mission, const FlightCheckOptions& flight = {}, const std::string& why = "");
+
+// The plan's centroid as the mission file keeps it (Mission::plan).
+SavedPlan savedPlanOf(const PlanResult& plan);
+
 } // namespace fp

@@ -10,6 +10,29 @@
 
 namespace fp {
 
+namespace {
+
+double cylinderClearance(const Obstacle& o, double safeR, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const SegmentCircleHit hit = segmentCircle(a.head<2>(), b.head<2>(), o.centerM, o.radiusM + safeR);
+    if (!hit.intersects) return hit.closestDistanceM - o.radiusM - safeR;  // sideways
+    // Within the footprint: what counts is the height over the top along that part.
+    const double zIn = std::min(a.z() + hit.tEnter * (b.z() - a.z()), a.z() + hit.tExit * (b.z() - a.z()));
+    return zIn - o.topM - safeR;
+}
+
+} // namespace
+
+LegClearance legClearance(const Workspace& ws, size_t drone, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    LegClearance r;
+    const double safeR = drone < ws.drones.size() ? ws.drones[drone].safeRadiusM : 0.0;
+    for (size_t k = 0; k < ws.obstacles.size(); ++k)
+        if (const double c = cylinderClearance(ws.obstacles[k], safeR, a, b); c < r.clearanceM) {
+            r.clearanceM = c;
+            r.obstacle = int(k);
+        }
+    return r;
+}
+
 AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double spacingM) {
     AuditResult r;
     // Between two samples s apart the ground departs from the straight line joining them by at most
@@ -43,14 +66,7 @@ AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double spa
                 continue;
             }
             for (size_t k = 0; k < ws.obstacles.size(); ++k) {
-                const Obstacle& o = ws.obstacles[k];
-                const SegmentCircleHit hit = segmentCircle(a.head<2>(), b.head<2>(), o.centerM, o.radiusM + safeR);
-                double clearance = hit.closestDistanceM - o.radiusM - safeR;  // sideways
-                if (hit.intersects) {
-                    // Within the footprint: what counts is the height over the top along that part.
-                    const double zIn = std::min(a.z() + hit.tEnter * (b.z() - a.z()), a.z() + hit.tExit * (b.z() - a.z()));
-                    clearance = zIn - o.topM - safeR;
-                }
+                const double clearance = cylinderClearance(ws.obstacles[k], safeR, a, b);
                 if (clearance < r.minClearanceM) {
                     r.minClearanceM = clearance;
                     r.closestObstacle = ws.drones[i].name + " / " + obstacleName(ws, k);

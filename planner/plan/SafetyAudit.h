@@ -57,6 +57,14 @@ constexpr long kMaxAuditSamplesPerLeg = 100000;
 // The band tolerance: a sample this close outside the band still counts as in it (rounding of exported heights).
 inline constexpr double kBandToleranceM = 0.01;
 
+// One drone's straight leg a -> b against every obstacle's safety cylinder (radius plus the drone's safe radius,
+// up to the top plus the safe radius): the least clearance, negative inside, and which obstacle (-1: none).
+struct LegClearance {
+    double clearanceM = 1e9;
+    int obstacle = -1;
+};
+LegClearance legClearance(const Workspace& ws, size_t drone, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
 AuditResult auditPlan(const Workspace& ws, const FormationPath& path, double sampleSpacingM = 0.25);
 
 } // namespace fp

@@ -10,6 +10,7 @@
 #include <QGraphicsItem>
 #include <QChartView>
 #include <QLineSeries>
+#include <QScatterSeries>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QTabWidget>
@@ -195,6 +196,21 @@ void ProfileView::setPlan(std::shared_ptr<const PlanResult> plan) {
     if (isVisible()) draw();
 }
 
+void ProfileView::setHighlight(int drone, int pathPoint) {
+    highlightDrone_ = drone;
+    highlightPoint_ = pathPoint;
+    drawn_ = false;
+    if (isVisible()) draw();
+}
+
+QPointF ProfileView::highlightedPoint() const {
+    ensureDrawn();
+    for (QAbstractSeries* s : view_->chart()->series())
+        if (s->name() == tr("selected"))
+            if (auto* sc = qobject_cast<QScatterSeries*>(s); sc && sc->count() == 1) return sc->at(0);
+    return {qQNaN(), qQNaN()};
+}
+
 void ProfileView::showEvent(QShowEvent* e) {
     QWidget::showEvent(e);
     if (!drawn_) draw();
@@ -265,6 +281,19 @@ void ProfileView::draw() {
         s->append(along, p.back().z());
         xMax = std::max(xMax, along);
         attach(s);
+    }
+    // The selected row's path point, at its distance along that drone's path.
+    if (highlightDrone_ >= 0 && size_t(highlightDrone_) < plan->path.drones.size() && highlightPoint_ >= 0 &&
+        size_t(highlightPoint_) < plan->path.drones[size_t(highlightDrone_)].size()) {
+        const auto& p = plan->path.drones[size_t(highlightDrone_)];
+        double along = 0;
+        for (size_t j = 0; j < size_t(highlightPoint_); ++j) along += (p[j + 1] - p[j]).head<2>().norm();
+        auto* mark = new QScatterSeries;
+        mark->setName(tr("selected"));
+        mark->setColor(QColor(255, 0, 255));
+        mark->setMarkerSize(12);
+        mark->append(along, p[size_t(highlightPoint_)].z());
+        attach(mark);
     }
     auto* band = new QAreaSeries(bandHi, bandLo);
     band->setName(tr("altitude band"));

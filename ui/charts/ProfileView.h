@@ -22,6 +22,11 @@ public:
     int groundSeriesCount() const;  // of the ground-plane projection (box, drones, centroid)
     int footprintCount() const;     // obstacle footprints drawn on it
     void showGroundPlane();         // raises the H. 6 tab
+    // The row selected in the Drone results panel: a marker on that drone's height profile at its path point
+    // (-1: none), a series named "selected". highlightedPoint: where it is drawn (distance along the path, height),
+    // NaN when none.
+    void setHighlight(int drone, int pathPoint);
+    QPointF highlightedPoint() const;
     // Metres per pixel of the ground plane's plot along x and y (equal when footprints are drawn round).
     std::pair<double, double> groundMetresPerPixel() const;
 
@@ -40,6 +45,7 @@ private:
     class FootprintsItem* footprints_;
     std::shared_ptr<const PlanResult> plan_;
     bool drawn_ = true;
+    int highlightDrone_ = -1, highlightPoint_ = -1;
     double groundMinX_ = 0, groundMinY_ = 0, groundMaxX_ = 0, groundMaxY_ = 0;
     double groundAspect_ = 0;  // the plot area's width / height the ranges were fitted to
 };

@@ -36,7 +36,7 @@ bool Autosave::saveNow(QString* error) {
     // Map paths are written absolute (the autosave lives elsewhere), so a restored mission finds its DEM and tile.
     QSettings().setValue("autosave/origin", doc_->filePath());
     std::string err;
-    if (saveMissionFile(doc_->mission(), path().toStdString(), &err)) return true;
+    if (saveMissionFile(doc_->missionWithPlan(), path().toStdString(), &err)) return true;
     if (error) *error = QString::fromStdString(err);
     return false;
 }

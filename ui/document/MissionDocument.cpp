@@ -49,6 +49,7 @@ Mission blankMission() {
 
 MissionDocument::MissionDocument(QObject* parent) : QObject(parent), mission_(blankMission()) {
     connect(&undo_, &QUndoStack::cleanChanged, this, &MissionDocument::fileChanged);
+    connect(&undo_, &QUndoStack::cleanChanged, this, &MissionDocument::modifiedChanged);
     revalidate();
 }
 
@@ -74,8 +75,21 @@ void MissionDocument::revalidate() {
     }
 }
 
+void MissionDocument::setPlan(std::optional<SavedPlan> plan) {
+    if (plan == plan_) return;
+    plan_ = std::move(plan);
+    emit modifiedChanged();
+}
+
+Mission MissionDocument::missionWithPlan() const {
+    Mission m = mission_;
+    m.plan = plan_;
+    return m;
+}
+
 void MissionDocument::restore(const Mission& m) {
     mission_ = m;
+    mission_.plan.reset();  // the plan is the window's (setPlan), never part of an edit
     revalidate();
     emit changed();
 }
@@ -90,22 +104,28 @@ bool MissionDocument::load(const QString& path, QString* error) {
     }
     filePath_ = QFileInfo(path).absoluteFilePath();
     mission_ = l.mission;
+    mission_.plan.reset();
     undo_.clear();
     revalidate();
     emit replaced();
     emit changed();
+    // After changed(): what listened to it dropped the last mission's plan; this one's is the file's.
+    plan_ = planOnDisk_ = l.mission.plan;
+    emit modifiedChanged();
     emit fileChanged();
     return true;
 }
 
 bool MissionDocument::save(const QString& path, QString* error) {
     std::string err;
-    if (!saveMissionFile(mission_, path.toStdString(), &err)) {
+    if (!saveMissionFile(missionWithPlan(), path.toStdString(), &err)) {
         if (error) *error = QString::fromStdString(err);
         return false;
     }
     filePath_ = QFileInfo(path).absoluteFilePath();
+    planOnDisk_ = plan_;
     undo_.setClean();
+    emit modifiedChanged();
     emit fileChanged();
     return true;
 }
@@ -113,6 +133,8 @@ bool MissionDocument::save(const QString& path, QString* error) {
 void MissionDocument::newMission() {
     filePath_.clear();
     mission_ = blankMission();
+    plan_.reset();
+    planOnDisk_.reset();
     undo_.clear();
     revalidate();
     emit replaced();

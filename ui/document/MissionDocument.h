@@ -24,7 +24,8 @@ public:
 
     const Mission& mission() const { return mission_; }
     QString filePath() const { return filePath_; }
-    bool isModified() const { return !undo_.isClean(); }
+    // Unsaved: a mission edit since the last save, or a plan other than the file's (a new plan, a hand edit).
+    bool isModified() const { return !undo_.isClean() || plan_ != planOnDisk_; }
     QUndoStack* undoStack() { return &undo_; }
 
     // The mission's problems as the core's validation finds them, refreshed on every change.
@@ -60,12 +61,23 @@ public:
     // Every vehicle parameter back to ArduCopter's default, one undoable step (none if they already are).
     bool resetVehicleParams();
 
+    // The plan saved with the mission (Mission::plan; mission() never carries it, so comparing missions leaves the
+    // plan out): the window sets the plan it shows, whenever that changes (its plan edits are undo steps of their
+    // own). planOnDisk: the file's, as last opened or saved.
+    void setPlan(std::optional<SavedPlan> plan);
+    const std::optional<SavedPlan>& plan() const { return plan_; }
+    const std::optional<SavedPlan>& planOnDisk() const { return planOnDisk_; }
+    // The mission as save() writes it: with the plan.
+    Mission missionWithPlan() const;
+
     // Called by the undo commands: replace the mission without recording a step.
     void restore(const Mission& m);
 
 signals:
     void changed();
     void fileChanged();
+    // isModified() may have changed without an undo step (setPlan).
+    void modifiedChanged();
     // Another mission altogether (Open, New, a recovered autosave's file): before changed(). What belonged to the
     // last one (its runs on the chart, the cursor's coordinates, the obstacle last placed) goes.
     void replaced();
@@ -73,6 +85,7 @@ signals:
 private:
     void revalidate();
     Mission mission_;
+    std::optional<SavedPlan> plan_, planOnDisk_;
     QString filePath_;
     QUndoStack undo_;
     Diagnostics problems_;

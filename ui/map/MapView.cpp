@@ -158,6 +158,8 @@ void MapView::rebuild() {
     loadImagery();
     for (QGraphicsItem* i : items_) delete i;
     items_.clear();
+    delete highlightItem_;
+    highlightItem_ = nullptr;
     auto problemAt = [&](const std::string& prefix) {
         for (const auto& d : doc_->problems().items)
             if (d.isError() && d.field.rfind(prefix, 0) == 0) return true;
@@ -398,6 +400,12 @@ void MapView::mousePressEvent(QMouseEvent* e) {
         drag_ = Drag::Waypoint;
         return;
     }
+    if (const auto [drone, point] = droneWaypointAt(e->pos()); drone >= 0) {
+        dragDrone_ = drone;
+        dragWaypoint_ = point;
+        drag_ = Drag::DroneWaypoint;
+        return;
+    }
     dragCorner_ = boxCornerAt(pressScenePos_);
     if (dragCorner_ >= 0) {
         drag_ = Drag::BoxCorner;
@@ -496,6 +504,11 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
         std::vector<Eigen::Vector3d> c = plan_->path.centroid;
         c[size_t(dragWaypoint_)].head<2>() = plan_->workspace->frame.toLocal(geoFromScene(s));
         emit centroidEdited(c, gesture_);  // the window sets the re-judged plan back here
+        return;
+    }
+    case Drag::DroneWaypoint: {
+        if (!plan_ || !plan_->workspace || dragDrone_ < 0 || size_t(dragDrone_) >= plan_->path.drones.size()) return;
+        emit droneWaypointDragged(dragDrone_, dragWaypoint_, plan_->workspace->frame.toLocal(geoFromScene(s)), gesture_);
         return;
     }
     case Drag::Takeoff: doc_->setTakeoff(geoFromScene(s), gesture_); return;

@@ -71,6 +71,13 @@ public:
     // The centroid's waypoint (1 .. n, not take-off or landing) under a view position, or -1.
     int waypointAt(const QPoint& viewPos) const;
     int violatingLegs() const { return violatingLegs_; }
+    // A drone's free waypoint (its path point 1 .. n) under a view position: {drone, point}, or {-1, -1}. The
+    // centroid's handles come first.
+    std::pair<int, int> droneWaypointAt(const QPoint& viewPos) const;
+    // The row selected in the Drone results panel: a ring round that drone's path point (-1: none). The item
+    // carries data(0) "highlight".
+    void setHighlight(int drone, int pathPoint);
+    std::pair<int, int> highlight() const { return {highlightDrone_, highlightPoint_}; }
     // While planning: the best path so far, faded and dashed, in place of any earlier plan (which no longer
     // shows, so the two are not confused). Cleared by setPlan and by any edit.
     void setPreview(std::shared_ptr<const BestPathReport> preview);
@@ -97,6 +104,9 @@ signals:
     // path, take-off and landing included, in the plan's local frame. The window re-judges it.
     // gesture: the drag's id, the same for every move of one drag (one undo step), -1 for a one-off edit.
     void centroidEdited(const std::vector<Eigen::Vector3d>& centroid, int gesture = -1);
+    // A drone's waypoint dragged (Select): where it was put, in the plan's local frame (plan view; the height as
+    // it was). The window moves the formation's waypoint with it (plan/DroneResults.h).
+    void droneWaypointDragged(int drone, int pathPoint, const Eigen::Vector2d& localM, int gesture);
     void cursorMoved(const fp::GeoPoint& position, const QPointF& localM, double terrainM, bool terrainKnown);
     // The tile arrived and is drawn, or could not be: imageryMessage() says why, or what to know.
     void imageryChanged();
@@ -116,7 +126,7 @@ private:
     std::optional<GeoPoint> goToMark_;
     std::optional<ObstacleSpec> lastPlaced_;  // newObstacleAt's model; none after Open or New
     int lastPlacedIndex_ = -1;                // its row, while it stays where it was placed (its values typed in follow)
-    enum class Drag { None, Pan, Box, BoxCorner, MoveObstacle, ResizeObstacle, Takeoff, Landing, RubberBand, Waypoint };
+    enum class Drag { None, Pan, Box, BoxCorner, MoveObstacle, ResizeObstacle, Takeoff, Landing, RubberBand, Waypoint, DroneWaypoint };
     void rebuild();
     void loadImagery();
     int obstacleAt(const QPointF& scenePos, bool* onEdge) const;
@@ -160,6 +170,10 @@ private:
     int dragObstacle_ = -1;
     int dragCorner_ = -1;
     int dragWaypoint_ = -1;
+    int dragDrone_ = -1;
+    int highlightDrone_ = -1, highlightPoint_ = -1;
+    QGraphicsItem* highlightItem_ = nullptr;
+    void drawHighlight();
     int gesture_ = 1000;
     bool dragMoved_ = false;
     // Navigation (MapViewNavigation.cpp): zoom buttons over the map's corner, the ruler.

@@ -130,6 +130,18 @@ void MapView::drawPlan() {
         leg->setZValue(9);
         items_.push_back(leg);
     }
+    // Each drone's free waypoints: small handles in its colour, dragged to move the formation's waypoint with them.
+    for (size_t i = 0; i < path.drones.size(); ++i)
+        for (size_t j = 1; j + 1 < path.drones[i].size(); ++j) {
+            auto* h = scene()->addEllipse(-3, -3, 6, 6, QPen(Qt::black, 0), QBrush(droneColour(i)));
+            h->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+            h->setPos(scenePt(path.drones[i][j]));
+            h->setZValue(10);
+            h->setToolTip(tr("%1 waypoint %2: drag to move it; the formation's waypoint moves with it (the formation stays rigid)")
+                              .arg(QString::fromStdString(ws.drones[i].name))
+                              .arg(j));
+            items_.push_back(h);
+        }
     for (size_t j = 1; j + 1 < path.centroid.size(); ++j) {
         // A handle: the waypoint can be dragged (Select), or deleted and inserted from the right-click menu.
         auto* handle = scene()->addEllipse(-4, -4, 8, 8, QPen(Qt::black, 0), QBrush(Qt::white));
@@ -145,6 +157,44 @@ void MapView::drawPlan() {
         label->setZValue(10);
         items_.push_back(label);
     }
+    drawHighlight();
+}
+
+std::pair<int, int> MapView::droneWaypointAt(const QPoint& viewPos) const {
+    if (!plan_ || !plan_->workspace) return {-1, -1};
+    const auto& d = plan_->path.drones;
+    for (size_t i = 0; i < d.size(); ++i)
+        for (size_t j = 1; j + 1 < d[i].size(); ++j) {
+            const QPoint at = mapFromScene(sceneFromGeo(plan_->workspace->frame.toGeo(d[i][j].head<2>())));
+            if ((at - viewPos).manhattanLength() <= 6) return {int(i), int(j)};
+        }
+    return {-1, -1};
+}
+
+void MapView::setHighlight(int drone, int pathPoint) {
+    highlightDrone_ = drone;
+    highlightPoint_ = pathPoint;
+    drawHighlight();
+    if (highlightItem_) ensureVisible(highlightItem_->pos().x(), highlightItem_->pos().y(), 1, 1, 60, 60);
+}
+
+void MapView::drawHighlight() {
+    delete highlightItem_;
+    highlightItem_ = nullptr;
+    if (!plan_ || !plan_->workspace || highlightDrone_ < 0 || size_t(highlightDrone_) >= plan_->path.drones.size()) return;
+    const auto& p = plan_->path.drones[size_t(highlightDrone_)];
+    if (highlightPoint_ < 0 || size_t(highlightPoint_) >= p.size()) return;
+    QPen pen(QColor(255, 0, 255), 3);
+    pen.setCosmetic(true);
+    auto* ring = scene()->addEllipse(-9, -9, 18, 18, pen, Qt::NoBrush);
+    ring->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    ring->setPos(sceneFromGeo(plan_->workspace->frame.toGeo(p[size_t(highlightPoint_)].head<2>())));
+    ring->setZValue(11);
+    ring->setData(0, "highlight");
+    ring->setToolTip(tr("%1, path point %2 (the row selected in Drone results)")
+                         .arg(QString::fromStdString(plan_->workspace->drones[size_t(highlightDrone_)].name))
+                         .arg(highlightPoint_));
+    highlightItem_ = ring;
 }
 
 } // namespace fp

@@ -18,6 +18,8 @@
 #include "view3d/ThreeDView.h"
 #include "dialogs/ComparisonDialog.h"
 #include "panels/TextCellDelegate.h"
+#include "results/DroneResultsPanel.h"
+#include "plan/DroneResults.h"
 #include "text/ProblemText.h"
 
 #include "io/AtomicFile.h"
@@ -90,6 +92,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionD
     connect(doc_, &MissionDocument::fileChanged, this, &MainWindow::updateTitle);
     connect(doc_, &MissionDocument::changed, this, &MainWindow::updatePlanAction);
     connect(doc_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &MissionDocument::modifiedChanged, this, &MainWindow::updateTitle);  // a plan edit, a new plan
     autosave_ = new Autosave(doc_, this);
     connect(autosave_, &Autosave::failed, this, [this](const QString& message) {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 10000);
@@ -245,13 +248,47 @@ void MainWindow::buildDocks() {
     tabifyDockWidget(chartDock, dock(tr("Flight"), flight_, Qt::BottomDockWidgetArea, "FlightDock"));
     problemsDock->raise();
     flight_->attach(map_, threeD_);
+    // Drone results: each drone's rows and totals; a row selected shows on the map and in the profile; a typed
+    // waypoint or one dragged on the map is a plan edit; the endurance fields are mission settings.
+    droneResults_ = new DroneResultsPanel;
+    tabifyDockWidget(chartDock, dock(tr("Drone results"), droneResults_, Qt::BottomDockWidgetArea, "DroneResultsDock"));
+    problemsDock->raise();
+    connect(droneResults_, &DroneResultsPanel::rowSelected, this, [this](int drone, int point) {
+        map_->setHighlight(drone, point);
+        profiles_->setHighlight(drone, point);
+    });
+    connect(droneResults_, &DroneResultsPanel::rowEdited, this, &MainWindow::editDroneRow);
+    connect(map_, &MapView::droneWaypointDragged, this, [this](int drone, int point, const Eigen::Vector2d& en, int gesture) {
+        moveDroneWaypoint(drone, point, en, gesture);
+    });
+    connect(droneResults_, &DroneResultsPanel::batteryEdited, this, [this](std::optional<double> enduranceS, double reservePct) {
+        Mission m = doc_->mission();
+        if (m.flight.enduranceS == enduranceS && m.flight.batteryReservePct == reservePct) return;
+        const auto plan = currentPlan_;
+        m.flight.enduranceS = enduranceS;
+        m.flight.batteryReservePct = reservePct;
+        doc_->apply(m, tr("Set the battery's endurance"));
+        // The same path judged again against the new battery at once (the flight does not change; the verdict may).
+        if (plan && doc_->isValid() && !planner_->isRunning()) {
+            Mission withPlan = doc_->mission();
+            withPlan.plan = savedPlanOf(*plan);
+            auto again = std::make_shared<const PlanResult>(reviewSavedPlan(withPlan, plan->flightOptions, "Judged again for the battery set. "));
+            if (again->status == PlanStatus::Invalid) return;
+            currentPlanMission_ = missionToJsonText(doc_->mission());
+            planUndoIndex_ = doc_->undoStack()->index();
+            showPlan(again);
+        }
+    });
+    connect(doc_, &MissionDocument::changed, droneResults_, [this] {
+        droneResults_->setBattery(doc_->mission().flight.enduranceS, doc_->mission().flight.batteryReservePct);
+    });
     connect(doc_, &MissionDocument::changed, flight_, [this] { flight_->setPlan(nullptr); });
     // The 3D view follows the mission and the plan.
     connect(doc_, &MissionDocument::changed, this, [this] { threeD_->show(doc_->mission(), doc_->workspace(), nullptr); });
     planner_ = new PlanController(this);
     connect(planner_, &PlanController::iteration, chart_, &ConvergenceChart::addReport);
     connect(planner_, &PlanController::finished, this, &MainWindow::planFinished);
-    connect(map_, &MapView::centroidEdited, this, &MainWindow::editPlan);
+    connect(map_, &MapView::centroidEdited, this, [this](const std::vector<Eigen::Vector3d>& c, int gesture) { editPlan(c, gesture); });
     // The tile arrives from the imagery thread after Open or New: what to know about it then.
     connect(map_, &MapView::imageryChanged, this, [this] {
         if (!map_->imageryMessage().isEmpty()) statusBar()->showMessage(map_->imageryMessage(), 15000);
@@ -296,6 +333,11 @@ void MainWindow::buildDocks() {
             }
         }
         currentPlan_.reset();
+        openedPlan_.reset();
+        doc_->setPlan(std::nullopt);  // the file keeps no plan for a mission it was not made for
+        droneResults_->setPlan(nullptr);
+        map_->setHighlight(-1, -1);
+        profiles_->setHighlight(-1, -1);
     });
     // The undo step the shown plan goes with; back at the step a plan was set aside at (an Undo, or a Redo after
     // one), with the mission as it was then, that plan again. (The stack's index moves after the edit's changed().)
@@ -344,12 +386,56 @@ private:
     int gesture_;
 };
 
-void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture) {
+void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture, const QString& text) {
     if (!currentPlan_ || planner_->isRunning()) return;
     // Re-judged at once (cost, audit, verdict) and shown everywhere the plan is: what is exported is this path.
-    // One undo step (Edit > Undo "Move waypoint", one for the whole drag), which shows the plan as it was.
+    // One undo step (Edit > Undo "Move waypoint", one for the whole drag), which shows the plan as it was. Each
+    // step holds the plan it leads to; the plan it leaves is the step before's (the same object, not a copy).
     auto edited = std::make_shared<const PlanResult>(reviewEditedPath(*currentPlan_, centroid));
-    doc_->undoStack()->push(new PlanEditCommand(this, currentPlan_, edited, gesture >= 0 ? tr("Move waypoint") : tr("Edit the planned path"), gesture));
+    doc_->undoStack()->push(new PlanEditCommand(this, currentPlan_, edited,
+                                                !text.isEmpty() ? text : gesture >= 0 ? tr("Move waypoint") : tr("Edit the planned path"), gesture));
+}
+
+bool MainWindow::editDroneRow(int drone, int seq, double latDeg, double lonDeg, double altM) {
+    if (!currentPlan_ || planner_->isRunning()) return false;
+    std::string why;
+    const auto centroid = centroidForRowEdit(*currentPlan_, size_t(drone), seq, latDeg, lonDeg, altM, &why);
+    if (centroid.empty()) {
+        statusBar()->showMessage(tr("Row %1 cannot be moved: %2.").arg(seq).arg(QString::fromStdString(why)), 10000);
+        return false;
+    }
+    const QString name = size_t(drone) < currentPlan_->workspace->drones.size() ? QString::fromStdString(currentPlan_->workspace->drones[size_t(drone)].name) : QString();
+    editPlan(centroid, -1, tr("Move %1's row %2").arg(name).arg(seq));
+    return true;
+}
+
+void MainWindow::moveDroneWaypoint(int drone, int pathPoint, const Eigen::Vector2d& localM, int gesture) {
+    if (!currentPlan_ || planner_->isRunning() || size_t(drone) >= currentPlan_->path.drones.size()) return;
+    const auto& p = currentPlan_->path.drones[size_t(drone)];
+    if (pathPoint < 1 || size_t(pathPoint) + 1 >= p.size()) return;
+    // Plan view only, as a centroid drag: the drone keeps its height there.
+    const Eigen::Vector3d target(localM.x(), localM.y(), p[size_t(pathPoint)].z());
+    const auto centroid = centroidForDroneMove(*currentPlan_->workspace, currentPlan_->path, size_t(drone), pathPoint, target);
+    if (centroid.empty()) return;
+    editPlan(centroid, gesture, tr("Move %1's waypoint").arg(QString::fromStdString(currentPlan_->workspace->drones[size_t(drone)].name)));
+}
+
+void MainWindow::showSavedPlan() {
+    openedPlan_.reset();
+    if (!doc_->plan() || !doc_->isValid()) {
+        if (doc_->plan()) statusBar()->showMessage(tr("The plan saved with this mission is shown once the mission's problems are fixed."), 15000);
+        return;
+    }
+    auto r = std::make_shared<const PlanResult>(reviewSavedPlan(doc_->missionWithPlan()));
+    if (r->status == PlanStatus::Invalid) {
+        statusBar()->showMessage(tr("The plan saved with this mission cannot be shown: %1").arg(appTerms(r->message)), 15000);
+        return;
+    }
+    currentPlanMission_ = missionToJsonText(doc_->mission());
+    planUndoIndex_ = doc_->undoStack()->index();
+    setAside_ = {};
+    openedPlan_ = r;
+    showPlan(r);
 }
 
 void MainWindow::planFromHereNow() {
@@ -445,6 +531,10 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
                              15000);
     if (r->status == PlanStatus::Invalid) return;
     currentPlan_ = r;
+    // What Save writes with the mission: this plan (the file's own form when it is the plan opened from it, so
+    // that opening a mission does not mark it modified).
+    doc_->setPlan(r == openedPlan_ ? doc_->planOnDisk() : std::optional<SavedPlan>(savedPlanOf(*r)));
+    droneResults_->setPlan(r);
     // Any plan can be refined from, edited or not, whatever its waypoint count (the planner may have raised the
     // mission's; planFromHereNow takes the plan's count as the mission's).
     planFromHere_->setEnabled(true);

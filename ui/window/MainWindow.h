@@ -33,6 +33,7 @@ class FlightPreview;
 class PlacesPanel;
 class Autosave;
 class RecentFiles;
+class DroneResultsPanel;
 class FetchImageryDialog;
 class VehicleParamsDialog;
 struct BestPathReport;
@@ -72,7 +73,13 @@ public:
     std::shared_ptr<const PlanResult> currentPlan() const { return currentPlan_; }
     // A centroid path edited by hand (take-off .. landing, local frame): re-judged and shown at once.
     // Each edit is an undo step; the moves of one drag (the same gesture >= 0) merge into one.
-    void editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture = -1);
+    void editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture = -1, const QString& text = QString());
+    // A drone's waypoint moved (the Drone results table, a drag on the map): the formation's waypoint moves with
+    // it, so the formation stays rigid (plan/DroneResults.h); one undo step like any plan edit. False, with the
+    // reason in the status bar, when the row cannot be moved.
+    bool editDroneRow(int drone, int seq, double latDeg, double lonDeg, double altM);
+    void moveDroneWaypoint(int drone, int pathPoint, const Eigen::Vector2d& localM, int gesture = -1);
+    DroneResultsPanel* droneResults() const { return droneResults_; }
     // Mission > Plan from here: plan again starting from the edited path.
     void planFromHereNow();
     QAction* planFromHereAction() const { return planFromHere_; }
@@ -137,6 +144,10 @@ private:
     void startPlan(const std::vector<Eigen::Vector3d>& startCentroid = {});
     void planFinished();
     void showPlan(std::shared_ptr<const PlanResult> plan);
+    // After Open: the plan saved with the mission, judged again for it and shown (the file's plan stays the document's).
+    void showSavedPlan();
+    std::shared_ptr<const PlanResult> openedPlan_;  // that plan as judged on opening: its saved form is the file's
+    DroneResultsPanel* droneResults_ = nullptr;
     friend class PlanEditCommand;
 
     MissionDocument* doc_;

@@ -162,6 +162,7 @@ bool MainWindow::openFile(const QString& path) {
         return false;
     }
     addRecent(QFileInfo(path).absoluteFilePath());
+    showSavedPlan();
     return true;
 }
 
