@@ -216,7 +216,9 @@ private slots:
         for (const Finding& f : judged->verdict.findings) named = named || (f.kind == "endurance" && f.message.find("UAV1 flies") == 0);
         QVERIFY(named);
         QVERIFY2(panel->summaryText().contains("NOT enough"), qPrintable(panel->summaryText()));
-        QVERIFY(w.resultsText().contains("endurance of 60 s"));
+        QVERIFY2(w.resultsText().contains("endurance of 60 s") && w.resultsText().contains("(Endurance min and Reserve %, Drone results)") &&
+                     !w.resultsText().contains("flight.endurance_s"),
+                 qPrintable(w.resultsText()));
         w.document()->undoStack()->undo();
         QVERIFY(!w.document()->mission().flight.enduranceS);
         QCOMPARE(panel->enduranceField()->value(), 0.0);

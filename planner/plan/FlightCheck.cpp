@@ -103,7 +103,7 @@ FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const Fl
                                       f.drones[i] + " flies " + formatText("%.0f", f.flightTimeS[i]) + " s from switch-on to touchdown, more than its endurance of " +
                                           formatText("%.0f", *endurance) + " s less the " + formatText("%.0f", ws.flight.batteryReservePct) + " % reserve (" +
                                           formatText("%.0f", usableS) + " s): it needs " + formatText("%.0f", 100.0 * f.flightTimeS[i] / *endurance) +
-                                          " % of its battery. Shorten the path, or check Endurance and Reserve in the Drone results panel"});
+                                          " % of its battery: shorten the path, or check the endurance and reserve (flight.endurance_s, flight.battery_reserve_pct)"});
         }
     for (const auto& t : c.schedule.flights)
         for (const auto& n : t.notes) c.findings.push_back({FindingSeverity::Note, "flight_model", t.name, -1, 0.0, t.name + ": " + n});

@@ -87,9 +87,31 @@ void judgeAndDescribe(PlanResult& r, const RouteResult* route, bool fly) {
 
 } // namespace
 
+// What a re-judged plan keeps of the plan it came from: everything but what judging makes again (cost, audit,
+// verdict, schedule, flight). The schedule's flown tracks are most of a plan's memory (three drones at 400 Hz: tens
+// of MB on a 20,000-tree block); copying them only to replace them doubled each edit's peak.
+static PlanResult withoutJudgement(const PlanResult& base) {
+    PlanResult r;
+    r.editedByHand = base.editedByHand;
+    r.threadsRefused = base.threadsRefused;
+    r.workspace = base.workspace;
+    r.path = base.path;
+    r.flightOptions = base.flightOptions;
+    r.route = base.route;
+    r.optimizer = base.optimizer;
+    r.algorithm = base.algorithm;
+    r.seed = base.seed;
+    r.particles = base.particles;
+    r.iterations = base.iterations;
+    r.waypoints = base.waypoints;
+    r.evaluations = base.evaluations;
+    r.wallTimeS = base.wallTimeS;
+    return r;
+}
+
 PlanResult reviewEditedPath(const PlanResult& base, const std::vector<Eigen::Vector3d>& centroid) {
-    PlanResult r = base;
-    if (!r.workspace || centroid.size() < 2) return r;
+    if (!base.workspace || centroid.size() < 2) return base;
+    PlanResult r = withoutJudgement(base);
     r.path.centroid = centroid;
     // Scored, audited and judged exactly as a planned path is: the drones' paths follow from the centroid's.
     const PathProblem problem(r.workspace, int(centroid.size()) - 2);
@@ -147,8 +169,10 @@ SavedPlan savedPlanOf(const PlanResult& plan) {
 }
 
 PlanResult rescheduleFlight(const PlanResult& base, const FlightCheckOptions& options) {
-    PlanResult r = base;
-    if (!r.workspace || r.status == PlanStatus::Invalid) return r;
+    if (!base.workspace || base.status == PlanStatus::Invalid) return base;
+    PlanResult r = withoutJudgement(base);
+    r.cost = base.cost;
+    r.audit = base.audit;
     r.flightOptions = options;
     const bool cancelled = r.optimizer.cancelled;
     judgeAndDescribe(r, r.editedByHand || r.route.found || r.route.reason.empty() ? nullptr : &r.route, true);

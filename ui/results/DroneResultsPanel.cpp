@@ -62,10 +62,10 @@ QVariant DroneRowsModel::headerData(int section, Qt::Orientation o, int role) co
         case Command: return tr("Command");
         case Latitude: return tr("Latitude");
         case Longitude: return tr("Longitude");
-        case Altitude: return tr("Alt m");
-        case Speed: return tr("Speed m/s");
-        case Time: return tr("Time s");
-        case Clearance: return tr("Clearance m");
+        case Altitude: return tr("Alt\nm");
+        case Speed: return tr("Speed\nm/s");
+        case Time: return tr("Time\ns");
+        case Clearance: return tr("Clearance\nm");
         }
     }
     if (role == Qt::ToolTipRole) {
@@ -179,15 +179,19 @@ DroneResultsPanel::DroneResultsPanel(QWidget* parent) : QWidget(parent) {
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed | QAbstractItemView::AnyKeyPressed);
     v->addWidget(table_, 1);
-    auto* note = new QLabel(tr("Type a free waypoint's latitude, longitude or altitude (or drag it on the map): the formation's waypoint moves by "
-                               "the same offset, so the formation stays rigid, and the plan is judged again as a hand edit."));
+    auto* note = new QLabel(tr("Type or drag a drone's waypoint: the formation moves with it, rigid."));
+    note->setToolTip(tr("Type a free waypoint's latitude, longitude or altitude (or drag it on the map): the formation's waypoint moves by "
+                        "the same offset, so the formation stays rigid, and the plan is judged again as a hand edit."));
     note->setWordWrap(true);
     note->setObjectName("rigidNote");
     QFont small = note->font();
     small.setPointSizeF(small.pointSizeF() * 0.9);
     note->setFont(small);
     v->addWidget(note);
-    connect(drones_, &QComboBox::currentIndexChanged, this, [this] { showDrone(); });
+    connect(drones_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        chosen_ = std::max(0, i);
+        showDrone();
+    });
     connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this] { emitSelection(); });
     connect(model_, &DroneRowsModel::rowEdited, this, [this](int seq, double lat, double lon, double alt) { emit rowEdited(drone(), seq, lat, lon, alt); });
     auto battery = [this] {
@@ -216,12 +220,12 @@ QString DroneResultsPanel::summaryText() const { return summary_->text(); }
 void DroneResultsPanel::setPlan(std::shared_ptr<const PlanResult> plan) {
     plan_ = std::move(plan);
     results_ = plan_ ? droneResults(*plan_) : std::vector<DroneResult>{};
-    const int keep = drones_->currentIndex();
     {
+        // The drone chosen stays chosen across plans (an edit, a re-judged battery, a mission edit and its Undo).
         const QSignalBlocker block(drones_);
         drones_->clear();
         for (const auto& d : results_) drones_->addItem(QString::fromStdString(d.name));
-        drones_->setCurrentIndex(keep >= 0 && keep < drones_->count() ? keep : 0);
+        drones_->setCurrentIndex(chosen_ < drones_->count() ? chosen_ : 0);
     }
     showDrone();
 }
@@ -239,16 +243,16 @@ void DroneResultsPanel::showDrone() {
     model_->setRows(d.rows, plan_->schedule.startGiven, plan_->schedule.startSecondOfDay);
     const QLocale l;
     QString clearance = d.clearanceObstacle.empty() ? tr("nothing within %1 m").arg(l.toString(kClearanceSearchM, 'f', 0))
-                                                    : tr("%1 m from %2").arg(l.toString(d.leastClearanceM, 'f', 2), appTerms(d.clearanceObstacle));
+                                                    : tr("%1 m (%2)").arg(l.toString(d.leastClearanceM, 'f', 2), appTerms(d.clearanceObstacle));
     QString battery;
     if (!d.enduranceS)
         battery = tr("Battery: set the endurance to judge it.");
     else
-        battery = tr("<font color=\"%1\">Battery: needs %2 % of a %3 min charge; %4 min usable with the %5 % reserve%6.</font>")
+        battery = tr("<font color=\"%1\">Battery: %2 % of a %3 min charge; %4 min usable with the %5 % reserve%6.</font>")
                       .arg(d.withinEndurance ? "#1a7f1a" : "#c02020")
                       .arg(l.toString(d.batteryNeededPct, 'f', 0), l.toString(*d.enduranceS / 60.0, 'f', 1), l.toString(d.usableS / 60.0, 'f', 1),
                            l.toString(d.reservePct, 'f', 0), d.withinEndurance ? QString() : tr(": NOT enough"));
-    summary_->setText(tr("<b>%1</b>: flight %2 s (%3 min, switch-on to touchdown), %4 m flown; least clearance flown %5; least separation %6 m (from %7). %8")
+    summary_->setText(tr("<b>%1</b>: flight %2 s (%3 min) from switch-on to touchdown, %4 m flown; least clearance %5, least separation %6 m (%7), as flown. %8")
                           .arg(QString::fromStdString(d.name).toHtmlEscaped(), l.toString(d.flightTimeS, 'f', 1), l.toString(d.flightTimeS / 60.0, 'f', 1),
                                l.toString(d.distanceM, 'f', 1), clearance.toHtmlEscaped(), l.toString(d.leastSeparationM, 'f', 2),
                                QString::fromStdString(d.nearestDrone).toHtmlEscaped(), battery));

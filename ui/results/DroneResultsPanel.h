@@ -23,7 +23,8 @@ struct PlanResult;
 class DroneRowsModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { Row, Command, Latitude, Longitude, Altitude, Speed, Time, Clearance, ColumnCount };
+    // The flight's figures before the position: at 1280x800 the panel shows them without scrolling.
+    enum Column { Row, Command, Altitude, Speed, Time, Clearance, Latitude, Longitude, ColumnCount };
     using QAbstractTableModel::QAbstractTableModel;
     void setRows(const std::vector<DroneResultRow>& rows, bool startGiven, int startSecondOfDay);
     const std::vector<DroneResultRow>& rows() const { return rows_; }
@@ -80,6 +81,7 @@ private:
     std::shared_ptr<const PlanResult> plan_;
     std::vector<DroneResult> results_;
     bool settingBattery_ = false;
+    int chosen_ = 0;  // the drone the operator chose
 };
 
 } // namespace fp

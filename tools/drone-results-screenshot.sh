@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The picture of the Drone results panel in docs/user-guide.md: the app on the bundled sample at 1280x800 under
+# Xvfb and matchbox, planned (Ctrl+P), the panel's tab raised, UAV2 chosen and one of its waypoint rows selected
+# (ringed on the map, marked in the profile), a 15-minute endurance typed.
+#
+# Usage: tools/drone-results-screenshot.sh [BUILD_DIR] [OUT.png]   (OUT: docs/img/drone-results.png)
+set -euo pipefail
+src=$(cd "$(dirname "$0")/.." && pwd)
+build=$(cd "${1:-$src/build}" && pwd)
+out=${2:-$src/docs/img/drone-results.png}
+app="$build/app/formation-planner"
+probe_py="$src/tools/clickthrough_probe.py"
+for tool in Xvfb xdotool xprop import matchbox-window-manager python3; do
+  command -v "$tool" >/dev/null || { echo "drone-results-screenshot: $tool is missing (tools/deps.sh installs it)" >&2; exit 77; }
+done
+. "$src/tools/lib/xsession.sh"
+step=start
+fail() { echo "drone-results-screenshot: FAILED at '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
+. "$src/tools/lib/probe.sh"
+probe_session_begin
+click_at() { xdotool mousemove --sync "$1" "$2" click 1; }
+widget() { refresh; local x y; read -r x y < <(P widget "$1") || fail "no '$1' shown"; click_at "$x" "$y"; }
+
+step="start the app on the sample"
+"$app" "$src/maps/orchard.mission.json" >>"$work/app.log" 2>&1 &
+pids+=($!)
+timeout 60 xdotool search --sync --onlyvisible --name "Formation Planner" >/dev/null || fail "no main window"
+win=$(xdotool search --onlyvisible --name "Formation Planner" | head -1)
+xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
+until_probe '[ -n "$(P get file)" ]'
+
+step="plan"
+xdotool key --clearmodifiers ctrl+p
+polls=6000 until_probe '[ -n "$(P get plan)" ] && [ "$(P count waypoints)" -gt 2 ]'
+
+step="the Drone results panel"
+widget "tab:Drone results"
+step="UAV2"
+widget "droneSelector"  # opens its list: closed again, the arrow key picks the next drone
+sleep 0.5
+xdotool key Escape
+sleep 0.3
+xdotool key Down
+step="a 15-minute endurance"
+widget "enduranceMin"
+xdotool key ctrl+a
+xdotool type "15"
+xdotool key Tab
+sleep 2  # judged again with the battery
+step="a waypoint row"
+widget "droneRows"
+xdotool key ctrl+Home
+for _ in 1 2 3 4 5 6 7 8 9 10 11; do xdotool key Down; done
+sleep 1
+refresh
+import -window root -depth 8 "PNG8:$out"
+echo "wrote $out"
