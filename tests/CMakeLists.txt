@@ -157,6 +157,6 @@ fp_add_gui_test(tst_gui_flight CLI XVFB theExportNotesAreNeverDrawnOverTheRowPre
 # Issue 32's defects in the app (one numbering, the export dialog, messages in the app's words, the altitude
 # datum, the 3D scene after edits, undoable plan edits, the smaller ones); the export dialog's layout on Xvfb.
 fp_add_gui_test(tst_gui_issue32 CLI XVFB theThreeDSceneKeepsItsObstaclesAfterEdits)
-# Issue 32 items 10 and 11: the Drone results panel (the core's rows, selection on the map and profile, a drone's
+# Issue 32 items 10 and 11: the Drones panel (the core's rows, selection on the map and profile, a drone's
 # waypoint typed or dragged, saved with the mission and reopened, the battery), typed numbers in the comma locales.
 fp_add_gui_test(tst_gui_results LOCALES aDronesRowTypedIsUndoableSavedAndReopened)

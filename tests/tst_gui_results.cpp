@@ -1,4 +1,4 @@
-// Issue 32 items 10 and 11 in the app: the Drone results panel shows the core's per-drone rows and totals
+// Issue 32 items 10 and 11 in the app: the Drones panel shows the core's per-drone rows and totals
 // (plan/DroneResults.h), a row selected shows on the map and in the profile, a drone's waypoint typed in the table
 // or dragged on the map is one undo step that keeps the formation rigid, the edited plan is saved with the mission
 // and comes back on Open, a plan marks the mission modified, and the endurance set in the panel judges the battery.
@@ -216,7 +216,7 @@ private slots:
         for (const Finding& f : judged->verdict.findings) named = named || (f.kind == "endurance" && f.message.find("UAV1 flies") == 0);
         QVERIFY(named);
         QVERIFY2(panel->summaryText().contains("NOT enough"), qPrintable(panel->summaryText()));
-        QVERIFY2(w.resultsText().contains("endurance of 60 s") && w.resultsText().contains("(Endurance min and Reserve %, Drone results)") &&
+        QVERIFY2(w.resultsText().contains("endurance of 60 s") && w.resultsText().contains("(Endurance min and Reserve %, Drones)") &&
                      !w.resultsText().contains("flight.endurance_s"),
                  qPrintable(w.resultsText()));
         w.document()->undoStack()->undo();

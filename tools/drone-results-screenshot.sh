@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The picture of the Drone results panel in docs/user-guide.md: the app on the bundled sample at 1280x800 under
+# The picture of the Drones panel in docs/user-guide.md: the app on the bundled sample at 1280x800 under
 # Xvfb and matchbox, planned (Ctrl+P), the panel's tab raised, UAV2 chosen and one of its waypoint rows selected
 # (ringed on the map, marked in the profile), a 15-minute endurance typed.
 #
@@ -33,8 +33,8 @@ step="plan"
 xdotool key --clearmodifiers ctrl+p
 polls=6000 until_probe '[ -n "$(P get plan)" ] && [ "$(P count waypoints)" -gt 2 ]'
 
-step="the Drone results panel"
-widget "tab:Drone results"
+step="the Drones panel"
+widget "tab:Drones"
 step="UAV2"
 widget "droneSelector"  # opens its list: closed again, the arrow key picks the next drone
 sleep 0.5

@@ -22,7 +22,7 @@ public:
     int groundSeriesCount() const;  // of the ground-plane projection (box, drones, centroid)
     int footprintCount() const;     // obstacle footprints drawn on it
     void showGroundPlane();         // raises the H. 6 tab
-    // The row selected in the Drone results panel: a marker on that drone's height profile at its path point
+    // The row selected in the Drones panel: a marker on that drone's height profile at its path point
     // (-1: none), a series named "selected". highlightedPoint: where it is drawn (distance along the path, height),
     // NaN when none.
     void setHighlight(int drone, int pathPoint);

@@ -74,7 +74,7 @@ public:
     // A drone's free waypoint (its path point 1 .. n) under a view position: {drone, point}, or {-1, -1}. The
     // centroid's handles come first.
     std::pair<int, int> droneWaypointAt(const QPoint& viewPos) const;
-    // The row selected in the Drone results panel: a ring round that drone's path point (-1: none). The item
+    // The row selected in the Drones panel: a ring round that drone's path point (-1: none). The item
     // carries data(0) "highlight".
     void setHighlight(int drone, int pathPoint);
     std::pair<int, int> highlight() const { return {highlightDrone_, highlightPoint_}; }

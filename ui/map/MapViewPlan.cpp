@@ -191,7 +191,7 @@ void MapView::drawHighlight() {
     ring->setPos(sceneFromGeo(plan_->workspace->frame.toGeo(p[size_t(highlightPoint_)].head<2>())));
     ring->setZValue(11);
     ring->setData(0, "highlight");
-    ring->setToolTip(tr("%1, path point %2 (the row selected in Drone results)")
+    ring->setToolTip(tr("%1, path point %2 (the row selected in Drones)")
                          .arg(QString::fromStdString(plan_->workspace->drones[size_t(highlightDrone_)].name))
                          .arg(highlightPoint_));
     highlightItem_ = ring;

@@ -71,6 +71,7 @@ QVariant DroneRowsModel::headerData(int section, Qt::Orientation o, int role) co
     if (role == Qt::ToolTipRole) {
         switch (section) {
         case Row: return tr("The row's number in the drone's .waypoints file (0: home)");
+        case Command: return tr("The row's MAVLink command, as Mission Planner lists it (NAV_TAKEOFF, NAV_WAYPOINT, DO_CHANGE_SPEED, NAV_DELAY, NAV_LAND)");
         case Altitude: return tr("The altitude as the file writes it: %1 (home's row: above sea level)").arg(frameWords(frame));
         case Speed: return tr("The ground speed: a DO_CHANGE_SPEED's own, or the one in effect on the leg to a waypoint");
         case Time: return tr("When the flight model reaches the waypoint (or ends the take-off, the delay, the landing), in seconds after the start");
@@ -155,13 +156,17 @@ DroneResultsPanel::DroneResultsPanel(QWidget* parent) : QWidget(parent) {
     reserve_->setRange(0.0, 80.0);
     reserve_->setDecimals(0);
     reserve_->setToolTip(tr("The share of the battery kept in reserve, in percent (0 to 80)"));
-    top->addSpacing(12);
-    top->addWidget(new QLabel(tr("Endurance min")));
-    top->addWidget(endurance_);
-    top->addWidget(new QLabel(tr("Reserve %")));
-    top->addWidget(reserve_);
+    // Two short rows rather than one long one: the panel shares the bottom with the Obstacles table, which needs
+    // its columns' width at 1280x800.
     top->addStretch(1);
     v->addLayout(top);
+    auto* batteryRow = new QHBoxLayout;
+    batteryRow->addWidget(new QLabel(tr("Endurance min")));
+    batteryRow->addWidget(endurance_);
+    batteryRow->addWidget(new QLabel(tr("Reserve %")));
+    batteryRow->addWidget(reserve_);
+    batteryRow->addStretch(1);
+    v->addLayout(batteryRow);
     summary_ = new QLabel(tr("No plan yet."));
     summary_->setObjectName("droneSummary");
     summary_->setWordWrap(true);

@@ -45,7 +45,7 @@ private:
     int startSecondOfDay_ = 0;
 };
 
-// The Drone results panel: a drone selector, that drone's totals (flight time, distance, least clearance and
+// The Drones panel: a drone selector, that drone's totals (flight time, distance, least clearance and
 // separation as flown, the battery it needs against the endurance the operator sets) and its rows.
 class DroneResultsPanel : public QWidget {
     Q_OBJECT

@@ -44,8 +44,8 @@ QString settingName(const QString& f) {
         {"/workspace", "Workspace box (tool B)"},
         {"/site_elevation_amsl_m", "Site elevation (Mission settings)"},
         {"/flight/vehicle_params", "Vehicle parameters (Mission > Vehicle parameters)"},
-        {"/flight/endurance_s", "Endurance min (Drone results)"},
-        {"/flight/battery_reserve_pct", "Reserve % (Drone results)"},
+        {"/flight/endurance_s", "Endurance min (Drones)"},
+        {"/flight/battery_reserve_pct", "Reserve % (Drones)"},
         {"/plan", "The plan saved with the mission (plan again to replace it)"},
         {"/takeoff", "Take-off (tool T)"},
         {"/landing", "Landing (tool L)"},
@@ -73,7 +73,7 @@ QString appTerms(const QString& text) {
         {" plus terrain.datum_amsl_m = ", " plus the terrain's datum, "},
         {" (terrain.datum_amsl_m, terrain.vertical_datum or an SRTM tile)", " (an SRTM tile, or the mission file's terrain)"},
         {"(--start-utc HH:MM:SS, or the export's start time)", "(the export's Start time)"},
-        {" (flight.endurance_s, flight.battery_reserve_pct)", " (Endurance min and Reserve %, Drone results)"},
+        {" (flight.endurance_s, flight.battery_reserve_pct)", " (Endurance min and Reserve %, Drones)"},
         {"(optimizer.threads or --threads; 0 uses one per core)", "(the mission file's optimizer.threads; 0 uses one per core)"},
     };
     QString s = text;

@@ -248,10 +248,10 @@ void MainWindow::buildDocks() {
     tabifyDockWidget(chartDock, dock(tr("Flight"), flight_, Qt::BottomDockWidgetArea, "FlightDock"));
     problemsDock->raise();
     flight_->attach(map_, threeD_);
-    // Drone results: each drone's rows and totals; a row selected shows on the map and in the profile; a typed
+    // Drones: each drone's rows and totals; a row selected shows on the map and in the profile; a typed
     // waypoint or one dragged on the map is a plan edit; the endurance fields are mission settings.
     droneResults_ = new DroneResultsPanel;
-    tabifyDockWidget(chartDock, dock(tr("Drone results"), droneResults_, Qt::BottomDockWidgetArea, "DroneResultsDock"));
+    tabifyDockWidget(chartDock, dock(tr("Drones"), droneResults_, Qt::BottomDockWidgetArea, "DroneResultsDock"));
     problemsDock->raise();
     connect(droneResults_, &DroneResultsPanel::rowSelected, this, [this](int drone, int point) {
         map_->setHighlight(drone, point);

@@ -74,7 +74,7 @@ public:
     // A centroid path edited by hand (take-off .. landing, local frame): re-judged and shown at once.
     // Each edit is an undo step; the moves of one drag (the same gesture >= 0) merge into one.
     void editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture = -1, const QString& text = QString());
-    // A drone's waypoint moved (the Drone results table, a drag on the map): the formation's waypoint moves with
+    // A drone's waypoint moved (the Drones table, a drag on the map): the formation's waypoint moves with
     // it, so the formation stays rigid (plan/DroneResults.h); one undo step like any plan edit. False, with the
     // reason in the status bar, when the row cannot be moved.
     bool editDroneRow(int drone, int seq, double latDeg, double lonDeg, double altM);
