@@ -100,7 +100,7 @@ void TestDroneResults::totalsAreTheFlightsMeasures() {
     double leastSeparation = 1e9, leastClearance = 1e9;
     for (size_t i = 0; i < drones.size(); ++i) {
         QCOMPARE(drones[i].name, r.workspace->drones[i].name);
-        QCOMPARE(drones[i].flightTimeS, r.flight.flightTimeS[i]);
+        QCOMPARE(drones[i].flightTimeS, r.schedule.metrics.flightTimeS[i]);
         // flown, a drone covers at least its waypoints' polyline in plan view (it rounds corners only by cutting them a little)
         double polyline = 0;
         const auto& p = r.path.drones[i];
@@ -113,8 +113,8 @@ void TestDroneResults::totalsAreTheFlightsMeasures() {
         QVERIFY(!drones[i].enduranceS);  // the sample sets none
         QVERIFY(drones[i].withinEndurance);
     }
-    QCOMPARE(leastSeparation, r.flight.minSeparationM);
-    QCOMPARE(leastClearance, r.flight.leastClearanceM);
+    QCOMPARE(leastSeparation, r.schedule.metrics.minSeparationM);
+    QCOMPARE(leastClearance, r.schedule.metrics.leastClearanceM);
 }
 
 void TestDroneResults::aShortEnduranceMakesThePlanNotReady() {

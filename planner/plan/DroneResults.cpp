@@ -23,7 +23,7 @@ std::vector<DroneResult> droneResults(const PlanResult& plan) {
     const FlightSchedule& s = plan.schedule;
     if (!plan.workspace || s.items.empty()) return out;
     const Workspace& ws = *plan.workspace;
-    const FlightMetrics& m = plan.flight;
+    const FlightMetrics& m = s.metrics;  // measured on the flight the verdict judged
     for (size_t i = 0; i < s.items.size(); ++i) {
         DroneResult d;
         d.name = i < ws.drones.size() ? ws.drones[i].name : "drone " + std::to_string(i + 1);
