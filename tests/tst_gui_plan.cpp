@@ -45,6 +45,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QXmlStreamReader>
 #include <QtTest>
 
 using namespace fp;
@@ -536,6 +537,60 @@ private slots:
         const auto direct = studySummary(runStudy(fixture("tests/fixtures/small.mission.json"), spec), "gepso+inertia=constant");
         QCOMPARE(dialog.summaryTable()->item(0, 1)->text(), QString::number(direct[0].mean, 'f', 2));
         QCOMPARE(dialog.summaryTable()->item(1, 1)->text(), QString::number(direct[1].mean, 'f', 2));
+    }
+
+    // Issue 32 item 13: Save results writes what `compare --out` writes for the same study (its own writers), and the
+    // chart as PNG and SVG. Two runs of 5 iterations each: bounded by the budget, not the clock.
+    void comparisonResultsAreSavedAsTheCommandLineWritesThem() {
+        ComparisonDialog dialog(fixture("tests/fixtures/small.mission.json"));
+        dialog.show();
+        dialog.setRuns(2);
+        dialog.setBudget(5);
+        dialog.setAlgorithms({"gepso", "pso"});
+        QTemporaryDir app, cli;
+        QString err;
+        QVERIFY(!dialog.saveResults(app.path(), &err));  // nothing to save before a run, and it says so
+        QVERIFY2(err.contains("Run"), qPrintable(err));
+        QSignalSpy done(&dialog, &ComparisonDialog::finished);
+        QVERIFY(dialog.start());
+        QVERIFY(done.wait(120000));
+        QVERIFY(dialog.result() && dialog.result()->ok);
+        QVERIFY2(dialog.saveResults(app.filePath("saved"), &err), qPrintable(err));
+        QProcess p;
+        p.start(QStringLiteral(FP_CLI), {"compare", sourcePath("tests/fixtures/small.mission.json"), "--out", cli.path(), "--quiet",
+                                         "--runs", "2", "--iterations", "5", "--algorithms", "gepso,pso"});
+        QVERIFY(p.waitForFinished(120000));
+        QCOMPARE(p.exitCode(), 0);
+        // curves.csv byte for byte; summary.csv's header and every row but the last column, the wall time.
+        QCOMPARE(readAll(app.filePath("saved/curves.csv")), readAll(cli.filePath("curves.csv")));
+        const QList<QByteArray> mine = readAll(app.filePath("saved/summary.csv")).split('\n');
+        const QList<QByteArray> theirs = readAll(cli.filePath("summary.csv")).split('\n');
+        QCOMPARE(mine.size(), 4);  // header, gepso, pso, and the empty piece after the last newline
+        QCOMPARE(mine.size(), theirs.size());
+        QCOMPARE(mine[0], theirs[0]);
+        QVERIFY(mine[0].endsWith(",wall_time_s"));
+        for (int r = 1; r < mine.size(); ++r)
+            QCOMPARE(mine[r].left(mine[r].lastIndexOf(',')), theirs[r].left(theirs[r].lastIndexOf(',')));
+        QVERIFY(mine[1].startsWith("gepso,2,") && mine[2].startsWith("pso,2,"));
+        QVERIFY(!readAll(app.filePath("saved/summary.md")).isEmpty());
+        // The chart: a PNG that loads, and an SVG that is XML and carries the chart's title.
+        QImage png(app.filePath("saved/convergence.png"));
+        QVERIFY(!png.isNull());
+        QVERIFY(png.width() >= 300 && png.height() >= 150);
+        const QByteArray svg = readAll(app.filePath("saved/convergence.svg"));
+        QXmlStreamReader xml(svg);
+        bool sawSvg = false, sawTitle = false;
+        while (!xml.atEnd()) {
+            xml.readNext();
+            if (xml.isStartElement() && xml.name() == QLatin1String("svg")) sawSvg = true;
+            if (xml.isStartElement() && xml.name() == QLatin1String("title")) sawTitle = xml.readElementText() == dialog.chartTitle();
+        }
+        QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+        QVERIFY(sawSvg);
+        QVERIFY(dialog.chartTitle().contains("2 runs"));
+        QVERIFY(sawTitle);
+        // No temporary file is left beside them (the writes are atomic: written aside, then renamed).
+        QCOMPARE(QDir(app.filePath("saved")).entryList(QDir::Files).size(), 5);
     }
 
     void comparisonDialogRefusesABadParameterAndSaysWhich() {

@@ -2,13 +2,19 @@
 
 #include "text/AlgorithmText.h"
 
+#include "io/AtomicFile.h"
 #include "optim/Optimizer.h"
 #include "study/Study.h"
 #include "study/StudyReport.h"
 
 #include <QChart>
 #include <QChartView>
+#include <QBuffer>
 #include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QPainter>
+#include <QSvgGenerator>
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -114,6 +120,11 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     run_ = new QPushButton(tr("Run"));
     cancel_ = new QPushButton(tr("Cancel"));
     cancel_->setEnabled(false);
+    save_ = new QPushButton(tr("Save results..."));
+    save_->setObjectName("saveComparison");
+    save_->setEnabled(false);
+    save_->setToolTip(tr("Write the table and the chart into a folder: summary.csv, curves.csv and summary.md as formation-planner-cli "
+                         "compare writes them, and the chart as convergence.png and convergence.svg"));
     auto* close = new QPushButton(tr("Close"));
     run_->setToolTip(tr("Run every ticked row on this mission, in parallel over the cores"));
     cancel_->setToolTip(tr("Stop the comparison after the runs under way"));
@@ -122,11 +133,70 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     buttons->addStretch();
     buttons->addWidget(run_);
     buttons->addWidget(cancel_);
+    buttons->addWidget(save_);
     buttons->addWidget(close);
     layout->addLayout(buttons);
     connect(run_, &QPushButton::clicked, this, &ComparisonDialog::start);
     connect(cancel_, &QPushButton::clicked, this, [this] { stop_ = true; });
     connect(close, &QPushButton::clicked, this, &QDialog::reject);
+    connect(save_, &QPushButton::clicked, this, [this] {
+        const QString folder = QFileDialog::getExistingDirectory(this, tr("Save the comparison's results into"), QDir::homePath());
+        if (folder.isEmpty()) return;
+        QString err;
+        if (saveResults(folder, &err)) {
+            error_->setStyleSheet(QString());
+            error_->setText(tr("Saved summary.csv, curves.csv, summary.md, convergence.png and convergence.svg in %1").arg(QDir::toNativeSeparators(folder)));
+        } else {
+            error_->setStyleSheet("color: #b00020");
+            error_->setText(err);
+        }
+    });
+}
+
+void ComparisonDialog::setBudget(int roundsOrEvaluations) { budget_->setValue(roundsOrEvaluations); }
+
+QString ComparisonDialog::chartTitle() const { return chart_->chart()->title(); }
+
+bool ComparisonDialog::saveResults(const QString& folder, QString* error) {
+    auto fail = [error](const QString& why) {
+        if (error) *error = why;
+        return false;
+    };
+    if (!result_ || !result_->ok) return fail(tr("There is no result to save yet: Run the comparison first."));
+    if (!QDir().mkpath(folder)) return fail(tr("%1: the folder cannot be made; choose another.").arg(QDir::toNativeSeparators(folder)));
+    const QDir dir(folder);
+    auto write = [&](const QString& name, const std::string& bytes) {
+        std::string why;
+        if (writeFileAtomically(dir.filePath(name).toStdString(), bytes, &why)) return true;
+        return fail(tr("%1 was not saved: %2").arg(QDir::toNativeSeparators(dir.filePath(name)), QString::fromStdString(why)));
+    };
+    // The command line's writers, so the files are the ones `compare --out` writes for the same study.
+    const auto curves = studyCurves(*result_);
+    const auto summary = studySummary(*result_, reference_.toStdString());
+    if (!write("summary.csv", summaryCsv(summary)) || !write("curves.csv", curvesCsv(curves)) ||
+        !write("summary.md", summaryMarkdown(*result_, summary, reference_.toStdString())))
+        return false;
+    // The chart as the dialog shows it (its own axes and legend), not the CLI's SVG drawing.
+    QByteArray png;
+    {
+        QBuffer buffer(&png);
+        buffer.open(QIODevice::WriteOnly);
+        if (!chart_->grab().save(&buffer, "PNG")) return fail(tr("convergence.png could not be drawn."));
+    }
+    QByteArray svg;
+    {
+        QBuffer buffer(&svg);
+        buffer.open(QIODevice::WriteOnly);
+        QSvgGenerator generator;
+        generator.setOutputDevice(&buffer);
+        generator.setSize(chart_->size());
+        generator.setViewBox(chart_->rect());
+        generator.setTitle(chart_->chart()->title());
+        generator.setDescription(tr("Formation Planner: comparison of optimisers on %1").arg(QString::fromStdString(result_->missionName)));
+        QPainter painter(&generator);
+        chart_->render(&painter);
+    }
+    return write("convergence.png", png.toStdString()) && write("convergence.svg", svg.toStdString());
 }
 
 ComparisonDialog::~ComparisonDialog() {
@@ -214,6 +284,7 @@ bool ComparisonDialog::start() {
     spec.onProgress = [this](int done, int) { QMetaObject::invokeMethod(progress_, "setValue", Qt::QueuedConnection, Q_ARG(int, done)); };
     run_->setEnabled(false);
     cancel_->setEnabled(true);
+    save_->setEnabled(false);
     thread_ = QThread::create([this, spec] { result_ = std::make_shared<StudyResult>(runStudy(mission_, spec)); });
     connect(thread_, &QThread::finished, this, [this] {
         thread_->deleteLater();
@@ -221,6 +292,7 @@ bool ComparisonDialog::start() {
         run_->setEnabled(true);
         cancel_->setEnabled(false);
         showResult();
+        save_->setEnabled(result_ && result_->ok);
         emit finished();
     });
     thread_->start();

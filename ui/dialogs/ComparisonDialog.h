@@ -31,6 +31,7 @@ public:
     ComparisonDialog(const Mission& mission, QWidget* parent = nullptr);
     ~ComparisonDialog() override;
     void setRuns(int runs);
+    void setBudget(int roundsOrEvaluations);  // the "Rounds or evaluations a run" box
     // Rows for these algorithm tokens ("gepso", "gepso+inertia=constant"), all checked; other rows go.
     void setAlgorithms(const QStringList& tokens);
     // The checked rows as study tokens, in order; empty with *error naming the row and the parameter when one
@@ -42,6 +43,11 @@ public:
     bool isRunning() const { return thread_ != nullptr; }
     std::shared_ptr<const StudyResult> result() const { return result_; }
     QTableWidget* summaryTable() const { return table_; }
+    // Save results...: into folder, the files `formation-planner-cli compare --out` writes, by the same writers
+    // (summary.csv, curves.csv, summary.md), and the chart as shown, convergence.png and convergence.svg; each
+    // file atomically. False with *error naming the file when one cannot be written or there is no result.
+    bool saveResults(const QString& folder, QString* error);
+    QString chartTitle() const;
 
 signals:
     void finished();
@@ -55,7 +61,7 @@ private:
     QSpinBox *runs_, *budget_;
     QComboBox* mode_;
     QProgressBar* progress_;
-    QPushButton *run_, *cancel_;
+    QPushButton *run_, *cancel_, *save_;
     QChartView* chart_;
     QTableWidget* table_;
     QThread* thread_ = nullptr;
