@@ -157,3 +157,6 @@ fp_add_gui_test(tst_gui_flight CLI XVFB theExportNotesAreNeverDrawnOverTheRowPre
 # Issue 32's defects in the app (one numbering, the export dialog, messages in the app's words, the altitude
 # datum, the 3D scene after edits, undoable plan edits, the smaller ones); the export dialog's layout on Xvfb.
 fp_add_gui_test(tst_gui_issue32 CLI XVFB theThreeDSceneKeepsItsObstaclesAfterEdits)
+# Issue 32 item 9: every setting of the mission in the app, each an undoable edit kept on save; numbers typed in the
+# comma-decimal locales; every page readable at 1280 x 800 on Xvfb.
+fp_add_gui_test(tst_gui_settings XVFB_ONLY everyPageIsReadableAt1280x800 LOCALES eachSettingIsOneUndoableEditAndIsSaved)

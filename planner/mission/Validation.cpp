@@ -1,6 +1,7 @@
 #include "mission/Validation.h"
 
 #include "mission/DroneFileName.h"
+#include "mission/Limits.h"
 #include "io/TextFormat.h"
 #include "mission/Workspace.h"
 #include "optim/Optimizer.h"
@@ -22,19 +23,7 @@ std::string fmt(double v, int prec = 2) {
     return std::abs(v) < 1e9 ? formatText("%.*f", prec, v) : formatText("%.6g", v);
 }
 
-// What a multi-copter formation can fly, and what the planner's numbers stay finite over; docs/mission-format.md
-// states each range. Beyond them a value is a mistake (a unit, a pasted number), not a mission.
-constexpr double kMaxBoxSideM = 10000.0;       // the planner's flat local frame; a multi-copter's range
-constexpr double kMaxHeightM = 1000.0;         // box height, altitude band, inspection distance
-constexpr double kMaxOffsetM = 500.0;          // each component of a drone's offset
-constexpr double kMaxSafeRadiusM = 100.0;
-constexpr double kMaxObstacleRadiusM = 5000.0;
-constexpr double kMaxObstacleHeightM = 1000.0; // the tallest structures are 830 m
-constexpr double kMaxDanger = 1000.0;
-constexpr double kMaxWeight = 1e6;
-constexpr double kMaxPenalty = 1e9;
-constexpr double kMinReferenceM = 0.01, kMaxReferenceM = 1e6;  // a reference path's length in a box 10 km a side
-constexpr int kMaxParticles = 100000, kMaxIterations = 1000000, kMaxThreads = 1024;  // the CLI's flags' limits
+using namespace limits;  // the ranges, shared with the app's controls (mission/Limits.h)
 
 // The file name a drone's waypoints get, folded to lower case: two drones whose files differ only in case
 // overwrite each other on a FAT-formatted card or a case-insensitive disk.
@@ -55,7 +44,7 @@ void validateFlight(const FlightSpec& s, Err err) {
             err(std::string("/flight/") + key, m.str(), fix);
         }
     };
-    range(s.cruiseSpeedMps, 0.2, s.vehicle.wpnavSpeedMps, "cruise_speed_mps", "the centroid's speed (at most WPNAV_SPEED)", "use e.g. 2.");
+    range(s.cruiseSpeedMps, kMinCruiseSpeedMps, s.vehicle.wpnavSpeedMps, "cruise_speed_mps", "the centroid's speed (at most WPNAV_SPEED)", "use e.g. 2.");
     for (const VehicleParamInfo& info : vehicleParamTable()) {
         const double v = s.vehicle.*info.member;
         if (!(v >= info.minSi && v <= info.maxSi)) {
@@ -65,8 +54,8 @@ void validateFlight(const FlightSpec& s, Err err) {
             err(std::string("/flight/vehicle_params/") + info.name, m.str(), "give the drones' own value from their parameter list.");
         }
     }
-    range(s.maxHeadingChangeDeg, 1.0, 180.0, "max_heading_change_deg", "the heading change per waypoint", "use the default, 25.");
-    range(s.separationMarginM, 0.0, 10.0, "separation_margin_m", "the separation margin", "use e.g. 0.2.");
+    range(s.maxHeadingChangeDeg, kMinHeadingChangeDeg, kMaxHeadingChangeDeg, "max_heading_change_deg", "the heading change per waypoint", "use the default, 25.");
+    range(s.separationMarginM, 0.0, kMaxSeparationMarginM, "separation_margin_m", "the separation margin", "use e.g. 0.2.");
 }
 
 struct Checker {
@@ -187,7 +176,7 @@ struct Checker {
         }
         range(m.maxHeightM, 0, kMaxHeightM, "/workspace/max_height_m", "m", true);
         for (auto [v, k] : {std::pair{m.takeoffHeadingDeg, "/takeoff_heading_deg"}, {m.landingHeadingDeg, "/landing_heading_deg"}})
-            if (v) range(*v, -360, 360, k, "degrees");
+            if (v) range(*v, -kMaxGroundHeadingDeg, kMaxGroundHeadingDeg, k, "degrees");
         if (m.maxHeightM <= m.altitudeBandM.maxM)
             err("/workspace/max_height_m", "the box is " + fmt(m.maxHeightM) + " m high, not above the altitude band's top (" +
                                               fmt(m.altitudeBandM.maxM) + " m).", "raise the box height or lower the band.");
@@ -204,12 +193,14 @@ struct Checker {
             if (b->minM >= 0) range(b->minM, 0, kMaxHeightM, std::string(k) + "/min", "m");  // below 0 band() said why
             if (b->maxM >= 0) range(b->maxM, 0, kMaxHeightM, std::string(k) + "/max", "m");
         }
-        if (m.waypoints < 1) err("/waypoints", "needs at least 1 free waypoint, got " + std::to_string(m.waypoints) + ".", "use e.g. 10.");
-        if (m.waypoints > 200) err("/waypoints", std::to_string(m.waypoints) + " free waypoints is more than an autopilot mission should carry.", "use 200 or fewer.");
-        if (m.optimizer.particles < 2) err("/optimizer/particles", "a swarm needs at least 2 particles.", "use e.g. 100.");
-        else range(m.optimizer.particles, 2, kMaxParticles, "/optimizer/particles", "particles");
-        if (m.optimizer.iterations < 1) err("/optimizer/iterations", "needs at least 1 iteration.", "use e.g. 100.");
-        else range(m.optimizer.iterations, 1, kMaxIterations, "/optimizer/iterations", "iterations");
+        if (m.waypoints < kMinWaypoints) err("/waypoints", "needs at least 1 free waypoint, got " + std::to_string(m.waypoints) + ".", "use e.g. 10.");
+        if (m.waypoints > kMaxWaypoints)
+            err("/waypoints", std::to_string(m.waypoints) + " free waypoints is more than an autopilot mission should carry.",
+                "use " + std::to_string(kMaxWaypoints) + " or fewer.");
+        if (m.optimizer.particles < kMinParticles) err("/optimizer/particles", "a swarm needs at least 2 particles.", "use e.g. 100.");
+        else range(m.optimizer.particles, kMinParticles, kMaxParticles, "/optimizer/particles", "particles");
+        if (m.optimizer.iterations < kMinIterations) err("/optimizer/iterations", "needs at least 1 iteration.", "use e.g. 100.");
+        else range(m.optimizer.iterations, kMinIterations, kMaxIterations, "/optimizer/iterations", "iterations");
         if (m.optimizer.threads > kMaxThreads) range(m.optimizer.threads, 0, kMaxThreads, "/optimizer/threads", "threads");
         if (m.optimizer.particles >= 2 && m.optimizer.iterations >= 1 && m.optimizer.particles <= kMaxParticles &&
             m.optimizer.iterations <= kMaxIterations) {
@@ -284,7 +275,7 @@ struct Checker {
     void terrainRanges() {
         const TerrainSpec& t = m.terrain;
         range(t.datumAmslM, kMinGroundM, kMaxGroundM, "/terrain/datum_amsl_m", "m");
-        range(t.geoidUndulationM, -150, 150, "/terrain/geoid_undulation_m", "m");  // the geoid is within -107 .. +86 m
+        range(t.geoidUndulationM, -kMaxGeoidUndulationM, kMaxGeoidUndulationM, "/terrain/geoid_undulation_m", "m");
         switch (t.kind) {
         case TerrainSpec::Kind::Flat: range(t.flatElevationM, kMinGroundM, kMaxGroundM, "/terrain/elevation_m", "m"); break;
         case TerrainSpec::Kind::SlopeHill: {

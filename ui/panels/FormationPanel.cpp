@@ -26,6 +26,7 @@ FormationPanel::FormationPanel(MissionDocument* doc, QWidget* parent) : QWidget(
     row->addWidget(presets_, 1);
     layout->addLayout(row);
     turn_ = new QCheckBox(tr("Offsets turn with the heading"));
+    turn_->setObjectName("turnWithHeading");
     turn_->setToolTip(tr("Off: the formation keeps a fixed north-up orientation (survey patterns)"));
     layout->addWidget(turn_);
     table_ = new QTableWidget(0, 5);

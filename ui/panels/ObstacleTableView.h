@@ -14,6 +14,7 @@ namespace fp {
 class ObstacleTableView : public QTableView {
 public:
     explicit ObstacleTableView(QWidget* parent = nullptr) : QTableView(parent) {
+        setObjectName("obstacleTable");
         horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
         horizontalHeader()->setStretchLastSection(false);
         // Longer names or coordinates widen the columns: the dock is asked again.

@@ -14,42 +14,82 @@ bool boxUnset(const Mission& m) {
     return isUnsetPlace(m.workspaceSw) && isUnsetPlace(m.workspaceNe);
 }
 
-// The settings panel's label for a field of the mission (either file format).
+// Each field of the mission (either file format) with the control the app shows for it: its label as the
+// Problems panel says it, and the control's objectName (tst_gui_settings finds every one in the window). The first
+// prefix that matches wins: longer ones first.
+struct FieldSetting { const char* prefix; const char* label; const char* control; };
+const FieldSetting kSettings[] = {
+    {"/workspace/max_height_m", "Box height (Mission settings)", "boxHeight"},
+    {"/max_height_m", "Box height (Mission settings)", "boxHeight"},
+    {"/workspace/sw", "Box south-west (Places)", "boxSouthWest"},
+    {"/workspace/ne", "Box north-east (Places)", "boxNorthEast"},
+    {"/workspace", "Workspace box (tool B)", "boxSouthWest"},
+    {"/altitude_above_terrain_m/min", "Altitude band min (Mission settings)", "altitudeBandMin"},
+    {"/altitude_above_terrain_m/max", "Altitude band max (Mission settings)", "altitudeBandMax"},
+    {"/altitude_above_terrain_m", "Altitude band (Mission settings)", "altitudeBandMin"},
+    {"/inspection_distance_m/min", "Inspection distance min (Mission settings)", "inspectionMin"},
+    {"/inspection_distance_m/max", "Inspection distance max (Mission settings)", "inspectionMax"},
+    {"/inspection_distance_m", "Inspection distance (Mission settings)", "inspectionMin"},
+    {"/waypoints", "Waypoints (Mission settings)", "waypoints"},
+    {"/seed_route", "Start part of the swarm on a safe route (Mission settings)", "seedRoute"},
+    {"/seed", "Random seed (Mission settings)", "seed"},
+    {"/optimizer/particles", "Swarm size (Mission settings)", "particles"},
+    {"/optimizer/iterations", "Iterations (Mission settings)", "iterations"},
+    {"/optimizer/algorithm", "Algorithm (Mission settings)", "algorithm"},
+    {"/optimizer/params", "Algorithm parameters (Mission settings)", "optimizerParams"},
+    {"/optimizer/threads", "Threads (Mission settings)", "threads"},
+    {"/optimizer", "Optimiser (Mission settings)", "algorithm"},
+    {"/cost_weights/range", "Cost of length (Mission settings)", "costRange"},
+    {"/cost_weights/safe", "Cost of obstacles (Mission settings)", "costSafe"},
+    {"/cost_weights/alt", "Cost of altitude (Mission settings)", "costAlt"},
+    {"/cost_weights/mission", "Cost of inspection (Mission settings)", "costMission"},
+    {"/cost_weights/unsafe_penalty", "Unsafe path penalty (Mission settings)", "unsafePenalty"},
+    {"/cost_weights/safety_margin_m", "Scored safety margin (Mission settings)", "safetyMargin"},
+    {"/cost_weights/altitude_band", "Altitude band counts as (Mission settings)", "altitudeBandReading"},
+    {"/cost_weights", "Cost weights (Mission settings)", "costRange"},
+    {"/flight/cruise_speed_mps", "Cruise speed (Mission settings)", "cruiseSpeed"},
+    {"/flight/max_heading_change_deg", "Heading change limit (Mission settings)", "maxHeadingChange"},
+    {"/flight/separation_margin_m", "Separation margin (Mission settings)", "separationMargin"},
+    {"/flight/vehicle_params", "Vehicle parameters (Mission > Vehicle parameters)", "vehicleParamsButton"},
+    {"/flight", "Flight (Mission settings)", "cruiseSpeed"},
+    {"/terrain/vertical_datum", "Heights above (Mission settings)", "verticalDatum"},
+    {"/terrain/datum_amsl_m", "Datum above sea level (Mission settings)", "datumAmsl"},
+    {"/terrain/geoid_undulation_m", "Geoid undulation (Mission settings)", "geoidUndulation"},
+    {"/terrain/elevation_m", "Terrain, Flat... (Mission settings)", "flatTerrainButton"},
+    {"/terrain/file", "Terrain, DEM file... (Mission settings)", "demButton"},
+    // A slope + hill formula or a height grid comes from a scene file: the app replaces it with flat ground or a DEM.
+    {"/terrain", "Terrain (Mission settings)", "terrainLabel"},
+    {"/site_elevation_amsl_m", "Site elevation (Mission settings)", "siteElevation"},
+    {"/takeoff_heading_deg", "Take-off heading (Mission settings)", "takeoffHeading"},
+    {"/landing_heading_deg", "Landing heading (Mission settings)", "landingHeading"},
+    {"/takeoff", "Take-off (tool T)", "takeoff"},
+    {"/landing", "Landing (tool L)", "landing"},
+    {"/reference/straight_m", "Reference straight (Mission settings)", "referenceStraight"},
+    {"/reference/uav_disc_m", "Reference one-drone path (Mission settings)", "referenceUavDisc"},
+    {"/reference/formation_disc_m", "Reference formation path (Mission settings)", "referenceFormationDisc"},
+    {"/reference", "Reference lengths (Mission settings)", "referenceStraight"},
+    {"/name", "Name (Mission settings)", "missionName"},
+    {"/description", "Description (Mission settings)", "missionDescription"},
+    {"/imagery", "Imagery (Mission > Set imagery)", ""},
+    {"/uav_safe_radius_m", "Safe radius m (Formation)", "formationTable"},
+    {"/formation_offsets_m", "Formation", "formationTable"},
+    {"/formation/turn_with_heading", "Offsets turn with the heading (Formation)", "turnWithHeading"},
+    {"/formation/heights_follow_terrain", "Each drone's height follows its own ground (Mission settings)", "heightsFollowTerrain"},
+    {"/formation", "Formation", "formationTable"},
+    {"/obstacles", "Obstacles", "obstacleTable"},
+};
+
+const FieldSetting* settingOf(const QString& f) {
+    for (const FieldSetting& s : kSettings) {
+        const QString prefix = QString::fromLatin1(s.prefix);
+        if (f == prefix || f.startsWith(prefix + "/")) return &s;
+    }
+    return nullptr;
+}
+
 QString settingName(const QString& f) {
-    static const QList<QPair<QString, const char*>> names = {
-        {"/workspace/max_height_m", "Box height (Mission settings)"},
-        {"/max_height_m", "Box height (Mission settings)"},
-        {"/altitude_above_terrain_m/min", "Altitude band min (Mission settings)"},
-        {"/altitude_above_terrain_m/max", "Altitude band max (Mission settings)"},
-        {"/altitude_above_terrain_m", "Altitude band (Mission settings)"},
-        {"/inspection_distance_m/min", "Inspection band min (Mission settings)"},
-        {"/inspection_distance_m/max", "Inspection band max (Mission settings)"},
-        {"/inspection_distance_m", "Inspection band (Mission settings)"},
-        {"/waypoints", "Waypoints (Mission settings)"},
-        {"/optimizer/particles", "Swarm size (Mission settings)"},
-        {"/optimizer/iterations", "Iterations (Mission settings)"},
-        {"/optimizer/algorithm", "Algorithm (Mission settings)"},
-        {"/optimizer/params", "GEPSO parameters (Mission settings)"},
-        {"/optimizer/threads", "Threads (the mission file)"},
-        {"/cost_weights/range", "Cost of length (Mission settings)"},
-        {"/cost_weights/safe", "Cost of obstacles (Mission settings)"},
-        {"/cost_weights/alt", "Cost of altitude (Mission settings)"},
-        {"/cost_weights/mission", "Cost of inspection (Mission settings)"},
-        {"/cost_weights", "Cost weights (the mission file)"},
-        {"/terrain", "Terrain (Mission settings)"},
-        {"/imagery", "Imagery (Mission > Set imagery)"},
-        {"/uav_safe_radius_m", "Safe radius m (Formation)"},
-        {"/formation_offsets_m", "Formation"},
-        {"/formation", "Formation"},
-        {"/workspace", "Workspace box (tool B)"},
-        {"/site_elevation_amsl_m", "Site elevation (Mission settings)"},
-        {"/flight/vehicle_params", "Vehicle parameters (Mission > Vehicle parameters)"},
-        {"/takeoff", "Take-off (tool T)"},
-        {"/landing", "Landing (tool L)"},
-    };
-    for (const auto& [prefix, name] : names)
-        if (f == prefix || f.startsWith(prefix + "/")) return tr(name);
-    return QString();
+    const FieldSetting* s = settingOf(f);
+    return s ? tr(s->label) : QString();
 }
 
 } // namespace
@@ -60,27 +100,32 @@ QString appTerms(const QString& text) {
     static const QList<QPair<QString, QString>> phrases = {
         {" (report.json lists them all)", " (Results lists them all)"},
         {" Let each drone's height follow its own ground (formation.heights_follow_terrain), widen the band or raise the waypoint count.",
-         " Widen the altitude band or raise Waypoints (Mission settings)."},
+         " Tick \"Each drone's height follows its own ground\" (Mission settings, Flight), widen the altitude band or raise Waypoints (Mission settings)."},
         {"Fix: add \"site_elevation_amsl_m\": the ground's height above sea level at take-off, or for a DEM its \"vertical_datum\" "
          "(amsl, egm96 or ellipsoid); or export relative to home (frame 3, the default).",
-         "Fix: give the Site elevation in Mission settings (the ground's height above sea level at take-off), or export relative to "
-         "home (frame 3, the default)."},
+         "Fix: give the Site elevation in Mission settings (the ground's height above sea level at take-off), or for a DEM what its Heights "
+         "are above (Mission settings); or export relative to home (frame 3, the default)."},
         {" (site_elevation_amsl_m)", " (Site elevation, Mission settings)"},
         {" (terrain.datum_amsl_m)", ""},
         {" plus terrain.datum_amsl_m = ", " plus the terrain's datum, "},
         {" (terrain.datum_amsl_m, terrain.vertical_datum or an SRTM tile)", " (an SRTM tile, or the mission file's terrain)"},
         {"(--start-utc HH:MM:SS, or the export's start time)", "(the export's Start time)"},
-        {"(optimizer.threads or --threads; 0 uses one per core)", "(the mission file's optimizer.threads; 0 uses one per core)"},
+        {"(optimizer.threads or --threads; 0 uses one per core)", "(Threads in Mission settings; 0 uses one per core)"},
     };
     QString s = text;
     for (const auto& [core, app] : phrases) s.replace(core, app);
-    // The take-off's or landing's heading is not set in the app: the remedy it has is to move the spot.
-    static const QRegularExpression heading(", or set (?:takeoff|landing)_heading_deg so every drone stands inside the box\\.");
-    s.replace(heading, " (drag it on the map, or type it in Places).");
+    // The take-off's and landing's headings are in Mission settings, by their labels there.
+    s.replace(", or set takeoff_heading_deg so every drone stands inside the box.", ", or turn the Take-off heading (Mission settings) so every drone stands inside the box.");
+    s.replace(", or set landing_heading_deg so every drone stands inside the box.", ", or turn the Landing heading (Mission settings) so every drone stands inside the box.");
     return s;
 }
 
 QString appTerms(const std::string& text) { return appTerms(QString::fromStdString(text)); }
+
+QString problemControl(const QString& field) {
+    const FieldSetting* s = settingOf(field);
+    return s ? QString::fromLatin1(s->control) : QString();
+}
 
 QString ProblemText::line() const {
     QString s = place.isEmpty() ? message : place + ": " + message;

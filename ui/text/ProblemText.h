@@ -23,6 +23,10 @@ ProblemText problemText(const Diagnostic& d, const Mission& m);
 // file's field or a command-line option, the control the app has for it instead ("Site elevation (Mission
 // settings)", "the export's Start time"), or the remedy the app offers where it has none.
 QString appTerms(const std::string& coreText);
+
+// The objectName of the control the app shows for a mission-file field ("/flight/cruise_speed_mps" ->
+// "cruiseSpeed"), by the same table problemText names it from; empty when the app has none (a test fails then).
+QString problemControl(const QString& field);
 QString appTerms(const QString& coreText);
 
 } // namespace fp

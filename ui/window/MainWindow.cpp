@@ -184,12 +184,8 @@ void MainWindow::buildDocks() {
     });
     formation_ = new FormationPanel(doc_);
     dock(tr("Formation"), formation_, Qt::RightDockWidgetArea, "FormationDock");
-    settings_ = new SettingsPanel(doc_);
-    // Many fields: scroll rather than make the window taller than the screen.
-    auto* scroll = new QScrollArea;
-    scroll->setWidget(settings_);
-    scroll->setWidgetResizable(true);
-    dock(tr("Mission settings"), scroll, Qt::RightDockWidgetArea, "SettingsDock");
+    settings_ = new SettingsPanel(doc_);  // its pages scroll on their own
+    dock(tr("Mission settings"), settings_, Qt::RightDockWidgetArea, "SettingsDock");
     connect(settings_, &SettingsPanel::demRequested, this, &MainWindow::chooseDem);
     connect(settings_, &SettingsPanel::vehicleParamsRequested, this, &MainWindow::openVehicleParamsDialog);
     places_ = new PlacesPanel(doc_);
