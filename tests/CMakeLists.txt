@@ -159,4 +159,4 @@ fp_add_gui_test(tst_gui_flight CLI XVFB theExportNotesAreNeverDrawnOverTheRowPre
 fp_add_gui_test(tst_gui_issue32 CLI XVFB theThreeDSceneKeepsItsObstaclesAfterEdits)
 # Issue 32 item 9: every setting of the mission in the app, each an undoable edit kept on save; numbers typed in the
 # comma-decimal locales; every page readable at 1280 x 800 on Xvfb.
-fp_add_gui_test(tst_gui_settings XVFB_ONLY everyPageIsReadableAt1280x800 LOCALES eachSettingIsOneUndoableEditAndIsSaved)
+fp_add_gui_test(tst_gui_settings XVFB_ONLY everyPageIsReadableAt1280x800 LOCALES eachSettingIsOneUndoableEditAndIsSaved aVehicleParameterIsTypedInItsTable)

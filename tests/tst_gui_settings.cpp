@@ -4,7 +4,9 @@
 #include "TestPaths.h"
 #include "GuiTestWindow.h"
 
+#include "dialogs/VehicleParamsDialog.h"
 #include "document/MissionDocument.h"
+#include "panels/ProblemsPanel.h"
 #include "panels/SettingsPanel.h"
 #include "text/ProblemText.h"
 #include "window/MainWindow.h"
@@ -26,6 +28,7 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QtTest>
 
 #include <nlohmann/json.hpp>
@@ -53,6 +56,12 @@ void typeNumber(QAbstractSpinBox* box, const QString& text) {
 
 // A number as the user's locale writes it ("1,5" in de_DE), so the comma-decimal runs type what their operators do.
 QString localised(double v) { return QLocale().toString(v, 'f', 2).remove(QLocale().groupSeparator()); }
+// A value as the parameter table shows it: as many digits as it has, no group separators.
+QString shown(double v) {
+    QLocale l;
+    l.setNumberOptions(QLocale::OmitGroupSeparator);
+    return l.toString(v, 'g', 7);
+}
 } // namespace
 
 class TestGuiSettings : public QObject {
@@ -298,6 +307,55 @@ private slots:
         QCOMPARE(heading->text(), QString("towards the landing"));
     }
 
+    // Mission > Vehicle parameters shows every parameter the flight model assumes, and a value typed into its Value
+    // cell (ArduPilot's unit, the locale's decimal mark) is one undoable edit; one ArduCopter refuses is not taken.
+    void aVehicleParameterIsTypedInItsTable() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        MissionDocument* doc = w.document();
+        VehicleParamsDialog dialog(doc, &w);
+        QCOMPARE(dialog.table()->rowCount(), int(vehicleParamTable().size()));
+        QVERIFY(dialog.loadButton()->text().contains(".param"));  // the file picker
+        int speedRow = -1, tcRow = -1;
+        for (int r = 0; r < dialog.table()->rowCount(); ++r) {
+            const QString name = dialog.table()->item(r, VehicleParamsDialog::Name)->text();
+            if (name == "WPNAV_SPEED") speedRow = r;
+            if (name == "ATC_INPUT_TC") tcRow = r;
+            QVERIFY2(!dialog.table()->item(r, VehicleParamsDialog::Value)->text().isEmpty(), qPrintable(name));
+            QVERIFY(!(dialog.table()->item(r, VehicleParamsDialog::Name)->flags() & Qt::ItemIsEditable));
+            QVERIFY(dialog.table()->item(r, VehicleParamsDialog::Value)->flags() & Qt::ItemIsEditable);
+        }
+        QVERIFY(speedRow >= 0 && tcRow >= 0);
+        const VehicleParams before = doc->mission().flight.vehicle;
+        const int steps = doc->undoStack()->index();
+        // Through the cell, as a double-click and typing do: the edit lands after the signal.
+        dialog.table()->item(speedRow, VehicleParamsDialog::Value)->setText("750");
+        QTRY_COMPARE(doc->mission().flight.vehicle.wpnavSpeedMps, 7.5);
+        QCOMPARE(doc->undoStack()->index(), steps + 1);
+        QVERIFY(dialog.setValue(tcRow, localised(0.12)));
+        QCOMPARE(doc->mission().flight.vehicle.atcInputTcS, 0.12);
+        QCOMPARE(dialog.table()->item(tcRow, VehicleParamsDialog::Value)->text(), shown(0.12));
+        QVERIFY(!dialog.setValue(speedRow, "99999999"));
+        QVERIFY(dialog.messageIsError());
+        QVERIFY2(dialog.message().contains("WPNAV_SPEED") && dialog.message().contains("Fix:"), qPrintable(dialog.message()));
+        QVERIFY(!dialog.setValue(speedRow, "fast"));
+        QCOMPARE(doc->mission().flight.vehicle.wpnavSpeedMps, 7.5);
+        QCOMPARE(doc->undoStack()->index(), steps + 2);
+        doc->undoStack()->undo();
+        doc->undoStack()->undo();
+        QCOMPARE(doc->mission().flight.vehicle.wpnavSpeedMps, before.wpnavSpeedMps);
+        QCOMPARE(doc->mission().flight.vehicle.atcInputTcS, before.atcInputTcS);
+        QCOMPARE(dialog.table()->item(speedRow, VehicleParamsDialog::Value)->text(), shown(before.wpnavSpeedMps * 100));
+        // Saved and opened again, the typed value stays.
+        doc->undoStack()->redo();
+        QTemporaryDir dir;
+        QString err;
+        QVERIFY2(doc->save(dir.filePath("v.mission.json"), &err), qPrintable(err));
+        MissionDocument again;
+        QVERIFY2(again.load(dir.filePath("v.mission.json"), &err), qPrintable(err));
+        QCOMPARE(again.mission().flight.vehicle.wpnavSpeedMps, 7.5);
+    }
+
     // The settings are in tabs so they fit the dock at 1280 x 800: one page at a time, each named.
     void theSettingsAreInPagesThatFit() {
         MainWindow w;
@@ -315,6 +373,18 @@ private slots:
         QCOMPARE(pages->currentWidget()->objectName(), QString("flightPage"));
         panel->showControl("threads");
         QCOMPARE(pages->currentWidget()->objectName(), QString("optimiserPage"));
+        // Clicking a problem in the Problems panel opens the tab of the control it names.
+        Mission m = w.document()->mission();
+        m.flight.cruiseSpeedMps = 1000;
+        w.document()->apply(m, "too fast");
+        auto* problems = w.findChild<ProblemsPanel*>();
+        QListWidgetItem* fast = nullptr;
+        for (int i = 0; i < problems->count(); ++i)
+            if (problems->item(i)->text().startsWith("Cruise speed (Mission settings)")) fast = problems->item(i);
+        QVERIFY(fast);
+        emit problems->itemClicked(fast);
+        QCOMPARE(pages->currentWidget()->objectName(), QString("flightPage"));
+        QVERIFY(w.findChild<QWidget*>("cruiseSpeed")->isVisibleTo(&w));
     }
 
     // Under Xvfb: at 1280 x 800 every page of Mission settings shows its labels whole and its fields at least as

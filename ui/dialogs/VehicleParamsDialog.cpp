@@ -3,6 +3,7 @@
 #include "document/MissionDocument.h"
 
 #include "interop/ParamFile.h"
+#include "text/UserNumber.h"
 
 #include <QDialogButtonBox>
 #include <QFileDialog>
@@ -75,13 +76,14 @@ VehicleParamsDialog::VehicleParamsDialog(MissionDocument* doc, QWidget* parent) 
     table_->setObjectName("vehicleParamsTable");
     table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Value"), tr("Unit"), tr("From"), tr("What it is")});
     table_->horizontalHeaderItem(Name)->setToolTip(tr("The parameter's ArduPilot name, as Mission Planner's Full Parameter List shows it"));
-    table_->horizontalHeaderItem(Value)->setToolTip(tr("The value the plan is made for, in ArduPilot's unit (as a .param file stores it)"));
+    table_->horizontalHeaderItem(Value)->setToolTip(tr("The value the plan is made for, in ArduPilot's unit (as a .param file stores it); double-click to change it (one undoable edit)"));
     table_->horizontalHeaderItem(Unit)->setToolTip(tr("ArduPilot's unit for the parameter"));
     table_->horizontalHeaderItem(Source)->setToolTip(tr("Where the value comes from: the vehicle's .param file loaded here, ArduCopter's default, "
                                                         "or the mission file itself"));
     table_->verticalHeader()->setVisible(false);
     table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);  // all 19 rows in view
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    // Only the Value column edits (its cells alone are editable), as in Mission Planner's Full Parameter List.
+    table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed | QAbstractItemView::AnyKeyPressed);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     for (int c : {Name, Value, Unit, Source}) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setSectionResizeMode(What, QHeaderView::Stretch);
@@ -117,6 +119,11 @@ VehicleParamsDialog::VehicleParamsDialog(MissionDocument* doc, QWidget* parent) 
     connect(defaults_, &QPushButton::clicked, this, &VehicleParamsDialog::resetToDefaults);
     // The table is the mission's, whatever changed it: a load here, Undo in the window, Open.
     connect(doc_, &MissionDocument::changed, this, &VehicleParamsDialog::refresh);
+    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        // After the signal: the edit rebuilds the table, which must not delete the item while it is reporting.
+        if (!refreshing_ && item->column() == Value)
+            QMetaObject::invokeMethod(this, [this, row = item->row(), text = item->text()] { setValue(row, text); }, Qt::QueuedConnection);
+    });
     refresh();
     resize(860, 640);  // all 19 rows and the message under them at 1280x800
 }
@@ -176,7 +183,35 @@ bool VehicleParamsDialog::resetToDefaults() {
     return changed;
 }
 
+bool VehicleParamsDialog::setValue(int row, const QString& text) {
+    const auto& infos = vehicleParamTable();
+    if (row < 0 || row >= int(infos.size())) return false;
+    const VehicleParamInfo& info = infos[size_t(row)];
+    const QString name = QString::fromUtf8(info.name);
+    const VehicleParamText t = vehicleParamText(info);
+    bool ok = false;
+    const double typed = userNumber(text, &ok);
+    const double si = typed * info.fileToSi;
+    if (!ok || !(si >= info.minSi && si <= info.maxSi)) {
+        say(tr("%1: \"%2\" is not a value ArduCopter takes.\nFix: type %3 to %4 %5 in its Value cell.")
+                .arg(name, text.left(40), valueText(info.minSi / info.fileToSi), valueText(info.maxSi / info.fileToSi), t.unit),
+            true);
+        refresh();  // the cell shows the value the plan keeps
+        return false;
+    }
+    Mission m = doc_->mission();
+    if (m.flight.vehicle.*info.member == si) return true;
+    m.flight.vehicle.*info.member = si;
+    // Typed here, it is no longer the vehicle file's value: the verdict must not vouch for it as the drones' own.
+    auto& fromFile = m.flight.vehicle.fromFile;
+    fromFile.erase(std::remove(fromFile.begin(), fromFile.end(), info.name), fromFile.end());
+    doc_->apply(m, tr("Set %1").arg(name));
+    say(tr("%1 is %2 %3 now. Plan again (Ctrl+P): the plan is made for it.").arg(name, valueText(typed), t.unit), false);
+    return true;
+}
+
 void VehicleParamsDialog::refresh() {
+    refreshing_ = true;
     const VehicleParams& p = doc_->mission().flight.vehicle;
     const auto& infos = vehicleParamTable();
     table_->setRowCount(int(infos.size()));
@@ -190,6 +225,7 @@ void VehicleParamsDialog::refresh() {
         const QString range = tr("ArduCopter takes %1 to %2 %3").arg(valueText(info.minSi / info.fileToSi), valueText(info.maxSi / info.fileToSi), t.unit);
         auto cell = [&](int c, const QString& text) {
             auto* item = new QTableWidgetItem(text);
+            if (c != Value) item->setFlags(item->flags() & ~Qt::ItemIsEditable);
             item->setToolTip(range);
             table_->setItem(r, c, item);
             return item;
@@ -222,6 +258,7 @@ void VehicleParamsDialog::refresh() {
     }
     summary_->setText(s);
     defaults_->setEnabled(fromFile > 0 || fromMission > 0);
+    refreshing_ = false;
 }
 
 } // namespace fp

@@ -39,6 +39,9 @@ public:
     // it gave and lacks); false with the reader's errors, each naming the file and line, the mission untouched.
     bool loadFile(const QString& path);
     bool resetToDefaults();
+    // A value typed into the Value column (ArduPilot's unit, a point or the locale's comma), as one undoable edit;
+    // false, with message() naming the parameter and ArduCopter's range, when it is not a number or out of range.
+    bool setValue(int row, const QString& text);
 
     QTableWidget* table() const { return table_; }
     QPushButton* loadButton() const { return load_; }
@@ -58,6 +61,7 @@ private:
     QLabel* message_;
     QPushButton *load_, *defaults_;
     bool messageIsError_ = false;
+    bool refreshing_ = false;
 };
 
 } // namespace fp

@@ -204,7 +204,12 @@ void MainWindow::buildDocks() {
             }
         };
         const Mission& m = doc_->mission();
-        if (field.startsWith("/takeoff")) map_->centreOn(m.takeoff);
+        // A field of Mission settings: its tab opens and its control takes the focus.
+        const QString control = problemControl(field);
+        if (!control.isEmpty() && settings_->findChild<QWidget*>(control)) {
+            raise("SettingsDock");
+            settings_->showControl(control);
+        } else if (field.startsWith("/takeoff")) map_->centreOn(m.takeoff);
         else if (field.startsWith("/landing")) map_->centreOn(m.landing);
         else if (field.startsWith("/workspace")) map_->fitMission();
         else if (field.startsWith("/formation") || field.startsWith("/uav_safe_radius")) raise("FormationDock");
