@@ -150,7 +150,7 @@ fp_add_gui_test(tst_gui_fetch_imagery)
 fp_add_gui_test(tst_gui_clickthrough ONLY_XVFB)
 # Planning in the app: the app's files byte for byte the command line's, also in the comma-decimal locales; the
 # 3D view's pixels on Xvfb.
-fp_add_gui_test(tst_gui_plan CLI XVFB threeDViewRendersTerrainAndPaths LOCALES appPlansShowsAndExportsWhatTheCommandLineWrites
+fp_add_gui_test(tst_gui_plan CLI XVFB threeDViewRendersTerrainAndPaths XVFB_ONLY comparisonDialogFitsAt1280x800 LOCALES appPlansShowsAndExportsWhatTheCommandLineWrites
                 comparisonResultsAreSavedAsTheCommandLineWritesThem)
 # Issue 29 in the app: the vehicle's .param file, the export's start time, the worst moment on the map; the
 # export dialog's layout again on a real X server, the parameter table in the comma-decimal locales.

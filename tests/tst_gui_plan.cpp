@@ -20,6 +20,7 @@
 
 #include "study/Study.h"
 #include "study/StudyReport.h"
+#include <QHeaderView>
 #include <QTableWidget>
 #include "view3d/ThreeDView.h"
 
@@ -591,6 +592,38 @@ private slots:
         QVERIFY(sawTitle);
         // No temporary file is left beside them (the writes are atomic: written aside, then renamed).
         QCOMPARE(QDir(app.filePath("saved")).entryList(QDir::Files).size(), 5);
+    }
+
+    // Under Xvfb: the comparison dialog, after a run, fits a 1280 x 800 screen with its Save results button in
+    // sight; FP_SCREENSHOT_DIR gets it for the user guide.
+    void comparisonDialogFitsAt1280x800() {
+        ComparisonDialog dialog(fixture("tests/fixtures/small.mission.json"));
+        dialog.setRuns(3);
+        dialog.setBudget(20);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        QSignalSpy done(&dialog, &ComparisonDialog::finished);
+        QVERIFY(dialog.start());
+        QVERIFY(done.wait(120000));
+        QVERIFY2(dialog.minimumSizeHint().height() <= 800 - 60, qPrintable(QString::number(dialog.minimumSizeHint().height())));  // a title bar and a panel still fit
+        QVERIFY(dialog.minimumSizeHint().width() <= 1280);
+        dialog.resize(dialog.width(), std::min(dialog.height(), 740));
+        QApplication::processEvents();
+        auto* save = dialog.findChild<QPushButton*>("saveComparison");
+        QVERIFY(save && save->isEnabled() && save->isVisible());
+        QVERIFY(dialog.rect().contains(save->geometry().translated(save->parentWidget()->mapTo(&dialog, QPoint(0, 0)))));
+        QVERIFY(dialog.width() <= 1280 && dialog.height() <= 800 - 60);
+        // Every header of the summary whole ("Settles at round" was cut at the dialog's smallest width).
+        QHeaderView* header = dialog.summaryTable()->horizontalHeader();
+        for (int c = 0; c < header->count(); ++c)
+            QVERIFY2(header->sectionSize(c) >= header->sectionSizeHint(c),
+                     qPrintable(dialog.summaryTable()->horizontalHeaderItem(c)->text() + QString(": %1 of %2 px").arg(header->sectionSize(c)).arg(header->sectionSizeHint(c))));
+        const QString shots = qEnvironmentVariable("FP_SCREENSHOT_DIR");
+        if (!shots.isEmpty()) {
+            dialog.move(0, 0);
+            QTest::qWait(200);
+            QCOMPARE(QProcess::execute("import", {"-window", "root", shots + "/comparison-dialog.png"}), 0);
+        }
     }
 
     void comparisonDialogRefusesABadParameterAndSaysWhich() {

@@ -45,7 +45,9 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     variants_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     variants_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
     variants_->verticalHeader()->setVisible(false);
-    variants_->setMinimumHeight(170);
+    // Minimum heights that fit the dialog, with its title bar, on a 1280 x 800 screen (tst_gui_plan checks under Xvfb);
+    // a taller window gives the room to the chart.
+    variants_->setMinimumHeight(110);
     for (const auto& n : optimizerNames()) {
         const QString name = QString::fromStdString(n);
         addRow(name, QString(), name == "gepso" || name == "pso" || name == "theta-pso" || name == "tlbo");
@@ -98,7 +100,7 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     progress_ = new QProgressBar;
     layout->addWidget(progress_);
     chart_ = new QChartView(new QChart);
-    chart_->setMinimumSize(700, 320);
+    chart_->setMinimumSize(700, 240);
     chart_->setRenderHint(QPainter::Antialiasing);
     layout->addWidget(chart_, 1);
     table_ = new QTableWidget(0, 7);
@@ -114,7 +116,7 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
         "Wilcoxon rank-sum p-value of the final costs against the first row's (below 0.05: a real difference)"};
     for (int c = 0; c < 7; ++c) table_->horizontalHeaderItem(c)->setToolTip(tr(resultTips[c]));
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    table_->setMinimumHeight(160);
+    table_->setMinimumHeight(110);
     layout->addWidget(table_);
     auto* buttons = new QHBoxLayout;
     run_ = new QPushButton(tr("Run"));
@@ -139,6 +141,8 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     connect(run_, &QPushButton::clicked, this, &ComparisonDialog::start);
     connect(cancel_, &QPushButton::clicked, this, [this] { stop_ = true; });
     connect(close, &QPushButton::clicked, this, &QDialog::reject);
+    // Wide enough for the summary's headers, within a 1280 x 800 screen.
+    resize(980, 720);
     connect(save_, &QPushButton::clicked, this, [this] {
         const QString folder = QFileDialog::getExistingDirectory(this, tr("Save the comparison's results into"), QDir::homePath());
         if (folder.isEmpty()) return;
