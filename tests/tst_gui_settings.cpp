@@ -92,8 +92,15 @@ private slots:
             [](Mission& m) {
                 for (const VehicleParamInfo& info : vehicleParamTable()) m.flight.vehicle.*info.member = info.maxSi * 10 + 1e6;
             },
-            [](Mission& m) { m.weights = {-1, -1, -1, -1, -1, -1, true}; },
-            [](Mission& m) { m.weights = {1e7, 1e7, 1e7, 1e7, 1e10, 1000, true}; },
+            [](Mission& m) {
+                m.weights.range = m.weights.safe = m.weights.alt = m.weights.mission = m.weights.turn = -1;
+                m.weights.unsafePenalty = m.weights.safetyMarginM = -1;
+            },
+            [](Mission& m) {
+                m.weights.range = m.weights.safe = m.weights.alt = m.weights.mission = m.weights.turn = 1e7;
+                m.weights.unsafePenalty = 1e10;
+                m.weights.safetyMarginM = 1000;
+            },
             [](Mission& m) { m.terrain.datumAmslM = 1e6; m.terrain.geoidUndulationM = 1e3; m.terrain.flatElevationM = 1e6; },
             [](Mission& m) {
                 m.terrain.kind = TerrainSpec::Kind::SlopeHill;
@@ -159,7 +166,7 @@ private slots:
         // What must be among them, so a break that stops breaking is noticed.
         for (const char* f : {"/flight/cruise_speed_mps", "/flight/max_heading_change_deg", "/flight/separation_margin_m", "/takeoff_heading_deg",
                               "/landing_heading_deg", "/optimizer/threads", "/optimizer/params", "/cost_weights/unsafe_penalty",
-                              "/cost_weights/safety_margin_m", "/terrain/geoid_undulation_m", "/terrain/datum_amsl_m", "/reference/formation_disc_m",
+                              "/cost_weights/safety_margin_m", "/cost_weights/turn", "/terrain/geoid_undulation_m", "/terrain/datum_amsl_m", "/reference/formation_disc_m",
                               "/flight/vehicle_params/WPNAV_SPEED", "/obstacles/0/radius_m", "/formation/drones/2/offset_m/0", "/uav_safe_radius_m"})
             QVERIFY2(fields.count(f), f);
         MainWindow w;
@@ -200,6 +207,7 @@ private slots:
             {"unsafePenalty", 500.5, [](const Mission& m) { return m.weights.unsafePenalty; }},
             {"safetyMargin", 0.12, [](const Mission& m) { return m.weights.safetyMarginM; }},
             {"costRange", 1.25, [](const Mission& m) { return m.weights.range; }},
+            {"costTurn", 0.1, [](const Mission& m) { return m.weights.turn; }},
             {"inspectionMax", 3.75, [](const Mission& m) { return m.inspectionBandM.maxM; }},
             {"referenceStraight", 123.45, [](const Mission& m) { return m.reference ? m.reference->straightM : 0.0; }},
             {"seed", 12345, [](const Mission& m) { return double(m.seed); }},

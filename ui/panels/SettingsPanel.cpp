@@ -337,6 +337,8 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
         {"costSafe", "Cost of obstacles", "cost_weights.safe", "How much flying into an obstacle's safety cylinder costs (p_safe, Eq. 10)", &CostWeights::safe, kMaxWeight, 2},
         {"costAlt", "Cost of altitude", "cost_weights.alt", "How much leaving the altitude band costs (p_alt, Eq. 11)", &CostWeights::alt, kMaxWeight, 2},
         {"costMission", "Cost of inspection", "cost_weights.mission", "How much straying from the inspection distance costs (p_mission, Eq. 14)", &CostWeights::mission, kMaxWeight, 2},
+        {"costTurn", "Cost of turning /°", "cost_weights.turn", "How much each degree the formation centre's path turns costs (not the paper's; 0: off). "
+                                                                  "With Cost of length 1, 0.1 makes 10 degrees of turn worth a metre", &CostWeights::turn, kMaxWeight, 3},
         {"unsafePenalty", "Unsafe path penalty", "cost_weights.unsafe_penalty", "Added to the cost of a path that collides, so the convergence chart shows the jump to a safe one", &CostWeights::unsafePenalty, kMaxPenalty, 1},
         {"safetyMargin", "Scored safety margin m", "cost_weights.safety_margin_m", "Clearance beyond the safe radius the cost asks for, metres, so rounding the waypoints cannot tip a leg into an obstacle", &CostWeights::safetyMarginM, kMaxSafeRadiusM, 2}};
     for (const Weight& w : weights)

@@ -43,6 +43,7 @@ const FieldSetting kSettings[] = {
     {"/cost_weights/safe", "Cost of obstacles (Mission settings)", "costSafe"},
     {"/cost_weights/alt", "Cost of altitude (Mission settings)", "costAlt"},
     {"/cost_weights/mission", "Cost of inspection (Mission settings)", "costMission"},
+    {"/cost_weights/turn", "Cost of turning (Mission settings)", "costTurn"},
     {"/cost_weights/unsafe_penalty", "Unsafe path penalty (Mission settings)", "unsafePenalty"},
     {"/cost_weights/safety_margin_m", "Scored safety margin (Mission settings)", "safetyMargin"},
     {"/cost_weights/altitude_band", "Altitude band counts as (Mission settings)", "altitudeBandReading"},
