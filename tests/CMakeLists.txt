@@ -151,7 +151,8 @@ fp_add_gui_test(tst_gui_fetch_imagery)
 fp_add_gui_test(tst_gui_clickthrough ONLY_XVFB)
 # Planning in the app: the app's files byte for byte the command line's, also in the comma-decimal locales; the
 # 3D view's pixels on Xvfb.
-fp_add_gui_test(tst_gui_plan CLI XVFB threeDViewRendersTerrainAndPaths LOCALES appPlansShowsAndExportsWhatTheCommandLineWrites)
+fp_add_gui_test(tst_gui_plan CLI XVFB threeDViewRendersTerrainAndPaths XVFB_ONLY comparisonDialogFitsAt1280x800 LOCALES appPlansShowsAndExportsWhatTheCommandLineWrites
+                comparisonResultsAreSavedAsTheCommandLineWritesThem)
 # Issue 29 in the app: the vehicle's .param file, the export's start time, the worst moment on the map; the
 # export dialog's layout again on a real X server, the parameter table in the comma-decimal locales.
 fp_add_gui_test(tst_gui_flight CLI XVFB theExportNotesAreNeverDrawnOverTheRowPreview LOCALES aParamFileIsOneUndoableEditAndThePlanIsMadeForIt)
@@ -161,3 +162,6 @@ fp_add_gui_test(tst_gui_issue32 CLI XVFB theThreeDSceneKeepsItsObstaclesAfterEdi
 # Issue 32 items 10 and 11: the Drones panel (the core's rows, selection on the map and profile, a drone's
 # waypoint typed or dragged, saved with the mission and reopened, the battery), typed numbers in the comma locales.
 fp_add_gui_test(tst_gui_results LOCALES aDronesRowTypedIsUndoableSavedAndReopened)
+# Issue 32 item 9: every setting of the mission in the app, each an undoable edit kept on save; numbers typed in the
+# comma-decimal locales; every page readable at 1280 x 800 on Xvfb.
+fp_add_gui_test(tst_gui_settings XVFB_ONLY everyPageIsReadableAt1280x800 LOCALES eachSettingIsOneUndoableEditAndIsSaved aVehicleParameterIsTypedInItsTable)

@@ -2,13 +2,19 @@
 
 #include "text/AlgorithmText.h"
 
+#include "io/AtomicFile.h"
 #include "optim/Optimizer.h"
 #include "study/Study.h"
 #include "study/StudyReport.h"
 
 #include <QChart>
 #include <QChartView>
+#include <QBuffer>
 #include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QPainter>
+#include <QSvgGenerator>
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -39,7 +45,9 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     variants_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     variants_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
     variants_->verticalHeader()->setVisible(false);
-    variants_->setMinimumHeight(170);
+    // Minimum heights that fit the dialog, with its title bar, on a 1280 x 800 screen (tst_gui_plan checks under Xvfb);
+    // a taller window gives the room to the chart.
+    variants_->setMinimumHeight(110);
     for (const auto& n : optimizerNames()) {
         const QString name = QString::fromStdString(n);
         addRow(name, QString(), name == "gepso" || name == "pso" || name == "theta-pso" || name == "tlbo");
@@ -92,7 +100,7 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     progress_ = new QProgressBar;
     layout->addWidget(progress_);
     chart_ = new QChartView(new QChart);
-    chart_->setMinimumSize(700, 320);
+    chart_->setMinimumSize(700, 240);
     chart_->setRenderHint(QPainter::Antialiasing);
     layout->addWidget(chart_, 1);
     table_ = new QTableWidget(0, 7);
@@ -108,12 +116,17 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
         "Wilcoxon rank-sum p-value of the final costs against the first row's (below 0.05: a real difference)"};
     for (int c = 0; c < 7; ++c) table_->horizontalHeaderItem(c)->setToolTip(tr(resultTips[c]));
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    table_->setMinimumHeight(160);
+    table_->setMinimumHeight(110);
     layout->addWidget(table_);
     auto* buttons = new QHBoxLayout;
     run_ = new QPushButton(tr("Run"));
     cancel_ = new QPushButton(tr("Cancel"));
     cancel_->setEnabled(false);
+    save_ = new QPushButton(tr("Save results..."));
+    save_->setObjectName("saveComparison");
+    save_->setEnabled(false);
+    save_->setToolTip(tr("Write the table and the chart into a folder: summary.csv, curves.csv and summary.md as formation-planner-cli "
+                         "compare writes them, and the chart as convergence.png and convergence.svg"));
     auto* close = new QPushButton(tr("Close"));
     run_->setToolTip(tr("Run every ticked row on this mission, in parallel over the cores"));
     cancel_->setToolTip(tr("Stop the comparison after the runs under way"));
@@ -122,11 +135,72 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     buttons->addStretch();
     buttons->addWidget(run_);
     buttons->addWidget(cancel_);
+    buttons->addWidget(save_);
     buttons->addWidget(close);
     layout->addLayout(buttons);
     connect(run_, &QPushButton::clicked, this, &ComparisonDialog::start);
     connect(cancel_, &QPushButton::clicked, this, [this] { stop_ = true; });
     connect(close, &QPushButton::clicked, this, &QDialog::reject);
+    // Wide enough for the summary's headers, within a 1280 x 800 screen.
+    resize(980, 720);
+    connect(save_, &QPushButton::clicked, this, [this] {
+        const QString folder = QFileDialog::getExistingDirectory(this, tr("Save the comparison's results into"), QDir::homePath());
+        if (folder.isEmpty()) return;
+        QString err;
+        if (saveResults(folder, &err)) {
+            error_->setStyleSheet(QString());
+            error_->setText(tr("Saved summary.csv, curves.csv, summary.md, convergence.png and convergence.svg in %1").arg(QDir::toNativeSeparators(folder)));
+        } else {
+            error_->setStyleSheet("color: #b00020");
+            error_->setText(err);
+        }
+    });
+}
+
+void ComparisonDialog::setBudget(int roundsOrEvaluations) { budget_->setValue(roundsOrEvaluations); }
+
+QString ComparisonDialog::chartTitle() const { return chart_->chart()->title(); }
+
+bool ComparisonDialog::saveResults(const QString& folder, QString* error) {
+    auto fail = [error](const QString& why) {
+        if (error) *error = why;
+        return false;
+    };
+    if (!result_ || !result_->ok) return fail(tr("There is no result to save yet: Run the comparison first."));
+    if (!QDir().mkpath(folder)) return fail(tr("%1: the folder cannot be made; choose another.").arg(QDir::toNativeSeparators(folder)));
+    const QDir dir(folder);
+    auto write = [&](const QString& name, const std::string& bytes) {
+        std::string why;
+        if (writeFileAtomically(dir.filePath(name).toStdString(), bytes, &why)) return true;
+        return fail(tr("%1 was not saved: %2").arg(QDir::toNativeSeparators(dir.filePath(name)), QString::fromStdString(why)));
+    };
+    // The command line's writers, so the files are the ones `compare --out` writes for the same study.
+    const auto curves = studyCurves(*result_);
+    const auto summary = studySummary(*result_, reference_.toStdString());
+    if (!write("summary.csv", summaryCsv(summary)) || !write("curves.csv", curvesCsv(curves)) ||
+        !write("summary.md", summaryMarkdown(*result_, summary, reference_.toStdString())))
+        return false;
+    // The chart as the dialog shows it (its own axes and legend), not the CLI's SVG drawing.
+    QByteArray png;
+    {
+        QBuffer buffer(&png);
+        buffer.open(QIODevice::WriteOnly);
+        if (!chart_->grab().save(&buffer, "PNG")) return fail(tr("convergence.png could not be drawn."));
+    }
+    QByteArray svg;
+    {
+        QBuffer buffer(&svg);
+        buffer.open(QIODevice::WriteOnly);
+        QSvgGenerator generator;
+        generator.setOutputDevice(&buffer);
+        generator.setSize(chart_->size());
+        generator.setViewBox(chart_->rect());
+        generator.setTitle(chart_->chart()->title());
+        generator.setDescription(tr("Formation Planner: comparison of optimisers on %1").arg(QString::fromStdString(result_->missionName)));
+        QPainter painter(&generator);
+        chart_->render(&painter);
+    }
+    return write("convergence.png", png.toStdString()) && write("convergence.svg", svg.toStdString());
 }
 
 ComparisonDialog::~ComparisonDialog() {
@@ -214,6 +288,7 @@ bool ComparisonDialog::start() {
     spec.onProgress = [this](int done, int) { QMetaObject::invokeMethod(progress_, "setValue", Qt::QueuedConnection, Q_ARG(int, done)); };
     run_->setEnabled(false);
     cancel_->setEnabled(true);
+    save_->setEnabled(false);
     thread_ = QThread::create([this, spec] { result_ = std::make_shared<StudyResult>(runStudy(mission_, spec)); });
     connect(thread_, &QThread::finished, this, [this] {
         thread_->deleteLater();
@@ -221,6 +296,7 @@ bool ComparisonDialog::start() {
         run_->setEnabled(true);
         cancel_->setEnabled(false);
         showResult();
+        save_->setEnabled(result_ && result_->ok);
         emit finished();
     });
     thread_->start();

@@ -1,5 +1,7 @@
 #include "results/DroneResultsPanel.h"
 
+#include "mission/Limits.h"
+
 #include "panels/TextCellDelegate.h"
 #include "text/ProblemText.h"
 #include "text/UserNumber.h"
@@ -146,14 +148,14 @@ DroneResultsPanel::DroneResultsPanel(QWidget* parent) : QWidget(parent) {
     top->addWidget(drones_);
     endurance_ = new QDoubleSpinBox;
     endurance_->setObjectName("enduranceMin");
-    endurance_->setRange(0.0, 120.0);
+    endurance_->setRange(0.0, limits::kMaxEnduranceS / 60.0);
     endurance_->setDecimals(1);
     endurance_->setSpecialValueText(tr("not set"));
     endurance_->setToolTip(tr("How long a drone flies on a charge, in minutes (1 to 120; 0: not set, the battery is not judged). "
                               "A drone whose flight, from switch-on to touchdown, takes more than this less the reserve makes the plan not ready."));
     reserve_ = new QDoubleSpinBox;
     reserve_->setObjectName("reservePct");
-    reserve_->setRange(0.0, 80.0);
+    reserve_->setRange(0.0, limits::kMaxBatteryReservePct);
     reserve_->setDecimals(0);
     reserve_->setToolTip(tr("The share of the battery kept in reserve, in percent (0 to 80)"));
     // Two short rows rather than one long one: the panel shares the bottom with the Obstacles table, which needs

@@ -187,12 +187,8 @@ void MainWindow::buildDocks() {
     });
     formation_ = new FormationPanel(doc_);
     dock(tr("Formation"), formation_, Qt::RightDockWidgetArea, "FormationDock");
-    settings_ = new SettingsPanel(doc_);
-    // Many fields: scroll rather than make the window taller than the screen.
-    auto* scroll = new QScrollArea;
-    scroll->setWidget(settings_);
-    scroll->setWidgetResizable(true);
-    dock(tr("Mission settings"), scroll, Qt::RightDockWidgetArea, "SettingsDock");
+    settings_ = new SettingsPanel(doc_);  // its pages scroll on their own
+    dock(tr("Mission settings"), settings_, Qt::RightDockWidgetArea, "SettingsDock");
     connect(settings_, &SettingsPanel::demRequested, this, &MainWindow::chooseDem);
     connect(settings_, &SettingsPanel::vehicleParamsRequested, this, &MainWindow::openVehicleParamsDialog);
     places_ = new PlacesPanel(doc_);
@@ -211,7 +207,12 @@ void MainWindow::buildDocks() {
             }
         };
         const Mission& m = doc_->mission();
-        if (field.startsWith("/takeoff")) map_->centreOn(m.takeoff);
+        // A field of Mission settings: its tab opens and its control takes the focus.
+        const QString control = problemControl(field);
+        if (!control.isEmpty() && settings_->findChild<QWidget*>(control)) {
+            raise("SettingsDock");
+            settings_->showControl(control);
+        } else if (field.startsWith("/takeoff")) map_->centreOn(m.takeoff);
         else if (field.startsWith("/landing")) map_->centreOn(m.landing);
         else if (field.startsWith("/workspace")) map_->fitMission();
         else if (field.startsWith("/formation") || field.startsWith("/uav_safe_radius")) raise("FormationDock");
