@@ -9,5 +9,8 @@ fi
 # FP_BUILD_BENCH=OFF (set by .ci/run) leaves the benchmarks out: CI runs the tests, not the measurements.
 bench=()
 [ -n "${FP_BUILD_BENCH:-}" ] && bench=(-DFP_BUILD_BENCH="$FP_BUILD_BENCH")
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "${bench[@]}" "$@" > /dev/null
+# FP_UNITY_BUILD=ON (set by .ci/run) compiles each target's sources in batches: a cold build in about half the
+# time (docs/performance.md). Day to day ccache serves better, so it is off here by default.
+unity=(-DCMAKE_UNITY_BUILD="${FP_UNITY_BUILD:-OFF}")
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "${bench[@]}" "${unity[@]}" "$@" > /dev/null
 cmake --build build -j "$(nproc)"
