@@ -517,6 +517,34 @@ private slots:
         QCOMPARE(dialog.summaryTable()->item(1, 1)->text(), QString::number(summary[1].mean, 'f', 2));
     }
 
+    // Cancel stops a study that would run for many minutes (50 runs of 2,000 rounds each) at its next round, and a
+    // dialog closed during a study waits for that, not for the study: neither hangs or crashes.
+    void aComparisonIsCancelledAndItsDialogClosedWhileRunning() {
+        const Mission small = fixture("tests/fixtures/small.mission.json");
+        ComparisonDialog dialog(small);
+        dialog.setRuns(50);
+        dialog.setBudget(2000);
+        dialog.setAlgorithms({"gepso"});
+        QSignalSpy done(&dialog, &ComparisonDialog::finished);
+        QVERIFY(dialog.start());
+        QVERIFY(!dialog.start());  // one study at a time
+        QPushButton* cancel = nullptr;
+        for (QPushButton* b : dialog.findChildren<QPushButton*>())
+            if (b->text() == "Cancel") cancel = b;
+        QVERIFY(cancel && cancel->isEnabled());
+        cancel->click();
+        QVERIFY(done.wait(120000));
+        QVERIFY(!dialog.isRunning());
+        QVERIFY(dialog.result());
+        QVERIFY(dialog.result()->cancelled);
+        auto* closing = new ComparisonDialog(small);
+        closing->setRuns(50);
+        closing->setBudget(2000);
+        closing->setAlgorithms({"gepso"});
+        QVERIFY(closing->start());
+        delete closing;
+    }
+
     void comparisonDialogComparesReadingsOfOneAlgorithm() {
         ComparisonDialog dialog(fixture("tests/fixtures/small.mission.json"));
         dialog.setRuns(2);

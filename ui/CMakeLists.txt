@@ -20,6 +20,7 @@ add_library(fp_ui STATIC
   window/MainWindowMenus.cpp
   window/MainWindowFiles.cpp
   planning/PlanController.cpp
+  planning/StudyController.cpp
   charts/ConvergenceChart.cpp
   charts/ProfileView.cpp
   dialogs/ExportDialog.cpp

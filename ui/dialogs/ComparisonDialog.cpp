@@ -1,5 +1,7 @@
 #include "dialogs/ComparisonDialog.h"
 
+#include "planning/StudyController.h"
+
 #include "text/AlgorithmText.h"
 
 #include "io/AtomicFile.h"
@@ -25,13 +27,13 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
-#include <QThread>
 #include <QValueAxis>
 #include <QVBoxLayout>
 
 namespace fp {
 
 ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QDialog(parent), mission_(mission) {
+    study_ = new StudyController(this);
     setWindowTitle(tr("Compare optimisers on this mission"));
     auto* layout = new QVBoxLayout(this);
     // One row per algorithm reading: checked to run, the algorithm, its parameters (key=value, separated by
@@ -139,7 +141,16 @@ ComparisonDialog::ComparisonDialog(const Mission& mission, QWidget* parent) : QD
     buttons->addWidget(close);
     layout->addLayout(buttons);
     connect(run_, &QPushButton::clicked, this, &ComparisonDialog::start);
-    connect(cancel_, &QPushButton::clicked, this, [this] { stop_ = true; });
+    connect(cancel_, &QPushButton::clicked, this, [this] { study_->cancel(); });
+    connect(study_, &StudyController::progressed, progress_, [this](int done, int) { progress_->setValue(done); });
+    connect(study_, &StudyController::finished, this, [this](std::shared_ptr<const StudyResult> r) {
+        result_ = std::move(r);
+        run_->setEnabled(true);
+        cancel_->setEnabled(false);
+        showResult();
+        save_->setEnabled(result_ && result_->ok);
+        emit finished();
+    });
     connect(close, &QPushButton::clicked, this, &QDialog::reject);
     // Wide enough for the summary's headers, within a 1280 x 800 screen.
     resize(980, 720);
@@ -203,10 +214,9 @@ bool ComparisonDialog::saveResults(const QString& folder, QString* error) {
     return write("convergence.png", png.toStdString()) && write("convergence.svg", svg.toStdString());
 }
 
-ComparisonDialog::~ComparisonDialog() {
-    stop_ = true;
-    if (thread_) thread_->wait();
-}
+ComparisonDialog::~ComparisonDialog() = default;
+
+bool ComparisonDialog::isRunning() const { return study_->isRunning(); }  // the controller cancels the study and waits for its thread
 
 void ComparisonDialog::setRuns(int runs) { runs_->setValue(runs); }
 
@@ -269,7 +279,7 @@ QStringList ComparisonDialog::algorithmTokens(QString* error) const {
 QString ComparisonDialog::errorText() const { return error_->text(); }
 
 bool ComparisonDialog::start() {
-    if (thread_) return false;
+    if (study_->isRunning()) return false;
     QString err;
     const QStringList tokens = algorithmTokens(&err);
     error_->setText(err);
@@ -281,25 +291,12 @@ bool ComparisonDialog::start() {
     spec.runs = runs_->value();
     if (mode_->currentIndex() == 0) spec.iterations = budget_->value();
     else spec.evaluations = budget_->value();
-    stop_ = false;
-    spec.shouldStop = [this] { return stop_.load(); };
     progress_->setRange(0, int(spec.algorithms.size()) * spec.runs);
     progress_->setValue(0);
-    spec.onProgress = [this](int done, int) { QMetaObject::invokeMethod(progress_, "setValue", Qt::QueuedConnection, Q_ARG(int, done)); };
     run_->setEnabled(false);
     cancel_->setEnabled(true);
     save_->setEnabled(false);
-    thread_ = QThread::create([this, spec] { result_ = std::make_shared<StudyResult>(runStudy(mission_, spec)); });
-    connect(thread_, &QThread::finished, this, [this] {
-        thread_->deleteLater();
-        thread_ = nullptr;
-        run_->setEnabled(true);
-        cancel_->setEnabled(false);
-        showResult();
-        save_->setEnabled(result_ && result_->ok);
-        emit finished();
-    });
-    thread_->start();
+    study_->start(mission_, spec);
     return true;
 }
 

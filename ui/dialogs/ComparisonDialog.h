@@ -14,17 +14,17 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
-class QThread;
 
 namespace fp {
 
 struct StudyResult;
+class StudyController;
 
 // The paper's comparison, from the app: choose the algorithms and their parameters (several readings of one
 // algorithm side by side: a row each, as the CLI's "gepso+inertia=constant" tokens), the runs and the budget,
 // watch the progress, read the mean curves and the summary (the same study as `formation-planner-cli compare`).
-// The first checked row is the reference of the p-values. Runs in a thread of its own; Cancel stops between
-// runs' iterations.
+// The first checked row is the reference of the p-values. Runs on planning/StudyController's thread; Cancel stops
+// between runs' iterations.
 class ComparisonDialog : public QDialog {
     Q_OBJECT
 public:
@@ -40,7 +40,7 @@ public:
     // Starts the study; false (and the reason shown in the dialog) when the rows are not valid.
     bool start();
     QString errorText() const;
-    bool isRunning() const { return thread_ != nullptr; }
+    bool isRunning() const;
     std::shared_ptr<const StudyResult> result() const { return result_; }
     QTableWidget* summaryTable() const { return table_; }
     // Save results...: into folder, the files `formation-planner-cli compare --out` writes, by the same writers
@@ -64,8 +64,7 @@ private:
     QPushButton *run_, *cancel_, *save_;
     QChartView* chart_;
     QTableWidget* table_;
-    QThread* thread_ = nullptr;
-    std::atomic<bool> stop_{false};
+    StudyController* study_;
     std::shared_ptr<const StudyResult> result_;
     QString reference_;
 };
