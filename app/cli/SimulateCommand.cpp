@@ -326,7 +326,7 @@ int runSimulate(const Args& a) {
     j["start_utc"] = timed ? nlohmann::ordered_json(utcTimeOfDay(startS)) : nlohmann::ordered_json(nullptr);
     j["start_skew_s"] = skewS;
     j["lead_s"] = timed ? nlohmann::ordered_json(leadS) : nlohmann::ordered_json(nullptr);
-    j["largest_skew_s"] = std::round(tolerated * 1000.0) / 1000.0;
+    j["largest_skew_s"] = round3(tolerated);
     j["largest_skew_means"] = toleratedHow;
     j["flight"] = flightMetricsJson(fm, timed ? startS : firstOnS);
     j["limits"] = {{"max_formation_error_m", limits.maxFormationErrorM}, {"max_arrival_spread_s", limits.maxArrivalSpreadS},

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <string>
 
 namespace fp {
@@ -19,6 +20,10 @@ void appendFixed(std::string& out, double x, int decimals);
 
 // std::to_string(double)'s text ("%f") in the C locale: std::to_string follows the C locale, like printf.
 std::string decimalText(double x);
+
+// A figure to three decimals (a millimetre, a thousandth of a second) as report.json and simulation.json give it:
+// readable, and the same on every platform rather than differing in the last bits.
+inline double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
 
 // strtod in the C locale: the same syntax strtod accepts ("1.5", "-2e3", " +4", "inf"), a '.' for the decimal point
 // whatever the process's locale. end (may be null) is set as strtod sets it.

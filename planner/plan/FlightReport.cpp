@@ -7,10 +7,6 @@
 
 namespace fp {
 
-namespace {
-double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
-} // namespace
-
 std::string utcTimeOfDay(double clockS) {
     const long s = long(std::floor(std::fmod(std::fmod(clockS, 86400.0) + 86400.0, 86400.0)));
     return formatText("%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);

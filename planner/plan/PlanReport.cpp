@@ -10,8 +10,6 @@
 namespace fp {
 
 namespace {
-double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
-
 nlohmann::ordered_json costJson(const Fitness& c) {
     nlohmann::ordered_json j = {{"total", c.total}};
     for (const FitnessTerm& t : c.terms) j[t.name] = t.value;
