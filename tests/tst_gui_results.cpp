@@ -169,6 +169,12 @@ private slots:
         QCOMPARE(int(back->status), int(edited->status));
         QVERIFY(!again.document()->isModified() && !again.isWindowModified());
         QVERIFY(again.exportAction()->isEnabled());
+        // Results does not say "0 evaluations in 0.00 s" of a plan that came with the mission (the walkthrough on
+        // the real tile): it says so; the session's own plan keeps its count.
+        QVERIFY2(again.resultsText().contains("Not optimised in this session: the plan came with the mission") &&
+                     !again.resultsText().contains("0 evaluations"),
+                 qPrintable(again.resultsText()));
+        QVERIFY2(w.resultsText().contains(QString("%1 evaluations in").arg(edited->evaluations)), qPrintable(w.resultsText()));
     }
 
     // A drone's waypoint dragged on the map with Select: one undo step for the drag, the drone where it was put.

@@ -14,6 +14,7 @@
 #include "mission/MissionJson.h"
 #include "mission/Validation.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QDockWidget>
@@ -29,6 +30,7 @@
 #include <QTemporaryDir>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QWheelEvent>
 #include <QtTest>
 
 #include <nlohmann/json.hpp>
@@ -365,6 +367,57 @@ private slots:
     }
 
     // The settings are in tabs so they fit the dock at 1280 x 800: one page at a time, each named.
+    // The wheel scrolls Mission settings' pages and the Drones panel: a field it passes over without the focus keeps
+    // its value and the mission is not edited (the walkthrough on the real tile scrolled the Flight page and the
+    // Take-off heading turned to -360).
+    void theWheelDoesNotEditAFieldWithoutTheFocus() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        const std::string before = missionToJsonText(w.document()->mission());
+        const int steps = w.document()->undoStack()->count();
+        auto wheel = [](QWidget* c) {
+            c->clearFocus();
+            QVERIFY(!c->hasFocus());
+            for (const int dy : {120, -120, 120}) {
+                QWheelEvent e(QPointF(5, 5), c->mapToGlobal(QPointF(5, 5)), QPoint(), QPoint(0, dy), Qt::NoButton, Qt::NoModifier,
+                              Qt::NoScrollPhase, false);
+                QApplication::sendEvent(c, &e);
+            }
+        };
+        for (const char* name : {"takeoffHeading", "cruiseSpeed", "enduranceMin", "reservePct"}) {
+            auto* box = w.findChild<QDoubleSpinBox*>(name);
+            QVERIFY2(box, name);
+            const double v = box->value();
+            wheel(box);
+            QVERIFY2(box->value() == v, name);
+            QCOMPARE(box->focusPolicy(), Qt::StrongFocus);
+        }
+        for (const char* name : {"verticalDatum", "algorithm"}) {
+            auto* list = w.findChild<QComboBox*>(name);
+            QVERIFY2(list, name);
+            const int i = list->currentIndex();
+            wheel(list);
+            QVERIFY2(list->currentIndex() == i, name);
+        }
+        auto* particles = w.findChild<QSpinBox*>("particles");
+        QVERIFY(particles);
+        const int n = particles->value();
+        wheel(particles);
+        QCOMPARE(particles->value(), n);
+        QCOMPARE(w.document()->undoStack()->count(), steps);
+        QCOMPARE(missionToJsonText(w.document()->mission()), before);
+    }
+
+    // Redo takes Ctrl+Shift+Z and Ctrl+Y (Mission Planner's); Ctrl+Y did nothing in the walkthrough.
+    void redoTakesCtrlYToo() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        auto* redo = w.findChild<QAction*>("redoAction");
+        QVERIFY(redo);
+        QVERIFY(redo->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_Y)));
+        QVERIFY(redo->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
+    }
+
     void theSettingsAreInPagesThatFit() {
         MainWindow w;
         w.setQuiet(true);

@@ -1,4 +1,5 @@
 #include "panels/SettingsPanel.h"
+#include "panels/WheelGuard.h"
 
 #include "document/MissionDocument.h"
 #include "dialogs/VehicleParamsDialog.h"
@@ -457,6 +458,7 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
     refreshers_.push_back([this](const Mission& m) { gepso_->setVisible(m.optimizer.algorithm.rfind("gepso", 0) == 0); });
 
     connect(doc_, &MissionDocument::changed, this, &SettingsPanel::refresh);
+    WheelGuard::install(this);  // the wheel scrolls the pages, it does not edit the fields it passes over
     refresh();
 }
 

@@ -1,4 +1,5 @@
 #include "results/DroneResultsPanel.h"
+#include "panels/WheelGuard.h"
 
 #include "mission/Limits.h"
 
@@ -208,6 +209,7 @@ DroneResultsPanel::DroneResultsPanel(QWidget* parent) : QWidget(parent) {
     };
     connect(endurance_, &QDoubleSpinBox::editingFinished, this, battery);
     connect(reserve_, &QDoubleSpinBox::editingFinished, this, battery);
+    WheelGuard::install(this);
     setPlan(nullptr);
 }
 

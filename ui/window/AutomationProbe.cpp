@@ -9,6 +9,7 @@
 #include "plan/Planner.h"
 
 #include <QAbstractButton>
+#include <QAbstractSpinBox>
 #include <QApplication>
 #include <QComboBox>
 #include <QGraphicsItem>
@@ -49,7 +50,11 @@ QJsonObject probe(MainWindow* w) {
             for (int i = 0; i < bar->count(); ++i) {
                 const QRect r = bar->tabRect(i);
                 const QPoint tl = bar->mapToGlobal(r.topLeft());
-                widgets["tab:" + QString(bar->tabText(i)).remove('&')] = QJsonObject{{"x", tl.x()}, {"y", tl.y()}, {"w", r.width()}, {"h", r.height()}};
+                const QJsonObject tab{{"x", tl.x()}, {"y", tl.y()}, {"w", r.width()}, {"h", r.height()}};
+                widgets["tab:" + QString(bar->tabText(i)).remove('&')] = tab;
+                // A named tab widget's tabs also by its name: "tab:settingsPages/Flight" is not the Flight dock's tab.
+                if (bar->parentWidget() && !bar->parentWidget()->objectName().isEmpty())
+                    widgets["tab:" + bar->parentWidget()->objectName() + "/" + QString(bar->tabText(i)).remove('&')] = tab;
             }
         // The menu bar's menus by their titles: "menu:Mission" (a menu's mnemonic does not reach it from xdotool).
         if (auto* bar = qobject_cast<QMenuBar*>(c))
@@ -62,6 +67,7 @@ QJsonObject probe(MainWindow* w) {
         QJsonObject j = rectJson(c);
         if (auto* e = qobject_cast<QLineEdit*>(c)) j["text"] = e->text();
         if (auto* b = qobject_cast<QComboBox*>(c)) j["text"] = b->currentText();
+        if (auto* s = qobject_cast<QAbstractSpinBox*>(c)) j["text"] = s->text();
         if (auto* b = qobject_cast<QAbstractButton*>(c)) {
             j["checked"] = b->isChecked();
             j["enabled"] = b->isEnabled();

@@ -504,6 +504,12 @@ QString findingsList(const Verdict& v) {
     if (n > 20) lines << QCoreApplication::translate("MainWindow", "and %1 more (the export's report.json lists them all)").arg(n - 20);
     return "\n\n" + QCoreApplication::translate("MainWindow", "The verdict's findings:") + "\n" + lines.join("\n");
 }
+// The optimiser's run behind the plan; a plan opened with its mission had none in this session ("0 evaluations
+// in 0.00 s" read as if nothing had been planned).
+QString evaluationsText(const PlanResult& r) {
+    if (r.evaluations == 0) return QCoreApplication::translate("MainWindow", "Not optimised in this session: the plan came with the mission");
+    return QCoreApplication::translate("MainWindow", "%1 evaluations in %2 s").arg(r.evaluations).arg(r.wallTimeS, 0, 'f', 2);
+}
 } // namespace
 
 void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
@@ -517,14 +523,14 @@ void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
                             : c.rankedBy() == RankedBy::BandViolation
                                 ? tr("; not feasible: ranked first by its %1 m outside the altitude band (summed over the samples)").arg(c.rankedValue(), 0, 'f', 3)
                                 : tr("; not feasible: ranked first by its %1 m in collision (inside safety cylinders, under the ground, between drones)").arg(c.rankedValue(), 0, 'f', 3);
-    results_->setText(tr("<b><font color=\"%13\">%1</font></b><br>%2<br><br>Cost %3: %4%14<br>"
+    results_->setText(tr("<b><font color=\"%12\">%1</font></b><br>%2<br><br>Cost %3: %4%13<br>"
                          "Centroid path %5 m (horizontal %6 m)<br>Least clearance %7 m beyond the safe radius<br>Height above terrain %8 .. %9 m%10<br>"
-                         "%11 evaluations in %12 s")
+                         "%11")
                           .arg(QString(headline(r->status)).toUpper(), (appTerms(r->message) + findingsList(r->verdict)).toHtmlEscaped().replace("\n", "<br>"))
                           .arg(c.total, 0, 'f', 3).arg(ConvergenceChart::termsText(c.terms))
                           .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
                           .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
-                          .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(r->evaluations).arg(r->wallTimeS, 0, 'f', 2).arg(QString(colour))
+                          .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(evaluationsText(*r)).arg(QString(colour))
                           .arg(penalty));
     // The status bar says what the drawing is: a cancelled run shows its best path so far, not a finished plan.
     statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(appTerms(r->message))

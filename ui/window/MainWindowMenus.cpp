@@ -156,7 +156,11 @@ void MainWindow::buildActions() {
     QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    // This platform's redo (Ctrl+Shift+Z here) and Ctrl+Y, as Mission Planner and Windows programs redo.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y))) redoKeys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+    redo->setShortcuts(redoKeys);
+    redo->setObjectName("redoAction");
     undo->setIcon(icon("undo"));
     redo->setIcon(icon("redo"));
     edit->addAction(undo);
