@@ -418,6 +418,21 @@ private slots:
         QVERIFY(redo->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
     }
 
+    // The window's first, untitled mission: the Drones panel shows its battery reserve (20 %), not 0, and an
+    // endurance typed keeps that reserve (the walkthrough found Reserve 0 % after starting the app).
+    void theFirstMissionsReserveIsShown() {
+        MainWindow w;
+        QVERIFY(showWindow(w));
+        auto* reserve = w.findChild<QDoubleSpinBox*>("reservePct");
+        auto* endurance = w.findChild<QDoubleSpinBox*>("enduranceMin");
+        QVERIFY(reserve && endurance);
+        QCOMPARE(reserve->value(), w.document()->mission().flight.batteryReservePct);
+        QCOMPARE(reserve->value(), 20.0);
+        typeNumber(endurance, "12");
+        QCOMPARE(w.document()->mission().flight.enduranceS.value_or(0), 720.0);
+        QCOMPARE(w.document()->mission().flight.batteryReservePct, 20.0);
+    }
+
     void theSettingsAreInPagesThatFit() {
         MainWindow w;
         w.setQuiet(true);

@@ -283,6 +283,9 @@ void MainWindow::buildDocks() {
     connect(doc_, &MissionDocument::changed, droneResults_, [this] {
         droneResults_->setBattery(doc_->mission().flight.enduranceS, doc_->mission().flight.batteryReservePct);
     });
+    // The mission the window starts with too (no change announces it): the panel showed Reserve 0 % for its 20 %,
+    // and an endurance typed then wrote that 0 into the mission.
+    droneResults_->setBattery(doc_->mission().flight.enduranceS, doc_->mission().flight.batteryReservePct);
     connect(doc_, &MissionDocument::changed, flight_, [this] { flight_->setPlan(nullptr); });
     // The 3D view follows the mission and the plan.
     connect(doc_, &MissionDocument::changed, this, [this] { threeD_->show(doc_->mission(), doc_->workspace(), nullptr); });
