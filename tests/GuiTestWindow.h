@@ -1,6 +1,10 @@
 #pragma once
 
 #include "window/MainWindow.h"
+#include "map/MapView.h"
+#include "planning/PlanController.h"
+
+#include "mission/Workspace.h"
 
 #include <QLineEdit>
 #include <QtTest>
@@ -57,4 +61,17 @@ inline void typeInto(QLineEdit* e, const QString& text) {
     e->selectAll();
     QTest::keyClicks(e, text);
     QTest::keyClick(e, Qt::Key_Return);
+}
+
+// The window's mission planned, as Plan does it (the fixtures' budgets are small; the spy's bound is only a safety
+// net, never what ends a passing test).
+inline bool planIn(fp::MainWindow& w) {
+    QSignalSpy done(w.planner(), &fp::PlanController::finished);
+    w.planAction()->trigger();
+    return done.wait(120000) && w.currentPlan();
+}
+
+// A view position on the map of a point of the plan's local frame.
+inline QPoint viewOf(fp::MapView* map, const fp::Workspace& ws, const Eigen::Vector2d& en) {
+    return map->mapFromScene(map->sceneFromGeo(ws.frame.toGeo(en)));
 }

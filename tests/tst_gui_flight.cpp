@@ -78,12 +78,6 @@ QString cell(QTableWidget* t, const char* name, int column) {
     return r < 0 ? QString("(no row %1)").arg(name) : t->item(r, column)->text();
 }
 
-bool planIn(MainWindow& w) {
-    QSignalSpy done(w.planner(), &PlanController::finished);
-    w.planAction()->trigger();
-    return done.wait(60000) && w.currentPlan();
-}
-
 // Row 3 of a .waypoints file (home 0, TAKEOFF 1, the slot 2, the start's NAV_DELAY 3), split at the tabs.
 QStringList row3(const QString& waypointsText) {
     const QStringList lines = waypointsText.split('\n');

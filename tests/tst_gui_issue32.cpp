@@ -53,16 +53,6 @@ namespace {
 QString sample() { return sourcePath("maps/orchard.mission.json"); }
 QString small() { return sourcePath("tests/fixtures/small.mission.json"); }
 
-// The mission planned in the window (the fixtures' budgets are small; the spy's bound is only a safety net).
-bool planIn(MainWindow& w) {
-    QSignalSpy done(w.planner(), &PlanController::finished);
-    w.planAction()->trigger();
-    return done.wait(120000) && w.currentPlan();
-}
-
-// A view position on the map of a point of the plan's local frame.
-QPoint viewOf(MapView* map, const Workspace& ws, const Eigen::Vector2d& en) { return map->mapFromScene(map->sceneFromGeo(ws.frame.toGeo(en))); }
-
 // Undo of the last step (the tests' drag).
 void undo_(MainWindow& w) { w.document()->undoStack()->undo(); }
 

@@ -34,14 +34,6 @@ namespace {
 
 QString small() { return sourcePath("tests/fixtures/small.mission.json"); }
 
-bool planIn(MainWindow& w) {
-    QSignalSpy done(w.planner(), &PlanController::finished);
-    w.planAction()->trigger();
-    return done.wait(120000) && w.currentPlan();
-}
-
-QPoint viewOf(MapView* map, const Workspace& ws, const Eigen::Vector2d& en) { return map->mapFromScene(map->sceneFromGeo(ws.frame.toGeo(en))); }
-
 // The table's row of a drone's path point.
 int rowOfPoint(const DroneRowsModel* m, int pathPoint) {
     for (size_t k = 0; k < m->rows().size(); ++k)

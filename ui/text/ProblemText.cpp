@@ -112,7 +112,7 @@ QString appTerms(const QString& text) {
         {" (site_elevation_amsl_m)", " (Site elevation, Mission settings)"},
         {" (terrain.datum_amsl_m)", ""},
         {" plus terrain.datum_amsl_m = ", " plus the terrain's datum, "},
-        {" (terrain.datum_amsl_m, terrain.vertical_datum or an SRTM tile)", " (an SRTM tile, or the mission file's terrain)"},
+        {" (terrain.datum_amsl_m, terrain.vertical_datum or an SRTM tile)", " (Heights above and Datum above sea level in Mission settings, or an SRTM tile)"},
         {"(--start-utc HH:MM:SS, or the export's start time)", "(the export's Start time)"},
         {" (flight.endurance_s, flight.battery_reserve_pct)", " (Endurance min and Reserve %, Drones)"},
         {"(optimizer.threads or --threads; 0 uses one per core)", "(Threads in Mission settings; 0 uses one per core)"},
