@@ -43,7 +43,6 @@ shot() {
   refresh  # a round trip through the app's event loop: what was asked for is painted
   import -window root -depth 8 "PNG8:$shots/click-$1.png"
 }
-click_at() { xdotool mousemove --sync "$1" "$2" click 1; }
 # A press, eight moves and a release, as a hand drags.
 drag() {
   local x0=$1 y0=$2 x1=$3 y1=$4
@@ -52,26 +51,6 @@ drag() {
     xdotool mousemove --sync $((x0 + (x1 - x0) * i / 8)) $((y0 + (y1 - y0) * i / 8))
   done
   xdotool mouseup 1
-}
-wait_gone() {  # a window titled $1 has closed
-  for _ in $(seq 600); do xdotool search --onlyvisible --name "$1" >/dev/null 2>&1 || return 0; sleep 0.05; done
-  fail "the window '$1' did not close"
-}
-start_app() {
-  "$app" "$@" >>"$work/app.log" 2>&1 &
-  app_pid=$!
-  pids+=($app_pid)
-  timeout 60 xdotool search --sync --onlyvisible --name "Formation Planner" >/dev/null || fail "no main window"
-  win=$(xdotool search --onlyvisible --name "Formation Planner" | head -1)
-  xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
-}
-# A file dialog (Qt's own under Xvfb): the file name field has the focus; type the whole path.
-file_dialog() {
-  timeout 60 xdotool search --sync --onlyvisible --name "$1" >/dev/null || fail "no '$1' dialog"
-  xdotool key --clearmodifiers ctrl+a
-  xdotool type --delay 5 "$2"
-  xdotool key Return
-  wait_gone "$1"
 }
 type_field() {  # replaces the focused line edit's text and commits it with Enter
   xdotool key --clearmodifiers ctrl+a

@@ -18,15 +18,9 @@ step=start
 fail() { echo "drone-results-screenshot: FAILED at '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
 . "$src/tools/lib/probe.sh"
 probe_session_begin
-click_at() { xdotool mousemove --sync "$1" "$2" click 1; }
-widget() { refresh; local x y; read -r x y < <(P widget "$1") || fail "no '$1' shown"; click_at "$x" "$y"; }
 
 step="start the app on the sample"
-"$app" "$src/maps/orchard.mission.json" >>"$work/app.log" 2>&1 &
-pids+=($!)
-timeout 60 xdotool search --sync --onlyvisible --name "Formation Planner" >/dev/null || fail "no main window"
-win=$(xdotool search --onlyvisible --name "Formation Planner" | head -1)
-xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
+start_app "$src/maps/orchard.mission.json"
 until_probe '[ -n "$(P get file)" ]'
 
 step="plan"

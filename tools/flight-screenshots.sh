@@ -23,8 +23,6 @@ fail() { echo "flight-screenshots: FAILED at '$step': $*" >&2; [ -f "$work/app.l
 . "$src/tools/lib/probe.sh"
 probe_session_begin
 shot() { refresh; import -window root -depth 8 "PNG8:$shots/$1.png"; echo "flight-screenshots: $shots/$1.png"; }
-click_at() { xdotool mousemove --sync "$1" "$2" click 1; }
-widget() { refresh; local x y; read -r x y < <(P widget "$1") || fail "no '$1' shown"; click_at "$x" "$y"; }
 
 # An operator's saved parameter list (Mission Planner's NAME,VALUE), the drones' own speed and time constant.
 cat > "$work/drone.param" <<'EOF'
@@ -51,11 +49,7 @@ MOT_SPOOL_TIME,0.5
 EOF
 
 step="start the app on the sample"
-"$app" "$src/maps/orchard.mission.json" >>"$work/app.log" 2>&1 &
-pids+=($!)
-timeout 60 xdotool search --sync --onlyvisible --name "Formation Planner" >/dev/null || fail "no main window"
-win=$(xdotool search --onlyvisible --name "Formation Planner" | head -1)
-xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
+start_app "$src/maps/orchard.mission.json"
 until_probe '[ -n "$(P get file)" ]'
 
 step="plan"

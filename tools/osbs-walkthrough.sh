@@ -56,31 +56,18 @@ shot() {
   refresh
   import -window root "$shots/walk-$1.png"
 }
-click_at() { xdotool mousemove --sync "$1" "$2" click 1; }
-widget() {  # clicks the named widget (or "button:Text", "tab:Title", "menu:Title")
-  refresh
-  local x y
-  read -r x y < <(P widget "$1") || fail "no '$1' is shown"
-  click_at "$x" "$y"
-}
-wait_gone() {
-  for _ in $(seq 600); do xdotool search --onlyvisible --name "$1" >/dev/null 2>&1 || return 0; sleep 0.05; done
-  fail "the window '$1' did not close"
-}
-start_app() {
-  "$app" "$@" >>"$work/app.log" 2>&1 &
-  app_pid=$!
-  pids+=($app_pid)
-  timeout 60 xdotool search --sync --onlyvisible --name "Formation Planner" >/dev/null || fail "no main window"
-  win=$(xdotool search --onlyvisible --name "Formation Planner" | head -1)
-  xdotool windowactivate --sync "$win" 2>/dev/null || xdotool windowfocus --sync "$win"
-}
-file_dialog() {  # Qt's own file dialog under Xvfb: the file name field has the focus
-  timeout 60 xdotool search --sync --onlyvisible --name "$1" >/dev/null || fail "no '$1' dialog"
-  xdotool key --clearmodifiers ctrl+a
-  xdotool type --delay 5 "$2"
-  xdotool key Return
-  wait_gone "$1"
+# The Drones panel's UAV2 and its row 5 (UAV2's first free NAV_WAYPOINT) made current. The selector's list is
+# opened and closed again; the arrow key then picks the next drone.
+uav2_row5() {
+  widget droneSelector
+  sleep 0.5
+  xdotool key Escape
+  sleep 0.3
+  xdotool key Down
+  until_probe '[ "$(P text droneSelector)" = UAV2 ]'
+  widget droneRows
+  xdotool key --clearmodifiers ctrl+Home
+  for _ in 1 2 3 4 5; do xdotool key Down; done
 }
 edit_cell() {  # the current cell of the focused table: F2, the text, Enter
   xdotool key F2
@@ -169,15 +156,7 @@ shot 4-planned
 
 step="6 UAV2's row 5 given an altitude of 4.80 m in the Drones panel"
 widget "tab:Drones"
-widget droneSelector  # opens its list; closed again, the arrow key picks the next drone
-sleep 0.5
-xdotool key Escape
-sleep 0.3
-xdotool key Down
-until_probe '[ "$(P text droneSelector)" = UAV2 ]'
-widget droneRows
-xdotool key --clearmodifiers ctrl+Home
-for _ in 1 2 3 4 5; do xdotool key Down; done   # row 5: UAV2's first free NAV_WAYPOINT
+uav2_row5
 xdotool key Right Right                          # Row, Command, Alt m
 edit_cell "4.8"
 until_probe 'P get plan | grep -q "^Edited by hand"'
@@ -239,15 +218,7 @@ say "reopened: $reopened"
 echo "$reopened" | grep -q "^Edited by hand. Saved with the mission and judged again on opening" || fail "the edited plan did not come back"
 check_words "the reopened plan's verdict" <<<"$reopened"
 widget "tab:Drones"
-widget droneSelector
-sleep 0.5
-xdotool key Escape
-sleep 0.3
-xdotool key Down
-until_probe '[ "$(P text droneSelector)" = UAV2 ]'
-widget droneRows
-xdotool key --clearmodifiers ctrl+Home
-for _ in 1 2 3 4 5; do xdotool key Down; done
+uav2_row5
 shot 6-reopened
 
 step="10 Export with a start time"
