@@ -58,6 +58,12 @@ Run cli(const QStringList& args) {
             QString::fromUtf8(p.readAllStandardError())};
 }
 
+// A file's whole contents, empty when it cannot be read.
+QByteArray fileBytes(const std::string& path) {
+    QFile f(QString::fromStdString(path));
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
 QString readText(const QString& path) {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
@@ -565,27 +571,23 @@ private slots:
         const std::string image = dir.filePath("ortho.tif").toStdString(), dem = dir.filePath("dem.tif").toStdString();
         std::string err;
         QVERIFY2(writeSampleMap(l.mission, image, dem, SampleMapOptions{}, &err), err.c_str());
-        auto bytes = [](const std::string& p) {
-            QFile f(QString::fromStdString(p));
-            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-        };
-        const QByteArray imageBefore = bytes(image), demBefore = bytes(dem);
+        const QByteArray imageBefore = fileBytes(image), demBefore = fileBytes(dem);
         SampleMapOptions other;
         other.marginM = 12.0;  // another extent: both files differ
         QVERIFY(killAtStep(2, [&] { writeSampleMap(l.mission, image, dem, other, &err); }));  // after the image's rename
         QVERIFY(QFileInfo::exists(dir.filePath(kFolderJournal)));
-        QVERIFY(bytes(image) != imageBefore && bytes(dem) == demBefore);  // the mix a reader met before
+        QVERIFY(fileBytes(image) != imageBefore && fileBytes(dem) == demBefore);  // the mix a reader met before
         Diagnostics d;
         const auto t = loadDemTerrain(dem, LocalFrame(l.mission.workspaceSw), {0, 0}, {10, 10}, "m.json", d);  // a reader
         QVERIFY2(t, d.toString().c_str());
         QVERIFY2(d.toString().find("the earlier files were put back") != std::string::npos, d.toString().c_str());
-        QVERIFY(bytes(image) == imageBefore && bytes(dem) == demBefore);
+        QVERIFY(fileBytes(image) == imageBefore && fileBytes(dem) == demBefore);
         QVERIFY(!QFileInfo::exists(dir.filePath(kFolderJournal)));
         // Two folders cannot change as one: refused before anything is drawn.
         QVERIFY(!writeSampleMap(l.mission, image, dir.filePath("sub/dem.tif").toStdString(), other, &err));
         QVERIFY2(err.find("must be in one folder") != std::string::npos, err.c_str());
         QVERIFY(writeSampleMap(l.mission, image, dem, other, &err));
-        QVERIFY(bytes(image) != imageBefore && bytes(dem) != demBefore);
+        QVERIFY(fileBytes(image) != imageBefore && fileBytes(dem) != demBefore);
     }
 
     // Issue 31, point 7: make-sample-map wrote straight onto its targets (GDAL CreateCopy): on a full disk the
@@ -597,11 +599,7 @@ private slots:
         const std::string image = dir.filePath("ortho.tif").toStdString(), dem = dir.filePath("dem.tif").toStdString();
         std::string err;
         QVERIFY2(writeSampleMap(l.mission, image, dem, SampleMapOptions{}, &err), err.c_str());
-        auto bytes = [](const std::string& p) {
-            QFile f(QString::fromStdString(p));
-            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-        };
-        const QByteArray imageBefore = bytes(image), demBefore = bytes(dem);
+        const QByteArray imageBefore = fileBytes(image), demBefore = fileBytes(dem);
         QVERIFY(imageBefore.size() > 60000 && demBefore.size() > 20000);
         // A 40 KB limit: the image (about 140 KB) fails. 100 KB with a coarser map: the image fits, the DEM does not,
         // and neither target may be replaced.
@@ -626,8 +624,8 @@ private slots:
             QCOMPARE(::waitpid(child, &status, 0), child);
             QVERIFY(WIFEXITED(status));
             QCOMPARE(WEXITSTATUS(status), 0);
-            QVERIFY2(bytes(image) == imageBefore, "the earlier image was replaced or cut");
-            QVERIFY2(bytes(dem) == demBefore, "the earlier DEM was replaced or cut");
+            QVERIFY2(fileBytes(image) == imageBefore, "the earlier image was replaced or cut");
+            QVERIFY2(fileBytes(dem) == demBefore, "the earlier DEM was replaced or cut");
             QCOMPARE(entries(dir.path()), QStringList({"dem.tif", "ortho.tif"}));
         }
     }
