@@ -1,6 +1,7 @@
 #include "HandPath.h"
 
 #include "export/WaypointsWriter.h"
+#include "geometry/SegmentCircle.h"
 #include "interop/FenceSelection.h"
 #include "interop/Kml.h"
 #include "interop/MissionImport.h"
@@ -556,6 +557,65 @@ private slots:
         QVERIFY(kml.find("19000 of 20000 obstacles left out") != std::string::npos);
         // Every circle kept by the fence is drawn: the fence's nearest are among the drawing's nearest.
         for (size_t k : fence.kept) QVERIFY(std::binary_search(drawn.kept.begin(), drawn.kept.end(), k));
+    }
+
+    // An export's .plan fence and plan.kml's obstacles come from one ranking of the obstacles (PlanFolder's
+    // exportFence; once two passes, each with its own segment tree): each selection is what a ranking of its own
+    // depth gives, and what measuring every obstacle and sorting gives.
+    void oneRankingGivesTheFenceAndTheKml() {
+        Diagnostics d;
+        const auto ws = buildWorkspace(makeOrchardBlockMission(3000, 2), d);
+        QVERIFY2(ws, d.toString().c_str());
+        FormationPath path;
+        PathProblem problem(ws, 3);
+        std::vector<Eigen::Vector3d> w;
+        for (int k = 1; k <= 3; ++k) {
+            const Eigen::Vector2d p = ws->takeoffM + (ws->landingM - ws->takeoffM) * (k / 4.0) + Eigen::Vector2d(0, k == 2 ? 7.0 : 0.0);
+            w.emplace_back(p.x(), p.y(), ws->terrain->heightM(p.x(), p.y()) + ws->cruiseHeightAboveGroundM());
+        }
+        problem.decode(problem.encode(w).data(), path);
+        const auto paths = fencePaths(*ws, path, {});
+        const size_t fenceLimit = fenceCircleLimit(FenceCapacity{}, kBoxFenceVertices);
+        const FenceRanking ranking = rankFenceCircles(*ws, paths, kKmlObstacleLimit + 1);
+        QCOMPARE(ranking.nearest.size(), kKmlObstacleLimit + 1);
+        // Every obstacle measured, sorted by (edge distance, index): the ranking is its head.
+        std::vector<std::pair<double, size_t>> all;
+        for (size_t k = 0; k < ws->obstacles.size(); ++k) {
+            double best = std::numeric_limits<double>::infinity();
+            for (const auto& p : paths)
+                for (size_t j = 1; j < p.size(); ++j) best = std::min(best, pointSegmentDistance(ws->obstacles[k].centerM, p[j - 1], p[j]));
+            all.emplace_back(best - ws->obstacles[k].radiusM, k);
+        }
+        std::sort(all.begin(), all.end());
+        for (size_t i = 0; i < ranking.nearest.size(); ++i) QCOMPARE(ranking.nearest[i], all[i]);
+        for (const size_t limit : {fenceLimit, kKmlObstacleLimit}) {
+            const FenceSelection shared = selectFenceCircles(ranking, limit);
+            const FenceSelection own = selectFenceCircles(*ws, paths, limit);  // a ranking as deep as it needs
+            QCOMPARE(shared.kept, own.kept);
+            QCOMPARE(shared.keptDistanceM, own.keptDistanceM);
+            QCOMPARE(shared.nearestLeftOut, own.nearestLeftOut);
+            QCOMPARE(shared.nearestLeftOutM, own.nearestLeftOutM);
+            QCOMPARE(shared.leftOut, ws->obstacles.size() - limit);
+            QCOMPARE(shared.nearestLeftOut, all[limit].second);
+            std::vector<size_t> head;
+            for (size_t i = 0; i < limit; ++i) head.push_back(all[i].second);
+            std::sort(head.begin(), head.end());
+            QCOMPARE(shared.kept, head);
+        }
+        // Fewer obstacles than the kml draws: every one of them ranked, the fence's the head.
+        Workspace few = *ws;
+        few.obstacles.resize(300);
+        const FenceRanking small = rankFenceCircles(few, paths, kKmlObstacleLimit + 1);
+        QCOMPARE(small.nearest.size(), size_t(300));
+        QVERIFY(selectFenceCircles(small, kKmlObstacleLimit).all());
+        QCOMPARE(selectFenceCircles(small, fenceLimit).kept, selectFenceCircles(few, paths, fenceLimit).kept);
+        // No path: the first ones, as before.
+        const FenceRanking none = rankFenceCircles(*ws, {}, kKmlObstacleLimit + 1);
+        QVERIFY(none.noPath);
+        const FenceSelection first = selectFenceCircles(none, fenceLimit);
+        QCOMPARE(first.kept.size(), fenceLimit);
+        QCOMPARE(first.kept.back(), fenceLimit - 1);
+        QVERIFY(std::isnan(first.nearestLeftOutM));
     }
 
     void kmlHasEveryDroneInThreeDimensions() {

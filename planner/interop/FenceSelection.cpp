@@ -129,55 +129,75 @@ private:
 
 } // namespace
 
-FenceSelection selectFenceCircles(const Workspace& ws, const std::vector<std::vector<Eigen::Vector2d>>& paths, size_t limit) {
-    FenceSelection s;
-    s.limit = limit;
-    s.obstacles = ws.obstacles.size();
-    const size_t n = ws.obstacles.size();
-    if (n <= limit) {
-        for (size_t k = 0; k < n; ++k) s.kept.push_back(k);
-        return s;
-    }
-    s.leftOut = n - limit;
+FenceRanking rankFenceCircles(const Workspace& ws, const std::vector<std::vector<Eigen::Vector2d>>& paths, size_t depth) {
+    FenceRanking r;
+    r.obstacles = ws.obstacles.size();
+    r.depth = depth;
     const SegmentTree tree(paths);
     if (tree.empty()) {
-        for (size_t k = 0; k < limit; ++k) s.kept.push_back(k);
-        s.nearestLeftOut = limit;
-        return s;
+        r.noPath = true;
+        return r;
     }
-    // The limit + 1 nearest (the kept ones and the nearest left out), by (edge distance, index): a max-heap whose
-    // top is the farthest of them, so an obstacle farther than that needs no exact distance.
+    // The `depth` nearest by (edge distance, index): a max-heap whose top is the farthest of them, so an obstacle
+    // farther than that needs no exact distance.
     using Entry = std::pair<double, size_t>;
     std::priority_queue<Entry> nearest;
-    const size_t want = limit + 1;
     const double inf = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < n; ++k) {
+    for (size_t k = 0; k < r.obstacles && depth > 0; ++k) {
         const Obstacle& o = ws.obstacles[k];
-        const double worst = nearest.size() < want ? inf : nearest.top().first;
+        const double worst = nearest.size() < depth ? inf : nearest.top().first;
         // The segment search is bounded by the centre distance that could still beat the worst kept.
         const double d = tree.nearest(o.centerM, worst + o.radiusM) - o.radiusM;
         const Entry e{d, k};
-        if (nearest.size() < want) nearest.push(e);
+        if (nearest.size() < depth) nearest.push(e);
         else if (e < nearest.top()) {
             nearest.pop();
             nearest.push(e);
         }
     }
-    std::vector<Entry> order;
+    r.nearest.reserve(nearest.size());
     while (!nearest.empty()) {
-        order.push_back(nearest.top());
+        r.nearest.push_back(nearest.top());
         nearest.pop();
     }
-    std::sort(order.begin(), order.end());
-    s.nearestLeftOutM = std::max(0.0, order.back().first);
-    s.nearestLeftOut = order.back().second;
-    order.pop_back();
-    std::sort(order.begin(), order.end(), [](const Entry& a, const Entry& b) { return a.second < b.second; });
+    std::reverse(r.nearest.begin(), r.nearest.end());
+    return r;
+}
+
+FenceSelection selectFenceCircles(const FenceRanking& ranking, size_t limit) {
+    FenceSelection s;
+    s.limit = limit;
+    s.obstacles = ranking.obstacles;
+    const size_t n = ranking.obstacles;
+    if (n <= limit) {
+        for (size_t k = 0; k < n; ++k) s.kept.push_back(k);
+        return s;
+    }
+    s.leftOut = n - limit;
+    if (ranking.noPath) {
+        for (size_t k = 0; k < limit; ++k) s.kept.push_back(k);
+        s.nearestLeftOut = limit;
+        return s;
+    }
+    // The limit + 1 nearest: the kept ones and the nearest left out. (A ranking too shallow is a caller's bug: it
+    // keeps what it has.)
+    std::vector<std::pair<double, size_t>> order(ranking.nearest.begin(), ranking.nearest.begin() + std::min(ranking.nearest.size(), limit + 1));
+    if (order.size() == limit + 1) {
+        s.nearestLeftOutM = std::max(0.0, order.back().first);
+        s.nearestLeftOut = order.back().second;
+        order.pop_back();
+    }
+    std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
     for (const auto& [d, k] : order) {
         s.kept.push_back(k);
         s.keptDistanceM.push_back(std::max(0.0, d));
     }
     return s;
+}
+
+FenceSelection selectFenceCircles(const Workspace& ws, const std::vector<std::vector<Eigen::Vector2d>>& paths, size_t limit) {
+    if (ws.obstacles.size() <= limit) return selectFenceCircles(FenceRanking{ws.obstacles.size(), 0, false, {}}, limit);
+    return selectFenceCircles(rankFenceCircles(ws, paths, limit + 1), limit);
 }
 
 std::string fenceLeftOutNote(const FenceSelection& s, const std::string& what) {

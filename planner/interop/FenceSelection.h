@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fp {
@@ -65,10 +66,24 @@ struct FenceSelection {
 // its waypoints, its landing spot) and each flown track given (the flight model's samples).
 std::vector<std::vector<Eigen::Vector2d>> fencePaths(const Workspace& ws, const FormationPath& path, const std::vector<FlownTrack>& flights);
 
+// The obstacles nearest to any of the paths, nearest first, at most `depth` of them: the distance from the path to
+// the circle's edge (a path inside a circle makes it nearer still), ties to the earlier obstacle. One ranking
+// serves every selection of fewer than `depth` (an export's .plan fence and plan.kml's obstacles), so the
+// obstacles are measured and the paths' segment tree built once, not once per selection.
+struct FenceRanking {
+    size_t obstacles = 0;  // how many the workspace has
+    size_t depth = 0;      // as asked
+    bool noPath = false;   // no path at all: nothing to measure from, nothing ranked
+    std::vector<std::pair<double, size_t>> nearest;  // (edge distance m, obstacle index), min(depth, obstacles) of them, nearest first
+};
+FenceRanking rankFenceCircles(const Workspace& ws, const std::vector<std::vector<Eigen::Vector2d>>& paths, size_t depth);
+
 // Every obstacle when there are at most `limit`; else the `limit` whose edges are nearest to any of the paths
-// (distance from the path to the circle's edge; a path inside a circle makes it nearer still; ties go to the
-// earlier obstacle), with how many were left out and how far the nearest of them is. No path at all keeps the
-// first `limit` and cannot say how far the rest are (nearestLeftOutM stays NaN).
+// (the ranking's first), with how many were left out and how far the nearest of them is. No path at all keeps the
+// first `limit` and cannot say how far the rest are (nearestLeftOutM stays NaN). The ranking must be deeper than
+// `limit` unless the workspace has at most `limit` obstacles.
+FenceSelection selectFenceCircles(const FenceRanking& ranking, size_t limit);
+// The same from the paths, for one selection.
 FenceSelection selectFenceCircles(const Workspace& ws, const std::vector<std::vector<Eigen::Vector2d>>& paths, size_t limit);
 
 // The sentence an export says when circles were left out ("19,980 exclusion circles left out: the fence holds 20

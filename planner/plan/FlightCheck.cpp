@@ -3,6 +3,7 @@
 #include "io/TextFormat.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace fp {
@@ -15,9 +16,14 @@ std::string clockText(double tS, double startS) {
     return formatText("%02ld:%02ld:%02ld UTC, %+.1f s from the start", s / 3600, (s / 60) % 60, s % 60, tS - startS);
 }
 
+std::atomic<long long> flightChecksRun_{0};
+
 } // namespace
 
+long long flightChecksRun() { return flightChecksRun_.load(std::memory_order_relaxed); }
+
 FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const FlightCheckOptions& opt, bool pathSafeAsDrawn) {
+    flightChecksRun_.fetch_add(1, std::memory_order_relaxed);
     FlightCheck c;
     FlightScheduleOptions so;
     so.remedies = pathSafeAsDrawn;

@@ -34,6 +34,9 @@ struct FlightCheck {
 
 // pathSafeAsDrawn: the audit found the polylines clear (FlightScheduleOptions::remedies).
 FlightCheck checkFlight(const Workspace& ws, const FormationPath& path, const FlightCheckOptions& options = {}, bool pathSafeAsDrawn = true);
+// How many flights checkFlight has scheduled and flown in this process, on any thread: the tests' count of the
+// work an export does (the flight is scheduled once per export, by the export dialog's preview).
+long long flightChecksRun();
 
 // One sentence for an operator: flight time and what the flown formation shows, and whether it holds.
 std::string flightSummary(const FlightCheck& check);

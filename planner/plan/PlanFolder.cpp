@@ -10,9 +10,16 @@
 #include "io/TextFormat.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace fp {
+
+namespace {
+std::atomic<long long> exportFencesChosen_{0};
+} // namespace
+
+long long exportFencesChosen() { return exportFencesChosen_.load(std::memory_order_relaxed); }
 
 ExportFence exportFence(const PlanResult& result, const FenceCapacity& capacity) {
     ExportFence f;
@@ -20,8 +27,14 @@ ExportFence exportFence(const PlanResult& result, const FenceCapacity& capacity)
     if (!result.workspace) return f;
     const Workspace& ws = *result.workspace;
     const auto paths = fencePaths(ws, result.path, result.schedule.flights);
-    f.fence = selectFenceCircles(ws, paths, fenceCircleLimit(capacity, kBoxFenceVertices));
-    f.kml = selectFenceCircles(ws, paths, std::max(kKmlObstacleLimit, f.fence.limit));
+    // Both from one ranking, as deep as the larger needs (plan.kml's); none when the fence keeps every obstacle.
+    const size_t fenceLimit = fenceCircleLimit(capacity, kBoxFenceVertices);
+    const size_t kmlLimit = std::max(kKmlObstacleLimit, fenceLimit);
+    const FenceRanking ranking = ws.obstacles.size() > fenceLimit ? rankFenceCircles(ws, paths, kmlLimit + 1)
+                                                                  : FenceRanking{ws.obstacles.size(), 0, false, {}};
+    f.fence = selectFenceCircles(ranking, fenceLimit);
+    f.kml = selectFenceCircles(ranking, kmlLimit);
+    exportFencesChosen_.fetch_add(1, std::memory_order_relaxed);
     if (!f.fence.all()) {
         f.note = "Geofence: " + fenceLeftOutNote(f.fence) + ". " + fenceStoreName(capacity) + " holds the box and the " + std::to_string(f.fence.kept.size()) +
                  " circles nearest the drones' paths";
@@ -35,7 +48,7 @@ ExportFence exportFence(const PlanResult& result, const FenceCapacity& capacity)
     return f;
 }
 
-PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result, bool writeMissions) {
+PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result, bool writeMissions, const ExportFence* fence) {
     PlanFolderFiles out;
     if (!result.workspace) {
         out.error = "there is no plan to write";
@@ -47,7 +60,7 @@ PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result
         return out;
     }
     const Workspace& ws = *result.workspace;
-    if (writeMissions) out.fence = exportFence(result);
+    if (writeMissions) out.fence = fence ? *fence : exportFence(result);
     for (size_t i = 0; i < ws.drones.size(); ++i) {
         const std::string name = waypointsFileName(ws.drones[i].name);
         const std::string planName = waypointsFileName(ws.drones[i].name, ".plan");

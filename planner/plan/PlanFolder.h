@@ -22,6 +22,9 @@ struct ExportFence {
     std::string note;
 };
 ExportFence exportFence(const PlanResult& result, const FenceCapacity& capacity = {});
+// How many fences exportFence has chosen in this process, on any thread: the tests' count of an export's work
+// (the app's export dialog chooses one for its note and the export writes that one).
+long long exportFencesChosen();
 
 // Everything a plan folder holds, composed in memory for one change of the folder (io/FolderTransaction.h), the
 // same for the command line's plan and the app's export: per drone its .waypoints and .plan (the schedule's rows,
@@ -37,6 +40,7 @@ struct PlanFolderFiles {
     ExportFence fence;                      // the .plan's geofence and plan.kml's obstacles (when the missions are written)
 };
 
-PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result, bool writeMissions);
+// fence: exportFence(result) when the caller has it already (the app's export dialog chose it for its note).
+PlanFolderFiles planFolderFiles(const Mission& mission, const PlanResult& result, bool writeMissions, const ExportFence* fence = nullptr);
 
 } // namespace fp
