@@ -18,6 +18,8 @@
 
 #include "interop/WaypointsFile.h"
 #include "mission/MissionJson.h"
+#include "plan/FlightCheck.h"
+#include "plan/PlanFolder.h"
 #include "plan/Planner.h"
 
 #include <QCheckBox>
@@ -378,6 +380,49 @@ private slots:
         QVERIFY2(flightText.contains("at 1.0 m/s"), qPrintable(flightText));
         QVERIFY(exported && std::abs(exported->schedule.metrics.missionTimeS - w.currentPlan()->schedule.metrics.missionTimeS) > 1.0);
         QVERIFY2(flightText != planText, qPrintable(planText));
+    }
+
+    // The flight is scheduled and the geofence chosen once per export (review of issue 33): the dialog's preview
+    // made both, and File > Export writes them. Before, the preview's flight was scheduled again for the folder
+    // typed and the override ticked, then once more by the export, and the fence chosen twice more.
+    void theExportSchedulesTheFlightOnce() {
+        MainWindow w;
+        QVERIFY(showWindow(w, sourcePath("tests/fixtures/small.mission.json")));
+        QVERIFY(planIn(w));
+        QTemporaryDir out;
+        long long flightsInDialog = -1, fencesInDialog = -1;
+        QString preview;
+        bool sawDialog = false;
+        const long long flights0 = flightChecksRun(), fences0 = exportFencesChosen();
+        QTimer::singleShot(0, this, [&] {
+            auto* d = w.findChild<ExportDialog*>();
+            if (!d) return;
+            sawDialog = true;
+            // Neither the folder, the override nor the file shown changes the flight: no new schedule for them.
+            d->setFolder(out.path());
+            d->overrideBox()->setChecked(true);
+            d->overrideBox()->setChecked(false);
+            flightsInDialog = flightChecksRun() - flights0;
+            fencesInDialog = exportFencesChosen() - fences0;
+            preview = d->previewText();
+            if (d->exportButton()->isEnabled()) d->exportButton()->click();
+            else d->reject();
+        });
+        w.exportAction()->trigger();
+        QVERIFY(sawDialog);
+        QCOMPARE(flightsInDialog, 1LL);
+        QCOMPARE(fencesInDialog, 1LL);
+        QVERIFY2(QFile::exists(out.filePath("UAV1.waypoints")), qPrintable(w.lastError()));
+        QCOMPARE(flightChecksRun() - flights0, 1LL);  // the export wrote the preview's flight
+        QCOMPARE(exportFencesChosen() - fences0, 1LL);
+        QCOMPARE(QString::fromUtf8(readAll(out.filePath("UAV1.waypoints"))), preview);
+        // Another cruise speed is another flight: scheduled once for it, and once more when it is back.
+        ExportDialog dialog(w.currentPlan());
+        const long long flights1 = flightChecksRun();
+        dialog.speedBox()->setChecked(true);
+        dialog.findChild<QDoubleSpinBox*>()->setValue(1.5);
+        QCOMPARE(flightChecksRun() - flights1, 2LL);  // the box ticked (the plan's speed), then 1.5 m/s
+        QVERIFY2(dialog.flightText().contains("at 1.5 m/s"), qPrintable(dialog.flightText()));
     }
 
     void theExportNotesAreNeverDrawnOverTheRowPreview() {

@@ -21,6 +21,9 @@ add_library(fp_ui STATIC
   window/MainWindowFiles.cpp
   planning/PlanController.cpp
   planning/StudyController.cpp
+  planning/PlanSession.cpp
+  planning/PlanExport.cpp
+  text/PlanText.cpp
   charts/ConvergenceChart.cpp
   charts/ProfileView.cpp
   dialogs/ExportDialog.cpp

@@ -26,6 +26,14 @@
 
 namespace fp {
 
+namespace {
+// The options that change the flight (a start, a speed, a frame): the same ones need no new schedule.
+bool sameExportOptions(const FlightCheckOptions& a, const FlightCheckOptions& b) {
+    return a.cruiseSpeedMps == b.cruiseSpeedMps && a.startSecondOfDay == b.startSecondOfDay && a.frame == b.frame &&
+           a.requireStartTime == b.requireStartTime;
+}
+} // namespace
+
 ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* parent, Clock utcNow)
     : QDialog(parent), plan_(std::move(plan)), now_(utcNow ? std::move(utcNow) : Clock([] { return QDateTime::currentDateTimeUtc(); })) {
     setWindowTitle(tr("Export the drones' missions"));
@@ -171,11 +179,18 @@ QString ExportDialog::warningText() const { return warning_->isVisibleTo(const_c
 
 void ExportDialog::refresh() {
     const bool have = plan_ && plan_->workspace && plan_->status != PlanStatus::Invalid;
-    exported_.reset();
+    if (!have) {
+        scheduled_ = {};
+        scheduledFor_.reset();
+    } else if (!scheduledFor_ || !sameExportOptions(*scheduledFor_, options())) {
+        // The flight as it will be flown: the rows these options write, flown with the model, judged again; only
+        // when the options change (the folder, the override and the drone shown do not change the flight).
+        scheduled_ = scheduleExport(*plan_, options());
+        scheduledFor_ = options();
+    }
+    const std::shared_ptr<const PlanResult>& flown = scheduled_.plan;
     if (have) {
-        // The flight as it will be flown: the rows these options write, flown with the model, judged again.
-        auto e = std::make_shared<PlanResult>(rescheduleFlight(*plan_, options()));
-        exported_ = e;
+        const PlanResult* e = flown.get();
         FlightCheck check{e->schedule, {}};
         for (const auto& f : e->verdict.findings)
             if (f.severity != FindingSeverity::Note) check.findings.push_back(f);
@@ -184,20 +199,20 @@ void ExportDialog::refresh() {
         if (drone >= 0 && size_t(drone) < e->schedule.items.size())
             preview_->setPlainText(QString::fromStdString(formatWaypoints(e->schedule.items[size_t(drone)])));
         // The geofence these files will carry, chosen from the paths as these options fly them.
-        fenceNote_->setText(appTerms(exportFence(*e).note));
+        fenceNote_->setText(appTerms(scheduled_.fence.note));
     }
     fenceNote_->setVisible(have && !fenceNote_->text().isEmpty());
     updateStartNote();
-    const bool safe = exported_ && exported_->status == PlanStatus::ReadyToFly;
+    const bool safe = flown && flown->status == PlanStatus::ReadyToFly;
     warning_->setVisible(have && !safe);
     override_->setVisible(have && !safe);
     if (have && !safe) {
         // The same override as for an unsafe plan, saying which of the verdict's levels it overrides and why.
-        const QString why = appTerms(exported_->message);
-        if (exported_->status == PlanStatus::NotReady) {
+        const QString why = appTerms(flown->message);
+        if (flown->status == PlanStatus::NotReady) {
             warning_->setText(why);
             override_->setText(tr("Export it anyway: I have read why it is not ready to fly"));
-        } else if (exported_->status == PlanStatus::Cancelled) {
+        } else if (flown->status == PlanStatus::Cancelled) {
             warning_->setText(tr("This plan was cancelled: %1").arg(why));
             override_->setText(tr("Export the best path so far anyway (for inspection, not for flight)"));
         } else {
@@ -248,14 +263,15 @@ void ExportDialog::resizeEvent(QResizeEvent* e) {
 
 void ExportDialog::updateStartNote() {
     startTooSoon_ = false;
-    if (!exported_) {
+    const std::shared_ptr<const PlanResult>& flown = scheduled_.plan;
+    if (!flown) {
         startNote_->clear();
         startNote_->setStyleSheet("");
         return;
     }
     // When to switch the drones on, and whether the chosen time leaves enough for it. The schedule's figure is the
     // last drone's: switched to AUTO that long before the start, it is waiting at its slot in time.
-    const FlightSchedule& s = exported_->schedule;
+    const FlightSchedule& s = flown->schedule;
     const int needS = int(std::ceil(s.takeoffNeedS + kSwitchOnMarginS));
     const int leadS = needS + kHandSwitchOnS;
     const QDateTime now = now_().toUTC();

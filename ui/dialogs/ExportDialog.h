@@ -1,11 +1,13 @@
 #pragma once
 
 #include "plan/FlightCheck.h"
+#include "planning/PlanExport.h"
 
 #include <QDateTime>
 #include <QDialog>
 
 #include <functional>
+#include <optional>
 #include <memory>
 
 class QCheckBox;
@@ -34,8 +36,10 @@ public:
     using Clock = std::function<QDateTime()>;
     ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* parent = nullptr, Clock utcNow = {});
     FlightCheckOptions options() const;
-    // The plan as these options export it (its schedule, flight and verdict made again for them).
-    std::shared_ptr<const PlanResult> exported() const { return exported_; }
+    // The plan as these options export it (its schedule, flight and verdict made again for them) and the geofence
+    // its files carry: made once for each set of options the operator chooses, and what File > Export writes.
+    std::shared_ptr<const PlanResult> exported() const { return scheduled_.plan; }
+    const ScheduledExport& scheduled() const { return scheduled_; }
     QTimeEdit* startEdit() const { return start_; }
     QString startText() const;  // when to switch the drones on, and any warning about the chosen time
     QLabel* startNote() const { return startNote_; }
@@ -74,7 +78,8 @@ private:
     void keepTextsClear();
     bool fitting_ = false;
     std::shared_ptr<const PlanResult> plan_;
-    std::shared_ptr<const PlanResult> exported_;
+    ScheduledExport scheduled_;
+    std::optional<FlightCheckOptions> scheduledFor_;  // the options scheduled_ is for
     QComboBox *frame_, *drone_;
     QCheckBox* useSpeed_;
     QDoubleSpinBox* speed_;

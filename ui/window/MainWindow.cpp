@@ -12,6 +12,7 @@
 #include "panels/SettingsPanel.h"
 #include "charts/ConvergenceChart.h"
 #include "planning/PlanController.h"
+#include "planning/PlanSession.h"
 #include "charts/ProfileView.h"
 #include "dialogs/ExportDialog.h"
 #include "panels/FlightPreview.h"
@@ -20,6 +21,7 @@
 #include "panels/TextCellDelegate.h"
 #include "results/DroneResultsPanel.h"
 #include "plan/DroneResults.h"
+#include "text/PlanText.h"
 #include "text/ProblemText.h"
 
 #include "io/AtomicFile.h"
@@ -68,7 +70,8 @@ static void initIconResources() { Q_INIT_RESOURCE(resources); }
 
 namespace fp {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionDocument(this)), recent_(new RecentFiles(this)) {
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), doc_(new MissionDocument(this)), recent_(new RecentFiles(this)), session_(new PlanSession(doc_, this)) {
     initIconResources();
     setObjectName("MainWindow");
     setWindowIcon(QIcon(":/icons/app.svg"));
@@ -87,6 +90,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionD
     });
     buildActions();
     buildDocks();
+    wirePlanSession();
     buildViewMenu();
     defaultState_ = saveState();
     connect(doc_, &MissionDocument::fileChanged, this, &MainWindow::updateTitle);
@@ -265,20 +269,12 @@ void MainWindow::buildDocks() {
     connect(droneResults_, &DroneResultsPanel::batteryEdited, this, [this](std::optional<double> enduranceS, double reservePct) {
         Mission m = doc_->mission();
         if (m.flight.enduranceS == enduranceS && m.flight.batteryReservePct == reservePct) return;
-        const auto plan = currentPlan_;
+        const auto plan = session_->currentPlan();
         m.flight.enduranceS = enduranceS;
         m.flight.batteryReservePct = reservePct;
         doc_->apply(m, tr("Set the battery's endurance"));
         // The same path judged again against the new battery at once (the flight does not change; the verdict may).
-        if (plan && doc_->isValid() && !planner_->isRunning()) {
-            Mission withPlan = doc_->mission();
-            withPlan.plan = savedPlanOf(*plan);
-            auto again = std::make_shared<const PlanResult>(reviewSavedPlan(withPlan, plan->flightOptions, "Judged again for the battery set. "));
-            if (again->status == PlanStatus::Invalid) return;
-            currentPlanMission_ = missionToJsonText(doc_->mission());
-            planUndoIndex_ = doc_->undoStack()->index();
-            showPlan(again);
-        }
+        session_->judgeAgain(plan, "Judged again for the battery set. ");
     });
     connect(doc_, &MissionDocument::changed, droneResults_, [this] {
         droneResults_->setBattery(doc_->mission().flight.enduranceS, doc_->mission().flight.batteryReservePct);
@@ -289,10 +285,6 @@ void MainWindow::buildDocks() {
     connect(doc_, &MissionDocument::changed, flight_, [this] { flight_->setPlan(nullptr); });
     // The 3D view follows the mission and the plan.
     connect(doc_, &MissionDocument::changed, this, [this] { threeD_->show(doc_->mission(), doc_->workspace(), nullptr); });
-    planner_ = new PlanController(this);
-    connect(planner_, &PlanController::iteration, chart_, &ConvergenceChart::addReport);
-    connect(planner_, &PlanController::finished, this, &MainWindow::planFinished);
-    connect(map_, &MapView::centroidEdited, this, [this](const std::vector<Eigen::Vector3d>& c, int gesture) { editPlan(c, gesture); });
     // The tile arrives from the imagery thread after Open or New: what to know about it then.
     connect(map_, &MapView::imageryChanged, this, [this] {
         if (!map_->imageryMessage().isEmpty()) statusBar()->showMessage(map_->imageryMessage(), 15000);
@@ -301,249 +293,70 @@ void MainWindow::buildDocks() {
     connect(doc_, &MissionDocument::replaced, this, [this] {
         chart_->clearRuns();
         for (QLabel* l : {statusGeo_, statusLocal_, statusTerrain_}) l->clear();
-        setAside_ = {};
-    });
-    previewTimer_ = new QTimer(this);
-    previewTimer_->setObjectName("previewTimer");  // a test fires it at once rather than wait for it
-    previewTimer_->setSingleShot(true);
-    previewTimer_->setInterval(250);
-    connect(previewTimer_, &QTimer::timeout, this, &MainWindow::showPendingPreview);
-    connect(planner_, &PlanController::bestPath, this, [this](std::shared_ptr<const BestPathReport> b) {
-        if (!previewsWanted_) return;  // the run was cancelled by an edit: its paths no longer fit the mission
-        pendingPreview_ = std::move(b);
-        if (!previewTimer_->isActive()) previewTimer_->start();
-    });
-    // Editing the mission while it is being planned cancels the run: the result would not be for this mission.
-    connect(doc_, &MissionDocument::changed, this, [this] {
-        if (planner_->isRunning()) {
-            previewsWanted_ = false;
-            previewTimer_->stop();
-            pendingPreview_.reset();
-            planner_->cancel();
-            statusBar()->showMessage(tr("The mission changed: planning cancelled."), 8000);
-        }
-        export_->setEnabled(false);
-        export_->setToolTip(tr("Export needs a plan: plan the mission first"));
-        // The results describe a plan for the mission as it was: say so rather than show a verdict that no
-        // longer holds.
-        if (planFromHere_) planFromHere_->setEnabled(false);
-        if (currentPlan_) {
-            // Set aside, not thrown away: Undo back to the mission it is for brings it back, hand edits and all.
-            setAside_ = {currentPlan_, currentPlanMission_, planUndoIndex_};
-            if (!planner_->isRunning()) {
-                results_->setText(tr("<b>NO CURRENT PLAN</b><br>The mission changed after the last plan was made; the figures no longer apply. "
-                                     "Plan again (Ctrl+P), or Undo (Ctrl+Z) the change to have the plan back."));
-                statusBar()->showMessage(tr("The mission changed: the plan is set aside. Undo (Ctrl+Z) brings it back."), 8000);
-            }
-        }
-        currentPlan_.reset();
-        openedPlan_.reset();
-        doc_->setPlan(std::nullopt);  // the file keeps no plan for a mission it was not made for
-        droneResults_->setPlan(nullptr);
-        map_->setHighlight(-1, -1);
-        profiles_->setHighlight(-1, -1);
-    });
-    // The undo step the shown plan goes with; back at the step a plan was set aside at (an Undo, or a Redo after
-    // one), with the mission as it was then, that plan again. (The stack's index moves after the edit's changed().)
-    connect(doc_->undoStack(), &QUndoStack::indexChanged, this, [this](int index) {
-        if (currentPlan_) {
-            planUndoIndex_ = index;
-            return;
-        }
-        if (setAside_.plan && !planner_->isRunning() && index == setAside_.undoIndex && missionToJsonText(doc_->mission()) == setAside_.mission) {
-            const auto back = setAside_.plan;
-            currentPlanMission_ = setAside_.mission;
-            planUndoIndex_ = index;
-            showPlan(back);
-            statusBar()->showMessage(tr("The plan for this mission is back: %1").arg(appTerms(back->message)), 15000);
-        }
     });
 }
 
-// A plan edit as an undo step: the plan before and after it. It acts only while the plan it leaves is the one
-// shown (a later run or a mission edit has replaced it otherwise, and there is nothing of it to undo).
-class PlanEditCommand : public QUndoCommand {
-public:
-    PlanEditCommand(MainWindow* w, std::shared_ptr<const PlanResult> before, std::shared_ptr<const PlanResult> after, const QString& text,
-                    int gesture)
-        : QUndoCommand(text), w_(w), before_(std::move(before)), after_(std::move(after)), gesture_(gesture) {}
-    void undo() override { swap(after_, before_); }
-    void redo() override { swap(before_, after_); }
-    // The moves of one drag are one step (the map's gesture ids are the mission edits' too: those are another
-    // kind of command and never merge with this).
-    int id() const override { return gesture_ < 0 ? -1 : kPlanEditIdBase + gesture_ % kPlanEditIdBase; }
-    bool mergeWith(const QUndoCommand* other) override {
-        const auto* o = dynamic_cast<const PlanEditCommand*>(other);
-        if (!o || o->id() != id() || id() < 0 || o->before_ != after_) return false;
-        after_ = o->after_;
-        return true;
-    }
-    static constexpr int kPlanEditIdBase = 1 << 29;
-
-private:
-    void swap(const std::shared_ptr<const PlanResult>& from, const std::shared_ptr<const PlanResult>& to) {
-        if (w_->currentPlan_ != from || w_->planner_->isRunning()) return;
-        w_->showPlan(to);
-    }
-    MainWindow* w_;
-    std::shared_ptr<const PlanResult> before_, after_;
-    int gesture_;
-};
-
-void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture, const QString& text) {
-    if (!currentPlan_ || planner_->isRunning()) return;
-    // Re-judged at once (cost, audit, verdict) and shown everywhere the plan is: what is exported is this path.
-    // One undo step (Edit > Undo "Move waypoint", one for the whole drag), which shows the plan as it was. Each
-    // step holds the plan it leads to; the plan it leaves is the step before's (the same object, not a copy).
-    auto edited = std::make_shared<const PlanResult>(reviewEditedPath(*currentPlan_, centroid));
-    doc_->undoStack()->push(new PlanEditCommand(this, currentPlan_, edited,
-                                                !text.isEmpty() ? text : gesture >= 0 ? tr("Move waypoint") : tr("Edit the planned path"), gesture));
-}
-
-bool MainWindow::editDroneRow(int drone, int seq, double latDeg, double lonDeg, double altM) {
-    if (!currentPlan_ || planner_->isRunning()) return false;
-    std::string why;
-    const auto centroid = centroidForRowEdit(*currentPlan_, size_t(drone), seq, latDeg, lonDeg, altM, &why);
-    if (centroid.empty()) {
-        statusBar()->showMessage(tr("Row %1 cannot be moved: %2.").arg(seq).arg(QString::fromStdString(why)), 10000);
-        return false;
-    }
-    const QString name = size_t(drone) < currentPlan_->workspace->drones.size() ? QString::fromStdString(currentPlan_->workspace->drones[size_t(drone)].name) : QString();
-    editPlan(centroid, -1, tr("Move %1's row %2").arg(name).arg(seq));
-    return true;
-}
-
+PlanController* MainWindow::planner() const { return session_->planner(); }
+std::shared_ptr<const PlanResult> MainWindow::currentPlan() const { return session_->currentPlan(); }
+void MainWindow::editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture, const QString& text) { session_->editPlan(centroid, gesture, text); }
+bool MainWindow::editDroneRow(int drone, int seq, double latDeg, double lonDeg, double altM) { return session_->editDroneRow(drone, seq, latDeg, lonDeg, altM); }
 void MainWindow::moveDroneWaypoint(int drone, int pathPoint, const Eigen::Vector2d& localM, int gesture) {
-    if (!currentPlan_ || planner_->isRunning() || size_t(drone) >= currentPlan_->path.drones.size()) return;
-    const auto& p = currentPlan_->path.drones[size_t(drone)];
-    if (pathPoint < 1 || size_t(pathPoint) + 1 >= p.size()) return;
-    // Plan view only, as a centroid drag: the drone keeps its height there.
-    const Eigen::Vector3d target(localM.x(), localM.y(), p[size_t(pathPoint)].z());
-    const auto centroid = centroidForDroneMove(*currentPlan_->workspace, currentPlan_->path, size_t(drone), pathPoint, target);
-    if (centroid.empty()) return;
-    editPlan(centroid, gesture, tr("Move %1's waypoint").arg(QString::fromStdString(currentPlan_->workspace->drones[size_t(drone)].name)));
+    session_->moveDroneWaypoint(drone, pathPoint, localM, gesture);
 }
-
-void MainWindow::showSavedPlan() {
-    openedPlan_.reset();
-    if (!doc_->plan() || !doc_->isValid()) {
-        if (doc_->plan()) statusBar()->showMessage(tr("The plan saved with this mission is shown once the mission's problems are fixed."), 15000);
-        return;
-    }
-    auto r = std::make_shared<const PlanResult>(reviewSavedPlan(doc_->missionWithPlan()));
-    if (r->status == PlanStatus::Invalid) {
-        statusBar()->showMessage(tr("The plan saved with this mission cannot be shown: %1").arg(appTerms(r->message)), 15000);
-        return;
-    }
-    currentPlanMission_ = missionToJsonText(doc_->mission());
-    planUndoIndex_ = doc_->undoStack()->index();
-    setAside_ = {};
-    openedPlan_ = r;
-    showPlan(r);
-}
-
-void MainWindow::planFromHereNow() {
-    if (!currentPlan_ || !doc_->isValid() || planner_->isRunning()) return;
-    // The edited path's free waypoints become the mission's count (one undoable step if it changed), and the
-    // swarm starts with one particle on the edited path.
-    const std::vector<Eigen::Vector3d> start = currentPlan_->path.centroid;
-    const int free = int(start.size()) - 2;
-    if (free != doc_->mission().waypoints) {
-        Mission m = doc_->mission();
-        m.waypoints = free;
-        doc_->apply(m, tr("Waypoints from the edited path"));
-    }
-    startPlan(start);
-}
-
-void MainWindow::startPlan(const std::vector<Eigen::Vector3d>& startCentroid) {
-    if (!doc_->isValid() || planner_->isRunning()) return;
-    plannedMission_ = missionToJsonText(doc_->mission());
-    chart_->beginRun(QString("%1 seed %2").arg(QString::fromStdString(doc_->mission().optimizer.algorithm)).arg(doc_->mission().seed),
-                     doc_->mission().optimizer.iterations);
-    plan_->setEnabled(false);
-    cancel_->setEnabled(true);
-    results_->setText(tr("Planning..."));
-    previewsWanted_ = true;
-    planner_->start(doc_->mission(), startCentroid);
-}
-
+void MainWindow::planFromHereNow() { session_->planFromHere(); }
 QString MainWindow::resultsText() const { return results_->text(); }
 
-void MainWindow::showPendingPreview() {
-    if (!pendingPreview_ || !planner_->isRunning() || !pendingPreview_->workspace) return;
-    map_->setPreview(pendingPreview_);
-    threeD_->showPreview(*pendingPreview_->workspace, pendingPreview_->path);
-    pendingPreview_.reset();
+void MainWindow::wirePlanSession() {
+    connect(session_->planner(), &PlanController::iteration, chart_, &ConvergenceChart::addReport);
+    connect(map_, &MapView::centroidEdited, this, [this](const std::vector<Eigen::Vector3d>& c, int gesture) { session_->editPlan(c, gesture); });
+    connect(session_, &PlanSession::planShown, this, &MainWindow::showPlan);
+    connect(session_, &PlanSession::planCleared, this, &MainWindow::clearPlan);
+    connect(session_, &PlanSession::planningStarted, this, &MainWindow::planningStarted);
+    connect(session_, &PlanSession::planningFinished, this, &MainWindow::planningFinished);
+    connect(session_, &PlanSession::planningCancelled, this, [this] { statusBar()->showMessage(tr("The mission changed: planning cancelled."), 8000); });
+    connect(session_, &PlanSession::previewReady, this, [this](std::shared_ptr<const BestPathReport> best) {
+        map_->setPreview(best);
+        threeD_->showPreview(*best->workspace, best->path);
+    });
+    connect(session_, &PlanSession::resultsNote, results_, &QLabel::setText);
+    connect(session_, &PlanSession::statusMessage, statusBar(), &QStatusBar::showMessage);
 }
 
-void MainWindow::planFinished() {
-    previewTimer_->stop();
-    pendingPreview_.reset();
+void MainWindow::planningStarted() {
+    const Mission& m = doc_->mission();
+    chart_->beginRun(QString("%1 seed %2").arg(QString::fromStdString(m.optimizer.algorithm)).arg(m.seed), m.optimizer.iterations);
+    plan_->setEnabled(false);
+    cancel_->setEnabled(true);
+}
+
+void MainWindow::planningFinished() {
     chart_->flush();
     cancel_->setEnabled(false);
     updatePlanAction();
-    auto r = planner_->lastResult();
-    if (!r) return;
-    if (missionToJsonText(doc_->mission()) != plannedMission_) {
-        results_->setText(tr("The mission changed while planning; plan again."));
-        return;
-    }
-    currentPlanMission_ = plannedMission_;
-    planUndoIndex_ = doc_->undoStack()->index();
-    setAside_ = {};
-    showPlan(r);
 }
 
-namespace {
-// Every safety and requirement finding after the first, for the "and N more (Results lists them all)" of the
-// verdict's sentence: one a line, at most 20 (the rest counted).
-QString findingsList(const Verdict& v) {
-    QStringList lines;
-    int n = 0;
-    for (const Finding& f : v.findings)
-        if (f.severity != FindingSeverity::Note && n++ < 20) lines << QString::fromUtf8("\u2022 ") + appTerms(f.message);
-    if (n <= 1) return QString();
-    if (n > 20) lines << QCoreApplication::translate("MainWindow", "and %1 more (the export's report.json lists them all)").arg(n - 20);
-    return "\n\n" + QCoreApplication::translate("MainWindow", "The verdict's findings:") + "\n" + lines.join("\n");
+void MainWindow::clearPlan(bool setAside) {
+    export_->setEnabled(false);
+    export_->setToolTip(tr("Export needs a plan: plan the mission first"));
+    // The results describe a plan for the mission as it was: say so rather than show a verdict that no longer holds.
+    if (planFromHere_) planFromHere_->setEnabled(false);
+    if (setAside && !session_->isRunning()) {
+        results_->setText(tr("<b>NO CURRENT PLAN</b><br>The mission changed after the last plan was made; the figures no longer apply. "
+                             "Plan again (Ctrl+P), or Undo (Ctrl+Z) the change to have the plan back."));
+        statusBar()->showMessage(tr("The mission changed: the plan is set aside. Undo (Ctrl+Z) brings it back."), 8000);
+    }
+    droneResults_->setPlan(nullptr);
+    map_->setHighlight(-1, -1);
+    profiles_->setHighlight(-1, -1);
 }
-// The optimiser's run behind the plan; a plan opened with its mission had none in this session ("0 evaluations
-// in 0.00 s" read as if nothing had been planned).
-QString evaluationsText(const PlanResult& r) {
-    if (r.evaluations == 0) return QCoreApplication::translate("MainWindow", "Not optimised in this session: the plan came with the mission");
-    return QCoreApplication::translate("MainWindow", "%1 evaluations in %2 s").arg(r.evaluations).arg(r.wallTimeS, 0, 'f', 2);
-}
-} // namespace
 
 void MainWindow::showPlan(std::shared_ptr<const PlanResult> r) {
-    const AuditResult& a = r->audit;
-    const Fitness& c = r->cost;
-    // The verdict's headline in the colour of its level: green ready, amber not ready, red unsafe.
-    const char* colour = r->status == PlanStatus::ReadyToFly ? "#1a7f1a" : r->status == PlanStatus::NotReady ? "#b06000" : "#c02020";
-    // J and its terms; an infeasible path is ranked first by what makes it so (the chart's best), named as the
-    // verdict names it: outside the band is collision-free, not unsafe.
-    const QString penalty = c.rankedBy() == RankedBy::Cost ? QString()
-                            : c.rankedBy() == RankedBy::BandViolation
-                                ? tr("; not feasible: ranked first by its %1 m outside the altitude band (summed over the samples)").arg(c.rankedValue(), 0, 'f', 3)
-                                : tr("; not feasible: ranked first by its %1 m in collision (inside safety cylinders, under the ground, between drones)").arg(c.rankedValue(), 0, 'f', 3);
-    results_->setText(tr("<b><font color=\"%12\">%1</font></b><br>%2<br><br>Cost %3: %4%13<br>"
-                         "Centroid path %5 m (horizontal %6 m)<br>Least clearance %7 m beyond the safe radius<br>Height above terrain %8 .. %9 m%10<br>"
-                         "%11")
-                          .arg(QString(headline(r->status)).toUpper(), (appTerms(r->message) + findingsList(r->verdict)).toHtmlEscaped().replace("\n", "<br>"))
-                          .arg(c.total, 0, 'f', 3).arg(ConvergenceChart::termsText(c.terms))
-                          .arg(a.centroidLengthM, 0, 'f', 2).arg(a.centroidHorizontalLengthM, 0, 'f', 2).arg(a.minClearanceM, 0, 'f', 3)
-                          .arg(a.minHeightAboveTerrainM, 0, 'f', 2).arg(a.maxHeightAboveTerrainM, 0, 'f', 2)
-                          .arg(a.heightsInBand ? QString() : tr(" (outside the band)")).arg(evaluationsText(*r)).arg(QString(colour))
-                          .arg(penalty));
+    results_->setText(planResultsText(*r, ConvergenceChart::termsText(r->cost.terms)));
     // The status bar says what the drawing is: a cancelled run shows its best path so far, not a finished plan.
     statusBar()->showMessage(r->status == PlanStatus::Cancelled ? tr("Planning cancelled: the map shows the best path so far. %1").arg(appTerms(r->message))
                                                                : appTerms(r->message),
                              15000);
     if (r->status == PlanStatus::Invalid) return;
-    currentPlan_ = r;
-    // What Save writes with the mission: this plan (the file's own form when it is the plan opened from it, so
-    // that opening a mission does not mark it modified).
-    doc_->setPlan(r == openedPlan_ ? doc_->planOnDisk() : std::optional<SavedPlan>(savedPlanOf(*r)));
     droneResults_->setPlan(r);
     // Any plan can be refined from, edited or not, whatever its waypoint count (the planner may have raised the
     // mission's; planFromHereNow takes the plan's count as the mission's).
@@ -565,7 +378,7 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::updatePlanAction() {
-    const bool ok = doc_->isValid() && !(planner_ && planner_->isRunning());
+    const bool ok = doc_->isValid() && !(session_ && session_->isRunning());
     plan_->setEnabled(ok);
     QString reason;
     for (const auto& d : doc_->problems().items)

@@ -26,6 +26,7 @@ class FormationPanel;
 class ProblemsPanel;
 class SettingsPanel;
 class PlanController;
+class PlanSession;
 class ConvergenceChart;
 class ProfileView;
 class ThreeDView;
@@ -38,6 +39,7 @@ class FetchImageryDialog;
 class VehicleParamsDialog;
 struct BestPathReport;
 struct PlanResult;
+struct ScheduledExport;
 
 // The operator's window: the map in the middle, the mission's parts in dockable panels, the menus and tools, and
 // the wiring between them and the document. Recent files (document/RecentFiles) and the autosave
@@ -63,30 +65,28 @@ public:
     QAction* planAction() const { return plan_; }
     QAction* cancelAction() const { return cancel_; }
     QAction* exportAction() const { return export_; }
-    PlanController* planner() const { return planner_; }
+    PlanController* planner() const;
+    PlanSession* session() const { return session_; }
     ConvergenceChart* chart() const { return chart_; }
     ProfileView* profiles() const { return profiles_; }
     ThreeDView* threeD() const { return threeD_; }
     FlightPreview* flightPreview() const { return flight_; }
     QString resultsText() const;
     // The plan shown and exported: the last run's, or that path as the operator edited it on the map.
-    std::shared_ptr<const PlanResult> currentPlan() const { return currentPlan_; }
-    // A centroid path edited by hand (take-off .. landing, local frame): re-judged and shown at once.
-    // Each edit is an undo step; the moves of one drag (the same gesture >= 0) merge into one.
+    std::shared_ptr<const PlanResult> currentPlan() const;
+    // The plan's edits, as the map and the Drones table make them (PlanSession: one undo step each).
     void editPlan(const std::vector<Eigen::Vector3d>& centroid, int gesture = -1, const QString& text = QString());
-    // A drone's waypoint moved (the Drones table, a drag on the map): the formation's waypoint moves with
-    // it, so the formation stays rigid (plan/DroneResults.h); one undo step like any plan edit. False, with the
-    // reason in the status bar, when the row cannot be moved.
     bool editDroneRow(int drone, int seq, double latDeg, double lonDeg, double altM);
     void moveDroneWaypoint(int drone, int pathPoint, const Eigen::Vector2d& localM, int gesture = -1);
     DroneResultsPanel* droneResults() const { return droneResults_; }
     // Mission > Plan from here: plan again starting from the edited path.
     void planFromHereNow();
     QAction* planFromHereAction() const { return planFromHere_; }
-    // Writes every drone's .waypoints and .plan and the plan's KML into dir; an unsafe plan only with override.
-    // Writes the plan as the export's options fly it (its start time, cruise speed and frame: the schedule and
-    // verdict made again for them), with the same files as the command line's plan (plan/PlanFolder.h).
+    // Writes the current plan as these options fly it into dir (planning/PlanExport.h); an unsafe plan only with
+    // override. Says why not in a message box (lastError() when quiet).
     bool exportPlanTo(const QString& dir, bool overrideUnsafe, const FlightCheckOptions& options);
+    // The same for a plan the export dialog has already scheduled (File > Export): not scheduled again.
+    bool exportPlanTo(const QString& dir, bool overrideUnsafe, const ScheduledExport& scheduled);
     // Where a crash's work is kept (written each minute while there are unsaved changes).
     static QString autosavePath();
     // Offers the autosave back if one is newer than the last save; used at start-up.
@@ -141,14 +141,13 @@ private:
     bool maybeSave();
     QString askSavePath(const QString& title);
     void showError(const QString& title, const QString& text);
-    void startPlan(const std::vector<Eigen::Vector3d>& startCentroid = {});
-    void planFinished();
+    // The plan session's signals to the views (PlanSession holds the plan's life; these only show it).
+    void wirePlanSession();
     void showPlan(std::shared_ptr<const PlanResult> plan);
-    // After Open: the plan saved with the mission, judged again for it and shown (the file's plan stays the document's).
-    void showSavedPlan();
-    std::shared_ptr<const PlanResult> openedPlan_;  // that plan as judged on opening: its saved form is the file's
+    void clearPlan(bool setAside);
+    void planningStarted();
+    void planningFinished();
     DroneResultsPanel* droneResults_ = nullptr;
-    friend class PlanEditCommand;
 
     MissionDocument* doc_;
     RecentFiles* recent_;
@@ -165,29 +164,12 @@ private:
     QAction* cancel_ = nullptr;
     QAction* export_ = nullptr;
     QAction* planFromHere_ = nullptr;
-    std::shared_ptr<const PlanResult> currentPlan_;
-    PlanController* planner_ = nullptr;
+    PlanSession* session_ = nullptr;
     ConvergenceChart* chart_ = nullptr;
     ProfileView* profiles_ = nullptr;
     ThreeDView* threeD_ = nullptr;
     FlightPreview* flight_ = nullptr;  // the plan as flown: time slider, drones moving, error and separation plot
     QLabel* results_ = nullptr;
-    // The best path so far, drawn at most four times a second however often the swarm improves (a 3D frame
-    // costs 20-30 ms of the GUI thread on a software renderer).
-    QTimer* previewTimer_ = nullptr;
-    std::shared_ptr<const BestPathReport> pendingPreview_;
-    bool previewsWanted_ = false;
-    void showPendingPreview();
-    std::string plannedMission_;  // the mission text the last plan was made for
-    std::string currentPlanMission_;  // the mission text currentPlan_ is for
-    int planUndoIndex_ = -1;          // and the undo step it goes with
-    // The plan a mission edit set aside (with the mission text it is for and the undo step it was current at):
-    // an Undo back to that mission brings it back, hand edits and all.
-    struct SetAside {
-        std::shared_ptr<const PlanResult> plan;
-        std::string mission;
-        int undoIndex = -1;
-    } setAside_;
     QMenu* recentMenu_ = nullptr;
     QLabel *statusGeo_, *statusLocal_, *statusTerrain_;
     Autosave* autosave_ = nullptr;

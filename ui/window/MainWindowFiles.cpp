@@ -14,6 +14,8 @@
 #include "panels/SettingsPanel.h"
 #include "charts/ConvergenceChart.h"
 #include "planning/PlanController.h"
+#include "planning/PlanExport.h"
+#include "planning/PlanSession.h"
 #include "charts/ProfileView.h"
 #include "dialogs/ExportDialog.h"
 #include "view3d/ThreeDView.h"
@@ -25,8 +27,6 @@
 #include "interop/Kml.h"
 #include "interop/QgcPlan.h"
 #include "interop/WaypointsFile.h"
-#include "io/FolderTransaction.h"
-#include "plan/PlanFolder.h"
 
 #include "mission/MissionJson.h"
 #include "interop/ObstacleImport.h"
@@ -65,54 +65,24 @@
 #include <QAbstractSpinBox>
 #include <QKeyEvent>
 
-#include <filesystem>
 
 
 
 namespace fp {
 
-namespace {
-std::string joinNames(const std::vector<std::string>& names) {
-    std::string s;
-    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-    return s;
-}
-} // namespace
-
 bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const FlightCheckOptions& options) {
-    if (!currentPlan_ || !currentPlan_->workspace || currentPlan_->status == PlanStatus::Invalid) {
+    const auto plan = session_->currentPlan();
+    if (!plan || !plan->workspace || plan->status == PlanStatus::Invalid) {
         showError(tr("Export"), tr("There is no plan to export."));
         return false;
     }
-    if (!options.startSecondOfDay) {
-        showError(tr("Export"), tr("Give the start time: the drones wait for it at their take-off spots, so they can be switched on one by one."));
-        return false;
-    }
-    // The plan as these options fly it: the schedule, its flight and the verdict made again for them.
-    const PlanResult r = rescheduleFlight(*currentPlan_, options);
-    if (r.status != PlanStatus::ReadyToFly && !overrideUnsafe) {
-        // The verdict's sentence says what the plan is ("Collision-free but NOT ready to fly: ...", "No safe path
-        // found: ..."): said once, not wrapped in another sentence saying it again (issue 32).
-        showError(tr("Export"), tr("%1 It is exported only with an explicit override (the export's \"... anyway\" box ticked).").arg(appTerms(r.message)));
-        return false;
-    }
-    if (options.frame == AltitudeFrame::Absolute && !absoluteFrameProblem(*r.workspace).empty()) {
-        showError(tr("Export"), appTerms(absoluteFrameProblem(*r.workspace)));
-        return false;
-    }
-    // Composed in memory, the same files as the CLI's plan, then put in the folder as one change
-    // (io/FolderTransaction.h): the folder holds this export's files or the earlier ones, never some of each.
-    const PlanFolderFiles folder = planFolderFiles(doc_->mission(), r, true);
-    if (!folder.ok) {
-        showError(tr("Export"), QString::fromStdString(folder.error));
-        return false;
-    }
-    const FolderChange& change = folder.change;
-    std::error_code ec;
-    std::filesystem::create_directories(dir.toStdString(), ec);
-    const FolderCommit commit = commitFolder(dir.toStdString(), change);
-    if (!commit.ok) {
-        showError(tr("Export"), QString::fromStdString(commit.error));
+    return exportPlanTo(dir, overrideUnsafe, scheduleExport(*plan, options));
+}
+
+bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const ScheduledExport& scheduled) {
+    const PlanExportOutcome out = exportPlanFolder(doc_->mission(), scheduled, dir, overrideUnsafe);
+    if (!out.ok) {
+        showError(tr("Export"), out.error);
         return false;
     }
     // The next export offers the same folder for this mission.
@@ -120,13 +90,7 @@ bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const Fli
     QVariantMap folders = s.value("exportFolders").toMap();
     folders[doc_->filePath()] = dir;
     s.setValue("exportFolders", folders);
-    QString said = tr("Exported %1 drones' missions to %2").arg(r.workspace->drones.size()).arg(dir);
-    if (!commit.removed.empty())
-        said += tr(" (removed %1 from the earlier plan there)").arg(QString::fromStdString(joinNames(commit.removed)));
-    if (!commit.whole)
-        said += tr("; the files were replaced one by one, not as one change, because %1").arg(QString::fromStdString(commit.notWholeReason));
-    if (!commit.recovered.empty()) said += "; " + QString::fromStdString(commit.recovered);
-    statusBar()->showMessage(said, 8000);
+    statusBar()->showMessage(out.summary, 8000);
     return true;
 }
 
@@ -163,7 +127,7 @@ bool MainWindow::openFile(const QString& path) {
         return false;
     }
     addRecent(QFileInfo(path).absoluteFilePath());
-    showSavedPlan();
+    session_->showSavedPlan();
     return true;
 }
 

@@ -13,6 +13,7 @@
 #include "planning/PlanController.h"
 #include "charts/ProfileView.h"
 #include "dialogs/ExportDialog.h"
+#include "planning/PlanSession.h"
 #include "view3d/ThreeDView.h"
 #include "dialogs/ComparisonDialog.h"
 #include "dialogs/VehicleParamsDialog.h"
@@ -143,11 +144,12 @@ void MainWindow::buildActions() {
     export_->setEnabled(false);
     export_->setToolTip(tr("Export needs a plan: plan the mission first"));
     connect(export_, &QAction::triggered, this, [this] {
-        ExportDialog dialog(currentPlan_, this);
+        ExportDialog dialog(session_->currentPlan(), this);
         dialog.setFolder(exportFolder());
         if (dialog.exec() != QDialog::Accepted) return;
         QDir().mkpath(dialog.folder());
-        exportPlanTo(dialog.folder(), dialog.overrideUnsafe(), dialog.options());
+        // The plan as the dialog scheduled it for its preview: the flight is scheduled once per export.
+        exportPlanTo(dialog.folder(), dialog.overrideUnsafe(), dialog.scheduled());
     });
     file->addSeparator();
     add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
@@ -213,11 +215,11 @@ void MainWindow::buildActions() {
     bar->addSeparator();
     plan_ = new QAction(icon("plan"), tr("&Plan"), this);
     plan_->setShortcut(QKeySequence("Ctrl+P"));
-    connect(plan_, &QAction::triggered, this, [this] { startPlan(); });
+    connect(plan_, &QAction::triggered, session_, [this] { session_->start(); });
     cancel_ = new QAction(icon("cancel"), tr("&Cancel planning"), this);
     cancel_->setShortcut(QKeySequence("Ctrl+."));
     cancel_->setEnabled(false);
-    connect(cancel_, &QAction::triggered, this, [this] { planner_->cancel(); });
+    connect(cancel_, &QAction::triggered, session_, &PlanSession::cancel);
     QMenu* planMenu = menuBar()->addMenu(tr("&Mission"));
     planMenu->addAction(plan_);
     planMenu->addAction(cancel_);
