@@ -146,6 +146,7 @@ private slots:
             dialog.setFolder(out);
             dialog.show();
             QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+            dialog.waitForPreview();
             QTest::qWait(200);
             if (qEnvironmentVariableIsSet("FP_SCREENSHOT_DIR"))
                 dialog.screen()->grabWindow(dialog.winId()).save(qEnvironmentVariable("FP_SCREENSHOT_DIR") + "/guide-export.png");

@@ -9,6 +9,7 @@
 #include "GuiTestWindow.h"
 
 #include "dialogs/ExportDialog.h"
+#include "planning/ExportScheduler.h"
 #include "panels/FlightPreview.h"
 #include "window/MainWindow.h"
 #include "map/MapView.h"
@@ -32,9 +33,11 @@
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QPushButton>
+#include <QSemaphore>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QTimeEdit>
 #include <QTimer>
 #include <QUndoStack>
@@ -287,6 +290,7 @@ private slots:
         // The dialog's clock, set by the test: 10:00:00 UTC.
         QDateTime now(QDate(2024, 5, 1), QTime(10, 0, 0), Qt::UTC);
         ExportDialog dialog(c.lastResult(), nullptr, [&] { return now; });
+        dialog.waitForPreview();
         dialog.resize(900, 700);
         dialog.show();
         QVERIFY(QTest::qWaitForWindowExposed(&dialog));
@@ -348,6 +352,7 @@ private slots:
             d->speedBox()->setChecked(true);
             d->findChild<QDoubleSpinBox*>()->setValue(1.0);
             d->setFolder(out.path());
+            d->waitForPreview();
             flightText = d->flightText();
             exported = d->exported();
             previewRow = row3(d->previewText());
@@ -402,6 +407,7 @@ private slots:
             d->setFolder(out.path());
             d->overrideBox()->setChecked(true);
             d->overrideBox()->setChecked(false);
+            d->waitForPreview();
             flightsInDialog = flightChecksRun() - flights0;
             fencesInDialog = exportFencesChosen() - fences0;
             preview = d->previewText();
@@ -420,9 +426,50 @@ private slots:
         ExportDialog dialog(w.currentPlan());
         const long long flights1 = flightChecksRun();
         dialog.speedBox()->setChecked(true);
+        dialog.waitForPreview();
         dialog.findChild<QDoubleSpinBox*>()->setValue(1.5);
+        dialog.waitForPreview();
         QCOMPARE(flightChecksRun() - flights1, 2LL);  // the box ticked (the plan's speed), then 1.5 m/s
         QVERIFY2(dialog.flightText().contains("at 1.5 m/s"), qPrintable(dialog.flightText()));
+    }
+
+    // The dialog's preview is flown on the scheduler's thread (issue 33: a walkthrough's probe timed out while
+    // the GUI thread flew it): an option changed returns at once with the preview pending and Export waiting, the
+    // GUI thread's events go on, and the preview arrives by the dialog's wait. A request made stale is not flown.
+    void theExportPreviewIsFlownOffTheGuiThread() {
+        MainWindow w;
+        QVERIFY(showWindow(w, sourcePath("tests/fixtures/small.mission.json")));
+        QVERIFY(planIn(w));
+        QTemporaryDir out;
+        ExportDialog dialog(w.currentPlan());
+        dialog.setFolder(out.path());
+        QVERIFY(dialog.previewPending());
+        dialog.waitForPreview();
+        QVERIFY(!dialog.previewPending());
+        QVERIFY(dialog.exportButton()->isEnabled());
+        // The scheduler's thread held: what is asked now waits behind this.
+        QSemaphore holding, release;
+        auto* gate = new QObject;
+        gate->moveToThread(dialog.scheduler()->workerThread());
+        connect(dialog.scheduler()->workerThread(), &QThread::finished, gate, &QObject::deleteLater);
+        QMetaObject::invokeMethod(gate, [&] { holding.release(); release.acquire(); }, Qt::QueuedConnection);
+        holding.acquire();
+        const long long flights0 = flightChecksRun();
+        dialog.speedBox()->setChecked(true);
+        dialog.findChild<QDoubleSpinBox*>()->setValue(1.0);
+        QCOMPARE(flightChecksRun(), flights0);  // nothing flown on this thread
+        QVERIFY(dialog.previewPending());
+        QVERIFY(!dialog.exportButton()->isEnabled());
+        QVERIFY2(dialog.flightText().startsWith("Flying the plan again"), qPrintable(dialog.flightText()));
+        QCoreApplication::processEvents();
+        QVERIFY(dialog.previewPending());
+        release.release();
+        dialog.waitForPreview();
+        QVERIFY(!dialog.previewPending());
+        QVERIFY2(dialog.flightText().startsWith("Flight ") && dialog.flightText().contains("at 1.0 m/s"), qPrintable(dialog.flightText()));
+        QVERIFY(dialog.exportButton()->isEnabled() || dialog.overrideBox()->isVisibleTo(&dialog));
+        QCOMPARE(dialog.exported()->flightOptions.cruiseSpeedMps, std::optional<double>(1.0));
+        QCOMPARE(flightChecksRun() - flights0, 1LL);  // the box's request, made stale by the speed's, was skipped
     }
 
     void theExportNotesAreNeverDrawnOverTheRowPreview() {
@@ -438,6 +485,7 @@ private slots:
         ExportDialog dialog(w.currentPlan(), &w);
         dialog.show();
         QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        dialog.waitForPreview();
         for (int width : {dialog.width(), 700, 900, 1200}) {
             dialog.resize(width, 400);  // shorter than it needs: it keeps the height its notes need
             QCoreApplication::processEvents();

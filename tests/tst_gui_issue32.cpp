@@ -225,6 +225,7 @@ private slots:
         // The export dialog's verdict of the edited plan speaks of the edit as well.
         undo->undo();
         ExportDialog dialog(w.currentPlan());
+        dialog.waitForPreview();
         QVERIFY2(dialog.warningText().contains("The edited path is NOT safe") && !dialog.warningText().contains("corridor"),
                  qPrintable(dialog.warningText()));
     }
@@ -271,6 +272,7 @@ private slots:
         undo_(w);
         ExportDialog dialog(w.currentPlan());
         dialog.frameBox()->setCurrentIndex(int(AltitudeFrame::Absolute));
+        dialog.waitForPreview();
         QVERIFY2(dialog.frameNoteText().contains("Site elevation in Mission settings") && !dialog.frameNoteText().contains(fileName),
                  qPrintable(dialog.frameNoteText()));
         for (const QString& text : {dialog.flightText(), dialog.warningText()}) QVERIFY2(!text.contains(fileName), qPrintable(text));
@@ -309,6 +311,7 @@ private slots:
         QVERIFY(planIn(w));
         ExportDialog dialog(w.currentPlan());
         dialog.frameBox()->setCurrentIndex(int(AltitudeFrame::Absolute));
+        dialog.waitForPreview();
         QVERIFY2(dialog.frameNoteText().startsWith("Absolute altitudes from the mission's site elevation, 12.000 m above sea level at take-off (Site elevation, Mission settings)"),
                  qPrintable(dialog.frameNoteText()));
         // Back to "not stated" with the spin box's lowest value.
@@ -498,12 +501,14 @@ private slots:
             QVERIFY(showWindow(w, small()));
             QVERIFY(planIn(w));
             ExportDialog dialog(w.currentPlan());
+            dialog.waitForPreview();
             QVERIFY2(dialog.fenceNoteText().isEmpty(), qPrintable(dialog.fenceNoteText()));
         }
         MainWindow w;
         QVERIFY(showWindow(w, sample()));
         QVERIFY(planIn(w));
         ExportDialog dialog(w.currentPlan());
+        dialog.waitForPreview();
         const QString note = dialog.fenceNoteText();
         QVERIFY2(note.startsWith("Geofence: 16 of 36 exclusion circles left out; the nearest is ") && note.contains(" m from any drone's path"),
                  qPrintable(note));

@@ -494,6 +494,7 @@ private slots:
         w.planAction()->trigger();
         QTRY_VERIFY_WITH_TIMEOUT(w.planner()->lastResult() && !w.cancelAction()->isEnabled(), 120000);
         ExportDialog exportDialog(w.planner()->lastResult(), &w);
+        exportDialog.waitForPreview();
         for (const QString& b : bareControls(&exportDialog)) bare << "Export: " + b;
         // The optimisers' lists say what each one is.
         for (QComboBox* box : w.findChildren<QComboBox*>() + compare.findChildren<QComboBox*>())

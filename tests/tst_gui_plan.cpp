@@ -301,6 +301,7 @@ private slots:
         ExportDialog dialog(w.planner()->lastResult());
         dialog.frameBox()->setCurrentIndex(1);
         dialog.speedBox()->setChecked(true);
+        dialog.waitForPreview();
         QVERIFY(dialog.previewText().contains("\t178\t"));           // DO_CHANGE_SPEED
         // One before every NAV_WAYPOINT (the leg's own speed) but home's row and the slot over the take-off spot, the
         // start's NAV_DELAY after the slot, and the flight's time and the model's verdict shown.
@@ -318,6 +319,7 @@ private slots:
         QVERIFY(QDir(dialog.folder()).entryList({"*.waypoints"}).isEmpty());
         // Frame 10: allowed, with QGroundControl's reading of it and the .plan to use there.
         dialog.frameBox()->setCurrentIndex(2);
+        dialog.waitForPreview();
         QVERIFY(dialog.previewText().contains("\t0\t10\t16\t"));   // above-terrain rows
         QVERIFY(dialog.previewText().contains("\t178\t"));           // DO_CHANGE_SPEED
         QVERIFY2(dialog.frameNoteText().contains("QGroundControl") && dialog.frameNoteText().contains(".plan"), qPrintable(dialog.frameNoteText()));
@@ -355,6 +357,7 @@ private slots:
         QVERIFY(w.exportPlanTo(dir.path(), true, noonStart()));
         ExportDialog dialog(w.planner()->lastResult());
         dialog.setFolder(dir.path());
+        dialog.waitForPreview();
         QVERIFY(!dialog.exportButton()->isEnabled());  // refused until the override is ticked
         dialog.overrideBox()->setChecked(true);
         QVERIFY(dialog.exportButton()->isEnabled());
@@ -376,6 +379,7 @@ private slots:
         QVERIFY(QDir(dir.path()).entryList({"*.waypoints"}).isEmpty());
         ExportDialog dialog(w.planner()->lastResult());
         dialog.setFolder(dir.path());
+        dialog.waitForPreview();
         QVERIFY2(dialog.warningText().startsWith("Collision-free but NOT ready to fly: "), qPrintable(dialog.warningText()));
         QCOMPARE(dialog.warningText().count("NOT ready to fly"), 1);  // said once (issue 32: it was doubled)
         QVERIFY(dialog.warningText().contains("above the altitude band"));

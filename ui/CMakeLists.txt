@@ -23,6 +23,7 @@ add_library(fp_ui STATIC
   planning/StudyController.cpp
   planning/PlanSession.cpp
   planning/PlanExport.cpp
+  planning/ExportScheduler.cpp
   text/PlanText.cpp
   charts/ConvergenceChart.cpp
   charts/ProfileView.cpp

@@ -1,4 +1,5 @@
 #include "dialogs/ExportDialog.h"
+#include "planning/ExportScheduler.h"
 #include "text/ProblemText.h"
 
 #include "interop/WaypointsFile.h"
@@ -152,8 +153,21 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
         const QString d = QFileDialog::getExistingDirectory(this, tr("Export to"), folder_->text());
         if (!d.isEmpty()) folder_->setText(d);
     });
+    scheduler_ = new ExportScheduler(this);
+    connect(scheduler_, &ExportScheduler::scheduled, this, [this](std::shared_ptr<const ScheduledExport> s) {
+        scheduled_ = *s;
+        refresh();
+    });
     refresh();
 }
+
+ExportDialog::~ExportDialog() = default;
+
+bool ExportDialog::previewPending() const {
+    return requestedFor_ && (!scheduled_.plan || !sameExportOptions(scheduled_.plan->flightOptions, *requestedFor_));
+}
+
+void ExportDialog::waitForPreview() { scheduler_->waitUntilIdle(); }
 
 FlightCheckOptions ExportDialog::options() const {
     FlightCheckOptions o;
@@ -181,20 +195,26 @@ void ExportDialog::refresh() {
     const bool have = plan_ && plan_->workspace && plan_->status != PlanStatus::Invalid;
     if (!have) {
         scheduled_ = {};
-        scheduledFor_.reset();
-    } else if (!scheduledFor_ || !sameExportOptions(*scheduledFor_, options())) {
+        requestedFor_.reset();
+    } else if (!requestedFor_ || !sameExportOptions(*requestedFor_, options())) {
         // The flight as it will be flown: the rows these options write, flown with the model, judged again; only
-        // when the options change (the folder, the override and the drone shown do not change the flight).
-        scheduled_ = scheduleExport(*plan_, options());
-        scheduledFor_ = options();
+        // when the options change (the folder, the override and the drone shown do not change the flight), and on
+        // the scheduler's thread (a long path's flight takes seconds). Until it is back the figures shown are the
+        // last options' and Export waits.
+        requestedFor_ = options();
+        scheduler_->request(plan_, options());
     }
+    const bool pending = previewPending();
     const std::shared_ptr<const PlanResult>& flown = scheduled_.plan;
-    if (have) {
+    if (have && !flown) {
+        flight_->setText(tr("Flying the plan as these options fly it..."));
+    } else if (have) {
         const PlanResult* e = flown.get();
         FlightCheck check{e->schedule, {}};
         for (const auto& f : e->verdict.findings)
             if (f.severity != FindingSeverity::Note) check.findings.push_back(f);
-        flight_->setText(appTerms(flightSummary(check)));
+        flight_->setText((pending ? tr("Flying the plan again for the options changed... Until then, the last options': ") : QString()) +
+                         appTerms(flightSummary(check)));
         const int drone = drone_->currentIndex();
         if (drone >= 0 && size_t(drone) < e->schedule.items.size())
             preview_->setPlainText(QString::fromStdString(formatWaypoints(e->schedule.items[size_t(drone)])));
@@ -204,9 +224,9 @@ void ExportDialog::refresh() {
     fenceNote_->setVisible(have && !fenceNote_->text().isEmpty());
     updateStartNote();
     const bool safe = flown && flown->status == PlanStatus::ReadyToFly;
-    warning_->setVisible(have && !safe);
-    override_->setVisible(have && !safe);
-    if (have && !safe) {
+    warning_->setVisible(have && flown && !safe);
+    override_->setVisible(have && flown && !safe);
+    if (have && flown && !safe) {
         // The same override as for an unsafe plan, saying which of the verdict's levels it overrides and why.
         const QString why = appTerms(flown->message);
         if (flown->status == PlanStatus::NotReady) {
@@ -237,7 +257,7 @@ void ExportDialog::refresh() {
     frameNote_->setText(note);
     frameNote_->setStyleSheet(frameRefused ? "color: #c02020" : "");
     frameNote_->setVisible(!note.isEmpty());
-    ok_->setEnabled(have && !frameRefused && !folder_->text().isEmpty() && (safe || override_->isChecked()));
+    ok_->setEnabled(have && !pending && !frameRefused && !folder_->text().isEmpty() && (safe || override_->isChecked()));
     keepTextsClear();
 }
 

@@ -23,6 +23,7 @@ class QTimer;
 namespace fp {
 
 struct PlanResult;
+class ExportScheduler;
 
 // Export of a plan: one Mission Planner file per drone (named after the drone), the altitude frame, an optional
 // cruise speed, the start time (UTC: the drones wait at their slots for it, so they can be switched to AUTO one by
@@ -35,11 +36,18 @@ public:
     // UTC time unless a test gives its own).
     using Clock = std::function<QDateTime()>;
     ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* parent = nullptr, Clock utcNow = {});
+    ~ExportDialog() override;
     FlightCheckOptions options() const;
     // The plan as these options export it (its schedule, flight and verdict made again for them) and the geofence
-    // its files carry: made once for each set of options the operator chooses, and what File > Export writes.
+    // its files carry: made once for each set of options the operator chooses, on the scheduler's thread, and what
+    // File > Export writes. While previewPending() it is the last options' (or null), and Export waits.
     std::shared_ptr<const PlanResult> exported() const { return scheduled_.plan; }
     const ScheduledExport& scheduled() const { return scheduled_; }
+    bool previewPending() const;
+    // Blocks until the preview for the options now has arrived and is shown (tests, the automation probe):
+    // deterministic, no timeout.
+    void waitForPreview();
+    ExportScheduler* scheduler() const { return scheduler_; }
     QTimeEdit* startEdit() const { return start_; }
     QString startText() const;  // when to switch the drones on, and any warning about the chosen time
     QLabel* startNote() const { return startNote_; }
@@ -78,8 +86,9 @@ private:
     void keepTextsClear();
     bool fitting_ = false;
     std::shared_ptr<const PlanResult> plan_;
+    ExportScheduler* scheduler_ = nullptr;
     ScheduledExport scheduled_;
-    std::optional<FlightCheckOptions> scheduledFor_;  // the options scheduled_ is for
+    std::optional<FlightCheckOptions> requestedFor_;  // the options last sent to the scheduler
     QComboBox *frame_, *drone_;
     QCheckBox* useSpeed_;
     QDoubleSpinBox* speed_;

@@ -1,4 +1,5 @@
 #include "window/AutomationProbe.h"
+#include "dialogs/ExportDialog.h"
 
 #include "panels/FlightPreview.h"
 #include "window/MainWindow.h"
@@ -37,6 +38,8 @@ QJsonObject probe(MainWindow* w) {
     MapView* map = w->map();
     // What a script photographs after asking is what the operator sees once the tile has arrived.
     map->waitForImagery();
+    // And once an open export dialog's preview is there (its flight is flown on the scheduler's thread).
+    for (ExportDialog* d : w->findChildren<ExportDialog*>()) d->waitForPreview();
     auto screenOf = [map](const GeoPoint& g) { return QPointF(map->viewport()->mapToGlobal(map->mapFromScene(map->sceneFromGeo(g)))); };
     QJsonObject widgets;
     for (QWidget* c : QApplication::allWidgets()) {

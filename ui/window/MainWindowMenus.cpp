@@ -148,6 +148,7 @@ void MainWindow::buildActions() {
         dialog.setFolder(exportFolder());
         if (dialog.exec() != QDialog::Accepted) return;
         QDir().mkpath(dialog.folder());
+        dialog.waitForPreview();  // Export waits for it; this only makes sure
         // The plan as the dialog scheduled it for its preview: the flight is scheduled once per export.
         exportPlanTo(dialog.folder(), dialog.overrideUnsafe(), dialog.scheduled());
     });
