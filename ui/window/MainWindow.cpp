@@ -58,7 +58,6 @@
 #include <QTableView>
 #include <QScreen>
 #include <QTimer>
-#include <QUndoCommand>
 #include <QUndoStack>
 #include <QToolBar>
 #include <QToolButton>
