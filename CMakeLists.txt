@@ -26,7 +26,15 @@ if(FP_FUZZ)
 endif()
 if(FP_SANITIZE)
   # Every undefined behaviour is an error that stops the run, not a message that scrolls by.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # Line tables are all a sanitizer's report needs (file:line in every frame); full debug info made the clang
+  # build's objects 4x larger and each unit about 17 % slower to compile (docs/performance.md).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    string(REPLACE "-g" "-gline-tables-only" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+    add_compile_options(-gline-tables-only)
+  else()
+    add_compile_options(-g)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

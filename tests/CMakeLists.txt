@@ -15,14 +15,24 @@ function(fp_add_qtest)
   set_tests_properties(${arg_NAME} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${arg_ENVIRONMENT}")
 endfunction()
 
+# fp_add_test(NAME [PROCESS_LOOPS f...]): PROCESS_LOOPS are functions that start many whole CLI processes in a
+# loop (every fixture, every frame, every option). They run in a ctest test of their own, NAME_process_loops,
+# labelled release_only: under the sanitizers each process pays ASan's start-up, and what they test there is the
+# files and exit statuses, whose parsers are fuzzed and tested in-process under the sanitizers anyway.
 function(fp_add_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "PROCESS_LOOPS")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE fp_planner Qt6::Test Qt6::Gui GDAL::GDAL)
   target_compile_definitions(${name} PRIVATE
     FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FP_SHARED_DIR="${FP_SHARED_DIR}"
     FP_CLI="$<TARGET_FILE:formation-planner-cli>")
-  fp_add_qtest(NAME ${name} COMMAND $<TARGET_FILE:${name}> ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  fp_add_qtest(NAME ${name} COMMAND $<TARGET_FILE:${name}> EXCEPT ${arg_PROCESS_LOOPS} ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  if(arg_PROCESS_LOOPS)
+    fp_add_qtest(NAME ${name}_process_loops COMMAND $<TARGET_FILE:${name}> ${arg_PROCESS_LOOPS}
+                 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    set_tests_properties(${name}_process_loops PROPERTIES LABELS release_only)
+  endif()
 endfunction()
 
 fp_add_test(tst_geo)
@@ -50,7 +60,12 @@ fp_add_test(tst_cost_fast)
 fp_add_test(tst_stop_early)
 fp_add_test(tst_verdict)
 fp_add_test(tst_drone_results)
-fp_add_test(tst_cli)
+# The command line's loops over fixtures, frames and options, and its longest flights, in Release only (above).
+fp_add_test(tst_cli PROCESS_LOOPS malformedInputExitsNonZeroWithTheReason inspectGivesOneVerdictForEveryFrameAndFormat
+            whatThePlannerAcceptsItsReadersRead aCommandRefusesAnOptionItDoesNotTake everyCommandTakesItsOwnOptions
+            simulateFliesTheFilesSwitchedOnOneByOne simulateAddsItsOutputsToThePlanFoldersManifest
+            aNewPlanRemovesTheEarlierSimulation outOfBandExitsThreeAndWritesNoMissionWithoutTheOverride
+            progressSaysWhatTheCostJudgedNotTheVerdict)
 fp_add_test(tst_reliability)
 add_dependencies(tst_reliability formation-planner-cli)
 add_dependencies(tst_cli formation-planner-cli)
