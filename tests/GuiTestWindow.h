@@ -6,10 +6,31 @@
 
 #include "mission/Workspace.h"
 
+#include <QCoreApplication>
 #include <QLineEdit>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <clocale>
+
+// The suite's own settings, autosave and recent files, empty at its start. QStandardPaths' test mode alone puts them
+// under $HOME/.qttest, shared by the suite's offscreen, Xvfb and locale runs (ctest -j runs them at once) and by
+// every other clone on the machine: one run's recent files or autosave then showed up in another's. So HOME is a
+// temporary folder of this process's (the CLI processes a test starts inherit it), removed at exit.
+inline void isolateAppSettings(const char* suite) {
+    static QTemporaryDir home;
+    QVERIFY2(home.isValid(), qPrintable(home.errorString()));
+    qputenv("HOME", QFile::encodeName(home.path()));
+    QCoreApplication::setOrganizationName("FormationPlannerTest");
+    QCoreApplication::setApplicationName(suite);
+    QStandardPaths::setTestModeEnabled(true);
+    // QSettings fixes its folders when first used: a use before this would have kept the shared one.
+    QVERIFY2(QSettings().fileName().startsWith(home.path()) &&
+                 QStandardPaths::writableLocation(QStandardPaths::AppDataLocation).startsWith(home.path()),
+             qPrintable("the settings are not in this process's folder: " + QSettings().fileName()));
+}
 
 // The main window as an operator has it: shown at 1200 x 800, errors recorded instead of message boxes, and
 // (when given) a mission open. False when the window was not exposed or the file did not open.

@@ -54,10 +54,7 @@ class TestGuiClickthrough : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("FormationPlannerTest");
-        QCoreApplication::setApplicationName("tst_gui_clickthrough");
-        QStandardPaths::setTestModeEnabled(true);
-        QSettings().clear();
+        isolateAppSettings("tst_gui_clickthrough");
     }
 
     void aMissionOverTheRealTileFromStartToFlight() {

@@ -73,10 +73,7 @@ class TestGuiDefects : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("FormationPlannerTest");
-        QCoreApplication::setApplicationName("tst_gui_defects");
-        QStandardPaths::setTestModeEnabled(true);
-        QSettings().clear();
+        isolateAppSettings("tst_gui_defects");
     }
 
     // 1 and 12: a latitude opened in the table and closed with Enter keeps all its decimals; 8 can be typed;

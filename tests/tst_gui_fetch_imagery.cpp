@@ -167,10 +167,7 @@ class TestFetchImagery : public QObject {
 
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("FormationPlannerTest");
-        QCoreApplication::setApplicationName("tst_gui_fetch_imagery");
-        QStandardPaths::setTestModeEnabled(true);
-        QSettings().clear();
+        isolateAppSettings("tst_gui_fetch_imagery");
         QVERIFY(dir_.isValid());
         qputenv("XDG_CACHE_HOME", at("cache").toLocal8Bit());  // the tile cache, private to this run
         qputenv("no_proxy", "127.0.0.1");  // Cancel's tile server: a proxy in the environment must not take it

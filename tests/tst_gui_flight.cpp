@@ -101,10 +101,7 @@ class TestGuiFlight : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("FormationPlannerTest");
-        QCoreApplication::setApplicationName("tst_gui_flight");
-        QStandardPaths::setTestModeEnabled(true);
-        QSettings().clear();
+        isolateAppSettings("tst_gui_flight");
         QVERIFY2(requestedLocaleProblem().isEmpty(), qPrintable(requestedLocaleProblem()));
     }
 

@@ -139,9 +139,7 @@ class TestGuiIssue32 : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("FormationPlannerTest");
-        QCoreApplication::setApplicationName("tst_gui_issue32");
-        QStandardPaths::setTestModeEnabled(true);
+        isolateAppSettings("tst_gui_issue32");
     }
 
     // Defect 1: the verdict numbered obstacles from 0 ("obstacle 3") where the table and the map say "pole 35" or

@@ -90,9 +90,7 @@ class TestGuiPlan : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("FormationPlannerTest");
-        QCoreApplication::setApplicationName("tst_gui_plan");
-        QStandardPaths::setTestModeEnabled(true);
+        isolateAppSettings("tst_gui_plan");
         QVERIFY2(requestedLocaleProblem().isEmpty(), qPrintable(requestedLocaleProblem()));
     }
 

@@ -46,6 +46,8 @@ int rowOfPoint(const DroneRowsModel* m, int pathPoint) {
 class TestGuiResults : public QObject {
     Q_OBJECT
 private slots:
+    void initTestCase() { isolateAppSettings("tst_gui_results"); }
+
     void init() {
         const QString problem = requestedLocaleProblem();
         if (!problem.isEmpty()) QFAIL(qPrintable(problem));

@@ -70,9 +70,7 @@ class TestGuiSettings : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("FormationPlannerTest");
-        QCoreApplication::setApplicationName("tst_gui_settings");
-        QStandardPaths::setTestModeEnabled(true);
+        isolateAppSettings("tst_gui_settings");
         QVERIFY2(requestedLocaleProblem().isEmpty(), qPrintable(requestedLocaleProblem()));
     }
 

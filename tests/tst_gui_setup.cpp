@@ -37,9 +37,7 @@ class TestGuiSetup : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("FormationPlannerTest");
-        QCoreApplication::setApplicationName("tst_gui_setup");
-        QStandardPaths::setTestModeEnabled(true);
+        isolateAppSettings("tst_gui_setup");
     }
 
     void theToolbarHasItsIcons() {
