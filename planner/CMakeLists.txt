@@ -7,6 +7,7 @@ add_library(fp_planner STATIC
   terrain/DemTerrain.cpp
   raster/BoundedRead.cpp
   raster/GeoRaster.cpp
+  raster/GeoTiffCopy.cpp
   study/SampleMap.cpp
   raster/TileFetcher.cpp
   base/Diagnostic.cpp

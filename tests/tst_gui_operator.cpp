@@ -18,6 +18,7 @@
 #include "geo/LocalFrame.h"
 #include "mission/MissionJson.h"
 #include "mission/Workspace.h"
+#include "raster/GeoRaster.h"
 
 #include <cpl_string.h>
 #include <gdal_priv.h>
@@ -32,6 +33,7 @@
 #include <QScrollBar>
 #include <QTabBar>
 #include <QTableView>
+#include <QDir>
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QMenu>
@@ -106,9 +108,7 @@ class TestGuiOperator : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("FormationPlannerTest");
-        QCoreApplication::setApplicationName("tst_gui_operator");
-        QStandardPaths::setTestModeEnabled(true);
+        isolateAppSettings("tst_gui_operator");
         QVERIFY2(requestedLocaleProblem().isEmpty(), qPrintable(requestedLocaleProblem()));
         QSettings().clear();
     }
@@ -236,6 +236,82 @@ private slots:
         QCOMPARE(QString::fromStdString(w.document()->mission().imageryFile), QFileInfo(QString::fromStdString(tif)).absoluteFilePath());
         w.document()->undoStack()->undo();
         QVERIFY(w.document()->mission().imageryFile.empty());
+    }
+
+    // A DEM and an image in formats a mission cannot name (an Erdas .img, an ENVI image): the app names a GeoTIFF
+    // copy beside each, so the saved mission opens again. Before, both worked until the mission was saved and
+    // reopened, when the file was refused ("a raster a mission names is opened only as GeoTIFF, ...").
+    void aRasterAMissionCannotNameIsUsedThroughAGeoTiffCopyAndReopens() {
+        QTemporaryDir dir;
+        GDALAllRegister();
+        GDALDataset* source = static_cast<GDALDataset*>(GDALOpen(sourcePath("maps/orchard-dem.tif").toUtf8().constData(), GA_ReadOnly));
+        QVERIFY(source);
+        const std::string img = (dir.path() + "/survey-dem.img").toStdString();
+        GDALDataset* hfa = GetGDALDriverManager()->GetDriverByName("HFA")->CreateCopy(img.c_str(), source, FALSE, nullptr, nullptr, nullptr);
+        GDALClose(source);
+        QVERIFY(hfa);
+        GDALClose(hfa);
+        const std::string aerial = writeAerial(dir.path());
+        const std::string envi = (dir.path() + "/aerial.dat").toStdString();
+        GDALDataset* tif = static_cast<GDALDataset*>(GDALOpen(aerial.c_str(), GA_ReadOnly));
+        GDALDataset* grid = GetGDALDriverManager()->GetDriverByName("ENVI")->CreateCopy(envi.c_str(), tif, FALSE, nullptr, nullptr, nullptr);
+        GDALClose(tif);
+        QVERIFY(grid);
+        GDALClose(grid);
+        {   // What the mission would have named is refused when the mission names it.
+            Diagnostics d;
+            QVERIFY(!GeoRaster::open(img, d, RasterOrigin::NamedByMission));
+        }
+        const QString saved = dir.path() + "/survey.mission.json";
+        {
+            MainWindow w;
+            QVERIFY(showWindow(w, sourcePath("maps/orchard.mission.json")));
+            QVERIFY2(w.setDemFile(QString::fromStdString(img)), qPrintable(w.lastError()));
+            QCOMPARE(QString::fromStdString(w.document()->mission().terrain.demFile), dir.path() + "/survey-dem.tif");
+            QVERIFY2(w.lastNotice().contains("survey-dem.img") && w.lastNotice().contains("GeoTIFF copy"), qPrintable(w.lastNotice()));
+            QVERIFY2(w.setImageryFile(QString::fromStdString(envi)), qPrintable(w.lastError()));
+            QCOMPARE(QString::fromStdString(w.document()->mission().imageryFile), dir.path() + "/aerial-2.tif");  // aerial.tif was taken
+            QVERIFY(QFileInfo(dir.path() + "/aerial.tif").exists());
+            QVERIFY(w.saveTo(saved));
+        }
+        MainWindow again;
+        QVERIFY(showWindow(again));
+        QVERIFY2(again.openFile(saved), qPrintable(again.lastError()));
+        again.map()->waitForImagery();
+        QVERIFY(again.map()->hasImagery());
+        Diagnostics d;
+        QVERIFY2(GeoRaster::open(again.document()->mission().terrain.demFile, d, RasterOrigin::NamedByMission), d.toString().c_str());
+        // No temporary file of the copies is left beside them.
+        QCOMPARE(QDir(dir.path()).entryList(QStringList{".*.XXXXXX", ".survey*", ".aerial*"}, QDir::Files | QDir::Hidden).size(), 0);
+    }
+
+    // A VRT over 10.8 GB of (sparse) pixels is not copied: the app uses it as it is and says the mission cannot
+    // name it, with the gdal_translate that cuts the area out.
+    void aRasterTooLargeToCopyIsUsedAsItIsWithAWarning() {
+        QTemporaryDir dir;
+        const std::string tif = (dir.path() + "/huge.tif").toStdString();
+        const std::string vrt = (dir.path() + "/huge.vrt").toStdString();
+        GDALAllRegister();
+        char** co = CSLSetNameValue(CSLSetNameValue(nullptr, "TILED", "YES"), "SPARSE_OK", "TRUE");
+        GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(tif.c_str(), 60000, 60000, 3, GDT_Byte, co);
+        CSLDestroy(co);
+        QVERIFY(ds);
+        double gt[6] = {294000.0, 0.1, 0, 1354000.0, 0, -0.1};
+        ds->SetGeoTransform(gt);
+        OGRSpatialReference utm;
+        utm.importFromEPSG(32649);
+        ds->SetSpatialRef(&utm);
+        GDALDataset* v = GetGDALDriverManager()->GetDriverByName("VRT")->CreateCopy(vrt.c_str(), ds, FALSE, nullptr, nullptr, nullptr);
+        QVERIFY(v);
+        GDALClose(v);
+        GDALClose(ds);
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        QVERIFY2(w.setImageryFile(QString::fromStdString(vrt)), qPrintable(w.lastError()));
+        QCOMPARE(QString::fromStdString(w.document()->mission().imageryFile), QString::fromStdString(vrt));
+        QVERIFY2(w.lastNotice().contains("cannot name it") && w.lastNotice().contains("gdal_translate -projwin_srs"),
+                 qPrintable(w.lastNotice()));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 2);  // no copy begun
     }
 
     void aHugeImageWithoutOverviewsIsDrawnAndTheOperatorHearsWhyItLooksCoarse() {

@@ -5,6 +5,7 @@
 #include "mission/MissionJson.h"
 #include "mission/Workspace.h"
 #include "raster/GeoRaster.h"
+#include "raster/GeoTiffCopy.h"
 #include "raster/TileFetcher.h"
 #include "OrchardTerrain.h"
 #include "terrain/AnalyticTerrain.h"
@@ -118,6 +119,67 @@ private slots:
         const GeoPoint ul = r->pixelToGeo(0, 0), lr = r->pixelToGeo(80, 50);
         QVERIFY(std::abs(ul.latDeg - 12.2336) < 1e-12 && std::abs(ul.lonDeg - 109.1145) < 1e-12);  // latitude first, whatever GDAL's axis order
         QVERIFY(std::abs(lr.latDeg - (12.2336 - 50e-5)) < 1e-12 && std::abs(lr.lonDeg - (109.1145 + 80e-5)) < 1e-12);
+    }
+
+    // An Erdas .img (a format a mission cannot name) copied to a GeoTIFF: the copy opens as a mission's raster,
+    // lands where the original does and has its pixels; a second copy takes a new name, never the first's.
+    void aGeoTiffCopyKeepsThePlaceAndThePixels() {
+        const double gt[6] = {294900.0, 0.1, 0, 1353100.0, 0, -0.1};
+        writeRaster(at("survey.img"), "HFA", 70, 50, 3, gt, "EPSG:32649");
+        Diagnostics d;
+        auto original = GeoRaster::open(at("survey.img"), d);
+        QVERIFY2(original, errorsOf(d).c_str());
+        QVERIFY(!missionCanName(*original));
+        QVERIFY(!GeoRaster::open(at("survey.img"), d, RasterOrigin::NamedByMission));
+        const std::string copyPath = geoTiffCopyPath(at("survey.img"));
+        QCOMPARE(QString::fromStdString(copyPath), dir_.filePath("survey.tif"));
+        QVERIFY2(writeGeoTiffCopy(*original, copyPath, d), errorsOf(d).c_str());
+        Diagnostics named;
+        auto copy = GeoRaster::open(copyPath, named, RasterOrigin::NamedByMission);
+        QVERIFY2(copy, errorsOf(named).c_str());
+        QVERIFY(missionCanName(*copy));
+        QCOMPARE(copy->width(), 70);
+        QCOMPARE(copy->bandCount(), 3);
+        for (auto [px, py] : {std::pair{0.0, 0.0}, {70.0, 50.0}, {13.5, 41.25}})
+            QVERIFY(metresBetween(original->pixelToGeo(px, py), copy->pixelToGeo(px, py)) < 1e-6);
+        RgbaImage a, b;
+        std::string error;
+        QVERIFY(original->readRgba(0, 0, 70, 50, 70, 50, a, &error) && copy->readRgba(0, 0, 70, 50, 70, 50, b, &error));
+        QVERIFY(a.pixels == b.pixels);
+        QCOMPARE(QString::fromStdString(geoTiffCopyPath(at("survey.img"))), dir_.filePath("survey-2.tif"));
+        // A PNG with a world file is named as it is.
+        const double pngGt[6] = {294900.0, 0.1, 0, 1353100.0, 0, -0.1};
+        char** co = CSLSetNameValue(nullptr, "WORLDFILE", "YES");
+        writeRaster(at("named.png"), "PNG", 20, 20, 3, pngGt, "EPSG:32649", co);
+        CSLDestroy(co);
+        std::ofstream(at("named.prj")) << "EPSG:32649";
+        auto png = GeoRaster::open(at("named.png"), d);
+        QVERIFY2(png, errorsOf(d).c_str());
+        QVERIFY(missionCanName(*png));
+    }
+
+    // A copy larger than the app writes (a sparse 60,000 x 60,000 RGB: kilobytes on disk, 10.8 GB decoded) is
+    // refused before anything is written.
+    void aHugeGeoTiffCopyIsRefusedBeforeWriting() {
+        QTemporaryDir out;
+        const std::string huge = out.filePath("huge.tif").toStdString();
+        ensureGdalRegistered();
+        char** co = CSLSetNameValue(CSLSetNameValue(nullptr, "TILED", "YES"), "SPARSE_OK", "TRUE");
+        GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(huge.c_str(), 60000, 60000, 3, GDT_Byte, co);
+        CSLDestroy(co);
+        QVERIFY(ds);
+        double gt[6] = {294000.0, 0.1, 0, 1354000.0, 0, -0.1};
+        ds->SetGeoTransform(gt);
+        OGRSpatialReference utm;
+        utm.importFromEPSG(32649);
+        ds->SetSpatialRef(&utm);
+        GDALClose(ds);
+        Diagnostics d;
+        auto r = GeoRaster::open(huge, d);
+        QVERIFY2(r, errorsOf(d).c_str());
+        QVERIFY(!writeGeoTiffCopy(*r, out.filePath("copy.tif").toStdString(), d));
+        QVERIFY2(errorsOf(d).find("10.8 GB") != std::string::npos && errorsOf(d).find("gdal_translate") != std::string::npos, errorsOf(d).c_str());
+        QCOMPARE(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);  // huge.tif alone
     }
 
     void pngWithAWorldFile() {

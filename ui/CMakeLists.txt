@@ -4,6 +4,7 @@ add_library(fp_ui STATIC
   document/MissionDocument.cpp
   document/Autosave.cpp
   document/RecentFiles.cpp
+  document/RasterChoice.cpp
   map/MapView.cpp
   map/MapViewPlan.cpp
   map/MapViewImagery.cpp

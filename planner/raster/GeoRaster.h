@@ -58,6 +58,7 @@ public:
     int bandCount() const { return bands_; }
     int overviewCount() const;
     std::string crsName() const { return crsName_; }
+    const std::string& crsWkt() const { return wkt_; }  // the CRS it was read with (a .prj beside it included)
     double pixelSizeX() const { return gt_[1]; }   // in CRS units
 
     // Pixel coordinates (0, 0 the top-left corner of the top-left pixel) to WGS 84 and back.

@@ -19,6 +19,7 @@ class QTimer;
 
 namespace fp {
 
+struct RasterChoice;
 class MissionDocument;
 class MapView;
 class ObstacleTableModel;
@@ -99,7 +100,8 @@ public:
     void chooseDem();
     // File > New mission from image: a blank mission over the image, its box the image's extent.
     bool newMissionFromImage(const QString& path);
-    // Mission > Set imagery: the tile under the map (any raster GDAL opens and can place on Earth).
+    // Mission > Set imagery: the tile under the map (any raster GDAL opens and can place on Earth). This, Set DEM
+    // and newMissionFromImage name a GeoTIFF copy of a file in a format a mission cannot name (RasterChoice).
     bool setImageryFile(const QString& path);
     // Mission > Fetch imagery: the tile-fetching dialog (window-modal, deleted on close); on success its GeoTIFF
     // becomes the imagery through setImageryFile.
@@ -118,6 +120,8 @@ public:
     // Tests run without message boxes: errors are recorded here instead.
     void setQuiet(bool quiet) { quiet_ = quiet; }
     QString lastError() const { return lastError_; }
+    // The last notice shown in the status bar about a file (a GeoTIFF copy made), for tests.
+    QString lastNotice() const { return lastNotice_; }
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -193,6 +197,8 @@ private:
     Autosave* autosave_ = nullptr;
     bool quiet_ = false;
     QString lastError_;
+    QString lastNotice_;
+    void announceCopy(const RasterChoice& choice, const QString& chosen);
     QPointer<VehicleParamsDialog> vehicleParams_;
 };
 

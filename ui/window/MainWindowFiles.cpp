@@ -9,6 +9,7 @@
 #include "document/MissionDocument.h"
 #include "document/Autosave.h"
 #include "document/RecentFiles.h"
+#include "document/RasterChoice.h"
 #include "panels/ObstacleTableModel.h"
 #include "panels/ProblemsPanel.h"
 #include "panels/SettingsPanel.h"
@@ -232,15 +233,20 @@ bool MainWindow::setDemFile(const QString& path) {
     const std::string dem = path.endsWith(".zip", Qt::CaseInsensitive)
                                 ? ("/vsizip/" + path + "/" + QFileInfo(path).completeBaseName()).toStdString()
                                 : path.toStdString();
+    const RasterChoice choice = chooseNameableRaster(QString::fromStdString(dem), path, quiet_ ? nullptr : this);
+    if (choice.gdalPath.isEmpty()) {
+        if (!choice.error.isEmpty()) showError(tr("Not a DEM"), choice.error);
+        return false;
+    }
+    const std::string named = choice.gdalPath.toStdString();
     Diagnostics d;
-    trustChosenRaster(dem);  // the operator's own choice: every GDAL format (RasterOrigin)
-    if (!checkDemFile(dem, d)) {
+    if (!checkDemFile(named, d)) {
         showError(tr("Not a DEM"), QString::fromStdString(d.toString()).trimmed());
         return false;
     }
     Mission m = doc_->mission();
     m.terrain.kind = TerrainSpec::Kind::Dem;
-    m.terrain.demFile = dem;
+    m.terrain.demFile = named;
     // An SRTM tile's heights are above the EGM96 geoid (as a mission file reads one); another file states no datum
     // here (the site elevation in Mission settings gives sea level), whatever the last terrain stated.
     const bool srtm = path.contains(".hgt", Qt::CaseInsensitive);
@@ -249,6 +255,7 @@ bool MainWindow::setDemFile(const QString& path) {
     m.terrain.datumAmslM = 0.0;
     if (srtm) m.siteElevationAmslM.reset();  // the tile states it: the two may not both be given
     doc_->apply(m, tr("DEM terrain"));
+    announceCopy(choice, path);
     return true;
 }
 
@@ -269,34 +276,52 @@ void setBoxToImageExtent(const GeoRaster& raster, Mission& m) {
 } // namespace
 
 bool MainWindow::newMissionFromImage(const QString& path) {
+    const RasterChoice choice = chooseNameableRaster(path, path, quiet_ ? nullptr : this);
+    if (choice.gdalPath.isEmpty()) {
+        if (!choice.error.isEmpty()) showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), choice.error);
+        return false;
+    }
     Diagnostics d;
-    trustChosenRaster(path.toStdString());  // the operator's own choice: every GDAL format (RasterOrigin)
-    const auto raster = GeoRaster::open(path.toStdString(), d);
+    const auto raster = GeoRaster::open(choice.gdalPath.toStdString(), d);
     if (!raster) {
         showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
         return false;
     }
     Mission m = blankMission();
     m.name = QFileInfo(path).completeBaseName().toStdString();
-    m.imageryFile = QFileInfo(path).absoluteFilePath().toStdString();
+    m.imageryFile = QFileInfo(choice.gdalPath).absoluteFilePath().toStdString();
     setBoxToImageExtent(*raster, m);
     doc_->newMission();
     doc_->apply(m, tr("New mission from %1").arg(QFileInfo(path).fileName()));
     map_->fitMission();
+    announceCopy(choice, path);
     return true;
 }
 
 bool MainWindow::setImageryFile(const QString& path) {
-    Diagnostics d;
-    trustChosenRaster(path.toStdString());  // the operator's own choice: every GDAL format (RasterOrigin)
-    if (!GeoRaster::open(path.toStdString(), d)) {
-        showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
+    const RasterChoice choice = chooseNameableRaster(path, path, quiet_ ? nullptr : this);
+    if (choice.gdalPath.isEmpty()) {
+        if (!choice.error.isEmpty()) showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), choice.error);
         return false;
     }
     Mission m = doc_->mission();
-    m.imageryFile = QFileInfo(path).absoluteFilePath().toStdString();
+    m.imageryFile = QFileInfo(choice.gdalPath).absoluteFilePath().toStdString();
     doc_->apply(m, tr("Set imagery"));
+    announceCopy(choice, path);
     return true;
+}
+
+void MainWindow::announceCopy(const RasterChoice& choice, const QString& chosen) {
+    if (!choice.warning.isEmpty()) {
+        lastNotice_ = choice.warning;
+        if (!quiet_) QMessageBox::information(this, tr("Not named by the mission"), choice.warning);
+    } else if (!choice.copyPath.isEmpty()) {
+        lastNotice_ = tr("%1 is in a format a mission cannot name: the mission names its GeoTIFF copy, %2.")
+                          .arg(QFileInfo(chosen).fileName(), QDir::toNativeSeparators(choice.copyPath));
+    } else {
+        return;
+    }
+    statusBar()->showMessage(lastNotice_, 15000);
 }
 
 FetchImageryDialog* MainWindow::openFetchImageryDialog() {
