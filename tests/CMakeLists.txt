@@ -90,7 +90,9 @@ if(Python3_FOUND)
   # Each run must end within 60 s (the script's bound, issue 31's figure); the control and 15 cases take about 55 s
   # in all, 30 of them the trickle that only the tile's 30 s bound stops, so ctest's bound is its 18 runs x 60 s.
   add_test(NAME hostile_tiles COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/hostile_tiles.py $<TARGET_FILE:formation-planner-cli>)
-  set_tests_properties(hostile_tiles PROPERTIES TIMEOUT 1080)
+  # Most of its time is waiting on the server's slow answers, not CPU: it starts first (COST) and tools/test.sh gives
+  # ctest one slot more than the cores, so the other suites run beside its waits instead of after them.
+  set_tests_properties(hostile_tiles PROPERTIES TIMEOUT 1080 COST 10000)
   # A skipped suite is reported as skipped, and a missing ../shared fails where FP_REQUIRE_SHARED says it is there.
   add_test(NAME skips_are_reported COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_skips.py
            ${CMAKE_CURRENT_SOURCE_DIR}/qtest.sh $<TARGET_FILE:tst_interop> ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CTEST_COMMAND})

@@ -18,7 +18,8 @@ stage "Release build"
 status=0
 # Each suite's whole output in the JUnit file (ctest keeps 1 kB of a passed test's): its totals and skip reasons.
 report=(--test-output-size-passed 4000000 --test-output-size-failed 4000000)
-(cd build && ctest --output-on-failure -j "$(nproc)" "${report[@]}" --output-junit "$root/build/Testing/ctest-junit.xml") || status=$?
+# One slot more than the cores: hostile_tiles (tests/CMakeLists.txt) spends most of its minute waiting on a server.
+(cd build && ctest --output-on-failure -j "$(( $(nproc) + 1 ))" "${report[@]}" --output-junit "$root/build/Testing/ctest-junit.xml") || status=$?
 python3 tools/test-summary.py build/Testing/ctest-junit.xml ${FP_REQUIRE_EVERY_TEST:+--fail-on-skips} || status=1
 [ "$status" -eq 0 ] || exit "$status"
 stage "Release tests"
