@@ -3,6 +3,7 @@
 // obstacles like the last one, the View menu bringing panels back, the user guide under Help.
 #include "TestPaths.h"
 #include "GuiTestWindow.h"
+#include "TestRasters.h"
 
 #include "dialogs/ComparisonDialog.h"
 #include "dialogs/ExportDialog.h"
@@ -291,20 +292,13 @@ private slots:
         QTemporaryDir dir;
         const std::string tif = (dir.path() + "/huge.tif").toStdString();
         const std::string vrt = (dir.path() + "/huge.vrt").toStdString();
-        GDALAllRegister();
-        char** co = CSLSetNameValue(CSLSetNameValue(nullptr, "TILED", "YES"), "SPARSE_OK", "TRUE");
-        GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(tif.c_str(), 60000, 60000, 3, GDT_Byte, co);
-        CSLDestroy(co);
+        QVERIFY(writeSparseUtmTiff(tif, 60000, 60000, 3));
+        GDALDataset* ds = static_cast<GDALDataset*>(GDALOpen(tif.c_str(), GA_ReadOnly));
         QVERIFY(ds);
-        double gt[6] = {294000.0, 0.1, 0, 1354000.0, 0, -0.1};
-        ds->SetGeoTransform(gt);
-        OGRSpatialReference utm;
-        utm.importFromEPSG(32649);
-        ds->SetSpatialRef(&utm);
         GDALDataset* v = GetGDALDriverManager()->GetDriverByName("VRT")->CreateCopy(vrt.c_str(), ds, FALSE, nullptr, nullptr, nullptr);
-        QVERIFY(v);
-        GDALClose(v);
+        if (v) GDALClose(v);  // before its source, which it holds
         GDALClose(ds);
+        QVERIFY(v);
         MainWindow w;
         QVERIFY(showWindow(w, small()));
         QVERIFY2(w.setImageryFile(QString::fromStdString(vrt)), qPrintable(w.lastError()));
@@ -319,17 +313,7 @@ private slots:
         // the decode budget (issue 15) the map's first picture read every pixel of it, and said nothing.
         QTemporaryDir dir;
         const std::string tif = (dir.path() + "/survey.tif").toStdString();
-        GDALAllRegister();
-        char** co = CSLSetNameValue(CSLSetNameValue(nullptr, "TILED", "YES"), "SPARSE_OK", "TRUE");
-        GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(tif.c_str(), 20000, 20000, 3, GDT_Byte, co);
-        CSLDestroy(co);
-        QVERIFY(ds);
-        double gt[6] = {294000.0, 0.1, 0, 1354000.0, 0, -0.1};
-        ds->SetGeoTransform(gt);
-        OGRSpatialReference utm;
-        utm.importFromEPSG(32649);
-        ds->SetSpatialRef(&utm);
-        GDALClose(ds);
+        QVERIFY(writeSparseUtmTiff(tif, 20000, 20000, 3));
         MainWindow w;
         QVERIFY(showWindow(w, small()));
         QVERIFY(w.setImageryFile(QString::fromStdString(tif)));

@@ -8,6 +8,7 @@
 #include "raster/GeoTiffCopy.h"
 #include "raster/TileFetcher.h"
 #include "OrchardTerrain.h"
+#include "TestRasters.h"
 #include "terrain/AnalyticTerrain.h"
 #include "terrain/DemTerrain.h"
 
@@ -163,17 +164,7 @@ private slots:
     void aHugeGeoTiffCopyIsRefusedBeforeWriting() {
         QTemporaryDir out;
         const std::string huge = out.filePath("huge.tif").toStdString();
-        ensureGdalRegistered();
-        char** co = CSLSetNameValue(CSLSetNameValue(nullptr, "TILED", "YES"), "SPARSE_OK", "TRUE");
-        GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(huge.c_str(), 60000, 60000, 3, GDT_Byte, co);
-        CSLDestroy(co);
-        QVERIFY(ds);
-        double gt[6] = {294000.0, 0.1, 0, 1354000.0, 0, -0.1};
-        ds->SetGeoTransform(gt);
-        OGRSpatialReference utm;
-        utm.importFromEPSG(32649);
-        ds->SetSpatialRef(&utm);
-        GDALClose(ds);
+        QVERIFY(writeSparseUtmTiff(huge, 60000, 60000, 3));
         Diagnostics d;
         auto r = GeoRaster::open(huge, d);
         QVERIFY2(r, errorsOf(d).c_str());
