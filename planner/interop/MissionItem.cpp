@@ -64,7 +64,7 @@ bool commandIsDestination(int c) {
 }
 
 namespace {
-std::string num(double v, int precision) {
+std::string noteNumber(double v, int precision) {
     std::ostringstream s;
     s.precision(precision);
     s << v;
@@ -94,7 +94,7 @@ std::vector<std::string> itemNotes(const MissionItem& it) {
                         "ArduCopter/mode_auto.cpp) it has no case: AP_Mission refuses it on upload as unsupported and "
                         "Copter's AUTO mode skips it; check the firmware before flying this file.");
     if (it.command == mav::NavArcWaypoint)
-        notes.push_back(name + " is flown as a point on the path: the arc of " + num(it.param1, 6) +
+        notes.push_back(name + " is flown as a point on the path: the arc of " + noteNumber(it.param1, 6) +
                         " degrees into it is drawn as a straight leg to its end point.");
     else if (it.command != mav::NavWaypoint && it.command != mav::NavTakeoff && it.command != mav::NavLand)
         notes.push_back(name + " is flown as a point on the path; its loiter, curve or descent is not represented.");
@@ -107,10 +107,10 @@ std::vector<std::string> itemNotes(const MissionItem& it) {
 
 std::string positionProblem(const MissionItem& it, bool allowUnsetAltitude) {
     if (!std::isfinite(it.latDeg) || !std::isfinite(it.lonDeg) || std::abs(it.latDeg) > 90.0 || std::abs(it.lonDeg) > 180.0)
-        return "latitude " + num(it.latDeg, 10) + ", longitude " + num(it.lonDeg, 10) + " is not on Earth";
+        return "latitude " + noteNumber(it.latDeg, 10) + ", longitude " + noteNumber(it.lonDeg, 10) + " is not on Earth";
     if (std::isnan(it.altM) && allowUnsetAltitude) return {};
     if (!std::isfinite(it.altM) || std::abs(it.altM) > 100000.0)
-        return "altitude " + num(it.altM, 10) + " m is not a height a vehicle flies at";
+        return "altitude " + noteNumber(it.altM, 10) + " m is not a height a vehicle flies at";
     return {};
 }
 
