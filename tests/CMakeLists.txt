@@ -110,6 +110,9 @@ if(Python3_FOUND)
   set_tests_properties(kill_plan_folder full_disk_plan_folder hostile_tiles results_claims PROPERTIES LABELS release_only)
   # The planner's folders include only those below them (docs/architecture.md's layers), and nothing of Qt.
   add_test(NAME planner_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_layers.py ${CMAKE_SOURCE_DIR})
+  # Each file-local helper's name is unique within its library, so the unity build (CI's) cannot clash whichever
+  # files share a batch.
+  add_test(NAME unity_names COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_unity_names.py ${CMAKE_SOURCE_DIR})
 endif()
 set_tests_properties(mission_file_readers PROPERTIES LABELS release_only)
 

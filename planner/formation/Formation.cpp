@@ -1,30 +1,12 @@
 #include "formation/Formation.h"
 
+#include "geometry/Angle.h"
 #include "terrain/Terrain.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace fp {
-
-namespace {
-
-// std::remainder(a, 2 pi), exactly, without the library call where the quotient is 0 or +-1: for |a| <= pi (pi is
-// half of 2 pi exactly) the nearest multiple is 0 (a tie at pi goes to the even 0); for pi < |a| <= 4 pi the
-// difference |a| - 2 pi is exact (Sterbenz), and when it is under pi the nearest multiple is +-1, the result
-// +-(|a| - 2 pi) with a's sign (so a zero keeps it, as remainder's does).
-double wrapPi(double a) {
-    constexpr double turn = 2 * M_PI;
-    const double m = std::abs(a);
-    if (m <= M_PI) return a;
-    if (m <= 2 * turn) {
-        const double r = m - turn;
-        if (r < M_PI) return a < 0 ? -r : r;
-    }
-    return std::remainder(a, turn);
-}
-
-} // namespace
 
 double headingSpanM(const Workspace& ws) {
     // From the offsets themselves (as the turn bound below), so a workspace built by hand gets the same. Twice the

@@ -1,4 +1,5 @@
 #include "formation/HeadingTurn.h"
+#include "geometry/Angle.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,6 @@ namespace fp {
 
 namespace {
 
-double wrapPi(double a) { return std::remainder(a, 2 * M_PI); }
 double degrees(double rad) { return rad * 180.0 / M_PI; }
 
 // The compass heading that best maps the body offsets onto the drones' positions about the centroid at waypoint j

@@ -95,7 +95,7 @@ namespace {
 using nlohmann::json;
 
 // The JSON type a reader found, in words, for an error that names the field.
-std::string typeName(const json& v) {
+std::string typeInWords(const json& v) {
     if (v.is_null()) return "null";
     if (v.is_boolean()) return "true/false";
     if (v.is_number()) return "a number";
@@ -132,37 +132,37 @@ PlanRead readQgcPlanText(const std::string& text, const std::string& file) {
     const json& root = *doc;
     const char* resave = "save the plan again from QGroundControl.";
     if (!root.is_object()) {
-        d.error(file, "", "is " + typeName(root) + ", not a QGroundControl plan (an object with fileType \"Plan\").", "choose a .plan saved by QGroundControl.");
+        d.error(file, "", "is " + typeInWords(root) + ", not a QGroundControl plan (an object with fileType \"Plan\").", "choose a .plan saved by QGroundControl.");
         return r;
     }
     const auto fileType = root.find("fileType");
     if (fileType == root.end() || !fileType->is_string() || fileType->get<std::string>() != "Plan") {
         d.error(file, "/fileType", fileType == root.end() ? "is missing: this is not a QGroundControl plan."
                                    : fileType->is_string() ? "is \"" + fileType->get<std::string>() + "\", not \"Plan\": this is not a QGroundControl plan."
-                                                           : "is " + typeName(*fileType) + ", not the string \"Plan\".",
+                                                           : "is " + typeInWords(*fileType) + ", not the string \"Plan\".",
                 "choose a .plan saved by QGroundControl.");
         return r;
     }
     const auto version = root.find("version");
     if (version != root.end() && !version->is_number()) {
-        d.error(file, "/version", "is " + typeName(*version) + ", not a number.", "write \"version\": 1.");
+        d.error(file, "/version", "is " + typeInWords(*version) + ", not a number.", "write \"version\": 1.");
         return r;
     }
     if (version == root.end() || version->get<double>() != 1.0)
         d.warning(file, "/version", "plan version " + (version == root.end() ? std::string("(missing)") : version->dump()) + " is read as version 1.");
     const auto mit = root.find("mission");
     if (mit == root.end() || !mit->is_object()) {
-        d.error(file, "/mission", mit == root.end() ? "is missing: the plan has no mission." : "is " + typeName(*mit) + ", not an object.", resave);
+        d.error(file, "/mission", mit == root.end() ? "is missing: the plan has no mission." : "is " + typeInWords(*mit) + ", not an object.", resave);
         return r;
     }
     const json& mission = *mit;
     const auto itemsIt = mission.find("items");
     if (itemsIt == mission.end() || !itemsIt->is_array()) {
-        d.error(file, "/mission/items", itemsIt == mission.end() ? "is missing: the plan has no mission items." : "is " + typeName(*itemsIt) + ", not a list.", resave);
+        d.error(file, "/mission/items", itemsIt == mission.end() ? "is missing: the plan has no mission items." : "is " + typeInWords(*itemsIt) + ", not a list.", resave);
         return r;
     }
     if (const auto mv = mission.find("version"); mv != mission.end() && !mv->is_number()) {
-        d.error(file, "/mission/version", "is " + typeName(*mv) + ", not a number.", "write \"version\": 2.");
+        d.error(file, "/mission/version", "is " + typeInWords(*mv) + ", not a number.", "write \"version\": 2.");
         return r;
     } else if (mv == mission.end() || mv->get<double>() != 2.0) {
         d.warning(file, "/mission/version", "mission version is not 2; read as 2.");
@@ -196,12 +196,12 @@ PlanRead readQgcPlanText(const std::string& text, const std::string& file) {
         const std::string p = "/mission/items/" + std::to_string(i);
         const json& j = items[i];
         if (!j.is_object()) {
-            d.error(file, p, "is " + typeName(j) + "; an item must be an object.", resave);
+            d.error(file, p, "is " + typeInWords(j) + "; an item must be an object.", resave);
             continue;
         }
         const auto type = j.find("type");
         if (type == j.end() || !type->is_string()) {
-            d.error(file, p + "/type", type == j.end() ? "is missing." : "is " + typeName(*type) + ", not a string.", "use \"SimpleItem\".");
+            d.error(file, p + "/type", type == j.end() ? "is missing." : "is " + typeInWords(*type) + ", not a string.", "use \"SimpleItem\".");
             continue;
         }
         const std::string typeText = type->get<std::string>();
@@ -223,7 +223,7 @@ PlanRead readQgcPlanText(const std::string& text, const std::string& file) {
                 return false;
             }
             if (!f->is_number_integer() || f->get<long long>() < 0 || f->get<long long>() > 65535) {
-                d.error(file, p + "/" + key, "is " + (f->is_number() ? f->dump() : typeName(*f)) + ", not a whole number from 0 to 65535.", "correct the item.");
+                d.error(file, p + "/" + key, "is " + (f->is_number() ? f->dump() : typeInWords(*f)) + ", not a whole number from 0 to 65535.", "correct the item.");
                 return false;
             }
             out = int(f->get<long long>());
@@ -234,7 +234,7 @@ PlanRead readQgcPlanText(const std::string& text, const std::string& file) {
         if (!integerField("command", it.command) || !integerField("frame", it.frame)) continue;
         const auto ac = j.find("autoContinue");
         if (ac == j.end() || !ac->is_boolean()) {
-            d.error(file, p + "/autoContinue", ac == j.end() ? "is missing (QGroundControl requires it)." : "is " + typeName(*ac) + ", not true or false.",
+            d.error(file, p + "/autoContinue", ac == j.end() ? "is missing (QGroundControl requires it)." : "is " + typeInWords(*ac) + ", not true or false.",
                     "write \"autoContinue\": true.");
             continue;
         }
@@ -246,7 +246,7 @@ PlanRead readQgcPlanText(const std::string& text, const std::string& file) {
         const auto coord = j.find("coordinate");
         if (pit != j.end()) {
             if (!pit->is_array()) {
-                d.error(file, p + "/params", "is " + typeName(*pit) + ", not a list.", "write 7 numbers or nulls.");
+                d.error(file, p + "/params", "is " + typeInWords(*pit) + ", not a list.", "write 7 numbers or nulls.");
                 continue;
             }
             params.assign(pit->begin(), pit->end());
@@ -314,7 +314,7 @@ PlanRead readQgcPlanText(const std::string& text, const std::string& file) {
                 for (const auto& [key, f] : {std::pair<const char*, json::const_iterator>{"AltitudeMode", mode}, {"Altitude", alt}, {"AMSLAltAboveTerrain", amslTerrain}})
                     if (typed && (f == j.end() || !(f->is_number() || f->is_null()))) {
                         d.error(file, p + "/" + key, f == j.end() ? "is missing; QGroundControl needs AltitudeMode, Altitude and AMSLAltAboveTerrain together."
-                                                                  : "is " + typeName(*f) + ", not a number or null.", resave);
+                                                                  : "is " + typeInWords(*f) + ", not a number or null.", resave);
                         typed = false;
                     }
                 if (!typed) continue;

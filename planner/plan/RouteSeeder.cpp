@@ -313,7 +313,7 @@ Pass thetaStar(const Workspace& ws, const Corridor& corridor, const Eigen::Vecto
     return out;
 }
 
-std::string metres(double m, int decimals) {
+std::string metresText(double m, int decimals) {
     std::ostringstream s;
     s << std::fixed << std::setprecision(decimals) << m;
     return s.str();
@@ -363,7 +363,7 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
     out.cancelled = pass.cancelled;
     out.gaveUp = pass.gaveUp;
     if (!pass.found) {
-        const std::string width = metres(2 * out.clearanceM, 1);
+        const std::string width = metresText(2 * out.clearanceM, 1);
         if (pass.cancelled)
             out.reason = "the route search was cancelled after " + std::to_string(out.expansions) + " grid nodes";
         else if (pass.gaveUp)
@@ -372,7 +372,7 @@ RouteResult findRoute(const Workspace& ws, const Eigen::Vector2d& lo, const Eige
         else
             out.reason = "no corridor at least " + width +
                          " m wide (the formation plus its safe radius) joins take-off and landing between the obstacles, nor one for the formation's own footprint turned along its legs (searched down to a " +
-                         metres(out.cellM, 2) + " m grid)";
+                         metresText(out.cellM, 2) + " m grid)";
         return out;
     }
     out.footprint = used->footprint;
