@@ -15,14 +15,24 @@ function(fp_add_qtest)
   set_tests_properties(${arg_NAME} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${arg_ENVIRONMENT}")
 endfunction()
 
+# fp_add_test(NAME [PROCESS_LOOPS f...]): PROCESS_LOOPS are functions that start many whole CLI processes in a
+# loop (every fixture, every frame, every option). They run in a ctest test of their own, NAME_process_loops,
+# labelled release_only: under the sanitizers each process pays ASan's start-up, and what they test there is the
+# files and exit statuses, whose parsers are fuzzed and tested in-process under the sanitizers anyway.
 function(fp_add_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "PROCESS_LOOPS")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE fp_planner Qt6::Test Qt6::Gui GDAL::GDAL)
   target_compile_definitions(${name} PRIVATE
     FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FP_SHARED_DIR="${FP_SHARED_DIR}"
     FP_CLI="$<TARGET_FILE:formation-planner-cli>")
-  fp_add_qtest(NAME ${name} COMMAND $<TARGET_FILE:${name}> ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  fp_add_qtest(NAME ${name} COMMAND $<TARGET_FILE:${name}> EXCEPT ${arg_PROCESS_LOOPS} ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  if(arg_PROCESS_LOOPS)
+    fp_add_qtest(NAME ${name}_process_loops COMMAND $<TARGET_FILE:${name}> ${arg_PROCESS_LOOPS}
+                 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    set_tests_properties(${name}_process_loops PROPERTIES LABELS release_only)
+  endif()
 endfunction()
 
 fp_add_test(tst_geo)
@@ -50,7 +60,12 @@ fp_add_test(tst_cost_fast)
 fp_add_test(tst_stop_early)
 fp_add_test(tst_verdict)
 fp_add_test(tst_drone_results)
-fp_add_test(tst_cli)
+# The command line's loops over fixtures, frames and options, and its longest flights, in Release only (above).
+fp_add_test(tst_cli PROCESS_LOOPS malformedInputExitsNonZeroWithTheReason inspectGivesOneVerdictForEveryFrameAndFormat
+            whatThePlannerAcceptsItsReadersRead aCommandRefusesAnOptionItDoesNotTake everyCommandTakesItsOwnOptions
+            simulateFliesTheFilesSwitchedOnOneByOne simulateAddsItsOutputsToThePlanFoldersManifest
+            aNewPlanRemovesTheEarlierSimulation outOfBandExitsThreeAndWritesNoMissionWithoutTheOverride
+            progressSaysWhatTheCostJudgedNotTheVerdict)
 fp_add_test(tst_reliability)
 add_dependencies(tst_reliability formation-planner-cli)
 add_dependencies(tst_cli formation-planner-cli)
@@ -75,7 +90,9 @@ if(Python3_FOUND)
   # Each run must end within 60 s (the script's bound, issue 31's figure); the control and 15 cases take about 55 s
   # in all, 30 of them the trickle that only the tile's 30 s bound stops, so ctest's bound is its 18 runs x 60 s.
   add_test(NAME hostile_tiles COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/hostile_tiles.py $<TARGET_FILE:formation-planner-cli>)
-  set_tests_properties(hostile_tiles PROPERTIES TIMEOUT 1080)
+  # Most of its time is waiting on the server's slow answers, not CPU: it starts first (COST) and tools/test.sh gives
+  # ctest one slot more than the cores, so the other suites run beside its waits instead of after them.
+  set_tests_properties(hostile_tiles PROPERTIES TIMEOUT 1080 COST 10000)
   # A skipped suite is reported as skipped, and a missing ../shared fails where FP_REQUIRE_SHARED says it is there.
   add_test(NAME skips_are_reported COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_skips.py
            ${CMAKE_CURRENT_SOURCE_DIR}/qtest.sh $<TARGET_FILE:tst_interop> ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CTEST_COMMAND})
@@ -93,6 +110,9 @@ if(Python3_FOUND)
   set_tests_properties(kill_plan_folder full_disk_plan_folder hostile_tiles results_claims PROPERTIES LABELS release_only)
   # The planner's folders include only those below them (docs/architecture.md's layers), and nothing of Qt.
   add_test(NAME planner_layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_layers.py ${CMAKE_SOURCE_DIR})
+  # Each file-local helper's name is unique within its library, so the unity build (CI's) cannot clash whichever
+  # files share a batch.
+  add_test(NAME unity_names COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/check_unity_names.py ${CMAKE_SOURCE_DIR})
 endif()
 set_tests_properties(mission_file_readers PROPERTIES LABELS release_only)
 
