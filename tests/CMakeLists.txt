@@ -165,3 +165,7 @@ fp_add_gui_test(tst_gui_results LOCALES aDronesRowTypedIsUndoableSavedAndReopene
 # Issue 32 item 9: every setting of the mission in the app, each an undoable edit kept on save; numbers typed in the
 # comma-decimal locales; every page readable at 1280 x 800 on Xvfb.
 fp_add_gui_test(tst_gui_settings XVFB_ONLY everyPageIsReadableAt1280x800 LOCALES eachSettingIsOneUndoableEditAndIsSaved aVehicleParameterIsTypedInItsTable)
+# The window at an operator's 1280 x 800 (tools/osbs-walkthrough.sh's defects): the verdict, Mission settings, the
+# Formation and Drones tables and the charts' text whole on Xvfb; typed table edits without closeEditor warnings and
+# the export's start typed after one click, offscreen too.
+fp_add_gui_test(tst_gui_layout XVFB_ONLY theVerdictIsNotCutByTheCursorReadout theChartsTextIsNotCut XVFB aTypedTableEditWarnsNothing oneClickOnTheStartTakesTheTypedTime)

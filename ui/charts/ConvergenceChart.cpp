@@ -59,8 +59,11 @@ ConvergenceChart::ConvergenceChart(QWidget* parent) : QWidget(parent) {
     terms_->setFixedHeight(kTermsLines * terms_->fontMetrics().lineSpacing() + 4);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(view_, 1);
+    // The lines the dock's whole width, the buttons under them: beside the buttons the lines had about 240 px at
+    // 1280 x 800 and were cut to "Iteration 100 of 100, 10100 eval..." and "range 39.21, safe 0.00, altitude ...".
+    layout->addWidget(terms_);
     auto* row = new QHBoxLayout;
-    row->addWidget(terms_, 1);
+    row->addStretch(1);
     auto* save = new QPushButton(tr("Export..."));
     save->setToolTip(tr("Save the chart as PNG or SVG, or its data as CSV"));
     row->addWidget(save);

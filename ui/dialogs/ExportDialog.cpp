@@ -1,4 +1,5 @@
 #include "dialogs/ExportDialog.h"
+#include "dialogs/SectionClickSelects.h"
 #include "text/ProblemText.h"
 
 #include "interop/WaypointsFile.h"
@@ -53,6 +54,7 @@ ExportDialog::ExportDialog(std::shared_ptr<const PlanResult> plan, QWidget* pare
     start_->setObjectName("exportStart");
     start_->setDisplayFormat("HH:mm:ss");
     start_->setTimeSpec(Qt::UTC);
+    SectionClickSelects::install(start_);  // one click on the hours, then the six digits
     // A few minutes ahead, on a whole minute: time to carry the controllers out and switch the drones on.
     const QTime now = now_().toUTC().time();
     start_->setTime(QTime(now.hour(), now.minute()).addSecs(5 * 60));

@@ -120,7 +120,10 @@ FlightPreview::FlightPreview(QWidget* parent) : QWidget(parent) {
     layout->addLayout(row);
     layout->addWidget(label_);
     chart_ = new QChart;
-    chart_->legend()->setAlignment(Qt::AlignRight);
+    // The legend under the plot, its three names in a row: at the right, in the bottom dock's width at 1280 x 800,
+    // Qt Charts cut them to "formation e..." and "least sep...".
+    chart_->legend()->setAlignment(Qt::AlignBottom);
+    chart_->setMargins(QMargins(4, 4, 4, 4));
     error_ = new QLineSeries;
     error_->setName(tr("formation error m"));
     separation_ = new QLineSeries;

@@ -43,11 +43,19 @@ QString clockText(double sAfterStart, int startSecondOfDay) {
 } // namespace
 
 void DroneRowsModel::setRows(const std::vector<DroneResultRow>& rows, bool startGiven, int startSecondOfDay) {
-    beginResetModel();
-    rows_ = rows;
     startGiven_ = startGiven;
     startSecondOfDay_ = startSecondOfDay;
-    endResetModel();
+    // A typed waypoint comes back as the same rows with new values, while the cell's editor is still being
+    // committed: a reset then destroyed the editor under the view, which warned "closeEditor called with an editor
+    // that does not belong to this view" when the delegate closed it. The same number of rows only changes data.
+    if (rows.size() == rows_.size() && !rows_.empty()) {
+        rows_ = rows;
+        emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+    } else {
+        beginResetModel();
+        rows_ = rows;
+        endResetModel();
+    }
     emit headerDataChanged(Qt::Horizontal, 0, ColumnCount - 1);
 }
 
@@ -265,7 +273,10 @@ void DroneResultsPanel::showDrone() {
                           .arg(QString::fromStdString(d.name).toHtmlEscaped(), l.toString(d.flightTimeS, 'f', 1), l.toString(d.flightTimeS / 60.0, 'f', 1),
                                l.toString(d.distanceM, 'f', 1), clearance.toHtmlEscaped(), l.toString(d.leastSeparationM, 'f', 2),
                                QString::fromStdString(d.nearestDrone).toHtmlEscaped(), battery));
-    if (keepRow >= 0 && keepRow < model_->rowCount()) table_->selectRow(keepRow);
+    // The row stays current. Only when it is not already: selectRow makes the row's first column current, and a
+    // current cell that moves closes its open editor, so a typed cell's plan edit, arriving here while the
+    // delegate commits it, had the view close the editor under the delegate (closeEditor's warning).
+    if (keepRow >= 0 && keepRow < model_->rowCount() && table_->currentIndex().row() != keepRow) table_->selectRow(keepRow);
 }
 
 void DroneResultsPanel::emitSelection() {

@@ -18,6 +18,7 @@
 #include "view3d/ThreeDView.h"
 #include "dialogs/ComparisonDialog.h"
 #include "panels/TextCellDelegate.h"
+#include "window/VerdictStatusBar.h"
 #include "results/DroneResultsPanel.h"
 #include "plan/DroneResults.h"
 #include "text/ProblemText.h"
@@ -74,16 +75,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), doc_(new MissionD
     setWindowIcon(QIcon(":/icons/app.svg"));
     map_ = new MapView(doc_, this);
     setCentralWidget(map_);
+    // The verdict first: the cursor readout gives way to a message that needs its room (VerdictStatusBar).
+    auto* bar = new VerdictStatusBar;
+    setStatusBar(bar);
     statusGeo_ = new QLabel;
     statusLocal_ = new QLabel;
     statusTerrain_ = new QLabel;
-    statusBar()->addPermanentWidget(statusGeo_);
-    statusBar()->addPermanentWidget(statusLocal_);
-    statusBar()->addPermanentWidget(statusTerrain_);
-    connect(map_, &MapView::cursorMoved, this, [this](const GeoPoint& g, const QPointF& local, double terrain, bool known) {
+    for (QLabel* l : {statusGeo_, statusLocal_, statusTerrain_}) bar->addReadout(l);
+    connect(map_, &MapView::cursorMoved, this, [this, bar](const GeoPoint& g, const QPointF& local, double terrain, bool known) {
         statusGeo_->setText(QString("%1, %2").arg(g.latDeg, 0, 'f', 7).arg(g.lonDeg, 0, 'f', 7));
         statusLocal_->setText(tr("E %1 m, N %2 m").arg(local.x(), 0, 'f', 1).arg(local.y(), 0, 'f', 1));
         statusTerrain_->setText(known ? tr("ground %1 m").arg(terrain, 0, 'f', 2) : tr("ground: draw the box"));
+        bar->fit();
     });
     buildActions();
     buildDocks();
