@@ -168,4 +168,5 @@ fp_add_gui_test(tst_gui_settings XVFB_ONLY everyPageIsReadableAt1280x800 LOCALES
 # The window at an operator's 1280 x 800 (tools/osbs-walkthrough.sh's defects): the verdict, Mission settings, the
 # Formation and Drones tables and the charts' text whole on Xvfb; typed table edits without closeEditor warnings and
 # the export's start typed after one click, offscreen too.
-fp_add_gui_test(tst_gui_layout XVFB_ONLY theVerdictIsNotCutByTheCursorReadout theChartsTextIsNotCut XVFB aTypedTableEditWarnsNothing oneClickOnTheStartTakesTheTypedTime)
+fp_add_gui_test(tst_gui_layout XVFB_ONLY theVerdictIsNotCutByTheCursorReadout theMissionSettingsShowTheirRows theFormationTableShowsThreeDrones
+                theDronesTableShowsEveryColumn theChartsTextIsNotCut XVFB aTypedTableEditWarnsNothing oneClickOnTheStartTakesTheTypedTime)

@@ -159,8 +159,6 @@ private slots:
             if (f->objectName() == "takeoffHeading") break;
         }
         qInfo("Mission settings, Flight page: %d rows in sight in a %d px viewport", inSight, viewport->height());
-        for (QDockWidget* d : w.findChildren<QDockWidget*>())
-            if (d->isVisible()) qInfo("%s: %d x %d at %d,%d", qPrintable(d->objectName()), d->width(), d->height(), d->x(), d->y());
         QVERIFY2(cut.isEmpty(), qPrintable(cut.join('\n')));
     }
 
@@ -195,10 +193,18 @@ private slots:
         QVERIFY2(columns <= table->viewport()->width(),
                  qPrintable(QString("the columns take %1 px, the table shows %2 px (%3 px cut)")
                                 .arg(columns).arg(table->viewport()->width()).arg(columns - table->viewport()->width())));
-        // The Obstacles table beside it keeps all its columns too.
+        // The Obstacles table beside it gives the room, keeping its names and coordinates in sight...
         QTableView* obstacles = w.obstacleTable();
+        const int coordinates = obstacles->columnViewportPosition(2) + obstacles->columnWidth(2);
+        QVERIFY2(coordinates <= obstacles->viewport()->width(),
+                 qPrintable(QString("obstacles: Longitude ends at %1 px, table %2 px").arg(coordinates).arg(obstacles->viewport()->width())));
+        // ... and has all its columns back when another tab is in front.
+        raise(w, "ProblemsDock");
         QVERIFY2(obstacles->horizontalHeader()->length() <= obstacles->viewport()->width(),
                  qPrintable(QString("obstacles: columns %1 px, table %2 px").arg(obstacles->horizontalHeader()->length()).arg(obstacles->viewport()->width())));
+        raise(w, "DroneResultsDock");
+        QVERIFY2(table->horizontalHeader()->length() <= table->viewport()->width(),
+                 qPrintable(QString("again: the columns take %1 px, the table shows %2 px").arg(table->horizontalHeader()->length()).arg(table->viewport()->width())));
     }
 
     // Defect 2: the Convergence panel's lines were cut to "..." beside its buttons, and the Flight chart's legend

@@ -229,9 +229,9 @@ timeout 60 xdotool search --sync --onlyvisible --name "Export" >/dev/null || fai
 refresh
 read -r x y < <(P widget exportStart) || fail "the Export dialog has no start time"
 read -r sx _ < <(python3 -c "import json; w=json.load(open('$probe'))['widgets']['exportStart']; print(w['x'] + 8, 0)")
-# A double-click selects the hours; each section, once typed whole, hands on to the next: six digits, no ':'
-# (a ':' typed after the hours skips the minutes; a click alone leaves the hours unselected and refuses digits).
-xdotool mousemove --sync "$sx" "$y" click --repeat 2 1
+# A click on the hours selects them; each section, once typed whole, hands on to the next: six digits, no ':'
+# (a ':' typed after the hours skips the minutes).
+xdotool mousemove --sync "$sx" "$y" click 1
 xdotool type --delay 40 "${start//:/}"
 until_probe 'python3 -c "import json,sys; p=json.load(open(\"$probe\")); sys.exit(0 if any(c.get(\"text\")==\"$start\" for c in p[\"dialog\"]) else 1)"'
 widget exportFolder

@@ -9,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -16,6 +17,8 @@ namespace fp {
 
 FormationPanel::FormationPanel(MissionDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
     auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);  // the right-hand column is short at 1280 x 800: rows, not margins
+    layout->setSpacing(4);
     auto* row = new QHBoxLayout;
     presets_ = new QComboBox;
     presets_->setObjectName("formationPreset");
@@ -39,6 +42,9 @@ FormationPanel::FormationPanel(MissionDocument* doc, QWidget* parent) : QWidget(
     // leave one drone in sight in the dock's height at 1280 x 800.
     table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);
     table_->verticalHeader()->hide();
+    // Three drones in sight without scrolling (a fourth and more scroll): the dock is never made shorter than this.
+    table_->setMinimumHeight(table_->horizontalHeader()->sizeHint().height() + 3 * table_->verticalHeader()->defaultSectionSize() +
+                             2 * table_->style()->pixelMetric(QStyle::PM_DefaultFrameWidth) + 4);
     const char* columnTips[5] = {
         "The drone's name: its mission file is NAME.waypoints",
         "How far the drone flies to the right of the formation's centre, metres (negative: left; part of its offset dT_n)",

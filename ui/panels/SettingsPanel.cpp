@@ -52,6 +52,9 @@ QFormLayout* page(QTabWidget* pages, const QString& title, const char* name, con
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     // Labels over their fields when the dock is narrow: a label and a field side by side cut both at 1280 x 800.
     form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    // Narrow margins: at 1280 x 800 the style's 9 px each side left the headings' fields 10 px short of their
+    // width beside their labels, so each took two lines (label above field) and the page showed three rows.
+    form->setContentsMargins(4, 4, 4, 4);
     auto* scroll = new QScrollArea;
     scroll->setObjectName(name);
     scroll->setWidget(w);
@@ -286,7 +289,8 @@ SettingsPanel::SettingsPanel(MissionDocument* doc, QWidget* parent) : QWidget(pa
         cruise->setMaximum(std::max(m.flight.vehicle.wpnavSpeedMps, m.flight.cruiseSpeedMps));
     });
     flight->addRow(tr("Cruise speed m/s"), cruise);
-    flight->addRow(tr("Heading change limit °/waypoint"), number("maxHeadingChange", kMinHeadingChangeDeg, kMaxHeadingChangeDeg, 1,
+    // Short: "Heading change limit °/waypoint" widened the label column until the headings' fields below wrapped.
+    flight->addRow(tr("Heading limit °/waypoint"), number("maxHeadingChange", kMinHeadingChangeDeg, kMaxHeadingChangeDeg, 1,
         fieldTip(tr("The most the formation's heading may turn from one waypoint to the next, degrees; less keeps the outer drones' speed down"),
                  "flight.max_heading_change_deg"),
         [](const Mission& m) { return m.flight.maxHeadingChangeDeg; }, [](Mission& m, double v) { m.flight.maxHeadingChangeDeg = v; }));

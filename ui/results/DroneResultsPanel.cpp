@@ -15,6 +15,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollBar>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -226,6 +227,11 @@ void DroneResultsPanel::setBattery(std::optional<double> enduranceS, double rese
     endurance_->setValue(enduranceS ? *enduranceS / 60.0 : 0.0);
     reserve_->setValue(reservePct);
     settingBattery_ = false;
+}
+
+int DroneResultsPanel::widthForAllColumns() const {
+    const QMargins m = layout()->contentsMargins();
+    return table_->horizontalHeader()->length() + 2 * table_->frameWidth() + table_->verticalScrollBar()->sizeHint().width() + m.left() + m.right();
 }
 
 int DroneResultsPanel::drone() const { return std::max(0, drones_->currentIndex()); }

@@ -57,6 +57,8 @@ public:
     int drone() const;
     void setDrone(int drone);
     QTableView* table() const { return table_; }
+    // The panel's width that shows every column of the table (its margins, frame and vertical scroll bar too).
+    int widthForAllColumns() const;
     DroneRowsModel* model() const { return model_; }
     QString summaryText() const;
     QDoubleSpinBox* enduranceField() const { return endurance_; }

@@ -49,7 +49,7 @@ const FieldSetting kSettings[] = {
     {"/cost_weights/altitude_band", "Altitude band counts as (Mission settings)", "altitudeBandReading"},
     {"/cost_weights", "Cost weights (Mission settings)", "costRange"},
     {"/flight/cruise_speed_mps", "Cruise speed (Mission settings)", "cruiseSpeed"},
-    {"/flight/max_heading_change_deg", "Heading change limit (Mission settings)", "maxHeadingChange"},
+    {"/flight/max_heading_change_deg", "Heading limit (Mission settings)", "maxHeadingChange"},
     {"/flight/separation_margin_m", "Separation margin (Mission settings)", "separationMargin"},
     {"/flight/vehicle_params", "Vehicle parameters (Mission > Vehicle parameters)", "vehicleParamsButton"},
     {"/flight/endurance_s", "Endurance min (Drones)", "enduranceMin"},

@@ -119,7 +119,25 @@ void MainWindow::showEvent(QShowEvent* e) {
     if (shownOnce_) return;
     shownOnce_ = true;
     // After the window manager has given the window its size (the layout is only sized then).
-    if (!stateRestored_) QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
+    if (stateRestored_) return;
+    QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
+    // The right-hand column's heights: Formation as tall as it needs (three drones in sight), the 3D view and
+    // Results at their least, Mission settings the rest. Shared by their size hints instead, at 1280 x 800 the
+    // settings showed three and a half rows (the take-off heading cut) and the formation one and a half drones.
+    QTimer::singleShot(0, this, [this] {
+        auto* formation = findChild<QDockWidget*>("FormationDock");
+        auto* settings = findChild<QDockWidget*>("SettingsDock");
+        auto* view3d = findChild<QDockWidget*>("ThreeDDock");
+        QList<QDockWidget*> column{formation, settings, view3d};
+        for (QDockWidget* d : column)
+            if (!d || d->isFloating() || dockWidgetArea(d) != Qt::RightDockWidgetArea) return;
+        const int total = formation->height() + settings->height() + view3d->height();
+        const int formationWant = formation->minimumSizeHint().height();
+        const int view3dWant = view3d->minimumSizeHint().height();
+        if (formationWant + view3dWant >= total) return;
+        resizeDocks(column, {formationWant, total - formationWant - view3dWant, view3dWant}, Qt::Vertical);
+        QTimer::singleShot(0, this, [this] { defaultState_ = saveState(); });
+    });
 }
 
 void MainWindow::sizeObstacleDock() {
@@ -135,15 +153,32 @@ void MainWindow::sizeObstacleDock() {
     if (!d || !beside || d->isFloating() || beside->isFloating() || dockWidgetArea(d) != Qt::BottomDockWidgetArea ||
         dockWidgetArea(beside) != Qt::BottomDockWidgetArea)
         return;
+    // The tab in front of the group beside it (the others keep the width they had when last in front).
+    auto* drones = findChild<QDockWidget*>("DroneResultsDock");
+    const bool dronesInFront = drones && drones->property("inFront").toBool() && !drones->isFloating() && dockWidgetArea(drones) == Qt::BottomDockWidgetArea;
+    if (dronesInFront) beside = drones;
+    else
+        for (QDockWidget* t : tabifiedDockWidgets(beside))
+            if (!t->visibleRegion().isEmpty()) beside = t;
     // resizeDocks shares the room by the sizes' weights: give both, their sum the width they have now.
     const int both = d->width() + beside->width();
-    const int want = static_cast<ObstacleTableView*>(obstacleTable_)->widthForAllColumns() + (d->width() - d->widget()->width());
+    int want = static_cast<ObstacleTableView*>(obstacleTable_)->widthForAllColumns() + (d->width() - d->widget()->width());
+    // The Drones tab in front: its table gets every column (at 1280 x 800 Latitude and Longitude were 157 px past
+    // its right edge), the Obstacles table what is left, at least its names and coordinates; the other tabs
+    // give the Obstacles table its columns back.
+    if (dronesInFront) {
+        const int dronesWant = droneResults_->widthForAllColumns() + (drones->width() - drones->widget()->width());
+        const int least = obstacleTable_->verticalHeader()->sizeHint().width() + 2 * obstacleTable_->frameWidth() +
+                          obstacleTable_->columnViewportPosition(ObstacleTableModel::Longitude) + obstacleTable_->columnWidth(ObstacleTableModel::Longitude) +
+                          (d->width() - d->widget()->width());
+        want = std::max(std::min(want, both - dronesWant), std::min(want, least));
+    }
     resizeDocks({d, beside}, {want, both - want}, Qt::Horizontal);
     // The layout applies the width on its next pass: note it then, as the width the panel was given.
     autoObstacleWidth_ = -2;
-    QTimer::singleShot(0, this, [this, d] {
+    QTimer::singleShot(0, this, [this, d, dronesInFront] {
         autoObstacleWidth_ = d->width();
-        defaultState_ = saveState();
+        if (!dronesInFront) defaultState_ = saveState();
     });
 }
 
@@ -245,7 +280,7 @@ void MainWindow::buildDocks() {
     resultsScroll->setFrameShape(QFrame::NoFrame);
     dock(tr("Results"), resultsScroll, Qt::RightDockWidgetArea, "ResultsDock");
     threeD_ = new ThreeDView;
-    threeD_->setMinimumSize(360, 260);
+    threeD_->setMinimumSize(360, 200);  // the least it is given at 1280 x 800 (showEvent): the settings' rows need the room
     QDockWidget* threeDDock = dock(tr("3D view"), threeD_, Qt::RightDockWidgetArea, "ThreeDDock");
     tabifyDockWidget(findChild<QDockWidget*>("ResultsDock"), threeDDock);
     flight_ = new FlightPreview;
@@ -255,8 +290,23 @@ void MainWindow::buildDocks() {
     // Drones: each drone's rows and totals; a row selected shows on the map and in the profile; a typed
     // waypoint or one dragged on the map is a plan edit; the endurance fields are mission settings.
     droneResults_ = new DroneResultsPanel;
-    tabifyDockWidget(chartDock, dock(tr("Drones"), droneResults_, Qt::BottomDockWidgetArea, "DroneResultsDock"));
+    QDockWidget* dronesDock = dock(tr("Drones"), droneResults_, Qt::BottomDockWidgetArea, "DroneResultsDock");
+    tabifyDockWidget(chartDock, dronesDock);
     problemsDock->raise();
+    // In front, the Drones table takes the width its columns need from the Obstacles table (sizeObstacleDock);
+    // again when a plan widens its columns.
+    auto refit = [this] {
+        if (!shownOnce_ || stateRestored_ || obstacleFitPending_) return;
+        obstacleFitPending_ = true;
+        QTimer::singleShot(0, this, &MainWindow::sizeObstacleDock);
+    };
+    connect(dronesDock, &QDockWidget::visibilityChanged, this, [dronesDock, refit](bool visible) {
+        dronesDock->setProperty("inFront", visible);
+        refit();
+    });
+    connect(droneResults_->table()->horizontalHeader(), &QHeaderView::sectionResized, this, [dronesDock, refit] {
+        if (dronesDock->property("inFront").toBool()) refit();
+    });
     connect(droneResults_, &DroneResultsPanel::rowSelected, this, [this](int drone, int point) {
         map_->setHighlight(drone, point);
         profiles_->setHighlight(drone, point);
