@@ -146,6 +146,7 @@ private slots:
         settle();
         QWidget* viewport = flight->viewport();
         int inSight = 0;
+        bool pastTakeoff = false;
         QStringList cut;
         const auto* form = qobject_cast<QFormLayout*>(flight->widget()->layout());
         QVERIFY(form);
@@ -155,8 +156,8 @@ private slots:
             QWidget* f = field->widget();
             const QRect inView(f->mapTo(viewport, QPoint(0, 0)), f->size());
             if (viewport->rect().contains(inView)) ++inSight;
-            else if (f->objectName() == "takeoffHeading" || inSight < 5) cut << f->objectName() + QString(" at y %1..%2 of a %3 px page").arg(inView.top()).arg(inView.bottom()).arg(viewport->height());
-            if (f->objectName() == "takeoffHeading") break;
+            else if (!pastTakeoff) cut << f->objectName() + QString(" at y %1..%2 of a %3 px page").arg(inView.top()).arg(inView.bottom()).arg(viewport->height());
+            pastTakeoff = pastTakeoff || f->objectName() == "takeoffHeading";
         }
         qInfo("Mission settings, Flight page: %d rows in sight in a %d px viewport", inSight, viewport->height());
         QVERIFY2(cut.isEmpty(), qPrintable(cut.join('\n')));
@@ -172,6 +173,7 @@ private slots:
         QVERIFY(table);
         QCOMPARE(table->rowCount(), 3);
         const int bottom = table->rowViewportPosition(2) + table->rowHeight(2);
+        qInfo("Formation: the three drones' rows end at %d px of a %d px table", bottom, table->viewport()->height());
         QVERIFY2(table->rowViewportPosition(0) >= 0 && bottom <= table->viewport()->height(),
                  qPrintable(QString("UAV3's row ends at %1 px of a %2 px table").arg(bottom).arg(table->viewport()->height())));
         // And every column whole: the offsets' headers were made two lines for that.

@@ -125,9 +125,18 @@ void MainWindow::showEvent(QShowEvent* e) {
     // Results at their least, Mission settings the rest. Shared by their size hints instead, at 1280 x 800 the
     // settings showed three and a half rows (the take-off heading cut) and the formation one and a half drones.
     QTimer::singleShot(0, this, [this] {
+        // Each group by its tab in front (Places before Mission settings, the 3D view or Results): a tab behind
+        // keeps the size it had when last in front, and resizeDocks passes it over.
+        auto front = [this](const char* name) {
+            auto* d = findChild<QDockWidget*>(name);
+            if (d)
+                for (QDockWidget* t : tabifiedDockWidgets(d))
+                    if (!t->visibleRegion().isEmpty()) d = t;
+            return d;
+        };
         auto* formation = findChild<QDockWidget*>("FormationDock");
-        auto* settings = findChild<QDockWidget*>("SettingsDock");
-        auto* view3d = findChild<QDockWidget*>("ThreeDDock");
+        auto* settings = front("SettingsDock");
+        auto* view3d = front("ThreeDDock");
         QList<QDockWidget*> column{formation, settings, view3d};
         for (QDockWidget* d : column)
             if (!d || d->isFloating() || dockWidgetArea(d) != Qt::RightDockWidgetArea) return;
