@@ -12,6 +12,7 @@
 #include "panels/FormationPanel.h"
 #include "panels/SettingsPanel.h"
 #include "results/DroneResultsPanel.h"
+#include "view3d/SceneBuilder.h"
 #include "window/MainWindow.h"
 
 #include <QApplication>
@@ -29,6 +30,7 @@
 #include <QTableWidget>
 #include <QTimeEdit>
 #include <QtTest>
+#include <Qt3DCore/QEntity>
 
 using namespace fp;
 
@@ -313,6 +315,32 @@ private slots:
         QTest::keyClicks(start, "45");
         settle();
         QCOMPARE(start->time(), QTime(17, 45, 0));
+    }
+
+    // Defect 8: under software GL the 3D ground past the tile showed speckles and stripes. The terrain runs 5 m past
+    // the box, and a tile that is the box's extent (OSBS_029) has no pixels there: alpha 0, drawn as whatever the
+    // window held. The texture is opaque, the plain ground colour past the tile.
+    void theGroundPastTheTileIsPlain() {
+        MainWindow w;
+        QVERIFY(showWindow(w, small()));
+        QVERIFY(planIn(w));
+        const auto plan = w.currentPlan();
+        // A tile as warpToLocal gives it for the box and its margin: the box's pixels, transparent around them.
+        QImage tile(100, 100, QImage::Format_RGBA8888);
+        tile.fill(Qt::transparent);
+        for (int y = 10; y < 90; ++y)
+            for (int x = 10; x < 90; ++x) tile.setPixelColor(x, y, QColor(30, 120, 40));
+        Qt3DCore::QEntity root;
+        const SceneContent content = buildMissionScene(&root, *plan->workspace, tile);
+        QVERIFY(content.textured);
+        QCOMPARE(content.texture.size(), tile.size());
+        int transparent = 0;
+        for (int y = 0; y < content.texture.height(); ++y)
+            for (int x = 0; x < content.texture.width(); ++x)
+                if (content.texture.pixelColor(x, y).alpha() < 255) ++transparent;
+        QCOMPARE(transparent, 0);
+        QCOMPARE(content.texture.pixelColor(2, 2), QColor(120, 140, 90));  // the plain ground, as without a tile
+        QCOMPARE(content.texture.pixelColor(50, 50), QColor(30, 120, 40));  // the tile itself as it was
     }
 };
 

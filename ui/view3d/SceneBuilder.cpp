@@ -32,6 +32,9 @@ QVector3D toScene(const Eigen::Vector3d& p) { return QVector3D(float(p.x()), flo
 
 
 
+// The ground where there is no imagery: the whole terrain without a tile, the margin past a tile's extent with one.
+const QColor kPlainGround(120, 140, 90);
+
 // A texture from an in-memory image (the tile as the map shows it).
 class ImageTexture : public Qt3DRender::QPaintedTextureImage {
 public:
@@ -213,7 +216,17 @@ SceneContent buildMissionScene(QEntity* root, const Workspace& ws, const QImage&
         if (!tile.isNull()) {
             auto* m = new Qt3DExtras::QTextureMaterial(e);
             auto* tex = new Qt3DRender::QTexture2D(m);
-            tex->addTextureImage(new ImageTexture(tile.mirrored(false, true)));
+            // Opaque: the mesh runs 5 m past the box, where a tile that is the box's extent has no pixels (alpha 0).
+            // Drawn as they were, under software GL those texels came out as speckles and stripes of whatever the
+            // window held there; they are the plain ground colour of a mission without imagery instead.
+            QImage opaque(tile.size(), QImage::Format_RGB32);
+            opaque.fill(kPlainGround);
+            {
+                QPainter paint(&opaque);
+                paint.drawImage(0, 0, tile);
+            }
+            tex->addTextureImage(new ImageTexture(opaque.mirrored(false, true)));
+            out.texture = opaque;
             tex->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
             tex->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
             m->setTexture(tex);
@@ -221,7 +234,7 @@ SceneContent buildMissionScene(QEntity* root, const Workspace& ws, const QImage&
             out.textured = true;
         } else {
             auto* m = new Qt3DExtras::QPhongMaterial(e);
-            m->setDiffuse(QColor(120, 140, 90));
+            m->setDiffuse(kPlainGround);
             e->addComponent(m);
         }
         out.terrain = true;

@@ -26,6 +26,7 @@ constexpr int kCylinderVertices = 2 * (kCylinderSlices + 1) + 1 + (kCylinderSlic
 struct SceneContent {
     int obstacles = 0, paths = 0, triangles = 0;
     bool terrain = false, textured = false;
+    QImage texture;  // what the terrain is textured with: the tile, opaque (the plain ground where it has no pixels)
 };
 
 SceneContent buildScene(Qt3DCore::QEntity* root, const Workspace& ws, const PlanResult* plan, const QImage& tile);
