@@ -32,6 +32,32 @@ inline void isolateAppSettings(const char* suite) {
              qPrintable("the settings are not in this process's folder: " + QSettings().fileName()));
 }
 
+// Qt's warnings and errors while it lives (not its debug and info lines), each after `step` when one is set: for a
+// test that an action makes Qt warn nothing ("closeEditor ... does not belong to this view").
+class QtWarnings {
+public:
+    QtWarnings() : previous_(qInstallMessageHandler(&QtWarnings::collect)) { current() = this; }
+    ~QtWarnings() {
+        qInstallMessageHandler(previous_);
+        current() = nullptr;
+    }
+    QtWarnings(const QtWarnings&) = delete;
+    QtWarnings& operator=(const QtWarnings&) = delete;
+    QStringList messages;
+    QString step;
+
+private:
+    static QtWarnings*& current() {
+        static QtWarnings* c = nullptr;
+        return c;
+    }
+    static void collect(QtMsgType type, const QMessageLogContext&, const QString& msg) {
+        QtWarnings* c = current();
+        if (c && type != QtDebugMsg && type != QtInfoMsg) c->messages.append(c->step.isEmpty() ? msg : c->step + ": " + msg);
+    }
+    QtMessageHandler previous_;
+};
+
 // The main window as an operator has it: shown at 1200 x 800, errors recorded instead of message boxes, and
 // (when given) a mission open. False when the window was not exposed or the file did not open.
 inline bool showWindow(fp::MainWindow& w, const QString& missionPath = QString()) {

@@ -47,11 +47,6 @@ double metres(const GeoPoint& a, const GeoPoint& b) { return LocalFrame(a).toLoc
 QString small() { return sourcePath("tests/fixtures/small.mission.json"); }
 
 // Warnings Qt prints while a block runs (closeEditor and the like).
-QStringList* g_messages = nullptr;
-void collect(QtMsgType type, const QMessageLogContext&, const QString& msg) {
-    if (g_messages && type != QtDebugMsg) g_messages->append(msg);
-}
-
 // Counts a widget's paint events. Widgets paint and flush to the window in one pass of the event loop, so once the
 // count has risen a grab of the screen shows that paint (no fixed wait that a slow machine could outlast).
 struct PaintCounter : QObject {
@@ -88,13 +83,7 @@ private slots:
         const int steps = doc->undoStack()->count();
         QTableView* t = w.obstacleTable();
         const QModelIndex lat = t->model()->index(2, ObstacleTableModel::Latitude);
-        QStringList messages;
-        g_messages = &messages;
-        const auto previous = qInstallMessageHandler(collect);
-        struct Restore {
-            QtMessageHandler h;
-            ~Restore() { qInstallMessageHandler(h); g_messages = nullptr; }
-        } restore{previous};
+        QtWarnings messages;
         t->setFocus();
         t->setCurrentIndex(lat);
         // Whatever the editor is, it has the focus: Enter commits it.
@@ -130,7 +119,7 @@ private slots:
         QTest::keyClick(editor, Qt::Key_Return);
         QCoreApplication::processEvents();  // the delegate commits on the next turn of the event loop
         QCOMPARE(doc->mission().obstacles[1].radiusM, r);
-        for (const QString& msg : messages) QVERIFY2(!msg.contains("closeEditor"), qPrintable(msg));
+        for (const QString& msg : messages.messages) QVERIFY2(!msg.contains("closeEditor"), qPrintable(msg));
     }
 
     // 2: a restored autosave keeps its file's name, is drawn where it is, and Fit shows it.

@@ -71,12 +71,6 @@ int messageRoom(QStatusBar* bar) {
     return right - 6;
 }
 
-QStringList* g_warnings = nullptr;
-QString g_step;  // what was being typed, said with each warning
-void collectWarnings(QtMsgType type, const QMessageLogContext&, const QString& msg) {
-    if (g_warnings && type != QtDebugMsg && type != QtInfoMsg) g_warnings->append(g_step + ": " + msg);
-}
-
 // Every text a chart draws (axis labels and titles, the legend's names), as its scene holds them.
 QStringList chartTexts(QChartView* view) {
     QStringList texts;
@@ -249,16 +243,10 @@ private slots:
         for (int r = 0; r < panel->model()->rowCount() && row < 0; ++r)
             if (panel->model()->rows()[size_t(r)].editable) row = r;
         QVERIFY(row >= 0);
-        QStringList warnings;
-        g_warnings = &warnings;
-        const auto previous = qInstallMessageHandler(collectWarnings);
-        struct Restore {
-            QtMessageHandler h;
-            ~Restore() { qInstallMessageHandler(h); g_warnings = nullptr; }
-        } restore{previous};
+        QtWarnings warnings;
         // F2 on the current cell, the text over what it shows, Enter: as the walkthrough types (edit_cell).
-        auto typeInCell = [](QAbstractItemView* view, const QModelIndex& cell, const QString& text) {
-            g_step = view->objectName();
+        auto typeInCell = [&warnings](QAbstractItemView* view, const QModelIndex& cell, const QString& text) {
+            warnings.step = view->objectName();
             view->setCurrentIndex(cell);
             QTest::keyClick(view, Qt::Key_F2);
             QApplication::processEvents();
@@ -284,7 +272,7 @@ private slots:
         auto* formation = w.formationPanel()->findChild<QTableWidget*>("formationTable");
         QVERIFY(typeInCell(formation, formation->model()->index(2, 3), "1"));
         QCOMPARE(w.document()->mission().drones[2].offsetM.z(), 1.0);
-        for (const QString& msg : warnings) QVERIFY2(!msg.contains("closeEditor"), qPrintable(msg));
+        for (const QString& msg : warnings.messages) QVERIFY2(!msg.contains("closeEditor"), qPrintable(msg));
     }
 
     // Defect 6: Start (UTC) in the Export dialog took typing only after a double-click on the hours (a click put the
