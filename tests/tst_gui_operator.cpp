@@ -11,6 +11,7 @@
 #include "window/MainWindow.h"
 #include "map/MapView.h"
 #include "document/MissionDocument.h"
+#include "document/RasterChoice.h"
 #include "panels/ObstacleTableModel.h"
 #include "panels/PlacesPanel.h"
 #include "planning/PlanController.h"
@@ -299,12 +300,13 @@ private slots:
         if (v) GDALClose(v);  // before its source, which it holds
         GDALClose(ds);
         QVERIFY(v);
-        MainWindow w;
-        QVERIFY(showWindow(w, small()));
-        QVERIFY2(w.setImageryFile(QString::fromStdString(vrt)), qPrintable(w.lastError()));
-        QCOMPARE(QString::fromStdString(w.document()->mission().imageryFile), QString::fromStdString(vrt));
-        QVERIFY2(w.lastNotice().contains("cannot name it") && w.lastNotice().contains("gdal_translate -projwin_srs"),
-                 qPrintable(w.lastNotice()));
+        // The choice alone: the window drawing 10.8 GB of sparse tiles at the decode budget took 12 s (what the
+        // window does with a choice is aRasterAMissionCannotNameIsUsedThroughAGeoTiffCopyAndReopens's).
+        const RasterChoice choice = chooseNameableRaster(QString::fromStdString(vrt), QString::fromStdString(vrt), nullptr);
+        QCOMPARE(choice.gdalPath, QString::fromStdString(vrt));
+        QVERIFY(choice.copyPath.isEmpty() && choice.error.isEmpty());
+        QVERIFY2(choice.warning.contains("cannot name it") && choice.warning.contains("gdal_translate -projwin_srs"),
+                 qPrintable(choice.warning));
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 2);  // no copy begun
     }
 
