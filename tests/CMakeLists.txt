@@ -15,6 +15,29 @@ function(fp_add_qtest)
   set_tests_properties(${arg_NAME} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${arg_ENVIRONMENT}")
 endfunction()
 
+# FP_PCH (set by .ci/run for its cold builds): the third-party headers the suites include (QtTest, Eigen,
+# nlohmann-json, and the GUI suites' Qt Widgets) parsed once for all suites, not once each: 3-6 s of each
+# suite's compile. Every suite of a kind shares the first one's precompiled header (REUSE_FROM), so they must have
+# the same compile definitions, hence FP_CLI on every GUI suite. Off by default: ccache, which serves day-to-day
+# builds better, does not cache a compile that uses a precompiled header without extra settings.
+option(FP_PCH "Precompile the test suites' third-party headers once (CI's cold builds)" OFF)
+function(fp_use_test_pch target kind)
+  if(NOT FP_PCH)
+    return()
+  endif()
+  get_property(provider GLOBAL PROPERTY FP_PCH_PROVIDER_${kind})
+  if(provider)
+    target_precompile_headers(${target} REUSE_FROM ${provider})
+    return()
+  endif()
+  set(headers "<QtTest>" "<Eigen/Dense>" "<nlohmann/json.hpp>" "<cmath>" "<functional>" "<map>" "<memory>" "<string>" "<vector>")
+  if(kind STREQUAL "gui")
+    list(APPEND headers "<QtWidgets>")
+  endif()
+  target_precompile_headers(${target} PRIVATE ${headers})
+  set_property(GLOBAL PROPERTY FP_PCH_PROVIDER_${kind} ${target})
+endfunction()
+
 # fp_add_test(NAME [PROCESS_LOOPS f...]): PROCESS_LOOPS are functions that start many whole CLI processes in a
 # loop (every fixture, every frame, every option). They run in a ctest test of their own, NAME_process_loops,
 # labelled release_only: under the sanitizers each process pays ASan's start-up, and what they test there is the
@@ -27,6 +50,7 @@ function(fp_add_test name)
     FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FP_SHARED_DIR="${FP_SHARED_DIR}"
     FP_CLI="$<TARGET_FILE:formation-planner-cli>")
+  fp_use_test_pch(${name} core)
   fp_add_qtest(NAME ${name} COMMAND $<TARGET_FILE:${name}> EXCEPT ${arg_PROCESS_LOOPS} ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   if(arg_PROCESS_LOOPS)
     fp_add_qtest(NAME ${name}_process_loops COMMAND $<TARGET_FILE:${name}> ${arg_PROCESS_LOOPS}
@@ -132,9 +156,11 @@ function(fp_add_gui_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "CLI;ONLY_XVFB" "" "XVFB;XVFB_ONLY;LOCALES")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE fp_ui Qt6::Test GDAL::GDAL)
-  target_compile_definitions(${name} PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}")
+  # FP_CLI on every suite, so they all share one precompiled header (fp_use_test_pch); CLI suites depend on it.
+  target_compile_definitions(${name} PRIVATE FP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FP_SHARED_DIR="${FP_SHARED_DIR}"
+    FP_CLI="$<TARGET_FILE:formation-planner-cli>")
+  fp_use_test_pch(${name} gui)
   if(arg_CLI)
-    target_compile_definitions(${name} PRIVATE FP_CLI="$<TARGET_FILE:formation-planner-cli>")
     add_dependencies(${name} formation-planner-cli)
   endif()
   if(NOT arg_ONLY_XVFB)

@@ -12,5 +12,7 @@ bench=()
 # FP_UNITY_BUILD=ON (set by .ci/run) compiles each target's sources in batches: a cold build in about half the
 # time (docs/performance.md). Day to day ccache serves better, so it is off here by default.
 unity=(-DCMAKE_UNITY_BUILD="${FP_UNITY_BUILD:-OFF}")
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "${bench[@]}" "${unity[@]}" "$@" > /dev/null
+# FP_PCH=ON (set by .ci/run) precompiles the test suites' third-party headers once (tests/CMakeLists.txt).
+pch=(-DFP_PCH="${FP_PCH:-OFF}")
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "${bench[@]}" "${unity[@]}" "${pch[@]}" "$@" > /dev/null
 cmake --build build -j "$(nproc)"

@@ -22,8 +22,9 @@ jobs=${FP_JOBS:-$(nproc)}
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 unity=(-DCMAKE_UNITY_BUILD="${FP_UNITY_BUILD:-OFF}")  # as in tools/build.sh
+pch=(-DFP_PCH="${FP_PCH:-OFF}")  # as in tools/build.sh
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DFP_FUZZ=ON -DFP_BUILD_GUI=OFF -DFP_BUILD_BENCH=OFF "${launcher[@]}" "${unity[@]}" > /dev/null
+  -DFP_FUZZ=ON -DFP_BUILD_GUI=OFF -DFP_BUILD_BENCH=OFF "${launcher[@]}" "${unity[@]}" "${pch[@]}" > /dev/null
 targets=(fuzz_mission fuzz_waypoints fuzz_qgc_plan fuzz_obstacles_csv fuzz_obstacles_geojson fuzz_raster fuzz_tile)
 cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
 [ "$mode" = build ] && exit 0
