@@ -18,6 +18,7 @@
 # for a window (xdotool search --sync) or for the probe to show the step's result, polled a bounded number of
 # times; nothing is timed by a sleep alone.
 set -euo pipefail
+me=clickthrough
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$src/build}" && pwd)
 shots=${2:-}
@@ -25,16 +26,12 @@ app="$build/app/formation-planner"
 tile=${FP_TILE:-$src/../shared/maps/OSBS_029.tif}
 probe_py="$src/tools/clickthrough_probe.py"
 
-for tool in Xvfb xdotool xprop import matchbox-window-manager python3; do
-  command -v "$tool" >/dev/null || { echo "clickthrough: $tool is missing (tools/deps.sh installs it); skipped" >&2; exit 77; }
-done
+. "$src/tools/lib/xsession.sh"
+xsession_require Xvfb xdotool xprop import matchbox-window-manager python3
 [ -f "$tile" ] || { echo "clickthrough: $tile is not there (../shared/maps/OSBS_029.tif); skipped" >&2; exit 77; }
 [ -x "$app" ] || { echo "clickthrough: $app is not built" >&2; exit 1; }
 [ -z "$shots" ] || mkdir -p "$shots"
 
-. "$src/tools/lib/xsession.sh"
-step="start"
-fail() { echo "clickthrough: FAILED at step '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
 
 . "$src/tools/lib/probe.sh"
 probe_session_begin

@@ -5,17 +5,14 @@
 #
 # Usage: tools/drone-results-screenshot.sh [BUILD_DIR] [OUT.png]   (OUT: docs/img/drone-results.png)
 set -euo pipefail
+me=drone-results-screenshot
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$src/build}" && pwd)
 out=${2:-$src/docs/img/drone-results.png}
 app="$build/app/formation-planner"
 probe_py="$src/tools/clickthrough_probe.py"
-for tool in Xvfb xdotool xprop import matchbox-window-manager python3; do
-  command -v "$tool" >/dev/null || { echo "drone-results-screenshot: $tool is missing (tools/deps.sh installs it)" >&2; exit 77; }
-done
 . "$src/tools/lib/xsession.sh"
-step=start
-fail() { echo "drone-results-screenshot: FAILED at '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
+xsession_require Xvfb xdotool xprop import matchbox-window-manager python3
 . "$src/tools/lib/probe.sh"
 probe_session_begin
 

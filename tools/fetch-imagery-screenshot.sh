@@ -9,16 +9,15 @@
 #   operator's home: the mission is copied to $FP_SHOT_HOME/orchard/ and the tile cache shown is under it
 #   (the guide's picture used /tmp/operator). Exits 77 without Xvfb, xdotool, ImageMagick or matchbox.
 set -euo pipefail
+me=fetch-imagery-screenshot
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$src/build}" && pwd)
 out=${2:-$src/docs/img/fetch-imagery-dialog.png}
 app="$build/app/formation-planner"
-for tool in Xvfb xdotool xprop import convert matchbox-window-manager; do
-  command -v "$tool" >/dev/null || { echo "fetch-imagery-screenshot: $tool is missing (tools/deps.sh installs it); skipped" >&2; exit 77; }
-done
+. "$src/tools/lib/xsession.sh"
+xsession_require Xvfb xdotool xprop import convert matchbox-window-manager
 [ -x "$app" ] || { echo "fetch-imagery-screenshot: $app is not built" >&2; exit 1; }
 
-. "$src/tools/lib/xsession.sh"
 home=${FP_SHOT_HOME:-$work/operator}
 mkdir -p "$home/orchard"
 cp "$src"/maps/orchard.mission.json "$src"/maps/orchard-ortho.tif "$src"/maps/orchard-dem.tif "$home/orchard/"

@@ -7,6 +7,7 @@
 # Usage: tools/flight-screenshots.sh [BUILD_DIR] OUT_DIR
 # Waits are for windows (xdotool search --sync) or for the app's probe (ui/window/AutomationProbe.h), bounded.
 set -euo pipefail
+me=flight-screenshots
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$src/build}" && pwd)
 shots=${2:?give the folder for the screenshots}
@@ -14,12 +15,8 @@ mkdir -p "$shots"
 shots=$(cd "$shots" && pwd)
 app="$build/app/formation-planner"
 probe_py="$src/tools/clickthrough_probe.py"
-for tool in Xvfb xdotool xprop import matchbox-window-manager python3; do
-  command -v "$tool" >/dev/null || { echo "flight-screenshots: $tool is missing (tools/deps.sh installs it)" >&2; exit 77; }
-done
 . "$src/tools/lib/xsession.sh"
-step=start
-fail() { echo "flight-screenshots: FAILED at '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
+xsession_require Xvfb xdotool xprop import matchbox-window-manager python3
 . "$src/tools/lib/probe.sh"
 probe_session_begin
 shot() { refresh; import -window root -depth 8 "PNG8:$shots/$1.png"; echo "flight-screenshots: $shots/$1.png"; }

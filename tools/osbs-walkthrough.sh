@@ -35,16 +35,12 @@ tile=${FP_TILE:-$src/../shared/maps/OSBS_029.tif}
 probe_py="$src/tools/clickthrough_probe.py"
 me=osbs-walkthrough
 
-for tool in Xvfb xdotool xprop import matchbox-window-manager python3; do
-  command -v "$tool" >/dev/null || { echo "$me: $tool is missing (tools/deps.sh installs it); skipped" >&2; exit 77; }
-done
+. "$src/tools/lib/xsession.sh"
+xsession_require Xvfb xdotool xprop import matchbox-window-manager python3
 [ -f "$tile" ] || { echo "$me: the real tile $tile is not there (../shared is absent in this clone); skipped" >&2; exit 77; }
 [ -x "$app" ] || { echo "$me: $app is not built (tools/build.sh)" >&2; exit 1; }
 [ -z "$shots" ] || { mkdir -p "$shots"; shots=$(cd "$shots" && pwd); }
 
-. "$src/tools/lib/xsession.sh"
-step="start"
-fail() { echo "$me: FAILED at step '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
 . "$src/tools/lib/probe.sh"
 probe_session_begin
 

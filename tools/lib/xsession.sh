@@ -8,7 +8,9 @@
 #   xsession_wm [ARGS...]    starts matchbox (every application window full-screen and focused, dialogs centred)
 #                            and waits, bounded, until it has claimed the root window
 #   pids+=(PID)              anything else started in the background is stopped on exit too
-# A failure calls the caller's fail() when it has one, else prints and exits 1.
+#   xsession_require TOOL... exits 77 (skipped), naming the first tool missing, before anything is started
+#   fail MESSAGE             "$me: FAILED at step '$step': MESSAGE" and the app log's last lines, exit 1
+# The caller sets me (its name, for messages) before sourcing this, and step as it goes. A failure here calls fail.
 
 work=$(mktemp -d)
 pids=()
@@ -19,6 +21,15 @@ xsession_cleanup() {
 }
 trap xsession_cleanup EXIT
 trap "exit 1" INT TERM
+
+step=${step:-start}
+fail() { echo "$me: FAILED at step '$step': $*" >&2; [ -f "$work/app.log" ] && tail -20 "$work/app.log" >&2; exit 1; }
+xsession_require() {
+  local tool
+  for tool in "$@"; do
+    command -v "$tool" >/dev/null || { echo "$me: $tool is missing (tools/deps.sh installs it); skipped" >&2; exit 77; }
+  done
+}
 
 xsession_fail() {
   if declare -F fail >/dev/null; then fail "$@"; fi
