@@ -20,11 +20,12 @@ RasterChoice chooseNameableRaster(const QString& gdalPath, const QString& chosen
     RasterChoice choice;
     Diagnostics d;
     trustChosenRaster(gdalPath.toStdString());  // the operator's own choice: every GDAL format (RasterOrigin)
-    const auto raster = GeoRaster::open(gdalPath.toStdString(), d);
+    const std::shared_ptr<const GeoRaster> raster = GeoRaster::open(gdalPath.toStdString(), d);
     if (!raster) {
         choice.error = QString::fromStdString(d.toString()).trimmed();
         return choice;
     }
+    choice.picked = raster;
     if (missionCanName(*raster)) {
         choice.gdalPath = gdalPath;
         return choice;

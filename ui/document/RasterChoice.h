@@ -2,9 +2,13 @@
 
 #include <QString>
 
+#include <memory>
+
 class QWidget;
 
 namespace fp {
+
+class GeoRaster;
 
 // The raster file a mission should name for a file the operator picked (Set imagery, Set DEM, New mission from
 // image). A mission names only rasters it can open again anywhere (GeoTIFF, PNG, JPEG, WebP, SRTM .hgt, MBTiles:
@@ -13,6 +17,7 @@ namespace fp {
 // planned from the command line, which then refused the file.
 struct RasterChoice {
     QString gdalPath;   // what the mission names: the file itself, or the GeoTIFF copy
+    std::shared_ptr<const GeoRaster> picked;  // the file picked, open (a copy has its georeference and extent)
     QString copyPath;   // the copy written, empty when the file is named as it is
     QString error;      // why neither works; gdalPath is then empty
     QString warning;    // a file named as it is though a mission cannot name it (a tile server's description, a

@@ -66,9 +66,6 @@
 #include <QAbstractSpinBox>
 #include <QKeyEvent>
 
-
-
-
 namespace fp {
 
 bool MainWindow::exportPlanTo(const QString& dir, bool overrideUnsafe, const FlightCheckOptions& options) {
@@ -245,16 +242,10 @@ bool MainWindow::newMissionFromImage(const QString& path) {
         if (!choice.error.isEmpty()) showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), choice.error);
         return false;
     }
-    Diagnostics d;
-    const auto raster = GeoRaster::open(choice.gdalPath.toStdString(), d);
-    if (!raster) {
-        showError(tr("Cannot use %1").arg(QFileInfo(path).fileName()), QString::fromStdString(d.toString()).trimmed());
-        return false;
-    }
     Mission m = blankMission();
     m.name = QFileInfo(path).completeBaseName().toStdString();
     m.imageryFile = QFileInfo(choice.gdalPath).absoluteFilePath().toStdString();
-    setBoxToImageExtent(*raster, m);
+    setBoxToImageExtent(*choice.picked, m);
     doc_->newMission();
     doc_->apply(m, tr("New mission from %1").arg(QFileInfo(path).fileName()));
     map_->fitMission();
