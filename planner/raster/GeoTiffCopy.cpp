@@ -1,12 +1,12 @@
 #include "raster/GeoTiffCopy.h"
 #include "raster/GdalError.h"
 #include "raster/GeoRaster.h"
+#include "io/TextFormat.h"
 
 #include <cpl_string.h>
 #include <gdal_priv.h>
 #include <gdal_utils.h>
 
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fcntl.h>
@@ -70,9 +70,7 @@ bool writeGeoTiffCopy(const GeoRaster& raster, const std::string& outPath, Diagn
     }
     const double bytes = geoTiffCopyBytes(raster);
     if (bytes > kMaxGeoTiffCopyBytes) {
-        char size[64];
-        std::snprintf(size, sizeof size, "%.1f GB", bytes / 1e9);
-        d.error(raster.path(), "", "would make a GeoTIFF copy of " + std::string(size) + " uncompressed, more than the app writes (4 GB).",
+        d.error(raster.path(), "", "would make a GeoTIFF copy of " + formatText("%.1f GB", bytes / 1e9) + " uncompressed, more than the app writes (4 GB).",
                 "cut or resample it first (gdal_translate -of GTiff -projwin ... or -tr ...) and open the result");
         return false;
     }
